@@ -1,0 +1,113 @@
+import type { PathDocument } from './types';
+
+/**
+ * What an edit changed, so that listeners can recompute only what they must.
+ * `point`: exactly one point moved (index); `points`: the point list changed otherwise;
+ * `settings`: only settings changed; `all`: anything (undo, redo, load).
+ */
+export type Change =
+  | { kind: 'point'; index: number }
+  | { kind: 'points' }
+  | { kind: 'settings' }
+  | { kind: 'all' };
+
+export interface CommitOptions {
+  /** What the edit changed; default `{ kind: 'all' }`. */
+  change?: Change;
+  /**
+   * Consecutive commits with the same merge key coalesce into one undo step (a drag, a slider being
+   * dragged) until `endMerge()` is called or a commit with another key arrives.
+   */
+  merge?: string;
+  /** false: replace the document without an undo step (e.g. restoring autosave on load). Default true. */
+  undoable?: boolean;
+}
+
+export type Listener = (doc: PathDocument, change: Change) => void;
+
+export interface Store {
+  /** The current document. */
+  readonly doc: PathDocument;
+  readonly canUndo: boolean;
+  readonly canRedo: boolean;
+  /** Makes `next` the current document and notifies listeners. A commit of the same object is a no-op. */
+  commit(next: PathDocument, options?: CommitOptions): void;
+  /** Ends the current merge run, so the next commit starts a new undo step. */
+  endMerge(): void;
+  /** Steps back one edit; false when there is nothing to undo. */
+  undo(): boolean;
+  /** Steps forward one edit; false when there is nothing to redo. */
+  redo(): boolean;
+  /** Calls `listener` after every change; returns the unsubscribe function. */
+  subscribe(listener: Listener): () => void;
+}
+
+/** Undo depth: older steps are dropped. */
+export const HISTORY_LIMIT = 500;
+
+/** Creates the document store: the one place the document changes, with linear undo/redo. */
+export function createStore(initial: PathDocument, limit = HISTORY_LIMIT): Store {
+  let doc = initial;
+  const past: PathDocument[] = [];
+  let future: PathDocument[] = [];
+  let mergeKey: string | undefined;
+  const listeners = new Set<Listener>();
+
+  const notify = (change: Change): void => {
+    for (const l of listeners) l(doc, change);
+  };
+
+  return {
+    get doc() {
+      return doc;
+    },
+    get canUndo() {
+      return past.length > 0;
+    },
+    get canRedo() {
+      return future.length > 0;
+    },
+    commit(next, options = {}) {
+      if (next === doc) return;
+      const undoable = options.undoable ?? true;
+      if (undoable) {
+        const coalesce = options.merge !== undefined && options.merge === mergeKey && past.length > 0;
+        if (!coalesce) {
+          past.push(doc);
+          if (past.length > limit) past.shift();
+        }
+        future = [];
+        mergeKey = options.merge;
+      } else {
+        mergeKey = undefined;
+      }
+      doc = next;
+      notify(options.change ?? { kind: 'all' });
+    },
+    endMerge() {
+      mergeKey = undefined;
+    },
+    undo() {
+      const prev = past.pop();
+      if (!prev) return false;
+      future.push(doc);
+      doc = prev;
+      mergeKey = undefined;
+      notify({ kind: 'all' });
+      return true;
+    },
+    redo() {
+      const next = future.pop();
+      if (!next) return false;
+      past.push(doc);
+      doc = next;
+      mergeKey = undefined;
+      notify({ kind: 'all' });
+      return true;
+    },
+    subscribe(listener) {
+      listeners.add(listener);
+      return () => listeners.delete(listener);
+    },
+  };
+}

@@ -1,0 +1,65 @@
+import type { Ends, Point, SplineKind } from '../spline/types';
+import type { LoopMode, Profile } from '../motion/types';
+
+export type ArcMethod = 'simpson' | 'gauss' | 'chords';
+export type SpriteKind = 'car' | 'walker';
+
+/** Every user setting that the document saves, exports and undoes. */
+export interface Settings {
+  readonly kind: SplineKind;
+  /** Cardinal tension τ ∈ [0, 2]. */
+  readonly tension: number;
+  readonly ends: Ends;
+  readonly closed: boolean;
+  /** Samples per segment, integer ∈ [1, 256]. */
+  readonly grain: number;
+  /** Markers per segment, integer ∈ [0, 64]. */
+  readonly density: number;
+  readonly showPolygon: boolean;
+  readonly showMarkers: boolean;
+  readonly showCurve: boolean;
+  /** Arc-length parameterisation on (true) or motion uniform in the spline parameter (false). */
+  readonly arcLength: boolean;
+  readonly arcMethod: ArcMethod;
+  /** Target speed, px/s, > 0: the average over one traversal. */
+  readonly speed: number;
+  readonly profile: Profile;
+  readonly loop: LoopMode;
+  readonly sprite: SpriteKind;
+}
+
+/** The user's document: the control points (world px) and the settings. Immutable: edits make new ones. */
+export interface PathDocument {
+  readonly points: readonly Point[];
+  readonly settings: Settings;
+}
+
+export const DEFAULT_SETTINGS: Settings = {
+  kind: 'cardinal',
+  tension: 0.5,
+  ends: 'reflect',
+  closed: false,
+  grain: 16,
+  density: 4,
+  showPolygon: true,
+  showMarkers: true,
+  showCurve: true,
+  arcLength: true,
+  arcMethod: 'simpson',
+  speed: 200,
+  profile: { kind: 'uniform' },
+  loop: 'loop',
+  sprite: 'car',
+};
+
+export const EMPTY_DOCUMENT: PathDocument = { points: [], settings: DEFAULT_SETTINGS };
+
+/** Allowed ranges of the numeric settings, shared by the panel's inputs and the schema validator. */
+export const LIMITS = {
+  tension: { min: 0, max: 2, step: 0.05 },
+  grain: { min: 1, max: 256, step: 1 },
+  density: { min: 0, max: 64, step: 1 },
+  speed: { min: 1, max: 5000, step: 1 },
+  /** Most control points a document may hold. */
+  points: { max: 100_000 },
+} as const;

@@ -1,0 +1,42 @@
+/** The contract between the control panel (src/ui/panel.ts) and the wiring in src/main.ts. */
+
+/** What the panel asks the app to do beyond editing the document (which it does through the store). */
+export interface PanelActions {
+  /** Play when paused, pause when playing. */
+  togglePlay(): void;
+  /** Back to the start of the path. */
+  restart(): void;
+  /** Frame the whole path in the canvas. */
+  fit(): void;
+}
+
+/** Live figures shown in the panel's <output> readouts. Omitted fields keep their last value. */
+export interface Readouts {
+  /** Arc length of the path, px. */
+  pathLength: number;
+  /** Number of curve samples drawn. */
+  samples: number;
+  /** Time of the last interpolation (createSpline + sampleSpline), ms. */
+  interpolationMs: number;
+  /** Time of the last arc-length parameterisation, ms. */
+  parameterisationMs: number;
+  /** The sprite's distance along the path, px. */
+  distance: number;
+  /** The sprite's measured speed, px/s. */
+  speed: number;
+  /** The sprite's heading, degrees (0 = right, clockwise positive on screen). */
+  heading: number;
+  /** Whether the sprite is drawn mirrored. */
+  mirrored: boolean;
+}
+
+export type MessageLevel = 'error' | 'warning' | 'info';
+
+export interface Panel {
+  /** Updates the readouts; writes to the DOM only what changed. */
+  setReadouts(values: Partial<Readouts>): void;
+  /** Shows "Pause" while playing, "Play" while paused. */
+  setPlaying(playing: boolean): void;
+  /** Shows a message to the user in the panel's role="alert" element; an empty text clears it. */
+  showMessage(text: string, level?: MessageLevel): void;
+}
