@@ -1,0 +1,7 @@
+// What the other folders use from the document: its types, the undo store and the pure edits.
+export type { ArcMethod, PathDocument, Settings, SpriteKind } from './types';
+export { DEFAULT_SETTINGS, EMPTY_DOCUMENT, LIMITS } from './types';
+export type { Change, CommitOptions, Listener, Store } from './store';
+export { createStore, HISTORY_LIMIT } from './store';
+export type { Edit } from './edits';
+export { addPoint, clearPoints, deletePoint, insertPoint, movePoint, setSettings } from './edits';
