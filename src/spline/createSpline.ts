@@ -1,0 +1,197 @@
+import { basisFor, type Basis } from './bases';
+import { isClosed, resolveOptions } from './resolveOptions';
+import { segmentCountFor } from './segmentCountFor';
+import type { Ends, Point, Spline, SplineOptions } from './types';
+
+/**
+ * Builds a piecewise cubic curve through (or near) the control points, issue 2 §3:
+ * - cardinal, blended-parabola, b-spline are windowed: the points are extended to
+ *   E = [phantom, P₀ … Pₙ₋₁, phantom] (ends 'reflect': 2P₀ − P₁ and 2Pₙ₋₁ − Pₙ₋₂; 'duplicate': P₀ and
+ *   Pₙ₋₁; 'none': no phantoms) and segment i uses Eᵢ … Eᵢ₊₃. Closed (n ≥ 3): n segments, window
+ *   Pᵢ₋₁ … Pᵢ₊₂ mod n. Closed with fewer points acts as open.
+ * - bezier: segment k uses P₃ₖ … P₃ₖ₊₃; one or two leftover points make a final linear or quadratic
+ *   segment, stored exactly as a cubic in the power basis. Closed (n ≥ 3): the same over P₀ … Pₙ₋₁, P₀.
+ * The power-basis coefficients of every segment are computed here, once.
+ * @param points control points, world px; fewer than a kind needs give 0 segments (no exception).
+ * @throws RangeError naming the index of a point with a non-finite coordinate, or for a non-finite
+ *   tension; TypeError for a missing point or an unknown kind / ends mode.
+ */
+export function createSpline(points: readonly Point[], options: SplineOptions): Spline {
+  const resolved = resolveOptions(options);
+  const n = points.length;
+  const xs = new Float64Array(n);
+  const ys = new Float64Array(n);
+  for (let i = 0; i < n; i++) {
+    const p = points[i];
+    if (p === undefined || p === null || typeof p !== 'object') {
+      throw new TypeError(`Point ${i} is missing; every control point must be an {x, y} object.`);
+    }
+    if (!Number.isFinite(p.x) || !Number.isFinite(p.y)) {
+      throw new RangeError(
+        `Point ${i} has a non-finite coordinate (x = ${String(p.x)}, y = ${String(p.y)}); ` +
+          'every coordinate must be a finite number.',
+      );
+    }
+    xs[i] = p.x;
+    ys[i] = p.y;
+  }
+  const count = segmentCountFor(n, resolved);
+  const coefficients = new Float64Array(8 * count);
+  const closed = isClosed(n, resolved);
+  if (resolved.kind === 'bezier') {
+    fillBezier(coefficients, count, xs, ys, closed);
+  } else {
+    fillWindowed(coefficients, count, xs, ys, basisFor(resolved.kind, resolved.tension), closed, resolved.ends);
+  }
+  return splineFromCoefficients(coefficients);
+}
+
+/** Extends the points by the phantoms (open) and applies the basis to every window. */
+function fillWindowed(
+  out: Float64Array,
+  count: number,
+  xs: Float64Array,
+  ys: Float64Array,
+  basis: Basis,
+  closed: boolean,
+  ends: Ends,
+): void {
+  const n = xs.length;
+  if (count === 0) return;
+  let ex: Float64Array;
+  let ey: Float64Array;
+  if (closed) {
+    // E = [Pₙ₋₁, P₀ … Pₙ₋₁, P₀, P₁]: segment i's window Pᵢ₋₁ … Pᵢ₊₂ (mod n) is then Eᵢ … Eᵢ₊₃.
+    ex = new Float64Array(n + 3);
+    ey = new Float64Array(n + 3);
+    for (let k = 0; k < n + 3; k++) {
+      const j = (k - 1 + n) % n;
+      ex[k] = xs[j]!;
+      ey[k] = ys[j]!;
+    }
+  } else if (ends === 'none') {
+    ex = xs;
+    ey = ys;
+  } else {
+    ex = new Float64Array(n + 2);
+    ey = new Float64Array(n + 2);
+    ex.set(xs, 1);
+    ey.set(ys, 1);
+    const x0 = xs[0]!, y0 = ys[0]!, xl = xs[n - 1]!, yl = ys[n - 1]!;
+    if (ends === 'reflect') {
+      ex[0] = 2 * x0 - xs[1]!;
+      ey[0] = 2 * y0 - ys[1]!;
+      ex[n + 1] = 2 * xl - xs[n - 2]!;
+      ey[n + 1] = 2 * yl - ys[n - 2]!;
+    } else {
+      ex[0] = x0;
+      ey[0] = y0;
+      ex[n + 1] = xl;
+      ey[n + 1] = yl;
+    }
+  }
+  for (let i = 0; i < count; i++) {
+    applyBasis(out, 8 * i, basis, ex, i);
+    applyBasis(out, 8 * i + 4, basis, ey, i);
+  }
+}
+
+/** Writes [a, b, c, d] of one coordinate at out[o…o+3] for the window e[w … w+3]. */
+function applyBasis(out: Float64Array, o: number, basis: Basis, e: Float64Array, w: number): void {
+  const [r0, r1, r2, r3] = basis.matrix;
+  const { divisor } = basis;
+  const p0 = e[w]!, p1 = e[w + 1]!, p2 = e[w + 2]!, p3 = e[w + 3]!;
+  out[o] = (r0[0] * p0 + r0[1] * p1 + r0[2] * p2 + r0[3] * p3) / divisor;
+  out[o + 1] = (r1[0] * p0 + r1[1] * p1 + r1[2] * p2 + r1[3] * p3) / divisor;
+  out[o + 2] = (r2[0] * p0 + r2[1] * p1 + r2[2] * p2 + r2[3] * p3) / divisor;
+  out[o + 3] = (r3[0] * p0 + r3[1] * p1 + r3[2] * p2 + r3[3] * p3) / divisor;
+}
+
+/** Piecewise Bézier over P₀ … Pₙ₋₁ (open) or P₀ … Pₙ₋₁, P₀ (closed). */
+function fillBezier(out: Float64Array, count: number, xs: Float64Array, ys: Float64Array, closed: boolean): void {
+  const n = xs.length;
+  const last = closed ? n : n - 1; // index of the final point in the (possibly wrapped) sequence
+  for (let k = 0; k < count; k++) {
+    const start = 3 * k;
+    const degree = Math.min(3, last - start);
+    bezierPiece(out, 8 * k, xs, start, degree, n);
+    bezierPiece(out, 8 * k + 4, ys, start, degree, n);
+  }
+}
+
+/**
+ * Power-basis coefficients of one coordinate of a Bézier piece of degree 1, 2 or 3 starting at p[start]
+ * (indices mod n for the closing point). Lower degrees are exact cubics with a = 0 (and b = 0):
+ * quadratic Q₀ + 2(Q₁ − Q₀)u + (Q₀ − 2Q₁ + Q₂)u², linear Q₀ + (Q₁ − Q₀)u.
+ */
+function bezierPiece(out: Float64Array, o: number, p: Float64Array, start: number, degree: number, n: number): void {
+  const q0 = p[start % n]!;
+  const q1 = p[(start + 1) % n]!;
+  if (degree === 1) {
+    out[o] = 0;
+    out[o + 1] = 0;
+    out[o + 2] = q1 - q0;
+    out[o + 3] = q0;
+    return;
+  }
+  const q2 = p[(start + 2) % n]!;
+  if (degree === 2) {
+    out[o] = 0;
+    out[o + 1] = q0 - 2 * q1 + q2;
+    out[o + 2] = 2 * (q1 - q0);
+    out[o + 3] = q0;
+    return;
+  }
+  const q3 = p[(start + 3) % n]!;
+  // Rows of the Bézier matrix [[-1,3,-3,1],[3,-6,3,0],[-3,3,0,0],[1,0,0,0]].
+  out[o] = -q0 + 3 * q1 - 3 * q2 + q3;
+  out[o + 1] = 3 * q0 - 6 * q1 + 3 * q2;
+  out[o + 2] = -3 * q0 + 3 * q1;
+  out[o + 3] = q0;
+}
+
+/**
+ * Wraps a coefficient array (8 per segment, [ax, bx, cx, dx, ay, by, cy, dy]) as a Spline.
+ * The array is owned by the spline from then on.
+ */
+export function splineFromCoefficients(coefficients: Float64Array): Spline {
+  if (coefficients.length % 8 !== 0) {
+    throw new RangeError(`Coefficients come 8 per segment; got ${coefficients.length} numbers.`);
+  }
+  const segmentCount = coefficients.length / 8;
+  const c = coefficients;
+  const offset = (segment: number): number => {
+    if (!Number.isInteger(segment) || segment < 0 || segment >= segmentCount) {
+      throw new RangeError(
+        segmentCount === 0
+          ? `Segment ${String(segment)} does not exist: this spline has no segments.`
+          : `Segment ${String(segment)} is out of range: use an integer in [0, ${segmentCount - 1}].`,
+      );
+    }
+    return 8 * segment;
+  };
+  const clamp = (u: number): number => {
+    if (Number.isNaN(u)) throw new RangeError('The curve parameter u is NaN; use a number in [0, 1].');
+    return u < 0 ? 0 : u > 1 ? 1 : u;
+  };
+  return Object.freeze({
+    segmentCount,
+    coefficients,
+    point(segment: number, u: number): Point {
+      const o = offset(segment);
+      const t = clamp(u);
+      return {
+        x: ((c[o]! * t + c[o + 1]!) * t + c[o + 2]!) * t + c[o + 3]!,
+        y: ((c[o + 4]! * t + c[o + 5]!) * t + c[o + 6]!) * t + c[o + 7]!,
+      };
+    },
+    derivative(segment: number, u: number): Point {
+      const o = offset(segment);
+      const t = clamp(u);
+      return {
+        x: (3 * c[o]! * t + 2 * c[o + 1]!) * t + c[o + 2]!,
+        y: (3 * c[o + 4]! * t + 2 * c[o + 5]!) * t + c[o + 6]!,
+      };
+    },
+  });
+}

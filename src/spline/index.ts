@@ -1,0 +1,17 @@
+export type { Ends, Point, Spline, SplineKind, SplineOptions } from './types';
+export {
+  B_SPLINE_BASIS,
+  BEZIER_BASIS,
+  BLENDED_PARABOLA_BASIS,
+  DEFAULT_TENSION,
+  basisFor,
+  cardinalBasis,
+  type Basis,
+  type BasisRow,
+} from './bases';
+export { createSpline, splineFromCoefficients } from './createSpline';
+export { sampleSpline } from './sampleSpline';
+export { segmentCountFor } from './segmentCountFor';
+export { affectedSegments, type SegmentRange } from './affectedSegments';
+export { bezierControlPoints } from './toBezier';
+// Arc length (parameterize etc.) is exported below by its own module.
