@@ -87,10 +87,8 @@ export function setSettings(doc: PathDocument, patch: Partial<Settings>): Edit {
     if (!sameValue(doc.settings[key], value)) changed = true;
   }
   if (!changed) return { doc, change: { kind: 'settings' } };
-  const settings: Settings = { ...doc.settings };
-  for (const key of Object.keys(patch) as (keyof Settings)[]) {
-    if (patch[key] !== undefined) (settings as Record<string, unknown>)[key] = patch[key];
-  }
+  const defined = Object.fromEntries(Object.entries(patch).filter(([, v]) => v !== undefined));
+  const settings: Settings = { ...doc.settings, ...defined };
   return { doc: { ...doc, settings }, change: { kind: 'settings' } };
 }
 
