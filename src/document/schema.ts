@@ -1,0 +1,148 @@
+/**
+ * @file The saved form of a Pathlab document (JSON), version 1:
+ *
+ * ```json
+ * {
+ *   "format": "pathlab",
+ *   "version": 1,
+ *   "points": [[120, 80], [200.5, 140]],
+ *   "settings": { "kind": "cardinal", "tension": 0.5, "ends": "reflect", "closed": false,
+ *                 "grain": 16, "density": 4, "showPolygon": true, "showMarkers": true,
+ *                 "showCurve": true, "arcLength": true, "arcMethod": "simpson", "speed": 200,
+ *                 "profile": { "kind": "uniform" }, "loop": "loop", "sprite": "car" }
+ * }
+ * ```
+ *
+ * - `format` must be `"pathlab"` and `version` must be `1`: anything else is refused, never guessed at.
+ * - `points`: at most `LIMITS.points.max` control points in world px, each `[x, y]` or `{ "x": x, "y": y }`
+ *   (serialize writes `[x, y]`); every coordinate a finite number with |v| ≤ `COORDINATE_LIMIT`.
+ * - `settings`: optional, and so is each setting in it: a missing one takes its default from
+ *   DEFAULT_SETTINGS (older files stay readable when a setting is added). A present setting of the wrong
+ *   type or out of its range (LIMITS) is refused with a message naming it — never silently clamped.
+ *   `profile` is `{ "kind": ... }`, plus `k1 ≤ k2` in [0, 1] for `"sine-pieces"` and `t1 ≤ t2` in [0, 1]
+ *   for `"parabolic"` (both required for those kinds).
+ * - Unknown keys (at the top level, in `settings`, in `profile`, in a `{x, y}` point) are ignored and
+ *   dropped: they cannot carry code or reach the page, and a file from a tool that adds a `"name"` still
+ *   opens.
+ * - Text input is limited to `MAX_DOCUMENT_BYTES` (UTF-8).
+ */
+import type { Point } from '../spline/types';
+import type { Profile } from '../motion/types';
+import { DEFAULT_SETTINGS, type PathDocument, type Settings } from './types';
+import { FORMAT, VERSION, validateDocument, type ParseResult } from './validate';
+
+export { COORDINATE_LIMIT, FORMAT, VERSION, validateDocument, type ParseResult } from './validate';
+
+/** Largest document text accepted (files, pasted text, share links after decompression), bytes. */
+export const MAX_DOCUMENT_BYTES = 10 * 1024 * 1024;
+
+/** The JSON value that {@link serialize} writes, as plain data. */
+export interface SerializedDocument {
+  format: typeof FORMAT;
+  version: typeof VERSION;
+  points: [number, number][];
+  settings: Record<string, unknown>;
+}
+
+/** Only the profile's own parameters, in a fixed order (no stray keys carried along). */
+function profileData(p: Profile): Profile {
+  switch (p.kind) {
+    case 'sine-pieces':
+      return { kind: p.kind, k1: p.k1, k2: p.k2 };
+    case 'parabolic':
+      return { kind: p.kind, t1: p.t1, t2: p.t2 };
+    default:
+      return { kind: p.kind };
+  }
+}
+
+/** The document as the plain JSON value of the schema (keys in a fixed order). */
+export function toSerialized(doc: PathDocument): SerializedDocument {
+  const s: Settings = doc.settings;
+  const settings: Record<string, unknown> = {};
+  for (const key of Object.keys(DEFAULT_SETTINGS) as (keyof Settings)[]) {
+    settings[key] = key === 'profile' ? profileData(s.profile) : s[key];
+  }
+  return {
+    format: FORMAT,
+    version: VERSION,
+    points: doc.points.map((p: Point) => [p.x, p.y]),
+    settings,
+  };
+}
+
+/**
+ * The document as schema-version-1 JSON text. `pretty` puts each point and setting on its own line
+ * (for files people may read); the default is compact (autosave, share links). Numbers are written
+ * exactly (JSON's shortest round-trip form), so parseDocument(serialize(doc)) equals doc.
+ */
+export function serialize(doc: PathDocument, options: { pretty?: boolean } = {}): string {
+  const data = toSerialized(doc);
+  if (!options.pretty) return JSON.stringify(data);
+  const points = data.points.map((p) => `    [${p[0]}, ${p[1]}]`).join(',\n');
+  const settings = JSON.stringify(data.settings, null, 2).replace(/\n/g, '\n  ');
+  return [
+    '{',
+    `  "format": ${JSON.stringify(FORMAT)},`,
+    `  "version": ${VERSION},`,
+    data.points.length ? `  "points": [\n${points}\n  ],` : '  "points": [],',
+    `  "settings": ${settings}`,
+    '}',
+    '',
+  ].join('\n');
+}
+
+/** UTF-8 length of a string, bytes, without allocating (lone surrogates count as 3, as TextEncoder writes U+FFFD). */
+export function utf8Length(text: string): number {
+  let n = 0;
+  for (let i = 0; i < text.length; i++) {
+    const c = text.charCodeAt(i);
+    if (c < 0x80) n += 1;
+    else if (c < 0x800) n += 2;
+    else if (c >= 0xd800 && c <= 0xdbff && i + 1 < text.length) {
+      const d = text.charCodeAt(i + 1);
+      if (d >= 0xdc00 && d <= 0xdfff) {
+        n += 4;
+        i++;
+      } else n += 3;
+    } else n += 3;
+  }
+  return n;
+}
+
+/** "12.3 MB" for a byte count. */
+export function formatBytes(bytes: number): string {
+  if (bytes < 1024) return `${bytes} bytes`;
+  if (bytes < 1024 * 1024) return `${(bytes / 1024).toFixed(1)} KB`;
+  return `${(bytes / (1024 * 1024)).toFixed(1)} MB`;
+}
+
+/**
+ * Reads a document. A string is JSON text (at most MAX_DOCUMENT_BYTES); anything else is taken as an
+ * already-parsed JSON value. Never throws: on any problem it returns `{ ok: false, error }` with a message
+ * naming what is wrong and where (e.g. "points[17].x is not a finite number").
+ */
+export function parseDocument(input: unknown): ParseResult {
+  try {
+    if (typeof input !== 'string') return validateDocument(input);
+    const bytes = utf8Length(input);
+    if (bytes > MAX_DOCUMENT_BYTES) {
+      return {
+        ok: false,
+        error: `The document is ${formatBytes(bytes)}; the limit is ${formatBytes(MAX_DOCUMENT_BYTES)}.`,
+      };
+    }
+    if (input.trim() === '') return { ok: false, error: 'The document is empty: expected Pathlab JSON.' };
+    let value: unknown;
+    try {
+      value = JSON.parse(input);
+    } catch (e) {
+      return { ok: false, error: `Not JSON: ${e instanceof Error ? e.message : String(e)}.` };
+    }
+    return validateDocument(value);
+  } catch (e) {
+    // Defensive: validateDocument reads only own data properties, but a hostile object input
+    // (a Proxy, a throwing getter) must still not escape as an exception.
+    return { ok: false, error: `The document could not be read: ${e instanceof Error ? e.message : String(e)}.` };
+  }
+}

@@ -1,0 +1,201 @@
+// Seeded fuzz of the schema validator: random JSON, valid documents and mutated valid documents,
+// checked against an independent, deliberately plain re-statement of the schema (the oracle).
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import { parseDocument, serialize, toSerialized } from '../../src/document/schema';
+import { DEFAULT_SETTINGS, type PathDocument } from '../../src/document/types';
+import { SEED, documentArb } from './arbitraries';
+
+const has = (o: object, k: string): boolean => Object.prototype.hasOwnProperty.call(o, k);
+const isObj = (v: unknown): v is Record<string, unknown> => typeof v === 'object' && v !== null && !Array.isArray(v);
+const num = (v: unknown, lo: number, hi: number): boolean =>
+  typeof v === 'number' && Number.isFinite(v) && v >= lo && v <= hi;
+const int = (v: unknown, lo: number, hi: number): boolean => num(v, lo, hi) && Number.isInteger(v);
+const bool = (v: unknown): boolean => typeof v === 'boolean';
+const among = (...allowed: string[]) => (v: unknown): boolean => typeof v === 'string' && allowed.includes(v);
+
+function profileOk(p: unknown): boolean {
+  if (!isObj(p) || !has(p, 'kind')) return false;
+  const k = p.kind;
+  if (k === 'sine-pieces') return num(p.k1, 0, 1) && num(p.k2, 0, 1) && (p.k1 as number) <= (p.k2 as number);
+  if (k === 'parabolic') return num(p.t1, 0, 1) && num(p.t2, 0, 1) && (p.t1 as number) <= (p.t2 as number);
+  return among('uniform', 'accelerate', 'decelerate', 'ease-in-out')(k);
+}
+
+const SETTING_CHECKS: Record<string, (v: unknown) => boolean> = {
+  kind: among('cardinal', 'blended-parabola', 'b-spline', 'bezier'),
+  tension: (v) => num(v, 0, 2),
+  ends: among('reflect', 'duplicate', 'none'),
+  closed: bool,
+  grain: (v) => int(v, 1, 256),
+  density: (v) => int(v, 0, 64),
+  showPolygon: bool,
+  showMarkers: bool,
+  showCurve: bool,
+  arcLength: bool,
+  arcMethod: among('simpson', 'gauss', 'chords'),
+  speed: (v) => num(v, 1, 5000),
+  profile: profileOk,
+  loop: among('once', 'loop', 'ping-pong'),
+  sprite: among('car', 'walker'),
+};
+
+const coordOk = (v: unknown): boolean => num(v, -1e9, 1e9);
+
+/** The oracle: does this JSON value satisfy the schema? */
+function oracleAccepts(v: unknown): boolean {
+  if (!isObj(v) || v.format !== 'pathlab' || v.version !== 1 || !has(v, 'format') || !has(v, 'version')) return false;
+  if (!has(v, 'points') || !Array.isArray(v.points) || v.points.length > 100_000) return false;
+  for (const p of v.points as unknown[]) {
+    if (Array.isArray(p)) {
+      if (p.length !== 2 || !coordOk(p[0]) || !coordOk(p[1])) return false;
+    } else if (isObj(p)) {
+      if (!has(p, 'x') || !has(p, 'y') || !coordOk(p.x) || !coordOk(p.y)) return false;
+    } else return false;
+  }
+  if (!has(v, 'settings')) return true;
+  const s = v.settings;
+  if (!isObj(s)) return false;
+  return Object.entries(SETTING_CHECKS).every(([k, ok]) => !has(s, k) || ok(s[k]));
+}
+
+/** The document the oracle expects from an accepted value. */
+function oracleDocument(v: Record<string, unknown>): PathDocument {
+  const points = (v.points as unknown[]).map((p) =>
+    Array.isArray(p) ? { x: p[0] + 0, y: p[1] + 0 } : { x: (p as { x: number }).x + 0, y: (p as { y: number }).y + 0 },
+  );
+  const s = (v.settings ?? {}) as Record<string, unknown>;
+  const settings: Record<string, unknown> = {};
+  for (const k of Object.keys(DEFAULT_SETTINGS)) {
+    let value = has(s, k) ? s[k] : DEFAULT_SETTINGS[k as keyof typeof DEFAULT_SETTINGS];
+    if (typeof value === 'number') value += 0;
+    if (k === 'profile') {
+      const p = value as Record<string, number | string>;
+      value =
+        p.kind === 'sine-pieces'
+          ? { kind: p.kind, k1: (p.k1 as number) + 0, k2: (p.k2 as number) + 0 }
+          : p.kind === 'parabolic'
+            ? { kind: p.kind, t1: (p.t1 as number) + 0, t2: (p.t2 as number) + 0 }
+            : { kind: p.kind };
+    }
+    settings[k] = value;
+  }
+  return { points, settings } as unknown as PathDocument;
+}
+
+/** Checks parseDocument against the oracle on a value and on its JSON text. */
+function agreesWithOracle(value: unknown): void {
+  const expected = oracleAccepts(value);
+  const fromValue = parseDocument(value);
+  expect(fromValue.ok).toBe(expected);
+  if (fromValue.ok) expect(fromValue.doc).toEqual(oracleDocument(value as Record<string, unknown>));
+  else expect(fromValue.error.length).toBeGreaterThan(0);
+  const text = JSON.stringify(value);
+  if (text === undefined) return;
+  // JSON text loses -0 and non-finite numbers (they become 0 / null), so the text gets its own verdict.
+  const reparsed: unknown = JSON.parse(text);
+  const fromText = parseDocument(text);
+  expect(fromText.ok).toBe(oracleAccepts(reparsed));
+}
+
+const SETTING_KEYS = [...Object.keys(DEFAULT_SETTINGS), 'k1', 'k2', 't1', 't2', 'kind'];
+
+/** A mutation of a valid document's JSON value: replace, delete or add something somewhere. */
+const mutationArb = fc.record({
+  target: fc.constantFrom('top', 'points', 'point', 'settings', 'profile'),
+  op: fc.constantFrom('set', 'delete'),
+  key: fc.oneof(
+    fc.constantFrom('format', 'version', 'points', 'settings', 'x', 'y', '0', '1', '2', ...SETTING_KEYS),
+    fc.string({ maxLength: 4 }),
+  ),
+  index: fc.nat(60),
+  value: fc.oneof(
+    fc.jsonValue({ maxDepth: 2 }),
+    fc.double(),
+    fc.integer({ min: -10, max: 300 }),
+    fc.constantFrom(NaN, Infinity, -Infinity, -0, 1e9, 1e10, 'pathlab', 1, 2, 0.5, true, false, null),
+  ),
+});
+
+type Mutation = { target: string; op: string; key: string; index: number; value: unknown };
+
+const isContainer = (v: unknown): v is Record<string, unknown> | unknown[] => typeof v === 'object' && v !== null;
+
+/** Applies one mutation to a copy; where an earlier mutation removed the target, the root is mutated. */
+function mutate(base: unknown, m: Mutation): unknown {
+  if (!isContainer(base)) return base;
+  const root = structuredClone(base) as Record<string, unknown>;
+  const points = Array.isArray(root.points) ? (root.points as unknown[]) : [];
+  const settings = isContainer(root.settings) ? (root.settings as Record<string, unknown>) : root;
+  let into: unknown;
+  switch (m.target) {
+    case 'points':
+      into = points;
+      break;
+    case 'point':
+      into = points[m.index % Math.max(1, points.length)];
+      break;
+    case 'settings':
+      into = settings;
+      break;
+    case 'profile':
+      into = settings.profile as Record<string, unknown>;
+      break;
+    default:
+      into = root;
+  }
+  if (!isContainer(into)) into = root;
+  const key = m.target === 'points' ? String(m.index % (points.length + 1)) : m.key;
+  if (m.op === 'delete') {
+    if (Array.isArray(into)) into.splice(Number(key) || 0, 1);
+    else delete into[key];
+  } else (into as Record<string, unknown>)[key] = m.value;
+  return root;
+}
+
+describe('schema fuzz (seeded)', () => {
+  it('random JSON values: never throws, agrees with the oracle (10,000 runs)', () => {
+    fc.assert(
+      fc.property(fc.jsonValue(), (v) => {
+        agreesWithOracle(v);
+      }),
+      { seed: SEED, numRuns: 10_000 },
+    );
+  });
+
+  it('random objects shaped almost like documents: agrees with the oracle (5,000 runs)', () => {
+    const near = fc.record(
+      {
+        format: fc.constantFrom('pathlab', 'Pathlab', 1),
+        version: fc.constantFrom(1, 2, '1', 1.0),
+        points: fc.array(fc.oneof(fc.tuple(fc.double(), fc.double()), fc.jsonValue({ maxDepth: 1 })), { maxLength: 8 }),
+        settings: fc.dictionary(fc.constantFrom(...SETTING_KEYS), fc.jsonValue({ maxDepth: 1 })),
+      },
+      { requiredKeys: [] },
+    );
+    fc.assert(fc.property(near, agreesWithOracle), { seed: SEED, numRuns: 5_000 });
+  });
+
+  it('valid documents are always accepted and round-trip exactly (2,000 runs)', () => {
+    fc.assert(
+      fc.property(documentArb(), (doc) => {
+        const back = parseDocument(serialize(doc));
+        expect(back).toEqual({ ok: true, doc });
+        expect(parseDocument(serialize(doc, { pretty: true }))).toEqual({ ok: true, doc });
+        expect(parseDocument(toSerialized(doc))).toEqual({ ok: true, doc });
+      }),
+      { seed: SEED, numRuns: 2_000 },
+    );
+  });
+
+  it('mutated valid documents: accepted exactly when still valid (10,000 runs)', () => {
+    fc.assert(
+      fc.property(documentArb(12), fc.array(mutationArb, { minLength: 1, maxLength: 3 }), (doc, mutations) => {
+        let value: unknown = toSerialized(doc);
+        for (const m of mutations) value = mutate(value, m);
+        agreesWithOracle(value);
+      }),
+      { seed: SEED, numRuns: 10_000 },
+    );
+  });
+});
