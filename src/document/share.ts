@@ -1,0 +1,128 @@
+/**
+ * @file The document in a URL hash, and back.
+ *
+ * A share link is `…#doc=<tag><data>`: the compact schema JSON (schema.ts), UTF-8, then
+ * - tag `z`: compressed with `CompressionStream('deflate-raw')` (every current browser; path JSON
+ *   shrinks 3–5×), or
+ * - tag `j`: uncompressed, where the browser has no CompressionStream,
+ * and `<data>` is base64url without padding (RFC 4648 §5: only `A–Z a–z 0–9 - _`, safe in any URL).
+ * Decoding never trusts the link: the data is size-capped before and during decompression (no
+ * decompression bomb), must be valid UTF-8, and then goes through parseDocument like any file.
+ */
+import { MAX_DOCUMENT_BYTES, formatBytes, parseDocument, serialize, type ParseResult } from './schema';
+import type { PathDocument } from './types';
+
+/** The hash parameter that carries the document. */
+export const SHARE_PARAM = 'doc';
+
+/** Longest hash data read, characters (base64 of the size limit). */
+const MAX_HASH_CHARS = Math.ceil((MAX_DOCUMENT_BYTES * 4) / 3) + 8;
+
+/** Bytes → base64url, no padding. */
+export function toBase64Url(bytes: Uint8Array): string {
+  let binary = '';
+  const CHUNK = 0x8000; // String.fromCharCode's argument count stays well under engine limits
+  for (let i = 0; i < bytes.length; i += CHUNK) {
+    binary += String.fromCharCode(...bytes.subarray(i, i + CHUNK));
+  }
+  return btoa(binary).replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '');
+}
+
+/** base64url (padding optional) → bytes; null when the text is not base64url. */
+export function fromBase64Url(text: string): Uint8Array | null {
+  if (!/^[A-Za-z0-9_-]*$/.test(text) || text.length % 4 === 1) return null;
+  let binary: string;
+  try {
+    binary = atob(text.replace(/-/g, '+').replace(/_/g, '/'));
+  } catch {
+    return null;
+  }
+  const bytes = new Uint8Array(binary.length);
+  for (let i = 0; i < binary.length; i++) bytes[i] = binary.charCodeAt(i);
+  return bytes;
+}
+
+/** Reads a byte stream to its end; null as soon as it exceeds `limit` bytes. */
+async function readAll(stream: ReadableStream<Uint8Array>, limit: number): Promise<Uint8Array | null> {
+  const reader = stream.getReader();
+  const chunks: Uint8Array[] = [];
+  let total = 0;
+  for (;;) {
+    const { done, value } = await reader.read();
+    if (done) break;
+    total += value.length;
+    if (total > limit) {
+      await reader.cancel();
+      return null;
+    }
+    chunks.push(value);
+  }
+  const out = new Uint8Array(total);
+  let at = 0;
+  for (const c of chunks) {
+    out.set(c, at);
+    at += c.length;
+  }
+  return out;
+}
+
+function streamOf(bytes: Uint8Array): ReadableStream<Uint8Array> {
+  return new Blob([bytes as Uint8Array<ArrayBuffer>]).stream();
+}
+
+/** The hash (starting with `#`) that carries `doc`. `compress: false` forces the plain `j` form. */
+export async function encodeShareHash(doc: PathDocument, options: { compress?: boolean } = {}): Promise<string> {
+  const utf8 = new TextEncoder().encode(serialize(doc));
+  const canCompress = typeof CompressionStream === 'function' && options.compress !== false;
+  if (!canCompress) return `#${SHARE_PARAM}=j${toBase64Url(utf8)}`;
+  const packed = await readAll(streamOf(utf8).pipeThrough(new CompressionStream('deflate-raw')), Infinity);
+  return `#${SHARE_PARAM}=z${toBase64Url(packed!)}`;
+}
+
+/** The hash's `doc` parameter, or null when it has none (an ordinary URL, or a hash used for anything else). */
+export function shareData(hash: string): string | null {
+  const h = hash.startsWith('#') ? hash.slice(1) : hash;
+  for (const part of h.split('&')) {
+    const eq = part.indexOf('=');
+    if (eq > 0 && part.slice(0, eq) === SHARE_PARAM) return part.slice(eq + 1);
+  }
+  return null;
+}
+
+const failed = (why: string): ParseResult => ({ ok: false, error: `This share link cannot be opened: ${why}` });
+
+/**
+ * Reads the document from a URL hash. null when the hash carries no document; otherwise the document or
+ * an error a user can act on. Never throws.
+ */
+export async function decodeShareHash(hash: string): Promise<ParseResult | null> {
+  try {
+    const data = shareData(hash);
+    if (data === null) return null;
+    if (data.length > MAX_HASH_CHARS) return failed(`it is longer than ${formatBytes(MAX_DOCUMENT_BYTES)} allows.`);
+    const tag = data.charAt(0);
+    if (tag !== 'z' && tag !== 'j') return failed('it was not made by Pathlab (unknown encoding), or it was cut short.');
+    const bytes = fromBase64Url(data.slice(1));
+    if (!bytes) return failed('its data is damaged (not base64url); was the link copied in full?');
+    let utf8: Uint8Array | null = bytes;
+    if (tag === 'z') {
+      if (typeof DecompressionStream !== 'function') return failed('this browser cannot decompress it.');
+      try {
+        utf8 = await readAll(streamOf(bytes).pipeThrough(new DecompressionStream('deflate-raw')), MAX_DOCUMENT_BYTES);
+      } catch {
+        return failed('its data is damaged (it does not decompress); was the link copied in full?');
+      }
+      if (!utf8) return failed(`its document is larger than ${formatBytes(MAX_DOCUMENT_BYTES)}.`);
+    }
+    let text: string;
+    try {
+      text = new TextDecoder('utf-8', { fatal: true }).decode(utf8);
+    } catch {
+      return failed('its data is damaged (not UTF-8 text).');
+    }
+    const result = parseDocument(text);
+    return result.ok ? result : failed(result.error);
+  } catch (e) {
+    return failed(e instanceof Error ? e.message : String(e));
+  }
+}
