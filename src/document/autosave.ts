@@ -1,0 +1,139 @@
+/**
+ * @file Autosave: the document goes to localStorage (schema JSON, compact) shortly after every change,
+ * and comes back on load. Storage is injected (a getter, because merely reading `window.localStorage`
+ * throws a SecurityError where storage is blocked), so all of this runs in unit tests with a fake.
+ * Failures never throw into the app: they become one warning text for the UI, and the app keeps working.
+ */
+import { parseDocument, serialize } from './schema';
+import type { Store } from './store';
+import type { PathDocument } from './types';
+
+/** The part of the Web Storage API that autosave uses. */
+export interface StorageLike {
+  getItem(key: string): string | null;
+  setItem(key: string, value: string): void;
+}
+
+/** The localStorage key of the autosaved document (the schema version is inside the value). */
+export const AUTOSAVE_KEY = 'pathlab.document';
+
+/** Quiet time after the last change before saving, ms. */
+export const AUTOSAVE_DELAY_MS = 200;
+
+export type Restored =
+  /** Nothing saved yet. */
+  | { kind: 'none' }
+  | { kind: 'restored'; doc: PathDocument }
+  /** Something is saved but it is not a valid document; `message` is for the user. */
+  | { kind: 'corrupt'; message: string }
+  /** Storage cannot be read at all; `message` is for the user. */
+  | { kind: 'unavailable'; message: string };
+
+const KEEP_WORK = 'Your work stays in this tab only: use Export JSON to keep it.';
+
+function errorName(e: unknown): string {
+  return typeof e === 'object' && e !== null && 'name' in e ? String((e as { name: unknown }).name) : 'Error';
+}
+
+function isQuotaError(e: unknown): boolean {
+  if (typeof e !== 'object' || e === null) return false;
+  const { name, code } = e as { name?: unknown; code?: unknown };
+  // 22: Chromium/WebKit legacy code; 1014 and NS_ERROR_DOM_QUOTA_REACHED: Firefox.
+  return name === 'QuotaExceededError' || name === 'NS_ERROR_DOM_QUOTA_REACHED' || code === 22 || code === 1014;
+}
+
+/** The user-facing text for a storage failure. */
+export function storageWarning(e: unknown): string {
+  if (isQuotaError(e)) {
+    return 'Autosave failed: the browser’s storage for this site is full, so your latest changes are not saved. ' + KEEP_WORK;
+  }
+  return `Autosave is off: this browser does not let Pathlab use storage here (${errorName(e)}). ${KEEP_WORK}`;
+}
+
+/** Reads the autosaved document. Never throws. */
+export function restoreSaved(getStorage: () => StorageLike, key = AUTOSAVE_KEY): Restored {
+  let text: string | null;
+  try {
+    text = getStorage().getItem(key);
+  } catch (e) {
+    return { kind: 'unavailable', message: storageWarning(e) };
+  }
+  if (text === null) return { kind: 'none' };
+  const result = parseDocument(text);
+  if (result.ok) return { kind: 'restored', doc: result.doc };
+  return {
+    kind: 'corrupt',
+    message: `The autosaved document could not be restored, so Pathlab starts with an empty path. ${result.error}`,
+  };
+}
+
+export interface AutosaveOptions {
+  /** Returns the storage; may throw (SecurityError) where storage is blocked. Called on every save. */
+  getStorage: () => StorageLike;
+  key?: string;
+  /** Debounce delay, ms; default AUTOSAVE_DELAY_MS. */
+  delayMs?: number;
+  /**
+   * Called with a warning text when a save fails, and with null when a save succeeds after a failure.
+   * Called only when the state changes, so a full disk does not repeat the same warning on every edit.
+   */
+  onStatus: (warning: string | null) => void;
+}
+
+export interface Autosave {
+  /** Saves now if a save is pending (e.g. on `pagehide`). */
+  flush(): void;
+  /** True while a change waits for its save. */
+  readonly pending: boolean;
+  /** Stops listening and drops a pending save. */
+  dispose(): void;
+}
+
+/** Saves `store`'s document `delayMs` after the last change (a trailing debounce). */
+export function startAutosave(store: Store, options: AutosaveOptions): Autosave {
+  const key = options.key ?? AUTOSAVE_KEY;
+  const delay = options.delayMs ?? AUTOSAVE_DELAY_MS;
+  let timer: ReturnType<typeof setTimeout> | undefined;
+  let lastSaved: string | undefined;
+  let warning: string | null = null;
+
+  const report = (next: string | null): void => {
+    if (next === warning) return;
+    warning = next;
+    options.onStatus(next);
+  };
+
+  const save = (): void => {
+    timer = undefined;
+    const text = serialize(store.doc);
+    if (text === lastSaved) return;
+    try {
+      options.getStorage().setItem(key, text);
+      lastSaved = text;
+      report(null);
+    } catch (e) {
+      report(storageWarning(e));
+    }
+  };
+
+  const unsubscribe = store.subscribe(() => {
+    if (timer !== undefined) clearTimeout(timer);
+    timer = setTimeout(save, delay);
+  });
+
+  return {
+    flush() {
+      if (timer === undefined) return;
+      clearTimeout(timer);
+      save();
+    },
+    get pending() {
+      return timer !== undefined;
+    },
+    dispose() {
+      if (timer !== undefined) clearTimeout(timer);
+      timer = undefined;
+      unsubscribe();
+    },
+  };
+}

@@ -1,0 +1,185 @@
+import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
+import {
+  AUTOSAVE_DELAY_MS,
+  AUTOSAVE_KEY,
+  restoreSaved,
+  startAutosave,
+  storageWarning,
+  type StorageLike,
+} from '../../src/document/autosave';
+import { parseDocument, serialize } from '../../src/document/schema';
+import { createStore } from '../../src/document/store';
+import { DEFAULT_SETTINGS, EMPTY_DOCUMENT, type PathDocument } from '../../src/document/types';
+
+/** An in-memory Storage that can be made full or blocked, and counts writes. */
+class FakeStorage implements StorageLike {
+  data = new Map<string, string>();
+  writes = 0;
+  full = false;
+  getItem(key: string): string | null {
+    return this.data.get(key) ?? null;
+  }
+  setItem(key: string, value: string): void {
+    if (this.full) throw new DOMException('The quota has been exceeded.', 'QuotaExceededError');
+    this.writes++;
+    this.data.set(key, value);
+  }
+}
+
+const blocked = (): never => {
+  throw new DOMException('Access is denied for this document.', 'SecurityError');
+};
+
+const withPoints = (doc: PathDocument, n: number): PathDocument => ({
+  ...doc,
+  points: Array.from({ length: n }, (_, i) => ({ x: i * 10, y: i * 5 })),
+});
+
+beforeEach(() => {
+  vi.useFakeTimers();
+});
+afterEach(() => {
+  vi.useRealTimers();
+});
+
+describe('restoreSaved', () => {
+  it('reports nothing saved on empty storage', () => {
+    expect(restoreSaved(() => new FakeStorage())).toEqual({ kind: 'none' });
+  });
+
+  it('reports blocked storage without throwing', () => {
+    const r = restoreSaved(blocked);
+    expect(r.kind).toBe('unavailable');
+    expect(r.kind === 'unavailable' && r.message).toMatch(/Autosave is off.*SecurityError.*Export JSON/);
+    const throwingGet = restoreSaved(() => ({
+      getItem: () => {
+        throw new Error('broken');
+      },
+      setItem: () => undefined,
+    }));
+    expect(throwingGet.kind).toBe('unavailable');
+  });
+
+  it('ignores and reports a corrupt saved value, naming the problem', () => {
+    for (const [text, why] of [
+      ['{not json', /Not JSON/],
+      ['{"format":"pathlab","version":9,"points":[]}', /Unsupported version 9/],
+      ['{"format":"pathlab","version":1,"points":[[0,0],[1e999,1]]}', /points\[1\]\.x is not a finite number/],
+      ['', /empty/],
+    ] as const) {
+      const s = new FakeStorage();
+      s.data.set(AUTOSAVE_KEY, text);
+      const r = restoreSaved(() => s);
+      expect(r.kind).toBe('corrupt');
+      expect(r.kind === 'corrupt' && r.message).toMatch(/could not be restored/);
+      expect(r.kind === 'corrupt' && r.message).toMatch(why);
+    }
+  });
+
+  it('restores a saved document exactly', () => {
+    const doc: PathDocument = { points: [{ x: 0.1, y: 1 / 3 }], settings: { ...DEFAULT_SETTINGS, grain: 99 } };
+    const s = new FakeStorage();
+    s.data.set(AUTOSAVE_KEY, serialize(doc));
+    expect(restoreSaved(() => s)).toEqual({ kind: 'restored', doc });
+  });
+});
+
+describe('startAutosave', () => {
+  it('saves nothing until something changes', () => {
+    const s = new FakeStorage();
+    startAutosave(createStore(EMPTY_DOCUMENT), { getStorage: () => s, onStatus: () => undefined });
+    vi.advanceTimersByTime(10 * AUTOSAVE_DELAY_MS);
+    expect(s.writes).toBe(0);
+  });
+
+  it('debounces: a burst of edits is one write, 200 ms after the last one', () => {
+    const s = new FakeStorage();
+    const store = createStore(EMPTY_DOCUMENT);
+    const autosave = startAutosave(store, { getStorage: () => s, onStatus: () => undefined });
+    for (let i = 1; i <= 10; i++) {
+      store.commit(withPoints(store.doc, i));
+      vi.advanceTimersByTime(AUTOSAVE_DELAY_MS - 1);
+      expect(s.writes).toBe(0);
+      expect(autosave.pending).toBe(true);
+    }
+    vi.advanceTimersByTime(1);
+    expect(s.writes).toBe(1);
+    expect(autosave.pending).toBe(false);
+    expect(parseDocument(s.getItem(AUTOSAVE_KEY)!)).toEqual({ ok: true, doc: store.doc });
+  });
+
+  it('saves undo and redo too, and skips a write when the text did not change', () => {
+    const s = new FakeStorage();
+    const store = createStore(EMPTY_DOCUMENT);
+    startAutosave(store, { getStorage: () => s, onStatus: () => undefined });
+    store.commit(withPoints(store.doc, 3));
+    vi.advanceTimersByTime(AUTOSAVE_DELAY_MS);
+    store.undo();
+    vi.advanceTimersByTime(AUTOSAVE_DELAY_MS);
+    expect(parseDocument(s.getItem(AUTOSAVE_KEY)!)).toEqual({ ok: true, doc: EMPTY_DOCUMENT });
+    store.redo();
+    vi.advanceTimersByTime(AUTOSAVE_DELAY_MS);
+    expect(s.writes).toBe(3);
+    store.commit({ ...store.doc }); // a new object with the same content
+    vi.advanceTimersByTime(AUTOSAVE_DELAY_MS);
+    expect(s.writes).toBe(3);
+  });
+
+  it('flush saves a pending change at once; dispose drops it', () => {
+    const s = new FakeStorage();
+    const store = createStore(EMPTY_DOCUMENT);
+    const autosave = startAutosave(store, { getStorage: () => s, onStatus: () => undefined });
+    autosave.flush();
+    expect(s.writes).toBe(0);
+    store.commit(withPoints(store.doc, 2));
+    autosave.flush();
+    expect(s.writes).toBe(1);
+    store.commit(withPoints(store.doc, 4));
+    autosave.dispose();
+    vi.advanceTimersByTime(10 * AUTOSAVE_DELAY_MS);
+    store.commit(withPoints(store.doc, 5));
+    vi.advanceTimersByTime(10 * AUTOSAVE_DELAY_MS);
+    expect(s.writes).toBe(1);
+  });
+
+  it('warns once when storage is full, keeps the document, and clears the warning when saving works again', () => {
+    const s = new FakeStorage();
+    const statuses: (string | null)[] = [];
+    const store = createStore(EMPTY_DOCUMENT);
+    startAutosave(store, { getStorage: () => s, onStatus: (w) => statuses.push(w) });
+    s.full = true;
+    for (let i = 1; i <= 3; i++) {
+      store.commit(withPoints(store.doc, i));
+      vi.advanceTimersByTime(AUTOSAVE_DELAY_MS);
+    }
+    expect(statuses).toHaveLength(1);
+    expect(statuses[0]).toMatch(/storage for this site is full.*Export JSON/);
+    expect(store.doc.points).toHaveLength(3);
+    s.full = false;
+    store.commit(withPoints(store.doc, 4));
+    vi.advanceTimersByTime(AUTOSAVE_DELAY_MS);
+    expect(statuses).toEqual([statuses[0], null]);
+    expect(parseDocument(s.getItem(AUTOSAVE_KEY)!)).toEqual({ ok: true, doc: store.doc });
+  });
+
+  it('warns when storage is unavailable and never throws into the edit', () => {
+    const statuses: (string | null)[] = [];
+    const store = createStore(EMPTY_DOCUMENT);
+    startAutosave(store, { getStorage: blocked, onStatus: (w) => statuses.push(w) });
+    expect(() => {
+      store.commit(withPoints(store.doc, 2));
+      vi.advanceTimersByTime(AUTOSAVE_DELAY_MS);
+    }).not.toThrow();
+    expect(statuses).toEqual([expect.stringMatching(/Autosave is off.*SecurityError/)]);
+    expect(store.doc.points).toHaveLength(2);
+  });
+});
+
+describe('storageWarning', () => {
+  it('recognises quota errors by name and legacy code', () => {
+    expect(storageWarning({ name: 'NS_ERROR_DOM_QUOTA_REACHED' })).toMatch(/full/);
+    expect(storageWarning({ name: 'Error', code: 22 })).toMatch(/full/);
+    expect(storageWarning(new TypeError('x'))).toMatch(/Autosave is off.*TypeError/);
+    expect(storageWarning('weird')).toMatch(/Autosave is off/);
+  });
+});
