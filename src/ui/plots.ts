@@ -1,0 +1,93 @@
+// The "Motion plots" section: s(t) and v(t) of the current motion with a marker at the present time.
+// The curves are drawn into a cached layer when the series changes; each frame only blits it and draws
+// the marker, and only when the marker moved.
+import './plots.css';
+import { drawPlotsMarker, drawPlotsStatic, plotRanges, type MotionSeries } from '../render/plots';
+
+export interface Plots {
+  /** The section element appended to the panel. */
+  readonly element: HTMLElement;
+  /** New curves: call when the profile, the path, the speed or the parameterisation changed. */
+  setSeries(series: MotionSeries | null): void;
+  /** Moves the marker to t s into the traversal (clamped to the series' duration). */
+  setTime(t: number): void;
+}
+
+/** Appends the "Motion plots" section to the panel (inside its body when there is one). */
+export function setupPlots(root: HTMLElement): Plots {
+  const section = document.createElement('section');
+  section.className = 'pl-plots';
+  const title = document.createElement('h2');
+  title.id = 'pl-plots-title';
+  title.textContent = 'Motion plots';
+  section.setAttribute('aria-labelledby', title.id);
+  const canvas = document.createElement('canvas');
+  canvas.setAttribute('role', 'img');
+  canvas.setAttribute('aria-label', 'Distance–time and speed–time plots');
+  const note = document.createElement('p');
+  note.textContent = 'One traversal; dashed: target speed.';
+  section.append(title, canvas, note);
+  (root.querySelector('.pl-body') ?? root).append(section);
+
+  const ctx = canvas.getContext('2d');
+  const layer = document.createElement('canvas');
+  const layerCtx = layer.getContext('2d');
+  let series: MotionSeries | null = null;
+  let range = { distance: 1, speed: 1 };
+  let width = 0;
+  let height = 0;
+  let dpr = 1;
+  let time = 0;
+  let staticDirty = true;
+  let frameDirty = true;
+
+  const render = (): void => {
+    if (!ctx || !layerCtx || width <= 0 || height <= 0) return;
+    if (staticDirty) {
+      layerCtx.setTransform(dpr, 0, 0, dpr, 0, 0);
+      drawPlotsStatic(layerCtx, width, height, series);
+      staticDirty = false;
+    }
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.clearRect(0, 0, canvas.width, canvas.height);
+    ctx.drawImage(layer, 0, 0);
+    if (series) {
+      ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+      drawPlotsMarker(ctx, width, height, series, range, time);
+    }
+    frameDirty = false;
+  };
+
+  const resize = (): void => {
+    const box = canvas.getBoundingClientRect();
+    dpr = window.devicePixelRatio || 1;
+    width = box.width;
+    height = box.height;
+    const w = Math.max(1, Math.round(width * dpr));
+    const h = Math.max(1, Math.round(height * dpr));
+    if (canvas.width !== w || canvas.height !== h) {
+      canvas.width = layer.width = w;
+      canvas.height = layer.height = h;
+    }
+    staticDirty = true;
+    render();
+  };
+  new ResizeObserver(resize).observe(canvas);
+  resize();
+
+  return {
+    element: section,
+    setSeries(next) {
+      series = next && next.distance.length >= 2 && next.duration > 0 ? next : null;
+      if (series) range = plotRanges(series);
+      staticDirty = true;
+      render();
+    },
+    setTime(t) {
+      const next = Number.isFinite(t) ? t : 0;
+      if (next === time && !frameDirty) return;
+      time = next;
+      render();
+    },
+  };
+}
