@@ -1,16 +1,193 @@
-// Wiring: builds the pieces and owns the one animation loop.
+// Wiring: builds the pieces and owns the one animation loop. The only file that queries the DOM.
 import './style.css';
+import { createStore, EMPTY_DOCUMENT, type Change, type PathDocument } from './document';
+import {
+  allVisible,
+  createEditorState,
+  createPathModel,
+  fitView,
+  guardStore,
+  setupEditor,
+  type View,
+} from './editor';
+import { createStaticLayer, drawSelection, setWorldTransform } from './render';
+import { parameterize, reparameterize } from './spline/parameterize';
+import { setupPanel } from './ui/panel';
+import type { Panel } from './ui/panelTypes';
 
+// ---------------------------------------------------------------------------------------------------------
+// DOM
 const canvas = document.querySelector<HTMLCanvasElement>('#editor');
 if (!canvas) throw new Error('Pathlab: the #editor canvas is missing from index.html');
 const ctx = canvas.getContext('2d');
 if (!ctx) throw new Error('Pathlab: this browser gives no 2D canvas context');
+const panelRoot = document.querySelector<HTMLElement>('#panel');
+if (!panelRoot) throw new Error('Pathlab: the #panel element is missing from index.html');
 
-function resize(): void {
-  const dpr = window.devicePixelRatio || 1;
-  const { width, height } = canvas!.getBoundingClientRect();
-  canvas!.width = Math.max(1, Math.round(width * dpr));
-  canvas!.height = Math.max(1, Math.round(height * dpr));
+// ---------------------------------------------------------------------------------------------------------
+// Document, derived geometry, editor state
+const model = createPathModel({ parameterize, reparameterize });
+const state = createEditorState();
+const baseStore = createStore(EMPTY_DOCUMENT);
+let panel: Panel | undefined;
+
+function showError(error: unknown): void {
+  const text = error instanceof Error ? error.message : String(error);
+  if (panel) panel.showMessage(text, 'error');
+  else console.warn(`Pathlab: ${text}`);
 }
+
+/** Every commit (editor, panel, persistence) goes through this guard: a document the math rejects is not committed. */
+const store = guardStore(baseStore, (next, change) => model.update(next, change), showError);
+
+function pushReadouts(): void {
+  panel?.setReadouts({
+    pathLength: model.arc.length,
+    samples: model.samples.length / 2,
+    interpolationMs: model.timings.interpolationMs,
+    parameterisationMs: model.timings.parameterisationMs,
+  });
+}
+
+function onDocument(doc: PathDocument, change: Change): void {
+  try {
+    model.update(doc, change); // a no-op when the guard already computed this document
+  } catch (error) {
+    showError(error);
+  }
+  if (state.selected !== null && state.selected >= doc.points.length) state.selected = null;
+  pushReadouts();
+  requestRender();
+}
+baseStore.subscribe(onDocument);
+
+// ---------------------------------------------------------------------------------------------------------
+// Playback (issue 5 replaces this with the playback clock and the sprite)
+let playing = false;
+const playback = {
+  togglePlay(): void {
+    playing = !playing;
+    panel?.setPlaying(playing);
+    requestRender();
+  },
+  restart(): void {
+    requestRender();
+  },
+};
+
+// ---------------------------------------------------------------------------------------------------------
+// Panel and editor
+const editor = setupEditor(canvas, {
+  store,
+  model,
+  state,
+  keyTarget: window,
+  size: () => size,
+  requestRender,
+  onError: showError,
+});
+panel = setupPanel(panelRoot, store, {
+  togglePlay: () => playback.togglePlay(),
+  restart: () => playback.restart(),
+  fit: () => editor.fit(),
+});
+
+// ---------------------------------------------------------------------------------------------------------
+// Canvas size: HiDPI and resizes. The view is kept, so points stay where they are on screen; only when a
+// resize would push points that were visible out of the canvas is the path framed again.
+let size = { width: 1, height: 1 };
+let dpr = 1;
+function resize(): void {
+  const rect = canvas!.getBoundingClientRect();
+  const next = { width: Math.max(1, rect.width), height: Math.max(1, rect.height) };
+  const nextDpr = window.devicePixelRatio || 1;
+  const points = store.doc.points;
+  const wasVisible = allVisible(state.view, points, size.width, size.height);
+  const visibleNow = allVisible(state.view, points, next.width, next.height);
+  size = next;
+  dpr = nextDpr;
+  canvas!.width = Math.max(1, Math.round(size.width * dpr));
+  canvas!.height = Math.max(1, Math.round(size.height * dpr));
+  if (wasVisible && !visibleNow) state.view = fitView(points, size.width, size.height);
+  requestRender();
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// The one requestAnimationFrame loop. The static layer (grid, polygon, curve, markers, points) is cached and
+// redrawn only when the path, a setting, the view or the size changed; each frame blits it and draws the
+// dynamic things on top: the selection and the sprite.
+const staticLayer = createStaticLayer();
+
+/** Draws the moving sprite each frame (issue 5 sets it); the context carries the world transform. */
+let drawSprite: ((ctx: CanvasRenderingContext2D, view: View, now: number) => void) | null = null;
+/** Whether the loop must keep running without new input (true while the sprite plays). */
+const animating = (): boolean => playing && drawSprite !== null;
+
+/** Work per frame, ms (rAF callback start to end of drawing); the last FRAME_LOG entries. */
+const frameTimes: number[] = [];
+const FRAME_LOG = 5000;
+let frameRequested = false;
+
+function requestRender(): void {
+  if (frameRequested) return;
+  frameRequested = true;
+  requestAnimationFrame(frame);
+}
+
+function frame(now: number): void {
+  frameRequested = false;
+  const start = performance.now();
+  const doc = store.doc;
+  const s = doc.settings;
+  staticLayer.update({
+    version: model.version,
+    picture: {
+      points: doc.points,
+      closed: s.closed && doc.points.length >= 3,
+      samples: model.samples,
+      markers: model.markers,
+      showPolygon: s.showPolygon,
+      showCurve: s.showCurve,
+      showMarkers: s.showMarkers,
+    },
+    view: state.view,
+    width: size.width,
+    height: size.height,
+    dpr,
+    hint: 'Click to add points',
+  });
+  staticLayer.blit(ctx!);
+  setWorldTransform(ctx!, state.view, dpr);
+  const selected = state.selected === null ? undefined : doc.points[state.selected];
+  if (selected) drawSelection(ctx!, selected, state.view.scale);
+  if (drawSprite) drawSprite(ctx!, state.view, now);
+  frameTimes.push(performance.now() - start);
+  if (frameTimes.length > FRAME_LOG) frameTimes.splice(0, frameTimes.length - FRAME_LOG);
+  if (animating()) requestRender();
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// Start: size the canvas, then show the document.
 new ResizeObserver(resize).observe(canvas);
+window.addEventListener('resize', resize);
 resize();
+
+// Persistence (issue 6): restore the saved document here, before the first frame, with
+// store.commit(doc, { undoable: false }); then subscribe the autosave to baseStore.
+onDocument(store.doc, { kind: 'all' });
+
+// ---------------------------------------------------------------------------------------------------------
+// Test and benchmark hook (tests/e2e, scripts/bench-browser.mjs): read the document and the view, load a
+// document, and read the per-frame work times. Not an API for users.
+declare global {
+  interface Window {
+    __pathlab?: {
+      store: typeof store;
+      model: typeof model;
+      state: typeof state;
+      frameTimes: number[];
+      staticRebuilds(): number;
+    };
+  }
+}
+window.__pathlab = { store, model, state, frameTimes, staticRebuilds: () => staticLayer.rebuilds };

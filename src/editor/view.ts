@@ -1,0 +1,84 @@
+import type { Point } from '../spline/types';
+
+declare const worldBrand: unique symbol;
+declare const screenBrand: unique symbol;
+
+/** A point in world coordinates (the document's px). */
+export type WorldPoint = Point & { readonly [worldBrand]: true };
+/** A point in screen coordinates: CSS px from the canvas's top-left corner. */
+export type ScreenPoint = Point & { readonly [screenBrand]: true };
+
+/** Marks plain coordinates as world px. */
+export const world = (x: number, y: number): WorldPoint => ({ x, y }) as WorldPoint;
+/** Marks plain coordinates as screen (canvas CSS) px. */
+export const screen = (x: number, y: number): ScreenPoint => ({ x, y }) as ScreenPoint;
+
+/**
+ * The pan/zoom transform: screen = world · scale + offset. Immutable; the functions below make new ones.
+ * The identity (scale 1, offset 0) maps one world px to one CSS px at the canvas's top-left.
+ */
+export interface View {
+  /** Zoom, screen px per world px, in [MIN_SCALE, MAX_SCALE]. */
+  readonly scale: number;
+  /** Screen position of the world origin, CSS px. */
+  readonly offsetX: number;
+  readonly offsetY: number;
+}
+
+export const MIN_SCALE = 0.02;
+export const MAX_SCALE = 50;
+/** Fit never zooms in beyond this, so a tiny path is not blown up. */
+export const MAX_FIT_SCALE = 4;
+export const IDENTITY_VIEW: View = { scale: 1, offsetX: 0, offsetY: 0 };
+
+export function toScreen(view: View, p: Point): ScreenPoint {
+  return screen(p.x * view.scale + view.offsetX, p.y * view.scale + view.offsetY);
+}
+
+export function toWorld(view: View, p: ScreenPoint): WorldPoint {
+  return world((p.x - view.offsetX) / view.scale, (p.y - view.offsetY) / view.scale);
+}
+
+/** Zooms by `factor` keeping the world point under `anchor` fixed on screen; the scale is clamped. */
+export function zoomAbout(view: View, anchor: ScreenPoint, factor: number): View {
+  const scale = Math.min(MAX_SCALE, Math.max(MIN_SCALE, view.scale * factor));
+  const w = toWorld(view, anchor);
+  return { scale, offsetX: anchor.x - w.x * scale, offsetY: anchor.y - w.y * scale };
+}
+
+/** Moves the view by (dx, dy) screen px. */
+export function panBy(view: View, dx: number, dy: number): View {
+  return { scale: view.scale, offsetX: view.offsetX + dx, offsetY: view.offsetY + dy };
+}
+
+/**
+ * The view that frames `points` in a width × height (CSS px) canvas with `margin` px around them, at most
+ * at MAX_FIT_SCALE. No points: the identity.
+ */
+export function fitView(points: readonly Point[], width: number, height: number, margin = 40): View {
+  if (points.length === 0 || width <= 0 || height <= 0) return IDENTITY_VIEW;
+  let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
+  for (const p of points) {
+    if (p.x < minX) minX = p.x;
+    if (p.x > maxX) maxX = p.x;
+    if (p.y < minY) minY = p.y;
+    if (p.y > maxY) maxY = p.y;
+  }
+  const w = Math.max(maxX - minX, 1e-9);
+  const h = Math.max(maxY - minY, 1e-9);
+  const availW = Math.max(width - 2 * margin, 1);
+  const availH = Math.max(height - 2 * margin, 1);
+  const scale = Math.min(MAX_SCALE, Math.max(MIN_SCALE, Math.min(MAX_FIT_SCALE, availW / w, availH / h)));
+  const cx = (minX + maxX) / 2;
+  const cy = (minY + maxY) / 2;
+  return { scale, offsetX: width / 2 - cx * scale, offsetY: height / 2 - cy * scale };
+}
+
+/** Whether every point lies inside the width × height canvas under `view`, with `margin` px to spare. */
+export function allVisible(view: View, points: readonly Point[], width: number, height: number, margin = 0): boolean {
+  for (const p of points) {
+    const s = toScreen(view, p);
+    if (s.x < margin || s.y < margin || s.x > width - margin || s.y > height - margin) return false;
+  }
+  return true;
+}

@@ -1,0 +1,7 @@
+// What main.ts uses from render: state -> pixels on a 2D context.
+export type { Ctx2D, ViewTransform } from './context';
+export { setScreenTransform, setWorldTransform } from './context';
+export { drawGrid } from './drawGrid';
+export { drawHint, drawPath, drawSelection, type PathPicture } from './drawPath';
+export { createStaticLayer, type StaticLayer, type StaticScene } from './staticLayer';
+export { THEME } from './theme';

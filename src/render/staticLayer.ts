@@ -1,0 +1,75 @@
+import { setScreenTransform, setWorldTransform, type Ctx2D, type ViewTransform } from './context';
+import { drawGrid } from './drawGrid';
+import { drawHint, drawPath, type PathPicture } from './drawPath';
+import { THEME } from './theme';
+
+/** Everything the static layer shows. */
+export interface StaticScene {
+  /** Grows whenever the path or a setting changes (PathModel.version). */
+  readonly version: number;
+  readonly picture: PathPicture;
+  readonly view: ViewTransform;
+  /** Canvas size, CSS px, and device px per CSS px. */
+  readonly width: number;
+  readonly height: number;
+  readonly dpr: number;
+  /** Shown centred when there is no point yet. */
+  readonly hint: string;
+}
+
+export interface StaticLayer {
+  /** Redraws the offscreen layer only if the version, the view or the size differ from last time. */
+  update(scene: StaticScene): boolean;
+  /** Copies the layer onto `ctx` (device px, identity transform). */
+  blit(ctx: Ctx2D): void;
+  /** How many times the layer was redrawn (for tests and benchmarks). */
+  readonly rebuilds: number;
+}
+
+/** The cached background: grid, polygon, curve, markers and points, drawn to an offscreen canvas. */
+export function createStaticLayer(): StaticLayer {
+  const canvas = new OffscreenCanvas(1, 1);
+  const ctx = canvas.getContext('2d');
+  if (!ctx) throw new Error('Pathlab: this browser gives no offscreen 2D canvas context');
+  let last: StaticScene | null = null;
+  let rebuilds = 0;
+
+  return {
+    get rebuilds() {
+      return rebuilds;
+    },
+    update(scene) {
+      if (
+        last !== null &&
+        last.version === scene.version &&
+        last.view === scene.view &&
+        last.width === scene.width &&
+        last.height === scene.height &&
+        last.dpr === scene.dpr
+      ) {
+        return false;
+      }
+      const w = Math.max(1, Math.round(scene.width * scene.dpr));
+      const h = Math.max(1, Math.round(scene.height * scene.dpr));
+      if (canvas.width !== w || canvas.height !== h) {
+        canvas.width = w;
+        canvas.height = h;
+      }
+      ctx.setTransform(1, 0, 0, 1, 0, 0);
+      ctx.fillStyle = THEME.background;
+      ctx.fillRect(0, 0, w, h);
+      setScreenTransform(ctx, scene.dpr);
+      drawGrid(ctx, scene.view, scene.width, scene.height);
+      if (scene.picture.points.length === 0) drawHint(ctx, scene.hint, scene.width, scene.height);
+      setWorldTransform(ctx, scene.view, scene.dpr);
+      drawPath(ctx, scene.picture, scene.view.scale);
+      last = scene;
+      rebuilds++;
+      return true;
+    },
+    blit(target) {
+      target.setTransform(1, 0, 0, 1, 0, 0);
+      target.drawImage(canvas, 0, 0);
+    },
+  };
+}
