@@ -2,8 +2,7 @@
 // Every change goes through the store as a settings commit; the panel re-renders from the store, so undo,
 // redo and loading a document update it too.
 import './panel.css';
-import type { Store } from '../document/store';
-import { LIMITS, type Settings } from '../document/types';
+import { clearPoints, LIMITS, setSettings, type Settings, type Store } from '../document';
 import type { Profile } from '../motion/types';
 import { checkboxControl, el, group, hint, numberControl, selectControl, type NumberControl } from './controls';
 import { createHelp } from './help';
@@ -40,11 +39,6 @@ const TENSION_OFF = 'Tension applies to Cardinal curves only.';
 const ENDS_HINT = 'How an open curve reaches its first and last points.';
 const ENDS_OFF_BEZIER = 'Bézier curves have no end rule.';
 const ENDS_OFF_CLOSED = 'A closed curve has no ends.';
-
-function sameSetting(a: unknown, b: unknown): boolean {
-  if (typeof a === 'object' && a && typeof b === 'object' && b) return JSON.stringify(a) === JSON.stringify(b);
-  return Object.is(a, b);
-}
 
 function button(name: IconName, label: string, className = ''): HTMLButtonElement {
   const b = el('button', `pl-button ${className}`.trim());
@@ -110,8 +104,8 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
   undo.addEventListener('click', () => store.undo());
   redo.addEventListener('click', () => store.redo());
   clear.addEventListener('click', () => {
-    const doc = store.doc;
-    if (doc.points.length > 0) store.commit({ ...doc, points: [] }, { change: { kind: 'points' } });
+    const edit = clearPoints(store.doc);
+    store.commit(edit.doc, { change: edit.change });
   });
 
   // --- field errors: shown in the alert, newest first; cleared when every field is fixed
@@ -136,12 +130,21 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
     refreshErrors();
   };
 
+  // Declared here, assigned below: commits re-render when the store refuses an edit.
+  let render: (force: boolean) => void = () => undefined;
   const commitSettings = (patch: Partial<Settings>, merge?: string): void => {
-    const doc = store.doc;
-    const s = doc.settings;
-    const changed = (Object.keys(patch) as (keyof Settings)[]).some((k) => !sameSetting(patch[k], s[k]));
-    if (!changed) return;
-    store.commit({ ...doc, settings: { ...s, ...patch } }, { change: { kind: 'settings' }, merge });
+    let edit;
+    try {
+      edit = setSettings(store.doc, patch);
+    } catch (error) {
+      message.show(error instanceof Error ? error.message : String(error), 'error', 'app');
+      render(true);
+      return;
+    }
+    if (edit.doc === store.doc) return;
+    store.commit(edit.doc, { change: edit.change, merge });
+    // A guarded store may refuse the edit (and say why); then the controls go back to the document.
+    if (store.doc !== edit.doc) render(true);
   };
 
   // --- curve
@@ -333,7 +336,7 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
     if (select.value !== value) select.value = value;
   };
   let shown: Settings | undefined;
-  const render = (force: boolean): void => {
+  render = (force: boolean): void => {
     const s = store.doc.settings;
     if (s !== shown || force) {
       shown = s;
