@@ -15,3 +15,13 @@ export { segmentCountFor } from './segmentCountFor';
 export { affectedSegments, type SegmentRange } from './affectedSegments';
 export { bezierControlPoints } from './toBezier';
 // Arc length (parameterize etc.) is exported below by its own module.
+export {
+  newArcPoint,
+  parameterize,
+  reparameterize,
+  type ArcLength,
+  type ArcMethod,
+  type ArcPoint,
+  type ParameterizeOptions,
+} from './parameterize';
+export { adaptiveGauss, adaptiveSimpson, gauss5, type Integrand } from './integrate';
