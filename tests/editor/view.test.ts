@@ -1,0 +1,48 @@
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import { allVisible, fitView, IDENTITY_VIEW, MAX_SCALE, MIN_SCALE, panBy, screen, toScreen, toWorld, world, zoomAbout } from '../../src/editor/view';
+import { expectClose, expectPointClose } from '../helpers/close';
+
+describe('the view transform', () => {
+  it('fitting no points gives the identity', () => {
+    expect(fitView([], 800, 600)).toEqual(IDENTITY_VIEW);
+  });
+
+  it('fitting one point centres it', () => {
+    const v = fitView([world(500, -300)], 800, 600);
+    expectPointClose(toScreen(v, world(500, -300)), screen(400, 300));
+  });
+
+  it('the identity maps world px to screen px', () => {
+    expectPointClose(toScreen(IDENTITY_VIEW, world(12, 34)), screen(12, 34));
+  });
+
+  it('toWorld inverts toScreen (property)', () => {
+    const c = fc.double({ min: -1e4, max: 1e4, noNaN: true });
+    fc.assert(
+      fc.property(c, c, fc.double({ min: MIN_SCALE, max: MAX_SCALE, noNaN: true }), c, c, (x, y, scale, ox, oy) => {
+        const v = { scale, offsetX: ox, offsetY: oy };
+        expectPointClose(toWorld(v, toScreen(v, world(x, y))), world(x, y), 1e-9);
+      }),
+      { seed: 17, numRuns: 300 },
+    );
+  });
+
+  it('zooming keeps the world point under the anchor fixed and clamps the scale', () => {
+    const v = panBy(IDENTITY_VIEW, 30, -20);
+    const anchor = screen(200, 150);
+    const before = toWorld(v, anchor);
+    const z = zoomAbout(v, anchor, 2.5);
+    expectClose(z.scale, 2.5);
+    expectPointClose(toWorld(z, anchor), before, 1e-12);
+    expect(zoomAbout(v, anchor, 1e9).scale).toBe(MAX_SCALE);
+    expect(zoomAbout(v, anchor, 1e-9).scale).toBe(MIN_SCALE);
+  });
+
+  it('fit frames every point inside the canvas with its margin', () => {
+    const pts = [world(-1000, 20), world(3000, 900), world(150, -700)];
+    const v = fitView(pts, 640, 480, 40);
+    expect(allVisible(v, pts, 640, 480, 39.999)).toBe(true);
+    expect(allVisible(IDENTITY_VIEW, pts, 640, 480)).toBe(false);
+  });
+});
