@@ -66,8 +66,11 @@ async function readAll(stream: ReadableStream<Uint8Array>, limit: number): Promi
   return out;
 }
 
-function streamOf(bytes: Uint8Array): ReadableStream<Uint8Array> {
-  return new Blob([bytes as Uint8Array<ArrayBuffer>]).stream();
+/** `bytes` piped through a (de)compression stream. */
+function through(bytes: Uint8Array, codec: CompressionStream | DecompressionStream): ReadableStream<Uint8Array> {
+  // The DOM typings declare the codecs' writable side as BufferSource, which Uint8Array is.
+  const pair = codec as unknown as ReadableWritablePair<Uint8Array, Uint8Array>;
+  return new Blob([bytes as Uint8Array<ArrayBuffer>]).stream().pipeThrough(pair);
 }
 
 /** The hash (starting with `#`) that carries `doc`. `compress: false` forces the plain `j` form. */
@@ -75,7 +78,7 @@ export async function encodeShareHash(doc: PathDocument, options: { compress?: b
   const utf8 = new TextEncoder().encode(serialize(doc));
   const canCompress = typeof CompressionStream === 'function' && options.compress !== false;
   if (!canCompress) return `#${SHARE_PARAM}=j${toBase64Url(utf8)}`;
-  const packed = await readAll(streamOf(utf8).pipeThrough(new CompressionStream('deflate-raw')), Infinity);
+  const packed = await readAll(through(utf8, new CompressionStream('deflate-raw')), Infinity);
   return `#${SHARE_PARAM}=z${toBase64Url(packed!)}`;
 }
 
@@ -108,7 +111,7 @@ export async function decodeShareHash(hash: string): Promise<ParseResult | null>
     if (tag === 'z') {
       if (typeof DecompressionStream !== 'function') return failed('this browser cannot decompress it.');
       try {
-        utf8 = await readAll(streamOf(bytes).pipeThrough(new DecompressionStream('deflate-raw')), MAX_DOCUMENT_BYTES);
+        utf8 = await readAll(through(bytes, new DecompressionStream('deflate-raw')), MAX_DOCUMENT_BYTES);
       } catch {
         return failed('its data is damaged (it does not decompress); was the link copied in full?');
       }

@@ -144,12 +144,12 @@ function mutate(base: unknown, m: Mutation): unknown {
     default:
       into = root;
   }
-  if (!isContainer(into)) into = root;
+  const target = isContainer(into) ? into : root;
   const key = m.target === 'points' ? String(m.index % (points.length + 1)) : m.key;
   if (m.op === 'delete') {
-    if (Array.isArray(into)) into.splice(Number(key) || 0, 1);
-    else delete into[key];
-  } else (into as Record<string, unknown>)[key] = m.value;
+    if (Array.isArray(target)) target.splice(Number(key) || 0, 1);
+    else delete target[key];
+  } else (target as Record<string, unknown>)[key] = m.value;
   return root;
 }
 

@@ -1,0 +1,249 @@
+// Keeping the user's work: autosave and restore, Import (file input and drop on the canvas), Export JSON /
+// SVG / PNG, and share links. Every document that comes in goes through parseDocument first; a bad one
+// only produces a message, and the current document stays exactly as it was.
+import './persistence.css';
+import { restoreSaved, startAutosave, type Autosave, type StorageLike } from '../document/autosave';
+import { MAX_DOCUMENT_BYTES, formatBytes, parseDocument, serialize } from '../document/schema';
+import { decodeShareHash, encodeShareHash, shareData } from '../document/share';
+import type { Store } from '../document/store';
+import type { PathDocument } from '../document/types';
+import { exportSvg } from '../render/exportSvg';
+import { el, group, uid } from './controls';
+import { canvasPng, downloadBlob } from './download';
+import type { Panel } from './panelTypes';
+
+/** Links longer than this may be cut by chat apps and some browsers, characters. */
+const LONG_LINK = 32_000;
+
+export interface PersistenceOptions {
+  /** The panel root (#panel): the File section is appended to its body (`.pl-body`), else to it. */
+  root: HTMLElement;
+  /** The store all commits go through. */
+  store: Store;
+  /** The editor canvas: exported as PNG, and a drop target for files. */
+  canvas: HTMLCanvasElement;
+  /** Where messages for the user go (the role="alert" element). */
+  panel: Pick<Panel, 'showMessage'>;
+  /** Called after a document came in from storage, a file or a link (e.g. to frame it in the view). */
+  onLoad?: () => void;
+  /** The storage to autosave to; default `window.localStorage` (read lazily: reading it can throw). */
+  getStorage?: () => StorageLike;
+}
+
+export interface Persistence {
+  autosave: Autosave;
+  /** Resolves once a share link in the URL (if any) has been handled. */
+  ready: Promise<void>;
+  /** Opens JSON text as the document (an undoable commit); false, with a message, when it is invalid. */
+  importText(text: string, source: string): boolean;
+}
+
+function button(label: string): HTMLButtonElement {
+  const b = el('button', 'pl-button', label);
+  b.type = 'button';
+  return b;
+}
+
+const hasFiles = (e: DragEvent): boolean => Array.from(e.dataTransfer?.types ?? []).includes('Files');
+
+/**
+ * Builds the File section (buttons "Export JSON", "Export SVG", "Export PNG", "Share link", the file
+ * input "Import", a read-only "Share URL" box and an autosave status line), restores the autosaved
+ * document, starts autosaving, and opens a share link in the URL (which takes precedence).
+ *
+ * Share links: opening one loads it as an undoable step over whatever was restored, so Undo brings back
+ * the user's own work; then the hash is removed from the address bar, so a reload shows the user's
+ * latest edits (autosaved) rather than the link's original state again. For the same reason "Share
+ * link" writes the link to the clipboard and the Share URL box, not to the address bar.
+ */
+export function setupPersistence(options: PersistenceOptions): Persistence {
+  const { store, canvas, panel } = options;
+  const getStorage = options.getStorage ?? (() => window.localStorage);
+  const say = (text: string, level: 'error' | 'warning' | 'info'): void => panel.showMessage(text, level);
+
+  // --- DOM ------------------------------------------------------------------------------------------
+  const section = group('File', 'pl-file');
+  const exportJson = button('Export JSON');
+  const exportSvgButton = button('Export SVG');
+  const exportPng = button('Export PNG');
+  const shareButton = button('Share link');
+  const importLabel = el('label', 'pl-button pl-file-import');
+  const importInput = el('input', 'pl-file-input');
+  importInput.type = 'file';
+  importInput.accept = '.json,application/json';
+  importLabel.append(el('span', undefined, 'Import'), importInput);
+  const buttons = el('div', 'pl-file-buttons');
+  buttons.append(importLabel, exportJson, exportSvgButton, exportPng, shareButton);
+
+  const shareRow = el('div', 'pl-row pl-file-share');
+  const shareOut = el('input', 'pl-file-share-url');
+  shareOut.type = 'text';
+  shareOut.readOnly = true;
+  shareOut.id = uid('share');
+  const shareLabel = el('label', 'pl-label', 'Share URL');
+  shareLabel.htmlFor = shareOut.id;
+  shareRow.append(shareLabel, shareOut);
+  shareRow.hidden = true;
+
+  const status = el('p', 'pl-hint pl-file-status');
+  status.setAttribute('role', 'status');
+  const hint = el('p', 'pl-hint', 'Or drop a .json file on the canvas.');
+  section.append(buttons, hint, shareRow, status);
+  (options.root.querySelector('.pl-body') ?? options.root).append(section);
+
+  // --- Loading --------------------------------------------------------------------------------------
+  /** Commits `doc` as the document; true when the store took it (the editor may refuse a document). */
+  const load = (doc: PathDocument, undoable: boolean): boolean => {
+    store.endMerge();
+    store.commit(doc, { undoable, change: { kind: 'all' } });
+    store.endMerge();
+    if (store.doc !== doc) return false;
+    options.onLoad?.();
+    return true;
+  };
+
+  const importText = (text: string, source: string): boolean => {
+    const result = parseDocument(text);
+    if (!result.ok) {
+      say(`${source} was not opened: ${result.error} Your path is unchanged.`, 'error');
+      return false;
+    }
+    if (!load(result.doc, true)) return false;
+    const n = result.doc.points.length;
+    say(`Opened ${source}: ${n} point${n === 1 ? '' : 's'}. Undo brings back the previous path.`, 'info');
+    return true;
+  };
+
+  const importFile = async (file: File): Promise<void> => {
+    const source = `“${file.name}”`;
+    if (file.size > MAX_DOCUMENT_BYTES) {
+      say(
+        `${source} was not opened: the file is ${formatBytes(file.size)}; the limit is ${formatBytes(MAX_DOCUMENT_BYTES)}. Your path is unchanged.`,
+        'error',
+      );
+      return;
+    }
+    let text: string;
+    try {
+      text = await file.text();
+    } catch (e) {
+      say(`${source} could not be read (${e instanceof Error ? e.message : String(e)}). Your path is unchanged.`, 'error');
+      return;
+    }
+    importText(text, source);
+  };
+
+  // --- Autosave: restore first, then save every change ----------------------------------------------
+  const setStatus = (warning: string | null): void => {
+    status.textContent = warning ? 'Autosave is off: see the message above.' : 'Autosave on: your path is kept in this browser.';
+    status.classList.toggle('is-warning', warning !== null);
+    if (warning) say(warning, 'warning');
+  };
+  const restored = restoreSaved(getStorage);
+  let restoredSomething = false;
+  if (restored.kind === 'restored') restoredSomething = load(restored.doc, false);
+  else if (restored.kind === 'corrupt') say(restored.message, 'warning');
+  setStatus(restored.kind === 'unavailable' ? restored.message : null);
+  const autosave = startAutosave(store, { getStorage, onStatus: setStatus });
+  window.addEventListener('pagehide', () => autosave.flush());
+  document.addEventListener('visibilitychange', () => {
+    if (document.visibilityState === 'hidden') autosave.flush();
+  });
+
+  // --- Share links ----------------------------------------------------------------------------------
+  const openHash = async (undoable: boolean): Promise<void> => {
+    const hash = window.location.hash;
+    if (shareData(hash) === null) return;
+    const result = await decodeShareHash(hash);
+    if (!result) return;
+    if (!result.ok) {
+      say(`${result.error} Your path is unchanged.`, 'error');
+      return;
+    }
+    if (!load(result.doc, undoable)) return;
+    const url = new URL(window.location.href);
+    url.hash = '';
+    history.replaceState(history.state, '', url.href.replace(/#$/, ''));
+    const n = result.doc.points.length;
+    say(
+      `Opened a shared path: ${n} point${n === 1 ? '' : 's'}.${undoable ? ' Undo brings back your previous path.' : ''}`,
+      'info',
+    );
+  };
+  const ready = openHash(restoredSomething);
+  window.addEventListener('hashchange', () => void openHash(true));
+
+  shareButton.addEventListener('click', async () => {
+    const url = new URL(window.location.href);
+    url.hash = (await encodeShareHash(store.doc)).slice(1);
+    const link = url.href;
+    shareOut.value = link;
+    shareRow.hidden = false;
+    let copied = false;
+    try {
+      await navigator.clipboard.writeText(link);
+      copied = true;
+    } catch {
+      // Clipboard denied (permissions, insecure context): the Share URL box still has the link.
+    }
+    const long = link.length > LONG_LINK ? ` It is ${link.length.toLocaleString('en')} characters long; some apps cut links that long, so for a big path Export JSON is safer.` : '';
+    say(
+      copied
+        ? `Share link copied to the clipboard.${long}`
+        : `Copy the share link from the Share URL box (this page may not use the clipboard).${long}`,
+      long ? 'warning' : 'info',
+    );
+  });
+  shareOut.addEventListener('focus', () => shareOut.select());
+
+  // --- Export ---------------------------------------------------------------------------------------
+  exportJson.addEventListener('click', () => {
+    downloadBlob(new Blob([serialize(store.doc, { pretty: true })], { type: 'application/json' }), 'pathlab.json');
+  });
+  exportSvgButton.addEventListener('click', () => {
+    try {
+      downloadBlob(new Blob([exportSvg(store.doc)], { type: 'image/svg+xml' }), 'pathlab.svg');
+    } catch (e) {
+      say(`The SVG could not be made: ${e instanceof Error ? e.message : String(e)}`, 'error');
+    }
+  });
+  exportPng.addEventListener('click', async () => {
+    try {
+      downloadBlob(await canvasPng(canvas), 'pathlab.png');
+    } catch (e) {
+      say(e instanceof Error ? e.message : String(e), 'error');
+    }
+  });
+
+  // --- Import: the file input and dropping on the canvas ---------------------------------------------
+  importInput.addEventListener('change', () => {
+    const file = importInput.files?.[0];
+    importInput.value = ''; // choosing the same file again fires change again
+    if (file) void importFile(file);
+  });
+  canvas.addEventListener('dragover', (e) => {
+    if (!hasFiles(e)) return;
+    e.preventDefault();
+    if (e.dataTransfer) e.dataTransfer.dropEffect = 'copy';
+    canvas.classList.add('pl-drop-target');
+  });
+  canvas.addEventListener('dragleave', () => canvas.classList.remove('pl-drop-target'));
+  canvas.addEventListener('drop', (e) => {
+    canvas.classList.remove('pl-drop-target');
+    const file = e.dataTransfer?.files[0];
+    if (!file) return;
+    e.preventDefault();
+    void importFile(file);
+  });
+  // A file dropped anywhere else must not make the browser navigate away from the user's work.
+  window.addEventListener('dragover', (e) => {
+    if (hasFiles(e)) e.preventDefault();
+  });
+  window.addEventListener('drop', (e) => {
+    if (e.defaultPrevented || !hasFiles(e)) return;
+    e.preventDefault();
+    say('Drop the file on the canvas to open it.', 'info');
+  });
+
+  return { autosave, ready, importText };
+}
