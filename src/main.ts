@@ -13,7 +13,9 @@ import {
 import { createStaticLayer, drawSelection, setWorldTransform } from './render';
 import { parameterize, reparameterize } from './spline/parameterize';
 import { setupPanel } from './ui/panel';
+import { setupPersistence } from './ui/persistence';
 import type { Panel } from './ui/panelTypes';
+import type {} from './editor/testHook';
 
 // ---------------------------------------------------------------------------------------------------------
 // DOM
@@ -172,22 +174,11 @@ new ResizeObserver(resize).observe(canvas);
 window.addEventListener('resize', resize);
 resize();
 
-// Persistence (issue 6): restore the saved document here, before the first frame, with
-// store.commit(doc, { undoable: false }); then subscribe the autosave to baseStore.
+// Persistence (issue 6): restores the autosaved document (or opens a share link), then autosaves.
+setupPersistence({ root: panelRoot, store, canvas, panel, onLoad: () => editor.fit() });
 onDocument(store.doc, { kind: 'all' });
 
 // ---------------------------------------------------------------------------------------------------------
 // Test and benchmark hook (tests/e2e, scripts/bench-browser.mjs): read the document and the view, load a
 // document, and read the per-frame work times. Not an API for users.
-declare global {
-  interface Window {
-    __pathlab?: {
-      store: typeof store;
-      model: typeof model;
-      state: typeof state;
-      frameTimes: number[];
-      staticRebuilds(): number;
-    };
-  }
-}
 window.__pathlab = { store, model, state, frameTimes, staticRebuilds: () => staticLayer.rebuilds };

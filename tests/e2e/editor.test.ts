@@ -2,6 +2,9 @@ import { afterAll, describe, expect, it } from 'vitest';
 import { closeBrowser, openApp, screenshot } from './harness';
 import {
   CURVE_RGB,
+  MARKER_RGB,
+  canvasHash,
+  countColour,
   POINT_STROKE_RGB,
   clickCanvas,
   colourNear,
@@ -59,6 +62,76 @@ describe('drawing a path on the canvas', () => {
     expect(await readoutNumber(page, 'Interpolation time')).toBeGreaterThanOrEqual(0);
     expect(await readoutNumber(page, 'Parameterisation time')).toBeGreaterThanOrEqual(0);
     await screenshot(page, 'editor-five-points');
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('changing Tension, Curve, Grain or Density changes the drawing at once', async () => {
+    const { page, context, errors } = await openApp();
+    await page.getByLabel('Path editor').waitFor();
+    for (const p of FIVE) await clickCanvas(page, p);
+    await page.keyboard.press('Escape'); // no selection ring in the pictures
+    await nextFrames(page);
+    let hash = await canvasHash(page);
+    const changed = async (what: string): Promise<void> => {
+      await nextFrames(page);
+      const next = await canvasHash(page);
+      expect(next, `${what} changes the drawing`).not.toBe(hash);
+      hash = next;
+    };
+
+    const midBefore = await curvePoint(page, 1, 0.5);
+    await page.getByLabel('Tension', { exact: true }).fill('1.5');
+    await changed('Tension');
+    const midAfter = await curvePoint(page, 1, 0.5);
+    expect(Math.hypot(midAfter.x - midBefore.x, midAfter.y - midBefore.y)).toBeGreaterThan(3);
+    expect(await colourNear(page, [midAfter], CURVE_RGB, 4)).toEqual([true]);
+    await screenshot(page, 'editor-tension-1.5');
+
+    await page.getByLabel('Curve', { exact: true }).selectOption('b-spline');
+    await changed('Curve');
+    // The B-spline approximates: it no longer passes through the middle point.
+    const start = await curvePoint(page, 1, 0);
+    expect(Math.hypot(start.x - FIVE[1]!.x, start.y - FIVE[1]!.y)).toBeGreaterThan(5);
+    expect(await colourNear(page, [start], CURVE_RGB, 3)).toEqual([true]);
+    await screenshot(page, 'editor-b-spline');
+
+    await page.getByLabel('Grain', { exact: true }).fill('2');
+    await changed('Grain');
+    expect(await readoutNumber(page, 'Samples')).toBe(4 * 2 + 1);
+
+    const markersBefore = await countColour(page, MARKER_RGB, 30);
+    expect(markersBefore).toBeGreaterThan(0);
+    await page.getByLabel('Density', { exact: true }).fill('0');
+    await changed('Density');
+    expect(await countColour(page, MARKER_RGB, 30)).toBe(0);
+    await page.getByLabel('Density', { exact: true }).fill('12');
+    await changed('Density');
+    expect(await countColour(page, MARKER_RGB, 30)).toBeGreaterThan(markersBefore);
+    await screenshot(page, 'editor-density-12');
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('arc-length on spaces the markers evenly; off, they bunch where the curve is slow', async () => {
+    const { page, context, errors } = await openApp();
+    await page.getByLabel('Path editor').waitFor();
+    // A straight line with uneven segments and τ = 0 (no overshoot): chords are arc lengths, and equal steps
+    // of u are not equal distances.
+    await page.getByLabel('Tension', { exact: true }).fill('0');
+    for (const p of [{ x: 100, y: 300 }, { x: 160, y: 300 }, { x: 700, y: 300 }, { x: 760, y: 300 }]) await clickCanvas(page, p);
+    const spread = (): Promise<number> =>
+      page.evaluate(() => {
+        const m = window.__pathlab!.model.markers;
+        const gaps: number[] = [];
+        for (let k = 2; k < m.length; k += 2) gaps.push(Math.hypot(m[k]! - m[k - 2]!, m[k + 1]! - m[k - 1]!));
+        return Math.max(...gaps) / Math.min(...gaps);
+      });
+    expect(await spread()).toBeLessThan(1.01);
+    await page.getByLabel('Arc-length parameterisation', { exact: true }).uncheck();
+    await nextFrames(page);
+    expect(await spread()).toBeGreaterThan(3);
+    await screenshot(page, 'editor-arc-length-off');
     expect(errors).toEqual([]);
     await context.close();
   });

@@ -1,5 +1,6 @@
 // Helpers for the editor's browser tests: canvas pixels, the app's test hook, frames.
 import type { Page } from 'playwright-core';
+import type {} from '../../src/editor/testHook';
 
 export interface XY {
   x: number;
@@ -122,9 +123,12 @@ export async function canvasHash(page: Page): Promise<number> {
 }
 
 /** Clicks at canvas CSS px (x, y). */
-export async function clickCanvas(page: Page, p: XY, options: { modifiers?: ('Alt' | 'Shift')[] } = {}): Promise<void> {
+export async function clickCanvas(page: Page, p: XY, options: { alt?: boolean; double?: boolean } = {}): Promise<void> {
   const o = await canvasOrigin(page);
-  await page.mouse.click(o.x + p.x, o.y + p.y, options);
+  if (options.alt) await page.keyboard.down('Alt');
+  if (options.double) await page.mouse.dblclick(o.x + p.x, o.y + p.y);
+  else await page.mouse.click(o.x + p.x, o.y + p.y);
+  if (options.alt) await page.keyboard.up('Alt');
 }
 
 /** The number a readout's text starts with. */

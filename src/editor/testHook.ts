@@ -1,0 +1,24 @@
+import type { Store } from '../document';
+import type { EditorState } from './editorState';
+import type { PathModel } from './pathModel';
+
+/**
+ * `window.__pathlab`: the hook the browser tests (tests/e2e) and `npm run bench:browser` use to read the
+ * document, the geometry and the view, to load a document (store.commit), and to read the work per frame.
+ * Not an API for users.
+ */
+export interface PathlabHook {
+  readonly store: Store;
+  readonly model: PathModel;
+  readonly state: EditorState;
+  /** Work per frame, ms (rAF callback start to end of drawing), the most recent frames last. */
+  readonly frameTimes: number[];
+  /** How many times the static layer was redrawn. */
+  staticRebuilds(): number;
+}
+
+declare global {
+  interface Window {
+    __pathlab?: PathlabHook;
+  }
+}
