@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { createSpline, type Point, type SplineOptions } from '../../src/spline';
-import { expectPointClose } from '../helpers/close';
+import { createSpline, segmentCountFor, splineFromCoefficients, type Point, type SplineOptions } from '../../src/spline';
+import { expectClose, expectPointClose } from '../helpers/close';
 
 const ALL_OPTIONS: readonly SplineOptions[] = [
   { kind: 'cardinal' },
@@ -121,7 +121,7 @@ describe('degenerate inputs', () => {
       for (let i = 0; i < s.segmentCount; i++) {
         for (const u of [0, 0.2, 0.5, 0.9, 1]) {
           const p = s.point(i, u);
-          expect(Math.abs(p.y - (2 * p.x + 1)), label(o)).toBeLessThan(1e-12 * 32);
+          expectClose(p.y, 2 * p.x + 1, 1e-13, label(o));
         }
       }
     }
@@ -171,5 +171,43 @@ describe('bad input', () => {
   it('u = NaN throws a RangeError rather than returning NaN', () => {
     const s = createSpline(pts(0, 0, 1, 1, 2, 0), { kind: 'cardinal' });
     expect(() => s.point(0, Number.NaN)).toThrow(RangeError);
+  });
+});
+
+describe('segmentCountFor', () => {
+  it('agrees with createSpline for every kind, mode and count 0 … 10', () => {
+    for (const o of ALL_OPTIONS) {
+      for (let n = 0; n <= 10; n++) {
+        const p = Array.from({ length: n }, (_, i) => ({ x: i, y: (i * 7) % 5 }));
+        expect(segmentCountFor(n, o), `${label(o)} n=${n}`).toBe(createSpline(p, o).segmentCount);
+      }
+    }
+  });
+
+  it('follows the issue: n − 1 with phantoms, n − 3 without, n closed', () => {
+    expect(segmentCountFor(10, { kind: 'cardinal' })).toBe(9);
+    expect(segmentCountFor(10, { kind: 'b-spline', ends: 'none' })).toBe(7);
+    expect(segmentCountFor(10, { kind: 'blended-parabola', closed: true })).toBe(10);
+    expect(segmentCountFor(10, { kind: 'bezier' })).toBe(3);
+    expect(segmentCountFor(10, { kind: 'bezier', closed: true })).toBe(4);
+  });
+
+  it('a point count that is not a non-negative integer throws a RangeError', () => {
+    expect(() => segmentCountFor(-1, { kind: 'cardinal' })).toThrow(RangeError);
+    expect(() => segmentCountFor(2.5, { kind: 'cardinal' })).toThrow(RangeError);
+  });
+});
+
+describe('splineFromCoefficients', () => {
+  it('evaluates P(u) = a u³ + b u² + c u + d per coordinate', () => {
+    // x = u³ + 2u² + 3u + 4, y = −u + 5: at u = 0.5, x = 0.125 + 0.5 + 1.5 + 4, x′ = 0.75 + 2 + 3.
+    const s = splineFromCoefficients(new Float64Array([1, 2, 3, 4, 0, 0, -1, 5]));
+    expect(s.segmentCount).toBe(1);
+    expectPointClose(s.point(0, 0.5), { x: 6.125, y: 4.5 });
+    expectPointClose(s.derivative(0, 0.5), { x: 5.75, y: -1 });
+  });
+
+  it('a length that is not a multiple of 8 throws a RangeError', () => {
+    expect(() => splineFromCoefficients(new Float64Array(7))).toThrow(RangeError);
   });
 });
