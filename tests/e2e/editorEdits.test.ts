@@ -1,0 +1,181 @@
+import { afterAll, describe, expect, it } from 'vitest';
+import { closeBrowser, openApp, screenshot } from './harness';
+import { canvasOrigin, clickCanvas, curvePoint, docJSON, docPoints, nextFrames, type XY } from './editorHelpers';
+
+afterAll(closeBrowser);
+
+const FIVE = [
+  { x: 120, y: 420 },
+  { x: 260, y: 200 },
+  { x: 420, y: 460 },
+  { x: 580, y: 220 },
+  { x: 740, y: 400 },
+];
+
+async function withFive() {
+  const app = await openApp();
+  await app.page.getByLabel('Path editor').waitFor();
+  for (const p of FIVE) await clickCanvas(app.page, p);
+  return app;
+}
+
+describe('editing points on the canvas', () => {
+  it('dragging a point moves it, and the whole drag is one undo step', async () => {
+    const { page, context, errors } = await withFive();
+    const o = await canvasOrigin(page);
+    const before = await docJSON(page);
+    await page.mouse.move(o.x + 420, o.y + 460);
+    await page.mouse.down();
+    for (let k = 1; k <= 10; k++) await page.mouse.move(o.x + 420 + 8 * k, o.y + 460 - 20 * k);
+    await page.mouse.up();
+    await nextFrames(page);
+    const pts = await docPoints(page);
+    expect(pts[2]).toEqual({ x: 500, y: 260 });
+    expect(pts.filter((_, i) => i !== 2)).toEqual(FIVE.filter((_, i) => i !== 2));
+    await screenshot(page, 'editor-dragged');
+    await page.getByRole('button', { name: 'Undo' }).click();
+    expect(await docJSON(page)).toBe(before);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('double-click and Alt-click on the curve insert a point there; a single click on it adds nothing', async () => {
+    const { page, context, errors } = await withFive();
+    const mid = await curvePoint(page, 1, 0.5);
+    await clickCanvas(page, mid);
+    expect((await docPoints(page)).length).toBe(5);
+    await page.waitForTimeout(500); // not a double click with the next one
+    await clickCanvas(page, mid, { double: true });
+    let pts = await docPoints(page);
+    expect(pts.length).toBe(6);
+    expect(Math.hypot(pts[2]!.x - mid.x, pts[2]!.y - mid.y)).toBeLessThan(3);
+    expect(pts.filter((_, i) => i !== 2)).toEqual(FIVE);
+    // Alt-click on the control polygon, halfway along its last edge.
+    const onEdge: XY = { x: (FIVE[3]!.x + FIVE[4]!.x) / 2, y: (FIVE[3]!.y + FIVE[4]!.y) / 2 };
+    await page.waitForTimeout(500);
+    await clickCanvas(page, onEdge, { alt: true });
+    pts = await docPoints(page);
+    expect(pts.length).toBe(7);
+    expect(Math.hypot(pts[5]!.x - onEdge.x, pts[5]!.y - onEdge.y)).toBeLessThan(2);
+    await nextFrames(page);
+    await screenshot(page, 'editor-inserted');
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('Delete and Backspace remove the selected point, but not while typing in a panel field', async () => {
+    const { page, context, errors } = await withFive();
+    await clickCanvas(page, FIVE[1]!); // selects it
+    await page.keyboard.press('Delete');
+    expect(await docPoints(page)).toEqual(FIVE.filter((_, i) => i !== 1));
+    await clickCanvas(page, FIVE[3]!);
+    await page.keyboard.press('Backspace');
+    expect(await docPoints(page)).toEqual([FIVE[0], FIVE[2], FIVE[4]]);
+    // Select a point, then type in Grain: Backspace edits the field, the path keeps its points.
+    await clickCanvas(page, FIVE[4]!);
+    const grain = page.getByLabel('Grain', { exact: true });
+    await grain.focus();
+    await page.keyboard.press('Backspace');
+    await page.keyboard.press('ArrowUp');
+    await page.keyboard.press('Control+z');
+    expect(await docPoints(page)).toEqual([FIVE[0], FIVE[2], FIVE[4]]);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('arrow keys nudge the selected point by 1 px, with Shift by 10 px', async () => {
+    const { page, context, errors } = await withFive();
+    await clickCanvas(page, FIVE[0]!);
+    await page.keyboard.press('ArrowRight');
+    await page.keyboard.press('ArrowRight');
+    await page.keyboard.press('Shift+ArrowUp');
+    expect((await docPoints(page))[0]).toEqual({ x: FIVE[0]!.x + 2, y: FIVE[0]!.y - 10 });
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('undo and redo (keys and buttons) restore exact states, Clear and settings included', async () => {
+    const { page, context, errors } = await openApp();
+    await page.getByLabel('Path editor').waitFor();
+    const states: string[] = [await docJSON(page)];
+    for (const p of FIVE.slice(0, 3)) {
+      await clickCanvas(page, p);
+      states.push(await docJSON(page));
+    }
+    const o = await canvasOrigin(page);
+    await page.mouse.move(o.x + FIVE[1]!.x, o.y + FIVE[1]!.y);
+    await page.mouse.down();
+    await page.mouse.move(o.x + 300.5, o.y + 150.25, { steps: 5 });
+    await page.mouse.up();
+    states.push(await docJSON(page));
+    await page.getByLabel('Tension', { exact: true }).fill('1.2');
+    await page.getByLabel('Tension', { exact: true }).blur();
+    states.push(await docJSON(page));
+    await page.getByLabel('Curve', { exact: true }).selectOption('bezier');
+    states.push(await docJSON(page));
+    await page.getByRole('button', { name: 'Clear' }).click();
+    states.push(await docJSON(page));
+    expect(new Set(states).size).toBe(states.length);
+
+    await page.getByLabel('Path editor').focus();
+    for (let k = states.length - 2; k >= 0; k--) {
+      if (k % 2 === 0) await page.keyboard.press('Control+z');
+      else await page.getByRole('button', { name: 'Undo' }).click();
+      expect(await docJSON(page), `undo to state ${k}`).toBe(states[k]);
+    }
+    await page.getByLabel('Path editor').focus();
+    for (let k = 1; k < states.length; k++) {
+      if (k % 3 === 0) await page.keyboard.press('Control+Shift+z');
+      else if (k % 3 === 1) await page.keyboard.press('Control+y');
+      else await page.getByRole('button', { name: 'Redo' }).click();
+      expect(await docJSON(page), `redo to state ${k}`).toBe(states[k]);
+    }
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('the wheel zooms about the pointer, a space-drag pans, Fit frames the path; points stay put in the document', async () => {
+    const { page, context, errors } = await withFive();
+    const o = await canvasOrigin(page);
+    const view = () => page.evaluate(() => ({ ...window.__pathlab!.state.view }));
+    await page.mouse.move(o.x + 260, o.y + 200);
+    await page.mouse.wheel(0, -400);
+    await nextFrames(page);
+    const zoomed = await view();
+    expect(zoomed.scale).toBeGreaterThan(1.2);
+    // The world point under the pointer (point 1) stays under it.
+    expect(Math.abs(260 * zoomed.scale + zoomed.offsetX - 260)).toBeLessThan(0.5);
+    await page.getByLabel('Path editor').focus();
+    await page.keyboard.down(' ');
+    await page.mouse.move(o.x + 500, o.y + 500);
+    await page.mouse.down();
+    await page.mouse.move(o.x + 450, o.y + 470, { steps: 3 });
+    await page.mouse.up();
+    await page.keyboard.up(' ');
+    const panned = await view();
+    expect(panned.offsetX - zoomed.offsetX).toBeCloseTo(-50, 5);
+    expect(panned.offsetY - zoomed.offsetY).toBeCloseTo(-30, 5);
+    await page.mouse.move(o.x + 600, o.y + 600);
+    await page.mouse.down({ button: 'middle' });
+    await page.mouse.move(o.x + 620, o.y + 610, { steps: 2 });
+    await page.mouse.up({ button: 'middle' });
+    expect((await view()).offsetX - panned.offsetX).toBeCloseTo(20, 5);
+    expect(await docPoints(page)).toEqual(FIVE);
+    await page.getByRole('button', { name: 'Fit' }).click();
+    await nextFrames(page);
+    const fitted = await view();
+    const box = await page.getByLabel('Path editor').boundingBox();
+    for (const p of FIVE) {
+      const sx = p.x * fitted.scale + fitted.offsetX;
+      const sy = p.y * fitted.scale + fitted.offsetY;
+      expect(sx).toBeGreaterThan(0);
+      expect(sy).toBeGreaterThan(0);
+      expect(sx).toBeLessThan(box!.width);
+      expect(sy).toBeLessThan(box!.height);
+    }
+    await screenshot(page, 'editor-fit');
+    expect(await docPoints(page)).toEqual(FIVE);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+});
