@@ -1,21 +1,10 @@
 // Distance–time and speed–time plots of one traversal: static curves (drawn once per series) and a marker
 // at the present time (drawn every frame). Sizes in CSS px; the caller sets the device-pixel transform.
+import type { MotionSeries } from '../motion/motionSeries';
 import type { Ctx2D } from './context';
 import { THEME } from './theme';
 
-/** One traversal of the path sampled at n ≥ 2 uniform times t_k = duration · k / (n − 1). */
-export interface MotionSeries {
-  /** Time of one traversal, s (> 0). */
-  readonly duration: number;
-  /** Distance along the path at each sample time, px. */
-  readonly distance: Float64Array;
-  /** True speed at each sample time, px/s. */
-  readonly speed: Float64Array;
-  /** The target (average) speed, px/s, drawn as a dashed reference line. */
-  readonly target: number;
-  /** Path length, px: the top of the distance axis. */
-  readonly length: number;
-}
+export type { MotionSeries };
 
 /** A plot's drawing area, CSS px. */
 export interface PlotBox {
