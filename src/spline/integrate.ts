@@ -49,7 +49,7 @@ function simpsonStep(
   const right = h * (fm + 4 * frm + fb);
   const delta = left + right - whole;
   const err = Math.abs(delta);
-  if (depth >= MAX_DEPTH || (depth >= SIMPSON_MIN_DEPTH && (err <= 15 * tolerance || err <= ROUNDING * Math.abs(whole)))) {
+  if (depth >= MAX_DEPTH || (depth >= SIMPSON_MIN_DEPTH && (err <= tolerance || err <= ROUNDING * Math.abs(whole)))) {
     return left + right + delta / 15;
   }
   const half = tolerance / 2;
@@ -65,8 +65,6 @@ const X2 = 0.906179845938664;
 const W0 = 0.5688888888888889;
 const W1 = 0.47862867049936647;
 const W2 = 0.23692688505618908;
-/** The error of the 5-point rule scales as h¹⁰, so halving shrinks it 2¹⁰ = 1024-fold. */
-const GAUSS_RATIO = 1023;
 
 /** ∫ₐᵇ f by the fixed 5-point Gauss–Legendre rule (5 evaluations). */
 export function gauss5(f: Integrand, a: number, b: number): number {
@@ -79,8 +77,10 @@ export function gauss5(f: Integrand, a: number, b: number): number {
 
 /**
  * ∫ₐᵇ f by adaptive 5-point Gauss–Legendre: an interval is accepted when the sum of the two half-interval
- * rules differs from the whole-interval rule by at most 1023·tol (error of the halves ≈ difference / 1023,
- * the h¹⁰ law), the tolerance halving with each bisection.
+ * rules differs from the whole-interval rule by at most tol, the tolerance halving with each bisection.
+ * (The h¹⁰ law would allow 1023·tol on smooth integrands, but a kink — a cusp's |P′| — or a not yet
+ * resolved bump breaks it.) Like any Gauss rule it cannot see a kink lying nearer an interval's end than its
+ * outermost node, and may then accept a wrong value: split the interval at known kinks first.
  * @param tolerance absolute, ≥ 0.
  */
 export function adaptiveGauss(f: Integrand, a: number, b: number, tolerance: number): number {
@@ -94,7 +94,7 @@ function gaussStep(f: Integrand, a: number, b: number, whole: number, tolerance:
   const right = gauss5(f, m, b);
   const halves = left + right;
   const err = Math.abs(halves - whole);
-  if (depth >= MAX_DEPTH || err <= GAUSS_RATIO * tolerance || err <= ROUNDING * Math.abs(whole)) return halves;
+  if (depth >= MAX_DEPTH || err <= tolerance || err <= ROUNDING * Math.abs(whole)) return halves;
   const half = tolerance / 2;
   return gaussStep(f, a, m, left, half, depth + 1) + gaussStep(f, m, b, right, half, depth + 1);
 }

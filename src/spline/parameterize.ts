@@ -1,4 +1,5 @@
 import { adaptiveGauss, adaptiveSimpson, type Integrand } from './integrate';
+import { speedMinima } from './speedMinima';
 import type { Spline } from './types';
 
 /** How the arc-length table is integrated. */
@@ -101,7 +102,7 @@ export function reparameterize(previous: ArcLength, spline: Spline, first: numbe
   const { method, tolerance, chords } = previous;
   const n = spline.segmentCount;
   if (previous.segmentCount !== n) return parameterize(spline, { method, tolerance, chords });
-  const table = new ArcTable(spline, method, tolerance, chords, previous.lengths);
+  const table = new ArcTable(spline, method, tolerance, chords, previous);
   if (last < first) {
     table.measure(0, -1);
     return table;
@@ -129,7 +130,12 @@ class ArcTable implements ArcLength {
   readonly lengths: Float64Array;
   /** Arc distance at each node, px; cumulative[0] = 0, cumulative[per · segmentCount] = length. */
   readonly cumulative: Float64Array;
+  /** Where each segment's speed has its local minima (2 per segment, NaN-padded): integrals split there. */
+  readonly minima: Float64Array;
   private readonly coefficients: Float64Array;
+  /** The loaded segment's speed minima. */
+  private m1 = NaN;
+  private m2 = NaN;
   /** The derivative P′(u) = (p2·u + p1)·u + p0 of the loaded segment, per coordinate. */
   private px2 = 0;
   private px1 = 0;
@@ -138,22 +144,23 @@ class ArcTable implements ArcLength {
   private py1 = 0;
   private py0 = 0;
   private readonly speed: Integrand;
-  private readonly integrate: (f: Integrand, a: number, b: number, tolerance: number) => number;
+  private readonly rule: (f: Integrand, a: number, b: number, tolerance: number) => number;
 
   constructor(
     readonly spline: Spline,
     readonly method: ArcMethod,
     readonly tolerance: number,
     readonly chords: number,
-    reuse: Float64Array | null,
+    reuse: { lengths: Float64Array; minima: Float64Array } | null,
   ) {
     this.segmentCount = spline.segmentCount;
     this.coefficients = spline.coefficients;
     this.per = method === 'chords' ? chords : SUBDIVISIONS;
     const size = this.per * this.segmentCount;
-    this.lengths = reuse ? new Float64Array(reuse) : new Float64Array(size);
+    this.lengths = reuse ? new Float64Array(reuse.lengths) : new Float64Array(size);
+    this.minima = reuse ? new Float64Array(reuse.minima) : new Float64Array(2 * this.segmentCount);
     this.cumulative = new Float64Array(size + 1);
-    this.integrate = method === 'simpson' ? adaptiveSimpson : adaptiveGauss;
+    this.rule = method === 'simpson' ? adaptiveSimpson : adaptiveGauss;
     // One closure per table, reading the loaded segment: the integrators call it monomorphically.
     this.speed = (u: number): number => {
       const dx = (this.px2 * u + this.px1) * u + this.px0;
@@ -181,6 +188,7 @@ class ArcTable implements ArcLength {
         }
         continue;
       }
+      speedMinima(c, o, this.minima, 2 * i);
       this.load(i);
       // The Bézier control polygon bounds the arc length from above: the absolute tolerance it gives is
       // the relative tolerance of the segment (or looser by at most the polygon/arc ratio).
@@ -190,10 +198,13 @@ class ArcTable implements ArcLength {
       const by2 = c[o + 5]! / 3 + 2 * by1;
       const bx3 = c[o]! + c[o + 1]! + c[o + 2]!;
       const by3 = c[o + 4]! + c[o + 5]! + c[o + 6]!;
-      const polygon = Math.hypot(bx1, by1) + Math.hypot(bx2 - bx1, by2 - by1) + Math.hypot(bx3 - bx2, by3 - by2);
+      const polygon =
+        Math.sqrt(bx1 * bx1 + by1 * by1) +
+        Math.sqrt((bx2 - bx1) ** 2 + (by2 - by1) ** 2) +
+        Math.sqrt((bx3 - bx2) ** 2 + (by3 - by2) ** 2);
       const tol = (this.tolerance * polygon) / per;
       for (let k = 0; k < per; k++) {
-        lengths[base + k] = this.integrate(this.speed, k / per, (k + 1) / per, tol);
+        lengths[base + k] = this.integral(this.rule, k / per, (k + 1) / per, tol);
       }
     }
     if (!accumulate) return;
@@ -240,7 +251,7 @@ class ArcTable implements ArcLength {
     let lo = u0;
     let hi = u1;
     let u = u0 + (u1 - u0) * (r / sub);
-    let f = adaptiveGauss(this.speed, u0, u, tol);
+    let f = this.integral(adaptiveGauss, u0, u, tol);
     for (let step = 0; step < NEWTON_MAX_STEPS; step++) {
       const g = f - r;
       if (Math.abs(g) <= eps) break;
@@ -250,7 +261,7 @@ class ArcTable implements ArcLength {
       // At zero speed (a cusp) the Newton step is infinite or NaN and fails the bracket test: bisect.
       let next = u - g / this.speed(u);
       if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-      f += adaptiveGauss(this.speed, u, next, tol);
+      f += this.integral(adaptiveGauss, u, next, tol);
       u = next;
     }
     return u;
@@ -280,13 +291,36 @@ class ArcTable implements ArcLength {
     if (v === u0 || !(sub > 0)) return start;
     if (this.method === 'chords') return start + sub * (v - u0) * per;
     this.load(segment);
-    return start + adaptiveGauss(this.speed, u0, v, this.tolerance * sub);
+    return start + this.integral(adaptiveGauss, u0, v, this.tolerance * sub);
   }
 
-  /** Loads segment i's derivative coefficients for `speed`. */
+  /**
+   * ∫ₐᵇ |P′(u)| du on the loaded segment, split at its speed minima so any kink lies on a piece's end; the
+   * absolute tolerance is shared among the pieces by width.
+   */
+  private integral(rule: typeof adaptiveGauss, a: number, b: number, tolerance: number): number {
+    if (a > b) return -this.integral(rule, b, a, tolerance);
+    if (a === b) return 0;
+    const perWidth = tolerance / (b - a);
+    let sum = 0;
+    let from = a;
+    if (this.m1 > from && this.m1 < b) {
+      sum += rule(this.speed, from, this.m1, perWidth * (this.m1 - from));
+      from = this.m1;
+    }
+    if (this.m2 > from && this.m2 < b) {
+      sum += rule(this.speed, from, this.m2, perWidth * (this.m2 - from));
+      from = this.m2;
+    }
+    return sum + rule(this.speed, from, b, perWidth * (b - from));
+  }
+
+  /** Loads segment i's derivative coefficients and speed minima for `speed` and `integral`. */
   private load(i: number): void {
     const c = this.coefficients;
     const o = 8 * i;
+    this.m1 = this.minima[2 * i]!;
+    this.m2 = this.minima[2 * i + 1]!;
     this.px2 = 3 * c[o]!;
     this.px1 = 2 * c[o + 1]!;
     this.px0 = c[o + 2]!;
