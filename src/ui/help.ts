@@ -55,7 +55,8 @@ export function createHelp(): HTMLDetailsElement {
     p(
       strong('Ends'),
       ' decide how open Cardinal, Blended Parabola and B-spline curves reach their first and last points: ' +
-        'reflect a phantom point past the end, repeat the end point, or add nothing and stop one segment short of each end (none).',
+        'reflect a phantom point past the end, repeat the end point, or add nothing and stop one segment ' +
+        'short of each end (none).',
     ),
     p(
       strong('Arc-length parameterisation'),

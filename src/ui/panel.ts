@@ -5,13 +5,15 @@ import './panel.css';
 import { clearPoints, LIMITS, setSettings, type Settings, type Store } from '../document';
 import type { Profile } from '../motion/types';
 import { checkboxControl, el, group, hint, numberControl, selectControl, type NumberControl } from './controls';
+import { createFieldErrors } from './fieldErrors';
+import { setupHeader } from './header';
 import { createHelp } from './help';
 import { icon, type IconName } from './icons';
-import { createMascot } from './mascot';
 import { createMessage } from './message';
 import type { MessageLevel, Panel, PanelActions } from './panelTypes';
+import { createParamPairs, readPair } from './profileParams';
 import { createReadouts } from './readouts';
-import { orderMessage, validateNumber, type NumberSpec } from './validateNumber';
+import { validateNumber, type NumberSpec } from './validateNumber';
 
 type NumericKey = 'tension' | 'grain' | 'density' | 'speed';
 
@@ -20,19 +22,6 @@ interface NumericField {
   spec: NumberSpec;
   ctl: NumberControl;
 }
-
-/** The two parameters of sine-pieces (k1, k2) or parabolic (t1, t2), each in [0, 1], low ≤ high. */
-interface ParamPair {
-  kind: 'sine-pieces' | 'parabolic';
-  names: readonly [string, string];
-  low: NumberControl;
-  high: NumberControl;
-  row: HTMLDivElement;
-  /** The last values used, restored when the user picks this profile again. */
-  memory: [number, number];
-}
-
-const PARAM_SPEC = { min: 0, max: 1, step: 0.05 } as const;
 
 const TENSION_HINT = 'τ = 0: straight segments; 0.5: Catmull-Rom; higher swings wider.';
 const TENSION_OFF = 'Tension applies to Cardinal curves only.';
@@ -58,27 +47,9 @@ function setText(node: HTMLElement, text: string): void {
 /** Builds the panel inside `root` (the page's `<aside>`), keeping its header's title. */
 export function setupPanel(root: HTMLElement, store: Store, actions: PanelActions): Panel {
   root.classList.add('pl-panel');
-  let header = root.querySelector('header');
-  if (!header) {
-    header = el('header');
-    header.append(el('h1', undefined, 'Pathlab'));
-    root.prepend(header);
-  }
-  header.classList.add('pl-header');
-
   const body = el('div', 'pl-body');
   body.id = 'pl-panel-body';
-  const toggle = el('button', 'pl-sheet-toggle');
-  toggle.type = 'button';
-  toggle.setAttribute('aria-expanded', 'true');
-  toggle.setAttribute('aria-controls', body.id);
-  toggle.append(el('span', 'pl-button-text', 'Settings'), icon('chevron'));
-  toggle.addEventListener('click', () => {
-    const open = toggle.getAttribute('aria-expanded') !== 'true';
-    toggle.setAttribute('aria-expanded', String(open));
-    root.classList.toggle('is-collapsed', !open);
-  });
-  header.append(createMascot(), toggle);
+  setupHeader(root, body);
 
   const message = createMessage();
 
@@ -108,27 +79,7 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
     store.commit(edit.doc, { change: edit.change });
   });
 
-  // --- field errors: shown in the alert, newest first; cleared when every field is fixed
-  const errors = new Map<HTMLInputElement, string>();
-  const refreshErrors = (): void => {
-    let last: string | undefined;
-    for (const m of errors.values()) last = m;
-    if (last !== undefined) message.show(last, 'error', 'field');
-    else if (message.owner === 'field') message.show('', 'info', '');
-  };
-  const setError = (input: HTMLInputElement, text: string): void => {
-    errors.delete(input);
-    errors.set(input, text);
-    input.setAttribute('aria-invalid', 'true');
-    input.setAttribute('aria-errormessage', message.alertId);
-    refreshErrors();
-  };
-  const clearError = (input: HTMLInputElement): void => {
-    if (!errors.delete(input)) return;
-    input.removeAttribute('aria-invalid');
-    input.removeAttribute('aria-errormessage');
-    refreshErrors();
-  };
+  const errors = createFieldErrors(message);
 
   // Declared here, assigned below: commits re-render when the store refuses an edit.
   let render: (force: boolean) => void = () => undefined;
@@ -198,23 +149,7 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
     ['sine-pieces', 'Sine pieces'],
     ['parabolic', 'Parabolic'],
   ]);
-  const pair = (
-    kindName: ParamPair['kind'],
-    names: readonly [string, string],
-    hints: readonly [string, string],
-  ): ParamPair => {
-    const low = numberControl({ label: names[0], ...PARAM_SPEC });
-    const high = numberControl({ label: names[1], ...PARAM_SPEC });
-    low.row.append(hint(low.input, hints[0]));
-    high.row.append(hint(high.input, hints[1]));
-    const row = el('div', 'pl-params');
-    row.append(low.row, high.row);
-    return { kind: kindName, names, low, high, row, memory: [0.25, 0.75] };
-  };
-  const pairs: readonly ParamPair[] = [
-    pair('sine-pieces', ['k1', 'k2'], ['Ease-in ends (time fraction).', 'Ease-out starts.']),
-    pair('parabolic', ['t1', 't2'], ['Acceleration ends (time fraction).', 'Deceleration starts.']),
-  ];
+  const pairs = createParamPairs();
   const loop = selectControl('Loop', [
     ['once', 'Once'],
     ['loop', 'Loop'],
@@ -243,10 +178,10 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
     input.addEventListener('input', () => {
       const r = validateNumber(input.value, f.spec, input.validity.badInput);
       if (!r.ok) {
-        setError(input, r.message);
+        errors.set(input, r.message);
         return;
       }
-      clearError(input);
+      errors.clear(input);
       if (slider) slider.value = String(r.value);
       commitSettings({ [f.key]: r.value }, `field:${f.key}`);
     });
@@ -254,41 +189,19 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
     if (!slider) continue;
     slider.addEventListener('input', () => {
       input.value = slider.value;
-      clearError(input);
+      errors.clear(input);
       commitSettings({ [f.key]: Number(slider.value) }, `slider:${f.key}`);
     });
     slider.addEventListener('change', () => store.endMerge());
   }
 
-  // --- profile parameters: both fields checked together, committed only when valid and in order
+  // --- profile parameters: committed only as a valid, ordered pair
   for (const p of pairs) {
-    const onInput = (edited: HTMLInputElement): void => {
-      const [lowName, highName] = p.names;
-      const lo = validateNumber(p.low.input.value, { label: lowName, ...PARAM_SPEC }, p.low.input.validity.badInput);
-      const hi = validateNumber(
-        p.high.input.value,
-        { label: highName, ...PARAM_SPEC },
-        p.high.input.validity.badInput,
-      );
-      if (lo.ok) clearError(p.low.input);
-      if (hi.ok) clearError(p.high.input);
-      if (!hi.ok) setError(p.high.input, hi.message);
-      if (!lo.ok) setError(p.low.input, lo.message);
-      if (!lo.ok || !hi.ok) return;
-      const order = orderMessage(lowName, lo.value, highName, hi.value);
-      if (order) {
-        setError(edited, order);
-        return;
-      }
-      p.memory = [lo.value, hi.value];
-      const profile: Profile =
-        p.kind === 'sine-pieces'
-          ? { kind: 'sine-pieces', k1: lo.value, k2: hi.value }
-          : { kind: 'parabolic', t1: lo.value, t2: hi.value };
-      commitSettings({ profile }, `field:${p.kind}`);
-    };
     for (const input of [p.low.input, p.high.input]) {
-      input.addEventListener('input', () => onInput(input));
+      input.addEventListener('input', () => {
+        const profile = readPair(p, input, errors);
+        if (profile) commitSettings({ profile }, `field:${p.kind}`);
+      });
       input.addEventListener('change', () => store.endMerge());
     }
   }
@@ -306,10 +219,9 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
   motion.select.addEventListener('change', () => {
     const value = motion.select.value as Profile['kind'];
     const p = pairs.find((q) => q.kind === value);
-    let profile: Profile;
-    if (!p) profile = { kind: value as 'uniform' | 'accelerate' | 'decelerate' | 'ease-in-out' };
-    else if (p.kind === 'sine-pieces') profile = { kind: 'sine-pieces', k1: p.memory[0], k2: p.memory[1] };
-    else profile = { kind: 'parabolic', t1: p.memory[0], t2: p.memory[1] };
+    const profile: Profile = p
+      ? p.profile(...p.memory)
+      : { kind: value as 'uniform' | 'accelerate' | 'decelerate' | 'ease-in-out' };
     commitSettings({ profile });
   });
   const checks: readonly [HTMLInputElement, 'closed' | 'showPolygon' | 'showMarkers' | 'showCurve' | 'arcLength'][] =
@@ -328,7 +240,7 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
   const writeNumber = (input: HTMLInputElement, value: number, force: boolean): void => {
     if (errors.has(input)) {
       if (!force) return; // keep what the user is typing
-      clearError(input);
+      errors.clear(input);
     }
     if (input.value === '' || Number(input.value) !== value) input.value = String(value);
   };
@@ -368,12 +280,11 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
         if (p.row.hidden === active) p.row.hidden = !active;
         if (!active) {
           // A hidden field cannot be fixed, so it must not hold an error.
-          clearError(p.low.input);
-          clearError(p.high.input);
+          errors.clear(p.low.input);
+          errors.clear(p.high.input);
           continue;
         }
-        const vals: [number, number] =
-          prof.kind === 'sine-pieces' ? [prof.k1, prof.k2] : prof.kind === 'parabolic' ? [prof.t1, prof.t2] : p.memory;
+        const vals = p.values(prof) ?? p.memory;
         p.memory = vals;
         writeNumber(p.low.input, vals[0], force);
         writeNumber(p.high.input, vals[1], force);

@@ -10,6 +10,18 @@ function number(page: Page, name: string) {
   return page.getByRole('spinbutton', { name, exact: true });
 }
 
+/** Clicks five points on the canvas (the editor adds one per click on empty canvas). */
+async function drawPath(page: Page): Promise<void> {
+  const c = (await page.getByLabel('Path editor').boundingBox())!;
+  for (const [x, y] of [[120, 300], [260, 180], [400, 360], [540, 200], [680, 320]] as const) {
+    await page.mouse.click(c.x + x, c.y + y);
+  }
+}
+
+async function pathLength(page: Page): Promise<number> {
+  return parseFloat((await page.getByLabel('Path length', { exact: true }).textContent()) ?? '');
+}
+
 async function alertText(page: Page): Promise<string> {
   return ((await page.getByRole('alert').textContent()) ?? '').trim();
 }
@@ -55,8 +67,10 @@ describe('the control panel', () => {
     const slider = page.getByRole('slider', { name: 'Tension slider' });
     const undo = page.getByRole('button', { name: 'Undo', exact: true });
     const redo = page.getByRole('button', { name: 'Redo', exact: true });
+    await drawPath(page);
+    const length0 = await pathLength(page);
+    expect(length0).toBeGreaterThan(0);
     expect(await tension.inputValue()).toBe('0.5');
-    expect(await undo.isDisabled()).toBe(true);
 
     const box = (await slider.boundingBox())!;
     const x0 = box.x + box.width * 0.25; // τ = 0.5 of 0…2
@@ -64,23 +78,29 @@ describe('the control panel', () => {
     await page.mouse.move(x0, y);
     await page.mouse.down();
     await page.mouse.move(x0 + box.width * 0.1, y, { steps: 4 });
-    // Mid-drag: the number field mirrors the slider and the store holds the edit already.
+    // Mid-drag: the number field mirrors the slider and the document (hence the curve's length) has changed.
     const mid = Number(await tension.inputValue());
     expect(mid).toBeGreaterThan(0.5);
-    expect(await undo.isEnabled()).toBe(true);
+    expect(await pathLength(page)).not.toBe(length0);
     await page.mouse.move(x0 + box.width * 0.3, y, { steps: 6 });
     await page.mouse.up();
     const end = Number(await tension.inputValue());
     expect(end).toBeGreaterThan(mid);
     expect(Number(await slider.inputValue())).toBe(end);
 
+    const lengthEnd = await pathLength(page);
+
     await undo.click();
     expect(await tension.inputValue()).toBe('0.5');
     expect(Number(await slider.inputValue())).toBe(0.5);
-    // The whole drag was one step: nothing older to undo.
-    expect(await undo.isDisabled()).toBe(true);
+    expect(await pathLength(page)).toBe(length0);
+    // The whole drag was one step: the next undo removes the last point, not a smaller tension step.
+    await undo.click();
+    expect(await tension.inputValue()).toBe('0.5');
+    await redo.click();
     await redo.click();
     expect(Number(await tension.inputValue())).toBe(end);
+    expect(await pathLength(page)).toBe(lengthEnd);
     expect(await redo.isDisabled()).toBe(true);
     expect(errors).toEqual([]);
     await context.close();
@@ -90,22 +110,29 @@ describe('the control panel', () => {
     const { page, context, errors } = await openApp();
     const tension = number(page, 'Tension');
     const undo = page.getByRole('button', { name: 'Undo', exact: true });
-    const lengthBefore = await page.getByLabel('Path length', exact).textContent();
+    await drawPath(page);
+    const before = await pathLength(page);
+    expect(before).toBeGreaterThan(0);
 
     await tension.fill('5');
     expect(await alertText(page)).toBe('Tension must be from 0 to 2 (you entered 5).');
     expect(await tension.getAttribute('aria-invalid')).toBe('true');
-    expect(await undo.isDisabled()).toBe(true); // no commit happened
-    expect(await page.getByLabel('Path length', exact).textContent()).toBe(lengthBefore);
+    expect(await pathLength(page)).toBe(before); // the curve kept τ = 0.5
 
     await tension.fill('');
     expect(await alertText(page)).toBe('Tension is empty: enter a number from 0 to 2.');
-    expect(await undo.isDisabled()).toBe(true);
+    expect(await pathLength(page)).toBe(before);
 
     await tension.fill('1');
     expect(await alertText(page)).toBe('');
     expect(await tension.getAttribute('aria-invalid')).toBeNull();
-    expect(await undo.isEnabled()).toBe(true);
+    expect(await pathLength(page)).not.toBe(before);
+    // One undo step for τ = 1: the bad values in between were never committed.
+    await undo.click();
+    expect(await tension.inputValue()).toBe('0.5');
+    expect(await pathLength(page)).toBe(before);
+    await page.getByRole('button', { name: 'Redo', exact: true }).click();
+    expect(await tension.inputValue()).toBe('1');
 
     await number(page, 'Grain').fill('2.5');
     expect(await alertText(page)).toBe('Grain must be a whole number from 1 to 256 (you entered 2.5).');
@@ -116,6 +143,7 @@ describe('the control panel', () => {
     // Undo rewrites every field from the document, which clears their errors.
     await undo.click();
     expect(await tension.inputValue()).toBe('0.5');
+    expect(await pathLength(page)).toBe(before);
     expect(await number(page, 'Grain').inputValue()).toBe('16');
     expect(await number(page, 'Target speed').inputValue()).toBe('200');
     expect(await alertText(page)).toBe('');
@@ -193,6 +221,27 @@ describe('the control panel', () => {
     await context.close();
   });
 
+  it('clears the path as one undoable step, and names the play button Pause while playing', async () => {
+    const { page, context, errors } = await openApp();
+    await drawPath(page);
+    const length = await pathLength(page);
+    expect(length).toBeGreaterThan(0);
+    await page.getByRole('button', { name: 'Clear', exact: true }).click();
+    expect(await pathLength(page)).toBe(0);
+    await page.getByRole('button', { name: 'Undo', exact: true }).click();
+    expect(await pathLength(page)).toBe(length);
+    await page.getByRole('button', { name: 'Redo', exact: true }).click();
+    expect(await pathLength(page)).toBe(0);
+
+    await page.getByRole('button', { name: 'Play', exact: true }).click();
+    expect(await page.getByRole('button', { name: 'Pause', exact: true }).count()).toBe(1);
+    expect(await page.getByRole('button', { name: 'Play', exact: true }).count()).toBe(0);
+    await page.getByRole('button', { name: 'Pause', exact: true }).click();
+    expect(await page.getByRole('button', { name: 'Play', exact: true }).count()).toBe(1);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
   it('can be operated from the keyboard: Tab reaches the controls, arrows move a slider, Enter presses Undo', async () => {
     const { page, context, errors } = await openApp();
     await page.getByRole('combobox', { name: 'Curve', exact: true }).focus();
@@ -221,6 +270,28 @@ describe('the control panel', () => {
     await page.keyboard.press('Enter');
     // Each key press on a slider is its own step (a change event ends the run).
     expect(await number(page, 'Tension').inputValue()).toBe('0.55');
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('rewrites a readout only when its text changes', async () => {
+    const { page, context, errors } = await openApp();
+    await drawPath(page);
+    await page.getByLabel('Path length', exact).evaluate((out) => {
+      const w = window as unknown as { readoutWrites: number };
+      w.readoutWrites = 0;
+      new MutationObserver((records) => {
+        w.readoutWrites += records.length;
+      }).observe(out, { childList: true, characterData: true, subtree: true });
+    });
+    const writes = () => page.evaluate(() => (window as unknown as { readoutWrites: number }).readoutWrites);
+    // Settings that leave the curve alone push the readouts again with the same length.
+    await page.getByRole('checkbox', { name: 'Show markers', exact: true }).uncheck();
+    await page.getByRole('checkbox', { name: 'Show control polygon', exact: true }).uncheck();
+    await page.getByRole('checkbox', { name: 'Show markers', exact: true }).check();
+    expect(await writes()).toBe(0);
+    await number(page, 'Tension').fill('1');
+    expect(await writes()).toBeGreaterThan(0);
     expect(errors).toEqual([]);
     await context.close();
   });
