@@ -139,6 +139,7 @@ function requestRender(): void {
 function frame(now: number): void {
   frameRequested = false;
   const start = performance.now();
+  if ((window.devicePixelRatio || 1) !== dpr) resize();
   const doc = store.doc;
   const s = doc.settings;
   staticLayer.update({
@@ -172,6 +173,15 @@ function frame(now: number): void {
 // Start: size the canvas, then show the document.
 new ResizeObserver(resize).observe(canvas);
 window.addEventListener('resize', resize);
+/** A devicePixelRatio change (browser zoom, another screen) leaves the CSS size alone: watch it apart. */
+function watchPixelRatio(): void {
+  const query = window.matchMedia(`(resolution: ${window.devicePixelRatio || 1}dppx)`);
+  query.addEventListener('change', () => {
+    resize();
+    watchPixelRatio();
+  }, { once: true });
+}
+watchPixelRatio();
 resize();
 
 // Persistence (issue 6): restores the autosaved document (or opens a share link), then autosaves.
