@@ -59,7 +59,11 @@ const hasFiles = (e: DragEvent): boolean => Array.from(e.dataTransfer?.types ?? 
 export function setupPersistence(options: PersistenceOptions): Persistence {
   const { store, canvas, panel } = options;
   const getStorage = options.getStorage ?? (() => window.localStorage);
-  const say = (text: string, level: 'error' | 'warning' | 'info'): void => panel.showMessage(text, level);
+  const say = (text: string, level: 'error' | 'warning' | 'info'): void => {
+    panel.showMessage(text, level);
+    // The File section sits low in a scrolling panel: bring the message into view, without animation.
+    options.root.querySelector('[role="alert"]')?.scrollIntoView({ block: 'nearest' });
+  };
 
   // --- DOM ------------------------------------------------------------------------------------------
   const section = group('File', 'pl-file');
