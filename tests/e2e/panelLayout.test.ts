@@ -21,6 +21,8 @@ describe('the control panel layout', () => {
     expect(overflow).toEqual([]);
     await screenshot(page, 'panel-wide');
     await page.locator('#panel').screenshot({ path: 'test-results/screenshots/panel-wide-full.png' });
+    await page.emulateMedia({ colorScheme: 'dark' });
+    await screenshot(page, 'panel-wide-dark');
     expect(errors).toEqual([]);
     await context.close();
   });
