@@ -49,7 +49,7 @@ function simpsonStep(
   const right = h * (fm + 4 * frm + fb);
   const delta = left + right - whole;
   const err = Math.abs(delta);
-  if (depth >= MAX_DEPTH || (depth >= SIMPSON_MIN_DEPTH && (err <= tolerance || err <= ROUNDING * Math.abs(whole)))) {
+  if (depth >= MAX_DEPTH || (depth >= SIMPSON_MIN_DEPTH && (err <= 15 * tolerance || err <= ROUNDING * Math.abs(whole)))) {
     return left + right + delta / 15;
   }
   const half = tolerance / 2;

@@ -1,0 +1,136 @@
+import { describe, expect, it } from 'vitest';
+import fc from 'fast-check';
+import { distanceFraction, inverseDistanceFraction, validateProfile } from '../../src/motion/distanceFraction';
+import type { Profile } from '../../src/motion/types';
+import { expectClose } from '../helpers/close';
+import { compositeGauss } from '../helpers/reference';
+
+/**
+ * Each profile's speed law as the issue and Parent (ch. 3) state it, up to a constant: the test normalises
+ * it by its own integral, so distanceFraction′ must equal law / ∫law.
+ */
+function lawOf(profile: Profile): (u: number) => number {
+  switch (profile.kind) {
+    case 'uniform':
+      return () => 1;
+    case 'accelerate':
+      return (u) => Math.sin((Math.PI * u) / 2);
+    case 'decelerate':
+      return (u) => Math.cos((Math.PI * u) / 2);
+    case 'ease-in-out':
+      return (u) => Math.sin(Math.PI * u);
+    case 'sine-pieces': {
+      const { k1, k2 } = profile;
+      // Rises as a quarter sine to 1 at k1, holds 1, falls as a quarter cosine to 0 at 1.
+      return (u) =>
+        u < k1 ? Math.sin((Math.PI / 2) * (u / k1)) : u <= k2 ? 1 : Math.cos((Math.PI / 2) * ((u - k2) / (1 - k2)));
+    }
+    case 'parabolic': {
+      const { t1, t2 } = profile;
+      // Linear ramp (constant acceleration) to 1 at t1, 1, linear ramp down to 0 at 1.
+      return (u) => (u < t1 ? u / t1 : u <= t2 ? 1 : (1 - u) / (1 - t2));
+    }
+  }
+}
+
+const PROFILES: Profile[] = [
+  { kind: 'uniform' },
+  { kind: 'accelerate' },
+  { kind: 'decelerate' },
+  { kind: 'ease-in-out' },
+  { kind: 'sine-pieces', k1: 0.2, k2: 0.7 },
+  { kind: 'sine-pieces', k1: 0, k2: 0.5 },
+  { kind: 'sine-pieces', k1: 0.4, k2: 0.4 },
+  { kind: 'sine-pieces', k1: 0.3, k2: 1 },
+  { kind: 'parabolic', t1: 0.25, t2: 0.75 },
+  { kind: 'parabolic', t1: 0, t2: 0.6 },
+  { kind: 'parabolic', t1: 0.5, t2: 0.5 },
+  { kind: 'parabolic', t1: 0.1, t2: 1 },
+];
+
+const name = (p: Profile): string => JSON.stringify(p);
+const H = 1e-6;
+const rate = (p: Profile, u: number): number => (distanceFraction(p, u + H) - distanceFraction(p, u - H)) / (2 * H);
+
+describe('distanceFraction', () => {
+  it('rejects bad parameters with a RangeError saying what is wrong', () => {
+    expect(() => validateProfile({ kind: 'sine-pieces', k1: 0.8, k2: 0.2 })).toThrow(/k1 ≤ k2/);
+    expect(() => validateProfile({ kind: 'sine-pieces', k1: -0.1, k2: 0.2 })).toThrow(/k1 in \[0, 1\]/);
+    expect(() => validateProfile({ kind: 'parabolic', t1: 0.2, t2: 1.5 })).toThrow(/t2 in \[0, 1\]/);
+    expect(() => validateProfile({ kind: 'parabolic', t1: Number.NaN, t2: 0.5 })).toThrow(/t1/);
+    expect(() => validateProfile({ kind: 'warp' } as unknown as Profile)).toThrow(/Unknown motion profile/);
+    expect(() => distanceFraction({ kind: 'parabolic', t1: 0.9, t2: 0.1 }, 0.5)).toThrow(RangeError);
+    expect(() => distanceFraction({ kind: 'uniform' }, Number.NaN)).toThrow(/NaN/);
+  });
+
+  it.each(PROFILES.map((p) => [name(p), p] as const))('%s is 0 at 0, 1 at 1 and clamps outside', (_, p) => {
+    expectClose(distanceFraction(p, 0), 0, 1e-15);
+    expectClose(distanceFraction(p, 1), 1, 1e-15);
+    expect(distanceFraction(p, -2)).toBe(distanceFraction(p, 0));
+    expect(distanceFraction(p, 3)).toBe(distanceFraction(p, 1));
+  });
+
+  it.each(PROFILES.map((p) => [name(p), p] as const))('%s is monotone', (_, p) => {
+    let previous = 0;
+    for (let k = 1; k <= 2000; k++) {
+      const d = distanceFraction(p, k / 2000);
+      expect(d).toBeGreaterThanOrEqual(previous);
+      previous = d;
+    }
+  });
+
+  it.each(PROFILES.map((p) => [name(p), p] as const))('%s has the derivative its law prescribes', (_, p) => {
+    const law = lawOf(p);
+    const total = compositeGauss(law, 0, 1, 200);
+    for (let k = 1; k < 100; k++) {
+      const u = k / 100 + 0.0031;
+      expectClose(rate(p, u), law(u) / total, 1e-6, `speed at ${u}`);
+    }
+  });
+
+  it('sine-pieces and parabolic have continuous speed at their breakpoints', () => {
+    fc.assert(
+      fc.property(
+        fc.double({ min: 0.02, max: 0.98, noNaN: true }),
+        fc.double({ min: 0.02, max: 0.98, noNaN: true }),
+        fc.boolean(),
+        (a, b, sine) => {
+          const [lo, hi] = a <= b ? [a, b] : [b, a];
+          const p: Profile = sine ? { kind: 'sine-pieces', k1: lo, k2: hi } : { kind: 'parabolic', t1: lo, t2: hi };
+          for (const at of [lo, hi]) {
+            // One-sided rates just left and right of the breakpoint agree.
+            const left = (distanceFraction(p, at) - distanceFraction(p, at - 1e-7)) / 1e-7;
+            const right = (distanceFraction(p, at + 1e-7) - distanceFraction(p, at)) / 1e-7;
+            expect(Math.abs(left - right)).toBeLessThan(1e-5);
+          }
+        },
+      ),
+      { seed: 17, numRuns: 200 },
+    );
+  });
+
+  it('the speed of the constant part is the peak: 2/(1 + t2 − t1) for parabolic, 1/f for sine-pieces', () => {
+    expectClose(rate({ kind: 'parabolic', t1: 0.2, t2: 0.6 }, 0.4), 2 / 1.4, 1e-8);
+    const f = (2 * 0.2) / Math.PI + 0.4 + (2 * 0.4) / Math.PI;
+    expectClose(rate({ kind: 'sine-pieces', k1: 0.2, k2: 0.6 }, 0.4), 1 / f, 1e-8);
+  });
+});
+
+describe('inverseDistanceFraction', () => {
+  it('inverts every profile to 1e-12', () => {
+    fc.assert(
+      fc.property(fc.integer({ min: 0, max: PROFILES.length - 1 }), fc.double({ min: 0, max: 1, noNaN: true }), (i, u) => {
+        const p = PROFILES[i]!;
+        const d = distanceFraction(p, u);
+        expectClose(distanceFraction(p, inverseDistanceFraction(p, d)), d, 1e-12);
+      }),
+      { seed: 3, numRuns: 300 },
+    );
+  });
+
+  it('clamps to [0, 1] and rejects NaN', () => {
+    expect(inverseDistanceFraction({ kind: 'accelerate' }, -1)).toBe(0);
+    expect(inverseDistanceFraction({ kind: 'accelerate' }, 2)).toBe(1);
+    expect(() => inverseDistanceFraction({ kind: 'accelerate' }, Number.NaN)).toThrow(RangeError);
+  });
+});
