@@ -1,5 +1,6 @@
 // The car sprite, drawn in code: a small side-view hatchback whose wheels roll with the distance travelled.
 // Art is laid out in a 100-unit box (x ∈ [−50, 50], nose at +x, y down) and scaled to the requested size.
+import type { Ctx2D } from './context';
 import { enterSpriteFrame, type SpritePose } from './spritePose';
 
 /** Wheel radius and wheel centres in art units (the car is 100 units long). */
@@ -55,7 +56,7 @@ interface CarPaints {
 
 let art: CarArt | undefined;
 // Gradients belong to a context; they are built once per context and colour, not per frame.
-const paints = new WeakMap<CanvasRenderingContext2D, Map<string, CarPaints>>();
+const paints = new WeakMap<Ctx2D, Map<string, CarPaints>>();
 
 function buildArt(): CarArt {
   const body = new Path2D();
@@ -100,7 +101,7 @@ function buildArt(): CarArt {
   return { body, windowFront, windowRear, wells };
 }
 
-function paintsFor(ctx: CanvasRenderingContext2D, bodyColour: string, lower: string): CarPaints {
+function paintsFor(ctx: Ctx2D, bodyColour: string, lower: string): CarPaints {
   let byColour = paints.get(ctx);
   if (!byColour) {
     byColour = new Map();
@@ -131,7 +132,7 @@ function paintsFor(ctx: CanvasRenderingContext2D, bodyColour: string, lower: str
   return p;
 }
 
-function drawWheel(ctx: CanvasRenderingContext2D, cx: number, angle: number, rim: CanvasGradient): void {
+function drawWheel(ctx: Ctx2D, cx: number, angle: number, rim: CanvasGradient): void {
   ctx.save();
   ctx.translate(cx, WHEEL_Y);
   ctx.beginPath();
@@ -175,7 +176,7 @@ function drawWheel(ctx: CanvasRenderingContext2D, cx: number, angle: number, rim
  * so, wheels turned by the odometer (rolling without slipping), with a soft contact shadow. Leaves the
  * context's state as it found it.
  */
-export function drawCar(ctx: CanvasRenderingContext2D, pose: SpritePose, style: CarStyle): void {
+export function drawCar(ctx: Ctx2D, pose: SpritePose, style: CarStyle): void {
   if (!(style.size > 0)) return;
   art ??= buildArt();
   const bodyColour = style.body ?? '#d9412f';

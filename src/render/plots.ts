@@ -1,6 +1,6 @@
 // Distance–time and speed–time plots of one traversal: static curves (drawn once per series) and a marker
 // at the present time (drawn every frame). Sizes in CSS px; the caller sets the device-pixel transform.
-import type { MotionSeries } from '../motion/motionSeries';
+import type { MotionSeries } from '../motion';
 import type { Ctx2D } from './context';
 import { THEME } from './theme';
 

@@ -1,5 +1,6 @@
 // The walker sprite, drawn in code: a side-view figure whose gait advances with the distance walked.
 // Art is laid out 100 units tall (see walkerGait.ts), facing +x, and scaled to the requested height.
+import type { Ctx2D } from './context';
 import { enterSpriteFrame, type SpritePose } from './spritePose';
 import { createWalkerJoints, GROUND_Y, STRIDE, walkerJoints, walkerPhase } from './walkerGait';
 
@@ -24,8 +25,8 @@ const TROUSERS_FAR = '#252e42';
 const SHOE = '#1e1f24';
 
 // The shadow gradient belongs to a context: built once per context, not per frame.
-const shadows = new WeakMap<CanvasRenderingContext2D, CanvasGradient>();
-function shadowFor(ctx: CanvasRenderingContext2D): CanvasGradient {
+const shadows = new WeakMap<Ctx2D, CanvasGradient>();
+function shadowFor(ctx: Ctx2D): CanvasGradient {
   let g = shadows.get(ctx);
   if (!g) {
     g = ctx.createRadialGradient(0, 0, 0, 0, 0, 24);
@@ -37,7 +38,7 @@ function shadowFor(ctx: CanvasRenderingContext2D): CanvasGradient {
 }
 
 function limb(
-  ctx: CanvasRenderingContext2D,
+  ctx: Ctx2D,
   x0: number, y0: number, x1: number, y1: number, x2: number, y2: number,
   colour: string, width: number,
 ): void {
@@ -52,7 +53,7 @@ function limb(
 
 // An arm: sleeve to the elbow, then the bare forearm and hand.
 function arm(
-  ctx: CanvasRenderingContext2D,
+  ctx: Ctx2D,
   x0: number, y0: number, x1: number, y1: number, x2: number, y2: number,
   sleeve: string, skin: string,
 ): void {
@@ -70,7 +71,7 @@ function arm(
   ctx.stroke();
 }
 
-function shoe(ctx: CanvasRenderingContext2D, x: number, y: number): void {
+function shoe(ctx: Ctx2D, x: number, y: number): void {
   ctx.beginPath();
   ctx.ellipse(x + 3, y - 2.2, 6, 2.8, 0, 0, 2 * Math.PI);
   ctx.fillStyle = SHOE;
@@ -82,7 +83,7 @@ function shoe(ctx: CanvasRenderingContext2D, x: number, y: number): void {
  * so, gait phase from the odometer (feet planted, no sliding), with a soft shadow at its feet. Leaves the
  * context's state as it found it.
  */
-export function drawWalker(ctx: CanvasRenderingContext2D, pose: SpritePose, style: WalkerStyle): void {
+export function drawWalker(ctx: Ctx2D, pose: SpritePose, style: WalkerStyle): void {
   if (!(style.size > 0)) return;
   const k = style.size / 100;
   const j = walkerJoints(walkerPhase(pose.odometer, walkerStride(style.size)), joints);

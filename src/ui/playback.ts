@@ -1,0 +1,250 @@
+// The sprite's playback, wired to the app: the playback clock advanced by the one animation loop's time,
+// the sprite drawn where the clock puts it, telemetry and plots fed each frame. main.ts builds it, hands
+// its draw function to the loop and its actions to the panel.
+import type { PathDocument, Settings } from '../document/types';
+import {
+  createPathPosition,
+  createPlayback,
+  createTelemetry,
+  distanceFraction,
+  durationFor,
+  motionSeries,
+  pathPosition,
+  updateHeading,
+  type ArcLookup,
+  type HeadingState,
+} from '../motion';
+import { drawCar } from '../render/car';
+import type { SpritePose } from '../render/spritePose';
+import { drawWalker } from '../render/walker';
+import type { Spline } from '../spline/types';
+import type { Panel } from './panelTypes';
+import type { Plots } from './plots';
+
+/** Car length and walker height, CSS px: the sprite keeps its size on screen whatever the zoom. */
+export const CAR_SIZE = 56;
+export const WALKER_SIZE = 46;
+
+export interface PlaybackDeps {
+  /** The current document. */
+  readonly store: { readonly doc: PathDocument };
+  /** The derived geometry; `version` grows whenever the spline or its table changes. */
+  readonly model: { readonly spline: Spline; readonly arc: ArcLookup; readonly version: number };
+  /** The panel, once it exists (it is built after the playback, which its buttons call). */
+  panel(): Panel | undefined;
+  /** The motion plots, when shown. */
+  readonly plots?: Plots;
+  /** Asks the loop for a frame. */
+  requestRender(): void;
+  /** The page: tab visibility and the reduced-motion preference. */
+  readonly win: Window;
+}
+
+/** A snapshot of what the sprite shows, for tests and the benchmark. */
+export interface SpriteState extends SpritePose {
+  /** Arc distance from the start of the path, px. */
+  distance: number;
+  /** Measured speed, px/s (0 while paused). */
+  speed: number;
+  /** Heading (direction of travel as drawn), degrees, as the readout shows it. */
+  headingDeg: number;
+}
+
+export interface PlaybackController {
+  /** Whether the sprite plays (the Play button shows "Pause"). */
+  readonly playing: boolean;
+  /** Whether the loop must keep running: playing, the tab visible and a path to drive on. */
+  readonly animating: boolean;
+  /** Play when paused, pause when playing. */
+  togglePlay(): void;
+  /** Back to the start of the path, keeping play or pause. */
+  restart(): void;
+  /** Advances the clock to `now` (rAF time, ms) and draws the sprite; `ctx` carries the world transform. */
+  draw(ctx: CanvasRenderingContext2D, view: { readonly scale: number }, now: number): void;
+  /** The sprite as last drawn. */
+  readonly sprite: Readonly<SpriteState>;
+}
+
+/** What the motion depends on; a change of any of these rebuilds the plots. */
+function motionKey(version: number, s: Settings): string {
+  return `${version}|${s.speed}|${JSON.stringify(s.profile)}|${s.arcLength}|${s.loop}`;
+}
+
+/**
+ * The motion fraction (from the start of the path, as the clock's seek() takes it) that puts the sprite at
+ * arc distance `distance` px under the given parameterisation.
+ */
+function fractionAtDistance(arc: ArcLookup, segments: number, arcLength: boolean, distance: number): number {
+  if (arcLength) return distance / arc.length;
+  const p = arc.at(distance);
+  return (p.segment + p.u) / segments;
+}
+
+/** Builds the playback. It starts playing unless the user prefers reduced motion. */
+export function setupPlayback(deps: PlaybackDeps): PlaybackController {
+  const { store, model, plots, win } = deps;
+  const reduced = win.matchMedia?.('(prefers-reduced-motion: reduce)').matches ?? false;
+  const clock = createPlayback();
+  const telemetry = createTelemetry({ windowMs: 250 });
+  const pos = createPathPosition();
+  const heading: HeadingState = { heading: 0, angle: 0, mirrored: false, target: 0 };
+  /** False until the first drawn frame after a restart: the heading then starts at the tangent. */
+  let headingValid = false;
+  let playing = !reduced;
+  let hidden = win.document.hidden;
+  let lastNow: number | null = null;
+  let lastKey = '';
+  let lastDistance = 0;
+  let lastFraction = 0;
+  let lastDirection = 1;
+  let shownSpeed = 0;
+  const sprite: SpriteState = {
+    x: 0, y: 0, angle: 0, mirrored: false, odometer: 0, distance: 0, speed: 0, headingDeg: 0,
+  };
+
+  if (playing) clock.play();
+
+  win.document.addEventListener('visibilitychange', () => {
+    hidden = win.document.hidden;
+    // Coming back: measure the next frame from now, not from when the tab was hidden.
+    lastNow = null;
+    telemetry.reset();
+    if (!hidden) deps.requestRender();
+  });
+
+  const setPlaying = (next: boolean): void => {
+    if (next === playing) return;
+    playing = next;
+    if (next) clock.play();
+    else clock.pause();
+    lastNow = null;
+    telemetry.reset();
+    if (!next) {
+      shownSpeed = 0;
+      deps.panel()?.setReadouts({ speed: 0 });
+    }
+    deps.panel()?.setPlaying(next);
+    deps.requestRender();
+  };
+
+  let lastProfile = '';
+  let lastLoop = '';
+  let lastArcLength: boolean | null = null;
+
+  /** Brings the clock and the plots up to date with the document; returns whether anything changed. */
+  const sync = (): boolean => {
+    const s = store.doc.settings;
+    const key = motionKey(model.version, s);
+    if (key === lastKey) return false;
+    lastKey = key;
+    // Duration = length / speed: the target speed is the average over one traversal. The clock keeps
+    // the fraction travelled when the duration, the profile or the loop mode changes: no jump.
+    clock.setDuration(durationFor(model.arc.length, s.speed));
+    const profile = JSON.stringify(s.profile);
+    if (profile !== lastProfile) clock.setProfile(s.profile);
+    lastProfile = profile;
+    if (s.loop !== lastLoop) clock.setLoop(s.loop);
+    lastLoop = s.loop;
+    // Switching the parameterisation keeps the sprite at the same distance along the path.
+    if (lastArcLength !== null && s.arcLength !== lastArcLength && model.spline.segmentCount > 0 && model.arc.length > 0) {
+      clock.seek(fractionAtDistance(model.arc, model.spline.segmentCount, s.arcLength, lastDistance));
+    }
+    lastArcLength = s.arcLength;
+    plots?.setSeries(
+      motionSeries({
+        arc: model.arc,
+        spline: model.spline,
+        arcLength: s.arcLength,
+        speed: s.speed,
+        fraction: (u) => distanceFraction(s.profile, u),
+      }),
+    );
+    return true;
+  };
+
+  const draw = (ctx: CanvasRenderingContext2D, view: { readonly scale: number }, now: number): void => {
+    const doc = store.doc;
+    const s = doc.settings;
+    const changed = sync();
+    const dt = lastNow === null ? 0 : now - lastNow;
+    lastNow = now;
+    if (playing && !hidden) clock.advance(dt);
+    if (playing && clock.finished) setPlaying(false); // 'once' reached the end
+
+    const spline = model.spline;
+    if (spline.segmentCount === 0 || !(model.arc.length > 0)) {
+      deps.panel()?.setReadouts({ distance: 0, speed: 0 });
+      return;
+    }
+    const fraction = clock.distanceFraction;
+    const dir = clock.direction;
+    pathPosition(model.arc, spline, s.arcLength, fraction, pos);
+    // A wrap to the start (loop mode), a restart or an edit moves the sprite without driving it there:
+    // the fraction steps against the direction of travel.
+    const wrapped = dir === lastDirection && (dir > 0 ? fraction < lastFraction : fraction > lastFraction);
+    const jumped = changed || wrapped;
+    lastFraction = fraction;
+    lastDirection = dir;
+    if (!jumped) sprite.odometer += Math.abs(pos.distance - lastDistance);
+    lastDistance = pos.distance;
+
+    // Heading along the direction of travel: reversed on ping-pong's way back.
+    updateHeading(headingValid ? heading : null, dir * pos.tx, dir * pos.ty, dt, {}, heading);
+    headingValid = true;
+    sprite.x = pos.x;
+    sprite.y = pos.y;
+    sprite.angle = heading.angle;
+    sprite.mirrored = heading.mirrored;
+    sprite.distance = pos.distance;
+    sprite.headingDeg = (heading.heading * 180) / Math.PI;
+
+    ctx.save();
+    // The sprite keeps its size on screen: its px are CSS px, so divide by the zoom.
+    if (s.sprite === 'walker') drawWalker(ctx, sprite, { size: WALKER_SIZE / view.scale });
+    else drawCar(ctx, sprite, { size: CAR_SIZE / view.scale });
+    ctx.restore();
+
+    if (jumped) telemetry.reset();
+    if (playing && !hidden) {
+      telemetry.record(now, pos.x, pos.y);
+      if (telemetry.ready) shownSpeed = telemetry.speed();
+    }
+    sprite.speed = shownSpeed;
+    deps.panel()?.setReadouts({
+      distance: pos.distance,
+      speed: shownSpeed,
+      heading: sprite.headingDeg,
+      mirrored: sprite.mirrored,
+    });
+    plots?.setTime((clock.timeFraction * clock.duration) / 1000);
+  };
+
+  return {
+    get playing() {
+      return playing;
+    },
+    get animating() {
+      return playing && !hidden && model.spline.segmentCount > 0 && model.arc.length > 0;
+    },
+    togglePlay() {
+      setPlaying(!playing);
+    },
+    restart() {
+      clock.restart(); // rewinds and plays
+      if (!playing) clock.pause();
+      headingValid = false;
+      telemetry.reset();
+      lastNow = null;
+      deps.requestRender();
+    },
+    draw,
+    sprite,
+  };
+}
+
+declare module '../editor/testHook' {
+  interface PathlabHook {
+    /** The sprite's playback (issue 5): its state as last drawn, play/pause/restart. */
+    readonly playback?: PlaybackController;
+  }
+}
