@@ -5,3 +5,4 @@ export { drawGrid } from './drawGrid';
 export { drawHint, drawPath, drawSelection, type PathPicture } from './drawPath';
 export { createStaticLayer, type StaticLayer, type StaticScene } from './staticLayer';
 export { THEME } from './theme';
+export { exportSvg, type SvgExportOptions } from './exportSvg';

@@ -2,12 +2,22 @@
 // SVG / PNG, and share links. Every document that comes in goes through parseDocument first; a bad one
 // only produces a message, and the current document stays exactly as it was.
 import './persistence.css';
-import { restoreSaved, startAutosave, type Autosave, type StorageLike } from '../document/autosave';
-import { MAX_DOCUMENT_BYTES, formatBytes, parseDocument, serialize } from '../document/schema';
-import { decodeShareHash, encodeShareHash, shareData } from '../document/share';
-import type { Store } from '../document/store';
-import type { PathDocument } from '../document/types';
-import { exportSvg } from '../render/exportSvg';
+import {
+  decodeShareHash,
+  encodeShareHash,
+  formatBytes,
+  MAX_DOCUMENT_BYTES,
+  parseDocument,
+  restoreSaved,
+  serialize,
+  shareData,
+  startAutosave,
+  type Autosave,
+  type PathDocument,
+  type StorageLike,
+  type Store,
+} from '../document';
+import { exportSvg } from '../render';
 import { el, group, uid } from './controls';
 import { canvasPng, downloadBlob } from './download';
 import type { Panel } from './panelTypes';
