@@ -13,6 +13,8 @@ import {
 import { createStaticLayer, drawSelection, setWorldTransform } from './render';
 import { parameterize, reparameterize } from './spline/parameterize';
 import { setupPanel } from './ui/panel';
+import { setupPlayback } from './ui/playback';
+import { setupPlots } from './ui/plots';
 import { setupPersistence } from './ui/persistence';
 import type { Panel } from './ui/panelTypes';
 import type {} from './editor/testHook';
@@ -64,20 +66,6 @@ function onDocument(doc: PathDocument, change: Change): void {
 baseStore.subscribe(onDocument);
 
 // ---------------------------------------------------------------------------------------------------------
-// Playback (issue 5 replaces this with the playback clock and the sprite)
-let playing = false;
-const playback = {
-  togglePlay(): void {
-    playing = !playing;
-    panel?.setPlaying(playing);
-    requestRender();
-  },
-  restart(): void {
-    requestRender();
-  },
-};
-
-// ---------------------------------------------------------------------------------------------------------
 // Panel and editor
 const editor = setupEditor(canvas, {
   store,
@@ -93,6 +81,10 @@ panel = setupPanel(panelRoot, store, {
   restart: () => playback.restart(),
   fit: () => editor.fit(),
 });
+
+// Playback (issue 5, src/ui/playback.ts): the clock, the sprite, its telemetry and the motion plots.
+const playback = setupPlayback({ store, model, panel: () => panel, plots: setupPlots(panelRoot), requestRender, win: window });
+panel.setPlaying(playback.playing);
 
 // ---------------------------------------------------------------------------------------------------------
 // Canvas size: HiDPI and resizes. The view is kept, so points stay where they are on screen; only when a
@@ -121,9 +113,9 @@ function resize(): void {
 const staticLayer = createStaticLayer();
 
 /** Draws the moving sprite each frame (issue 5 sets it); the context carries the world transform. */
-let drawSprite: ((ctx: CanvasRenderingContext2D, view: View, now: number) => void) | null = null;
+let drawSprite: ((ctx: CanvasRenderingContext2D, view: View, now: number) => void) | null = playback.draw;
 /** Whether the loop must keep running without new input (true while the sprite plays). */
-const animating = (): boolean => playing && drawSprite !== null;
+const animating = (): boolean => playback.animating && drawSprite !== null;
 
 /** Work per frame, ms (rAF callback start to end of drawing); the last FRAME_LOG entries. */
 const frameTimes: number[] = [];
@@ -191,4 +183,4 @@ onDocument(store.doc, { kind: 'all' });
 // ---------------------------------------------------------------------------------------------------------
 // Test and benchmark hook (tests/e2e, scripts/bench-browser.mjs): read the document and the view, load a
 // document, and read the per-frame work times. Not an API for users.
-window.__pathlab = { store, model, state, frameTimes, staticRebuilds: () => staticLayer.rebuilds };
+window.__pathlab = { store, model, state, frameTimes, staticRebuilds: () => staticLayer.rebuilds, playback };
