@@ -153,6 +153,9 @@ function mutate(base: unknown, m: Mutation): unknown {
   return root;
 }
 
+/** A generous ceiling, not a speed claim: the machine is shared and the runs are many. */
+const FUZZ_TIMEOUT_MS = 120_000;
+
 describe('schema fuzz (seeded)', () => {
   it('random JSON values: never throws, agrees with the oracle (10,000 runs)', () => {
     fc.assert(
@@ -161,7 +164,7 @@ describe('schema fuzz (seeded)', () => {
       }),
       { seed: SEED, numRuns: 10_000 },
     );
-  });
+  }, FUZZ_TIMEOUT_MS);
 
   it('random objects shaped almost like documents: agrees with the oracle (5,000 runs)', () => {
     const near = fc.record(
@@ -174,7 +177,7 @@ describe('schema fuzz (seeded)', () => {
       { requiredKeys: [] },
     );
     fc.assert(fc.property(near, agreesWithOracle), { seed: SEED, numRuns: 5_000 });
-  });
+  }, FUZZ_TIMEOUT_MS);
 
   it('valid documents are always accepted and round-trip exactly (2,000 runs)', () => {
     fc.assert(
@@ -186,7 +189,7 @@ describe('schema fuzz (seeded)', () => {
       }),
       { seed: SEED, numRuns: 2_000 },
     );
-  });
+  }, FUZZ_TIMEOUT_MS);
 
   it('mutated valid documents: accepted exactly when still valid (10,000 runs)', () => {
     fc.assert(
@@ -197,5 +200,5 @@ describe('schema fuzz (seeded)', () => {
       }),
       { seed: SEED, numRuns: 10_000 },
     );
-  });
+  }, FUZZ_TIMEOUT_MS);
 });

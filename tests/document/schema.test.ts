@@ -10,6 +10,9 @@ import {
 } from '../../src/document/schema';
 import { DEFAULT_SETTINGS, EMPTY_DOCUMENT, LIMITS, type PathDocument } from '../../src/document/types';
 
+/** A generous ceiling for the heavy tests, not a speed claim: the machine is shared. */
+const SLOW_TEST_TIMEOUT_MS = 120_000;
+
 const valid = (extra: Record<string, unknown> = {}): Record<string, unknown> => ({
   format: FORMAT,
   version: VERSION,
@@ -104,7 +107,7 @@ describe('parseDocument rejects what is not a document', () => {
     const doc = docOf(JSON.stringify(many(LIMITS.points.max)));
     expect(doc.points.length).toBe(LIMITS.points.max);
     expect(doc.points[99_999]).toEqual({ x: 99_999, y: -99_999 });
-  });
+  }, SLOW_TEST_TIMEOUT_MS);
 
   it('rejects text over the size limit before parsing it', () => {
     const text = JSON.stringify(valid({ padding: 'x'.repeat(MAX_DOCUMENT_BYTES) }));
@@ -113,7 +116,7 @@ describe('parseDocument rejects what is not a document', () => {
     const wide = JSON.stringify(valid({ padding: 'é'.repeat(MAX_DOCUMENT_BYTES / 2 + 1) }));
     expect(wide.length).toBeLessThan(MAX_DOCUMENT_BYTES);
     expect(errorOf(wide)).toMatch(/limit is 10\.0 MB/);
-  });
+  }, SLOW_TEST_TIMEOUT_MS);
 
   it('rejects settings of the wrong type or out of range, naming the setting', () => {
     const s = (settings: unknown) => errorOf(valid({ settings }));

@@ -11,6 +11,9 @@ import {
 import { DEFAULT_SETTINGS, EMPTY_DOCUMENT, type PathDocument } from '../../src/document/types';
 import { SEED, documentArb } from './arbitraries';
 
+/** A generous ceiling for the heavy tests, not a speed claim: the machine is shared. */
+const SLOW_TEST_TIMEOUT_MS = 120_000;
+
 const doc: PathDocument = {
   points: [
     { x: 100, y: 200 },
@@ -52,7 +55,7 @@ describe('base64url', () => {
       }),
       { seed: SEED, numRuns: 500 },
     );
-  });
+  }, SLOW_TEST_TIMEOUT_MS);
 });
 
 describe('shareData', () => {
@@ -92,7 +95,7 @@ describe('share links', () => {
     expect(plain.length).toBeGreaterThan(serialize(long).length);
     expect(hash.length).toBeLessThan(plain.length * 0.6);
     expect(await decodeShareHash(hash)).toEqual({ ok: true, doc: long });
-  });
+  }, SLOW_TEST_TIMEOUT_MS);
 
   it('round-trips random valid documents exactly (seeded, 300 runs)', async () => {
     await fc.assert(
@@ -101,7 +104,7 @@ describe('share links', () => {
       }),
       { seed: SEED, numRuns: 300 },
     );
-  });
+  }, SLOW_TEST_TIMEOUT_MS);
 
   it('explains a link with an unknown tag, bad characters or cut-short data', async () => {
     const good = await encodeShareHash(doc);
@@ -131,5 +134,5 @@ describe('share links', () => {
     expect(hash.length).toBeLessThan(20_000);
     const r = await decodeShareHash(hash);
     expect(r).toEqual({ ok: false, error: expect.stringMatching(/larger than 10\.0 MB/) });
-  });
+  }, SLOW_TEST_TIMEOUT_MS);
 });

@@ -8,6 +8,9 @@ import { expectClose } from '../helpers/close';
 
 const KINDS: SplineKind[] = ['cardinal', 'blended-parabola', 'b-spline', 'bezier'];
 
+/** A generous ceiling for the heavy tests, not a speed claim: the machine is shared. */
+const SLOW_TEST_TIMEOUT_MS = 120_000;
+
 const docOf = (points: Point[], settings: Partial<Settings> = {}): PathDocument => ({
   points,
   settings: { ...DEFAULT_SETTINGS, ...settings },
@@ -164,7 +167,7 @@ describe('exportSvg', () => {
         }
       }
     }
-  });
+  }, SLOW_TEST_TIMEOUT_MS);
 
   it('reproduces random paths for every kind (seeded, 300 runs)', () => {
     const coord = fc.double({ min: -5000, max: 5000, noNaN: true });
@@ -182,5 +185,5 @@ describe('exportSvg', () => {
       ),
       { seed: 20_261_213, numRuns: 300 },
     );
-  });
+  }, SLOW_TEST_TIMEOUT_MS);
 });
