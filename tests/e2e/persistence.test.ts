@@ -309,6 +309,27 @@ describe('share links', () => {
   });
 });
 
+describe('the File section', () => {
+  it('sits inside the panel on a phone, every button within the screen', async () => {
+    const { page, context, errors } = await openApp({ viewport: { width: 390, height: 844 } });
+    const importButton = page.locator('label').filter({ hasText: /^Import$/ });
+    await importButton.scrollIntoViewIfNeeded();
+    const panel = (await page.locator('#panel').boundingBox())!;
+    for (const name of ['Export JSON', 'Export SVG', 'Export PNG', 'Share link']) {
+      const b = (await page.getByRole('button', { name, exact: true }).boundingBox())!;
+      expect(b.x, name).toBeGreaterThanOrEqual(panel.x);
+      expect(b.x + b.width, name).toBeLessThanOrEqual(Math.min(panel.x + panel.width, 390) + 0.5);
+      expect(b.height, name).toBeGreaterThanOrEqual(28);
+    }
+    await page.getByRole('button', { name: 'Share link', exact: true }).click();
+    await page.getByRole('textbox', { name: 'Share URL', exact: true }).waitFor();
+    await page.getByRole('textbox', { name: 'Share URL', exact: true }).scrollIntoViewIfNeeded();
+    await screenshot(page, 'persistence-phone');
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+});
+
 describe('content security policy', () => {
   it('the built page carries a CSP without inline script or eval', async () => {
     const { page, context, errors } = await openApp({ initScript: recordCspViolations });
