@@ -10,7 +10,7 @@ import {
   setupEditor,
   type View,
 } from './editor';
-import { createStaticLayer, drawSelection, setWorldTransform } from './render';
+import { createStaticLayer, drawPath, drawSelection, setWorldTransform, type LiveRegion, type PathPicture } from './render';
 import { parameterize, reparameterize } from './spline/parameterize';
 import { setupPanel } from './ui/panel';
 import { setupPlayback } from './ui/playback';
@@ -34,6 +34,9 @@ const model = createPathModel({ parameterize, reparameterize });
 const state = createEditorState();
 const baseStore = createStore(EMPTY_DOCUMENT);
 let panel: Panel | undefined;
+/** The region the frame draws over the static layer (see onDocument), and the static layer's version. */
+let live: LiveRegion | null = null;
+let backgroundVersion = 0;
 
 function showError(error: unknown): void {
   const text = error instanceof Error ? error.message : String(error);
@@ -60,6 +63,18 @@ function onDocument(doc: PathDocument, change: Change): void {
     showError(error);
   }
   if (state.selected !== null && state.selected >= doc.points.length) state.selected = null;
+  // One point moving (a drag, a nudge): the static layer keeps everything else and the frame redraws the
+  // few segments around it. Any other change rebuilds the static layer.
+  if (change.kind === 'point') {
+    if (live === null || live.index !== change.index) {
+      const range = model.affected(change.index);
+      live = { index: change.index, first: range.first, last: range.last };
+      backgroundVersion++;
+    }
+  } else {
+    live = null;
+    backgroundVersion++;
+  }
   pushReadouts();
   requestRender();
 }
@@ -134,25 +149,30 @@ function frame(now: number): void {
   if ((window.devicePixelRatio || 1) !== dpr) resize();
   const doc = store.doc;
   const s = doc.settings;
+  const picture: PathPicture = {
+    points: doc.points,
+    closed: s.closed && doc.points.length >= 3,
+    samples: model.samples,
+    grain: s.grain,
+    markers: model.markers,
+    density: s.density,
+    showPolygon: s.showPolygon,
+    showCurve: s.showCurve,
+    showMarkers: s.showMarkers,
+  };
   staticLayer.update({
-    version: model.version,
-    picture: {
-      points: doc.points,
-      closed: s.closed && doc.points.length >= 3,
-      samples: model.samples,
-      markers: model.markers,
-      showPolygon: s.showPolygon,
-      showCurve: s.showCurve,
-      showMarkers: s.showMarkers,
-    },
+    version: backgroundVersion,
+    picture,
     view: state.view,
     width: size.width,
     height: size.height,
     dpr,
     hint: 'Click to add points',
+    live,
   });
   staticLayer.blit(ctx!);
   setWorldTransform(ctx!, state.view, dpr);
+  if (live) drawPath(ctx!, picture, state.view.scale, dpr, { kind: 'only', live });
   const selected = state.selected === null ? undefined : doc.points[state.selected];
   if (selected) drawSelection(ctx!, selected, state.view.scale);
   if (drawSprite) drawSprite(ctx!, state.view, now);

@@ -44,18 +44,24 @@ export interface PathModel {
   readonly spline: Spline;
   /** The curve's polyline, world px, x/y interleaved: `grain` samples per segment, joints once. */
   readonly samples: Float64Array;
-  /** Marker positions, world px, x/y interleaved. */
+  /**
+   * Marker positions, world px, x/y interleaved: `density` per segment (segment i's at
+   * [2·density·i, 2·density·(i + 1))), at equal arc-length steps within the segment with arc length on,
+   * at equal steps of u with it off.
+   */
   readonly markers: Float64Array;
   readonly arc: ArcTable;
   readonly version: number;
   readonly timings: PathTimings;
-  /** How the last recompute went: 'none' (nothing to do), 'partial' (some segments), 'full'. */
+  /** How the last recompute of a new document went: 'none' (geometry kept), 'partial' (some segments), 'full'. */
   readonly lastUpdate: 'none' | 'partial' | 'full';
   /**
    * Brings the geometry up to date with `doc`. A `point` change recomputes only the segments that point
    * affects. On an error (e.g. a RangeError from the math) it throws and keeps the previous state.
    */
   update(doc: PathDocument, change?: Change): void;
+  /** The segments control point `index` of the current document shapes (inclusive; may wrap when closed). */
+  affected(index: number): { first: number; last: number };
 }
 
 const splineOptions = (s: Settings): SplineOptions => ({
@@ -80,26 +86,39 @@ export function createPathModel(arcs: Parameterizer): PathModel {
   const timings: PathTimings = { interpolationMs: 0, parameterisationMs: 0 };
   const pos: ArcPosition = { x: 0, y: 0, angle: 0, segment: 0, u: 0 };
 
-  function computeMarkers(s: Settings, sp: Spline, table: ArcTable, out: Float64Array): Float64Array {
-    const count = s.density * sp.segmentCount;
-    const result = out.length === 2 * count ? out : new Float64Array(2 * count);
-    if (count === 0) return result;
-    if (s.arcLength) {
-      // Equal arc-length spacing: where the car is at equal time steps at constant speed.
-      const step = table.length / count;
-      for (let k = 0; k < count; k++) {
-        table.at(k * step, pos);
-        result[2 * k] = pos.x;
-        result[2 * k + 1] = pos.y;
-      }
-    } else {
-      // Equal steps of the spline parameter u: they bunch where the curve is slow.
-      const c = sp.coefficients;
-      let w = 0;
-      for (let i = 0; i < sp.segmentCount; i++) {
+  /**
+   * Markers, `density` per segment, x/y interleaved, segment i's at [2·density·i, 2·density·(i + 1)):
+   * with arc length on at equal arc-length steps within the segment (from its start), via `at(s)`; off at
+   * equal steps of u. Per segment, so a moved point changes only the markers of the segments it affects.
+   * Only segments first … last (may wrap) are written when `out` already has the right size.
+   */
+  function computeMarkers(s: Settings, sp: Spline, table: ArcTable, out: Float64Array, first = 0, last = sp.segmentCount - 1): Float64Array {
+    const count = sp.segmentCount;
+    const size = 2 * s.density * count;
+    let result = out;
+    if (out.length !== size) {
+      result = new Float64Array(size);
+      first = 0;
+      last = count - 1;
+    }
+    if (size === 0) return result;
+    const c = sp.coefficients;
+    const d = s.density;
+    for (let r = first; r <= last; r++) {
+      const i = r % count;
+      let w = 2 * d * i;
+      if (s.arcLength) {
+        const start = table.distanceAt(i, 0);
+        const step = (table.distanceAt(i, 1) - start) / d;
+        for (let j = 0; j < d; j++) {
+          table.at(start + j * step, pos);
+          result[w++] = pos.x;
+          result[w++] = pos.y;
+        }
+      } else {
         const o = 8 * i;
-        for (let j = 0; j < s.density; j++) {
-          const u = j / s.density;
+        for (let j = 0; j < d; j++) {
+          const u = j / d;
           result[w++] = ((c[o]! * u + c[o + 1]!) * u + c[o + 2]!) * u + c[o + 3]!;
           result[w++] = ((c[o + 4]! * u + c[o + 5]!) * u + c[o + 6]!) * u + c[o + 7]!;
         }
@@ -138,7 +157,7 @@ export function createPathModel(arcs: Parameterizer): PathModel {
     // Written in place only now that nothing can throw any more.
     resample(sp, s.grain, range.first, range.last, samples);
     const t3 = performance.now();
-    markers = computeMarkers(s, sp, table, markers);
+    if (range.last >= range.first) markers = computeMarkers(s, sp, table, markers, range.first, range.last);
     spline = sp;
     arc = table;
     timings.interpolationMs = t1 - t0 + (t3 - t2);
@@ -155,11 +174,12 @@ export function createPathModel(arcs: Parameterizer): PathModel {
     get version() { return version; },
     get timings() { return timings; },
     get lastUpdate() { return lastUpdate; },
+    affected(index) {
+      if (doc === null || index < 0 || index >= doc.points.length) return { first: 0, last: -1 };
+      return affectedSegments(doc.points.length, splineOptions(doc.settings), index);
+    },
     update(next, change = { kind: 'all' }) {
-      if (next === doc) {
-        lastUpdate = 'none';
-        return;
-      }
+      if (next === doc) return;
       const prev = doc;
       if (prev === null || prev.points.length !== next.points.length || !sameShape(prev.settings, next.settings) || prev.settings.grain !== next.settings.grain || prev.settings.arcMethod !== next.settings.arcMethod) {
         full(next);
@@ -167,7 +187,7 @@ export function createPathModel(arcs: Parameterizer): PathModel {
         // Only settings that do not shape the curve changed: markers at most.
         const a = prev.settings, b = next.settings;
         if (a.density !== b.density || a.arcLength !== b.arcLength) {
-          markers = computeMarkers(b, spline, arc, markers);
+          markers = computeMarkers(b, spline, arc, new Float64Array(0));
         }
         lastUpdate = 'none';
       } else if (change.kind === 'point' && samplesFit(samples, spline, prev.settings.grain)) {

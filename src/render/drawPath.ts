@@ -1,5 +1,6 @@
 import type { Point } from '../spline';
 import type { Ctx2D } from './context';
+import { dotStamp } from './dotStamp';
 import { THEME } from './theme';
 
 /** What the static picture of a path shows: plain data, world px. */
@@ -7,69 +8,141 @@ export interface PathPicture {
   readonly points: readonly Point[];
   /** Whether the control polygon closes (closed was asked for and there are ≥ 3 points). */
   readonly closed: boolean;
-  /** The curve's polyline, x/y interleaved. */
+  /** The curve's polyline, x/y interleaved, `grain` samples per segment (joints once). */
   readonly samples: Float64Array;
-  /** Marker positions, x/y interleaved. */
+  readonly grain: number;
+  /** Marker positions, x/y interleaved, `density` per segment. */
   readonly markers: Float64Array;
+  readonly density: number;
   readonly showPolygon: boolean;
   readonly showCurve: boolean;
   readonly showMarkers: boolean;
 }
 
 /**
- * Draws the control polygon, the curve, the markers and the control points, in that order.
- * The context must carry the world transform; `scale` (CSS px per world px) keeps widths constant on screen.
+ * The part of the picture that one moving point changes (a drag): the curve segments first … last
+ * (inclusive; may run past the last segment on a closed curve, meaning mod segmentCount), their markers,
+ * the polygon edges on either side of the point and the points near it. The static layer leaves it out and
+ * the frame draws it on top, so a drag redraws a few segments instead of the whole path.
  */
-export function drawPath(ctx: Ctx2D, pic: PathPicture, scale: number): void {
+export interface LiveRegion {
+  readonly index: number;
+  readonly first: number;
+  readonly last: number;
+}
+
+/** Points within this many indices of the moving one are drawn live (they may sit under a live segment). */
+const LIVE_POINT_REACH = 3;
+
+/** Which part of the picture to draw: everything, everything but a live region, or only the region. */
+export type PathPart = { kind: 'all' } | { kind: 'except'; live: LiveRegion } | { kind: 'only'; live: LiveRegion };
+
+const ALL: PathPart = { kind: 'all' };
+
+function inRun(k: number, first: number, last: number, count: number): boolean {
+  if (last < first || count === 0) return false;
+  if (last - first + 1 >= count) return true;
+  const r = (((k - first) % count) + count) % count;
+  return r <= last - first;
+}
+
+/**
+ * Draws the control polygon, the curve, the markers and the control points, in that order — all of it, or
+ * all but / only a live region. The context must carry the world transform; `scale` (CSS px per world px)
+ * keeps widths constant on screen and `dpr` keeps the stamped dots crisp.
+ */
+export function drawPath(ctx: Ctx2D, pic: PathPicture, scale: number, dpr: number, part: PathPart = ALL): void {
   const px = 1 / scale;
-  const { points, samples, markers } = pic;
+  const { points, samples, markers, grain, density } = pic;
+  const n = points.length;
+  const segments = samples.length >= 4 ? (samples.length / 2 - 1) / grain : 0;
+  const live = part.kind === 'all' ? null : part.live;
+  const want = (isLive: boolean): boolean => part.kind === 'all' || (part.kind === 'only') === isLive;
+  const segLive = (i: number): boolean => live !== null && inRun(i, live.first, live.last, segments);
+  const pointLive = (i: number): boolean => {
+    if (live === null) return false;
+    const d = Math.abs(i - live.index);
+    return Math.min(d, pic.closed ? n - d : d) <= LIVE_POINT_REACH;
+  };
+  const edgeLive = (j: number): boolean =>
+    live !== null && (j === live.index || j === (pic.closed ? (live.index - 1 + n) % n : live.index - 1));
+
   ctx.lineJoin = 'round';
   ctx.lineCap = 'round';
-  if (pic.showPolygon && points.length >= 2) {
+  if (pic.showPolygon && n >= 2) {
     ctx.beginPath();
-    ctx.moveTo(points[0]!.x, points[0]!.y);
-    for (let i = 1; i < points.length; i++) ctx.lineTo(points[i]!.x, points[i]!.y);
-    if (pic.closed) ctx.closePath();
+    const edges = pic.closed ? n : n - 1;
+    let open = false;
+    for (let j = 0; j < edges; j++) {
+      if (!want(edgeLive(j))) {
+        open = false;
+        continue;
+      }
+      const a = points[j]!;
+      const b = points[(j + 1) % n]!;
+      if (!open) ctx.moveTo(a.x, a.y);
+      ctx.lineTo(b.x, b.y);
+      open = true;
+    }
     ctx.strokeStyle = THEME.polygon;
     ctx.lineWidth = THEME.polygonWidth * px;
     ctx.setLineDash([4 * px, 3 * px]);
     ctx.stroke();
     ctx.setLineDash([]);
   }
-  if (pic.showCurve && samples.length >= 4) {
-    ctx.beginPath();
-    ctx.moveTo(samples[0]!, samples[1]!);
-    for (let k = 2; k < samples.length; k += 2) ctx.lineTo(samples[k]!, samples[k + 1]!);
+  if (pic.showCurve && segments > 0) {
     ctx.strokeStyle = THEME.curve;
     ctx.lineWidth = THEME.curveWidth * px;
-    ctx.stroke();
-  }
-  if (pic.showMarkers && markers.length > 0) {
-    const r = THEME.markerRadius * px;
+    // Stroked in runs of about CHUNK samples: a software rasteriser strokes one huge self-overlapping path
+    // far more slowly than many short ones, and round caps hide the seams.
+    const perRun = Math.max(1, Math.floor(CHUNK / grain));
+    let run = 0;
+    let drawing = false;
     ctx.beginPath();
-    for (let k = 0; k < markers.length; k += 2) {
-      const x = markers[k]!;
-      const y = markers[k + 1]!;
-      ctx.moveTo(x + r, y);
-      ctx.arc(x, y, r, 0, 2 * Math.PI);
+    for (let i = 0; i < segments; i++) {
+      if (!want(segLive(i))) {
+        if (drawing) ctx.stroke();
+        drawing = false;
+        continue;
+      }
+      if (!drawing || run >= perRun) {
+        if (drawing) ctx.stroke();
+        ctx.beginPath();
+        const o = 2 * i * grain;
+        ctx.moveTo(samples[o]!, samples[o + 1]!);
+        drawing = true;
+        run = 0;
+      }
+      const end = 2 * (i + 1) * grain;
+      for (let k = 2 * i * grain + 2; k <= end; k += 2) ctx.lineTo(samples[k]!, samples[k + 1]!);
+      run++;
     }
-    ctx.fillStyle = THEME.marker;
-    ctx.fill();
+    if (drawing) ctx.stroke();
   }
-  if (points.length > 0) {
-    const r = THEME.pointRadius * px;
-    ctx.beginPath();
-    for (const p of points) {
-      ctx.moveTo(p.x + r, p.y);
-      ctx.arc(p.x, p.y, r, 0, 2 * Math.PI);
+  if (pic.showMarkers && markers.length > 0 && density > 0) {
+    const r = THEME.markerRadius;
+    const dot = dotStamp(r, THEME.marker, null, 0, dpr);
+    const size = dot.size * px;
+    for (let i = 0; i < markers.length / (2 * density); i++) {
+      if (!want(segLive(i))) continue;
+      for (let k = 2 * density * i; k < 2 * density * (i + 1); k += 2) {
+        ctx.drawImage(dot.canvas, markers[k]! - size / 2, markers[k + 1]! - size / 2, size, size);
+      }
     }
-    ctx.fillStyle = THEME.point;
-    ctx.fill();
-    ctx.strokeStyle = THEME.pointStroke;
-    ctx.lineWidth = 1.5 * px;
-    ctx.stroke();
+  }
+  if (n > 0) {
+    const dot = dotStamp(THEME.pointRadius, THEME.point, THEME.pointStroke, 1.5, dpr);
+    const size = dot.size * px;
+    for (let i = 0; i < n; i++) {
+      if (!want(pointLive(i))) continue;
+      const p = points[i]!;
+      ctx.drawImage(dot.canvas, p.x - size / 2, p.y - size / 2, size, size);
+    }
   }
 }
+
+/** Samples per stroked run of the curve. */
+const CHUNK = 128;
 
 /** Highlights the selected control point with a ring and a filled centre (world transform set). */
 export function drawSelection(ctx: Ctx2D, p: Point, scale: number): void {

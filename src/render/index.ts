@@ -2,7 +2,8 @@
 export type { Ctx2D, ViewTransform } from './context';
 export { setScreenTransform, setWorldTransform } from './context';
 export { drawGrid } from './drawGrid';
-export { drawHint, drawPath, drawSelection, type PathPicture } from './drawPath';
+export { drawHint, drawPath, drawSelection, type LiveRegion, type PathPart, type PathPicture } from './drawPath';
+export { dotStamp, type DotStamp } from './dotStamp';
 export { createStaticLayer, type StaticLayer, type StaticScene } from './staticLayer';
 export { THEME } from './theme';
 export { exportSvg, type SvgExportOptions } from './exportSvg';

@@ -1,11 +1,11 @@
 import { setScreenTransform, setWorldTransform, type Ctx2D, type ViewTransform } from './context';
 import { drawGrid } from './drawGrid';
-import { drawHint, drawPath, type PathPicture } from './drawPath';
+import { drawHint, drawPath, type LiveRegion, type PathPicture } from './drawPath';
 import { THEME } from './theme';
 
 /** Everything the static layer shows. */
 export interface StaticScene {
-  /** Grows whenever the path or a setting changes (PathModel.version). */
+  /** Grows whenever what the layer shows changes: the path outside the live region, or a setting. */
   readonly version: number;
   readonly picture: PathPicture;
   readonly view: ViewTransform;
@@ -15,6 +15,8 @@ export interface StaticScene {
   readonly dpr: number;
   /** Shown centred when there is no point yet. */
   readonly hint: string;
+  /** Left out of the layer, for the frame to draw on top (a point being dragged); null: everything. */
+  readonly live: LiveRegion | null;
 }
 
 export interface StaticLayer {
@@ -26,7 +28,10 @@ export interface StaticLayer {
   readonly rebuilds: number;
 }
 
-/** The cached background: grid, polygon, curve, markers and points, drawn to an offscreen canvas. */
+/**
+ * The cached background: grid, polygon, curve, markers and points, drawn to an offscreen canvas and
+ * redrawn only when its version, the view, the size or the live region change.
+ */
 export function createStaticLayer(): StaticLayer {
   const canvas = new OffscreenCanvas(1, 1);
   const ctx = canvas.getContext('2d');
@@ -45,7 +50,8 @@ export function createStaticLayer(): StaticLayer {
         last.view === scene.view &&
         last.width === scene.width &&
         last.height === scene.height &&
-        last.dpr === scene.dpr
+        last.dpr === scene.dpr &&
+        last.live === scene.live
       ) {
         return false;
       }
@@ -62,7 +68,7 @@ export function createStaticLayer(): StaticLayer {
       drawGrid(ctx, scene.view, scene.width, scene.height);
       if (scene.picture.points.length === 0) drawHint(ctx, scene.hint, scene.width, scene.height);
       setWorldTransform(ctx, scene.view, scene.dpr);
-      drawPath(ctx, scene.picture, scene.view.scale);
+      drawPath(ctx, scene.picture, scene.view.scale, scene.dpr, scene.live ? { kind: 'except', live: scene.live } : { kind: 'all' });
       last = scene;
       rebuilds++;
       return true;

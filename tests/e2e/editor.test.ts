@@ -11,6 +11,7 @@ import {
   curvePoint,
   docPoints,
   nextFrames,
+  pausePlayback,
   readoutNumber,
 } from './editorHelpers';
 
@@ -28,6 +29,7 @@ describe('drawing a path on the canvas', () => {
   it('an empty canvas shows the hint and no curve', async () => {
     const { page, context, errors } = await openApp();
     await page.getByLabel('Path editor').waitFor();
+    await pausePlayback(page);
     await nextFrames(page);
     expect(await docPoints(page)).toEqual([]);
     await screenshot(page, 'editor-empty');
@@ -38,11 +40,12 @@ describe('drawing a path on the canvas', () => {
   it('clicking 5 points draws a curve through them and updates the readouts', async () => {
     const { page, context, errors } = await openApp();
     await page.getByLabel('Path editor').waitFor();
+    await pausePlayback(page);
     for (const p of FIVE) await clickCanvas(page, p);
     await nextFrames(page);
     expect(await docPoints(page)).toEqual(FIVE);
-    // Every point is drawn (its outline) ...
-    expect(await colourNear(page, FIVE, POINT_STROKE_RGB, 6)).toEqual(FIVE.map(() => true));
+    // Every point is drawn (its outline; the first may be under the paused sprite, which starts there) ...
+    expect(await colourNear(page, FIVE.slice(1), POINT_STROKE_RGB, 6)).toEqual([true, true, true, true]);
     // ... and the curve passes along every segment.
     const along = [];
     for (let seg = 0; seg < 4; seg++) for (const u of [0.25, 0.5, 0.75]) along.push(await curvePoint(page, seg, u));
@@ -69,6 +72,7 @@ describe('drawing a path on the canvas', () => {
   it('changing Tension, Curve, Grain or Density changes the drawing at once', async () => {
     const { page, context, errors } = await openApp();
     await page.getByLabel('Path editor').waitFor();
+    await pausePlayback(page);
     for (const p of FIVE) await clickCanvas(page, p);
     await page.keyboard.press('Escape'); // no selection ring in the pictures
     await nextFrames(page);
@@ -100,11 +104,18 @@ describe('drawing a path on the canvas', () => {
     await changed('Grain');
     expect(await readoutNumber(page, 'Samples')).toBe(4 * 2 + 1);
 
+    // Marker-coloured pixels with the markers hidden: the sprite's, if any.
+    const showMarkers = page.getByLabel('Show markers', { exact: true });
+    await showMarkers.uncheck();
+    await changed('Show markers');
+    const noMarkers = await countColour(page, MARKER_RGB, 30);
+    await showMarkers.check();
+    await changed('Show markers');
     const markersBefore = await countColour(page, MARKER_RGB, 30);
-    expect(markersBefore).toBeGreaterThan(0);
+    expect(markersBefore).toBeGreaterThan(noMarkers + 20);
     await page.getByLabel('Density', { exact: true }).fill('0');
     await changed('Density');
-    expect(await countColour(page, MARKER_RGB, 30)).toBe(0);
+    expect(await countColour(page, MARKER_RGB, 30)).toBe(noMarkers);
     await page.getByLabel('Density', { exact: true }).fill('12');
     await changed('Density');
     expect(await countColour(page, MARKER_RGB, 30)).toBeGreaterThan(markersBefore);
@@ -113,24 +124,26 @@ describe('drawing a path on the canvas', () => {
     await context.close();
   });
 
-  it('arc-length on spaces the markers evenly; off, they bunch where the curve is slow', async () => {
+  it('arc-length on spaces the markers evenly along a segment; off, they bunch where the curve is slow', async () => {
     const { page, context, errors } = await openApp();
     await page.getByLabel('Path editor').waitFor();
+    await pausePlayback(page);
     // A straight line with uneven segments and τ = 0 (no overshoot): chords are arc lengths, and equal steps
     // of u are not equal distances.
     await page.getByLabel('Tension', { exact: true }).fill('0');
     for (const p of [{ x: 100, y: 300 }, { x: 160, y: 300 }, { x: 700, y: 300 }, { x: 760, y: 300 }]) await clickCanvas(page, p);
+    // Ratio of the largest to the smallest marker gap within the long middle segment (markers 4 … 7).
     const spread = (): Promise<number> =>
       page.evaluate(() => {
         const m = window.__pathlab!.model.markers;
         const gaps: number[] = [];
-        for (let k = 2; k < m.length; k += 2) gaps.push(Math.hypot(m[k]! - m[k - 2]!, m[k + 1]! - m[k - 1]!));
+        for (let k = 5; k < 8; k++) gaps.push(Math.hypot(m[2 * k]! - m[2 * k - 2]!, m[2 * k + 1]! - m[2 * k - 1]!));
         return Math.max(...gaps) / Math.min(...gaps);
       });
     expect(await spread()).toBeLessThan(1.01);
     await page.getByLabel('Arc-length parameterisation', { exact: true }).uncheck();
     await nextFrames(page);
-    expect(await spread()).toBeGreaterThan(3);
+    expect(await spread()).toBeGreaterThan(1.8); // τ = 0: 3u² − 2u³ gives gaps 0.156, 0.344, 0.344
     await screenshot(page, 'editor-arc-length-off');
     expect(errors).toEqual([]);
     await context.close();

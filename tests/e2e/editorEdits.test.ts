@@ -1,6 +1,6 @@
 import { afterAll, describe, expect, it } from 'vitest';
 import { closeBrowser, openApp, screenshot } from './harness';
-import { canvasOrigin, clickCanvas, curvePoint, docJSON, docPoints, nextFrames, type XY } from './editorHelpers';
+import { canvasOrigin, clickCanvas, curvePoint, docJSON, docPoints, nextFrames, pausePlayback, type XY } from './editorHelpers';
 
 afterAll(closeBrowser);
 
@@ -15,6 +15,7 @@ const FIVE = [
 async function withFive() {
   const app = await openApp();
   await app.page.getByLabel('Path editor').waitFor();
+  await pausePlayback(app.page);
   for (const p of FIVE) await clickCanvas(app.page, p);
   return app;
 }
@@ -97,6 +98,7 @@ describe('editing points on the canvas', () => {
   it('undo and redo (keys and buttons) restore exact states, Clear and settings included', async () => {
     const { page, context, errors } = await openApp();
     await page.getByLabel('Path editor').waitFor();
+    await pausePlayback(page);
     const states: string[] = [await docJSON(page)];
     for (const p of FIVE.slice(0, 3)) {
       await clickCanvas(page, p);

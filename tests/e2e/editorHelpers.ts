@@ -136,3 +136,10 @@ export async function readoutNumber(page: Page, label: string): Promise<number> 
   const text = (await page.getByLabel(label, { exact: true }).textContent()) ?? '';
   return Number.parseFloat(text.replace(/,/g, ''));
 }
+
+/** Pauses the sprite if it plays (it starts playing unless reduced motion is asked for), so the canvas holds still. */
+export async function pausePlayback(page: Page): Promise<void> {
+  const pause = page.getByRole('button', { name: 'Pause', exact: true });
+  if ((await pause.count()) > 0) await pause.click();
+  await page.getByRole('button', { name: 'Play', exact: true }).waitFor();
+}

@@ -42,13 +42,16 @@ describe('the path model (recompute pipeline)', () => {
     expect(model.lastUpdate).toBe('full');
   });
 
-  it('markers with arc length on are equally spaced along a straight line', () => {
+  it('markers with arc length on are equally spaced along each segment of a straight line', () => {
     const model = createPathModel(arcs);
-    // Uneven point spacing: equal steps of u would not be equally spaced, equal arc length is.
+    // Uneven point spacing and τ = 0 (no overshoot): equal steps of u would bunch, equal arc length does not.
     model.update(docOf([{ x: 0, y: 0 }, { x: 10, y: 0 }, { x: 100, y: 0 }], { density: 4, arcLength: true, tension: 0 }));
     const m = model.markers;
-    const step = model.arc.length / 8;
-    for (let k = 0; k < 8; k++) expectClose(m[2 * k]!, k * step, 1e-6, `marker ${k}`);
+    const expected = [0, 2.5, 5, 7.5, 10, 32.5, 55, 77.5];
+    expected.forEach((x, k) => {
+      expectClose(m[2 * k]!, x, 1e-6, `marker ${k}`);
+      expectClose(m[2 * k + 1]!, 0, 1e-9, `marker ${k} y`);
+    });
   });
 
   it('markers with arc length off sit at equal steps of u', () => {

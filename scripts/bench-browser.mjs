@@ -1,0 +1,139 @@
+// `npm run bench:browser`: the editor's frame budget on a 1,000-point path with grain 64, in headless
+// Chromium. Builds the app to a temp dir, serves it with vite preview on a free loopback port, loads the
+// path through the app's test hook (window.__pathlab, see src/editor/testHook.ts), drags a point for 2 s,
+// then plays for 2 s, and prints per phase:
+//   frame work  — rAF callback start to end of drawing, measured in the page with performance.now()
+//                 (main.ts records it in __pathlab.frameTimes);
+//   input work  — each pointermove's handling: the edit, the store commit and the incremental recompute
+//                 (affected segments only), which runs in the event handler before the frame;
+// as median, p95, max and the count of frames over 20 ms. Targets while dragging: median ≤ 8 ms, p95 ≤ 16 ms.
+import { mkdtempSync, rmSync } from 'node:fs';
+import { createServer } from 'node:net';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { chromium } from 'playwright-core';
+import { build, preview } from 'vite';
+import { CHROMIUM_ARGS, findChromium, HOW_TO_GET_CHROMIUM } from './find-chromium.mjs';
+
+const POINTS = 1000;
+const GRAIN = 64;
+const PHASE_MS = 2000;
+
+function freePort() {
+  return new Promise((resolve, reject) => {
+    const srv = createServer();
+    srv.once('error', reject);
+    srv.listen(0, '127.0.0.1', () => {
+      const addr = srv.address();
+      const port = typeof addr === 'object' && addr ? addr.port : 0;
+      srv.close(() => resolve(port));
+    });
+  });
+}
+
+function stats(values) {
+  const v = [...values].sort((a, b) => a - b);
+  const q = (p) => (v.length === 0 ? NaN : v[Math.min(v.length - 1, Math.floor(p * v.length))]);
+  return { n: v.length, median: q(0.5), p95: q(0.95), max: v.length ? v[v.length - 1] : NaN, over20: v.filter((x) => x > 20).length };
+}
+
+const fmt = (x) => (Number.isFinite(x) ? x.toFixed(2) : '—');
+function line(name, s) {
+  return `${name.padEnd(28)} n=${String(s.n).padStart(4)}  median ${fmt(s.median).padStart(6)} ms  p95 ${fmt(s.p95).padStart(6)} ms  max ${fmt(s.max).padStart(6)} ms  >20 ms: ${s.over20}`;
+}
+
+const executablePath = findChromium();
+if (!executablePath) {
+  console.error(HOW_TO_GET_CHROMIUM);
+  process.exit(1);
+}
+
+const outDir = mkdtempSync(join(tmpdir(), 'pathlab-bench-'));
+let server;
+let browser;
+try {
+  await build({ logLevel: 'warn', build: { outDir, emptyOutDir: true } });
+  const port = await freePort();
+  server = await preview({ logLevel: 'warn', build: { outDir }, preview: { host: '127.0.0.1', port, strictPort: true, open: false } });
+  browser = await chromium.launch({ executablePath, headless: true, args: CHROMIUM_ARGS });
+  const page = await browser.newPage({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  await page.goto(`http://127.0.0.1:${port}/`);
+  await page.getByLabel('Path editor').waitFor();
+
+  // A serpentine of 1,000 points, 22 px apart, that fills the canvas at scale 1.
+  const target = await page.evaluate(
+    ({ n, grain }) => {
+      const h = window.__pathlab;
+      const perRow = 40;
+      const points = [];
+      for (let i = 0; i < n; i++) {
+        const row = Math.floor(i / perRow);
+        const k = i % perRow;
+        const col = row % 2 === 0 ? k : perRow - 1 - k;
+        points.push({ x: 30 + col * 22, y: 25 + row * 30 + (k % 2) * 8 });
+      }
+      h.store.commit({ points, settings: { ...h.store.doc.settings, grain } });
+      const p = points[n / 2];
+      const v = h.state.view;
+      return { x: p.x * v.scale + v.offsetX, y: p.y * v.scale + v.offsetY, samples: h.model.samples.length / 2 };
+    },
+    { n: POINTS, grain: GRAIN },
+  );
+  const box = await page.getByLabel('Path editor').boundingBox();
+  const x0 = box.x + target.x;
+  const y0 = box.y + target.y;
+
+  // Input timing: window capture (before the canvas's handler) to window bubble (after it).
+  await page.evaluate(() => {
+    const input = [];
+    let t0 = 0;
+    window.addEventListener('pointermove', () => { t0 = performance.now(); }, { capture: true });
+    window.addEventListener('pointermove', () => { input.push(performance.now() - t0); });
+    window.__benchInput = input;
+  });
+  const reset = () => page.evaluate(() => { window.__pathlab.frameTimes.length = 0; window.__benchInput.length = 0; });
+  const collect = () => page.evaluate(() => ({ frames: [...window.__pathlab.frameTimes], input: [...window.__benchInput], partial: window.__pathlab.model.lastUpdate }));
+
+  // Phase 1: drag point 500 round a small circle for 2 s.
+  await page.mouse.move(x0, y0);
+  await page.mouse.down();
+  await reset();
+  const start = Date.now();
+  let moves = 0;
+  while (Date.now() - start < PHASE_MS) {
+    const a = moves * 0.15;
+    await page.mouse.move(x0 + 40 * Math.cos(a) - 40, y0 + 40 * Math.sin(a));
+    moves++;
+  }
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  const drag = await collect();
+  await page.mouse.up();
+
+  // Phase 2: play for 2 s.
+  await reset();
+  const play = page.getByRole('button', { name: 'Play', exact: true });
+  const pause = page.getByRole('button', { name: 'Pause', exact: true });
+  const wasPlaying = (await pause.count()) > 0;
+  const hasPlay = wasPlaying || (await play.count()) > 0;
+  if (!wasPlaying && hasPlay) await play.click();
+  await page.waitForTimeout(PHASE_MS);
+  const playing = await collect();
+  if (hasPlay) await pause.click().catch(() => undefined);
+
+  console.log(`Pathlab browser benchmark: ${POINTS} points, grain ${GRAIN} (${target.samples} samples), Chromium headless, software rendering`);
+  console.log(`drag: ${moves} pointer moves in ${PHASE_MS} ms; last recompute: ${drag.partial}`);
+  console.log(line('drag  frame work (rAF)', stats(drag.frames)));
+  console.log(line('drag  input work (move)', stats(drag.input)));
+  console.log(line('play  frame work (rAF)', stats(playing.frames)));
+  if (!hasPlay) console.log('play: no Play button found');
+  if (wasPlaying) console.log('play: the app was already playing when the phase began');
+  if (playing.frames.length === 0) console.log('play: no frames drawn (nothing animates while playing yet)');
+  console.log('targets while dragging: median ≤ 8 ms, p95 ≤ 16 ms (frame work)');
+  if (errors.length) console.log(`page errors: ${errors.join('; ')}`);
+} finally {
+  await browser?.close();
+  if (server) await new Promise((r) => server.httpServer.close(() => r()));
+  rmSync(outDir, { recursive: true, force: true });
+}
