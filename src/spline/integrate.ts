@@ -59,6 +59,13 @@ function simpsonStep(
   );
 }
 
+/**
+ * Credit the Gauss halves with an error of (difference / 15), the ratio of an h⁴ law, far short of the
+ * h¹⁰ law's 1023 of the 5-point rule on a smooth integrand — a margin for integrands not yet in the
+ * asymptotic regime (a bump being resolved). Kinks break even that: callers split at them.
+ */
+export const GAUSS_SAFETY = 15;
+
 // 5-point Gauss–Legendre on [-1, 1] (Abramowitz & Stegun 25.4.30): exact for polynomials of degree ≤ 9.
 const X1 = 0.5384693101056831;
 const X2 = 0.906179845938664;
@@ -77,15 +84,22 @@ export function gauss5(f: Integrand, a: number, b: number): number {
 
 /**
  * ∫ₐᵇ f by adaptive 5-point Gauss–Legendre: an interval is accepted when the sum of the two half-interval
- * rules differs from the whole-interval rule by at most tol, the tolerance halving with each bisection.
- * (The h¹⁰ law would allow 1023·tol on smooth integrands, but a kink — a cusp's |P′| — or a not yet
- * resolved bump breaks it.) Like any Gauss rule it cannot see a kink lying nearer an interval's end than its
- * outermost node, and may then accept a wrong value: split the interval at known kinks first.
+ * rules differs from the whole-interval rule by at most GAUSS_SAFETY·tol, the tolerance halving with each
+ * bisection. Like any Gauss rule it cannot see a kink lying nearer an interval's end than its outermost
+ * node, and may then accept a wrong value: split the interval at known kinks first.
  * @param tolerance absolute, ≥ 0.
  */
 export function adaptiveGauss(f: Integrand, a: number, b: number, tolerance: number): number {
   if (a === b) return 0;
   return gaussStep(f, a, b, gauss5(f, a, b), tolerance, 0);
+}
+
+/**
+ * Continues adaptive 5-point Gauss–Legendre on [a, b] from a known estimate `whole` = gauss5(f, a, b)
+ * (the same acceptance rule as adaptiveGauss, without re-evaluating the whole interval).
+ */
+export function refineGauss(f: Integrand, a: number, b: number, whole: number, tolerance: number): number {
+  return a === b ? 0 : gaussStep(f, a, b, whole, tolerance, 0);
 }
 
 function gaussStep(f: Integrand, a: number, b: number, whole: number, tolerance: number, depth: number): number {
@@ -94,7 +108,7 @@ function gaussStep(f: Integrand, a: number, b: number, whole: number, tolerance:
   const right = gauss5(f, m, b);
   const halves = left + right;
   const err = Math.abs(halves - whole);
-  if (depth >= MAX_DEPTH || err <= tolerance || err <= ROUNDING * Math.abs(whole)) return halves;
+  if (depth >= MAX_DEPTH || err <= GAUSS_SAFETY * tolerance || err <= ROUNDING * Math.abs(whole)) return halves;
   const half = tolerance / 2;
   return gaussStep(f, a, m, left, half, depth + 1) + gaussStep(f, m, b, right, half, depth + 1);
 }

@@ -1,4 +1,4 @@
-import { adaptiveGauss, adaptiveSimpson, type Integrand } from './integrate';
+import { GAUSS_SAFETY, adaptiveGauss, adaptiveSimpson, gauss5, refineGauss, type Integrand } from './integrate';
 import { speedMinima } from './speedMinima';
 import type { Spline } from './types';
 
@@ -59,7 +59,7 @@ export interface ArcLength {
   distanceAt(segment: number, u: number): number;
 }
 
-/** Table nodes per segment for the exact methods: short sub-intervals make the s → u inversion cheap. */
+/** Table nodes per segment for the exact methods (even: measureSmooth pairs them): short sub-intervals make the s → u inversion cheap. */
 const SUBDIVISIONS = 4;
 const DEFAULT_TOLERANCE = 1e-10;
 const DEFAULT_CHORDS = 64;
@@ -130,10 +130,10 @@ class ArcTable implements ArcLength {
   readonly lengths: Float64Array;
   /** Arc distance at each node, px; cumulative[0] = 0, cumulative[per · segmentCount] = length. */
   readonly cumulative: Float64Array;
-  /** Where each segment's speed has its local minima (2 per segment, NaN-padded): integrals split there. */
+  /** Each segment's sharp speed minima (2 per segment, NaN-padded; see findKinks): integrals split there. */
   readonly minima: Float64Array;
   private readonly coefficients: Float64Array;
-  /** The loaded segment's speed minima. */
+  /** The loaded segment's sharp speed minima. */
   private m1 = NaN;
   private m2 = NaN;
   /** The derivative P′(u) = (p2·u + p1)·u + p0 of the loaded segment, per coordinate. */
@@ -188,7 +188,7 @@ class ArcTable implements ArcLength {
         }
         continue;
       }
-      speedMinima(c, o, this.minima, 2 * i);
+      this.findKinks(i);
       this.load(i);
       // The Bézier control polygon bounds the arc length from above: the absolute tolerance it gives is
       // the relative tolerance of the segment (or looser by at most the polygon/arc ratio).
@@ -203,8 +203,10 @@ class ArcTable implements ArcLength {
         Math.sqrt((bx2 - bx1) ** 2 + (by2 - by1) ** 2) +
         Math.sqrt((bx3 - bx2) ** 2 + (by3 - by2) ** 2);
       const tol = (this.tolerance * polygon) / per;
-      for (let k = 0; k < per; k++) {
-        lengths[base + k] = this.integral(this.rule, k / per, (k + 1) / per, tol);
+      if (this.method === 'gauss' && Number.isNaN(this.m1)) {
+        this.measureSmooth(base, tol);
+      } else {
+        for (let k = 0; k < per; k++) lengths[base + k] = this.integral(this.rule, k / per, (k + 1) / per, tol);
       }
     }
     if (!accumulate) return;
@@ -215,6 +217,51 @@ class ArcTable implements ArcLength {
       cumulative[j + 1] = sum;
     }
     this.length = sum;
+  }
+
+  /**
+   * Records segment i's sharp speed minima, where integrals must split. A minimum is sharp when |P′(m)| <
+   * |P″(m)| / SUBDIVISIONS: |P′|'s nearest complex singularity, about |P′|/|P″| from m, lies within a
+   * sub-interval's width, so a rule may be fooled near it; a kink (|P′| = 0) is the extreme case. A shallow
+   * minimum is smooth at that scale and left to the adaptive rule.
+   */
+  private findKinks(i: number): void {
+    const { minima, coefficients: c } = this;
+    const o = 8 * i;
+    const count = speedMinima(c, o, minima, 2 * i);
+    let kept = 0;
+    for (let k = 0; k < count; k++) {
+      const m = minima[2 * i + k]!;
+      const dx = (3 * c[o]! * m + 2 * c[o + 1]!) * m + c[o + 2]!;
+      const dy = (3 * c[o + 4]! * m + 2 * c[o + 5]!) * m + c[o + 6]!;
+      const ddx = 6 * c[o]! * m + 2 * c[o + 1]!;
+      const ddy = 6 * c[o + 4]! * m + 2 * c[o + 5]!;
+      if (SUBDIVISIONS * SUBDIVISIONS * (dx * dx + dy * dy) < ddx * ddx + ddy * ddy) minima[2 * i + kept++] = m;
+    }
+    for (let k = kept; k < 2; k++) minima[2 * i + k] = NaN;
+  }
+
+  /**
+   * Gauss on a segment whose speed has no interior minimum (no kink): each pair of sub-intervals is checked
+   * against the rule on their union, and only a pair that disagrees is refined further — the same
+   * acceptance test as adaptiveGauss per sub-interval, at half the evaluations when it passes.
+   */
+  private measureSmooth(base: number, tol: number): void {
+    const { per, lengths, speed } = this;
+    for (let k = 0; k < per; k += 2) {
+      const a = k / per;
+      const m = (k + 1) / per;
+      const b = (k + 2) / per;
+      const left = gauss5(speed, a, m);
+      const right = gauss5(speed, m, b);
+      if (Math.abs(left + right - gauss5(speed, a, b)) <= GAUSS_SAFETY * 2 * tol) {
+        lengths[base + k] = left;
+        lengths[base + k + 1] = right;
+      } else {
+        lengths[base + k] = refineGauss(speed, a, m, left, tol);
+        lengths[base + k + 1] = refineGauss(speed, m, b, right, tol);
+      }
+    }
   }
 
   at(s: number, out: ArcPoint = newArcPoint()): ArcPoint {
@@ -261,7 +308,9 @@ class ArcTable implements ArcLength {
       // At zero speed (a cusp) the Newton step is infinite or NaN and fails the bracket test: bisect.
       let next = u - g / this.speed(u);
       if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-      f += this.integral(adaptiveGauss, u, next, tol);
+      // A Newton correction is short: one 5-point rule is exact to rounding there, unless a kink lies inside.
+      const short = Math.abs(next - u) <= (u1 - u0) / 64 && !this.kinkBetween(u, next);
+      f += short ? gauss5(this.speed, u, next) : this.integral(adaptiveGauss, u, next, tol);
       u = next;
     }
     return u;
@@ -313,6 +362,13 @@ class ArcTable implements ArcLength {
       from = this.m2;
     }
     return sum + rule(this.speed, from, b, perWidth * (b - from));
+  }
+
+  /** Whether a speed minimum of the loaded segment lies strictly between a and b (either order). */
+  private kinkBetween(a: number, b: number): boolean {
+    const lo = a < b ? a : b;
+    const hi = a < b ? b : a;
+    return (this.m1 > lo && this.m1 < hi) || (this.m2 > lo && this.m2 < hi);
   }
 
   /** Loads segment i's derivative coefficients and speed minima for `speed` and `integral`. */

@@ -4,6 +4,7 @@ import { speedMinima } from '../../src/spline/speedMinima';
 import { parameterize } from '../../src/spline/parameterize';
 import { expectClose } from '../helpers/close';
 import { handSpline } from '../helpers/cubicSpline';
+import { compositeGauss, speedOf } from '../helpers/reference';
 
 function minimaOf(values: number[]): number[] {
   const out = new Float64Array(2);
@@ -68,5 +69,27 @@ describe('speedMinima', () => {
     for (const c of [0.2501, 0.251, 0.2449]) {
       expect(Math.abs(parameterize(handSpline(cuspAt(c))).length - cuspLength(c))).toBeLessThanOrEqual(1e-9);
     }
+  });
+
+  it('lets parameterize measure a near-cusp (speed dipping to ε, sharp or shallow) to 1e-9', () => {
+    fc.assert(
+      fc.property(
+        fc.double({ min: 0.001, max: 0.999, noNaN: true }),
+        fc.double({ min: -6, max: 0.5, noNaN: true }),
+        (c, logEps) => {
+          // (t² + ε·t, t³), t = u − c: |P′| ≈ ε near u = c.
+          const eps = 10 ** logEps;
+          const values = cuspAt(c);
+          values[2]! += eps;
+          values[3]! -= eps * c;
+          const spline = handSpline(values);
+          const exact = compositeGauss(speedOf(spline, 0), 0, c, 2048) + compositeGauss(speedOf(spline, 0), c, 1, 2048);
+          for (const method of ['gauss', 'simpson'] as const) {
+            expect(Math.abs(parameterize(spline, { method }).length - exact)).toBeLessThanOrEqual(1e-9 * exact);
+          }
+        },
+      ),
+      { seed: 13, numRuns: 40 },
+    );
   });
 });

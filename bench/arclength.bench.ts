@@ -1,0 +1,87 @@
+import { bench, describe } from 'vitest';
+import { CatmullRomCurve3, Vector3 } from 'three';
+import { createSpline, newArcPoint, parameterize, reparameterize, type Point } from '../src/spline';
+import { randomWalk, seededRandom } from '../tests/helpers/cubicSpline';
+import { compareWithThree, formatComparison, medianMs, referenceLength } from './compare-three';
+
+// Issue 3, Performance: parameterize on 1,000 control points (median ≤ 1 ms), at(s) (median ≤ 1 µs), simpson
+// against gauss, and the three.js CatmullRomCurve3 comparison. The figures below are printed once, before the
+// Vitest bench table; `npm run bench` shows both. This is a benchmark, never a timed test.
+
+/** The same 1,000 seeded screen points as bench/spline.bench.ts: a wild curve with loops and near-cusps. */
+const random = seededRandom(20260213);
+const SCREEN: Point[] = Array.from({ length: 1000 }, () => ({ x: random() * 1920, y: random() * 1080 }));
+/** A drawn-looking path: a seeded random walk of 1,000 points, steps 20–120 px. */
+const WALK: Point[] = randomWalk(1000, 7);
+
+function simpsonVersusGauss(points: readonly Point[], label: string): string {
+  const spline = createSpline(points, { kind: 'cardinal' });
+  const reference = referenceLength(spline, 256);
+  const lines = [`simpson vs gauss (${label}, 1,000 points, cardinal): median build time and length error`];
+  for (const tolerance of [1e-6, 1e-8, 1e-10]) {
+    for (const method of ['simpson', 'gauss'] as const) {
+      const error = Math.abs(parameterize(spline, { method, tolerance }).length - reference) / reference;
+      const ms = medianMs(() => parameterize(spline, { method, tolerance }), 21, 5);
+      lines.push(`  tolerance ${tolerance.toExponential(0)} ${method.padEnd(7)} ${ms.toFixed(3)} ms, relative error ${error.toExponential(2)}`);
+    }
+  }
+  return lines.join('\n');
+}
+
+/** three.js's default getSpacedPoints table (200 chords for the whole curve): its length error. */
+function threeDefaultError(points: readonly Point[]): string {
+  const spline = createSpline(points, { kind: 'cardinal' });
+  const reference = referenceLength(spline, 256);
+  const curve = new CatmullRomCurve3(points.map((p) => new Vector3(p.x, p.y, 0)), false, 'catmullrom', 0.5);
+  return `three.js default 200-chord table on ${points.length} points: relative length error ${(
+    Math.abs(curve.getLength() - reference) / reference
+  ).toExponential(2)}`;
+}
+
+console.log(
+  [
+    formatComparison(compareWithThree(SCREEN), 'seeded screen points'),
+    formatComparison(compareWithThree(WALK), 'seeded random walk'),
+    simpsonVersusGauss(SCREEN, 'screen points'),
+    simpsonVersusGauss(WALK, 'random walk'),
+    threeDefaultError(WALK.slice(0, 50)),
+    threeDefaultError(WALK),
+  ].join('\n'),
+);
+
+describe('arc length, 1,000 control points (cardinal)', () => {
+  const screen = createSpline(SCREEN, { kind: 'cardinal' });
+  const walk = createSpline(WALK, { kind: 'cardinal' });
+  const arc = parameterize(screen);
+  const out = newArcPoint();
+  const CALLS = 1000;
+  let phase = 0;
+
+  bench('parameterize gauss (default), screen points', () => {
+    parameterize(screen, { method: 'gauss' });
+  });
+  bench('parameterize simpson, screen points', () => {
+    parameterize(screen, { method: 'simpson' });
+  });
+  bench('parameterize gauss, random walk', () => {
+    parameterize(walk, { method: 'gauss' });
+  });
+  bench('parameterize chords (64 per segment), screen points', () => {
+    parameterize(screen, { method: 'chords' });
+  });
+  bench('reparameterize 4 segments after a point moved', () => {
+    reparameterize(arc, screen, 500, 503);
+  });
+  bench(`at(s) × ${CALLS} (divide the time by ${CALLS} for one call)`, () => {
+    for (let k = 0; k < CALLS; k++) {
+      phase = (phase + 0.6180339887498949) % 1;
+      arc.at(phase * arc.length, out);
+    }
+  });
+  bench(`atParameter(f) × ${CALLS}`, () => {
+    for (let k = 0; k < CALLS; k++) {
+      phase = (phase + 0.6180339887498949) % 1;
+      arc.atParameter(phase, out);
+    }
+  });
+});

@@ -1,0 +1,144 @@
+import { CatmullRomCurve3, Vector3 } from 'three';
+import { createSpline, parameterize, newArcPoint, type ArcMethod, type Point, type Spline } from '../src/spline';
+import { compositeGauss, speedOf } from '../tests/helpers/reference';
+
+/**
+ * Issue 3's peer comparison, printed by bench/arclength.bench.ts: our parameterize against three.js's
+ * CatmullRomCurve3 length table on the same points.
+ *
+ * Fairness: three's open CatmullRomCurve3 extrapolates its end points as 2P₀ − P₁ and 2Pₙ₋₁ − Pₙ₋₂ and its
+ * 'catmullrom' type with tension 0.5 uses the tangent 0.5·(Pᵢ₊₁ − Pᵢ₋₁) — exactly our cardinal τ = 0.5 with
+ * 'reflect' ends, and its t maps uniformly onto the n − 1 segments like our segment + u. So passing the same
+ * points (z = 0) gives the same curve; `curveMismatch` measures that. Each side builds its table from
+ * scratch: ours from the spline's coefficients (createSpline is not timed, like three's constructor), three's
+ * updateArcLengths() (needsUpdate, then getLengths()), with arcLengthDivisions = 64 per segment.
+ */
+export interface ThreeComparison {
+  points: number;
+  segments: number;
+  divisions: number;
+  /** Largest |ours − three| over sampled parameters, px: 0 up to rounding when the curves are the same. */
+  curveMismatch: number;
+  referenceLength: number;
+  /** |reference(256 panels) − reference(128 panels)|: how far the reference itself can be trusted, px. */
+  referenceUncertainty: number;
+  oursMs: number;
+  threeMs: number;
+  oursError: number;
+  threeError: number;
+  /** Median µs per call of at(s) and of three's getPointAt(u). */
+  oursAtUs: number;
+  threeAtUs: number;
+}
+
+function median(values: number[]): number {
+  const sorted = [...values].sort((a, b) => a - b);
+  return sorted[sorted.length >> 1]!;
+}
+
+/** Median wall time of fn over `runs` runs after `warmup` runs, ms. */
+export function medianMs(fn: () => void, runs = 41, warmup = 10): number {
+  for (let k = 0; k < warmup; k++) fn();
+  const times: number[] = [];
+  for (let k = 0; k < runs; k++) {
+    const t0 = performance.now();
+    fn();
+    times.push(performance.now() - t0);
+  }
+  return median(times);
+}
+
+/** High-precision length: composite 20-point Gauss–Legendre on every segment (independent of src/). */
+export function referenceLength(spline: Spline, panels: number): number {
+  let sum = 0;
+  for (let i = 0; i < spline.segmentCount; i++) sum += compositeGauss(speedOf(spline, i), 0, 1, panels);
+  return sum;
+}
+
+export function compareWithThree(points: readonly Point[], method: ArcMethod = 'gauss'): ThreeComparison {
+  const spline = createSpline(points, { kind: 'cardinal', tension: 0.5, ends: 'reflect' });
+  const segments = spline.segmentCount;
+  const divisions = 64 * segments;
+  const curve = new CatmullRomCurve3(
+    points.map((p) => new Vector3(p.x, p.y, 0)),
+    false,
+    'catmullrom',
+    0.5,
+  );
+  curve.arcLengthDivisions = divisions;
+
+  let curveMismatch = 0;
+  const v = new Vector3();
+  for (let k = 0; k <= 10_000; k++) {
+    const t = k / 10_000;
+    const tau = t * segments;
+    const segment = Math.min(segments - 1, Math.floor(tau));
+    const ours = spline.point(segment, tau - segment);
+    curve.getPoint(t, v);
+    curveMismatch = Math.max(curveMismatch, Math.hypot(ours.x - v.x, ours.y - v.y));
+  }
+
+  const fine = referenceLength(spline, 256);
+  const coarse = referenceLength(spline, 128);
+  const oursLength = parameterize(spline, { method }).length;
+  curve.updateArcLengths();
+  const threeLength = curve.getLength();
+
+  const oursMs = medianMs(() => parameterize(spline, { method }));
+  // updateArcLengths() = needsUpdate = true, then getLengths(): the table rebuilt from scratch.
+  const threeMs = medianMs(() => curve.updateArcLengths(), 21, 3);
+
+  const arc = parameterize(spline, { method });
+  const out = newArcPoint();
+  const calls = 20_000;
+  let phase = 0;
+  const oursAtUs =
+    (1000 *
+      medianMs(() => {
+        for (let k = 0; k < calls; k++) {
+          phase = (phase + 0.6180339887498949) % 1;
+          arc.at(phase * arc.length, out);
+        }
+      }, 21, 3)) /
+    calls;
+  const threeAtUs =
+    (1000 *
+      medianMs(() => {
+        for (let k = 0; k < calls; k++) {
+          phase = (phase + 0.6180339887498949) % 1;
+          curve.getPointAt(phase, v);
+        }
+      }, 21, 3)) /
+    calls;
+
+  return {
+    points: points.length,
+    segments,
+    divisions,
+    curveMismatch,
+    referenceLength: fine,
+    referenceUncertainty: Math.abs(fine - coarse),
+    oursMs,
+    threeMs,
+    oursError: Math.abs(oursLength - fine),
+    threeError: Math.abs(threeLength - fine),
+    oursAtUs,
+    threeAtUs,
+  };
+}
+
+/** The comparison as the lines `npm run bench` prints. */
+export function formatComparison(c: ThreeComparison, label: string): string {
+  const rel = (e: number): string => (e / c.referenceLength).toExponential(2);
+  return [
+    `three.js comparison (${label}): ${c.points} points, ${c.segments} segments, three arcLengthDivisions = ${c.divisions}`,
+    `  same curve: max |ours − three| over 10,001 parameters = ${c.curveMismatch.toExponential(2)} px`,
+    `  reference length ${c.referenceLength.toFixed(6)} px (composite 20-pt Gauss, 256 panels/segment; ` +
+      `change from 128 panels ${c.referenceUncertainty.toExponential(2)} px)`,
+    `  build table: ours ${c.oursMs.toFixed(3)} ms, three ${c.threeMs.toFixed(3)} ms (median): ` +
+      `ours ${(c.threeMs / c.oursMs).toFixed(1)}× faster`,
+    `  length error: ours ${c.oursError.toExponential(2)} px (${rel(c.oursError)}), ` +
+      `three ${c.threeError.toExponential(2)} px (${rel(c.threeError)})`,
+    `  point at distance: ours at(s) ${c.oursAtUs.toFixed(3)} µs, three getPointAt ${c.threeAtUs.toFixed(3)} µs (median per call)`,
+  ].join('\n');
+}
