@@ -11,7 +11,7 @@ import {
   type View,
 } from './editor';
 import { createStaticLayer, drawPath, drawSelection, setWorldTransform, type LiveRegion, type PathPicture } from './render';
-import { parameterize, reparameterize } from './spline/parameterize';
+import { parameterize, reparameterize } from './spline';
 import { setupPanel } from './ui/panel';
 import { setupPlayback } from './ui/playback';
 import { setupPlots } from './ui/plots';

@@ -3,7 +3,7 @@ import { describe, expect, it } from 'vitest';
 import { movePoint, setSettings } from '../../src/document/edits';
 import { EMPTY_DOCUMENT, type PathDocument, type Settings } from '../../src/document/types';
 import { createPathModel } from '../../src/editor/pathModel';
-import { parameterize, reparameterize } from '../../src/spline/parameterize';
+import { parameterize, reparameterize } from '../../src/spline';
 import { expectClose } from '../helpers/close';
 
 const arcs = { parameterize, reparameterize };
