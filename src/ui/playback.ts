@@ -80,7 +80,12 @@ function fractionAtDistance(arc: ArcLookup, segments: number, arcLength: boolean
   return (p.segment + p.u) / segments;
 }
 
-/** Builds the playback. It starts playing unless the user prefers reduced motion. */
+/**
+ * Builds the playback. A path already there on the first frame (restored from the autosave) starts
+ * playing unless the user prefers reduced motion; a new path waits for Play. The sprite shows from the
+ * first Play or Restart until the path is cleared, so it does not sit on the first point while the user
+ * draws.
+ */
 export function setupPlayback(deps: PlaybackDeps): PlaybackController {
   const { store, model, plots, win } = deps;
   const reduced = win.matchMedia?.('(prefers-reduced-motion: reduce)').matches ?? false;
@@ -90,7 +95,11 @@ export function setupPlayback(deps: PlaybackDeps): PlaybackController {
   const heading: HeadingState = { heading: 0, angle: 0, mirrored: false, target: 0 };
   /** False until the first drawn frame after a restart: the heading then starts at the tangent. */
   let headingValid = false;
-  let playing = !reduced;
+  let playing = false;
+  /** Whether the first frame has decided on autoplay. */
+  let started = false;
+  /** Whether the sprite is drawn (see above). */
+  let shown = false;
   let hidden = win.document.hidden;
   let lastNow: number | null = null;
   let lastKey = '';
@@ -101,8 +110,6 @@ export function setupPlayback(deps: PlaybackDeps): PlaybackController {
   const sprite: SpriteState = {
     x: 0, y: 0, angle: 0, mirrored: false, odometer: 0, distance: 0, speed: 0, headingDeg: 0,
   };
-
-  if (playing) clock.play();
 
   win.document.addEventListener('visibilitychange', () => {
     hidden = win.document.hidden;
@@ -115,6 +122,7 @@ export function setupPlayback(deps: PlaybackDeps): PlaybackController {
   const setPlaying = (next: boolean): void => {
     if (next === playing) return;
     playing = next;
+    if (next) shown = true;
     if (next) clock.play();
     else clock.pause();
     lastNow = null;
@@ -172,7 +180,13 @@ export function setupPlayback(deps: PlaybackDeps): PlaybackController {
     if (playing && clock.finished) setPlaying(false); // 'once' reached the end
 
     const spline = model.spline;
-    if (spline.segmentCount === 0 || !(model.arc.length > 0)) {
+    const drivable = spline.segmentCount > 0 && model.arc.length > 0;
+    if (!started) {
+      started = true;
+      if (drivable && !reduced) setPlaying(true);
+    }
+    if (!drivable) shown = false;
+    if (!drivable || !shown) {
       deps.panel()?.setReadouts({ distance: 0, speed: 0 });
       return;
     }
@@ -232,6 +246,7 @@ export function setupPlayback(deps: PlaybackDeps): PlaybackController {
     restart() {
       clock.restart(); // rewinds and plays
       if (!playing) clock.pause();
+      shown = true;
       headingValid = false;
       telemetry.reset();
       lastNow = null;

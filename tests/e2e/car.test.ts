@@ -11,6 +11,7 @@ import {
   setPlaying,
   sprite,
 } from './carHelpers';
+import { waitForSave } from './persistenceHelpers';
 
 afterAll(closeBrowser);
 
@@ -192,10 +193,29 @@ describe('the car drives along the path', () => {
     await context.close();
   });
 
-  it('starts paused when the user prefers reduced motion', async () => {
-    const { page, context, errors } = await openApp({ reducedMotion: 'reduce' });
+  it('a path restored on load starts playing; a path being drawn waits for Play', async () => {
+    const { page, context, errors } = await openApp();
     await loadPath(page, WAVE);
     await page.waitForTimeout(300);
+    await expect(page.getByRole('button', { name: 'Play', exact: true }).count()).resolves.toBe(1);
+    expect(await readout(page, 'Distance')).toBe(0);
+    await waitForSave(page);
+    await page.reload({ waitUntil: 'load' });
+    await page.getByRole('button', { name: 'Pause', exact: true }).waitFor();
+    await page.waitForTimeout(400);
+    expect(await readout(page, 'Distance')).toBeGreaterThan(0);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('starts paused when the user prefers reduced motion, even with a restored path', async () => {
+    const { page, context, errors } = await openApp({ reducedMotion: 'reduce' });
+    await loadPath(page, WAVE);
+    await waitForSave(page);
+    await page.reload({ waitUntil: 'load' });
+    await page.getByLabel('Path editor').waitFor();
+    await page.waitForFunction(() => window.__pathlab!.store.doc.points.length === 5);
+    await page.waitForTimeout(400);
     await expect(page.getByRole('button', { name: 'Play', exact: true }).count()).resolves.toBe(1);
     expect(await readout(page, 'Distance')).toBe(0);
     expect(errors).toEqual([]);
