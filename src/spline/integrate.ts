@@ -49,9 +49,8 @@ function simpsonStep(
   const right = h * (fm + 4 * frm + fb);
   const delta = left + right - whole;
   const err = Math.abs(delta);
-  if (depth >= MAX_DEPTH || (depth >= SIMPSON_MIN_DEPTH && (err <= 15 * tolerance || err <= ROUNDING * Math.abs(whole)))) {
-    return left + right + delta / 15;
-  }
+  const converged = err <= 15 * tolerance || err <= ROUNDING * Math.abs(whole);
+  if (depth >= MAX_DEPTH || (depth >= SIMPSON_MIN_DEPTH && converged)) return left + right + delta / 15;
   const half = tolerance / 2;
   return (
     simpsonStep(f, a, m, fa, flm, fm, left, half, depth + 1) +

@@ -49,7 +49,12 @@ export interface ArcLength {
   readonly length: number;
   readonly segmentCount: number;
   readonly method: ArcMethod;
-  /** The point at arc distance s px (clamped to [0, length]). Throws a RangeError when there are no segments. */
+  /**
+   * The point at arc distance s px (clamped to [0, length]; NaN counts as 0). Whatever the table's method,
+   * the exact methods invert inside a sub-interval by Newton on adaptive Gauss integrals; 'chords'
+   * interpolates linearly within its chord, as three.js does. Allocates nothing when `out` is given.
+   * Throws a RangeError when there are no segments.
+   */
   at(s: number, out?: ArcPoint): ArcPoint;
   /**
    * The point at fraction f ∈ [0, 1] (clamped) of the spline parameter: uniform in segment + u, so equal steps
@@ -61,7 +66,10 @@ export interface ArcLength {
   distanceAt(segment: number, u: number): number;
 }
 
-/** Table nodes per segment for the exact methods (even: measureSmooth pairs them): short sub-intervals make the s → u inversion cheap. */
+/**
+ * Table nodes per segment for the exact methods: short sub-intervals make the s → u inversion cheap. Even,
+ * because measureSmooth checks them in pairs.
+ */
 const SUBDIVISIONS = 4;
 const DEFAULT_TOLERANCE = 1e-10;
 const DEFAULT_CHORDS = 64;
