@@ -7,6 +7,9 @@
 //   input work  — each pointermove's handling: the edit, the store commit and the incremental recompute
 //                 (affected segments only), which runs in the event handler before the frame;
 // as median, p95, max and the count of frames over 20 ms. Targets while dragging: median ≤ 8 ms, p95 ≤ 16 ms.
+// Canvas drawing is deferred: the browser rasterises it when the frame is presented, after the callback.
+// So both phases run twice, the second time with __pathlab.frameOptions.flush, which ends each frame with a
+// 1-pixel read-back that forces the rasterisation into the measured time (an upper bound: it also waits).
 import { mkdtempSync, rmSync } from 'node:fs';
 import { createServer } from 'node:net';
 import { tmpdir } from 'node:os';
@@ -18,6 +21,7 @@ import { CHROMIUM_ARGS, findChromium, HOW_TO_GET_CHROMIUM } from './find-chromiu
 const POINTS = 1000;
 const GRAIN = 64;
 const PHASE_MS = 2000;
+const WARMUP_MOVES = 10;
 
 function freePort() {
   return new Promise((resolve, reject) => {
@@ -82,8 +86,14 @@ try {
     { n: POINTS, grain: GRAIN },
   );
   const box = await page.getByLabel('Path editor').boundingBox();
-  const x0 = box.x + target.x;
-  const y0 = box.y + target.y;
+  /** Where point 500 is now, page px. */
+  const pointAt = () =>
+    page.evaluate(() => {
+      const h = window.__pathlab;
+      const p = h.store.doc.points[h.store.doc.points.length / 2];
+      const v = h.state.view;
+      return { x: p.x * v.scale + v.offsetX, y: p.y * v.scale + v.offsetY };
+    });
 
   // Input timing: window capture (before the canvas's handler) to window bubble (after it).
   await page.evaluate(() => {
@@ -94,42 +104,73 @@ try {
     window.__benchInput = input;
   });
   const reset = () => page.evaluate(() => { window.__pathlab.frameTimes.length = 0; window.__benchInput.length = 0; });
-  const collect = () => page.evaluate(() => ({ frames: [...window.__pathlab.frameTimes], input: [...window.__benchInput], partial: window.__pathlab.model.lastUpdate }));
+  const collect = () => page.evaluate(() => ({ frames: [...window.__pathlab.frameTimes], input: [...window.__benchInput], partial: window.__pathlab.model.lastUpdate, rebuilds: window.__pathlab.staticRebuilds() }));
 
-  // Phase 1: drag point 500 round a small circle for 2 s.
-  await page.mouse.move(x0, y0);
-  await page.mouse.down();
-  await reset();
-  const start = Date.now();
-  let moves = 0;
-  while (Date.now() - start < PHASE_MS) {
-    const a = moves * 0.15;
-    await page.mouse.move(x0 + 40 * Math.cos(a) - 40, y0 + 40 * Math.sin(a));
-    moves++;
+  const setFlush = (flush) => page.evaluate((f) => { window.__pathlab.frameOptions.flush = f; }, flush);
+
+  // Drag point 500 round a small circle for 2 s.
+  async function dragPhase() {
+    const p = await pointAt();
+    const x0 = box.x + p.x;
+    const y0 = box.y + p.y;
+    await page.mouse.move(x0, y0);
+    await page.mouse.down();
+    // Warm-up, not measured: the first moves rebuild the static layer without the live region (once per
+    // drag of a new point) and let the JIT settle. Its slowest frame is reported apart.
+    await reset();
+    for (let k = 0; k < WARMUP_MOVES; k++) await page.mouse.move(x0 - k * 0.5, y0);
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    const warm = await collect();
+    await reset();
+    const before = await page.evaluate(() => window.__pathlab.staticRebuilds());
+    const start = Date.now();
+    let moves = 0;
+    while (Date.now() - start < PHASE_MS) {
+      const a = moves * 0.15;
+      // A circle of radius 40 px through the start point.
+      await page.mouse.move(x0 + 40 * Math.cos(a) - 40, y0 + 40 * Math.sin(a));
+      moves++;
+    }
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    const result = await collect();
+    await page.mouse.up();
+    const rebuiltDuringDrag = result.rebuilds - before;
+    return { ...result, moves, rebuiltDuringDrag, warmMax: Math.max(0, ...warm.frames) };
   }
-  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
-  const drag = await collect();
-  await page.mouse.up();
 
-  // Phase 2: play for 2 s.
-  await reset();
+  // Play for 2 s.
   const play = page.getByRole('button', { name: 'Play', exact: true });
   const pause = page.getByRole('button', { name: 'Pause', exact: true });
   const wasPlaying = (await pause.count()) > 0;
   const hasPlay = wasPlaying || (await play.count()) > 0;
-  if (!wasPlaying && hasPlay) await play.click();
-  await page.waitForTimeout(PHASE_MS);
-  const playing = await collect();
+  async function playPhase() {
+    if ((await play.count()) > 0) await play.click();
+    await reset();
+    await page.waitForTimeout(PHASE_MS);
+    return collect();
+  }
+
+  const drag = await dragPhase();
+  const playing = await playPhase();
+  await setFlush(true);
+  const dragFlushed = await dragPhase();
+  const playingFlushed = await playPhase();
   if (hasPlay) await pause.click().catch(() => undefined);
 
   console.log(`Pathlab browser benchmark: ${POINTS} points, grain ${GRAIN} (${target.samples} samples), Chromium headless, software rendering`);
-  console.log(`drag: ${moves} pointer moves in ${PHASE_MS} ms; last recompute: ${drag.partial}`);
+  console.log(
+    `drag: ${drag.moves} pointer moves in ${PHASE_MS} ms (flushed: ${dragFlushed.moves}); last recompute: ${drag.partial}; ` +
+      `static layer rebuilt ${drag.rebuiltDuringDrag} and ${dragFlushed.rebuiltDuringDrag} times during the drags`,
+  );
+  console.log(`drag start (${WARMUP_MOVES} warm-up moves, not in the figures): slowest frame ${fmt(drag.warmMax)} ms (flushed: ${fmt(dragFlushed.warmMax)} ms)`);
   console.log(line('drag  frame work (rAF)', stats(drag.frames)));
   console.log(line('drag  input work (move)', stats(drag.input)));
   console.log(line('play  frame work (rAF)', stats(playing.frames)));
+  console.log('with each frame rasterised before its time is taken (1-pixel read-back, an upper bound):');
+  console.log(line('drag  frame work, flushed', stats(dragFlushed.frames)));
+  console.log(line('play  frame work, flushed', stats(playingFlushed.frames)));
   if (!hasPlay) console.log('play: no Play button found');
-  if (wasPlaying) console.log('play: the app was already playing when the phase began');
-  if (playing.frames.length === 0) console.log('play: no frames drawn (nothing animates while playing yet)');
+  if (wasPlaying) console.log('the app starts playing: the sprite also ran during the drag phases');
   console.log('targets while dragging: median ≤ 8 ms, p95 ≤ 16 ms (frame work)');
   if (errors.length) console.log(`page errors: ${errors.join('; ')}`);
 } finally {

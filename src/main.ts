@@ -134,6 +134,11 @@ const animating = (): boolean => playback.animating && drawSprite !== null;
 
 /** Work per frame, ms (rAF callback start to end of drawing); the last FRAME_LOG entries. */
 const frameTimes: number[] = [];
+/**
+ * flush: end each frame with a 1-pixel read-back, which makes the browser rasterise the frame's drawing
+ * before the time is taken (canvas drawing is otherwise deferred to the compositor). Benchmarks only.
+ */
+const frameOptions = { flush: false };
 const FRAME_LOG = 5000;
 let frameRequested = false;
 
@@ -176,6 +181,7 @@ function frame(now: number): void {
   const selected = state.selected === null ? undefined : doc.points[state.selected];
   if (selected) drawSelection(ctx!, selected, state.view.scale);
   if (drawSprite) drawSprite(ctx!, state.view, now);
+  if (frameOptions.flush) ctx!.getImageData(0, 0, 1, 1);
   frameTimes.push(performance.now() - start);
   if (frameTimes.length > FRAME_LOG) frameTimes.splice(0, frameTimes.length - FRAME_LOG);
   if (animating()) requestRender();
@@ -203,4 +209,4 @@ onDocument(store.doc, { kind: 'all' });
 // ---------------------------------------------------------------------------------------------------------
 // Test and benchmark hook (tests/e2e, scripts/bench-browser.mjs): read the document and the view, load a
 // document, and read the per-frame work times. Not an API for users.
-window.__pathlab = { store, model, state, frameTimes, staticRebuilds: () => staticLayer.rebuilds, playback };
+window.__pathlab = { store, model, state, frameTimes, frameOptions, staticRebuilds: () => staticLayer.rebuilds, playback };

@@ -13,6 +13,8 @@ export interface PathlabHook {
   readonly state: EditorState;
   /** Work per frame, ms (rAF callback start to end of drawing), the most recent frames last. */
   readonly frameTimes: number[];
+  /** flush: rasterise each frame before its time is taken (a 1-pixel read-back), for benchmarks. */
+  readonly frameOptions: { flush: boolean };
   /** How many times the static layer was redrawn. */
   staticRebuilds(): number;
 }
