@@ -1,5 +1,5 @@
-import { afterAll, describe, expect, it } from 'vitest';
-import { closeBrowser, openApp, screenshot } from './harness';
+import { afterAll, describe, expect, inject, it } from 'vitest';
+import { closeBrowser, launchBrowser, openApp, screenshot } from './harness';
 import { canvasOrigin, clickCanvas, curvePoint, docJSON, docPoints, nextFrames, pausePlayback, type XY } from './editorHelpers';
 
 afterAll(closeBrowser);
@@ -177,6 +177,50 @@ describe('editing points on the canvas', () => {
     }
     await screenshot(page, 'editor-fit');
     expect(await docPoints(page)).toEqual(FIVE);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('a document the math rejects is not committed: the alert says why and the path stays as it was', async () => {
+    const { page, context, errors } = await withFive();
+    const before = await docJSON(page);
+    await page.evaluate(() => {
+      const h = window.__pathlab!;
+      const doc = h.store.doc;
+      h.store.commit({ ...doc, points: [...doc.points, { x: Number.NaN, y: 10 }] }, { change: { kind: 'points' } });
+    });
+    await expect(page.getByRole('alert').textContent()).resolves.toMatch(/Point 5 has a non-finite coordinate/);
+    expect(await docJSON(page)).toBe(before);
+    await page.getByRole('button', { name: 'Undo' }).click();
+    expect(await docPoints(page)).toEqual(FIVE.slice(0, 4));
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('touch: a tap adds a point and a touch drag moves it', async () => {
+    const browser = await launchBrowser();
+    const context = await browser.newContext({ viewport: { width: 1000, height: 700 }, hasTouch: true, isMobile: false });
+    const page = await context.newPage();
+    const errors: string[] = [];
+    page.on('pageerror', (e) => errors.push(e.message));
+    page.on('console', (m) => {
+      if (m.type() === 'error') errors.push(m.text());
+    });
+    await page.goto(inject('baseURL'));
+    await page.getByLabel('Path editor').waitFor();
+    await pausePlayback(page);
+    const o = await canvasOrigin(page);
+    await page.touchscreen.tap(o.x + 200, o.y + 200);
+    await page.waitForTimeout(500);
+    await page.touchscreen.tap(o.x + 400, o.y + 300);
+    expect(await docPoints(page)).toEqual([{ x: 200, y: 200 }, { x: 400, y: 300 }]);
+    const cdp = await context.newCDPSession(page);
+    const touch = (type: 'touchStart' | 'touchMove' | 'touchEnd', x: number, y: number) =>
+      cdp.send('Input.dispatchTouchEvent', { type, touchPoints: type === 'touchEnd' ? [] : [{ x: o.x + x, y: o.y + y }] });
+    await touch('touchStart', 402, 303); // within the larger touch target
+    for (let k = 1; k <= 5; k++) await touch('touchMove', 402 + 10 * k, 303 + 4 * k);
+    await touch('touchEnd', 452, 323);
+    expect(await docPoints(page)).toEqual([{ x: 200, y: 200 }, { x: 450, y: 320 }]);
     expect(errors).toEqual([]);
     await context.close();
   });
