@@ -11,8 +11,8 @@ export interface ParameterizeOptions {
    * 'chords': summed chord lengths of a sampled polyline, as three.js does (approximate; kept for comparison).
    * The default is gauss because it is the faster at equal accuracy (bench/arclength.bench.ts, 1,000
    * Catmull-Rom points, provisional figures on a loaded 2-core machine): at the default tolerance gauss
-   * builds the table in 1.3 ms (random walk) / 2.1 ms (random screen points) against simpson's 6.0 / 8.2 ms,
-   * both within 1e-12 of the reference length; even simpson at tolerance 1e-8 (2.2 / 2.8 ms, errors 4e-12 /
+   * builds the table in 0.75 ms (random walk) / 1.1 ms (random screen points) against simpson's 3.7 / 8.6 ms,
+   * both within 1e-12 of the reference length; even simpson at tolerance 1e-8 (1.4 / 3.3 ms, errors 4e-12 /
    * 2e-11) is slower and less accurate than gauss at 1e-10.
    */
   method?: ArcMethod;
