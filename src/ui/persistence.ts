@@ -149,7 +149,10 @@ export function setupPersistence(options: PersistenceOptions): Persistence {
 
   // --- Autosave: restore first, then save every change ----------------------------------------------
   const setStatus = (warning: string | null): void => {
-    status.textContent = warning ? 'Autosave is off: see the message above.' : 'Autosave on: your path is kept in this browser.';
+    // The warning's lead ("Autosave is off", "Autosave failed") stays visible after the alert is dismissed.
+    status.textContent = warning
+      ? `${warning.split(':')[0]}: use Export JSON to keep your work.`
+      : 'Autosave on: your path is kept in this browser.';
     status.classList.toggle('is-warning', warning !== null);
     if (warning) say(warning, 'warning');
   };

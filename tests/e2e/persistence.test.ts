@@ -94,6 +94,7 @@ describe('autosave', () => {
     });
     await page.waitForTimeout(400);
     expect(await alertText(page)).toMatch(/storage for this site is full/);
+    expect(await page.getByRole('status').filter({ hasText: 'Autosave failed: use Export JSON' }).count()).toBe(1);
     expect((await docOf(page)).points).toHaveLength(5);
     expect(errors).toEqual([]);
     await context.close();
