@@ -15,9 +15,14 @@ export const CANDIDATES = [
 /** @returns {string | null} the path of a Chromium binary, or null when none is found. */
 export function findChromium() {
   const fromEnv = process.env.CHROMIUM_PATH;
-  if (fromEnv) return existsSync(fromEnv) ? fromEnv : null;
+  if (fromEnv && existsSync(fromEnv)) return fromEnv;
+  if (fromEnv && !warnedEnv) {
+    warnedEnv = true;
+    console.warn(`pathlab: CHROMIUM_PATH=${fromEnv} does not exist; looking in the usual places instead.`);
+  }
   return CANDIDATES.find((p) => existsSync(p)) ?? null;
 }
+let warnedEnv = false;
 
 export const HOW_TO_GET_CHROMIUM =
   'No Chromium found for the browser tests. Install one and try again:\n' +
