@@ -24,7 +24,7 @@ if (process.platform === 'linux' && isDebianLike && isRoot) {
   const env = { ...process.env, DEBIAN_FRONTEND: 'noninteractive' };
   const update = spawnSync('apt-get', ['update', '-q'], { stdio: 'inherit', env });
   const install = update.status === 0
-    ? spawnSync('apt-get', ['install', '-y', '-q', '--no-install-recommends', 'chromium'], { stdio: 'inherit', env })
+    ? spawnSync('apt-get', ['install', '-y', '-q', 'chromium'], { stdio: 'inherit', env })
     : update;
   const now = findChromium();
   if (install.status === 0 && now) {
