@@ -161,6 +161,7 @@ function frame(now: number): void {
     grain: s.grain,
     markers: model.markers,
     density: s.density,
+    markersAlongPath: model.markersAlongPath,
     showPolygon: s.showPolygon,
     showCurve: s.showCurve,
     showMarkers: s.showMarkers,

@@ -45,7 +45,7 @@ export const DEFAULT_SETTINGS: Settings = {
   showMarkers: true,
   showCurve: true,
   arcLength: true,
-  arcMethod: 'simpson',
+  arcMethod: 'gauss',
   speed: 200,
   profile: { kind: 'uniform' },
   loop: 'loop',

@@ -1,4 +1,4 @@
-import type { Change, PathDocument, Settings } from '../document';
+import { DEFAULT_SETTINGS, type Change, type PathDocument, type Settings } from '../document';
 import { affectedSegments, createSpline, sampleSpline, type Spline, type SplineOptions } from '../spline';
 
 /** A position on the path found by arc length (the shape of `ArcLength.at` in src/spline). */
@@ -45,11 +45,14 @@ export interface PathModel {
   /** The curve's polyline, world px, x/y interleaved: `grain` samples per segment, joints once. */
   readonly samples: Float64Array;
   /**
-   * Marker positions, world px, x/y interleaved: `density` per segment (segment i's at
-   * [2·density·i, 2·density·(i + 1))), at equal arc-length steps within the segment with arc length on,
-   * at equal steps of u with it off.
+   * Marker positions, world px, x/y interleaved. With arc length on: M = density × segmentCount markers at
+   * equal arc-length spacing L/M along the whole path, s_k = k·L/M, k = 0 … M on an open path (both ends),
+   * k = 0 … M − 1 on a closed one (its end is its start); none for density 0. Off: `density` per segment at
+   * u = j/density (j = 0 … density − 1), segment i's at [2·density·i, 2·density·(i + 1)). See `markersAlongPath`.
    */
   readonly markers: Float64Array;
+  /** true: `markers` are spread along the whole path (arc length on), so a moved point may move all of them. */
+  readonly markersAlongPath: boolean;
   readonly arc: ArcTable;
   readonly version: number;
   readonly timings: PathTimings;
@@ -80,21 +83,26 @@ export function createPathModel(arcs: Parameterizer): PathModel {
   let spline = createSpline([], { kind: 'cardinal' });
   let samples: Float64Array = new Float64Array(0);
   let markers: Float64Array = new Float64Array(0);
-  let arc = arcs.parameterize(spline, { method: 'simpson' });
+  let arc = arcs.parameterize(spline, { method: DEFAULT_SETTINGS.arcMethod });
+  let markersAlongPath = DEFAULT_SETTINGS.arcLength;
   let version = 0;
   let lastUpdate: PathModel['lastUpdate'] = 'none';
   const timings: PathTimings = { interpolationMs: 0, parameterisationMs: 0 };
   const pos: ArcPosition = { x: 0, y: 0, angle: 0, segment: 0, u: 0 };
 
   /**
-   * Markers, `density` per segment, x/y interleaved, segment i's at [2·density·i, 2·density·(i + 1)):
-   * with arc length on at equal arc-length steps within the segment (from its start), via `at(s)`; off at
-   * equal steps of u. Per segment, so a moved point changes only the markers of the segments it affects.
-   * Only segments first … last (may wrap) are written when `out` already has the right size.
+   * The markers (layout: see PathModel.markers), written into `out` when it has the right size. With arc
+   * length off only segments first … last (may wrap) are rewritten when `out` already fits; with it on every
+   * marker is recomputed (a moved point changes the total length, hence the spacing), by `at(s)` into one
+   * reused record.
    */
-  function computeMarkers(s: Settings, sp: Spline, table: ArcTable, out: Float64Array, first = 0, last = sp.segmentCount - 1): Float64Array {
+  function computeMarkers(s: Settings, points: number, sp: Spline, table: ArcTable, out: Float64Array, first = 0, last = sp.segmentCount - 1): Float64Array {
+    const closed = s.closed && points >= 3;
     const count = sp.segmentCount;
-    const size = 2 * s.density * count;
+    const d = s.density;
+    const total = d * count;
+    const along = s.arcLength;
+    const size = total === 0 ? 0 : 2 * (along && !closed ? total + 1 : total);
     let result = out;
     if (out.length !== size) {
       result = new Float64Array(size);
@@ -102,26 +110,25 @@ export function createPathModel(arcs: Parameterizer): PathModel {
       last = count - 1;
     }
     if (size === 0) return result;
+    if (along) {
+      const step = table.length / total;
+      for (let k = 0, w = 0; w < size; k++) {
+        // The last marker of an open path is its end exactly (k·step may round past or short of it).
+        table.at(2 * k + 2 < size || closed ? k * step : table.length, pos);
+        result[w++] = pos.x;
+        result[w++] = pos.y;
+      }
+      return result;
+    }
     const c = sp.coefficients;
-    const d = s.density;
     for (let r = first; r <= last; r++) {
       const i = r % count;
       let w = 2 * d * i;
-      if (s.arcLength) {
-        const start = table.distanceAt(i, 0);
-        const step = (table.distanceAt(i, 1) - start) / d;
-        for (let j = 0; j < d; j++) {
-          table.at(start + j * step, pos);
-          result[w++] = pos.x;
-          result[w++] = pos.y;
-        }
-      } else {
-        const o = 8 * i;
-        for (let j = 0; j < d; j++) {
-          const u = j / d;
-          result[w++] = ((c[o]! * u + c[o + 1]!) * u + c[o + 2]!) * u + c[o + 3]!;
-          result[w++] = ((c[o + 4]! * u + c[o + 5]!) * u + c[o + 6]!) * u + c[o + 7]!;
-        }
+      const o = 8 * i;
+      for (let j = 0; j < d; j++) {
+        const u = j / d;
+        result[w++] = ((c[o]! * u + c[o + 1]!) * u + c[o + 2]!) * u + c[o + 3]!;
+        result[w++] = ((c[o + 4]! * u + c[o + 5]!) * u + c[o + 6]!) * u + c[o + 7]!;
       }
     }
     return result;
@@ -135,11 +142,12 @@ export function createPathModel(arcs: Parameterizer): PathModel {
     const t1 = performance.now();
     const table = arcs.parameterize(sp, { method: s.arcMethod });
     const t2 = performance.now();
-    const mk = computeMarkers(s, sp, table, new Float64Array(0));
+    const mk = computeMarkers(s, next.points.length, sp, table, new Float64Array(0));
     spline = sp;
     samples = smp;
     arc = table;
     markers = mk;
+    markersAlongPath = s.arcLength;
     timings.interpolationMs = t1 - t0;
     timings.parameterisationMs = t2 - t1;
     lastUpdate = 'full';
@@ -157,7 +165,7 @@ export function createPathModel(arcs: Parameterizer): PathModel {
     // Written in place only now that nothing can throw any more.
     resample(sp, s.grain, range.first, range.last, samples);
     const t3 = performance.now();
-    if (range.last >= range.first) markers = computeMarkers(s, sp, table, markers, range.first, range.last);
+    if (range.last >= range.first) markers = computeMarkers(s, next.points.length, sp, table, markers, range.first, range.last);
     spline = sp;
     arc = table;
     timings.interpolationMs = t1 - t0 + (t3 - t2);
@@ -170,6 +178,7 @@ export function createPathModel(arcs: Parameterizer): PathModel {
     get spline() { return spline; },
     get samples() { return samples; },
     get markers() { return markers; },
+    get markersAlongPath() { return markersAlongPath; },
     get arc() { return arc; },
     get version() { return version; },
     get timings() { return timings; },
@@ -187,7 +196,8 @@ export function createPathModel(arcs: Parameterizer): PathModel {
         // Only settings that do not shape the curve changed: markers at most.
         const a = prev.settings, b = next.settings;
         if (a.density !== b.density || a.arcLength !== b.arcLength) {
-          markers = computeMarkers(b, spline, arc, new Float64Array(0));
+          markers = computeMarkers(b, next.points.length, spline, arc, new Float64Array(0));
+          markersAlongPath = b.arcLength;
         }
         lastUpdate = 'none';
       } else if (change.kind === 'point' && samplesFit(samples, spline, prev.settings.grain)) {

@@ -11,9 +11,14 @@ export interface PathPicture {
   /** The curve's polyline, x/y interleaved, `grain` samples per segment (joints once). */
   readonly samples: Float64Array;
   readonly grain: number;
-  /** Marker positions, x/y interleaved, `density` per segment. */
+  /**
+   * Marker positions, x/y interleaved: spread along the whole path when `markersAlongPath` (arc length on),
+   * else `density` per segment (segment i's at [2·density·i, 2·density·(i + 1))).
+   */
   readonly markers: Float64Array;
   readonly density: number;
+  /** Whether the markers belong to the whole path (any moving point moves them all) rather than to segments. */
+  readonly markersAlongPath: boolean;
   readonly showPolygon: boolean;
   readonly showCurve: boolean;
   readonly showMarkers: boolean;
@@ -21,8 +26,9 @@ export interface PathPicture {
 
 /**
  * The part of the picture that one moving point changes (a drag): the curve segments first … last
- * (inclusive; may run past the last segment on a closed curve, meaning mod segmentCount), their markers,
- * the polygon edges on either side of the point and the points near it. The static layer leaves it out and
+ * (inclusive; may run past the last segment on a closed curve, meaning mod segmentCount), their markers
+ * (all the markers, and then all the points drawn over them, when the markers are spread along the whole
+ * path), the polygon edges on either side of the point and the points near it. The static layer leaves it out and
  * the frame draws it on top, so a drag redraws a few segments instead of the whole path.
  */
 export interface LiveRegion {
@@ -59,8 +65,11 @@ export function drawPath(ctx: Ctx2D, pic: PathPicture, scale: number, dpr: numbe
   const live = part.kind === 'all' ? null : part.live;
   const want = (isLive: boolean): boolean => part.kind === 'all' || (part.kind === 'only') === isLive;
   const segLive = (i: number): boolean => live !== null && inRun(i, live.first, live.last, segments);
+  // Markers spread along the path all move with any point; the points, drawn over them, then go live too.
+  const allMarkersLive = live !== null && pic.markersAlongPath && pic.showMarkers && markers.length > 0;
   const pointLive = (i: number): boolean => {
     if (live === null) return false;
+    if (allMarkersLive) return true;
     const d = Math.abs(i - live.index);
     return Math.min(d, pic.closed ? n - d : d) <= LIVE_POINT_REACH;
   };
@@ -120,13 +129,19 @@ export function drawPath(ctx: Ctx2D, pic: PathPicture, scale: number, dpr: numbe
     if (drawing) ctx.stroke();
   }
   if (pic.showMarkers && markers.length > 0 && density > 0) {
-    const r = THEME.markerRadius;
-    const dot = dotStamp(r, THEME.marker, null, 0, dpr);
+    const dot = dotStamp(THEME.markerRadius, THEME.marker, null, 0, dpr);
     const size = dot.size * px;
-    for (let i = 0; i < markers.length / (2 * density); i++) {
-      if (!want(segLive(i))) continue;
-      for (let k = 2 * density * i; k < 2 * density * (i + 1); k += 2) {
-        ctx.drawImage(dot.canvas, markers[k]! - size / 2, markers[k + 1]! - size / 2, size, size);
+    const half = size / 2;
+    if (pic.markersAlongPath) {
+      if (want(live !== null)) {
+        for (let k = 0; k < markers.length; k += 2) ctx.drawImage(dot.canvas, markers[k]! - half, markers[k + 1]! - half, size, size);
+      }
+    } else {
+      for (let i = 0; i < markers.length / (2 * density); i++) {
+        if (!want(segLive(i))) continue;
+        for (let k = 2 * density * i; k < 2 * density * (i + 1); k += 2) {
+          ctx.drawImage(dot.canvas, markers[k]! - half, markers[k + 1]! - half, size, size);
+        }
       }
     }
   }

@@ -34,30 +34,91 @@ describe('the path model (recompute pipeline)', () => {
     expect(model.samples.length).toBe(0);
   });
 
-  it('samples grain per segment and density markers per segment', () => {
-    const model = createPathModel(arcs);
-    model.update(docOf([{ x: 0, y: 0 }, { x: 100, y: 0 }, { x: 200, y: 50 }], { grain: 8, density: 3 }));
-    expect(model.samples.length).toBe(2 * (2 * 8 + 1));
-    expect(model.markers.length).toBe(2 * 2 * 3);
-    expect(model.lastUpdate).toBe('full');
+  it('density 0 gives no markers, with arc length on or off', () => {
+    for (const arcLength of [true, false]) {
+      const model = createPathModel(arcs);
+      model.update(docOf([{ x: 0, y: 0 }, { x: 100, y: 0 }, { x: 200, y: 50 }], { density: 0, arcLength }));
+      expect(model.markers.length).toBe(0);
+    }
   });
 
-  it('markers with arc length on are equally spaced along each segment of a straight line', () => {
+  it('samples grain per segment; density × segments markers, plus the end of an open path with arc length on', () => {
     const model = createPathModel(arcs);
-    // Uneven point spacing and τ = 0 (no overshoot): equal steps of u would bunch, equal arc length does not.
-    model.update(docOf([{ x: 0, y: 0 }, { x: 10, y: 0 }, { x: 100, y: 0 }], { density: 4, arcLength: true, tension: 0 }));
-    const m = model.markers;
-    const expected = [0, 2.5, 5, 7.5, 10, 32.5, 55, 77.5];
-    expected.forEach((x, k) => {
-      expectClose(m[2 * k]!, x, 1e-6, `marker ${k}`);
-      expectClose(m[2 * k + 1]!, 0, 1e-9, `marker ${k} y`);
-    });
-  });
-
-  it('markers with arc length off sit at equal steps of u', () => {
-    const model = createPathModel(arcs);
-    const doc = docOf([{ x: 0, y: 0 }, { x: 10, y: 0 }, { x: 100, y: 0 }], { density: 4, arcLength: false });
+    const doc = docOf([{ x: 0, y: 0 }, { x: 100, y: 0 }, { x: 200, y: 50 }], { grain: 8, density: 3 });
     model.update(doc);
+    expect(model.samples.length).toBe(2 * (2 * 8 + 1));
+    expect(model.markers.length).toBe(2 * (2 * 3 + 1));
+    expect(model.markersAlongPath).toBe(true);
+    expect(model.lastUpdate).toBe('full');
+    model.update(setSettings(doc, { arcLength: false }).doc);
+    expect(model.markers.length).toBe(2 * 2 * 3);
+    expect(model.markersAlongPath).toBe(false);
+  });
+
+  it('the default arc-length method is gauss', () => {
+    expect(EMPTY_DOCUMENT.settings.arcMethod).toBe('gauss');
+  });
+
+  // One long and one short segment: 10 px then 90 px along a straight line (τ = 0, no overshoot).
+  const LONG_SHORT = [{ x: 0, y: 0 }, { x: 10, y: 0 }, { x: 100, y: 0 }];
+
+  it('arc length on: markers at equal spacing along the whole curve, a long segment and a short one alike', () => {
+    const model = createPathModel(arcs);
+    model.update(docOf(LONG_SHORT, { density: 4, arcLength: true, tension: 0 }));
+    const m = model.markers;
+    // M = 4 · 2 = 8 steps of 100/8 = 12.5 px, both ends included.
+    expect(m.length).toBe(2 * 9);
+    for (let k = 0; k <= 8; k++) {
+      expectClose(m[2 * k]!, 12.5 * k, 1e-6, `marker ${k} x`);
+      expectClose(m[2 * k + 1]!, 0, 1e-9, `marker ${k} y`);
+    }
+  });
+
+  it('arc length on: the arc distances of the markers on a curved path are k·L/M (via distanceAt)', () => {
+    const model = createPathModel(arcs);
+    const points = [{ x: 0, y: 0 }, { x: 30, y: 40 }, { x: 300, y: -60 }, { x: 320, y: 10 }];
+    model.update(docOf(points, { density: 5, arcLength: true }));
+    const { arc, spline } = model;
+    const M = 5 * spline.segmentCount;
+    expect(model.markers.length).toBe(2 * (M + 1));
+    for (let k = 0; k <= M; k++) {
+      // The marker's own (segment, u), found by arc length, must be the one whose distance is k·L/M …
+      const at = arc.at((k * arc.length) / M);
+      expectClose(arc.distanceAt(at.segment, at.u), (k * arc.length) / M, 1e-6, `distance of marker ${k}`);
+      // … and the marker sits at that point of the curve.
+      const p = spline.point(at.segment, at.u);
+      expectClose(model.markers[2 * k]!, p.x, 1e-6, `marker ${k} x`);
+      expectClose(model.markers[2 * k + 1]!, p.y, 1e-6, `marker ${k} y`);
+    }
+    // The long segment holds more markers than the short ones, at the same spacing.
+    const inSegment = new Array<number>(spline.segmentCount).fill(0);
+    for (let k = 0; k < M; k++) inSegment[arc.at((k * arc.length) / M).segment]!++;
+    expect(Math.max(...inSegment)).toBeGreaterThan(Math.min(...inSegment) + 2);
+  });
+
+  it('arc length on, closed path: M markers, the closing point not doubled', () => {
+    const model = createPathModel(arcs);
+    const square = [{ x: 0, y: 0 }, { x: 100, y: 0 }, { x: 100, y: 100 }, { x: 0, y: 100 }];
+    model.update(docOf(square, { density: 3, arcLength: true, closed: true }));
+    const M = 3 * 4;
+    expect(model.markers.length).toBe(2 * M);
+    const m = model.markers;
+    const first = { x: m[0]!, y: m[1]! };
+    const last = { x: m[2 * M - 2]!, y: m[2 * M - 1]! };
+    // The gap from the last marker back round to the first is a whole spacing (a doubled closing point: 0).
+    expect(Math.hypot(first.x - last.x, first.y - last.y)).toBeGreaterThan(0.5 * (model.arc.length / M));
+    for (let k = 0; k < M; k++) {
+      const at = model.arc.at((k * model.arc.length) / M);
+      expectClose(m[2 * k]!, at.x, 1e-9, `marker ${k} x`);
+      expectClose(m[2 * k + 1]!, at.y, 1e-9, `marker ${k} y`);
+    }
+  });
+
+  it('arc length off: markers sit at equal steps of u in each segment, bunching on the short one', () => {
+    const model = createPathModel(arcs);
+    const doc = docOf(LONG_SHORT, { density: 4, arcLength: false, tension: 0 });
+    model.update(doc);
+    expect(model.markers.length).toBe(2 * 8);
     for (let seg = 0; seg < 2; seg++) {
       for (let j = 0; j < 4; j++) {
         const p = model.spline.point(seg, j / 4);
@@ -65,6 +126,10 @@ describe('the path model (recompute pipeline)', () => {
         expectClose(model.markers[2 * (4 * seg + j) + 1]!, p.y, 1e-12, 'y');
       }
     }
+    // Arc distances between neighbours: under 10 px on the short segment, over 10 px on the long one.
+    const d = (k: number): number => model.arc.distanceAt(Math.floor(k / 4), (k % 4) / 4);
+    expect(d(1) - d(0)).toBeLessThan(10);
+    expect(d(6) - d(5)).toBeGreaterThan(20);
   });
 
   it('a moved point recomputes only the affected segments, with the same result as a full recompute', () => {
@@ -78,8 +143,9 @@ describe('the path model (recompute pipeline)', () => {
         fc.boolean(),
         fc.nat(),
         pt,
-        (points, kind, closed, k, to) => {
-          const doc = docOf(points, { kind, closed, grain: 5, density: 2 });
+        fc.boolean(),
+        (points, kind, closed, k, to, arcLength) => {
+          const doc = docOf(points, { kind, closed, grain: 5, density: 2, arcLength });
           const index = k % points.length;
           const moved = movePoint(doc, index, to);
           const inc = createPathModel(arcs);
@@ -91,6 +157,7 @@ describe('the path model (recompute pipeline)', () => {
           expectArraysClose(inc.samples, ref.samples, 1e-9, 'samples');
           expectClose(inc.arc.length, ref.arc.length, 1e-9, 'length');
           expectArraysClose(inc.markers, ref.markers, 1e-6, 'markers');
+          expect(inc.markersAlongPath).toBe(arcLength);
         },
       ),
       { seed: 4711, numRuns: 150 },
