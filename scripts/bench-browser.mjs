@@ -6,7 +6,8 @@
 //                 (main.ts records it in __pathlab.frameTimes);
 //   input work  — each pointermove's handling: the edit, the store commit and the incremental recompute
 //                 (affected segments only), which runs in the event handler before the frame;
-// as median, p95, max and the count of frames over 20 ms. Targets while dragging: median ≤ 8 ms, p95 ≤ 16 ms.
+// as median, p95, max and the count of frames over 20 ms; and, sprite paused, the frame of a full redraw
+// of the cached static layer (a settings change; what an undo or a load also costs). Targets while dragging: median ≤ 8 ms, p95 ≤ 16 ms.
 // Canvas drawing is deferred: the browser rasterises it when the frame is presented, after the callback.
 // So both phases run twice, the second time with __pathlab.frameOptions.flush, which ends each frame with a
 // 1-pixel read-back that forces the rasterisation into the measured time (an upper bound: it also waits).
@@ -22,6 +23,7 @@ const POINTS = 1000;
 const GRAIN = 64;
 const PHASE_MS = 2000;
 const WARMUP_MOVES = 10;
+const REBUILDS = 8;
 
 function freePort() {
   return new Promise((resolve, reject) => {
@@ -150,6 +152,33 @@ try {
     return collect();
   }
 
+  // Full redraws of the static layer (what a setting change, an undo or a load costs): commit the same
+  // document as a settings change, which rebuilds the layer without recomputing the geometry, and take
+  // the next frame's work. Sprite paused, so the frame is the rebuild alone.
+  async function rebuildPhase(flush) {
+    await setFlush(flush);
+    const times = [];
+    for (let k = 0; k < REBUILDS; k++) {
+      await reset();
+      const before = await page.evaluate(() => window.__pathlab.staticRebuilds());
+      await page.evaluate(() => {
+        const h = window.__pathlab;
+        const doc = h.store.doc;
+        h.store.commit({ ...doc, settings: { ...doc.settings } }, { change: { kind: 'settings' } });
+      });
+      await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+      const after = await collect();
+      if (after.rebuilds > before) times.push(Math.max(...after.frames));
+    }
+    await setFlush(false);
+    return times;
+  }
+  const pausedAtStart = (await pause.count()) > 0;
+  if (pausedAtStart) await pause.click();
+  const rebuild = await rebuildPhase(false);
+  const rebuildFlushed = await rebuildPhase(true);
+  if (pausedAtStart) await play.click();
+
   const drag = await dragPhase();
   const playing = await playPhase();
   await setFlush(true);
@@ -169,6 +198,9 @@ try {
   console.log('with each frame rasterised before its time is taken (1-pixel read-back, an upper bound):');
   console.log(line('drag  frame work, flushed', stats(dragFlushed.frames)));
   console.log(line('play  frame work, flushed', stats(playingFlushed.frames)));
+  console.log(`static layer full redraw (settings change, undo, load; sprite paused, ${REBUILDS} times):`);
+  console.log(line('redraw frame work', stats(rebuild)));
+  console.log(line('redraw frame work, flushed', stats(rebuildFlushed)));
   if (!hasPlay) console.log('play: no Play button found');
   if (wasPlaying) console.log('the app starts playing: the sprite also ran during the drag phases');
   console.log('targets while dragging: median ≤ 8 ms, p95 ≤ 16 ms (frame work)');

@@ -10,7 +10,7 @@ import {
   setupEditor,
   type View,
 } from './editor';
-import { createStaticLayer, drawPath, drawSelection, setWorldTransform, type LiveRegion, type PathPicture } from './render';
+import { createStaticLayer, drawPath, drawSelection, setWorldTransform, type LiveRegion, type PathLayers, type PathPicture } from './render';
 import { parameterize, reparameterize } from './spline';
 import { setupPanel } from './ui/panel';
 import { setupPlayback } from './ui/playback';
@@ -126,6 +126,8 @@ function resize(): void {
 // redrawn only when the path, a setting, the view or the size changed; each frame blits it and draws the
 // dynamic things on top: the selection and the sprite.
 const staticLayer = createStaticLayer();
+const LIVE_UNDER: PathLayers = { lines: true, markers: true, points: false };
+const LIVE_POINTS: PathLayers = { lines: false, markers: false, points: true };
 
 /** Draws the moving sprite each frame (issue 5 sets it); the context carries the world transform. */
 let drawSprite: ((ctx: CanvasRenderingContext2D, view: View, now: number) => void) | null = playback.draw;
@@ -178,7 +180,16 @@ function frame(now: number): void {
   });
   staticLayer.blit(ctx!);
   setWorldTransform(ctx!, state.view, dpr);
-  if (live) drawPath(ctx!, picture, state.view.scale, dpr, { kind: 'only', live });
+  if (live) {
+    // Split layer (markers along the whole path, which all move): live lines, all markers, then the points
+    // layer and the live points over them.
+    drawPath(ctx!, picture, state.view.scale, dpr, { kind: 'only', live }, staticLayer.split ? LIVE_UNDER : undefined);
+    if (staticLayer.split) {
+      staticLayer.blitPoints(ctx!);
+      setWorldTransform(ctx!, state.view, dpr);
+      drawPath(ctx!, picture, state.view.scale, dpr, { kind: 'only', live }, LIVE_POINTS);
+    }
+  }
   const selected = state.selected === null ? undefined : doc.points[state.selected];
   if (selected) drawSelection(ctx!, selected, state.view.scale);
   if (drawSprite) drawSprite(ctx!, state.view, now);

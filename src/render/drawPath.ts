@@ -1,6 +1,7 @@
 import type { Point } from '../spline';
 import type { Ctx2D } from './context';
 import { dotStamp } from './dotStamp';
+import { drawMarkers } from './drawMarkers';
 import { THEME } from './theme';
 
 /** What the static picture of a path shows: plain data, world px. */
@@ -27,8 +28,7 @@ export interface PathPicture {
 /**
  * The part of the picture that one moving point changes (a drag): the curve segments first … last
  * (inclusive; may run past the last segment on a closed curve, meaning mod segmentCount), their markers
- * (all the markers, and then all the points drawn over them, when the markers are spread along the whole
- * path), the polygon edges on either side of the point and the points near it. The static layer leaves it out and
+ * (all the markers when they are spread along the whole path), the polygon edges on either side of the point and the points near it. The static layer leaves it out and
  * the frame draws it on top, so a drag redraws a few segments instead of the whole path.
  */
 export interface LiveRegion {
@@ -45,6 +45,16 @@ export type PathPart = { kind: 'all' } | { kind: 'except'; live: LiveRegion } | 
 
 const ALL: PathPart = { kind: 'all' };
 
+/** Which layers of the picture to draw: lines (polygon and curve), markers, control points. */
+export interface PathLayers {
+  readonly lines: boolean;
+  readonly markers: boolean;
+  readonly points: boolean;
+}
+
+/** Every layer. */
+export const ALL_LAYERS: PathLayers = { lines: true, markers: true, points: true };
+
 function inRun(k: number, first: number, last: number, count: number): boolean {
   if (last < first || count === 0) return false;
   if (last - first + 1 >= count) return true;
@@ -54,10 +64,10 @@ function inRun(k: number, first: number, last: number, count: number): boolean {
 
 /**
  * Draws the control polygon, the curve, the markers and the control points, in that order — all of it, or
- * all but / only a live region. The context must carry the world transform; `scale` (CSS px per world px)
+ * all but / only a live region; of those, the `layers` asked for. The context must carry the world transform; `scale` (CSS px per world px)
  * keeps widths constant on screen and `dpr` keeps the stamped dots crisp.
  */
-export function drawPath(ctx: Ctx2D, pic: PathPicture, scale: number, dpr: number, part: PathPart = ALL): void {
+export function drawPath(ctx: Ctx2D, pic: PathPicture, scale: number, dpr: number, part: PathPart = ALL, layers: PathLayers = ALL_LAYERS): void {
   const px = 1 / scale;
   const { points, samples, markers, grain, density } = pic;
   const n = points.length;
@@ -65,11 +75,8 @@ export function drawPath(ctx: Ctx2D, pic: PathPicture, scale: number, dpr: numbe
   const live = part.kind === 'all' ? null : part.live;
   const want = (isLive: boolean): boolean => part.kind === 'all' || (part.kind === 'only') === isLive;
   const segLive = (i: number): boolean => live !== null && inRun(i, live.first, live.last, segments);
-  // Markers spread along the path all move with any point; the points, drawn over them, then go live too.
-  const allMarkersLive = live !== null && pic.markersAlongPath && pic.showMarkers && markers.length > 0;
   const pointLive = (i: number): boolean => {
     if (live === null) return false;
-    if (allMarkersLive) return true;
     const d = Math.abs(i - live.index);
     return Math.min(d, pic.closed ? n - d : d) <= LIVE_POINT_REACH;
   };
@@ -78,7 +85,7 @@ export function drawPath(ctx: Ctx2D, pic: PathPicture, scale: number, dpr: numbe
 
   ctx.lineJoin = 'round';
   ctx.lineCap = 'round';
-  if (pic.showPolygon && n >= 2) {
+  if (layers.lines && pic.showPolygon && n >= 2) {
     ctx.beginPath();
     const edges = pic.closed ? n : n - 1;
     let open = false;
@@ -99,7 +106,7 @@ export function drawPath(ctx: Ctx2D, pic: PathPicture, scale: number, dpr: numbe
     ctx.stroke();
     ctx.setLineDash([]);
   }
-  if (pic.showCurve && segments > 0) {
+  if (layers.lines && pic.showCurve && segments > 0) {
     ctx.strokeStyle = THEME.curve;
     ctx.lineWidth = THEME.curveWidth * px;
     // Stroked in runs of about CHUNK samples: a software rasteriser strokes one huge self-overlapping path
@@ -128,24 +135,14 @@ export function drawPath(ctx: Ctx2D, pic: PathPicture, scale: number, dpr: numbe
     }
     if (drawing) ctx.stroke();
   }
-  if (pic.showMarkers && markers.length > 0 && density > 0) {
-    const dot = dotStamp(THEME.markerRadius, THEME.marker, null, 0, dpr);
-    const size = dot.size * px;
-    const half = size / 2;
-    if (pic.markersAlongPath) {
-      if (want(live !== null)) {
-        for (let k = 0; k < markers.length; k += 2) ctx.drawImage(dot.canvas, markers[k]! - half, markers[k + 1]! - half, size, size);
-      }
-    } else {
-      for (let i = 0; i < markers.length / (2 * density); i++) {
-        if (!want(segLive(i))) continue;
-        for (let k = 2 * density * i; k < 2 * density * (i + 1); k += 2) {
-          ctx.drawImage(dot.canvas, markers[k]! - half, markers[k + 1]! - half, size, size);
-        }
-      }
+  if (layers.markers && pic.showMarkers && markers.length > 0 && density > 0) {
+    if (!pic.markersAlongPath) {
+      drawMarkers(ctx, markers, THEME.markerRadius, THEME.marker, dpr, (k) => want(segLive(Math.floor(k / density))));
+    } else if (want(live !== null)) {
+      drawMarkers(ctx, markers, THEME.markerRadius, THEME.marker, dpr);
     }
   }
-  if (n > 0) {
+  if (layers.points && n > 0) {
     const dot = dotStamp(THEME.pointRadius, THEME.point, THEME.pointStroke, 1.5, dpr);
     const size = dot.size * px;
     for (let i = 0; i < n; i++) {

@@ -1,6 +1,6 @@
 import { setScreenTransform, setWorldTransform, type Ctx2D, type ViewTransform } from './context';
 import { drawGrid } from './drawGrid';
-import { drawHint, drawPath, type LiveRegion, type PathPicture } from './drawPath';
+import { drawHint, drawPath, type LiveRegion, type PathLayers, type PathPicture } from './drawPath';
 import { THEME } from './theme';
 
 /** Everything the static layer shows. */
@@ -24,9 +24,20 @@ export interface StaticLayer {
   update(scene: StaticScene): boolean;
   /** Copies the layer onto `ctx` (device px, identity transform). */
   blit(ctx: Ctx2D): void;
+  /**
+   * Whether the layer is split in two (while a live region is left out and the markers are spread along
+   * the whole path, so that they all move): `blit` then holds grid, polygon and curve, and `blitPoints`
+   * the control points, so that the frame can draw all the markers between the two.
+   */
+  readonly split: boolean;
+  /** Copies the points layer onto `ctx` when split (a no-op otherwise). */
+  blitPoints(ctx: Ctx2D): void;
   /** How many times the layer was redrawn (for tests and benchmarks). */
   readonly rebuilds: number;
 }
+
+const LINES: PathLayers = { lines: true, markers: false, points: false };
+const POINTS: PathLayers = { lines: false, markers: false, points: true };
 
 /**
  * The cached background: grid, polygon, curve, markers and points, drawn to an offscreen canvas and
@@ -36,12 +47,19 @@ export function createStaticLayer(): StaticLayer {
   const canvas = new OffscreenCanvas(1, 1);
   const ctx = canvas.getContext('2d');
   if (!ctx) throw new Error('Pathlab: this browser gives no offscreen 2D canvas context');
+  const pointsCanvas = new OffscreenCanvas(1, 1);
+  const pointsCtx = pointsCanvas.getContext('2d');
+  if (!pointsCtx) throw new Error('Pathlab: this browser gives no offscreen 2D canvas context');
   let last: StaticScene | null = null;
   let rebuilds = 0;
+  let split = false;
 
   return {
     get rebuilds() {
       return rebuilds;
+    },
+    get split() {
+      return split;
     },
     update(scene) {
       if (
@@ -68,7 +86,20 @@ export function createStaticLayer(): StaticLayer {
       drawGrid(ctx, scene.view, scene.width, scene.height);
       if (scene.picture.points.length === 0) drawHint(ctx, scene.hint, scene.width, scene.height);
       setWorldTransform(ctx, scene.view, scene.dpr);
-      drawPath(ctx, scene.picture, scene.view.scale, scene.dpr, scene.live ? { kind: 'except', live: scene.live } : { kind: 'all' });
+      const pic = scene.picture;
+      const part = scene.live ? { kind: 'except', live: scene.live } as const : { kind: 'all' } as const;
+      split = scene.live !== null && pic.markersAlongPath && pic.showMarkers && pic.markers.length > 0;
+      drawPath(ctx, pic, scene.view.scale, scene.dpr, part, split ? LINES : undefined);
+      if (split) {
+        if (pointsCanvas.width !== w || pointsCanvas.height !== h) {
+          pointsCanvas.width = w;
+          pointsCanvas.height = h;
+        }
+        pointsCtx.setTransform(1, 0, 0, 1, 0, 0);
+        pointsCtx.clearRect(0, 0, w, h);
+        setWorldTransform(pointsCtx, scene.view, scene.dpr);
+        drawPath(pointsCtx, pic, scene.view.scale, scene.dpr, part, POINTS);
+      }
       last = scene;
       rebuilds++;
       return true;
@@ -76,6 +107,11 @@ export function createStaticLayer(): StaticLayer {
     blit(target) {
       target.setTransform(1, 0, 0, 1, 0, 0);
       target.drawImage(canvas, 0, 0);
+    },
+    blitPoints(target) {
+      if (!split) return;
+      target.setTransform(1, 0, 0, 1, 0, 0);
+      target.drawImage(pointsCanvas, 0, 0);
     },
   };
 }
