@@ -1,7 +1,8 @@
 import { bench, describe } from 'vitest';
 import { CatmullRomCurve3, Vector3 } from 'three';
 import { createSpline, newArcPoint, parameterize, reparameterize, type Point } from '../src/spline';
-import { randomWalk, seededRandom } from '../tests/helpers/cubicSpline';
+import { randomWalk } from '../tests/helpers/cubicSpline';
+import { seededRandom } from '../tests/helpers/random';
 import { compareWithThree, formatComparison, medianMs, referenceLength } from './compare-three';
 
 // Issue 3, Performance: parameterize on 1,000 control points (median ≤ 1 ms), at(s) (median ≤ 1 µs), simpson

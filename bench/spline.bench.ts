@@ -1,19 +1,9 @@
 import { bench, describe } from 'vitest';
 import { createSpline, sampleSpline, type Point } from '../src/spline';
+import { seededRandom } from '../tests/helpers/random';
 
-/** mulberry32: a small seeded generator, so every run benchmarks the same points. */
-function seeded(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
-
-const random = seeded(20260213);
+// The same seeded points as bench/arclength.bench.ts.
+const random = seededRandom(20260213);
 const POINTS: Point[] = Array.from({ length: 1000 }, () => ({ x: random() * 1920, y: random() * 1080 }));
 const GRAIN = 64;
 

@@ -7,23 +7,12 @@ import type { PathDocument } from '../../src/document/types';
 import { canvasOrigin, docJSON, nextFrames } from './editorHelpers';
 import { closeBrowser, openApp, screenshot } from './harness';
 import { cspViolations, recordCspViolations, waitForSave } from './persistenceHelpers';
+import { seededRandom } from '../helpers/random';
 
 afterAll(closeBrowser);
 
 const SEED = 0x5eed_0006;
 const ACTIONS = 1000;
-
-/** mulberry32: a small, good-enough seeded PRNG returning [0, 1). */
-function rng(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 type Action = (page: Page) => Promise<void>;
 
@@ -156,7 +145,7 @@ describe('monkey test', () => {
     const canvas = page.getByLabel('Path editor');
     await canvas.waitFor();
     const box = (await canvas.boundingBox())!;
-    const { next, counts } = monkey(rng(SEED), box);
+    const { next, counts } = monkey(seededRandom(SEED), box);
     for (let i = 0; i < ACTIONS; i++) {
       const [name, act] = next();
       counts[name] = (counts[name] ?? 0) + 1;

@@ -1,4 +1,8 @@
 import type { Point, Spline } from '../../src/spline/types';
+import { seededRandom } from './random';
+
+// Re-exported for the tests that already import it from here.
+export { seededRandom };
 
 /**
  * A Spline built straight from power-basis coefficients (8 per segment, [ax, bx, cx, dx, ay, by, cy, dy]),
@@ -86,18 +90,6 @@ export function catmullRomSpline(points: readonly Point[]): Spline {
     ]);
   }
   return bezierSpline(segments);
-}
-
-/** A seeded pseudo-random generator (mulberry32) for reproducible point sets outside fast-check. */
-export function seededRandom(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
 }
 
 /** n points of a random walk with steps of 20–120 px and turns up to ±100°, seeded. */
