@@ -1,5 +1,5 @@
 import { afterAll, describe, expect, it } from 'vitest';
-import { closeBrowser, openApp, screenshot } from './harness';
+import { closeBrowser, screenshot } from './harness';
 import {
   CURVE_RGB,
   MARKER_RGB,
@@ -11,25 +11,17 @@ import {
   curvePoint,
   docPoints,
   nextFrames,
-  pausePlayback,
+  FIVE,
+  openEditor,
   readoutNumber,
+  type XY,
 } from './editorHelpers';
 
 afterAll(closeBrowser);
 
-const FIVE = [
-  { x: 120, y: 420 },
-  { x: 260, y: 200 },
-  { x: 420, y: 460 },
-  { x: 580, y: 220 },
-  { x: 740, y: 400 },
-];
-
 describe('drawing a path on the canvas', () => {
   it('an empty canvas shows the hint and no curve', async () => {
-    const { page, context, errors } = await openApp();
-    await page.getByLabel('Path editor').waitFor();
-    await pausePlayback(page);
+    const { page, context, errors } = await openEditor();
     await nextFrames(page);
     expect(await docPoints(page)).toEqual([]);
     await screenshot(page, 'editor-empty');
@@ -38,9 +30,7 @@ describe('drawing a path on the canvas', () => {
   });
 
   it('clicking 5 points draws a curve through them and updates the readouts', async () => {
-    const { page, context, errors } = await openApp();
-    await page.getByLabel('Path editor').waitFor();
-    await pausePlayback(page);
+    const { page, context, errors } = await openEditor();
     for (const p of FIVE) await clickCanvas(page, p);
     await nextFrames(page);
     expect(await docPoints(page)).toEqual(FIVE);
@@ -70,9 +60,7 @@ describe('drawing a path on the canvas', () => {
   });
 
   it('changing Tension, Curve, Grain or Density changes the drawing at once', async () => {
-    const { page, context, errors } = await openApp();
-    await page.getByLabel('Path editor').waitFor();
-    await pausePlayback(page);
+    const { page, context, errors } = await openEditor();
     for (const p of FIVE) await clickCanvas(page, p);
     await page.keyboard.press('Escape'); // no selection ring in the pictures
     await nextFrames(page);
@@ -124,27 +112,91 @@ describe('drawing a path on the canvas', () => {
     await context.close();
   });
 
-  it('arc-length on spaces the markers evenly along a segment; off, they bunch where the curve is slow', async () => {
-    const { page, context, errors } = await openApp();
-    await page.getByLabel('Path editor').waitFor();
-    await pausePlayback(page);
-    // A straight line with uneven segments and τ = 0 (no overshoot): chords are arc lengths, and equal steps
-    // of u are not equal distances.
+  it('a fresh load selects Gauss–Legendre as the arc-length method', async () => {
+    const { page, context, errors } = await openEditor();
+    const method = page.getByLabel('Arc-length method', { exact: true });
+    expect(await method.inputValue()).toBe('gauss');
+    expect(await method.locator('option:checked').textContent()).toBe('Gauss–Legendre');
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
+  it('arc-length on spaces the markers evenly along the whole path, a short segment and a long one alike; off, equal steps of u bunch them on the short ones', async () => {
+    const { page, context, errors } = await openEditor();
+    // A straight line, τ = 0 (no overshoot): segments of 60, 540 and 60 px whose arc lengths are their chords.
     await page.getByLabel('Tension', { exact: true }).fill('0');
-    for (const p of [{ x: 100, y: 300 }, { x: 160, y: 300 }, { x: 700, y: 300 }, { x: 760, y: 300 }]) await clickCanvas(page, p);
-    // Ratio of the largest to the smallest marker gap within the long middle segment (markers 4 … 7).
-    const spread = (): Promise<number> =>
+    const line = [{ x: 100, y: 300 }, { x: 160, y: 300 }, { x: 700, y: 300 }, { x: 760, y: 300 }];
+    for (const p of line) await clickCanvas(page, p);
+    await page.keyboard.press('Escape');
+    await nextFrames(page);
+    // Each marker's arc distance, by the model: its (segment, u) by at(), checked against the marker's own
+    // position, then distanceAt(segment, u).
+    const distances = (): Promise<{ s: number[]; length: number; segments: number; x: number[] }> =>
       page.evaluate(() => {
-        const m = window.__pathlab!.model.markers;
-        const gaps: number[] = [];
-        for (let k = 5; k < 8; k++) gaps.push(Math.hypot(m[2 * k]! - m[2 * k - 2]!, m[2 * k + 1]! - m[2 * k - 1]!));
-        return Math.max(...gaps) / Math.min(...gaps);
+        const { model } = window.__pathlab!;
+        const m = model.markers;
+        const s: number[] = [];
+        const x: number[] = [];
+        for (let k = 0; k < m.length / 2; k++) {
+          x.push(m[2 * k]!);
+          // On this line the arc distance of a marker is its x − 100; distanceAt must agree.
+          const at = model.arc.at(m[2 * k]! - 100);
+          if (Math.hypot(at.x - m[2 * k]!, at.y - m[2 * k + 1]!) > 1e-6) throw new Error(`marker ${k} is off the curve`);
+          s.push(model.arc.distanceAt(at.segment, at.u));
+        }
+        return { s, length: model.arc.length, segments: model.spline.segmentCount, x };
       });
-    expect(await spread()).toBeLessThan(1.01);
+    const on = await distances();
+    expect(on.segments).toBe(3);
+    expect(on.length).toBeCloseTo(660, 6);
+    // M = density 4 × 3 segments = 12 steps of 55 px, both ends of the open path included.
+    expect(on.s.length).toBe(13);
+    on.s.forEach((s, k) => expect(s).toBeCloseTo(55 * k, 6));
+    // On the canvas: marker pixels at every 55 px, none halfway between.
+    const at = (x: number): XY => ({ x, y: 300 });
+    const view = await page.evaluate(() => window.__pathlab!.state.view);
+    expect(view).toEqual({ scale: 1, offsetX: 0, offsetY: 0 });
+    // (The first two and the last two sit under or beside control points, drawn over them.)
+    const shown = on.x.slice(2, -2).map(at);
+    expect(await colourNear(page, shown, MARKER_RGB, 2, 30)).toEqual(shown.map(() => true));
+    const between = on.x.slice(2, -1).map((x) => at(x + 27.5));
+    expect(await colourNear(page, between, MARKER_RGB, 2, 30)).toEqual(between.map(() => false));
+    await screenshot(page, 'editor-markers-arc-on');
+
     await page.getByLabel('Arc-length parameterisation', { exact: true }).uncheck();
     await nextFrames(page);
-    expect(await spread()).toBeGreaterThan(1.8); // τ = 0: 3u² − 2u³ gives gaps 0.156, 0.344, 0.344
-    await screenshot(page, 'editor-arc-length-off');
+    const off = await page.evaluate(() => {
+      const { model } = window.__pathlab!;
+      const m = model.markers;
+      const rows: { x: number; y: number; px: number; py: number; s: number }[] = [];
+      for (let seg = 0; seg < 3; seg++) {
+        for (let j = 0; j < 4; j++) {
+          const p = model.spline.point(seg, j / 4);
+          const k = 4 * seg + j;
+          rows.push({ x: m[2 * k]!, y: m[2 * k + 1]!, px: p.x, py: p.y, s: model.arc.distanceAt(seg, j / 4) });
+        }
+      }
+      return { count: m.length / 2, rows };
+    });
+    // density per segment at u = j/4, no end marker.
+    expect(off.count).toBe(12);
+    for (const r of off.rows) {
+      expect(r.x).toBeCloseTo(r.px, 9);
+      expect(r.y).toBeCloseTo(r.py, 9);
+    }
+    // Arc steps between neighbours: short on the 60 px segments, long on the 540 px one (τ = 0: 3u² − 2u³).
+    const step = (k: number): number => off.rows[k + 1]!.s - off.rows[k]!.s;
+    expect(step(1)).toBeLessThan(25);
+    expect(step(5)).toBeGreaterThan(150);
+    expect(step(5) / step(4)).toBeGreaterThan(1.8);
+    // On the canvas, all but the ones at u = 0, which sit under the control points.
+    const offShown = off.rows.filter((_, k) => k % 4 !== 0).map((r) => at(r.x));
+    expect(await colourNear(page, offShown, MARKER_RGB, 2, 30)).toEqual(offShown.map(() => true));
+    // Where arc length put markers on the long segment and u-steps do not, no marker pixels now.
+    const gone = on.x.filter((x) => x > 200 && x < 660 && off.rows.every((r) => Math.abs(r.x - x) > 12)).map(at);
+    expect(gone.length).toBeGreaterThan(3);
+    expect(await colourNear(page, gone, MARKER_RGB, 2, 30)).toEqual(gone.map(() => false));
+    await screenshot(page, 'editor-markers-arc-off');
     expect(errors).toEqual([]);
     await context.close();
   });

@@ -1,21 +1,11 @@
-import { afterAll, describe, expect, inject, it } from 'vitest';
-import { closeBrowser, launchBrowser, openApp, screenshot } from './harness';
-import { canvasOrigin, clickCanvas, curvePoint, docJSON, docPoints, nextFrames, pausePlayback, type XY } from './editorHelpers';
+import { afterAll, describe, expect, it } from 'vitest';
+import { closeBrowser, screenshot } from './harness';
+import { FIVE, canvasOrigin, clickCanvas, curvePoint, docJSON, docPoints, nextFrames, openEditor, openEditorWith, type XY } from './editorHelpers';
 
 afterAll(closeBrowser);
 
-const FIVE = [
-  { x: 120, y: 420 },
-  { x: 260, y: 200 },
-  { x: 420, y: 460 },
-  { x: 580, y: 220 },
-  { x: 740, y: 400 },
-];
-
 async function withFive() {
-  const app = await openApp();
-  await app.page.getByLabel('Path editor').waitFor();
-  await pausePlayback(app.page);
+  const app = await openEditor();
   for (const p of FIVE) await clickCanvas(app.page, p);
   return app;
 }
@@ -96,9 +86,7 @@ describe('editing points on the canvas', () => {
   });
 
   it('undo and redo (keys and buttons) restore exact states, Clear and settings included', async () => {
-    const { page, context, errors } = await openApp();
-    await page.getByLabel('Path editor').waitFor();
-    await pausePlayback(page);
+    const { page, context, errors } = await openEditor();
     const states: string[] = [await docJSON(page)];
     for (const p of FIVE.slice(0, 3)) {
       await clickCanvas(page, p);
@@ -198,17 +186,7 @@ describe('editing points on the canvas', () => {
   });
 
   it('touch: a tap adds a point and a touch drag moves it', async () => {
-    const browser = await launchBrowser();
-    const context = await browser.newContext({ viewport: { width: 1000, height: 700 }, hasTouch: true, isMobile: false });
-    const page = await context.newPage();
-    const errors: string[] = [];
-    page.on('pageerror', (e) => errors.push(e.message));
-    page.on('console', (m) => {
-      if (m.type() === 'error') errors.push(m.text());
-    });
-    await page.goto(inject('baseURL'));
-    await page.getByLabel('Path editor').waitFor();
-    await pausePlayback(page);
+    const { page, context, errors } = await openEditorWith({ viewport: { width: 1000, height: 700 }, hasTouch: true, isMobile: false });
     const o = await canvasOrigin(page);
     await page.touchscreen.tap(o.x + 200, o.y + 200);
     await page.waitForTimeout(500);
@@ -225,11 +203,12 @@ describe('editing points on the canvas', () => {
     await context.close();
   });
 
-  it('dragging a point of a long path rebuilds the cached layer once and draws the same picture as a full redraw', async () => {
-    const { page, context, errors } = await openApp();
-    await page.getByLabel('Path editor').waitFor();
-    await pausePlayback(page);
-    await page.evaluate(() => {
+  it.each([
+    ['on', true],
+    ['off', false],
+  ])('dragging a point of a long path (arc length %s) rebuilds the cached layer once and draws the same picture as a full redraw', async (name, arcLength) => {
+    const { page, context, errors } = await openEditor();
+    await page.evaluate((arcLength) => {
       const h = window.__pathlab!;
       const points = [];
       for (let i = 0; i < 200; i++) {
@@ -237,9 +216,9 @@ describe('editing points on the canvas', () => {
         const k = i % 20;
         points.push({ x: 40 + (row % 2 === 0 ? k : 19 - k) * 40, y: 40 + row * 60 + (k % 2) * 20 });
       }
-      h.store.commit({ ...h.store.doc, points });
+      h.store.commit({ points, settings: { ...h.store.doc.settings, arcLength } });
       h.state.selected = null;
-    });
+    }, arcLength);
     await page.getByRole('button', { name: 'Restart' }).click();
     await nextFrames(page);
     const o = await canvasOrigin(page);
@@ -260,7 +239,7 @@ describe('editing points on the canvas', () => {
         (window as unknown as { __snap: Uint8ClampedArray }).__snap = c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data;
       });
     await snapshot();
-    await screenshot(page, 'editor-long-path-dragged');
+    await screenshot(page, `editor-long-path-dragged-arc-${name}`);
     // A full redraw of the same document (a no-op view change forces one) gives the same pixels.
     await page.evaluate(() => {
       const h = window.__pathlab!;

@@ -1,10 +1,48 @@
 // Helpers for the editor's browser tests: canvas pixels, the app's test hook, frames.
-import type { Page } from 'playwright-core';
+import type { BrowserContextOptions, Page } from 'playwright-core';
+import { inject } from 'vitest';
 import type {} from '../../src/editor/testHook';
+import { launchBrowser, openApp, type AppPage, type OpenOptions } from './harness';
 
 export interface XY {
   x: number;
   y: number;
+}
+
+/** Five points across the canvas (CSS px), a wavy open path. */
+export const FIVE: readonly XY[] = [
+  { x: 120, y: 420 },
+  { x: 260, y: 200 },
+  { x: 420, y: 460 },
+  { x: 580, y: 220 },
+  { x: 740, y: 400 },
+];
+
+/** Opens the app (harness openApp), waits for the canvas and pauses the sprite, so the canvas holds still. */
+export async function openEditor(options: OpenOptions = {}): Promise<AppPage> {
+  const app = await openApp(options);
+  await app.page.getByLabel('Path editor').waitFor();
+  await pausePlayback(app.page);
+  return app;
+}
+
+/**
+ * Like openEditor, in a browser context made with `contextOptions` (touch, a device scale factor …),
+ * collecting console errors and page errors the same way.
+ */
+export async function openEditorWith(contextOptions: BrowserContextOptions): Promise<AppPage> {
+  const browser = await launchBrowser();
+  const context = await browser.newContext(contextOptions);
+  const page = await context.newPage();
+  const errors: string[] = [];
+  page.on('pageerror', (e) => errors.push(`pageerror: ${e.message}`));
+  page.on('console', (m) => {
+    if (m.type() === 'error') errors.push(`console: ${m.text()}`);
+  });
+  await page.goto(inject('baseURL'));
+  await page.getByLabel('Path editor').waitFor();
+  await pausePlayback(page);
+  return { page, context, errors };
 }
 
 /** The curve's colour (src/render/theme.ts THEME.curve) and the markers'. */

@@ -1,6 +1,6 @@
-import { afterAll, describe, expect, inject, it } from 'vitest';
-import { closeBrowser, launchBrowser, openApp, screenshot } from './harness';
-import { POINT_STROKE_RGB, clickCanvas, colourNear, docPoints, nextFrames, pausePlayback } from './editorHelpers';
+import { afterAll, describe, expect, it } from 'vitest';
+import { closeBrowser, screenshot } from './harness';
+import { POINT_STROKE_RGB, clickCanvas, colourNear, docPoints, nextFrames, openEditor, openEditorWith } from './editorHelpers';
 
 afterAll(closeBrowser);
 
@@ -16,9 +16,7 @@ const overlap = (a: { x: number; y: number; width: number; height: number }, b: 
 
 describe('page layout and resizing', () => {
   it('a resize keeps the points where they were, in the document and on screen', async () => {
-    const { page, context, errors } = await openApp({ viewport: { width: 1000, height: 700 } });
-    await page.getByLabel('Path editor').waitFor();
-    await pausePlayback(page);
+    const { page, context, errors } = await openEditor({ viewport: { width: 1000, height: 700 } });
     for (const p of POINTS) await clickCanvas(page, p);
     await page.keyboard.press('Escape');
     await nextFrames(page);
@@ -46,9 +44,7 @@ describe('page layout and resizing', () => {
   });
 
   it('shrinking the canvas below the path frames it again instead of hiding points', async () => {
-    const { page, context, errors } = await openApp({ viewport: { width: 1280, height: 800 } });
-    await page.getByLabel('Path editor').waitFor();
-    await pausePlayback(page);
+    const { page, context, errors } = await openEditor({ viewport: { width: 1280, height: 800 } });
     const far = [...POINTS, { x: 880, y: 700 }];
     for (const p of far) await clickCanvas(page, p);
     await page.setViewportSize({ width: 800, height: 500 });
@@ -67,17 +63,7 @@ describe('page layout and resizing', () => {
   });
 
   it('HiDPI: the canvas backing store has devicePixelRatio × its CSS size, and clicks land in CSS px', async () => {
-    const browser = await launchBrowser();
-    const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 2 });
-    const page = await context.newPage();
-    const errors: string[] = [];
-    page.on('pageerror', (e) => errors.push(e.message));
-    page.on('console', (m) => {
-      if (m.type() === 'error') errors.push(m.text());
-    });
-    await page.goto(inject('baseURL'));
-    await page.getByLabel('Path editor').waitFor();
-    await pausePlayback(page);
+    const { page, context, errors } = await openEditorWith({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 2 });
     await nextFrames(page);
     const r = await page.evaluate(() => {
       const c = document.querySelector<HTMLCanvasElement>('#editor')!;
@@ -98,10 +84,8 @@ describe('page layout and resizing', () => {
   });
 
   it('on a 390×844 phone the canvas and the panel sheet are both shown without overlap', async () => {
-    const { page, context, errors } = await openApp({ viewport: { width: 390, height: 844 } });
+    const { page, context, errors } = await openEditor({ viewport: { width: 390, height: 844 } });
     const canvas = page.getByLabel('Path editor');
-    await canvas.waitFor();
-    await pausePlayback(page);
     await clickCanvas(page, { x: 60, y: 80 });
     await clickCanvas(page, { x: 200, y: 250 });
     await clickCanvas(page, { x: 330, y: 120 });
