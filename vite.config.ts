@@ -42,6 +42,7 @@ export default defineConfig({
     target: 'es2022',
     sourcemap: true,
   },
-  server: { host: '127.0.0.1' },
+  // `npm run dev` opens the app in the default browser (where there is one).
+  server: { host: '127.0.0.1', open: true },
   preview: { host: '127.0.0.1' },
 });
