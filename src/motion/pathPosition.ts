@@ -1,16 +1,28 @@
 import type { Spline } from '../spline/types';
 
+/**
+ * A point of an arc-length table: position px, angle rad, segment and u, arc distance px, and the exact
+ * tangent dP/du (px per unit u), exactly (0, 0) where the curve stops.
+ */
+export interface ArcLookupPoint {
+  x: number;
+  y: number;
+  angle: number;
+  segment: number;
+  u: number;
+  distance: number;
+  tx: number;
+  ty: number;
+}
+
 /** What pathPosition needs of an arc-length table (src/spline's ArcLength satisfies it). */
 export interface ArcLookup {
   /** Total arc length, px. */
   readonly length: number;
-  at(s: number, out?: { x: number; y: number; angle: number; segment: number; u: number }): {
-    x: number;
-    y: number;
-    angle: number;
-    segment: number;
-    u: number;
-  };
+  /** The point at arc distance s px. */
+  at(s: number, out?: ArcLookupPoint): ArcLookupPoint;
+  /** The point at fraction f ∈ [0, 1] of the spline parameter (segment + u). */
+  atParameter(f: number, out?: ArcLookupPoint): ArcLookupPoint;
   distanceAt(segment: number, u: number): number;
 }
 
@@ -33,7 +45,7 @@ export function createPathPosition(): PathPosition {
   return { x: 0, y: 0, tx: 0, ty: 0, distance: 0 };
 }
 
-const scratch = { x: 0, y: 0, angle: 0, segment: 0, u: 0 };
+const scratch: ArcLookupPoint = { x: 0, y: 0, angle: 0, segment: 0, u: 0, distance: 0, tx: 0, ty: 0 };
 
 /**
  * The point at `fraction` ∈ [0, 1] (clamped) of the motion along the path. With `arcLength` the fraction
@@ -58,22 +70,20 @@ export function pathPosition(
     const p = arc.at(f * L, scratch);
     out.x = p.x;
     out.y = p.y;
-    // d(position)/d(fraction) = L along the unit tangent.
-    out.tx = L * Math.cos(p.angle);
-    out.ty = L * Math.sin(p.angle);
+    // d(position)/d(fraction) = L along the unit tangent; the table's exact tangent is (0, 0) where the
+    // curve stops, and so is this one.
+    const speed = Math.hypot(p.tx, p.ty);
+    out.tx = speed > 0 ? (L * p.tx) / speed : 0;
+    out.ty = speed > 0 ? (L * p.ty) / speed : 0;
     out.distance = f * L;
     return out;
   }
-  const tau = f * n;
-  const segment = Math.min(Math.floor(tau), n - 1);
-  const u = tau - segment;
-  const c = spline.coefficients;
-  const o = 8 * segment;
-  out.x = ((c[o]! * u + c[o + 1]!) * u + c[o + 2]!) * u + c[o + 3]!;
-  out.y = ((c[o + 4]! * u + c[o + 5]!) * u + c[o + 6]!) * u + c[o + 7]!;
+  const p = arc.atParameter(f, scratch);
+  out.x = p.x;
+  out.y = p.y;
   // dP/du · du/dfraction, with du/dfraction = n.
-  out.tx = n * ((3 * c[o]! * u + 2 * c[o + 1]!) * u + c[o + 2]!);
-  out.ty = n * ((3 * c[o + 4]! * u + 2 * c[o + 5]!) * u + c[o + 6]!);
-  out.distance = arc.distanceAt(segment, u);
+  out.tx = n * p.tx;
+  out.ty = n * p.ty;
+  out.distance = p.distance;
   return out;
 }

@@ -37,6 +37,34 @@ describe('path position: degenerate input', () => {
   });
 });
 
+describe('path position where the curve stops', () => {
+  // Cardinal with τ = 0 has zero tangents at its knots: the curve stops at every control point.
+  const stopping = createSpline(
+    [
+      { x: 0, y: 0 },
+      { x: 100, y: 0 },
+      { x: 100, y: 80 },
+    ],
+    { kind: 'cardinal', tension: 0 },
+  );
+  const stoppingArc = parameterize(stopping);
+
+  it('has a tangent of exactly (0, 0) at a knot with zero derivative, in both parameterisations', () => {
+    for (const arcLength of [true, false]) {
+      const knot = arcLength ? stoppingArc.distanceAt(1, 0) / stoppingArc.length : 0.5;
+      for (const f of [0, knot, 1]) {
+        const p = pathPosition(stoppingArc, stopping, arcLength, f);
+        expect({ tx: p.tx, ty: p.ty }).toEqual({ tx: 0, ty: 0 });
+      }
+    }
+  });
+
+  it('has a tangent of length L between the knots with arc-length parameterisation on', () => {
+    const p = pathPosition(stoppingArc, stopping, true, 0.25);
+    expectClose(Math.hypot(p.tx, p.ty), stoppingArc.length, 1e-9);
+  });
+});
+
 describe('path position with arc-length parameterisation', () => {
   it('is the arc-length point at fraction · length, tangent of length L along the path', () => {
     const L = unevenArc.length;
