@@ -274,6 +274,47 @@ describe('the control panel', () => {
     await context.close();
   });
 
+  it('undoes a setting with Ctrl+Z while its checkbox or select keeps the focus, which keeps its own arrows and Delete', async () => {
+    const { page, context, errors } = await openApp();
+    await drawPath(page);
+    const points = () => page.evaluate(() => JSON.stringify(window.__pathlab!.store.doc.points));
+    // Select the last point: arrows and Delete would otherwise have nothing to act on.
+    const c = (await page.getByLabel('Path editor').boundingBox())!;
+    await page.mouse.click(c.x + 680, c.y + 320);
+    expect(await page.evaluate(() => window.__pathlab!.state.selected)).toBe(4);
+    const before = await points();
+
+    const closed = page.getByRole('checkbox', { name: 'Closed', exact: true });
+    await closed.focus();
+    await page.keyboard.press('Space');
+    expect(await closed.isChecked()).toBe(true);
+    await page.keyboard.press('Control+z');
+    expect(await closed.isChecked()).toBe(false);
+    await page.keyboard.press('Control+Shift+z');
+    expect(await closed.isChecked()).toBe(true);
+    // Arrows and Delete on the focused checkbox are the checkbox's, not the selected point's.
+    for (const key of ['ArrowLeft', 'ArrowDown', 'Delete', 'Backspace']) await page.keyboard.press(key);
+    expect(await points()).toBe(before);
+
+    const curve = page.getByRole('combobox', { name: 'Curve', exact: true });
+    await curve.focus();
+    await curve.selectOption('b-spline');
+    expect(await curve.evaluate((e) => e === document.activeElement)).toBe(true);
+    await page.keyboard.press('Control+z');
+    expect(await curve.inputValue()).toBe('cardinal');
+    // Arrows on the focused select are the select's: no point moves.
+    await page.keyboard.press('ArrowLeft');
+    await page.keyboard.press('ArrowUp');
+    expect(await points()).toBe(before);
+
+    // A text-like field keeps its own undo: Ctrl+Z there leaves the document's history alone.
+    await number(page, 'Tension').focus();
+    await page.keyboard.press('Control+z');
+    expect(await closed.isChecked()).toBe(true);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
   it('rewrites a readout only when its text changes', async () => {
     const { page, context, errors } = await openApp();
     await drawPath(page);
