@@ -185,7 +185,15 @@ export function setupPlayback(deps: PlaybackDeps): PlaybackController {
       started = true;
       if (drivable && !reduced) setPlaying(true);
     }
-    if (!drivable) shown = false;
+    if (!drivable && (shown || playing)) {
+      // The path is gone (Clear, or edited down to nothing): stop and rewind, so the next Play starts the
+      // car from the start of the new path and the button says Play meanwhile.
+      setPlaying(false);
+      clock.restart();
+      clock.pause();
+      shown = false;
+      headingValid = false;
+    }
     if (!drivable || !shown) {
       deps.panel()?.setReadouts({ distance: 0, speed: 0 });
       return;

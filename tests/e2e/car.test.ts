@@ -122,6 +122,35 @@ describe('the car drives along the path', () => {
     await context.close();
   });
 
+  it('Clear while playing stops the car; the next Play starts it at the start of the new path', async () => {
+    const { page, context, errors } = await openAppWithClock();
+    const canvas = page.getByLabel('Path editor');
+    const c = (await canvas.boundingBox())!;
+    for (const [x, y] of [[120, 300], [260, 180], [400, 360], [540, 200]] as const) await page.mouse.click(c.x + x, c.y + y);
+    await setPlaying(page, true);
+    await run(page, 1000);
+    expect(await readout(page, 'Distance')).toBeGreaterThan(0);
+    await page.getByRole('button', { name: 'Clear', exact: true }).click();
+    await run(page, 100);
+    await page.getByRole('button', { name: 'Play', exact: true }).waitFor({ timeout: 5000 });
+    for (const [x, y] of [[200, 200], [350, 260], [500, 200]] as const) await page.mouse.click(c.x + x, c.y + y);
+    await run(page, 1000);
+    // Still paused: nothing drives, nothing shows.
+    expect(await page.getByRole('button', { name: 'Play', exact: true }).count()).toBe(1);
+    expect(await readout(page, 'Distance')).toBe(0);
+    await setPlaying(page, true);
+    await run(page, 200);
+    const d = await readout(page, 'Distance');
+    // 200 px/s by default: about 40 px in, from the start of the new path, not where the old clock got to.
+    expect(d).toBeGreaterThan(0);
+    expect(d).toBeLessThan(80);
+    const at = await sprite(page);
+    const first = await page.evaluate(() => window.__pathlab!.store.doc.points[0]!);
+    expect(Math.hypot(at.x - first.x, at.y - first.y)).toBeLessThanOrEqual(at.distance + 1e-6);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
+
   it('Pause stops the car and its measured speed', async () => {
     const { page, context, errors } = await openAppWithClock();
     await loadPath(page, WAVE, { loop: 'loop', speed: 200 });
