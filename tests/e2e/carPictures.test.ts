@@ -61,7 +61,8 @@ async function carPixels(page: Page): Promise<{ above: number; below: number; li
     for (let j = 0; j < n; j++) {
       for (let i = 0; i < n; i++) {
         const o = 4 * (j * n + i);
-        if (data[o]! > 235 && data[o + 1]! > 220 && data[o + 2]! > 140 && data[o + 2]! < 210) {
+        // b < 200: an orange marker's anti-aliased edge on white (b > 205 wherever g > 220) is not a headlight.
+        if (data[o]! > 235 && data[o + 1]! > 220 && data[o + 2]! > 140 && data[o + 2]! < 200) {
           lights++;
           lightX += (i - n / 2) / k;
         }
