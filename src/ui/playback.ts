@@ -8,11 +8,13 @@ import {
   createTelemetry,
   distanceFraction,
   durationFor,
+  inverseDistanceFraction,
   motionSeries,
   pathPosition,
   updateHeading,
   type ArcLookup,
   type HeadingState,
+  type Profile,
 } from '../motion';
 import { drawCar } from '../render/car';
 import type { SpritePose } from '../render/spritePose';
@@ -68,6 +70,17 @@ export interface PlaybackController {
 /** What the motion depends on; a change of any of these rebuilds the plots. */
 function motionKey(version: number, s: Settings): string {
   return `${version}|${s.speed}|${JSON.stringify(s.profile)}|${s.arcLength}|${s.loop}`;
+}
+
+/**
+ * Where the plots' marker goes, as a time fraction ∈ [0, 1] of one forward traversal: the forward time at
+ * which the car is where it is now. Going forward that is the clock's own time fraction; on ping-pong's way
+ * back the car is at motion fraction 1 − d(t), so the marker is mirrored to the forward time that reaches
+ * it (for a symmetric profile simply 1 − t), and the s(t) marker shows the car's real distance.
+ */
+export function plotTimeFraction(profile: Profile, timeFraction: number, direction: 1 | -1): number {
+  if (direction > 0) return timeFraction;
+  return inverseDistanceFraction(profile, 1 - distanceFraction(profile, timeFraction));
 }
 
 /**
@@ -238,7 +251,7 @@ export function setupPlayback(deps: PlaybackDeps): PlaybackController {
       heading: sprite.headingDeg,
       mirrored: sprite.mirrored,
     });
-    plots?.setTime((clock.timeFraction * clock.duration) / 1000);
+    plots?.setTime((plotTimeFraction(s.profile, clock.timeFraction, clock.direction) * clock.duration) / 1000);
   };
 
   return {
