@@ -1,8 +1,9 @@
 import type { Spline } from '../spline/types';
 
 /**
- * A point of an arc-length table: position px, angle rad, segment and u, arc distance px, and the exact
- * tangent dP/du (px per unit u), exactly (0, 0) where the curve stops.
+ * A point of an arc-length table: position px, angle rad, segment and u, and the exact tangent dP/du (px
+ * per unit u), exactly (0, 0) where the curve stops. src/spline's ArcLength always fills the tangent; a
+ * table that does not is read through the spline's derivative at (segment, u).
  */
 export interface ArcLookupPoint {
   x: number;
@@ -10,9 +11,8 @@ export interface ArcLookupPoint {
   angle: number;
   segment: number;
   u: number;
-  distance: number;
-  tx: number;
-  ty: number;
+  tx?: number;
+  ty?: number;
 }
 
 /** What pathPosition needs of an arc-length table (src/spline's ArcLength satisfies it). */
@@ -21,8 +21,6 @@ export interface ArcLookup {
   readonly length: number;
   /** The point at arc distance s px. */
   at(s: number, out?: ArcLookupPoint): ArcLookupPoint;
-  /** The point at fraction f ∈ [0, 1] of the spline parameter (segment + u). */
-  atParameter(f: number, out?: ArcLookupPoint): ArcLookupPoint;
   distanceAt(segment: number, u: number): number;
 }
 
@@ -45,7 +43,7 @@ export function createPathPosition(): PathPosition {
   return { x: 0, y: 0, tx: 0, ty: 0, distance: 0 };
 }
 
-const scratch: ArcLookupPoint = { x: 0, y: 0, angle: 0, segment: 0, u: 0, distance: 0, tx: 0, ty: 0 };
+const scratch: ArcLookupPoint = { x: 0, y: 0, angle: 0, segment: 0, u: 0, tx: 0, ty: 0 };
 
 /**
  * The point at `fraction` ∈ [0, 1] (clamped) of the motion along the path. With `arcLength` the fraction
@@ -72,18 +70,26 @@ export function pathPosition(
     out.y = p.y;
     // d(position)/d(fraction) = L along the unit tangent; the table's exact tangent is (0, 0) where the
     // curve stops, and so is this one.
-    const speed = Math.hypot(p.tx, p.ty);
-    out.tx = speed > 0 ? (L * p.tx) / speed : 0;
-    out.ty = speed > 0 ? (L * p.ty) / speed : 0;
+    const c = spline.coefficients;
+    const o = 8 * p.segment;
+    const tx = p.tx ?? (3 * c[o]! * p.u + 2 * c[o + 1]!) * p.u + c[o + 2]!;
+    const ty = p.ty ?? (3 * c[o + 4]! * p.u + 2 * c[o + 5]!) * p.u + c[o + 6]!;
+    const speed = Math.hypot(tx, ty);
+    out.tx = speed > 0 ? (L * tx) / speed : 0;
+    out.ty = speed > 0 ? (L * ty) / speed : 0;
     out.distance = f * L;
     return out;
   }
-  const p = arc.atParameter(f, scratch);
-  out.x = p.x;
-  out.y = p.y;
-  // dP/du · du/dfraction, with du/dfraction = n.
-  out.tx = n * p.tx;
-  out.ty = n * p.ty;
-  out.distance = p.distance;
+  const tau = f * n;
+  const segment = Math.min(Math.floor(tau), n - 1);
+  const u = tau - segment;
+  const c = spline.coefficients;
+  const o = 8 * segment;
+  out.x = ((c[o]! * u + c[o + 1]!) * u + c[o + 2]!) * u + c[o + 3]!;
+  out.y = ((c[o + 4]! * u + c[o + 5]!) * u + c[o + 6]!) * u + c[o + 7]!;
+  // dP/du · du/dfraction, with du/dfraction = n: the exact derivative, (0, 0) where the curve stops.
+  out.tx = n * ((3 * c[o]! * u + 2 * c[o + 1]!) * u + c[o + 2]!);
+  out.ty = n * ((3 * c[o + 4]! * u + 2 * c[o + 5]!) * u + c[o + 6]!);
+  out.distance = arc.distanceAt(segment, u);
   return out;
 }
