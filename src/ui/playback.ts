@@ -20,7 +20,7 @@ import { drawCar } from '../render/car';
 import type { SpritePose } from '../render/spritePose';
 import { drawWalker } from '../render/walker';
 import type { Spline } from '../spline/types';
-import type { Panel } from './panelTypes';
+import type { Panel, Readouts } from './panelTypes';
 import type { Plots } from './plots';
 
 /** Car length and walker height, CSS px: the sprite keeps its size on screen whatever the zoom. */
@@ -67,10 +67,19 @@ export interface PlaybackController {
   readonly sprite: Readonly<SpriteState>;
 }
 
-/** What the motion depends on; a change of any of these rebuilds the plots. */
-function motionKey(version: number, s: Settings): string {
-  return `${version}|${s.speed}|${JSON.stringify(s.profile)}|${s.arcLength}|${s.loop}`;
+/** Whether two profiles are the same curve (kind and parameters), without allocating. */
+function sameProfile(a: Profile, b: Profile): boolean {
+  if (a === b) return true;
+  if (a.kind !== b.kind) return false;
+  if (a.kind === 'sine-pieces' && b.kind === 'sine-pieces') return a.k1 === b.k1 && a.k2 === b.k2;
+  if (a.kind === 'parabolic' && b.kind === 'parabolic') return a.t1 === b.t1 && a.t2 === b.t2;
+  return true;
 }
+
+/** The heading's options, shared by every frame (the defaults). */
+const HEADING_OPTIONS = {};
+/** The readouts while no sprite shows. */
+const IDLE_READOUTS: Partial<Readouts> = { distance: 0, speed: 0 };
 
 /**
  * Where the plots' marker goes, as a time fraction ∈ [0, 1] of one forward traversal: the forward time at
@@ -115,7 +124,6 @@ export function setupPlayback(deps: PlaybackDeps): PlaybackController {
   let shown = false;
   let hidden = win.document.hidden;
   let lastNow: number | null = null;
-  let lastKey = '';
   let lastDistance = 0;
   let lastFraction = 0;
   let lastDirection = 1;
@@ -148,22 +156,32 @@ export function setupPlayback(deps: PlaybackDeps): PlaybackController {
     deps.requestRender();
   };
 
-  let lastProfile = '';
-  let lastLoop = '';
+  // What the motion depends on, as last synced; a change of any of these rebuilds the plots.
+  let lastVersion = -1;
+  let lastSpeed = Number.NaN;
+  let lastProfile: Profile | null = null;
+  let lastLoop: Settings['loop'] | null = null;
   let lastArcLength: boolean | null = null;
+  /** The readouts written each frame: one record, reused. */
+  const readouts: Partial<Readouts> = { distance: 0, speed: 0, heading: 0, mirrored: false };
 
   /** Brings the clock and the plots up to date with the document; returns whether anything changed. */
   const sync = (): boolean => {
     const s = store.doc.settings;
-    const key = motionKey(model.version, s);
-    if (key === lastKey) return false;
-    lastKey = key;
+    const profileChanged = lastProfile === null || !sameProfile(s.profile, lastProfile);
+    if (
+      model.version === lastVersion && s.speed === lastSpeed && !profileChanged && s.loop === lastLoop &&
+      s.arcLength === lastArcLength
+    ) {
+      return false;
+    }
+    lastVersion = model.version;
+    lastSpeed = s.speed;
     // Duration = length / speed: the target speed is the average over one traversal. The clock keeps
     // the fraction travelled when the duration, the profile or the loop mode changes: no jump.
     clock.setDuration(durationFor(model.arc.length, s.speed));
-    const profile = JSON.stringify(s.profile);
-    if (profile !== lastProfile) clock.setProfile(s.profile);
-    lastProfile = profile;
+    if (profileChanged) clock.setProfile(s.profile);
+    lastProfile = s.profile;
     if (s.loop !== lastLoop) clock.setLoop(s.loop);
     lastLoop = s.loop;
     // Switching the parameterisation keeps the sprite at the same distance along the path.
@@ -208,7 +226,7 @@ export function setupPlayback(deps: PlaybackDeps): PlaybackController {
       headingValid = false;
     }
     if (!drivable || !shown) {
-      deps.panel()?.setReadouts({ distance: 0, speed: 0 });
+      deps.panel()?.setReadouts(IDLE_READOUTS);
       return;
     }
     const fraction = clock.distanceFraction;
@@ -224,7 +242,7 @@ export function setupPlayback(deps: PlaybackDeps): PlaybackController {
     lastDistance = pos.distance;
 
     // Heading along the direction of travel: reversed on ping-pong's way back.
-    updateHeading(headingValid ? heading : null, dir * pos.tx, dir * pos.ty, dt, {}, heading);
+    updateHeading(headingValid ? heading : null, dir * pos.tx, dir * pos.ty, dt, HEADING_OPTIONS, heading);
     headingValid = true;
     sprite.x = pos.x;
     sprite.y = pos.y;
@@ -245,12 +263,11 @@ export function setupPlayback(deps: PlaybackDeps): PlaybackController {
       if (telemetry.ready) shownSpeed = telemetry.speed();
     }
     sprite.speed = shownSpeed;
-    deps.panel()?.setReadouts({
-      distance: pos.distance,
-      speed: shownSpeed,
-      heading: sprite.headingDeg,
-      mirrored: sprite.mirrored,
-    });
+    readouts.distance = pos.distance;
+    readouts.speed = shownSpeed;
+    readouts.heading = sprite.headingDeg;
+    readouts.mirrored = sprite.mirrored;
+    deps.panel()?.setReadouts(readouts);
     plots?.setTime((plotTimeFraction(s.profile, clock.timeFraction, clock.direction) * clock.duration) / 1000);
   };
 
