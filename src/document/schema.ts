@@ -118,6 +118,15 @@ export function formatBytes(bytes: number): string {
 }
 
 /**
+ * The size of an oversized input against the limit, in exact bytes so the two never read the same:
+ * "10,485,770 bytes, over the 10 MB (10,485,760-byte) limit".
+ */
+export function overSizeLimit(bytes: number): string {
+  const mb = MAX_DOCUMENT_BYTES / (1024 * 1024);
+  return `${bytes.toLocaleString('en-US')} bytes, over the ${mb} MB (${MAX_DOCUMENT_BYTES.toLocaleString('en-US')}-byte) limit`;
+}
+
+/**
  * Reads a document. A string is JSON text (at most MAX_DOCUMENT_BYTES); anything else is taken as an
  * already-parsed JSON value. Never throws: on any problem it returns `{ ok: false, error }` with a message
  * naming what is wrong and where (e.g. "points[17].x is not a finite number").
@@ -129,7 +138,7 @@ export function parseDocument(input: unknown): ParseResult {
     if (bytes > MAX_DOCUMENT_BYTES) {
       return {
         ok: false,
-        error: `The document is ${formatBytes(bytes)}; the limit is ${formatBytes(MAX_DOCUMENT_BYTES)}.`,
+        error: `The document is ${overSizeLimit(bytes)}.`,
       };
     }
     if (input.trim() === '') return { ok: false, error: 'The document is empty: expected Pathlab JSON.' };

@@ -5,7 +5,7 @@ import './persistence.css';
 import {
   decodeShareHash,
   encodeShareHash,
-  formatBytes,
+  overSizeLimit,
   MAX_DOCUMENT_BYTES,
   parseDocument,
   restoreSaved,
@@ -132,7 +132,7 @@ export function setupPersistence(options: PersistenceOptions): Persistence {
     const source = `“${file.name}”`;
     if (file.size > MAX_DOCUMENT_BYTES) {
       say(
-        `${source} was not opened: the file is ${formatBytes(file.size)}; the limit is ${formatBytes(MAX_DOCUMENT_BYTES)}. Your path is unchanged.`,
+        `${source} was not opened: the file is ${overSizeLimit(file.size)}. Your path is unchanged.`,
         'error',
       );
       return;

@@ -111,11 +111,12 @@ describe('parseDocument rejects what is not a document', () => {
 
   it('rejects text over the size limit before parsing it', () => {
     const text = JSON.stringify(valid({ padding: 'x'.repeat(MAX_DOCUMENT_BYTES) }));
-    expect(errorOf(text)).toMatch(/^The document is 10\.0 MB; the limit is 10\.0 MB\./);
+    const size = new TextEncoder().encode(text).length.toLocaleString('en-US');
+    expect(errorOf(text)).toBe(`The document is ${size} bytes, over the 10 MB (10,485,760-byte) limit.`);
     // Multi-byte text counts in UTF-8 bytes, not characters.
     const wide = JSON.stringify(valid({ padding: 'é'.repeat(MAX_DOCUMENT_BYTES / 2 + 1) }));
     expect(wide.length).toBeLessThan(MAX_DOCUMENT_BYTES);
-    expect(errorOf(wide)).toMatch(/limit is 10\.0 MB/);
+    expect(errorOf(wide)).toMatch(/ bytes, over the 10 MB \(10,485,760-byte\) limit\.$/);
   }, SLOW_TEST_TIMEOUT_MS);
 
   it('rejects settings of the wrong type or out of range, naming the setting', () => {
