@@ -124,6 +124,8 @@ export function setupPlayback(deps: PlaybackDeps): PlaybackController {
   let shown = false;
   let hidden = win.document.hidden;
   let lastNow: number | null = null;
+  /** Whether the last frame had a path to drive on. */
+  let wasDrivable = false;
   let lastDistance = 0;
   let lastFraction = 0;
   let lastDirection = 1;
@@ -216,15 +218,17 @@ export function setupPlayback(deps: PlaybackDeps): PlaybackController {
       started = true;
       if (drivable && !reduced) setPlaying(true);
     }
-    if (!drivable && (shown || playing)) {
+    if (!drivable && wasDrivable) {
       // The path is gone (Clear, or edited down to nothing): stop and rewind, so the next Play starts the
-      // car from the start of the new path and the button says Play meanwhile.
+      // car from the start of the new path and the button says Play meanwhile. (Play pressed on an empty
+      // path stays armed: the car starts when the path is drawn.)
       setPlaying(false);
       clock.restart();
       clock.pause();
       shown = false;
       headingValid = false;
     }
+    wasDrivable = drivable;
     if (!drivable || !shown) {
       deps.panel()?.setReadouts(IDLE_READOUTS);
       return;
