@@ -10,7 +10,21 @@ import {
   setupEditor,
   type View,
 } from './editor';
-import { createStaticLayer, drawPath, drawSelection, setWorldTransform, type LiveRegion, type PathLayers, type PathPicture } from './render';
+import {
+  createStaticLayer,
+  drawCar,
+  drawPath,
+  drawPlotsMarker,
+  drawPlotsStatic,
+  drawSelection,
+  drawWalker,
+  exportSvg,
+  plotRanges,
+  setWorldTransform,
+  type LiveRegion,
+  type PathLayers,
+  type PathPicture,
+} from './render';
 import { parameterize, reparameterize } from './spline';
 import { setupPanel } from './ui/panel';
 import { setupPlayback } from './ui/playback';
@@ -98,7 +112,17 @@ panel = setupPanel(panelRoot, store, {
 });
 
 // Playback (issue 5, src/ui/playback.ts): the clock, the sprite, its telemetry and the motion plots.
-const playback = setupPlayback({ store, model, panel: () => panel, plots: setupPlots(panelRoot), requestRender, win: window });
+// The ui pieces get their drawings from here: ui and render are peers.
+const plots = setupPlots(panelRoot, { drawPlotsStatic, drawPlotsMarker, plotRanges });
+const playback = setupPlayback({
+  store,
+  model,
+  panel: () => panel,
+  plots,
+  sprites: { drawCar, drawWalker },
+  requestRender,
+  win: window,
+});
 panel.setPlaying(playback.playing);
 
 // ---------------------------------------------------------------------------------------------------------
@@ -215,7 +239,7 @@ watchPixelRatio();
 resize();
 
 // Persistence (issue 6): restores the autosaved document (or opens a share link), then autosaves.
-setupPersistence({ root: panelRoot, store, canvas, panel, onLoad: () => editor.fit() });
+setupPersistence({ root: panelRoot, store, canvas, panel, exportSvg: (doc) => exportSvg(doc), onLoad: () => editor.fit() });
 onDocument(store.doc, { kind: 'all' });
 
 // ---------------------------------------------------------------------------------------------------------

@@ -8,3 +8,6 @@ export { dotStamp, type DotStamp } from './dotStamp';
 export { createStaticLayer, type StaticLayer, type StaticScene } from './staticLayer';
 export { THEME } from './theme';
 export { exportSvg, type SvgExportOptions } from './exportSvg';
+export { drawCar } from './car';
+export { drawWalker } from './walker';
+export { drawPlotsMarker, drawPlotsStatic, plotRanges } from './plots';

@@ -17,7 +17,6 @@ import {
   type StorageLike,
   type Store,
 } from '../document';
-import { exportSvg } from '../render';
 import { el, group, uid } from './controls';
 import { canvasPng, downloadBlob } from './download';
 import type { Panel } from './panelTypes';
@@ -34,6 +33,8 @@ export interface PersistenceOptions {
   canvas: HTMLCanvasElement;
   /** Where messages for the user go (the role="alert" element). */
   panel: Pick<Panel, 'showMessage'>;
+  /** The document as SVG text, for Export SVG (src/render's exportSvg, passed in by main.ts). */
+  exportSvg: (doc: PathDocument) => string;
   /** Called after a document came in from storage, a file or a link (e.g. to frame it in the view). */
   onLoad?: () => void;
   /** The storage to autosave to; default `window.localStorage` (read lazily: reading it can throw). */
@@ -67,7 +68,7 @@ const hasFiles = (e: DragEvent): boolean => Array.from(e.dataTransfer?.types ?? 
  * link" writes the link to the clipboard and the Share URL box, not to the address bar.
  */
 export function setupPersistence(options: PersistenceOptions): Persistence {
-  const { store, canvas, panel } = options;
+  const { store, canvas, panel, exportSvg } = options;
   const getStorage = options.getStorage ?? (() => window.localStorage);
   const say = (text: string, level: 'error' | 'warning' | 'info'): void => {
     panel.showMessage(text, level);

@@ -16,9 +16,6 @@ import {
   type HeadingState,
   type Profile,
 } from '../motion';
-import { drawCar } from '../render/car';
-import type { SpritePose } from '../render/spritePose';
-import { drawWalker } from '../render/walker';
 import type { Spline } from '../spline/types';
 import type { Panel, Readouts } from './panelTypes';
 import type { Plots } from './plots';
@@ -27,7 +24,33 @@ import type { Plots } from './plots';
 export const CAR_SIZE = 56;
 export const WALKER_SIZE = 46;
 
+/**
+ * Where and how a sprite is drawn this frame (the shape of render's SpritePose): centre x, y in world px,
+ * rotation `angle` in radians (clockwise on screen), `mirrored` (flipped left-to-right after the rotation),
+ * and `odometer`, the total distance travelled in px (never decreasing).
+ */
+export interface SpriteFrame {
+  x: number;
+  y: number;
+  angle: number;
+  mirrored: boolean;
+  odometer: number;
+}
+
+/** Draws one sprite at `pose` on a context carrying the world transform; `size` in the same px as the pose. */
+export type DrawSprite = (ctx: CanvasRenderingContext2D, pose: Readonly<SpriteFrame>, style: { size: number }) => void;
+
+/** The sprite drawings playback uses (src/render's drawCar and drawWalker, passed in by main.ts). */
+export interface SpriteDrawings {
+  /** The car; `size` is its length, nose to tail. */
+  readonly drawCar: DrawSprite;
+  /** The walker; `size` is its height, head to sole. */
+  readonly drawWalker: DrawSprite;
+}
+
 export interface PlaybackDeps {
+  /** How the sprites are drawn. */
+  readonly sprites: SpriteDrawings;
   /** The current document. */
   readonly store: { readonly doc: PathDocument };
   /** The derived geometry; `version` grows whenever the spline or its table changes. */
@@ -43,7 +66,7 @@ export interface PlaybackDeps {
 }
 
 /** A snapshot of what the sprite shows, for tests and the benchmark. */
-export interface SpriteState extends SpritePose {
+export interface SpriteState extends SpriteFrame {
   /** Arc distance from the start of the path, px. */
   distance: number;
   /** Measured speed, px/s (0 while paused). */
@@ -109,7 +132,7 @@ function fractionAtDistance(arc: ArcLookup, segments: number, arcLength: boolean
  * draws.
  */
 export function setupPlayback(deps: PlaybackDeps): PlaybackController {
-  const { store, model, plots, win } = deps;
+  const { store, model, plots, win, sprites } = deps;
   const reduced = win.matchMedia?.('(prefers-reduced-motion: reduce)').matches ?? false;
   const clock = createPlayback();
   const telemetry = createTelemetry({ windowMs: 250 });
@@ -257,8 +280,8 @@ export function setupPlayback(deps: PlaybackDeps): PlaybackController {
 
     ctx.save();
     // The sprite keeps its size on screen: its px are CSS px, so divide by the zoom.
-    if (s.sprite === 'walker') drawWalker(ctx, sprite, { size: WALKER_SIZE / view.scale });
-    else drawCar(ctx, sprite, { size: CAR_SIZE / view.scale });
+    if (s.sprite === 'walker') sprites.drawWalker(ctx, sprite, { size: WALKER_SIZE / view.scale });
+    else sprites.drawCar(ctx, sprite, { size: CAR_SIZE / view.scale });
     ctx.restore();
 
     if (jumped) telemetry.reset();

@@ -2,7 +2,33 @@
 // The curves are drawn into a cached layer when the series changes; each frame only blits it and draws
 // the marker, and only when the marker moved.
 import './plots.css';
-import { drawPlotsMarker, drawPlotsStatic, plotRanges, type MotionSeries } from '../render/plots';
+import type { MotionSeries } from '../motion';
+
+/** Top of each plot's value axis: distance in px, speed in px/s. */
+export interface PlotRange {
+  distance: number;
+  speed: number;
+}
+
+/**
+ * The plot drawings the section uses (src/render's plots, passed in by main.ts). Sizes in CSS px; the
+ * caller sets the device-pixel transform.
+ */
+export interface PlotsDrawing {
+  /** Draws the axes and the curves of `series` (or an empty frame for null) into a `width`×`height` box. */
+  drawPlotsStatic(ctx: CanvasRenderingContext2D, width: number, height: number, series: MotionSeries | null): void;
+  /** Draws the markers at t s into the traversal over the static plots; `range` is plotRanges(series). */
+  drawPlotsMarker(
+    ctx: CanvasRenderingContext2D,
+    width: number,
+    height: number,
+    series: MotionSeries,
+    range: PlotRange,
+    t: number,
+  ): void;
+  /** The value axes' tops for a series. */
+  plotRanges(series: MotionSeries): PlotRange;
+}
 
 export interface Plots {
   /** The section element appended to the panel. */
@@ -13,8 +39,11 @@ export interface Plots {
   setTime(t: number): void;
 }
 
-/** Appends the "Motion plots" section to the panel (inside its body when there is one). */
-export function setupPlots(root: HTMLElement): Plots {
+/**
+ * Appends the "Motion plots" section to the panel (inside its body when there is one), drawn with
+ * `draw`.
+ */
+export function setupPlots(root: HTMLElement, draw: PlotsDrawing): Plots {
   const section = document.createElement('section');
   section.className = 'pl-plots';
   const title = document.createElement('h2');
@@ -33,7 +62,7 @@ export function setupPlots(root: HTMLElement): Plots {
   const layer = document.createElement('canvas');
   const layerCtx = layer.getContext('2d');
   let series: MotionSeries | null = null;
-  let range = { distance: 1, speed: 1 };
+  let range: PlotRange = { distance: 1, speed: 1 };
   let width = 0;
   let height = 0;
   let dpr = 1;
@@ -45,7 +74,7 @@ export function setupPlots(root: HTMLElement): Plots {
     if (!ctx || !layerCtx || width <= 0 || height <= 0) return;
     if (staticDirty) {
       layerCtx.setTransform(dpr, 0, 0, dpr, 0, 0);
-      drawPlotsStatic(layerCtx, width, height, series);
+      draw.drawPlotsStatic(layerCtx, width, height, series);
       staticDirty = false;
     }
     ctx.setTransform(1, 0, 0, 1, 0, 0);
@@ -53,7 +82,7 @@ export function setupPlots(root: HTMLElement): Plots {
     ctx.drawImage(layer, 0, 0);
     if (series) {
       ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-      drawPlotsMarker(ctx, width, height, series, range, time);
+      draw.drawPlotsMarker(ctx, width, height, series, range, time);
     }
     frameDirty = false;
   };
@@ -79,7 +108,7 @@ export function setupPlots(root: HTMLElement): Plots {
     element: section,
     setSeries(next) {
       series = next && next.distance.length >= 2 && next.duration > 0 ? next : null;
-      if (series) range = plotRanges(series);
+      if (series) range = draw.plotRanges(series);
       staticDirty = true;
       render();
     },
