@@ -158,7 +158,11 @@ let drawSprite: ((ctx: CanvasRenderingContext2D, view: View, now: number) => voi
 /** Whether the loop must keep running without new input (true while the sprite plays). */
 const animating = (): boolean => playback.animating && drawSprite !== null;
 
-/** Work per frame, ms (rAF callback start to end of drawing); the last FRAME_LOG entries. */
+/**
+ * Work per frame, ms (rAF callback start to end of drawing), oldest first: at least the last FRAME_LOG
+ * frames (all of them before that), at most 2 × FRAME_LOG. Trimmed by half at a time, so the trim's copy
+ * happens once per FRAME_LOG frames rather than every frame.
+ */
 const frameTimes: number[] = [];
 /**
  * flush: end each frame with a 1-pixel read-back, which makes the browser rasterise the frame's drawing
@@ -219,7 +223,7 @@ function frame(now: number): void {
   if (drawSprite) drawSprite(ctx!, state.view, now);
   if (frameOptions.flush) ctx!.getImageData(0, 0, 1, 1);
   frameTimes.push(performance.now() - start);
-  if (frameTimes.length > FRAME_LOG) frameTimes.splice(0, frameTimes.length - FRAME_LOG);
+  if (frameTimes.length >= 2 * FRAME_LOG) frameTimes.splice(0, frameTimes.length - FRAME_LOG);
   if (animating()) requestRender();
 }
 

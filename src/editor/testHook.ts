@@ -11,7 +11,10 @@ export interface PathlabHook {
   readonly store: Store;
   readonly model: PathModel;
   readonly state: EditorState;
-  /** Work per frame, ms (rAF callback start to end of drawing), the most recent frames last. */
+  /**
+   * Work per frame, ms (rAF callback start to end of drawing), the most recent frames last: at least the
+   * last 5,000 frames, at most 10,000 (trimmed by half at a time). Emptied by setting its length to 0.
+   */
   readonly frameTimes: number[];
   /** flush: rasterise each frame before its time is taken (a 1-pixel read-back), for benchmarks. */
   readonly frameOptions: { flush: boolean };
