@@ -1,5 +1,6 @@
 // `npm run bench:browser`: the editor's frame budget on a 1,000-point path with grain 64, in headless
-// Chromium. Builds the app to a temp dir, serves it with vite preview on a free loopback port, loads the
+// Chromium. Builds the app to a temp dir and serves it with vite preview on a free loopback port
+// (serveBuiltApp, scripts/serve-app.mjs), loads the
 // path through the app's test hook (window.__pathlab, see src/editor/testHook.ts), drags a point for 2 s,
 // then plays for 2 s, and prints per phase:
 //   frame work  — rAF callback start to end of drawing, measured in the page with performance.now()
@@ -11,31 +12,15 @@
 // Canvas drawing is deferred: the browser rasterises it when the frame is presented, after the callback.
 // So both phases run twice, the second time with __pathlab.frameOptions.flush, which ends each frame with a
 // 1-pixel read-back that forces the rasterisation into the measured time (an upper bound: it also waits).
-import { mkdtempSync, rmSync } from 'node:fs';
-import { createServer } from 'node:net';
-import { tmpdir } from 'node:os';
-import { join } from 'node:path';
 import { chromium } from 'playwright-core';
-import { build, preview } from 'vite';
 import { CHROMIUM_ARGS, findChromium, HOW_TO_GET_CHROMIUM } from './find-chromium.mjs';
+import { serveBuiltApp } from './serve-app.mjs';
 
 const POINTS = 1000;
 const GRAIN = 64;
 const PHASE_MS = 2000;
 const WARMUP_MOVES = 10;
 const REBUILDS = 8;
-
-function freePort() {
-  return new Promise((resolve, reject) => {
-    const srv = createServer();
-    srv.once('error', reject);
-    srv.listen(0, '127.0.0.1', () => {
-      const addr = srv.address();
-      const port = typeof addr === 'object' && addr ? addr.port : 0;
-      srv.close(() => resolve(port));
-    });
-  });
-}
 
 function stats(values) {
   const v = [...values].sort((a, b) => a - b);
@@ -54,18 +39,15 @@ if (!executablePath) {
   process.exit(1);
 }
 
-const outDir = mkdtempSync(join(tmpdir(), 'pathlab-bench-'));
-let server;
+let app;
 let browser;
 try {
-  await build({ logLevel: 'warn', build: { outDir, emptyOutDir: true } });
-  const port = await freePort();
-  server = await preview({ logLevel: 'warn', build: { outDir }, preview: { host: '127.0.0.1', port, strictPort: true, open: false } });
+  app = await serveBuiltApp();
   browser = await chromium.launch({ executablePath, headless: true, args: CHROMIUM_ARGS });
   const page = await browser.newPage({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
   const errors = [];
   page.on('pageerror', (e) => errors.push(e.message));
-  await page.goto(`http://127.0.0.1:${port}/`);
+  await page.goto(app.url);
   await page.getByLabel('Path editor').waitFor();
 
   // A serpentine of 1,000 points, 22 px apart, that fills the canvas at scale 1.
@@ -207,6 +189,5 @@ try {
   if (errors.length) console.log(`page errors: ${errors.join('; ')}`);
 } finally {
   await browser?.close();
-  if (server) await new Promise((r) => server.httpServer.close(() => r()));
-  rmSync(outDir, { recursive: true, force: true });
+  await app?.close();
 }
