@@ -1,6 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { affectedSegments, createSpline, type Point, type SplineOptions } from '../../src/spline';
+import { splineOptions } from '../helpers/splineArbitraries';
 
 /** The segment indices a range names (mod the segment count, as the range contract says). */
 function members(range: { first: number; last: number }, count: number): number[] {
@@ -74,12 +75,7 @@ describe('affectedSegments', () => {
   it('names exactly the segments whose coefficients change when the point moves', () => {
     const coord = fc.integer({ min: -1000, max: 1000 });
     const delta = fc.integer({ min: 1, max: 200 }).chain((d) => fc.constantFrom(d, -d));
-    const opts: fc.Arbitrary<SplineOptions> = fc.record({
-      kind: fc.constantFrom('cardinal', 'blended-parabola', 'b-spline', 'bezier'),
-      tension: fc.constantFrom(0, 0.5, 1, -0.25, 2, 0.3),
-      closed: fc.boolean(),
-      ends: fc.constantFrom('reflect', 'duplicate', 'none'),
-    });
+    const opts = splineOptions(fc.constantFrom(0, 0.5, 1, -0.25, 2, 0.3));
     fc.assert(
       fc.property(
         fc.array(fc.record({ x: coord, y: coord }), { minLength: 1, maxLength: 14 }),

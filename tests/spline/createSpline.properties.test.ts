@@ -1,7 +1,8 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { createSpline, sampleSpline, type Ends, type Point, type Spline, type SplineOptions } from '../../src/spline';
+import { createSpline, sampleSpline, type Ends, type Point, type Spline } from '../../src/spline';
 import { expectClose, expectPointClose } from '../helpers/close';
+import { splineOptions } from '../helpers/splineArbitraries';
 
 // Seeded, so a failure reproduces; fast-check prints the shrunk counterexample.
 const RUNS = { seed: 0x5eed2026, numRuns: 300 } as const;
@@ -11,12 +12,7 @@ const point = fc.record({ x: coord, y: coord });
 const points = (minLength: number, maxLength = 12) => fc.array(point, { minLength, maxLength });
 const tension = fc.oneof(fc.constantFrom(0, 0.5, 1, 2), fc.double({ min: -1, max: 2, noNaN: true }));
 const endsArb = fc.constantFrom<Ends>('reflect', 'duplicate', 'none');
-const options: fc.Arbitrary<SplineOptions> = fc.record({
-  kind: fc.constantFrom('cardinal', 'blended-parabola', 'b-spline', 'bezier'),
-  tension,
-  closed: fc.boolean(),
-  ends: endsArb,
-});
+const options = splineOptions(tension);
 
 /** The largest coordinate magnitude, at least 1: errors are judged relative to it. */
 const scaleOf = (ps: readonly Point[]): number => ps.reduce((m, p) => Math.max(m, Math.abs(p.x), Math.abs(p.y)), 1);

@@ -1,7 +1,8 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { createSpline, sampleSpline, type Point, type SplineOptions } from '../../src/spline';
+import { createSpline, sampleSpline, type Point } from '../../src/spline';
 import { expectClose } from '../helpers/close';
+import { splineOptions } from '../helpers/splineArbitraries';
 
 const P: Point[] = [
   { x: 0, y: 0 },
@@ -41,12 +42,7 @@ describe('sampleSpline', () => {
 
   it('has 2·(segmentCount·grain + 1) numbers matching point(i, j/grain), joints once', () => {
     const coord = fc.double({ min: -500, max: 500, noNaN: true });
-    const opts: fc.Arbitrary<SplineOptions> = fc.record({
-      kind: fc.constantFrom('cardinal', 'blended-parabola', 'b-spline', 'bezier'),
-      tension: fc.double({ min: -1, max: 2, noNaN: true }),
-      closed: fc.boolean(),
-      ends: fc.constantFrom('reflect', 'duplicate', 'none'),
-    });
+    const opts = splineOptions();
     fc.assert(
       fc.property(
         fc.array(fc.record({ x: coord, y: coord }), { maxLength: 10 }),

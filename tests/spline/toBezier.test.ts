@@ -1,7 +1,8 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { bezierControlPoints, createSpline, type Point, type SplineOptions } from '../../src/spline';
+import { bezierControlPoints, createSpline, type Point } from '../../src/spline';
 import { expectClose } from '../helpers/close';
+import { splineOptions } from '../helpers/splineArbitraries';
 
 describe('bezierControlPoints', () => {
   it('no segments give an empty array', () => {
@@ -51,12 +52,7 @@ describe('bezierControlPoints', () => {
 
   it('the Bernstein form of the control points reproduces every segment', () => {
     const coord = fc.double({ min: -1000, max: 1000, noNaN: true });
-    const opts: fc.Arbitrary<SplineOptions> = fc.record({
-      kind: fc.constantFrom('cardinal', 'blended-parabola', 'b-spline', 'bezier'),
-      tension: fc.double({ min: -1, max: 2, noNaN: true }),
-      closed: fc.boolean(),
-      ends: fc.constantFrom('reflect', 'duplicate', 'none'),
-    });
+    const opts = splineOptions();
     fc.assert(
       fc.property(fc.array(fc.record({ x: coord, y: coord }), { maxLength: 10 }), opts, (ps, o) => {
         const s = createSpline(ps, o);
