@@ -23,7 +23,9 @@ function simpsonVersusGauss(points: readonly Point[], label: string): string {
     for (const method of ['simpson', 'gauss'] as const) {
       const error = Math.abs(parameterize(spline, { method, tolerance }).length - reference) / reference;
       const ms = medianMs(() => parameterize(spline, { method, tolerance }), 21, 5);
-      lines.push(`  tolerance ${tolerance.toExponential(0)} ${method.padEnd(7)} ${ms.toFixed(3)} ms, relative error ${error.toExponential(2)}`);
+      lines.push(
+        `  tolerance ${tolerance.toExponential(0)} ${method.padEnd(7)} ${ms.toFixed(3)} ms, relative error ${error.toExponential(2)}`,
+      );
     }
   }
   return lines.join('\n');
@@ -33,7 +35,12 @@ function simpsonVersusGauss(points: readonly Point[], label: string): string {
 function threeDefaultError(points: readonly Point[]): string {
   const spline = createSpline(points, { kind: 'cardinal' });
   const reference = referenceLength(spline, 256);
-  const curve = new CatmullRomCurve3(points.map((p) => new Vector3(p.x, p.y, 0)), false, 'catmullrom', 0.5);
+  const curve = new CatmullRomCurve3(
+    points.map((p) => new Vector3(p.x, p.y, 0)),
+    false,
+    'catmullrom',
+    0.5,
+  );
   return `three.js default 200-chord table on ${points.length} points: relative length error ${(
     Math.abs(curve.getLength() - reference) / reference
   ).toExponential(2)}`;

@@ -87,7 +87,13 @@ export function compareWithThree(points: readonly Point[], method: ArcMethod = '
   // Both warm up until the JIT has settled (100 and 20 runs, under 0.3 s each), then take the median of many runs.
   const oursMs = medianMs(() => parameterize(spline, { method }), 101, 100);
   // updateArcLengths() = needsUpdate = true, then getLengths(): the table rebuilt from scratch.
-  const threeMs = medianMs(() => curve.updateArcLengths(), 31, 20);
+  const threeMs = medianMs(
+    () => {
+      curve.updateArcLengths();
+    },
+    31,
+    20,
+  );
 
   const arc = parameterize(spline, { method });
   const out = newArcPoint();
@@ -95,21 +101,29 @@ export function compareWithThree(points: readonly Point[], method: ArcMethod = '
   let phase = 0;
   const oursAtUs =
     (1000 *
-      medianMs(() => {
-        for (let k = 0; k < calls; k++) {
-          phase = (phase + 0.6180339887498949) % 1;
-          arc.at(phase * arc.length, out);
-        }
-      }, 21, 3)) /
+      medianMs(
+        () => {
+          for (let k = 0; k < calls; k++) {
+            phase = (phase + 0.6180339887498949) % 1;
+            arc.at(phase * arc.length, out);
+          }
+        },
+        21,
+        3,
+      )) /
     calls;
   const threeAtUs =
     (1000 *
-      medianMs(() => {
-        for (let k = 0; k < calls; k++) {
-          phase = (phase + 0.6180339887498949) % 1;
-          curve.getPointAt(phase, v);
-        }
-      }, 21, 3)) /
+      medianMs(
+        () => {
+          for (let k = 0; k < calls; k++) {
+            phase = (phase + 0.6180339887498949) % 1;
+            curve.getPointAt(phase, v);
+          }
+        },
+        21,
+        3,
+      )) /
     calls;
 
   return {

@@ -25,7 +25,13 @@ const REBUILDS = 8;
 function stats(values) {
   const v = [...values].sort((a, b) => a - b);
   const q = (p) => (v.length === 0 ? NaN : v[Math.min(v.length - 1, Math.floor(p * v.length))]);
-  return { n: v.length, median: q(0.5), p95: q(0.95), max: v.length ? v[v.length - 1] : NaN, over20: v.filter((x) => x > 20).length };
+  return {
+    n: v.length,
+    median: q(0.5),
+    p95: q(0.95),
+    max: v.length ? v[v.length - 1] : NaN,
+    over20: v.filter((x) => x > 20).length,
+  };
 }
 
 const fmt = (x) => (Number.isFinite(x) ? x.toFixed(2) : '—');
@@ -83,14 +89,35 @@ try {
   await page.evaluate(() => {
     const input = [];
     let t0 = 0;
-    window.addEventListener('pointermove', () => { t0 = performance.now(); }, { capture: true });
-    window.addEventListener('pointermove', () => { input.push(performance.now() - t0); });
+    window.addEventListener(
+      'pointermove',
+      () => {
+        t0 = performance.now();
+      },
+      { capture: true },
+    );
+    window.addEventListener('pointermove', () => {
+      input.push(performance.now() - t0);
+    });
     window.__benchInput = input;
   });
-  const reset = () => page.evaluate(() => { window.__pathlab.frameTimes.length = 0; window.__benchInput.length = 0; });
-  const collect = () => page.evaluate(() => ({ frames: [...window.__pathlab.frameTimes], input: [...window.__benchInput], partial: window.__pathlab.model.lastUpdate, rebuilds: window.__pathlab.staticRebuilds() }));
+  const reset = () =>
+    page.evaluate(() => {
+      window.__pathlab.frameTimes.length = 0;
+      window.__benchInput.length = 0;
+    });
+  const collect = () =>
+    page.evaluate(() => ({
+      frames: [...window.__pathlab.frameTimes],
+      input: [...window.__benchInput],
+      partial: window.__pathlab.model.lastUpdate,
+      rebuilds: window.__pathlab.staticRebuilds(),
+    }));
 
-  const setFlush = (flush) => page.evaluate((f) => { window.__pathlab.frameOptions.flush = f; }, flush);
+  const setFlush = (flush) =>
+    page.evaluate((f) => {
+      window.__pathlab.frameOptions.flush = f;
+    }, flush);
 
   // Drag point 500 round a small circle for 2 s.
   async function dragPhase() {
@@ -168,12 +195,16 @@ try {
   const playingFlushed = await playPhase();
   if (hasPlay) await pause.click().catch(() => undefined);
 
-  console.log(`Pathlab browser benchmark: ${POINTS} points, grain ${GRAIN} (${target.samples} samples), Chromium headless, software rendering`);
+  console.log(
+    `Pathlab browser benchmark: ${POINTS} points, grain ${GRAIN} (${target.samples} samples), Chromium headless, software rendering`,
+  );
   console.log(
     `drag: ${drag.moves} pointer moves in ${PHASE_MS} ms (flushed: ${dragFlushed.moves}); last recompute: ${drag.partial}; ` +
       `static layer rebuilt ${drag.rebuiltDuringDrag} and ${dragFlushed.rebuiltDuringDrag} times during the drags`,
   );
-  console.log(`drag start (${WARMUP_MOVES} warm-up moves, not in the figures): slowest frame ${fmt(drag.warmMax)} ms (flushed: ${fmt(dragFlushed.warmMax)} ms)`);
+  console.log(
+    `drag start (${WARMUP_MOVES} warm-up moves, not in the figures): slowest frame ${fmt(drag.warmMax)} ms (flushed: ${fmt(dragFlushed.warmMax)} ms)`,
+  );
   console.log(line('drag  frame work (rAF)', stats(drag.frames)));
   console.log(line('drag  input work (move)', stats(drag.input)));
   console.log(line('play  frame work (rAF)', stats(playing.frames)));

@@ -20,12 +20,13 @@ const isDebianLike = /^(ID|ID_LIKE)=.*\b(debian|ubuntu)\b/m.test(osRelease);
 const isRoot = typeof process.getuid === 'function' && process.getuid() === 0;
 
 if (process.platform === 'linux' && isDebianLike && isRoot) {
-  console.log('pathlab: no Chromium found; installing Debian\'s `chromium` package for the browser tests (apt-get update && apt-get install -y chromium)...');
+  console.log(
+    "pathlab: no Chromium found; installing Debian's `chromium` package for the browser tests (apt-get update && apt-get install -y chromium)...",
+  );
   const env = { ...process.env, DEBIAN_FRONTEND: 'noninteractive' };
   const update = spawnSync('apt-get', ['update', '-q'], { stdio: 'inherit', env });
-  const install = update.status === 0
-    ? spawnSync('apt-get', ['install', '-y', '-q', 'chromium'], { stdio: 'inherit', env })
-    : update;
+  const install =
+    update.status === 0 ? spawnSync('apt-get', ['install', '-y', '-q', 'chromium'], { stdio: 'inherit', env }) : update;
   const now = findChromium();
   if (install.status === 0 && now) {
     console.log(`pathlab: installed Chromium at ${now}`);

@@ -9,7 +9,14 @@ import { serveBuiltApp } from './serve-app.mjs';
 const OUT = 'docs/screenshot.png';
 // A winding road across the canvas, in canvas CSS px.
 const CLICKS = [
-  [90, 560], [230, 330], [400, 470], [520, 200], [700, 260], [820, 470], [640, 640], [430, 660],
+  [90, 560],
+  [230, 330],
+  [400, 470],
+  [520, 200],
+  [700, 260],
+  [820, 470],
+  [640, 640],
+  [430, 660],
 ];
 
 const executablePath = findChromium();

@@ -1,15 +1,7 @@
 // Wiring: builds the pieces and owns the one animation loop. The only file that queries the DOM.
 import './style.css';
 import { createStore, EMPTY_DOCUMENT, type Change, type PathDocument } from './document';
-import {
-  allVisible,
-  createEditorState,
-  createPathModel,
-  fitView,
-  guardStore,
-  setupEditor,
-  type View,
-} from './editor';
+import { allVisible, createEditorState, createPathModel, fitView, guardStore, setupEditor, type View } from './editor';
 import {
   createStaticLayer,
   drawCar,
@@ -59,7 +51,13 @@ function showError(error: unknown): void {
 }
 
 /** Every commit (editor, panel, persistence) goes through this guard: a document the math rejects is not committed. */
-const store = guardStore(baseStore, (next, change) => model.update(next, change), showError);
+const store = guardStore(
+  baseStore,
+  (next, change) => {
+    model.update(next, change);
+  },
+  showError,
+);
 
 function pushReadouts(): void {
   panel?.setReadouts({
@@ -106,9 +104,15 @@ const editor = setupEditor(canvas, {
   onError: showError,
 });
 panel = setupPanel(panelRoot, store, {
-  togglePlay: () => playback.togglePlay(),
-  restart: () => playback.restart(),
-  fit: () => editor.fit(),
+  togglePlay: () => {
+    playback.togglePlay();
+  },
+  restart: () => {
+    playback.restart();
+  },
+  fit: () => {
+    editor.fit();
+  },
 });
 
 // Playback (issue 5, src/ui/playback.ts): the clock, the sprite, its telemetry and the motion plots.
@@ -154,7 +158,7 @@ const LIVE_UNDER: PathLayers = { lines: true, markers: true, points: false };
 const LIVE_POINTS: PathLayers = { lines: false, markers: false, points: true };
 
 /** Draws the moving sprite each frame (issue 5 sets it); the context carries the world transform. */
-let drawSprite: ((ctx: CanvasRenderingContext2D, view: View, now: number) => void) | null = playback.draw;
+const drawSprite: ((ctx: CanvasRenderingContext2D, view: View, now: number) => void) | null = playback.draw;
 /** Whether the loop must keep running without new input (true while the sprite plays). */
 const animating = (): boolean => playback.animating && drawSprite !== null;
 
@@ -234,19 +238,40 @@ window.addEventListener('resize', resize);
 /** A devicePixelRatio change (browser zoom, another screen) leaves the CSS size alone: watch it apart. */
 function watchPixelRatio(): void {
   const query = window.matchMedia(`(resolution: ${window.devicePixelRatio || 1}dppx)`);
-  query.addEventListener('change', () => {
-    resize();
-    watchPixelRatio();
-  }, { once: true });
+  query.addEventListener(
+    'change',
+    () => {
+      resize();
+      watchPixelRatio();
+    },
+    { once: true },
+  );
 }
 watchPixelRatio();
 resize();
 
 // Persistence (issue 6): restores the autosaved document (or opens a share link), then autosaves.
-setupPersistence({ root: panelRoot, store, canvas, panel, exportSvg: (doc) => exportSvg(doc), onLoad: () => editor.fit() });
+setupPersistence({
+  root: panelRoot,
+  store,
+  canvas,
+  panel,
+  exportSvg: (doc) => exportSvg(doc),
+  onLoad: () => {
+    editor.fit();
+  },
+});
 onDocument(store.doc, { kind: 'all' });
 
 // ---------------------------------------------------------------------------------------------------------
 // Test and benchmark hook (tests/e2e, scripts/bench-browser.mjs): read the document and the view, load a
 // document, and read the per-frame work times. Not an API for users.
-window.__pathlab = { store, model, state, frameTimes, frameOptions, staticRebuilds: () => staticLayer.rebuilds, playback };
+window.__pathlab = {
+  store,
+  model,
+  state,
+  frameTimes,
+  frameOptions,
+  staticRebuilds: () => staticLayer.rebuilds,
+  playback,
+};

@@ -32,7 +32,7 @@ export type Restored =
 const KEEP_WORK = 'Your work stays in this tab only: use Export JSON to keep it.';
 
 function errorName(e: unknown): string {
-  return typeof e === 'object' && e !== null && 'name' in e ? String((e as { name: unknown }).name) : 'Error';
+  return typeof e === 'object' && e !== null && 'name' in e ? String(e.name) : 'Error';
 }
 
 function isQuotaError(e: unknown): boolean {
@@ -45,7 +45,9 @@ function isQuotaError(e: unknown): boolean {
 /** The user-facing text for a storage failure. */
 export function storageWarning(e: unknown): string {
   if (isQuotaError(e)) {
-    return 'Autosave failed: the browser’s storage for this site is full, so your latest changes are not saved. ' + KEEP_WORK;
+    return (
+      'Autosave failed: the browser’s storage for this site is full, so your latest changes are not saved. ' + KEEP_WORK
+    );
   }
   return `Autosave is off: this browser does not let Pathlab use storage here (${errorName(e)}). ${KEEP_WORK}`;
 }

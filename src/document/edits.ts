@@ -98,17 +98,26 @@ function sameValue(a: unknown, b: unknown): boolean {
   if (typeof a === 'object' && typeof b === 'object' && a !== null && b !== null) {
     const ka = Object.keys(a);
     const kb = Object.keys(b);
-    return ka.length === kb.length && ka.every((k) => (a as Record<string, unknown>)[k] === (b as Record<string, unknown>)[k]);
+    return (
+      ka.length === kb.length &&
+      ka.every((k) => (a as Record<string, unknown>)[k] === (b as Record<string, unknown>)[k])
+    );
   }
   return false;
 }
 
-function checkRange(name: 'tension' | 'grain' | 'density' | 'speed', value: number | undefined, integer: boolean): void {
+function checkRange(
+  name: 'tension' | 'grain' | 'density' | 'speed',
+  value: number | undefined,
+  integer: boolean,
+): void {
   if (value === undefined) return;
   const { min, max } = LIMITS[name];
   if (!Number.isFinite(value) || value < min || value > max || (integer && !Number.isInteger(value))) {
     const kind = integer ? 'an integer' : 'a number';
-    throw new RangeError(`${name[0]!.toUpperCase()}${name.slice(1)} must be ${kind} in [${min}, ${max}]; got ${String(value)}.`);
+    throw new RangeError(
+      `${name[0]!.toUpperCase()}${name.slice(1)} must be ${kind} in [${min}, ${max}]; got ${String(value)}.`,
+    );
   }
 }
 

@@ -5,6 +5,14 @@ export type { Change, CommitOptions, Listener, Store } from './store';
 export { createStore, HISTORY_LIMIT } from './store';
 export type { Edit } from './edits';
 export { addPoint, clearPoints, deletePoint, insertPoint, movePoint, setSettings } from './edits';
-export { formatBytes, overSizeLimit, parseDocument, serialize, validateDocument, MAX_DOCUMENT_BYTES, type ParseResult } from './schema';
+export {
+  formatBytes,
+  overSizeLimit,
+  parseDocument,
+  serialize,
+  validateDocument,
+  MAX_DOCUMENT_BYTES,
+  type ParseResult,
+} from './schema';
 export { restoreSaved, startAutosave, AUTOSAVE_KEY, type Autosave, type StorageLike } from './autosave';
 export { decodeShareHash, encodeShareHash, shareData } from './share';

@@ -104,7 +104,8 @@ export async function decodeShareHash(hash: string): Promise<ParseResult | null>
     if (data === null) return null;
     if (data.length > MAX_HASH_CHARS) return failed(`it is longer than ${formatBytes(MAX_DOCUMENT_BYTES)} allows.`);
     const tag = data.charAt(0);
-    if (tag !== 'z' && tag !== 'j') return failed('it was not made by Pathlab (unknown encoding), or it was cut short.');
+    if (tag !== 'z' && tag !== 'j')
+      return failed('it was not made by Pathlab (unknown encoding), or it was cut short.');
     const bytes = fromBase64Url(data.slice(1));
     if (!bytes) return failed('its data is damaged (not base64url); was the link copied in full?');
     let utf8: Uint8Array | null = bytes;

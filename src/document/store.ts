@@ -5,11 +5,7 @@ import type { PathDocument } from './types';
  * `point`: exactly one point moved (index); `points`: the point list changed otherwise;
  * `settings`: only settings changed; `all`: anything (undo, redo, load).
  */
-export type Change =
-  | { kind: 'point'; index: number }
-  | { kind: 'points' }
-  | { kind: 'settings' }
-  | { kind: 'all' };
+export type Change = { kind: 'point'; index: number } | { kind: 'points' } | { kind: 'settings' } | { kind: 'all' };
 
 export interface CommitOptions {
   /** What the edit changed; default `{ kind: 'all' }`. */

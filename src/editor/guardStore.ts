@@ -30,7 +30,9 @@ export function guardStore(
       }
       store.commit(next, options);
     },
-    endMerge: () => store.endMerge(),
+    endMerge: () => {
+      store.endMerge();
+    },
     undo: () => store.undo(),
     redo: () => store.redo(),
     subscribe: (listener) => store.subscribe(listener),

@@ -104,7 +104,8 @@ export function hitPath(
   if (settings.showCurve && samples.length >= 4) {
     let bestK = -1;
     const count = samples.length / 2 - 1;
-    let hx = 0, hy = 0;
+    let hx = 0,
+      hy = 0;
     for (let k = 0; k < count; k++) {
       const o = 2 * k;
       nearestOnSegment(w.x, w.y, samples[o]!, samples[o + 1]!, samples[o + 2]!, samples[o + 3]!, near);

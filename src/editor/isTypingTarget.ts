@@ -17,5 +17,7 @@ export function isTypingTarget(target: EventTarget | null, forTyping = false): b
   if (tag === 'TEXTAREA') return true;
   if (tag === 'INPUT') return !forTyping || TEXT_INPUT_TYPES.has((target as HTMLInputElement).type);
   if (forTyping) return false;
-  return tag === 'SELECT' || tag === 'BUTTON' || tag === 'SUMMARY' || tag === 'A' || target.getAttribute('role') === 'slider';
+  return (
+    tag === 'SELECT' || tag === 'BUTTON' || tag === 'SUMMARY' || tag === 'A' || target.getAttribute('role') === 'slider'
+  );
 }

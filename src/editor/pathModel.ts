@@ -96,7 +96,15 @@ export function createPathModel(arcs: Parameterizer): PathModel {
    * marker is recomputed (a moved point changes the total length, hence the spacing), by `at(s)` into one
    * reused record.
    */
-  function computeMarkers(s: Settings, points: number, sp: Spline, table: ArcTable, out: Float64Array, first = 0, last = sp.segmentCount - 1): Float64Array {
+  function computeMarkers(
+    s: Settings,
+    points: number,
+    sp: Spline,
+    table: ArcTable,
+    out: Float64Array,
+    first = 0,
+    last = sp.segmentCount - 1,
+  ): Float64Array {
     const closed = s.closed && points >= 3;
     const count = sp.segmentCount;
     const d = s.density;
@@ -165,7 +173,8 @@ export function createPathModel(arcs: Parameterizer): PathModel {
     // Written in place only now that nothing can throw any more.
     resample(sp, s.grain, range.first, range.last, samples);
     const t3 = performance.now();
-    if (range.last >= range.first) markers = computeMarkers(s, next.points.length, sp, table, markers, range.first, range.last);
+    if (range.last >= range.first)
+      markers = computeMarkers(s, next.points.length, sp, table, markers, range.first, range.last);
     spline = sp;
     arc = table;
     timings.interpolationMs = t1 - t0 + (t3 - t2);
@@ -174,15 +183,33 @@ export function createPathModel(arcs: Parameterizer): PathModel {
   }
 
   return {
-    get doc() { return doc; },
-    get spline() { return spline; },
-    get samples() { return samples; },
-    get markers() { return markers; },
-    get markersAlongPath() { return markersAlongPath; },
-    get arc() { return arc; },
-    get version() { return version; },
-    get timings() { return timings; },
-    get lastUpdate() { return lastUpdate; },
+    get doc() {
+      return doc;
+    },
+    get spline() {
+      return spline;
+    },
+    get samples() {
+      return samples;
+    },
+    get markers() {
+      return markers;
+    },
+    get markersAlongPath() {
+      return markersAlongPath;
+    },
+    get arc() {
+      return arc;
+    },
+    get version() {
+      return version;
+    },
+    get timings() {
+      return timings;
+    },
+    get lastUpdate() {
+      return lastUpdate;
+    },
     affected(index) {
       if (doc === null || index < 0 || index >= doc.points.length) return { first: 0, last: -1 };
       return affectedSegments(doc.points.length, splineOptions(doc.settings), index);
@@ -190,11 +217,18 @@ export function createPathModel(arcs: Parameterizer): PathModel {
     update(next, change = { kind: 'all' }) {
       if (next === doc) return;
       const prev = doc;
-      if (prev === null || prev.points.length !== next.points.length || !sameShape(prev.settings, next.settings) || prev.settings.grain !== next.settings.grain || prev.settings.arcMethod !== next.settings.arcMethod) {
+      if (
+        prev === null ||
+        prev.points.length !== next.points.length ||
+        !sameShape(prev.settings, next.settings) ||
+        prev.settings.grain !== next.settings.grain ||
+        prev.settings.arcMethod !== next.settings.arcMethod
+      ) {
         full(next);
       } else if (prev.points === next.points) {
         // Only settings that do not shape the curve changed: markers at most.
-        const a = prev.settings, b = next.settings;
+        const a = prev.settings,
+          b = next.settings;
         if (a.density !== b.density || a.arcLength !== b.arcLength) {
           markers = computeMarkers(b, next.points.length, spline, arc, new Float64Array(0));
           markersAlongPath = b.arcLength;
@@ -225,8 +259,14 @@ function resample(spline: Spline, grain: number, first: number, last: number, ou
   for (let r = first; r <= last; r++) {
     const seg = r % count;
     const o = 8 * seg;
-    const ax = c[o]!, bx = c[o + 1]!, cx = c[o + 2]!, dx = c[o + 3]!;
-    const ay = c[o + 4]!, by = c[o + 5]!, cy = c[o + 6]!, dy = c[o + 7]!;
+    const ax = c[o]!,
+      bx = c[o + 1]!,
+      cx = c[o + 2]!,
+      dx = c[o + 3]!;
+    const ay = c[o + 4]!,
+      by = c[o + 5]!,
+      cy = c[o + 6]!,
+      dy = c[o + 7]!;
     let w = 2 * seg * grain;
     // Samples j = 0 … grain − 1 of the segment; the joint at j = grain is the next segment's start.
     for (let j = 0; j < grain; j++) {

@@ -1,12 +1,4 @@
-import {
-  addPoint,
-  deletePoint,
-  insertPoint,
-  movePoint,
-  type CommitOptions,
-  type Edit,
-  type Store,
-} from '../document';
+import { addPoint, deletePoint, insertPoint, movePoint, type CommitOptions, type Edit, type Store } from '../document';
 import type { EditorState } from './editorState';
 import { hitPath, hitPoint } from './hitTest';
 import { isTypingTarget } from './isTypingTarget';
@@ -197,8 +189,12 @@ export function setupEditor(canvas: HTMLCanvasElement, deps: EditorDeps): Editor
     if (apply(() => addPoint(doc, w))) select(store.doc.points.length - 1);
   };
 
-  const onPointerUp = (e: PointerEvent): void => finish(e, false);
-  const onPointerCancel = (e: PointerEvent): void => finish(e, true);
+  const onPointerUp = (e: PointerEvent): void => {
+    finish(e, false);
+  };
+  const onPointerCancel = (e: PointerEvent): void => {
+    finish(e, true);
+  };
 
   const onWheel = (e: WheelEvent): void => {
     e.preventDefault();
@@ -286,7 +282,9 @@ export function setupEditor(canvas: HTMLCanvasElement, deps: EditorDeps): Editor
   canvas.addEventListener('pointerup', onPointerUp);
   canvas.addEventListener('pointercancel', onPointerCancel);
   canvas.addEventListener('wheel', onWheel, { passive: false });
-  canvas.addEventListener('contextmenu', (e) => e.preventDefault());
+  canvas.addEventListener('contextmenu', (e) => {
+    e.preventDefault();
+  });
   deps.keyTarget.addEventListener('keydown', onKeyDown);
   deps.keyTarget.addEventListener('keyup', onKeyUp);
   deps.keyTarget.addEventListener('blur', onBlur);

@@ -57,7 +57,10 @@ export function panBy(view: View, dx: number, dy: number): View {
  */
 export function fitView(points: readonly Point[], width: number, height: number, margin = 40): View {
   if (points.length === 0 || width <= 0 || height <= 0) return IDENTITY_VIEW;
-  let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
+  let minX = Infinity,
+    minY = Infinity,
+    maxX = -Infinity,
+    maxY = -Infinity;
   for (const p of points) {
     if (p.x < minX) minX = p.x;
     if (p.x > maxX) maxX = p.x;

@@ -13,10 +13,14 @@ export function validateProfile(profile: Profile): void {
     case 'decelerate':
     case 'ease-in-out':
       return;
-    case 'sine-pieces':
-      return checkPair('sine-pieces', 'k1', profile.k1, 'k2', profile.k2);
-    case 'parabolic':
-      return checkPair('parabolic', 't1', profile.t1, 't2', profile.t2);
+    case 'sine-pieces': {
+      checkPair('sine-pieces', 'k1', profile.k1, 'k2', profile.k2);
+      return;
+    }
+    case 'parabolic': {
+      checkPair('parabolic', 't1', profile.t1, 't2', profile.t2);
+      return;
+    }
     default:
       throw new RangeError(`Unknown motion profile ${JSON.stringify((profile as { kind?: unknown }).kind)}.`);
   }

@@ -64,7 +64,8 @@ export function durationFor(length: number, speed: number): number {
   if (!(Number.isFinite(length) && length >= 0)) {
     throw new RangeError(`Path length must be a finite number ≥ 0 px, got ${length}.`);
   }
-  if (!(Number.isFinite(speed) && speed > 0)) throw new RangeError(`Speed must be a finite number > 0 px/s, got ${speed}.`);
+  if (!(Number.isFinite(speed) && speed > 0))
+    throw new RangeError(`Speed must be a finite number > 0 px/s, got ${speed}.`);
   return (1000 * length) / speed;
 }
 

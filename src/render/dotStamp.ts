@@ -11,7 +11,13 @@ const cache = new Map<string, DotStamp>();
  * A dot of `radius` CSS px filled with `fill` and, when `stroke` is given, outlined `strokeWidth` CSS px
  * wide, rasterised at `dpr` device px per CSS px. Cached by its parameters.
  */
-export function dotStamp(radius: number, fill: string, stroke: string | null, strokeWidth: number, dpr: number): DotStamp {
+export function dotStamp(
+  radius: number,
+  fill: string,
+  stroke: string | null,
+  strokeWidth: number,
+  dpr: number,
+): DotStamp {
   const key = `${radius}|${fill}|${stroke}|${strokeWidth}|${dpr}`;
   const hit = cache.get(key);
   if (hit) return hit;

@@ -20,7 +20,8 @@ interface Raster {
 let raster: Raster | null = null;
 
 function rasterFor(width: number, height: number, colour: string): Raster {
-  if (raster && raster.canvas.width === width && raster.canvas.height === height && raster.colour === colour) return raster;
+  if (raster && raster.canvas.width === width && raster.canvas.height === height && raster.colour === colour)
+    return raster;
   const canvas = new OffscreenCanvas(width, height);
   const ctx = canvas.getContext('2d');
   if (!ctx) throw new Error('Pathlab: this browser gives no offscreen 2D canvas context');
@@ -43,7 +44,14 @@ function rasterFor(width: number, height: number, colour: string): Raster {
  * coverage) and composited in one drawImage: thousands of markers cost about a millisecond and a half,
  * where as many stamped or filled dots cost 10–20 ms in a software-rendering browser.
  */
-export function drawMarkers(ctx: Ctx2D, markers: Float64Array, radius: number, colour: string, dpr: number, keep?: (k: number) => boolean): void {
+export function drawMarkers(
+  ctx: Ctx2D,
+  markers: Float64Array,
+  radius: number,
+  colour: string,
+  dpr: number,
+  keep?: (k: number) => boolean,
+): void {
   const W = ctx.canvas.width;
   const H = ctx.canvas.height;
   const r = rasterFor(W, H, colour);
@@ -54,13 +62,18 @@ export function drawMarkers(ctx: Ctx2D, markers: Float64Array, radius: number, c
   const t = ctx.getTransform();
   const R = radius * dpr;
   const reach = Math.ceil(R + 1);
-  let x0 = W, y0 = H, x1 = 0, y1 = 0;
+  let x0 = W,
+    y0 = H,
+    x1 = 0,
+    y1 = 0;
   for (let k = 0, n = markers.length / 2; k < n; k++) {
     if (keep && !keep(k)) continue;
     const cx = t.a * markers[2 * k]! + t.e;
     const cy = t.d * markers[2 * k + 1]! + t.f;
-    const ax = Math.max(0, Math.floor(cx) - reach), bx = Math.min(W, Math.floor(cx) + reach + 1);
-    const ay = Math.max(0, Math.floor(cy) - reach), by = Math.min(H, Math.floor(cy) + reach + 1);
+    const ax = Math.max(0, Math.floor(cx) - reach),
+      bx = Math.min(W, Math.floor(cx) + reach + 1);
+    const ay = Math.max(0, Math.floor(cy) - reach),
+      by = Math.min(H, Math.floor(cy) + reach + 1);
     if (ax >= bx || ay >= by) continue;
     if (ax < x0) x0 = ax;
     if (ay < y0) y0 = ay;

@@ -67,7 +67,14 @@ function inRun(k: number, first: number, last: number, count: number): boolean {
  * all but / only a live region; of those, the `layers` asked for. The context must carry the world transform; `scale` (CSS px per world px)
  * keeps widths constant on screen and `dpr` keeps the stamped dots crisp.
  */
-export function drawPath(ctx: Ctx2D, pic: PathPicture, scale: number, dpr: number, part: PathPart = ALL, layers: PathLayers = ALL_LAYERS): void {
+export function drawPath(
+  ctx: Ctx2D,
+  pic: PathPicture,
+  scale: number,
+  dpr: number,
+  part: PathPart = ALL,
+  layers: PathLayers = ALL_LAYERS,
+): void {
   const px = 1 / scale;
   const { points, samples, markers, grain, density } = pic;
   const n = points.length;

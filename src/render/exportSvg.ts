@@ -76,7 +76,10 @@ export function exportSvg(doc: PathDocument, options: SvgExportOptions = {}): st
   for (let o = 0; o < cp.length; o += 8) {
     const sx = cp[o]!;
     const sy = cp[o + 1]!;
-    if (!(Math.abs(sx - lastX) <= 1e-9 * Math.max(1, Math.abs(sx)) && Math.abs(sy - lastY) <= 1e-9 * Math.max(1, Math.abs(sy)))) {
+    if (!(
+      Math.abs(sx - lastX) <= 1e-9 * Math.max(1, Math.abs(sx)) &&
+      Math.abs(sy - lastY) <= 1e-9 * Math.max(1, Math.abs(sy))
+    )) {
       d.push(`M${f(sx)} ${f(sy)}`);
     }
     d.push(`C${f(cp[o + 2]!)} ${f(cp[o + 3]!)} ${f(cp[o + 4]!)} ${f(cp[o + 5]!)} ${f(cp[o + 6]!)} ${f(cp[o + 7]!)}`);

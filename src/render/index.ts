@@ -2,7 +2,16 @@
 export type { Ctx2D, ViewTransform } from './context';
 export { setScreenTransform, setWorldTransform } from './context';
 export { drawGrid } from './drawGrid';
-export { ALL_LAYERS, drawHint, drawPath, drawSelection, type LiveRegion, type PathLayers, type PathPart, type PathPicture } from './drawPath';
+export {
+  ALL_LAYERS,
+  drawHint,
+  drawPath,
+  drawSelection,
+  type LiveRegion,
+  type PathLayers,
+  type PathPart,
+  type PathPicture,
+} from './drawPath';
 export { drawMarkers } from './drawMarkers';
 export { dotStamp, type DotStamp } from './dotStamp';
 export { createStaticLayer, type StaticLayer, type StaticScene } from './staticLayer';

@@ -30,4 +30,3 @@ export function enterSpriteFrame(ctx: Ctx2D, pose: SpritePose): void {
   ctx.rotate(pose.angle);
   if (pose.mirrored) ctx.scale(-1, 1);
 }
-

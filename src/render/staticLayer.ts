@@ -87,7 +87,7 @@ export function createStaticLayer(): StaticLayer {
       if (scene.picture.points.length === 0) drawHint(ctx, scene.hint, scene.width, scene.height);
       setWorldTransform(ctx, scene.view, scene.dpr);
       const pic = scene.picture;
-      const part = scene.live ? { kind: 'except', live: scene.live } as const : { kind: 'all' } as const;
+      const part = scene.live ? ({ kind: 'except', live: scene.live } as const) : ({ kind: 'all' } as const);
       split = scene.live !== null && pic.markersAlongPath && pic.showMarkers && pic.markers.length > 0;
       drawPath(ctx, pic, scene.view.scale, scene.dpr, part, split ? LINES : undefined);
       if (split) {

@@ -39,8 +39,14 @@ function shadowFor(ctx: Ctx2D): CanvasGradient {
 
 function limb(
   ctx: Ctx2D,
-  x0: number, y0: number, x1: number, y1: number, x2: number, y2: number,
-  colour: string, width: number,
+  x0: number,
+  y0: number,
+  x1: number,
+  y1: number,
+  x2: number,
+  y2: number,
+  colour: string,
+  width: number,
 ): void {
   ctx.beginPath();
   ctx.moveTo(x0, y0);
@@ -54,8 +60,14 @@ function limb(
 // An arm: sleeve to the elbow, then the bare forearm and hand.
 function arm(
   ctx: Ctx2D,
-  x0: number, y0: number, x1: number, y1: number, x2: number, y2: number,
-  sleeve: string, skin: string,
+  x0: number,
+  y0: number,
+  x1: number,
+  y1: number,
+  x2: number,
+  y2: number,
+  sleeve: string,
+  skin: string,
 ): void {
   ctx.beginPath();
   ctx.moveTo(x1, y1);

@@ -24,18 +24,45 @@ const ARM_SWING = (26 * Math.PI) / 180;
 export interface WalkerJoints {
   hipY: number;
   shoulderY: number;
-  kneeAx: number; kneeAy: number; footAx: number; footAy: number;
-  kneeBx: number; kneeBy: number; footBx: number; footBy: number;
-  elbowAx: number; elbowAy: number; handAx: number; handAy: number;
-  elbowBx: number; elbowBy: number; handBx: number; handBy: number;
+  kneeAx: number;
+  kneeAy: number;
+  footAx: number;
+  footAy: number;
+  kneeBx: number;
+  kneeBy: number;
+  footBx: number;
+  footBy: number;
+  elbowAx: number;
+  elbowAy: number;
+  handAx: number;
+  handAy: number;
+  elbowBx: number;
+  elbowBy: number;
+  handBx: number;
+  handBy: number;
 }
 
 /** A joints record to pass as `out` (one per sprite, reused every frame). */
 export function createWalkerJoints(): WalkerJoints {
   return {
-    hipY: 0, shoulderY: 0,
-    kneeAx: 0, kneeAy: 0, footAx: 0, footAy: 0, kneeBx: 0, kneeBy: 0, footBx: 0, footBy: 0,
-    elbowAx: 0, elbowAy: 0, handAx: 0, handAy: 0, elbowBx: 0, elbowBy: 0, handBx: 0, handBy: 0,
+    hipY: 0,
+    shoulderY: 0,
+    kneeAx: 0,
+    kneeAy: 0,
+    footAx: 0,
+    footAy: 0,
+    kneeBx: 0,
+    kneeBy: 0,
+    footBx: 0,
+    footBy: 0,
+    elbowAx: 0,
+    elbowAy: 0,
+    handAx: 0,
+    handAy: 0,
+    elbowBx: 0,
+    elbowBy: 0,
+    handBx: 0,
+    handBy: 0,
   };
 }
 
@@ -55,7 +82,7 @@ export function walkerPhase(distance: number, stride: number): number {
 function footX(p: number): number {
   if (p < 0.5) return STRIDE / 4 - STRIDE * p;
   const q = (p - 0.5) / 0.5;
-  return -STRIDE / 4 + (STRIDE / 2) * (1 - Math.cos(Math.PI * q)) / 2;
+  return -STRIDE / 4 + ((STRIDE / 2) * (1 - Math.cos(Math.PI * q))) / 2;
 }
 
 function footLift(p: number): number {
@@ -122,8 +149,14 @@ function armInto(out: WalkerJoints, near: boolean, sx: number, sy: number, swing
   const hx = ex + FOREARM * Math.sin(fore);
   const hy = ey + FOREARM * Math.cos(fore);
   if (near) {
-    out.elbowAx = ex; out.elbowAy = ey; out.handAx = hx; out.handAy = hy;
+    out.elbowAx = ex;
+    out.elbowAy = ey;
+    out.handAx = hx;
+    out.handAy = hy;
   } else {
-    out.elbowBx = ex; out.elbowBy = ey; out.handBx = hx; out.handBy = hy;
+    out.elbowBx = ex;
+    out.elbowBy = ey;
+    out.handBx = hx;
+    out.handBy = hy;
   }
 }

@@ -27,9 +27,7 @@ const EMPTY: SegmentRange = Object.freeze({ first: 0, last: -1 });
 export function affectedSegments(pointCount: number, options: SplineOptions, index: number): SegmentRange {
   const count = segmentCountFor(pointCount, options);
   if (!Number.isInteger(index) || index < 0 || index >= pointCount) {
-    throw new RangeError(
-      `Point index ${String(index)} is out of range: use an integer in [0, ${pointCount - 1}].`,
-    );
+    throw new RangeError(`Point index ${String(index)} is out of range: use an integer in [0, ${pointCount - 1}].`);
   }
   if (count === 0) return EMPTY;
   const resolved = resolveOptions(options);

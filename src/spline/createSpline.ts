@@ -77,7 +77,10 @@ function fillWindowed(
     ey = new Float64Array(n + 2);
     ex.set(xs, 1);
     ey.set(ys, 1);
-    const x0 = xs[0]!, y0 = ys[0]!, xl = xs[n - 1]!, yl = ys[n - 1]!;
+    const x0 = xs[0]!,
+      y0 = ys[0]!,
+      xl = xs[n - 1]!,
+      yl = ys[n - 1]!;
     if (ends === 'reflect') {
       ex[0] = 2 * x0 - xs[1]!;
       ey[0] = 2 * y0 - ys[1]!;
@@ -100,7 +103,10 @@ function fillWindowed(
 function applyBasis(out: Float64Array, o: number, basis: Basis, e: Float64Array, w: number): void {
   const [r0, r1, r2, r3] = basis.matrix;
   const { divisor } = basis;
-  const p0 = e[w]!, p1 = e[w + 1]!, p2 = e[w + 2]!, p3 = e[w + 3]!;
+  const p0 = e[w]!,
+    p1 = e[w + 1]!,
+    p2 = e[w + 2]!,
+    p3 = e[w + 3]!;
   out[o] = (r0[0] * p0 + r0[1] * p1 + r0[2] * p2 + r0[3] * p3) / divisor;
   out[o + 1] = (r1[0] * p0 + r1[1] * p1 + r1[2] * p2 + r1[3] * p3) / divisor;
   out[o + 2] = (r2[0] * p0 + r2[1] * p1 + r2[2] * p2 + r2[3] * p3) / divisor;

@@ -54,7 +54,6 @@ function simpsonStep(
   if (depth >= MAX_DEPTH || (depth >= SIMPSON_MIN_DEPTH && converged)) return left + right + delta / 15;
   const half = tolerance / 2;
   return (
-    simpsonStep(f, a, m, fa, flm, fm, left, half, depth + 1) +
-    simpsonStep(f, m, b, fm, frm, fb, right, half, depth + 1)
+    simpsonStep(f, a, m, fa, flm, fm, left, half, depth + 1) + simpsonStep(f, m, b, fm, frm, fb, right, half, depth + 1)
   );
 }

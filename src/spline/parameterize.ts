@@ -408,7 +408,8 @@ class ArcTable implements ArcLength {
     out.y = ((ay * u + by) * u + cy) * u + c[o + 7]!;
     const tx = (3 * ax * u + 2 * bx) * u + cx;
     const ty = (3 * ay * u + 2 * by) * u + cy;
-    const scale = Math.abs(3 * ax) + Math.abs(2 * bx) + Math.abs(cx) + Math.abs(3 * ay) + Math.abs(2 * by) + Math.abs(cy);
+    const scale =
+      Math.abs(3 * ax) + Math.abs(2 * bx) + Math.abs(cx) + Math.abs(3 * ay) + Math.abs(2 * by) + Math.abs(cy);
     if (Math.abs(tx) + Math.abs(ty) > ZERO_TANGENT * scale) {
       out.tx = tx;
       out.ty = ty;
@@ -453,7 +454,8 @@ class ArcTable implements ArcLength {
     const ay = c[o + 4]!;
     const by = c[o + 5]!;
     const cy = c[o + 6]!;
-    const scale = Math.abs(3 * ax) + Math.abs(2 * bx) + Math.abs(cx) + Math.abs(3 * ay) + Math.abs(2 * by) + Math.abs(cy);
+    const scale =
+      Math.abs(3 * ax) + Math.abs(2 * bx) + Math.abs(cx) + Math.abs(3 * ay) + Math.abs(2 * by) + Math.abs(cy);
     if (!(scale > 0)) return NaN;
     const tiny = ZERO_TANGENT * scale;
     const tx = (3 * ax * u + 2 * bx) * u + cx;

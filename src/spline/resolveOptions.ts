@@ -28,7 +28,7 @@ export function resolveOptions(options: SplineOptions): ResolvedOptions {
   if (typeof tension !== 'number' || !Number.isFinite(tension)) {
     throw new RangeError(`Tension must be a finite number; got ${String(tension)}.`);
   }
-  return { kind, tension, closed: closed === true, ends };
+  return { kind, tension, closed: closed, ends };
 }
 
 /** Whether a curve over `pointCount` points really closes: closed was asked for and n ≥ 3. */

@@ -25,8 +25,14 @@ export function sampleSpline(spline: Spline, grain: number, out?: Float64Array):
   let w = 0;
   for (let s = 0; s < count; s++) {
     const o = 8 * s;
-    const ax = c[o]!, bx = c[o + 1]!, cx = c[o + 2]!, dx = c[o + 3]!;
-    const ay = c[o + 4]!, by = c[o + 5]!, cy = c[o + 6]!, dy = c[o + 7]!;
+    const ax = c[o]!,
+      bx = c[o + 1]!,
+      cx = c[o + 2]!,
+      dx = c[o + 3]!;
+    const ay = c[o + 4]!,
+      by = c[o + 5]!,
+      cy = c[o + 6]!,
+      dy = c[o + 7]!;
     result[w++] = dx;
     result[w++] = dy;
     for (let j = 1; j < grain; j++) {

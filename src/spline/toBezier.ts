@@ -13,7 +13,10 @@ export function bezierControlPoints(spline: Spline): Float64Array {
     const o = 8 * s;
     for (let axis = 0; axis < 2; axis++) {
       const i = o + 4 * axis;
-      const a = c[i]!, b = c[i + 1]!, cc = c[i + 2]!, d = c[i + 3]!;
+      const a = c[i]!,
+        b = c[i + 1]!,
+        cc = c[i + 2]!,
+        d = c[i + 3]!;
       out[o + axis] = d;
       out[o + 2 + axis] = d + cc / 3;
       out[o + 4 + axis] = d + (2 * cc + b) / 3;

@@ -3,17 +3,7 @@
 
 const SVG_NS = 'http://www.w3.org/2000/svg';
 
-export type IconName =
-  | 'play'
-  | 'pause'
-  | 'restart'
-  | 'undo'
-  | 'redo'
-  | 'clear'
-  | 'fit'
-  | 'chevron'
-  | 'close'
-  | 'help';
+export type IconName = 'play' | 'pause' | 'restart' | 'undo' | 'redo' | 'clear' | 'fit' | 'chevron' | 'close' | 'help';
 
 // Each icon is a list of path data strings.
 const PATHS: Record<IconName, readonly string[]> = {

@@ -33,7 +33,9 @@ export function createMessage(): MessageView {
     element.classList.toggle('is-empty', text === '');
     if (alert.textContent !== text) alert.textContent = text;
   };
-  dismiss.addEventListener('click', () => show('', 'info', ''));
+  dismiss.addEventListener('click', () => {
+    show('', 'info', '');
+  });
 
   return {
     element,

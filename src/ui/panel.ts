@@ -69,9 +69,15 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
   editing.append(undo, redo, clear, fit);
   actionBar.append(playback, editing);
 
-  play.addEventListener('click', () => actions.togglePlay());
-  restart.addEventListener('click', () => actions.restart());
-  fit.addEventListener('click', () => actions.fit());
+  play.addEventListener('click', () => {
+    actions.togglePlay();
+  });
+  restart.addEventListener('click', () => {
+    actions.restart();
+  });
+  fit.addEventListener('click', () => {
+    actions.fit();
+  });
   undo.addEventListener('click', () => store.undo());
   redo.addEventListener('click', () => store.redo());
   clear.addEventListener('click', () => {
@@ -185,14 +191,18 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
       if (slider) slider.value = String(r.value);
       commitSettings({ [f.key]: r.value }, `field:${f.key}`);
     });
-    input.addEventListener('change', () => store.endMerge());
+    input.addEventListener('change', () => {
+      store.endMerge();
+    });
     if (!slider) continue;
     slider.addEventListener('input', () => {
       input.value = slider.value;
       errors.clear(input);
       commitSettings({ [f.key]: Number(slider.value) }, `slider:${f.key}`);
     });
-    slider.addEventListener('change', () => store.endMerge());
+    slider.addEventListener('change', () => {
+      store.endMerge();
+    });
   }
 
   // --- profile parameters: committed only as a valid, ordered pair
@@ -202,20 +212,28 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
         const profile = readPair(p, input, errors);
         if (profile) commitSettings({ profile }, `field:${p.kind}`);
       });
-      input.addEventListener('change', () => store.endMerge());
+      input.addEventListener('change', () => {
+        store.endMerge();
+      });
     }
   }
 
   // --- selects and checkboxes: one undo step each
-  kind.select.addEventListener('change', () => commitSettings({ kind: kind.select.value as Settings['kind'] }));
-  ends.select.addEventListener('change', () => commitSettings({ ends: ends.select.value as Settings['ends'] }));
-  arcMethod.select.addEventListener('change', () =>
-    commitSettings({ arcMethod: arcMethod.select.value as Settings['arcMethod'] }),
-  );
-  loop.select.addEventListener('change', () => commitSettings({ loop: loop.select.value as Settings['loop'] }));
-  sprite.select.addEventListener('change', () =>
-    commitSettings({ sprite: sprite.select.value as Settings['sprite'] }),
-  );
+  kind.select.addEventListener('change', () => {
+    commitSettings({ kind: kind.select.value as Settings['kind'] });
+  });
+  ends.select.addEventListener('change', () => {
+    commitSettings({ ends: ends.select.value as Settings['ends'] });
+  });
+  arcMethod.select.addEventListener('change', () => {
+    commitSettings({ arcMethod: arcMethod.select.value as Settings['arcMethod'] });
+  });
+  loop.select.addEventListener('change', () => {
+    commitSettings({ loop: loop.select.value as Settings['loop'] });
+  });
+  sprite.select.addEventListener('change', () => {
+    commitSettings({ sprite: sprite.select.value as Settings['sprite'] });
+  });
   motion.select.addEventListener('change', () => {
     const value = motion.select.value as Profile['kind'];
     const p = pairs.find((q) => q.kind === value);
@@ -224,16 +242,17 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
       : { kind: value as 'uniform' | 'accelerate' | 'decelerate' | 'ease-in-out' };
     commitSettings({ profile });
   });
-  const checks: readonly [HTMLInputElement, 'closed' | 'showPolygon' | 'showMarkers' | 'showCurve' | 'arcLength'][] =
-    [
-      [closed.input, 'closed'],
-      [showPolygon.input, 'showPolygon'],
-      [showMarkers.input, 'showMarkers'],
-      [showCurve.input, 'showCurve'],
-      [arcLength.input, 'arcLength'],
-    ];
+  const checks: readonly [HTMLInputElement, 'closed' | 'showPolygon' | 'showMarkers' | 'showCurve' | 'arcLength'][] = [
+    [closed.input, 'closed'],
+    [showPolygon.input, 'showPolygon'],
+    [showMarkers.input, 'showMarkers'],
+    [showCurve.input, 'showCurve'],
+    [arcLength.input, 'arcLength'],
+  ];
   for (const [input, key] of checks) {
-    input.addEventListener('change', () => commitSettings({ [key]: input.checked }));
+    input.addEventListener('change', () => {
+      commitSettings({ [key]: input.checked });
+    });
   }
 
   // --- render from the store, touching the DOM only where a value changed
@@ -293,13 +312,17 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
     setDisabled(undo, !store.canUndo);
     setDisabled(redo, !store.canRedo);
   };
-  store.subscribe((_doc, change) => render(change.kind === 'all'));
+  store.subscribe((_doc, change) => {
+    render(change.kind === 'all');
+  });
   render(true);
 
   let playing = false;
   const playText = play.querySelector<HTMLElement>('.pl-button-text');
   return {
-    setReadouts: (values) => readouts.update(values),
+    setReadouts: (values) => {
+      readouts.update(values);
+    },
     setPlaying(next) {
       if (next === playing) return;
       playing = next;

@@ -132,17 +132,17 @@ export function setupPersistence(options: PersistenceOptions): Persistence {
   const importFile = async (file: File): Promise<void> => {
     const source = `“${file.name}”`;
     if (file.size > MAX_DOCUMENT_BYTES) {
-      say(
-        `${source} was not opened: the file is ${overSizeLimit(file.size)}. Your path is unchanged.`,
-        'error',
-      );
+      say(`${source} was not opened: the file is ${overSizeLimit(file.size)}. Your path is unchanged.`, 'error');
       return;
     }
     let text: string;
     try {
       text = await file.text();
     } catch (e) {
-      say(`${source} could not be read (${e instanceof Error ? e.message : String(e)}). Your path is unchanged.`, 'error');
+      say(
+        `${source} could not be read (${e instanceof Error ? e.message : String(e)}). Your path is unchanged.`,
+        'error',
+      );
       return;
     }
     importText(text, source);
@@ -163,7 +163,9 @@ export function setupPersistence(options: PersistenceOptions): Persistence {
   else if (restored.kind === 'corrupt') say(restored.message, 'warning');
   setStatus(restored.kind === 'unavailable' ? restored.message : null);
   const autosave = startAutosave(store, { getStorage, onStatus: setStatus });
-  window.addEventListener('pagehide', () => autosave.flush());
+  window.addEventListener('pagehide', () => {
+    autosave.flush();
+  });
   document.addEventListener('visibilitychange', () => {
     if (document.visibilityState === 'hidden') autosave.flush();
   });
@@ -204,7 +206,10 @@ export function setupPersistence(options: PersistenceOptions): Persistence {
     } catch {
       // Clipboard denied (permissions, insecure context): the Share URL box still has the link.
     }
-    const long = link.length > LONG_LINK ? ` It is ${link.length.toLocaleString('en')} characters long; some apps cut links that long, so for a big path Export JSON is safer.` : '';
+    const long =
+      link.length > LONG_LINK
+        ? ` It is ${link.length.toLocaleString('en')} characters long; some apps cut links that long, so for a big path Export JSON is safer.`
+        : '';
     say(
       copied
         ? `Share link copied to the clipboard.${long}`
@@ -212,7 +217,9 @@ export function setupPersistence(options: PersistenceOptions): Persistence {
       long ? 'warning' : 'info',
     );
   });
-  shareOut.addEventListener('focus', () => shareOut.select());
+  shareOut.addEventListener('focus', () => {
+    shareOut.select();
+  });
 
   // --- Export ---------------------------------------------------------------------------------------
   exportJson.addEventListener('click', () => {
@@ -245,7 +252,9 @@ export function setupPersistence(options: PersistenceOptions): Persistence {
     if (e.dataTransfer) e.dataTransfer.dropEffect = 'copy';
     canvas.classList.add('pl-drop-target');
   });
-  canvas.addEventListener('dragleave', () => canvas.classList.remove('pl-drop-target'));
+  canvas.addEventListener('dragleave', () => {
+    canvas.classList.remove('pl-drop-target');
+  });
   canvas.addEventListener('drop', (e) => {
     canvas.classList.remove('pl-drop-target');
     const file = e.dataTransfer?.files[0];

@@ -154,7 +154,14 @@ export function setupPlayback(deps: PlaybackDeps): PlaybackController {
   let lastDirection = 1;
   let shownSpeed = 0;
   const sprite: SpriteState = {
-    x: 0, y: 0, angle: 0, mirrored: false, odometer: 0, distance: 0, speed: 0, headingDeg: 0,
+    x: 0,
+    y: 0,
+    angle: 0,
+    mirrored: false,
+    odometer: 0,
+    distance: 0,
+    speed: 0,
+    headingDeg: 0,
   };
 
   win.document.addEventListener('visibilitychange', () => {
@@ -195,7 +202,10 @@ export function setupPlayback(deps: PlaybackDeps): PlaybackController {
     const s = store.doc.settings;
     const profileChanged = lastProfile === null || !sameProfile(s.profile, lastProfile);
     if (
-      model.version === lastVersion && s.speed === lastSpeed && !profileChanged && s.loop === lastLoop &&
+      model.version === lastVersion &&
+      s.speed === lastSpeed &&
+      !profileChanged &&
+      s.loop === lastLoop &&
       s.arcLength === lastArcLength
     ) {
       return false;
@@ -210,7 +220,12 @@ export function setupPlayback(deps: PlaybackDeps): PlaybackController {
     if (s.loop !== lastLoop) clock.setLoop(s.loop);
     lastLoop = s.loop;
     // Switching the parameterisation keeps the sprite at the same distance along the path.
-    if (lastArcLength !== null && s.arcLength !== lastArcLength && model.spline.segmentCount > 0 && model.arc.length > 0) {
+    if (
+      lastArcLength !== null &&
+      s.arcLength !== lastArcLength &&
+      model.spline.segmentCount > 0 &&
+      model.arc.length > 0
+    ) {
       clock.seek(fractionAtDistance(model.arc, model.spline.segmentCount, s.arcLength, lastDistance));
     }
     lastArcLength = s.arcLength;

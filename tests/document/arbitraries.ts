@@ -13,7 +13,12 @@ const unitPair = fc
   .map(([a, b]) => [Math.min(a, b) + 0, Math.max(a, b) + 0] as const);
 
 export const profileArb: fc.Arbitrary<Profile> = fc.oneof(
-  fc.constantFrom<Profile>({ kind: 'uniform' }, { kind: 'accelerate' }, { kind: 'decelerate' }, { kind: 'ease-in-out' }),
+  fc.constantFrom<Profile>(
+    { kind: 'uniform' },
+    { kind: 'accelerate' },
+    { kind: 'decelerate' },
+    { kind: 'ease-in-out' },
+  ),
   unitPair.map(([k1, k2]): Profile => ({ kind: 'sine-pieces', k1, k2 })),
   unitPair.map(([t1, t2]): Profile => ({ kind: 'parabolic', t1, t2 })),
 );

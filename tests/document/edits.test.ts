@@ -1,13 +1,6 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import {
-  addPoint,
-  clearPoints,
-  deletePoint,
-  insertPoint,
-  movePoint,
-  setSettings,
-} from '../../src/document/edits';
+import { addPoint, clearPoints, deletePoint, insertPoint, movePoint, setSettings } from '../../src/document/edits';
 import { EMPTY_DOCUMENT, LIMITS, type PathDocument } from '../../src/document/types';
 
 const withPoints = (...xy: [number, number][]): PathDocument => ({
@@ -44,7 +37,11 @@ describe('document edits', () => {
   it('moving a point replaces only that point and hints its index', () => {
     const before = withPoints([0, 0], [10, 0], [20, 0]);
     const { doc, change } = movePoint(before, 1, { x: 10, y: 5 });
-    expect(doc.points).toEqual([{ x: 0, y: 0 }, { x: 10, y: 5 }, { x: 20, y: 0 }]);
+    expect(doc.points).toEqual([
+      { x: 0, y: 0 },
+      { x: 10, y: 5 },
+      { x: 20, y: 0 },
+    ]);
     expect(change).toEqual({ kind: 'point', index: 1 });
     expect(doc.points[0]).toBe(before.points[0]);
     expect(before.points[1]).toEqual({ x: 10, y: 0 });
@@ -57,7 +54,11 @@ describe('document edits', () => {
 
   it('inserting puts the point at the index and shifts the rest', () => {
     const { doc } = insertPoint(withPoints([0, 0], [20, 0]), 1, { x: 10, y: 1 });
-    expect(doc.points).toEqual([{ x: 0, y: 0 }, { x: 10, y: 1 }, { x: 20, y: 0 }]);
+    expect(doc.points).toEqual([
+      { x: 0, y: 0 },
+      { x: 10, y: 1 },
+      { x: 20, y: 0 },
+    ]);
   });
 
   it('clearing removes the points and keeps the settings', () => {
@@ -94,7 +95,10 @@ describe('document edits', () => {
   });
 
   it('insert then delete at the same index restores the points, and never mutates the input (property)', () => {
-    const point = fc.record({ x: fc.double({ min: -1e4, max: 1e4, noNaN: true }), y: fc.double({ min: -1e4, max: 1e4, noNaN: true }) });
+    const point = fc.record({
+      x: fc.double({ min: -1e4, max: 1e4, noNaN: true }),
+      y: fc.double({ min: -1e4, max: 1e4, noNaN: true }),
+    });
     fc.assert(
       fc.property(fc.array(point, { maxLength: 30 }), point, fc.nat(), (pts, p, k) => {
         const doc: PathDocument = { ...EMPTY_DOCUMENT, points: pts };

@@ -12,7 +12,10 @@ const num = (v: unknown, lo: number, hi: number): boolean =>
   typeof v === 'number' && Number.isFinite(v) && v >= lo && v <= hi;
 const int = (v: unknown, lo: number, hi: number): boolean => num(v, lo, hi) && Number.isInteger(v);
 const bool = (v: unknown): boolean => typeof v === 'boolean';
-const among = (...allowed: string[]) => (v: unknown): boolean => typeof v === 'string' && allowed.includes(v);
+const among =
+  (...allowed: string[]) =>
+  (v: unknown): boolean =>
+    typeof v === 'string' && allowed.includes(v);
 
 function profileOk(p: unknown): boolean {
   if (!isObj(p) || !has(p, 'kind')) return false;
@@ -139,7 +142,7 @@ function mutate(base: unknown, m: Mutation): unknown {
       into = settings;
       break;
     case 'profile':
-      into = settings.profile as Record<string, unknown>;
+      into = settings.profile;
       break;
     default:
       into = root;
@@ -157,48 +160,66 @@ function mutate(base: unknown, m: Mutation): unknown {
 const FUZZ_TIMEOUT_MS = 120_000;
 
 describe('schema fuzz (seeded)', () => {
-  it('random JSON values: never throws, agrees with the oracle (10,000 runs)', () => {
-    fc.assert(
-      fc.property(fc.jsonValue(), (v) => {
-        agreesWithOracle(v);
-      }),
-      { seed: SEED, numRuns: 10_000 },
-    );
-  }, FUZZ_TIMEOUT_MS);
+  it(
+    'random JSON values: never throws, agrees with the oracle (10,000 runs)',
+    () => {
+      fc.assert(
+        fc.property(fc.jsonValue(), (v) => {
+          agreesWithOracle(v);
+        }),
+        { seed: SEED, numRuns: 10_000 },
+      );
+    },
+    FUZZ_TIMEOUT_MS,
+  );
 
-  it('random objects shaped almost like documents: agrees with the oracle (5,000 runs)', () => {
-    const near = fc.record(
-      {
-        format: fc.constantFrom('pathlab', 'Pathlab', 1),
-        version: fc.constantFrom(1, 2, '1', 1.0),
-        points: fc.array(fc.oneof(fc.tuple(fc.double(), fc.double()), fc.jsonValue({ maxDepth: 1 })), { maxLength: 8 }),
-        settings: fc.dictionary(fc.constantFrom(...SETTING_KEYS), fc.jsonValue({ maxDepth: 1 })),
-      },
-      { requiredKeys: [] },
-    );
-    fc.assert(fc.property(near, agreesWithOracle), { seed: SEED, numRuns: 5_000 });
-  }, FUZZ_TIMEOUT_MS);
+  it(
+    'random objects shaped almost like documents: agrees with the oracle (5,000 runs)',
+    () => {
+      const near = fc.record(
+        {
+          format: fc.constantFrom('pathlab', 'Pathlab', 1),
+          version: fc.constantFrom(1, 2, '1', 1.0),
+          points: fc.array(fc.oneof(fc.tuple(fc.double(), fc.double()), fc.jsonValue({ maxDepth: 1 })), {
+            maxLength: 8,
+          }),
+          settings: fc.dictionary(fc.constantFrom(...SETTING_KEYS), fc.jsonValue({ maxDepth: 1 })),
+        },
+        { requiredKeys: [] },
+      );
+      fc.assert(fc.property(near, agreesWithOracle), { seed: SEED, numRuns: 5_000 });
+    },
+    FUZZ_TIMEOUT_MS,
+  );
 
-  it('valid documents are always accepted and round-trip exactly (2,000 runs)', () => {
-    fc.assert(
-      fc.property(documentArb(), (doc) => {
-        const back = parseDocument(serialize(doc));
-        expect(back).toEqual({ ok: true, doc });
-        expect(parseDocument(serialize(doc, { pretty: true }))).toEqual({ ok: true, doc });
-        expect(parseDocument(toSerialized(doc))).toEqual({ ok: true, doc });
-      }),
-      { seed: SEED, numRuns: 2_000 },
-    );
-  }, FUZZ_TIMEOUT_MS);
+  it(
+    'valid documents are always accepted and round-trip exactly (2,000 runs)',
+    () => {
+      fc.assert(
+        fc.property(documentArb(), (doc) => {
+          const back = parseDocument(serialize(doc));
+          expect(back).toEqual({ ok: true, doc });
+          expect(parseDocument(serialize(doc, { pretty: true }))).toEqual({ ok: true, doc });
+          expect(parseDocument(toSerialized(doc))).toEqual({ ok: true, doc });
+        }),
+        { seed: SEED, numRuns: 2_000 },
+      );
+    },
+    FUZZ_TIMEOUT_MS,
+  );
 
-  it('mutated valid documents: accepted exactly when still valid (10,000 runs)', () => {
-    fc.assert(
-      fc.property(documentArb(12), fc.array(mutationArb, { minLength: 1, maxLength: 3 }), (doc, mutations) => {
-        let value: unknown = toSerialized(doc);
-        for (const m of mutations) value = mutate(value, m);
-        agreesWithOracle(value);
-      }),
-      { seed: SEED, numRuns: 10_000 },
-    );
-  }, FUZZ_TIMEOUT_MS);
+  it(
+    'mutated valid documents: accepted exactly when still valid (10,000 runs)',
+    () => {
+      fc.assert(
+        fc.property(documentArb(12), fc.array(mutationArb, { minLength: 1, maxLength: 3 }), (doc, mutations) => {
+          let value: unknown = toSerialized(doc);
+          for (const m of mutations) value = mutate(value, m);
+          agreesWithOracle(value);
+        }),
+        { seed: SEED, numRuns: 10_000 },
+      );
+    },
+    FUZZ_TIMEOUT_MS,
+  );
 });

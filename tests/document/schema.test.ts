@@ -82,7 +82,9 @@ describe('parseDocument rejects what is not a document', () => {
     expect(errorOf(valid({ points: [[1, 2], 7] }))).toMatch(/points\[1\] must be \[x, y\] or/);
     expect(errorOf(valid({ points: [null] }))).toMatch(/points\[0\]/);
     expect(errorOf(valid({ points: [{ x: 1 }] }))).toMatch(/points\[0\]\.y is not a finite number/);
-    expect(errorOf(valid({ points: [[1, '2']] }))).toMatch(/points\[0\]\.y is not a finite number \(got the text "2"\)/);
+    expect(errorOf(valid({ points: [[1, '2']] }))).toMatch(
+      /points\[0\]\.y is not a finite number \(got the text "2"\)/,
+    );
   });
 
   it('rejects non-finite coordinates, naming which one', () => {
@@ -101,29 +103,41 @@ describe('parseDocument rejects what is not a document', () => {
     expect(docOf(valid({ points: [[1e9, -1e9]] })).points).toEqual([{ x: 1e9, y: -1e9 }]);
   });
 
-  it('rejects more than the point limit and accepts exactly the limit', () => {
-    const many = (n: number) => valid({ points: Array.from({ length: n }, (_, i) => [i, -i]) });
-    expect(errorOf(many(LIMITS.points.max + 1))).toBe(`points has ${LIMITS.points.max + 1} points; the limit is 100000.`);
-    const doc = docOf(JSON.stringify(many(LIMITS.points.max)));
-    expect(doc.points.length).toBe(LIMITS.points.max);
-    expect(doc.points[99_999]).toEqual({ x: 99_999, y: -99_999 });
-  }, SLOW_TEST_TIMEOUT_MS);
+  it(
+    'rejects more than the point limit and accepts exactly the limit',
+    () => {
+      const many = (n: number) => valid({ points: Array.from({ length: n }, (_, i) => [i, -i]) });
+      expect(errorOf(many(LIMITS.points.max + 1))).toBe(
+        `points has ${LIMITS.points.max + 1} points; the limit is 100000.`,
+      );
+      const doc = docOf(JSON.stringify(many(LIMITS.points.max)));
+      expect(doc.points.length).toBe(LIMITS.points.max);
+      expect(doc.points[99_999]).toEqual({ x: 99_999, y: -99_999 });
+    },
+    SLOW_TEST_TIMEOUT_MS,
+  );
 
-  it('rejects text over the size limit before parsing it', () => {
-    const text = JSON.stringify(valid({ padding: 'x'.repeat(MAX_DOCUMENT_BYTES) }));
-    const size = new TextEncoder().encode(text).length.toLocaleString('en-US');
-    expect(errorOf(text)).toBe(`The document is ${size} bytes, over the 10 MB (10,485,760-byte) limit.`);
-    // Multi-byte text counts in UTF-8 bytes, not characters.
-    const wide = JSON.stringify(valid({ padding: 'é'.repeat(MAX_DOCUMENT_BYTES / 2 + 1) }));
-    expect(wide.length).toBeLessThan(MAX_DOCUMENT_BYTES);
-    expect(errorOf(wide)).toMatch(/ bytes, over the 10 MB \(10,485,760-byte\) limit\.$/);
-  }, SLOW_TEST_TIMEOUT_MS);
+  it(
+    'rejects text over the size limit before parsing it',
+    () => {
+      const text = JSON.stringify(valid({ padding: 'x'.repeat(MAX_DOCUMENT_BYTES) }));
+      const size = new TextEncoder().encode(text).length.toLocaleString('en-US');
+      expect(errorOf(text)).toBe(`The document is ${size} bytes, over the 10 MB (10,485,760-byte) limit.`);
+      // Multi-byte text counts in UTF-8 bytes, not characters.
+      const wide = JSON.stringify(valid({ padding: 'é'.repeat(MAX_DOCUMENT_BYTES / 2 + 1) }));
+      expect(wide.length).toBeLessThan(MAX_DOCUMENT_BYTES);
+      expect(errorOf(wide)).toMatch(/ bytes, over the 10 MB \(10,485,760-byte\) limit\.$/);
+    },
+    SLOW_TEST_TIMEOUT_MS,
+  );
 
   it('rejects settings of the wrong type or out of range, naming the setting', () => {
     const s = (settings: unknown) => errorOf(valid({ settings }));
     expect(s([])).toMatch(/^settings must be an object/);
     expect(s('cardinal')).toMatch(/^settings must be an object/);
-    expect(s({ kind: 'catmull' })).toMatch(/^settings\.kind must be one of "cardinal", "blended-parabola", "b-spline", "bezier"/);
+    expect(s({ kind: 'catmull' })).toMatch(
+      /^settings\.kind must be one of "cardinal", "blended-parabola", "b-spline", "bezier"/,
+    );
     expect(s({ tension: 2.5 })).toBe('settings.tension must be from 0 to 2 (got 2.5).');
     expect(s({ tension: -0.01 })).toMatch(/settings\.tension must be from 0 to 2/);
     expect(s({ tension: '0.5' })).toMatch(/settings\.tension is not a finite number/);
@@ -175,9 +189,13 @@ describe('parseDocument rejects what is not a document', () => {
       },
     );
     expect(errorOf(throwing)).toMatch(/could not be read: boom/);
-    const getter = { format: 'pathlab', version: 1, get points(): unknown {
-      throw new Error('nope');
-    } };
+    const getter = {
+      format: 'pathlab',
+      version: 1,
+      get points(): unknown {
+        throw new Error('nope');
+      },
+    };
     expect(errorOf(getter)).toMatch(/nope/);
   });
 
@@ -220,7 +238,9 @@ describe('parseDocument accepts documents', () => {
 
   it('accepts range ends exactly and profile parameters that are equal', () => {
     const doc = docOf(
-      valid({ settings: { tension: 2, grain: 256, density: 0, speed: 1, profile: { kind: 'parabolic', t1: 0.5, t2: 0.5 } } }),
+      valid({
+        settings: { tension: 2, grain: 256, density: 0, speed: 1, profile: { kind: 'parabolic', t1: 0.5, t2: 0.5 } },
+      }),
     );
     expect(doc.settings.tension).toBe(2);
     expect(doc.settings.profile).toEqual({ kind: 'parabolic', t1: 0.5, t2: 0.5 });
@@ -265,7 +285,7 @@ describe('serialize', () => {
     expect(lines).toContain('    [123456789.123, 5e-324]');
   });
 
-  it('writes only a profile\'s own parameters', () => {
+  it("writes only a profile's own parameters", () => {
     const stray = { ...doc, settings: { ...doc.settings, profile: { kind: 'uniform', k1: 3 } as never } };
     expect(toSerialized(stray).settings.profile).toEqual({ kind: 'uniform' });
   });

@@ -1,13 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { MAX_DOCUMENT_BYTES, serialize } from '../../src/document/schema';
-import {
-  decodeShareHash,
-  encodeShareHash,
-  fromBase64Url,
-  shareData,
-  toBase64Url,
-} from '../../src/document/share';
+import { decodeShareHash, encodeShareHash, fromBase64Url, shareData, toBase64Url } from '../../src/document/share';
 import { DEFAULT_SETTINGS, EMPTY_DOCUMENT, type PathDocument } from '../../src/document/types';
 import { SEED, documentArb } from './arbitraries';
 
@@ -24,7 +18,9 @@ const doc: PathDocument = {
 };
 
 async function deflateRaw(bytes: Uint8Array): Promise<Uint8Array> {
-  const stream = new Blob([bytes as Uint8Array<ArrayBuffer>]).stream().pipeThrough(new CompressionStream('deflate-raw'));
+  const stream = new Blob([bytes as Uint8Array<ArrayBuffer>])
+    .stream()
+    .pipeThrough(new CompressionStream('deflate-raw'));
   return new Uint8Array(await new Response(stream).arrayBuffer());
 }
 
@@ -48,14 +44,18 @@ describe('base64url', () => {
     expect(fromBase64Url('abc%')).toBeNull();
   });
 
-  it('round-trips any bytes (seeded, 500 runs)', () => {
-    fc.assert(
-      fc.property(fc.uint8Array({ maxLength: 70_000 }), (bytes) => {
-        expect(fromBase64Url(toBase64Url(bytes))).toEqual(bytes);
-      }),
-      { seed: SEED, numRuns: 500 },
-    );
-  }, SLOW_TEST_TIMEOUT_MS);
+  it(
+    'round-trips any bytes (seeded, 500 runs)',
+    () => {
+      fc.assert(
+        fc.property(fc.uint8Array({ maxLength: 70_000 }), (bytes) => {
+          expect(fromBase64Url(toBase64Url(bytes))).toEqual(bytes);
+        }),
+        { seed: SEED, numRuns: 500 },
+      );
+    },
+    SLOW_TEST_TIMEOUT_MS,
+  );
 });
 
 describe('shareData', () => {
@@ -85,26 +85,34 @@ describe('share links', () => {
     }
   });
 
-  it('compresses a long path to well under its plain link', async () => {
-    const long: PathDocument = {
-      points: Array.from({ length: 1000 }, (_, i) => ({ x: i * 3, y: Math.round(200 + 100 * Math.sin(i / 20)) })),
-      settings: DEFAULT_SETTINGS,
-    };
-    const hash = await encodeShareHash(long);
-    const plain = await encodeShareHash(long, { compress: false });
-    expect(plain.length).toBeGreaterThan(serialize(long).length);
-    expect(hash.length).toBeLessThan(plain.length * 0.6);
-    expect(await decodeShareHash(hash)).toEqual({ ok: true, doc: long });
-  }, SLOW_TEST_TIMEOUT_MS);
+  it(
+    'compresses a long path to well under its plain link',
+    async () => {
+      const long: PathDocument = {
+        points: Array.from({ length: 1000 }, (_, i) => ({ x: i * 3, y: Math.round(200 + 100 * Math.sin(i / 20)) })),
+        settings: DEFAULT_SETTINGS,
+      };
+      const hash = await encodeShareHash(long);
+      const plain = await encodeShareHash(long, { compress: false });
+      expect(plain.length).toBeGreaterThan(serialize(long).length);
+      expect(hash.length).toBeLessThan(plain.length * 0.6);
+      expect(await decodeShareHash(hash)).toEqual({ ok: true, doc: long });
+    },
+    SLOW_TEST_TIMEOUT_MS,
+  );
 
-  it('round-trips random valid documents exactly (seeded, 300 runs)', async () => {
-    await fc.assert(
-      fc.asyncProperty(documentArb(30), async (d) => {
-        expect(await decodeShareHash(await encodeShareHash(d))).toEqual({ ok: true, doc: d });
-      }),
-      { seed: SEED, numRuns: 300 },
-    );
-  }, SLOW_TEST_TIMEOUT_MS);
+  it(
+    'round-trips random valid documents exactly (seeded, 300 runs)',
+    async () => {
+      await fc.assert(
+        fc.asyncProperty(documentArb(30), async (d) => {
+          expect(await decodeShareHash(await encodeShareHash(d))).toEqual({ ok: true, doc: d });
+        }),
+        { seed: SEED, numRuns: 300 },
+      );
+    },
+    SLOW_TEST_TIMEOUT_MS,
+  );
 
   it('explains a link with an unknown tag, bad characters or cut-short data', async () => {
     const good = await encodeShareHash(doc);
@@ -128,11 +136,15 @@ describe('share links', () => {
     expect(notUtf8).toEqual({ ok: false, error: expect.stringMatching(/not UTF-8/) });
   });
 
-  it('stops decompressing past the size limit (no decompression bomb)', async () => {
-    const bomb = await deflateRaw(new Uint8Array(MAX_DOCUMENT_BYTES + 1).fill(0x20));
-    const hash = `#doc=z${toBase64Url(bomb)}`;
-    expect(hash.length).toBeLessThan(20_000);
-    const r = await decodeShareHash(hash);
-    expect(r).toEqual({ ok: false, error: expect.stringMatching(/larger than 10\.0 MB/) });
-  }, SLOW_TEST_TIMEOUT_MS);
+  it(
+    'stops decompressing past the size limit (no decompression bomb)',
+    async () => {
+      const bomb = await deflateRaw(new Uint8Array(MAX_DOCUMENT_BYTES + 1).fill(0x20));
+      const hash = `#doc=z${toBase64Url(bomb)}`;
+      expect(hash.length).toBeLessThan(20_000);
+      const r = await decodeShareHash(hash);
+      expect(r).toEqual({ ok: false, error: expect.stringMatching(/larger than 10\.0 MB/) });
+    },
+    SLOW_TEST_TIMEOUT_MS,
+  );
 });

@@ -1,16 +1,6 @@
 import { afterAll, describe, expect, it } from 'vitest';
 import { closeBrowser, openApp } from './harness';
-import {
-  U_TURN,
-  WAVE,
-  loadPath,
-  openAppWithClock,
-  readout,
-  readoutText,
-  run,
-  setPlaying,
-  sprite,
-} from './carHelpers';
+import { U_TURN, WAVE, loadPath, openAppWithClock, readout, readoutText, run, setPlaying, sprite } from './carHelpers';
 import { waitForSave } from './persistenceHelpers';
 
 afterAll(closeBrowser);
@@ -126,14 +116,25 @@ describe('the car drives along the path', () => {
     const { page, context, errors } = await openAppWithClock();
     const canvas = page.getByLabel('Path editor');
     const c = (await canvas.boundingBox())!;
-    for (const [x, y] of [[120, 300], [260, 180], [400, 360], [540, 200]] as const) await page.mouse.click(c.x + x, c.y + y);
+    for (const [x, y] of [
+      [120, 300],
+      [260, 180],
+      [400, 360],
+      [540, 200],
+    ] as const)
+      await page.mouse.click(c.x + x, c.y + y);
     await setPlaying(page, true);
     await run(page, 1000);
     expect(await readout(page, 'Distance')).toBeGreaterThan(0);
     await page.getByRole('button', { name: 'Clear', exact: true }).click();
     await run(page, 100);
     await page.getByRole('button', { name: 'Play', exact: true }).waitFor({ timeout: 5000 });
-    for (const [x, y] of [[200, 200], [350, 260], [500, 200]] as const) await page.mouse.click(c.x + x, c.y + y);
+    for (const [x, y] of [
+      [200, 200],
+      [350, 260],
+      [500, 200],
+    ] as const)
+      await page.mouse.click(c.x + x, c.y + y);
     await run(page, 1000);
     // Still paused: nothing drives, nothing shows.
     expect(await page.getByRole('button', { name: 'Play', exact: true }).count()).toBe(1);
@@ -205,7 +206,10 @@ describe('the car drives along the path', () => {
     const setHidden = (hidden: boolean) =>
       page.evaluate((h) => {
         Object.defineProperty(document, 'hidden', { configurable: true, get: () => h });
-        Object.defineProperty(document, 'visibilityState', { configurable: true, get: () => (h ? 'hidden' : 'visible') });
+        Object.defineProperty(document, 'visibilityState', {
+          configurable: true,
+          get: () => (h ? 'hidden' : 'visible'),
+        });
         document.dispatchEvent(new Event('visibilitychange'));
       }, hidden);
     await setHidden(true);
@@ -255,7 +259,15 @@ describe('the car drives along the path', () => {
     const { page, context, errors } = await openAppWithClock();
     await loadPath(page, U_TURN, { loop: 'ping-pong', speed: 400, profile: { kind: 'ease-in-out' } });
     await setPlaying(page, true);
-    const names = ['Path length', 'Samples', 'Interpolation time', 'Parameterisation time', 'Distance', 'Speed', 'Heading'];
+    const names = [
+      'Path length',
+      'Samples',
+      'Interpolation time',
+      'Parameterisation time',
+      'Distance',
+      'Speed',
+      'Heading',
+    ];
     const changes: Parameters<typeof loadPath>[2][] = [
       { loop: 'loop', profile: { kind: 'sine-pieces', k1: 0.2, k2: 0.8 } },
       { arcLength: false, profile: { kind: 'parabolic', t1: 0.3, t2: 0.6 } },

@@ -53,7 +53,9 @@ export async function run(page: Page, ms: number, step = 1000): Promise<void> {
 }
 
 /** The sprite as last drawn (world px, radians), from the test hook. */
-export async function sprite(page: Page): Promise<{ x: number; y: number; angle: number; mirrored: boolean; distance: number }> {
+export async function sprite(
+  page: Page,
+): Promise<{ x: number; y: number; angle: number; mirrored: boolean; distance: number }> {
   return page.evaluate(() => {
     const s = window.__pathlab!.playback!.sprite;
     return { x: s.x, y: s.y, angle: s.angle, mirrored: s.mirrored, distance: s.distance };

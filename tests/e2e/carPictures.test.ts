@@ -19,7 +19,11 @@ const HOOK = [
 ];
 
 /** Runs the clock in small steps until the sprite satisfies `reached` (or fails after `limitMs`). */
-async function driveUntil(page: Page, reached: (s: Awaited<ReturnType<typeof sprite>>) => boolean, limitMs = 20_000): Promise<void> {
+async function driveUntil(
+  page: Page,
+  reached: (s: Awaited<ReturnType<typeof sprite>>) => boolean,
+  limitMs = 20_000,
+): Promise<void> {
   for (let t = 0; t < limitMs; t += 20) {
     if (reached(await sprite(page))) return;
     await run(page, 20);
@@ -144,7 +148,9 @@ describe('pictures of the sprites on the path', () => {
     await run(page, 500);
     expect(await pixels()).toBe(paused);
     mkdirSync(SCREENSHOT_DIR, { recursive: true });
-    await page.getByRole('region', { name: 'Motion plots' }).screenshot({ path: join(SCREENSHOT_DIR, 'motion-plots.png') });
+    await page
+      .getByRole('region', { name: 'Motion plots' })
+      .screenshot({ path: join(SCREENSHOT_DIR, 'motion-plots.png') });
     expect(errors).toEqual([]);
     await context.close();
   });

@@ -48,7 +48,8 @@ describe('drawing a path on the canvas', () => {
     // Readouts: 4 segments × grain 16 + 1 samples, a length longer than the polygon's chord sum.
     expect(await readoutNumber(page, 'Samples')).toBe(4 * 16 + 1);
     let chords = 0;
-    for (let i = 1; i < FIVE.length; i++) chords += Math.hypot(FIVE[i]!.x - FIVE[i - 1]!.x, FIVE[i]!.y - FIVE[i - 1]!.y);
+    for (let i = 1; i < FIVE.length; i++)
+      chords += Math.hypot(FIVE[i]!.x - FIVE[i - 1]!.x, FIVE[i]!.y - FIVE[i - 1]!.y);
     const length = await readoutNumber(page, 'Path length');
     expect(length).toBeGreaterThan(chords * 0.999);
     expect(length).toBeLessThan(chords * 1.3);
@@ -125,7 +126,12 @@ describe('drawing a path on the canvas', () => {
     const { page, context, errors } = await openEditor();
     // A straight line, τ = 0 (no overshoot): segments of 60, 540 and 60 px whose arc lengths are their chords.
     await page.getByLabel('Tension', { exact: true }).fill('0');
-    const line = [{ x: 100, y: 300 }, { x: 160, y: 300 }, { x: 700, y: 300 }, { x: 760, y: 300 }];
+    const line = [
+      { x: 100, y: 300 },
+      { x: 160, y: 300 },
+      { x: 700, y: 300 },
+      { x: 760, y: 300 },
+    ];
     for (const p of line) await clickCanvas(page, p);
     await page.keyboard.press('Escape');
     await nextFrames(page);
@@ -141,7 +147,8 @@ describe('drawing a path on the canvas', () => {
           x.push(m[2 * k]!);
           // On this line the arc distance of a marker is its x − 100; distanceAt must agree.
           const at = model.arc.at(m[2 * k]! - 100);
-          if (Math.hypot(at.x - m[2 * k]!, at.y - m[2 * k + 1]!) > 1e-6) throw new Error(`marker ${k} is off the curve`);
+          if (Math.hypot(at.x - m[2 * k]!, at.y - m[2 * k + 1]!) > 1e-6)
+            throw new Error(`marker ${k} is off the curve`);
           s.push(model.arc.distanceAt(at.segment, at.u));
         }
         return { s, length: model.arc.length, segments: model.spline.segmentCount, x };
@@ -151,7 +158,9 @@ describe('drawing a path on the canvas', () => {
     expect(on.length).toBeCloseTo(660, 6);
     // M = density 4 × 3 segments = 12 steps of 55 px, both ends of the open path included.
     expect(on.s.length).toBe(13);
-    on.s.forEach((s, k) => expect(s).toBeCloseTo(55 * k, 6));
+    on.s.forEach((s, k) => {
+      expect(s).toBeCloseTo(55 * k, 6);
+    });
     // On the canvas: marker pixels at every 55 px, none halfway between.
     const at = (x: number): XY => ({ x, y: 300 });
     const view = await page.evaluate(() => window.__pathlab!.state.view);

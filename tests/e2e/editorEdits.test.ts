@@ -1,6 +1,17 @@
 import { afterAll, describe, expect, it } from 'vitest';
 import { closeBrowser, screenshot } from './harness';
-import { FIVE, canvasOrigin, clickCanvas, curvePoint, docJSON, docPoints, nextFrames, openEditor, openEditorWith, type XY } from './editorHelpers';
+import {
+  FIVE,
+  canvasOrigin,
+  clickCanvas,
+  curvePoint,
+  docJSON,
+  docPoints,
+  nextFrames,
+  openEditor,
+  openEditorWith,
+  type XY,
+} from './editorHelpers';
 
 afterAll(closeBrowser);
 
@@ -186,19 +197,32 @@ describe('editing points on the canvas', () => {
   });
 
   it('touch: a tap adds a point and a touch drag moves it', async () => {
-    const { page, context, errors } = await openEditorWith({ viewport: { width: 1000, height: 700 }, hasTouch: true, isMobile: false });
+    const { page, context, errors } = await openEditorWith({
+      viewport: { width: 1000, height: 700 },
+      hasTouch: true,
+      isMobile: false,
+    });
     const o = await canvasOrigin(page);
     await page.touchscreen.tap(o.x + 200, o.y + 200);
     await page.waitForTimeout(500);
     await page.touchscreen.tap(o.x + 400, o.y + 300);
-    expect(await docPoints(page)).toEqual([{ x: 200, y: 200 }, { x: 400, y: 300 }]);
+    expect(await docPoints(page)).toEqual([
+      { x: 200, y: 200 },
+      { x: 400, y: 300 },
+    ]);
     const cdp = await context.newCDPSession(page);
     const touch = (type: 'touchStart' | 'touchMove' | 'touchEnd', x: number, y: number) =>
-      cdp.send('Input.dispatchTouchEvent', { type, touchPoints: type === 'touchEnd' ? [] : [{ x: o.x + x, y: o.y + y }] });
+      cdp.send('Input.dispatchTouchEvent', {
+        type,
+        touchPoints: type === 'touchEnd' ? [] : [{ x: o.x + x, y: o.y + y }],
+      });
     await touch('touchStart', 402, 303); // within the larger touch target
     for (let k = 1; k <= 5; k++) await touch('touchMove', 402 + 10 * k, 303 + 4 * k);
     await touch('touchEnd', 452, 323);
-    expect(await docPoints(page)).toEqual([{ x: 200, y: 200 }, { x: 450, y: 320 }]);
+    expect(await docPoints(page)).toEqual([
+      { x: 200, y: 200 },
+      { x: 450, y: 320 },
+    ]);
     expect(errors).toEqual([]);
     await context.close();
   });
@@ -206,67 +230,76 @@ describe('editing points on the canvas', () => {
   it.each([
     ['on', true],
     ['off', false],
-  ])('dragging a point of a long path (arc length %s) rebuilds the cached layer once and draws the same picture as a full redraw', async (name, arcLength) => {
-    const { page, context, errors } = await openEditor();
-    await page.evaluate((arcLength) => {
-      const h = window.__pathlab!;
-      const points = [];
-      for (let i = 0; i < 200; i++) {
-        const row = Math.floor(i / 20);
-        const k = i % 20;
-        points.push({ x: 40 + (row % 2 === 0 ? k : 19 - k) * 40, y: 40 + row * 60 + (k % 2) * 20 });
-      }
-      h.store.commit({ points, settings: { ...h.store.doc.settings, arcLength } });
-      h.state.selected = null;
-    }, arcLength);
-    await page.getByRole('button', { name: 'Restart' }).click();
-    await nextFrames(page);
-    const o = await canvasOrigin(page);
-    const p = (await docPoints(page))[105]!;
-    const rebuilds = () => page.evaluate(() => window.__pathlab!.staticRebuilds());
-    await page.mouse.move(o.x + p.x, o.y + p.y);
-    await page.mouse.down();
-    const before = await rebuilds();
-    for (let k = 1; k <= 12; k++) await page.mouse.move(o.x + p.x + 3 * k, o.y + p.y + 2 * k);
-    await page.mouse.up();
-    await page.keyboard.press('Escape');
-    await nextFrames(page);
-    expect(await rebuilds()).toBeLessThanOrEqual(before + 1);
-    expect((await docPoints(page))[105]).toEqual({ x: p.x + 36, y: p.y + 24 });
-    const snapshot = () =>
-      page.evaluate(() => {
-        const c = document.querySelector<HTMLCanvasElement>('#editor')!;
-        (window as unknown as { __snap: Uint8ClampedArray }).__snap = c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data;
+  ])(
+    'dragging a point of a long path (arc length %s) rebuilds the cached layer once and draws the same picture as a full redraw',
+    async (name, arcLength) => {
+      const { page, context, errors } = await openEditor();
+      await page.evaluate((arcLength) => {
+        const h = window.__pathlab!;
+        const points = [];
+        for (let i = 0; i < 200; i++) {
+          const row = Math.floor(i / 20);
+          const k = i % 20;
+          points.push({ x: 40 + (row % 2 === 0 ? k : 19 - k) * 40, y: 40 + row * 60 + (k % 2) * 20 });
+        }
+        h.store.commit({ points, settings: { ...h.store.doc.settings, arcLength } });
+        h.state.selected = null;
+      }, arcLength);
+      await page.getByRole('button', { name: 'Restart' }).click();
+      await nextFrames(page);
+      const o = await canvasOrigin(page);
+      const p = (await docPoints(page))[105]!;
+      const rebuilds = () => page.evaluate(() => window.__pathlab!.staticRebuilds());
+      await page.mouse.move(o.x + p.x, o.y + p.y);
+      await page.mouse.down();
+      const before = await rebuilds();
+      for (let k = 1; k <= 12; k++) await page.mouse.move(o.x + p.x + 3 * k, o.y + p.y + 2 * k);
+      await page.mouse.up();
+      await page.keyboard.press('Escape');
+      await nextFrames(page);
+      expect(await rebuilds()).toBeLessThanOrEqual(before + 1);
+      expect((await docPoints(page))[105]).toEqual({ x: p.x + 36, y: p.y + 24 });
+      const snapshot = () =>
+        page.evaluate(() => {
+          const c = document.querySelector<HTMLCanvasElement>('#editor')!;
+          (window as unknown as { __snap: Uint8ClampedArray }).__snap = c
+            .getContext('2d')!
+            .getImageData(0, 0, c.width, c.height).data;
+        });
+      await snapshot();
+      await screenshot(page, `editor-long-path-dragged-arc-${name}`);
+      // A full redraw of the same document (a no-op view change forces one) gives the same pixels.
+      await page.evaluate(() => {
+        const h = window.__pathlab!;
+        h.state.view = { ...h.state.view };
+        const doc = h.store.doc;
+        h.store.commit({ ...doc, settings: { ...doc.settings } }, { change: { kind: 'settings' } });
       });
-    await snapshot();
-    await screenshot(page, `editor-long-path-dragged-arc-${name}`);
-    // A full redraw of the same document (a no-op view change forces one) gives the same pixels.
-    await page.evaluate(() => {
-      const h = window.__pathlab!;
-      h.state.view = { ...h.state.view };
-      const doc = h.store.doc;
-      h.store.commit({ ...doc, settings: { ...doc.settings } }, { change: { kind: 'settings' } });
-    });
-    await nextFrames(page);
-    // Only anti-aliasing where stroked runs of the curve begin and end may differ, a little: no ghost of
-    // the old curve, no gap.
-    const diff = await page.evaluate(() => {
-      const c = document.querySelector<HTMLCanvasElement>('#editor')!;
-      const now = c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data;
-      const then = (window as unknown as { __snap: Uint8ClampedArray }).__snap;
-      let count = 0;
-      let max = 0;
-      for (let i = 0; i < now.length; i += 4) {
-        const d = Math.max(Math.abs(now[i]! - then[i]!), Math.abs(now[i + 1]! - then[i + 1]!), Math.abs(now[i + 2]! - then[i + 2]!));
-        if (d > 0) count++;
-        if (d > max) max = d;
-      }
-      return { count, max };
-    });
-    // (Measured: about 2,900 of 752,000 pixels, by at most 49 of 255, where stroked runs start.)
-    expect(diff.max).toBeLessThanOrEqual(64);
-    expect(diff.count).toBeLessThan(0.01 * 940 * 800);
-    expect(errors).toEqual([]);
-    await context.close();
-  });
+      await nextFrames(page);
+      // Only anti-aliasing where stroked runs of the curve begin and end may differ, a little: no ghost of
+      // the old curve, no gap.
+      const diff = await page.evaluate(() => {
+        const c = document.querySelector<HTMLCanvasElement>('#editor')!;
+        const now = c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data;
+        const then = (window as unknown as { __snap: Uint8ClampedArray }).__snap;
+        let count = 0;
+        let max = 0;
+        for (let i = 0; i < now.length; i += 4) {
+          const d = Math.max(
+            Math.abs(now[i]! - then[i]!),
+            Math.abs(now[i + 1]! - then[i + 1]!),
+            Math.abs(now[i + 2]! - then[i + 2]!),
+          );
+          if (d > 0) count++;
+          if (d > max) max = d;
+        }
+        return { count, max };
+      });
+      // (Measured: about 2,900 of 752,000 pixels, by at most 49 of 255, where stroked runs start.)
+      expect(diff.max).toBeLessThanOrEqual(64);
+      expect(diff.count).toBeLessThan(0.01 * 940 * 800);
+      expect(errors).toEqual([]);
+      await context.close();
+    },
+  );
 });

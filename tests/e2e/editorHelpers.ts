@@ -53,7 +53,14 @@ export const POINT_STROKE_RGB: [number, number, number] = [0x1d, 0x24, 0x33];
 /** Waits until the app has drawn two more frames. */
 export async function nextFrames(page: Page): Promise<void> {
   await page.evaluate(
-    () => new Promise<void>((r) => requestAnimationFrame(() => requestAnimationFrame(() => r()))),
+    () =>
+      new Promise<void>((r) =>
+        requestAnimationFrame(() =>
+          requestAnimationFrame(() => {
+            r();
+          }),
+        ),
+      ),
   );
 }
 

@@ -1,6 +1,14 @@
 import { afterAll, describe, expect, it } from 'vitest';
 import { closeBrowser, screenshot } from './harness';
-import { POINT_STROKE_RGB, clickCanvas, colourNear, docPoints, nextFrames, openEditor, openEditorWith } from './editorHelpers';
+import {
+  POINT_STROKE_RGB,
+  clickCanvas,
+  colourNear,
+  docPoints,
+  nextFrames,
+  openEditor,
+  openEditorWith,
+} from './editorHelpers';
 
 afterAll(closeBrowser);
 
@@ -21,7 +29,11 @@ describe('page layout and resizing', () => {
     await page.keyboard.press('Escape');
     await nextFrames(page);
     const panel = page.locator('#panel');
-    for (const size of [{ width: 1400, height: 900 }, { width: 900, height: 600 }, { width: 1000, height: 700 }]) {
+    for (const size of [
+      { width: 1400, height: 900 },
+      { width: 900, height: 600 },
+      { width: 1000, height: 700 },
+    ]) {
       await page.setViewportSize(size);
       await nextFrames(page);
       await nextFrames(page);
@@ -63,7 +75,10 @@ describe('page layout and resizing', () => {
   });
 
   it('HiDPI: the canvas backing store has devicePixelRatio × its CSS size, and clicks land in CSS px', async () => {
-    const { page, context, errors } = await openEditorWith({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 2 });
+    const { page, context, errors } = await openEditorWith({
+      viewport: { width: 1280, height: 800 },
+      deviceScaleFactor: 2,
+    });
     await nextFrames(page);
     const r = await page.evaluate(() => {
       const c = document.querySelector<HTMLCanvasElement>('#editor')!;
@@ -76,7 +91,10 @@ describe('page layout and resizing', () => {
     await clickCanvas(page, { x: 100, y: 100 });
     await clickCanvas(page, { x: 300, y: 200 });
     await nextFrames(page);
-    expect(await docPoints(page)).toEqual([{ x: 100, y: 100 }, { x: 300, y: 200 }]);
+    expect(await docPoints(page)).toEqual([
+      { x: 100, y: 100 },
+      { x: 300, y: 200 },
+    ]);
     expect(await colourNear(page, [{ x: 100, y: 100 }], POINT_STROKE_RGB, 6)).toEqual([true]);
     await screenshot(page, 'editor-hidpi');
     expect(errors).toEqual([]);
@@ -109,7 +127,11 @@ describe('page layout and resizing', () => {
     const p2 = (await page.locator('#panel').boundingBox())!;
     expect(c2.height).toBeGreaterThan(c.height + 100);
     expect(overlap(c2, p2)).toBe(false);
-    expect(await docPoints(page)).toEqual([{ x: 60, y: 80 }, { x: 200, y: 250 }, { x: 330, y: 120 }]);
+    expect(await docPoints(page)).toEqual([
+      { x: 60, y: 80 },
+      { x: 200, y: 250 },
+      { x: 330, y: 120 },
+    ]);
     expect(await colourNear(page, [{ x: 200, y: 250 }], POINT_STROKE_RGB, 6)).toEqual([true]);
     await screenshot(page, 'editor-phone-collapsed');
     expect(errors).toEqual([]);

@@ -13,7 +13,13 @@ function number(page: Page, name: string) {
 /** Clicks five points on the canvas (the editor adds one per click on empty canvas). */
 async function drawPath(page: Page): Promise<void> {
   const c = (await page.getByLabel('Path editor').boundingBox())!;
-  for (const [x, y] of [[120, 300], [260, 180], [400, 360], [540, 200], [680, 320]] as const) {
+  for (const [x, y] of [
+    [120, 300],
+    [260, 180],
+    [400, 360],
+    [540, 200],
+    [680, 320],
+  ] as const) {
     await page.mouse.click(c.x + x, c.y + y);
   }
 }
@@ -42,13 +48,27 @@ describe('the control panel', () => {
     for (const name of ['Ends', 'Motion', 'Loop', 'Sprite', 'Arc-length method']) {
       await expect(page.getByRole('combobox', { name, exact: true }).count()).resolves.toBe(1);
     }
-    for (const name of ['Closed', 'Arc-length parameterisation', 'Show control polygon', 'Show markers', 'Show curve']) {
+    for (const name of [
+      'Closed',
+      'Arc-length parameterisation',
+      'Show control polygon',
+      'Show markers',
+      'Show curve',
+    ]) {
       await expect(page.getByRole('checkbox', { name, exact: true }).count()).resolves.toBe(1);
     }
     for (const name of ['Play', 'Restart', 'Clear', 'Undo', 'Redo', 'Fit']) {
       await expect(page.getByRole('button', { name, exact: true }).count()).resolves.toBe(1);
     }
-    const readouts = ['Path length', 'Samples', 'Interpolation time', 'Parameterisation time', 'Distance', 'Speed', 'Heading'];
+    const readouts = [
+      'Path length',
+      'Samples',
+      'Interpolation time',
+      'Parameterisation time',
+      'Distance',
+      'Speed',
+      'Heading',
+    ];
     for (const name of readouts) {
       const out = page.getByLabel(name, exact);
       expect(await out.evaluate((e) => e.tagName)).toBe('OUTPUT');
@@ -256,8 +276,22 @@ describe('the control panel', () => {
       reached.add(name);
       await page.keyboard.press('Tab');
     }
-    for (const name of ['Curve', 'Tension', 'Tension slider', 'Ends', 'Closed', 'Grain', 'Density', 'Show curve',
-      'Arc-length parameterisation', 'Arc-length method', 'Target speed', 'Motion', 'Loop', 'Sprite']) {
+    for (const name of [
+      'Curve',
+      'Tension',
+      'Tension slider',
+      'Ends',
+      'Closed',
+      'Grain',
+      'Density',
+      'Show curve',
+      'Arc-length parameterisation',
+      'Arc-length method',
+      'Target speed',
+      'Motion',
+      'Loop',
+      'Sprite',
+    ]) {
       expect(reached, name).toContain(name);
     }
 
@@ -361,7 +395,12 @@ describe('the control panel', () => {
     const still = await openApp({ reducedMotion: 'reduce' });
     const car2 = still.page.locator('.pl-mascot-car');
     expect(await car2.evaluate((e) => e.getAnimations().length)).toBe(0);
-    expect(await still.page.locator('.pl-mascot-wheel').first().evaluate((e) => e.getAnimations().length)).toBe(0);
+    expect(
+      await still.page
+        .locator('.pl-mascot-wheel')
+        .first()
+        .evaluate((e) => e.getAnimations().length),
+    ).toBe(0);
     expect(moving.errors.concat(still.errors)).toEqual([]);
     await still.context.close();
   });

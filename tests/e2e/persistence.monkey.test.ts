@@ -36,96 +36,174 @@ function monkey(random: () => number, box: { width: number; height: number }) {
     if (await locator.isEnabled()) await act();
   };
 
-  const number = (name: string, values: () => string): Action => async (page) => {
-    const input = page.getByRole('spinbutton', { name, exact: true });
-    await enabledThen(input, async () => {
-      await input.fill(values());
-      await input.press(pick(['Enter', 'Tab']));
-    });
-  };
+  const number =
+    (name: string, values: () => string): Action =>
+    async (page) => {
+      const input = page.getByRole('spinbutton', { name, exact: true });
+      await enabledThen(input, async () => {
+        await input.fill(values());
+        await input.press(pick(['Enter', 'Tab']));
+      });
+    };
 
   const actions: [string, number, Action][] = [
-    ['click', 22, async (page) => {
-      const o = await canvasOrigin(page);
-      const p = spot();
-      await page.mouse.click(o.x + p.x, o.y + p.y);
-    }],
-    ['drag', 14, async (page) => {
-      const o = await canvasOrigin(page);
-      const from = (await pointOnScreen(page)) ?? spot();
-      const to = spot();
-      await page.mouse.move(o.x + from.x, o.y + from.y);
-      await page.mouse.down();
-      await page.mouse.move(o.x + (from.x + to.x) / 2, o.y + (from.y + to.y) / 2, { steps: 3 });
-      await page.mouse.move(o.x + to.x, o.y + to.y, { steps: 3 });
-      await page.mouse.up();
-    }],
-    ['insert', 4, async (page) => {
-      const o = await canvasOrigin(page);
-      const p = spot();
-      if (random() < 0.5) await page.mouse.dblclick(o.x + p.x, o.y + p.y);
-      else {
-        await page.keyboard.down('Alt');
+    [
+      'click',
+      22,
+      async (page) => {
+        const o = await canvasOrigin(page);
+        const p = spot();
         await page.mouse.click(o.x + p.x, o.y + p.y);
-        await page.keyboard.up('Alt');
-      }
-    }],
-    ['key', 14, async (page) => {
-      await page.getByLabel('Path editor').focus();
-      await page.keyboard.press(
-        pick(['Delete', 'Backspace', 'ArrowLeft', 'ArrowRight', 'ArrowUp', 'Shift+ArrowDown', 'Control+z', 'Control+Shift+Z', 'Escape']),
-      );
-    }],
-    ['undo', 8, async (page) => {
-      const b = page.getByRole('button', { name: 'Undo', exact: true });
-      await enabledThen(b, () => b.click());
-    }],
-    ['redo', 5, async (page) => {
-      const b = page.getByRole('button', { name: 'Redo', exact: true });
-      await enabledThen(b, () => b.click());
-    }],
-    ['curve', 5, async (page) => {
-      await page
-        .getByRole('combobox', { name: 'Curve', exact: true })
-        .selectOption(pick(['cardinal', 'blended-parabola', 'b-spline', 'bezier']));
-    }],
-    ['ends', 2, async (page) => {
-      const s = page.getByRole('combobox', { name: 'Ends', exact: true });
-      await enabledThen(s, () => s.selectOption(pick(['reflect', 'duplicate', 'none'])).then(() => undefined));
-    }],
-    ['tension', 5, number('Tension', () => pick([String(Math.round(random() * 40) / 20), String(random() * 2), '-1', '7', '']))],
+      },
+    ],
+    [
+      'drag',
+      14,
+      async (page) => {
+        const o = await canvasOrigin(page);
+        const from = (await pointOnScreen(page)) ?? spot();
+        const to = spot();
+        await page.mouse.move(o.x + from.x, o.y + from.y);
+        await page.mouse.down();
+        await page.mouse.move(o.x + (from.x + to.x) / 2, o.y + (from.y + to.y) / 2, { steps: 3 });
+        await page.mouse.move(o.x + to.x, o.y + to.y, { steps: 3 });
+        await page.mouse.up();
+      },
+    ],
+    [
+      'insert',
+      4,
+      async (page) => {
+        const o = await canvasOrigin(page);
+        const p = spot();
+        if (random() < 0.5) await page.mouse.dblclick(o.x + p.x, o.y + p.y);
+        else {
+          await page.keyboard.down('Alt');
+          await page.mouse.click(o.x + p.x, o.y + p.y);
+          await page.keyboard.up('Alt');
+        }
+      },
+    ],
+    [
+      'key',
+      14,
+      async (page) => {
+        await page.getByLabel('Path editor').focus();
+        await page.keyboard.press(
+          pick([
+            'Delete',
+            'Backspace',
+            'ArrowLeft',
+            'ArrowRight',
+            'ArrowUp',
+            'Shift+ArrowDown',
+            'Control+z',
+            'Control+Shift+Z',
+            'Escape',
+          ]),
+        );
+      },
+    ],
+    [
+      'undo',
+      8,
+      async (page) => {
+        const b = page.getByRole('button', { name: 'Undo', exact: true });
+        await enabledThen(b, () => b.click());
+      },
+    ],
+    [
+      'redo',
+      5,
+      async (page) => {
+        const b = page.getByRole('button', { name: 'Redo', exact: true });
+        await enabledThen(b, () => b.click());
+      },
+    ],
+    [
+      'curve',
+      5,
+      async (page) => {
+        await page
+          .getByRole('combobox', { name: 'Curve', exact: true })
+          .selectOption(pick(['cardinal', 'blended-parabola', 'b-spline', 'bezier']));
+      },
+    ],
+    [
+      'ends',
+      2,
+      async (page) => {
+        const s = page.getByRole('combobox', { name: 'Ends', exact: true });
+        await enabledThen(s, () => s.selectOption(pick(['reflect', 'duplicate', 'none'])).then(() => undefined));
+      },
+    ],
+    [
+      'tension',
+      5,
+      number('Tension', () => pick([String(Math.round(random() * 40) / 20), String(random() * 2), '-1', '7', ''])),
+    ],
     ['grain', 4, number('Grain', () => pick([String(1 + Math.floor(random() * 256)), '0', '999', '2.5']))],
     ['density', 4, number('Density', () => pick([String(Math.floor(random() * 65)), '-3', '100']))],
     ['speed', 2, number('Target speed', () => pick([String(1 + Math.floor(random() * 4999)), '0']))],
-    ['checkbox', 5, async (page) => {
-      const name = pick(['Closed', 'Show control polygon', 'Show markers', 'Show curve', 'Arc-length parameterisation']);
-      const c = page.getByRole('checkbox', { name, exact: true });
-      await enabledThen(c, () => c.click());
-    }],
-    ['select', 2, async (page) => {
-      const [name, values] = pick([
-        ['Motion', ['uniform', 'accelerate', 'decelerate', 'ease-in-out', 'sine-pieces', 'parabolic']],
-        ['Loop', ['once', 'loop', 'ping-pong']],
-      ] as const);
-      const s = page.getByRole('combobox', { name, exact: true });
-      await enabledThen(s, () => s.selectOption(pick(values)).then(() => undefined));
-    }],
-    ['play', 2, async (page) => {
-      const b = page.getByRole('button', { name: /^(Play|Pause)$/ });
-      await b.click();
-    }],
-    ['wheel', 3, async (page) => {
-      const o = await canvasOrigin(page);
-      const p = spot();
-      await page.mouse.move(o.x + p.x, o.y + p.y);
-      await page.mouse.wheel(0, random() < 0.5 ? -120 : 120);
-    }],
-    ['fit', 2, async (page) => {
-      await page.getByRole('button', { name: 'Fit', exact: true }).click();
-    }],
-    ['clear', 1, async (page) => {
-      await page.getByRole('button', { name: 'Clear', exact: true }).click();
-    }],
+    [
+      'checkbox',
+      5,
+      async (page) => {
+        const name = pick([
+          'Closed',
+          'Show control polygon',
+          'Show markers',
+          'Show curve',
+          'Arc-length parameterisation',
+        ]);
+        const c = page.getByRole('checkbox', { name, exact: true });
+        await enabledThen(c, () => c.click());
+      },
+    ],
+    [
+      'select',
+      2,
+      async (page) => {
+        const [name, values] = pick([
+          ['Motion', ['uniform', 'accelerate', 'decelerate', 'ease-in-out', 'sine-pieces', 'parabolic']],
+          ['Loop', ['once', 'loop', 'ping-pong']],
+        ] as const);
+        const s = page.getByRole('combobox', { name, exact: true });
+        await enabledThen(s, () => s.selectOption(pick(values)).then(() => undefined));
+      },
+    ],
+    [
+      'play',
+      2,
+      async (page) => {
+        const b = page.getByRole('button', { name: /^(Play|Pause)$/ });
+        await b.click();
+      },
+    ],
+    [
+      'wheel',
+      3,
+      async (page) => {
+        const o = await canvasOrigin(page);
+        const p = spot();
+        await page.mouse.move(o.x + p.x, o.y + p.y);
+        await page.mouse.wheel(0, random() < 0.5 ? -120 : 120);
+      },
+    ],
+    [
+      'fit',
+      2,
+      async (page) => {
+        await page.getByRole('button', { name: 'Fit', exact: true }).click();
+      },
+    ],
+    [
+      'clear',
+      1,
+      async (page) => {
+        await page.getByRole('button', { name: 'Clear', exact: true }).click();
+      },
+    ],
   ];
   const total = actions.reduce((s, a) => s + a[1], 0);
   const next = (): [string, Action] => {

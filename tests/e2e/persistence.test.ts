@@ -11,7 +11,6 @@ import {
   dropFile,
   importFile,
   recordCspViolations,
-
   waitForSave,
 } from './persistenceHelpers';
 
@@ -159,10 +158,22 @@ describe('export and import', () => {
       ['notes.json', 'this is not json', /“notes.json” was not opened: Not JSON/],
       ['v2.json', '{"format":"pathlab","version":2,"points":[]}', /Unsupported version 2/],
       ['other.json', '{"format":"svg","version":1,"points":[]}', /format must be "pathlab"/],
-      ['inf.json', '{"format":"pathlab","version":1,"points":[[0,0],[5,1e999]]}', /points\[1\]\.y is not a finite number/],
-      ['grain.json', '{"format":"pathlab","version":1,"points":[],"settings":{"grain":0}}', /settings\.grain must be from 1 to 256/],
+      [
+        'inf.json',
+        '{"format":"pathlab","version":1,"points":[[0,0],[5,1e999]]}',
+        /points\[1\]\.y is not a finite number/,
+      ],
+      [
+        'grain.json',
+        '{"format":"pathlab","version":1,"points":[],"settings":{"grain":0}}',
+        /settings\.grain must be from 1 to 256/,
+      ],
       ['many.json', many, /points has 100001 points; the limit is 100000/],
-      ['huge.json', Buffer.alloc(10 * 1024 * 1024 + 10, 0x20), /the file is 10,485,770 bytes, over the 10 MB \(10,485,760-byte\) limit/],
+      [
+        'huge.json',
+        Buffer.alloc(10 * 1024 * 1024 + 10, 0x20),
+        /the file is 10,485,770 bytes, over the 10 MB \(10,485,760-byte\) limit/,
+      ],
       ['html.json', '{"format":"<img src=x onerror=alert(1)>","version":1,"points":[]}', /format must be "pathlab"/],
     ];
     for (const [name, content, message] of cases) {
@@ -354,5 +365,3 @@ describe('content security policy', () => {
     await context.close();
   });
 });
-
-

@@ -21,8 +21,11 @@ export async function waitForSave(page: Page): Promise<string> {
       const saved = JSON.parse(text) as { points: [number, number][]; settings: Record<string, unknown> };
       const { points, settings } = h.store.doc;
       const samePoints =
-        saved.points.length === points.length && saved.points.every((p, i) => p[0] === points[i]!.x && p[1] === points[i]!.y);
-      const sameSettings = Object.entries(settings).every(([k, v]) => JSON.stringify(saved.settings[k]) === JSON.stringify(v));
+        saved.points.length === points.length &&
+        saved.points.every((p, i) => p[0] === points[i]!.x && p[1] === points[i]!.y);
+      const sameSettings = Object.entries(settings).every(
+        ([k, v]) => JSON.stringify(saved.settings[k]) === JSON.stringify(v),
+      );
       return samePoints && sameSettings ? text : null;
     },
     AUTOSAVE_KEY,

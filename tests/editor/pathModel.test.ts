@@ -37,14 +37,30 @@ describe('the path model (recompute pipeline)', () => {
   it('density 0 gives no markers, with arc length on or off', () => {
     for (const arcLength of [true, false]) {
       const model = createPathModel(arcs);
-      model.update(docOf([{ x: 0, y: 0 }, { x: 100, y: 0 }, { x: 200, y: 50 }], { density: 0, arcLength }));
+      model.update(
+        docOf(
+          [
+            { x: 0, y: 0 },
+            { x: 100, y: 0 },
+            { x: 200, y: 50 },
+          ],
+          { density: 0, arcLength },
+        ),
+      );
       expect(model.markers.length).toBe(0);
     }
   });
 
   it('samples grain per segment; density × segments markers, plus the end of an open path with arc length on', () => {
     const model = createPathModel(arcs);
-    const doc = docOf([{ x: 0, y: 0 }, { x: 100, y: 0 }, { x: 200, y: 50 }], { grain: 8, density: 3 });
+    const doc = docOf(
+      [
+        { x: 0, y: 0 },
+        { x: 100, y: 0 },
+        { x: 200, y: 50 },
+      ],
+      { grain: 8, density: 3 },
+    );
     model.update(doc);
     expect(model.samples.length).toBe(2 * (2 * 8 + 1));
     expect(model.markers.length).toBe(2 * (2 * 3 + 1));
@@ -60,7 +76,11 @@ describe('the path model (recompute pipeline)', () => {
   });
 
   // One long and one short segment: 10 px then 90 px along a straight line (τ = 0, no overshoot).
-  const LONG_SHORT = [{ x: 0, y: 0 }, { x: 10, y: 0 }, { x: 100, y: 0 }];
+  const LONG_SHORT = [
+    { x: 0, y: 0 },
+    { x: 10, y: 0 },
+    { x: 100, y: 0 },
+  ];
 
   it('arc length on: markers at equal spacing along the whole curve, a long segment and a short one alike', () => {
     const model = createPathModel(arcs);
@@ -76,7 +96,12 @@ describe('the path model (recompute pipeline)', () => {
 
   it('arc length on: the arc distances of the markers on a curved path are k·L/M (via distanceAt)', () => {
     const model = createPathModel(arcs);
-    const points = [{ x: 0, y: 0 }, { x: 30, y: 40 }, { x: 300, y: -60 }, { x: 320, y: 10 }];
+    const points = [
+      { x: 0, y: 0 },
+      { x: 30, y: 40 },
+      { x: 300, y: -60 },
+      { x: 320, y: 10 },
+    ];
     model.update(docOf(points, { density: 5, arcLength: true }));
     const { arc, spline } = model;
     const M = 5 * spline.segmentCount;
@@ -98,7 +123,12 @@ describe('the path model (recompute pipeline)', () => {
 
   it('arc length on, closed path: M markers, the closing point not doubled', () => {
     const model = createPathModel(arcs);
-    const square = [{ x: 0, y: 0 }, { x: 100, y: 0 }, { x: 100, y: 100 }, { x: 0, y: 100 }];
+    const square = [
+      { x: 0, y: 0 },
+      { x: 100, y: 0 },
+      { x: 100, y: 100 },
+      { x: 0, y: 100 },
+    ];
     model.update(docOf(square, { density: 3, arcLength: true, closed: true }));
     const M = 3 * 4;
     expect(model.markers.length).toBe(2 * M);
@@ -166,11 +196,19 @@ describe('the path model (recompute pipeline)', () => {
 
   it('a rejected document leaves the model as it was', () => {
     const model = createPathModel(arcs);
-    const good = docOf([{ x: 0, y: 0 }, { x: 50, y: 50 }]);
+    const good = docOf([
+      { x: 0, y: 0 },
+      { x: 50, y: 50 },
+    ]);
     model.update(good);
     const version = model.version;
-    const bad = docOf([{ x: 0, y: 0 }, { x: Number.NaN, y: 50 }]);
-    expect(() => model.update(bad)).toThrow(RangeError);
+    const bad = docOf([
+      { x: 0, y: 0 },
+      { x: Number.NaN, y: 50 },
+    ]);
+    expect(() => {
+      model.update(bad);
+    }).toThrow(RangeError);
     expect(model.doc).toBe(good);
     expect(model.version).toBe(version);
     expect(model.samples.length).toBe(2 * (16 + 1));
@@ -178,7 +216,11 @@ describe('the path model (recompute pipeline)', () => {
 
   it('a setting that does not shape the curve keeps the geometry', () => {
     const model = createPathModel(arcs);
-    const doc = docOf([{ x: 0, y: 0 }, { x: 50, y: 50 }, { x: 90, y: 0 }]);
+    const doc = docOf([
+      { x: 0, y: 0 },
+      { x: 50, y: 50 },
+      { x: 90, y: 0 },
+    ]);
     model.update(doc);
     const samples = model.samples;
     const faster = setSettings(doc, { speed: 400 });

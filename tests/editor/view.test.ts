@@ -1,6 +1,18 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { allVisible, fitView, IDENTITY_VIEW, MAX_SCALE, MIN_SCALE, panBy, screen, toScreen, toWorld, world, zoomAbout } from '../../src/editor/view';
+import {
+  allVisible,
+  fitView,
+  IDENTITY_VIEW,
+  MAX_SCALE,
+  MIN_SCALE,
+  panBy,
+  screen,
+  toScreen,
+  toWorld,
+  world,
+  zoomAbout,
+} from '../../src/editor/view';
 import { expectClose, expectPointClose } from '../helpers/close';
 
 describe('the view transform', () => {

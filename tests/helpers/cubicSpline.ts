@@ -101,7 +101,7 @@ export function randomWalk(n: number, seed: number): Point[] {
   let heading = 0;
   for (let i = 0; i < n; i++) {
     points.push({ x, y });
-    heading += (rand() - 0.5) * (200 * Math.PI) / 180;
+    heading += ((rand() - 0.5) * (200 * Math.PI)) / 180;
     const step = 20 + 100 * rand();
     x += step * Math.cos(heading);
     y += step * Math.sin(heading);

@@ -54,11 +54,21 @@ const rate = (p: Profile, u: number): number => (distanceFraction(p, u + H) - di
 
 describe('distanceFraction', () => {
   it('rejects bad parameters with a RangeError saying what is wrong', () => {
-    expect(() => validateProfile({ kind: 'sine-pieces', k1: 0.8, k2: 0.2 })).toThrow(/k1 ≤ k2/);
-    expect(() => validateProfile({ kind: 'sine-pieces', k1: -0.1, k2: 0.2 })).toThrow(/k1 in \[0, 1\]/);
-    expect(() => validateProfile({ kind: 'parabolic', t1: 0.2, t2: 1.5 })).toThrow(/t2 in \[0, 1\]/);
-    expect(() => validateProfile({ kind: 'parabolic', t1: Number.NaN, t2: 0.5 })).toThrow(/t1/);
-    expect(() => validateProfile({ kind: 'warp' } as unknown as Profile)).toThrow(/Unknown motion profile/);
+    expect(() => {
+      validateProfile({ kind: 'sine-pieces', k1: 0.8, k2: 0.2 });
+    }).toThrow(/k1 ≤ k2/);
+    expect(() => {
+      validateProfile({ kind: 'sine-pieces', k1: -0.1, k2: 0.2 });
+    }).toThrow(/k1 in \[0, 1\]/);
+    expect(() => {
+      validateProfile({ kind: 'parabolic', t1: 0.2, t2: 1.5 });
+    }).toThrow(/t2 in \[0, 1\]/);
+    expect(() => {
+      validateProfile({ kind: 'parabolic', t1: Number.NaN, t2: 0.5 });
+    }).toThrow(/t1/);
+    expect(() => {
+      validateProfile({ kind: 'warp' } as unknown as Profile);
+    }).toThrow(/Unknown motion profile/);
     expect(() => distanceFraction({ kind: 'parabolic', t1: 0.9, t2: 0.1 }, 0.5)).toThrow(RangeError);
     expect(() => distanceFraction({ kind: 'uniform' }, Number.NaN)).toThrow(/NaN/);
   });
@@ -119,11 +129,15 @@ describe('distanceFraction', () => {
 describe('inverseDistanceFraction', () => {
   it('inverts every profile to 1e-12', () => {
     fc.assert(
-      fc.property(fc.integer({ min: 0, max: PROFILES.length - 1 }), fc.double({ min: 0, max: 1, noNaN: true }), (i, u) => {
-        const p = PROFILES[i]!;
-        const d = distanceFraction(p, u);
-        expectClose(distanceFraction(p, inverseDistanceFraction(p, d)), d, 1e-12);
-      }),
+      fc.property(
+        fc.integer({ min: 0, max: PROFILES.length - 1 }),
+        fc.double({ min: 0, max: 1, noNaN: true }),
+        (i, u) => {
+          const p = PROFILES[i]!;
+          const d = distanceFraction(p, u);
+          expectClose(distanceFraction(p, inverseDistanceFraction(p, d)), d, 1e-12);
+        },
+      ),
       { seed: 3, numRuns: 300 },
     );
   });

@@ -9,7 +9,11 @@ import { handSpline, seededRandom } from '../helpers/cubicSpline';
 const DEG = Math.PI / 180;
 
 /** Runs updateHeading over tangent directions (rad) at a fixed frame time, counting mirror changes. */
-function drive(angles: readonly number[], dtMs = 1000 / 60, smoothing = true): { states: HeadingState[]; flips: number } {
+function drive(
+  angles: readonly number[],
+  dtMs = 1000 / 60,
+  smoothing = true,
+): { states: HeadingState[]; flips: number } {
   const states: HeadingState[] = [];
   let state: HeadingState | null = null;
   let flips = 0;
@@ -119,16 +123,20 @@ describe('updateHeading', () => {
 
   it('smoothing is frame-rate independent: the same time at 30, 60 or 240 Hz turns as far', () => {
     fc.assert(
-      fc.property(fc.double({ min: -Math.PI, max: Math.PI, noNaN: true }), fc.double({ min: -3, max: 3, noNaN: true }), (from, turn) => {
-        const to = from + turn;
-        const run = (hz: number): number => {
-          let s = updateHeading(null, Math.cos(from), Math.sin(from), 0);
-          for (let k = 0; k < hz / 10; k++) s = updateHeading(s, Math.cos(to), Math.sin(to), 1000 / hz);
-          return s.heading;
-        };
-        expectClose(wrapAngle(run(30) - run(60)), 0, 1e-9);
-        expectClose(wrapAngle(run(240) - run(60)), 0, 1e-9);
-      }),
+      fc.property(
+        fc.double({ min: -Math.PI, max: Math.PI, noNaN: true }),
+        fc.double({ min: -3, max: 3, noNaN: true }),
+        (from, turn) => {
+          const to = from + turn;
+          const run = (hz: number): number => {
+            let s = updateHeading(null, Math.cos(from), Math.sin(from), 0);
+            for (let k = 0; k < hz / 10; k++) s = updateHeading(s, Math.cos(to), Math.sin(to), 1000 / hz);
+            return s.heading;
+          };
+          expectClose(wrapAngle(run(30) - run(60)), 0, 1e-9);
+          expectClose(wrapAngle(run(240) - run(60)), 0, 1e-9);
+        },
+      ),
       { seed: 8, numRuns: 100 },
     );
   });

@@ -18,9 +18,19 @@ const accelerate = (u: number) => 1 - Math.cos((Math.PI * u) / 2);
 describe('motion series: degenerate input', () => {
   it('is null for a path without segments, without length or with no speed', () => {
     const empty = createSpline([], { kind: 'cardinal' });
-    expect(motionSeries({ arc: parameterize(empty), spline: empty, arcLength: true, speed: 200, fraction: linear })).toBeNull();
-    const dot = createSpline([{ x: 5, y: 5 }, { x: 5, y: 5 }], { kind: 'cardinal' });
-    expect(motionSeries({ arc: parameterize(dot), spline: dot, arcLength: true, speed: 200, fraction: linear })).toBeNull();
+    expect(
+      motionSeries({ arc: parameterize(empty), spline: empty, arcLength: true, speed: 200, fraction: linear }),
+    ).toBeNull();
+    const dot = createSpline(
+      [
+        { x: 5, y: 5 },
+        { x: 5, y: 5 },
+      ],
+      { kind: 'cardinal' },
+    );
+    expect(
+      motionSeries({ arc: parameterize(dot), spline: dot, arcLength: true, speed: 200, fraction: linear }),
+    ).toBeNull();
     expect(motionSeries({ arc, spline, arcLength: true, speed: 0, fraction: linear })).toBeNull();
   });
 

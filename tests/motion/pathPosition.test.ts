@@ -105,7 +105,8 @@ describe('path position uniform in the spline parameter', () => {
       fc.property(fc.double({ min: 0.01, max: 0.99, noNaN: true }), (f) => {
         const h = 1e-6;
         const ds =
-          (pathPosition(unevenArc, uneven, false, f + h).distance - pathPosition(unevenArc, uneven, false, f - h).distance) /
+          (pathPosition(unevenArc, uneven, false, f + h).distance -
+            pathPosition(unevenArc, uneven, false, f - h).distance) /
           (2 * h);
         const p = pathPosition(unevenArc, uneven, false, f);
         expectClose(Math.hypot(p.tx, p.ty), ds, 1e-5);

@@ -29,7 +29,9 @@ describe('playback clock', () => {
     expect(() => createPlayback({ loop: 'bounce' as 'loop' })).toThrow(/Loop mode/);
     expect(() => createPlayback({ profile: { kind: 'parabolic', t1: 0.7, t2: 0.3 } })).toThrow(/t1 ≤ t2/);
     expect(() => createPlayback({ maxStepMs: 0 })).toThrow(/maxStepMs/);
-    expect(() => createPlayback().setDuration(Number.NaN)).toThrow(RangeError);
+    expect(() => {
+      createPlayback().setDuration(Number.NaN);
+    }).toThrow(RangeError);
   });
 
   it('the first tick after play sets the reference; later ticks advance by real elapsed time', () => {

@@ -29,14 +29,18 @@ describe('car wheels roll without slipping', () => {
 
   it('stay in [0, 2π) and agree with s / r modulo a turn for any distance (property)', () => {
     fc.assert(
-      fc.property(fc.double({ min: -1e6, max: 1e6, noNaN: true }), fc.double({ min: 0.5, max: 50, noNaN: true }), (s, r) => {
-        const a = wheelAngle(s, r);
-        expect(a).toBeGreaterThanOrEqual(0);
-        expect(a).toBeLessThan(2 * Math.PI);
-        // Same direction as s / r: the difference is a whole number of turns.
-        const turns = (s / r - a) / (2 * Math.PI);
-        expectClose(turns, Math.round(turns), 1e-6);
-      }),
+      fc.property(
+        fc.double({ min: -1e6, max: 1e6, noNaN: true }),
+        fc.double({ min: 0.5, max: 50, noNaN: true }),
+        (s, r) => {
+          const a = wheelAngle(s, r);
+          expect(a).toBeGreaterThanOrEqual(0);
+          expect(a).toBeLessThan(2 * Math.PI);
+          // Same direction as s / r: the difference is a whole number of turns.
+          const turns = (s / r - a) / (2 * Math.PI);
+          expectClose(turns, Math.round(turns), 1e-6);
+        },
+      ),
       { seed: 5151, numRuns: 300 },
     );
   });

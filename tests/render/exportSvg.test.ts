@@ -27,7 +27,11 @@ function cubicsOf(svg: string): Cubic[] {
   const out: Cubic[] = [];
   let pen: [number, number] = [NaN, NaN];
   for (const cmd of m[1]!.match(/[MC][^MC]*/g) ?? []) {
-    const nums = cmd.slice(1).trim().split(/[\s,]+/).map(Number);
+    const nums = cmd
+      .slice(1)
+      .trim()
+      .split(/[\s,]+/)
+      .map(Number);
     for (const n of nums) expect(Number.isFinite(n)).toBe(true);
     if (cmd[0] === 'M') {
       expect(nums).toHaveLength(2);
@@ -151,39 +155,47 @@ describe('exportSvg', () => {
     }
   });
 
-  it('reproduces every kind exactly, open and closed, every end rule and tension', () => {
-    const pts = [
-      { x: 12.25, y: 300 },
-      { x: 140, y: 80.5 },
-      { x: 260, y: 310 },
-      { x: 400.75, y: 60 },
-      { x: 520, y: 280 },
-      { x: 610, y: 120.125 },
-    ];
-    for (const kind of KINDS) {
-      for (const closed of [false, true]) {
-        for (const ends of ['reflect', 'duplicate', 'none'] as const) {
-          for (const tension of [0, 0.5, 1.35, 2]) expectReproduces(docOf(pts, { kind, closed, ends, tension }));
+  it(
+    'reproduces every kind exactly, open and closed, every end rule and tension',
+    () => {
+      const pts = [
+        { x: 12.25, y: 300 },
+        { x: 140, y: 80.5 },
+        { x: 260, y: 310 },
+        { x: 400.75, y: 60 },
+        { x: 520, y: 280 },
+        { x: 610, y: 120.125 },
+      ];
+      for (const kind of KINDS) {
+        for (const closed of [false, true]) {
+          for (const ends of ['reflect', 'duplicate', 'none'] as const) {
+            for (const tension of [0, 0.5, 1.35, 2]) expectReproduces(docOf(pts, { kind, closed, ends, tension }));
+          }
         }
       }
-    }
-  }, SLOW_TEST_TIMEOUT_MS);
+    },
+    SLOW_TEST_TIMEOUT_MS,
+  );
 
-  it('reproduces random paths for every kind (seeded, 300 runs)', () => {
-    const coord = fc.double({ min: -5000, max: 5000, noNaN: true });
-    fc.assert(
-      fc.property(
-        fc.array(fc.record({ x: coord, y: coord }), { minLength: 0, maxLength: 12 }),
-        fc.constantFrom(...KINDS),
-        fc.boolean(),
-        fc.constantFrom('reflect', 'duplicate', 'none'),
-        fc.double({ min: 0, max: 2, noNaN: true }),
-        (points, kind, closed, ends, tension) => {
-          // Control points are rounded to 1e-6 px, and the Bézier weights sum to 1.
-          expectReproduces(docOf(points, { kind, closed, ends, tension }), 1e-6);
-        },
-      ),
-      { seed: 20_261_213, numRuns: 300 },
-    );
-  }, SLOW_TEST_TIMEOUT_MS);
+  it(
+    'reproduces random paths for every kind (seeded, 300 runs)',
+    () => {
+      const coord = fc.double({ min: -5000, max: 5000, noNaN: true });
+      fc.assert(
+        fc.property(
+          fc.array(fc.record({ x: coord, y: coord }), { minLength: 0, maxLength: 12 }),
+          fc.constantFrom(...KINDS),
+          fc.boolean(),
+          fc.constantFrom('reflect', 'duplicate', 'none'),
+          fc.double({ min: 0, max: 2, noNaN: true }),
+          (points, kind, closed, ends, tension) => {
+            // Control points are rounded to 1e-6 px, and the Bézier weights sum to 1.
+            expectReproduces(docOf(points, { kind, closed, ends, tension }), 1e-6);
+          },
+        ),
+        { seed: 20_261_213, numRuns: 300 },
+      );
+    },
+    SLOW_TEST_TIMEOUT_MS,
+  );
 });

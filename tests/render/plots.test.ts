@@ -61,7 +61,11 @@ describe('plot series lookup', () => {
 
 describe('plot layout', () => {
   it('stacks distance above speed inside the canvas without overlap', () => {
-    for (const [w, h] of [[296, 220], [500, 300], [120, 90]] as const) {
+    for (const [w, h] of [
+      [296, 220],
+      [500, 300],
+      [120, 90],
+    ] as const) {
       const { distance, speed } = plotLayout(w, h);
       expect(distance.y + distance.h).toBeLessThan(speed.y);
       expect(speed.y + speed.h).toBeLessThanOrEqual(h);

@@ -1,6 +1,15 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { FOREARM, GROUND_Y, SHIN, STRIDE, THIGH, UPPER_ARM, walkerJoints, walkerPhase } from '../../src/render/walkerGait';
+import {
+  FOREARM,
+  GROUND_Y,
+  SHIN,
+  STRIDE,
+  THIGH,
+  UPPER_ARM,
+  walkerJoints,
+  walkerPhase,
+} from '../../src/render/walkerGait';
 import { walkerStride } from '../../src/render/walker';
 import { expectClose } from '../helpers/close';
 

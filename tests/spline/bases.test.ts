@@ -54,9 +54,18 @@ describe('basis matrices (issue 2 §3)', () => {
   });
 
   it('every basis reproduces a constant: rows sum to 0, 0, 0, 1', () => {
-    for (const b of [cardinalBasis(-0.7), cardinalBasis(0), cardinalBasis(1.3), BLENDED_PARABOLA_BASIS, B_SPLINE_BASIS, BEZIER_BASIS]) {
+    for (const b of [
+      cardinalBasis(-0.7),
+      cardinalBasis(0),
+      cardinalBasis(1.3),
+      BLENDED_PARABOLA_BASIS,
+      B_SPLINE_BASIS,
+      BEZIER_BASIS,
+    ]) {
       const sums = scaled(b).map((row) => row.reduce((s, v) => s + v, 0));
-      [0, 0, 0, 1].forEach((v, r) => expectClose(sums[r]!, v, 1e-15, `row ${r}`));
+      [0, 0, 0, 1].forEach((v, r) => {
+        expectClose(sums[r]!, v, 1e-15, `row ${r}`);
+      });
     }
   });
 

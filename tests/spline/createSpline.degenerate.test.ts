@@ -1,5 +1,11 @@
 import { describe, expect, it } from 'vitest';
-import { createSpline, segmentCountFor, splineFromCoefficients, type Point, type SplineOptions } from '../../src/spline';
+import {
+  createSpline,
+  segmentCountFor,
+  splineFromCoefficients,
+  type Point,
+  type SplineOptions,
+} from '../../src/spline';
 import { expectClose, expectPointClose } from '../helpers/close';
 
 const ALL_OPTIONS: readonly SplineOptions[] = [

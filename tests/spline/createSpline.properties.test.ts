@@ -32,10 +32,18 @@ function windowOf(ps: readonly Point[], ends: Ends, closed: boolean, i: number):
   const n = ps.length;
   if (closed && n >= 3) return [-1, 0, 1, 2].map((k) => ps[(((i + k) % n) + n) % n]!);
   let e: Point[];
-  const first = ps[0]!, second = ps[1]!, last = ps[n - 1]!, before = ps[n - 2]!;
+  const first = ps[0]!,
+    second = ps[1]!,
+    last = ps[n - 1]!,
+    before = ps[n - 2]!;
   if (ends === 'none') e = [...ps];
   else if (ends === 'duplicate') e = [first, ...ps, last];
-  else e = [{ x: 2 * first.x - second.x, y: 2 * first.y - second.y }, ...ps, { x: 2 * last.x - before.x, y: 2 * last.y - before.y }];
+  else
+    e = [
+      { x: 2 * first.x - second.x, y: 2 * first.y - second.y },
+      ...ps,
+      { x: 2 * last.x - before.x, y: 2 * last.y - before.y },
+    ];
   return e.slice(i, i + 4);
 }
 
@@ -82,7 +90,7 @@ describe('interpolating kinds (cardinal, blended-parabola)', () => {
       fc.property(points(2), interp, (ps, o) => {
         const s = createSpline(ps, o);
         const scale = scaleOf(ps) * 8; // tangents are up to 2τ times the coordinate range
-        for (const [i, j] of joints(s, o.closed === true && ps.length >= 3)) {
+        for (const [i, j] of joints(s, o.closed && ps.length >= 3)) {
           near(s.point(i, 1), s.point(j, 0), scale, `C0 at ${i}|${j}`);
           near(s.derivative(i, 1), s.derivative(j, 0), scale, `C1 at ${i}|${j}`);
         }
@@ -92,7 +100,10 @@ describe('interpolating kinds (cardinal, blended-parabola)', () => {
   });
 
   it('blended-parabola equals cardinal with τ = 0.5 to 1e-12', () => {
-    const unit = fc.record({ x: fc.double({ min: -1, max: 1, noNaN: true }), y: fc.double({ min: -1, max: 1, noNaN: true }) });
+    const unit = fc.record({
+      x: fc.double({ min: -1, max: 1, noNaN: true }),
+      y: fc.double({ min: -1, max: 1, noNaN: true }),
+    });
     fc.assert(
       fc.property(fc.array(unit, { minLength: 2, maxLength: 12 }), fc.boolean(), endsArb, (ps, closed, ends) => {
         const b = createSpline(ps, { kind: 'blended-parabola', closed, ends });
@@ -143,10 +154,16 @@ describe('b-spline', () => {
           // pair of window points (these include every hull edge normal, also for a collinear window).
           for (const a of w) {
             for (const b of w) {
-              const dx = b.x - a.x, dy = b.y - a.y;
+              const dx = b.x - a.x,
+                dy = b.y - a.y;
               const len = Math.hypot(dx, dy);
               if (len === 0) continue;
-              for (const [nx, ny] of [[-dy / len, dx / len], [dy / len, -dx / len], [dx / len, dy / len], [-dx / len, -dy / len]] as const) {
+              for (const [nx, ny] of [
+                [-dy / len, dx / len],
+                [dy / len, -dx / len],
+                [dx / len, dy / len],
+                [-dx / len, -dy / len],
+              ] as const) {
                 const reach = Math.max(...w.map((q) => nx * q.x + ny * q.y));
                 expect(nx * p.x + ny * p.y, `segment ${i} at u=${u}`).toBeLessThanOrEqual(reach + slack);
               }
@@ -173,12 +190,23 @@ describe('bezier', () => {
         for (let k = 0; k < s.segmentCount; k++) {
           const piece = q.slice(3 * k, 3 * k + 4);
           const [p0, p1] = piece as [Point, Point];
-          const pl = piece[piece.length - 1]!, pb = piece[piece.length - 2]!;
+          const pl = piece[piece.length - 1]!,
+            pb = piece[piece.length - 2]!;
           const degree = piece.length - 1;
           near(s.point(k, 0), p0, scale, `segment ${k} start`);
           near(s.point(k, 1), pl, scale, `segment ${k} end`);
-          near(s.derivative(k, 0), { x: degree * (p1.x - p0.x), y: degree * (p1.y - p0.y) }, scale, `segment ${k} P′(0)`);
-          near(s.derivative(k, 1), { x: degree * (pl.x - pb.x), y: degree * (pl.y - pb.y) }, scale, `segment ${k} P′(1)`);
+          near(
+            s.derivative(k, 0),
+            { x: degree * (p1.x - p0.x), y: degree * (p1.y - p0.y) },
+            scale,
+            `segment ${k} P′(0)`,
+          );
+          near(
+            s.derivative(k, 1),
+            { x: degree * (pl.x - pb.x), y: degree * (pl.y - pb.y) },
+            scale,
+            `segment ${k} P′(1)`,
+          );
         }
       }),
       RUNS,
@@ -191,7 +219,10 @@ describe('every kind', () => {
     fc.assert(
       fc.property(points(0), options, coord, coord, (ps, o, tx, ty) => {
         const s = createSpline(ps, o);
-        const t = createSpline(ps.map((p) => ({ x: p.x + tx, y: p.y + ty })), o);
+        const t = createSpline(
+          ps.map((p) => ({ x: p.x + tx, y: p.y + ty })),
+          o,
+        );
         expect(t.segmentCount).toBe(s.segmentCount);
         const scale = (scaleOf(ps) + Math.abs(tx) + Math.abs(ty)) * 8;
         for (let i = 0; i < s.segmentCount; i++) {

@@ -20,7 +20,8 @@ function cardinalHermite(w: readonly Point[], tau: number, u: number): Point {
   const [w0, w1, w2, w3] = w as [Point, Point, Point, Point];
   const m1 = add([tau, w2], [-tau, w0]);
   const m2 = add([tau, w3], [-tau, w1]);
-  const u2 = u * u, u3 = u2 * u;
+  const u2 = u * u,
+    u3 = u2 * u;
   return add([2 * u3 - 3 * u2 + 1, w1], [u3 - 2 * u2 + u, m1], [-2 * u3 + 3 * u2, w2], [u3 - u2, m2]);
 }
 

@@ -34,23 +34,28 @@ function sineWave(n: number): Point[] {
 describe('parameterize: invariants on random curves of every kind, duplicates included', () => {
   it('at() is finite, monotone in s, and distanceAt inverts it (within 1e-9 of the length)', () => {
     fc.assert(
-      fc.property(pointsArb, optionsArb, fc.constantFrom('gauss' as const, 'simpson' as const), (points, options, method) => {
-        const spline = createSpline(points, options);
-        if (spline.segmentCount === 0) return;
-        const arc = parameterize(spline, { method });
-        expect(Number.isFinite(arc.length)).toBe(true);
-        let previous = -1;
-        const out = newArcPoint();
-        for (let k = 0; k <= 40; k++) {
-          const s = (k / 40) * arc.length;
-          const p = arc.at(s, out);
-          for (const v of [p.x, p.y, p.angle, p.u, p.tx, p.ty]) expect(Number.isFinite(v)).toBe(true);
-          const position = p.segment + p.u;
-          expect(position).toBeGreaterThanOrEqual(previous);
-          previous = position;
-          expect(Math.abs(arc.distanceAt(p.segment, p.u) - s)).toBeLessThanOrEqual(1e-9 * Math.max(1, arc.length));
-        }
-      }),
+      fc.property(
+        pointsArb,
+        optionsArb,
+        fc.constantFrom('gauss' as const, 'simpson' as const),
+        (points, options, method) => {
+          const spline = createSpline(points, options);
+          if (spline.segmentCount === 0) return;
+          const arc = parameterize(spline, { method });
+          expect(Number.isFinite(arc.length)).toBe(true);
+          let previous = -1;
+          const out = newArcPoint();
+          for (let k = 0; k <= 40; k++) {
+            const s = (k / 40) * arc.length;
+            const p = arc.at(s, out);
+            for (const v of [p.x, p.y, p.angle, p.u, p.tx, p.ty]) expect(Number.isFinite(v)).toBe(true);
+            const position = p.segment + p.u;
+            expect(position).toBeGreaterThanOrEqual(previous);
+            previous = position;
+            expect(Math.abs(arc.distanceAt(p.segment, p.u) - s)).toBeLessThanOrEqual(1e-9 * Math.max(1, arc.length));
+          }
+        },
+      ),
       { seed: 1234, numRuns: 150 },
     );
   });
@@ -118,7 +123,8 @@ describe('parameterize: stepping at 60 Hz', () => {
     const arc = parameterize(createSpline(sineWave(30), { kind: 'cardinal' }));
     const frames = Math.round((arc.length / 200) * 60);
     const steps: number[] = [];
-    for (let k = 1; k <= frames; k++) steps.push(arc.atParameter(k / frames).distance - arc.atParameter((k - 1) / frames).distance);
+    for (let k = 1; k <= frames; k++)
+      steps.push(arc.atParameter(k / frames).distance - arc.atParameter((k - 1) / frames).distance);
     expect(Math.max(...steps) / Math.min(...steps)).toBeGreaterThan(1.5);
     expectClose(
       steps.reduce((a, b) => a + b, 0),

@@ -26,10 +26,30 @@ function cuspPointAt(s: number): Point {
 function bezierCircle(r: number): Spline {
   const k = 0.5522847498307936 * r;
   return bezierSpline([
-    [{ x: r, y: 0 }, { x: r, y: k }, { x: k, y: r }, { x: 0, y: r }],
-    [{ x: 0, y: r }, { x: -k, y: r }, { x: -r, y: k }, { x: -r, y: 0 }],
-    [{ x: -r, y: 0 }, { x: -r, y: -k }, { x: -k, y: -r }, { x: 0, y: -r }],
-    [{ x: 0, y: -r }, { x: k, y: -r }, { x: r, y: -k }, { x: r, y: 0 }],
+    [
+      { x: r, y: 0 },
+      { x: r, y: k },
+      { x: k, y: r },
+      { x: 0, y: r },
+    ],
+    [
+      { x: 0, y: r },
+      { x: -k, y: r },
+      { x: -r, y: k },
+      { x: -r, y: 0 },
+    ],
+    [
+      { x: -r, y: 0 },
+      { x: -r, y: -k },
+      { x: -k, y: -r },
+      { x: 0, y: -r },
+    ],
+    [
+      { x: 0, y: -r },
+      { x: k, y: -r },
+      { x: r, y: -k },
+      { x: r, y: 0 },
+    ],
   ]);
 }
 
@@ -57,7 +77,10 @@ describe('parameterize: degenerate inputs', () => {
   });
 
   it('rejects an unknown method, a bad tolerance or chord count with a RangeError naming it', () => {
-    const line = polylineSpline([{ x: 0, y: 0 }, { x: 1, y: 0 }]);
+    const line = polylineSpline([
+      { x: 0, y: 0 },
+      { x: 1, y: 0 },
+    ]);
     expect(() => parameterize(line, { method: 'euler' as ArcMethod })).toThrow(/method/);
     expect(() => parameterize(line, { tolerance: 0 })).toThrow(/tolerance/);
     expect(() => parameterize(line, { tolerance: Number.NaN })).toThrow(/tolerance/);
@@ -67,7 +90,13 @@ describe('parameterize: degenerate inputs', () => {
   });
 
   it('distanceAt rejects a segment out of range or a NaN parameter, and clamps u', () => {
-    const arc = parameterize(polylineSpline([{ x: 0, y: 0 }, { x: 10, y: 0 }, { x: 10, y: 5 }]));
+    const arc = parameterize(
+      polylineSpline([
+        { x: 0, y: 0 },
+        { x: 10, y: 0 },
+        { x: 10, y: 5 },
+      ]),
+    );
     expect(() => arc.distanceAt(2, 0)).toThrow(/Segment/);
     expect(() => arc.distanceAt(-1, 0)).toThrow(RangeError);
     expect(() => arc.distanceAt(0.5, 0)).toThrow(RangeError);
@@ -80,7 +109,13 @@ describe('parameterize: degenerate inputs', () => {
 describe('parameterize: curves whose answer is known exactly', () => {
   it('a straight line has its exact length and at(s) walks it evenly', () => {
     for (const method of [...EXACT, 'chords'] as const) {
-      const arc = parameterize(polylineSpline([{ x: 0, y: 0 }, { x: 300, y: 400 }]), { method });
+      const arc = parameterize(
+        polylineSpline([
+          { x: 0, y: 0 },
+          { x: 300, y: 400 },
+        ]),
+        { method },
+      );
       expectClose(arc.length, 500, 1e-14, `${method} length`);
       for (const s of [0, 1, 123.4, 250, 499.9, 500]) {
         const p = arc.at(s);
@@ -93,7 +128,13 @@ describe('parameterize: curves whose answer is known exactly', () => {
   });
 
   it('clamps s to [0, length]', () => {
-    const arc = parameterize(polylineSpline([{ x: 0, y: 0 }, { x: 10, y: 0 }, { x: 10, y: 10 }]));
+    const arc = parameterize(
+      polylineSpline([
+        { x: 0, y: 0 },
+        { x: 10, y: 0 },
+        { x: 10, y: 10 },
+      ]),
+    );
     expect(arc.at(-5)).toMatchObject({ x: 0, y: 0, segment: 0, u: 0, distance: 0 });
     expect(arc.at(1e9)).toMatchObject({ x: 10, y: 10, segment: 1, u: 1, distance: arc.length });
   });
@@ -159,20 +200,27 @@ describe('parameterize: accuracy against independent high-precision references',
 
   // (The cusp's points are checked against its closed form above: the composite-Gauss reference point
   // loses accuracy on a panel that straddles the kink of |P′|; its length reference has a node there.)
-  it.each([...cases, ['the semicubical cusp', cusp] as [string, Spline]])('the length of %s is within 1e-9 of the reference (simpson and gauss)', (_, spline) => {
-    const ref = referenceLengths(spline, 256).length;
-    for (const method of EXACT) {
-      const arc = parameterize(spline, { method });
-      expect(Math.abs(arc.length - ref)).toBeLessThanOrEqual(1e-9 * ref);
-    }
-  });
+  it.each([...cases, ['the semicubical cusp', cusp] as [string, Spline]])(
+    'the length of %s is within 1e-9 of the reference (simpson and gauss)',
+    (_, spline) => {
+      const ref = referenceLengths(spline, 256).length;
+      for (const method of EXACT) {
+        const arc = parameterize(spline, { method });
+        expect(Math.abs(arc.length - ref)).toBeLessThanOrEqual(1e-9 * ref);
+      }
+    },
+  );
 
   it('the circle-like curve is within the known 0.03% of the true circle, the reference agreeing', () => {
     const arc = parameterize(circle);
     // The k = 0.5523 arcs overshoot the radius by at most 0.027%, so the length lies just above 2πr.
     expect(arc.length).toBeGreaterThan(2 * Math.PI * 200);
     expect(arc.length).toBeLessThan(2 * Math.PI * 200 * 1.0003);
-    expectClose(arc.length, compositeGauss((t) => Math.hypot(...circleSpeed(t)), 0, 4, 1024), 1e-12);
+    expectClose(
+      arc.length,
+      compositeGauss((t) => Math.hypot(...circleSpeed(t)), 0, 4, 1024),
+      1e-12,
+    );
   });
 
   it.each(cases)('at(s) on %s lands within 1e-6·length of the reference point', (_, spline) => {

@@ -32,7 +32,9 @@ describe('sampleSpline', () => {
     const out = sampleSpline(createSpline(P, { kind: 'cardinal' }), 1);
     expect(out.length).toBe(8);
     const expected = [0, 0, 1, 2, 3, 3, 4, 0];
-    expected.forEach((v, k) => expectClose(out[k]!, v, 1e-12, `sample ${k}`));
+    expected.forEach((v, k) => {
+      expectClose(out[k]!, v, 1e-12, `sample ${k}`);
+    });
   });
 
   it('grain 2 of a cubic Bézier: start, midpoint (P₀ + 3P₁ + 3P₂ + P₃)/8, end', () => {

@@ -94,7 +94,9 @@ describe('gaussLegendreRule', () => {
       const order = (xs: ArrayLike<number>): number[] => Array.from(xs).sort((p, q) => p - q);
       // legendreRule(1) starts Newton at cos(π·0.75/1.5) = 0, the exact node.
       const want = order(expected.nodes);
-      order(nodes).forEach((x, i) => expectClose(x, want[i]!, 1e-14, `n = ${n} node ${i}`));
+      order(nodes).forEach((x, i) => {
+        expectClose(x, want[i]!, 1e-14, `n = ${n} node ${i}`);
+      });
       expect(Array.from(weights).every((w) => w > 0)).toBe(true);
       expectClose(
         Array.from(weights).reduce((s, w) => s + w, 0),
@@ -193,15 +195,20 @@ describe('bernsteinRho', () => {
   // ρ − 1 ≈ √(2(e − 1)) near the interval, so ρ carries about half the digits there (1e-8 absolute).
   it('is |w + √(w² − 1)| (the branch outside the unit disc) for w = (z − c)/h, to 1e-7', () => {
     fc.assert(
-      fc.property(complexArb(-5, 5), fc.double({ min: -1, max: 1, noNaN: true }), fc.double({ min: 0.01, max: 2, noNaN: true }), (z, c, h) => {
-        const w = { re: (z.re - c) / h, im: z.im / h };
-        const w2 = sub(mul(w, w), { re: 1, im: 0 });
-        const r = Math.sqrt(abs(w2));
-        const t = Math.atan2(w2.im, w2.re) / 2;
-        const root = { re: r * Math.cos(t), im: r * Math.sin(t) };
-        const expected = Math.max(abs(add(w, root)), abs(sub(w, root)));
-        expectClose(bernsteinRho(z.re, z.im, c, h), expected, 1e-7, 'ρ');
-      }),
+      fc.property(
+        complexArb(-5, 5),
+        fc.double({ min: -1, max: 1, noNaN: true }),
+        fc.double({ min: 0.01, max: 2, noNaN: true }),
+        (z, c, h) => {
+          const w = { re: (z.re - c) / h, im: z.im / h };
+          const w2 = sub(mul(w, w), { re: 1, im: 0 });
+          const r = Math.sqrt(abs(w2));
+          const t = Math.atan2(w2.im, w2.re) / 2;
+          const root = { re: r * Math.cos(t), im: r * Math.sin(t) };
+          const expected = Math.max(abs(add(w, root)), abs(sub(w, root)));
+          expectClose(bernsteinRho(z.re, z.im, c, h), expected, 1e-7, 'ρ');
+        },
+      ),
       { seed: 4102, numRuns: 300 },
     );
   });
@@ -281,7 +288,9 @@ describe('speedIntegral', () => {
     // P′ = 3(u − z₁)(u − z₂), z₁ = 0.3 + 1e-12·i, z₂ = 0.30000000405 + 0.5i (B² − 4AC nearly real). The exact
     // value over [0.2999999995, 0.3000000025] is 4.8750120849e-18 (40-digit arithmetic); the floor of
     // evaluating P′ in doubles there is about 1e-8 of it.
-    const c = Float64Array.from([1, -0.900000006075, 0.27000000364349996, 11, 0, -0.7500000000014999, 0.4500000000009, -7]);
+    const c = Float64Array.from([
+      1, -0.900000006075, 0.27000000364349996, 11, 0, -0.7500000000014999, 0.4500000000009, -7,
+    ]);
     const exact = 4.8750120849e-18;
     const got = speedIntegral(c, 0, zerosOf(c), 0, 0.2999999995, 0.3000000025, 1e-6 * exact);
     expect(Math.abs(got - exact)).toBeLessThanOrEqual(1e-6 * exact);
@@ -289,19 +298,25 @@ describe('speedIntegral', () => {
 
   it('speedIntegrals gives each of its parts within its share of the tolerance', () => {
     fc.assert(
-      fc.property(complexArb(-300, 300), complexArb(-1.5, 1.5), complexArb(-1.5, 1.5), fc.integer({ min: 1, max: 7 }), (A, z1, z2, parts) => {
-        fc.pre(abs(A) > 1);
-        const c = segmentWithZeros(A, { re: z1.re, im: z1.im / 100 }, z2);
-        const out = new Float64Array(parts + 2).fill(-1);
-        const whole = reference(c, 0, 1, [z1.re, z2.re]);
-        const tolerance = 1e-9 * whole;
-        speedIntegrals(c, 0, zerosOf(c), 0, 0, 1, parts, tolerance, out, 1);
-        expect([out[0], out[parts + 1]]).toEqual([-1, -1]);
-        for (let k = 0; k < parts; k++) {
-          const exact = reference(c, k / parts, (k + 1) / parts, [z1.re, z2.re]);
-          expect(Math.abs(out[k + 1]! - exact)).toBeLessThanOrEqual(tolerance / parts + 1e-14 * whole);
-        }
-      }),
+      fc.property(
+        complexArb(-300, 300),
+        complexArb(-1.5, 1.5),
+        complexArb(-1.5, 1.5),
+        fc.integer({ min: 1, max: 7 }),
+        (A, z1, z2, parts) => {
+          fc.pre(abs(A) > 1);
+          const c = segmentWithZeros(A, { re: z1.re, im: z1.im / 100 }, z2);
+          const out = new Float64Array(parts + 2).fill(-1);
+          const whole = reference(c, 0, 1, [z1.re, z2.re]);
+          const tolerance = 1e-9 * whole;
+          speedIntegrals(c, 0, zerosOf(c), 0, 0, 1, parts, tolerance, out, 1);
+          expect([out[0], out[parts + 1]]).toEqual([-1, -1]);
+          for (let k = 0; k < parts; k++) {
+            const exact = reference(c, k / parts, (k + 1) / parts, [z1.re, z2.re]);
+            expect(Math.abs(out[k + 1]! - exact)).toBeLessThanOrEqual(tolerance / parts + 1e-14 * whole);
+          }
+        },
+      ),
       { seed: 4106, numRuns: 100 },
     );
   });
@@ -318,9 +333,14 @@ describe('speedIntegral', () => {
     ] as const) {
       expect(() => speedIntegral(good, 0, zeros, 0, a, b, 1e-10)).toThrow(RangeError);
     }
-    for (const tolerance of [-1e-10, NaN]) expect(() => speedIntegral(good, 0, zeros, 0, 0, 1, tolerance)).toThrow(RangeError);
-    expect(() => speedIntegrals(good, 0, zeros, 0, 0, 1, 0, 1e-10, new Float64Array(1), 0)).toThrow(RangeError);
-    expect(() => speedIntegrals(good, 0, zeros, 0, 1, 0, 1, 1e-10, new Float64Array(1), 0)).toThrow(RangeError);
+    for (const tolerance of [-1e-10, NaN])
+      expect(() => speedIntegral(good, 0, zeros, 0, 0, 1, tolerance)).toThrow(RangeError);
+    expect(() => {
+      speedIntegrals(good, 0, zeros, 0, 0, 1, 0, 1e-10, new Float64Array(1), 0);
+    }).toThrow(RangeError);
+    expect(() => {
+      speedIntegrals(good, 0, zeros, 0, 1, 0, 1, 1e-10, new Float64Array(1), 0);
+    }).toThrow(RangeError);
   });
 
   it('parameterize refuses a spline with a coefficient that is not finite, naming the segment', () => {

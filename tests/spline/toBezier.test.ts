@@ -17,7 +17,9 @@ describe('bezierControlPoints', () => {
     );
     const out = bezierControlPoints(s);
     expect(out.length).toBe(8);
-    ps.forEach((v, k) => expectClose(out[k]!, v, 1e-12, `entry ${k}`));
+    ps.forEach((v, k) => {
+      expectClose(out[k]!, v, 1e-12, `entry ${k}`);
+    });
   });
 
   it('degree-elevates a final linear segment to thirds', () => {
@@ -32,7 +34,9 @@ describe('bezierControlPoints', () => {
       { kind: 'bezier' },
     );
     const seg = Array.from(bezierControlPoints(s).subarray(8, 16));
-    [4, 0, 5, 2, 6, 4, 7, 6].forEach((v, k) => expectClose(seg[k]!, v, 1e-12, `entry ${k}`));
+    [4, 0, 5, 2, 6, 4, 7, 6].forEach((v, k) => {
+      expectClose(seg[k]!, v, 1e-12, `entry ${k}`);
+    });
   });
 
   it('Catmull-Rom segment i has inner points Pᵢ ± (Pᵢ₊₁ − Pᵢ₋₁)/6', () => {
@@ -47,7 +51,9 @@ describe('bezierControlPoints', () => {
       { kind: 'cardinal' },
     );
     const seg = Array.from(bezierControlPoints(s).subarray(8, 16));
-    [1, 2, 1.5, 2.5, 2.5, 10 / 3, 3, 3].forEach((v, k) => expectClose(seg[k]!, v, 1e-12, `entry ${k}`));
+    [1, 2, 1.5, 2.5, 2.5, 10 / 3, 3, 3].forEach((v, k) => {
+      expectClose(seg[k]!, v, 1e-12, `entry ${k}`);
+    });
   });
 
   it('the Bernstein form of the control points reproduces every segment', () => {
