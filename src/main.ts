@@ -1,7 +1,8 @@
 // Wiring: builds the pieces and owns the one animation loop. The only file that queries the DOM.
 import './style.css';
 import { createStore, EMPTY_DOCUMENT, type Change, type PathDocument } from './document';
-import { allVisible, createEditorState, createPathModel, fitView, guardStore, setupEditor, type View } from './editor';
+import { createEditorState, createPathModel, guardStore, setupEditor } from './editor';
+import { allVisible, fitView, type View } from './view';
 import {
   createStaticLayer,
   drawCar,

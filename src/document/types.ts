@@ -1,8 +1,10 @@
 import type { Ends, Point, SplineKind } from '../spline/types';
+import type { ArcMethod } from '../spline/parameterize';
 import type { LoopMode, Profile } from '../motion/types';
 
-export type ArcMethod = 'simpson' | 'gauss' | 'chords';
-export type SpriteKind = 'car' | 'walker';
+/** The sprites that can drive the path, in the order the panel offers them. */
+export const SPRITE_KINDS = ['car', 'walker'] as const;
+export type SpriteKind = (typeof SPRITE_KINDS)[number];
 
 /** Every user setting that the document saves, exports and undoes. */
 export interface Settings {

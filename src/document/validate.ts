@@ -1,6 +1,7 @@
-import type { Ends, Point, SplineKind } from '../spline/types';
-import type { LoopMode, Profile } from '../motion/types';
-import { DEFAULT_SETTINGS, LIMITS, type ArcMethod, type PathDocument, type Settings, type SpriteKind } from './types';
+import { ENDS, SPLINE_KINDS as KINDS, type Point } from '../spline/types';
+import { ARC_METHODS } from '../spline/parameterize';
+import { LOOP_MODES as LOOPS, PROFILE_KINDS, type Profile } from '../motion/types';
+import { DEFAULT_SETTINGS, LIMITS, SPRITE_KINDS as SPRITES, type PathDocument, type Settings } from './types';
 
 /** The value of the `format` key of every Pathlab document. */
 export const FORMAT = 'pathlab';
@@ -12,20 +13,6 @@ export const VERSION = 1;
 export const COORDINATE_LIMIT = 1e9;
 
 export type ParseResult = { ok: true; doc: PathDocument } | { ok: false; error: string };
-
-const KINDS: readonly SplineKind[] = ['cardinal', 'blended-parabola', 'b-spline', 'bezier'];
-const ENDS: readonly Ends[] = ['reflect', 'duplicate', 'none'];
-const ARC_METHODS: readonly ArcMethod[] = ['simpson', 'gauss', 'chords'];
-const LOOPS: readonly LoopMode[] = ['once', 'loop', 'ping-pong'];
-const SPRITES: readonly SpriteKind[] = ['car', 'walker'];
-const PROFILE_KINDS: readonly Profile['kind'][] = [
-  'uniform',
-  'accelerate',
-  'decelerate',
-  'ease-in-out',
-  'sine-pieces',
-  'parabolic',
-];
 
 /** Thrown inside the validator only; validateDocument turns it into `{ ok: false }`. */
 class SchemaError extends Error {}

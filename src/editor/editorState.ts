@@ -1,4 +1,4 @@
-import { IDENTITY_VIEW, type View } from './view';
+import { IDENTITY_VIEW, type View } from '../view';
 
 /** What the editor shows beyond the document: the view and the selection. Not saved, not undone. */
 export interface EditorState {

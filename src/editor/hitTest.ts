@@ -1,6 +1,6 @@
 import type { Settings } from '../document';
 import type { Point } from '../spline';
-import { toScreen, type ScreenPoint, type View, type WorldPoint, world } from './view';
+import { toScreen, type ScreenPoint, type View, type WorldPoint, world } from '../view';
 
 /**
  * The index of the control point nearest to `at` within `radius` screen px, or -1. On a tie the later

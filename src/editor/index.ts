@@ -12,17 +12,3 @@ export {
   type PathTimings,
 } from './pathModel';
 export { setupEditor, type Editor, type EditorDeps } from './setupEditor';
-export {
-  allVisible,
-  fitView,
-  IDENTITY_VIEW,
-  panBy,
-  screen,
-  toScreen,
-  toWorld,
-  world,
-  zoomAbout,
-  type ScreenPoint,
-  type View,
-  type WorldPoint,
-} from './view';

@@ -1,5 +1,6 @@
 import { DEFAULT_SETTINGS, type Change, type PathDocument, type Settings } from '../document';
-import { affectedSegments, createSpline, sampleSpline, type Spline, type SplineOptions } from '../spline';
+import { sameCurve, splineOptions } from '../path';
+import { affectedSegments, createSpline, sampleSpline, type Spline } from '../spline';
 
 /** A position on the path found by arc length (the shape of `ArcLength.at` in src/spline). */
 export interface ArcPosition {
@@ -66,16 +67,6 @@ export interface PathModel {
   /** The segments control point `index` of the current document shapes (inclusive; may wrap when closed). */
   affected(index: number): { first: number; last: number };
 }
-
-const splineOptions = (s: Settings): SplineOptions => ({
-  kind: s.kind,
-  tension: s.tension,
-  closed: s.closed,
-  ends: s.ends,
-});
-
-const sameShape = (a: Settings, b: Settings): boolean =>
-  a.kind === b.kind && a.tension === b.tension && a.closed === b.closed && a.ends === b.ends;
 
 /** Creates the recompute pipeline; it starts with an empty path. */
 export function createPathModel(arcs: Parameterizer): PathModel {
@@ -220,7 +211,7 @@ export function createPathModel(arcs: Parameterizer): PathModel {
       if (
         prev === null ||
         prev.points.length !== next.points.length ||
-        !sameShape(prev.settings, next.settings) ||
+        !sameCurve(prev.settings, next.settings) ||
         prev.settings.grain !== next.settings.grain ||
         prev.settings.arcMethod !== next.settings.arcMethod
       ) {

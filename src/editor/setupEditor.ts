@@ -3,7 +3,7 @@ import type { EditorState } from './editorState';
 import { hitPath, hitPoint } from './hitTest';
 import { isTypingTarget } from './isTypingTarget';
 import type { PathModel } from './pathModel';
-import { fitView, panBy, screen, toWorld, world, zoomAbout, type ScreenPoint } from './view';
+import { fitView, panBy, screen, toWorld, world, zoomAbout, type ScreenPoint } from '../view';
 
 export interface EditorDeps {
   /** The (guarded) document store: every edit goes through its commit. */

@@ -1,4 +1,4 @@
-export type { LoopMode, Profile, ProfileKind } from './types';
+export { LOOP_MODES, PROFILE_KINDS, type LoopMode, type Profile, type ProfileKind } from './types';
 export { distanceFraction, inverseDistanceFraction, validateProfile } from './distanceFraction';
 export { createPlayback, durationFor, type Playback, type PlaybackOptions } from './playback';
 export { updateHeading, wrapAngle, type HeadingOptions, type HeadingState } from './heading';

@@ -1,5 +1,5 @@
 import { distanceFraction, inverseDistanceFraction, validateProfile } from './distanceFraction';
-import type { LoopMode, Profile } from './types';
+import { LOOP_MODES, type LoopMode, type Profile } from './types';
 
 export interface PlaybackOptions {
   /** Time of one traversal, ms, ≥ 0 (Infinity stands still); default 1000. See durationFor. */
@@ -54,8 +54,6 @@ export interface Playback {
   seek(d: number): void;
 }
 
-const LOOP_MODES: readonly LoopMode[] = ['once', 'loop', 'ping-pong'];
-
 /**
  * Traversal time, ms, for a path of `length` px at an average `speed` px/s: duration = length / speed.
  * @throws RangeError unless length ≥ 0 and speed > 0 are finite.
@@ -89,7 +87,7 @@ function checkProfile(profile: Profile): Profile {
 }
 
 function checkLoop(loop: LoopMode): LoopMode {
-  if (!LOOP_MODES.includes(loop)) {
+  if (!(LOOP_MODES as readonly string[]).includes(loop)) {
     throw new RangeError(`Loop mode must be 'once', 'loop' or 'ping-pong', got ${JSON.stringify(loop)}.`);
   }
   return loop;

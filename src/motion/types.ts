@@ -10,7 +10,17 @@ export type Profile =
   | { kind: 'sine-pieces'; k1: number; k2: number }
   | { kind: 'parabolic'; t1: number; t2: number };
 
-export type ProfileKind = Profile['kind'];
+/** The profile kinds, in the order the panel offers them: the one list the clock, the schema and the panel use. */
+export const PROFILE_KINDS = [
+  'uniform',
+  'accelerate',
+  'decelerate',
+  'ease-in-out',
+  'sine-pieces',
+  'parabolic',
+] as const;
+export type ProfileKind = (typeof PROFILE_KINDS)[number];
 
 /** What happens at the end of the path. */
-export type LoopMode = 'once' | 'loop' | 'ping-pong';
+export const LOOP_MODES = ['once', 'loop', 'ping-pong'] as const;
+export type LoopMode = (typeof LOOP_MODES)[number];

@@ -1,4 +1,5 @@
-import { type Ctx2D, type ViewTransform } from './context';
+import type { View } from '../view';
+import type { Ctx2D } from './context';
 import { THEME } from './theme';
 
 /**
@@ -6,7 +7,7 @@ import { THEME } from './theme';
  * never closer than about 24 CSS px); every fifth line is a little stronger.
  * Draws in CSS px: set a screen transform first. width, height: the canvas size, CSS px.
  */
-export function drawGrid(ctx: Ctx2D, view: ViewTransform, width: number, height: number): void {
+export function drawGrid(ctx: Ctx2D, view: View, width: number, height: number): void {
   const minWorld = 24 / view.scale;
   const pow = 10 ** Math.floor(Math.log10(minWorld));
   const step = [1, 2, 5, 10].map((m) => m * pow).find((s) => s >= minWorld) ?? 10 * pow;

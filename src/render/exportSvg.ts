@@ -1,4 +1,5 @@
 import type { PathDocument } from '../document/types';
+import { splineOptions } from '../path';
 import { bezierControlPoints, createSpline } from '../spline';
 import { THEME } from './theme';
 
@@ -40,12 +41,7 @@ export interface SvgExportOptions {
 export function exportSvg(doc: PathDocument, options: SvgExportOptions = {}): string {
   const { points, settings } = doc;
   const margin = options.margin ?? 24;
-  const spline = createSpline(points, {
-    kind: settings.kind,
-    tension: settings.tension,
-    closed: settings.closed,
-    ends: settings.ends,
-  });
+  const spline = createSpline(points, splineOptions(settings));
   const cp = bezierControlPoints(spline);
 
   let minX = Infinity;

@@ -1,5 +1,5 @@
 // What main.ts uses from render: state -> pixels on a 2D context.
-export type { Ctx2D, ViewTransform } from './context';
+export type { Ctx2D } from './context';
 export { setScreenTransform, setWorldTransform } from './context';
 export { drawGrid } from './drawGrid';
 export {

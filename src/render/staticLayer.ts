@@ -1,4 +1,5 @@
-import { setScreenTransform, setWorldTransform, type Ctx2D, type ViewTransform } from './context';
+import type { View } from '../view';
+import { setScreenTransform, setWorldTransform, type Ctx2D } from './context';
 import { drawGrid } from './drawGrid';
 import { drawHint, drawPath, type LiveRegion, type PathLayers, type PathPicture } from './drawPath';
 import { THEME } from './theme';
@@ -8,7 +9,7 @@ export interface StaticScene {
   /** Grows whenever what the layer shows changes: the path outside the live region, or a setting. */
   readonly version: number;
   readonly picture: PathPicture;
-  readonly view: ViewTransform;
+  readonly view: View;
   /** Canvas size, CSS px, and device px per CSS px. */
   readonly width: number;
   readonly height: number;

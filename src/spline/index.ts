@@ -1,4 +1,4 @@
-export type { Ends, Point, Spline, SplineKind, SplineOptions } from './types';
+export { ENDS, SPLINE_KINDS, type Ends, type Point, type Spline, type SplineKind, type SplineOptions } from './types';
 export {
   B_SPLINE_BASIS,
   BEZIER_BASIS,
@@ -16,6 +16,7 @@ export { affectedSegments, type SegmentRange } from './affectedSegments';
 export { bezierControlPoints } from './toBezier';
 // Arc length (parameterize etc.) is exported below by its own module.
 export {
+  ARC_METHODS,
   newArcPoint,
   parameterize,
   reparameterize,

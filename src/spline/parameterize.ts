@@ -4,7 +4,8 @@ import { speedMinima } from './speedMinima';
 import type { Spline } from './types';
 
 /** How the arc-length table is integrated. */
-export type ArcMethod = 'simpson' | 'gauss' | 'chords';
+export const ARC_METHODS = ['simpson', 'gauss', 'chords'] as const;
+export type ArcMethod = (typeof ARC_METHODS)[number];
 
 export interface ParameterizeOptions {
   /**

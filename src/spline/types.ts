@@ -4,11 +4,13 @@ export interface Point {
   readonly y: number;
 }
 
-/** The four interpolating / approximating curve kinds. */
-export type SplineKind = 'cardinal' | 'blended-parabola' | 'b-spline' | 'bezier';
+/** The curve kinds, in the order the panel offers them: the one list the math, the schema and the panel use. */
+export const SPLINE_KINDS = ['cardinal', 'blended-parabola', 'b-spline', 'bezier'] as const;
+export type SplineKind = (typeof SPLINE_KINDS)[number];
 
 /** How an open windowed curve (cardinal, blended-parabola, b-spline) treats its ends. */
-export type Ends = 'reflect' | 'duplicate' | 'none';
+export const ENDS = ['reflect', 'duplicate', 'none'] as const;
+export type Ends = (typeof ENDS)[number];
 
 export interface SplineOptions {
   kind: SplineKind;

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { EMPTY_DOCUMENT, type Settings } from '../../src/document/types';
 import { hitPath, hitPoint, segmentSpan } from '../../src/editor/hitTest';
-import { IDENTITY_VIEW, screen } from '../../src/editor/view';
+import { IDENTITY_VIEW, screen } from '../../src/view';
 import { createSpline, sampleSpline } from '../../src/spline';
 
 const settings = (patch: Partial<Settings> = {}): Settings => ({ ...EMPTY_DOCUMENT.settings, ...patch });

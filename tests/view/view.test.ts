@@ -12,7 +12,7 @@ import {
   toWorld,
   world,
   zoomAbout,
-} from '../../src/editor/view';
+} from '../../src/view';
 import { expectClose, expectPointClose } from '../helpers/close';
 
 describe('the view transform', () => {
