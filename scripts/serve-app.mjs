@@ -20,13 +20,14 @@ export function freePort() {
 }
 
 /**
- * Builds the app (production build) and serves it on 127.0.0.1.
+ * Builds the app's test build (`--mode test`: the production build plus the `window.__pathlab` hook the
+ * browser tests and benchmarks read, src/testHook.ts) and serves it on 127.0.0.1.
  * @returns {Promise<{ url: string, close: () => Promise<void> }>} the app's URL and a function that stops
  *   the server and removes the build.
  */
 export async function serveBuiltApp() {
   const outDir = mkdtempSync(join(tmpdir(), 'pathlab-app-'));
-  await build({ logLevel: 'warn', build: { outDir, emptyOutDir: true } });
+  await build({ mode: 'test', logLevel: 'warn', build: { outDir, emptyOutDir: true } });
   const port = await freePort();
   const server = await preview({
     logLevel: 'warn',

@@ -1,8 +1,17 @@
 // Wiring: builds the pieces and owns the one animation loop. The only file that queries the DOM.
 import './style.css';
 import { createStore, EMPTY_DOCUMENT, type Change, type PathDocument } from './document';
-import { createEditorState, createPathModel, guardStore, setupEditor } from './editor';
-import { allVisible, fitView, type View } from './view';
+import { createEditorState, setupEditor } from './editor';
+import {
+  createAnimationState,
+  isAnimating,
+  restartAnimation,
+  setHidden,
+  setPlaying,
+  stepAnimation,
+  type MotionSettings,
+} from './motion';
+import { createPathModel, createPathStore } from './path';
 import {
   createStaticLayer,
   drawCar,
@@ -17,14 +26,18 @@ import {
   type LiveRegion,
   type PathLayers,
   type PathPicture,
+  type StaticScene,
 } from './render';
 import { parameterize, reparameterize } from './spline';
+import { TEST_BUILD, installTestHook } from './testHook';
+import { createAnimationView } from './ui/animationView';
 import { setupPanel } from './ui/panel';
-import { setupPlayback } from './ui/playback';
-import { setupPlots } from './ui/plots';
 import { setupPersistence } from './ui/persistence';
-import type { Panel } from './ui/panelTypes';
-import type {} from './editor/testHook';
+import { setupPlots } from './ui/plots';
+import { allVisible, fitView } from './view';
+
+const CAR_SIZE = 56;
+const WALKER_SIZE = 46;
 
 // ---------------------------------------------------------------------------------------------------------
 // DOM
@@ -36,62 +49,81 @@ const panelRoot = document.querySelector<HTMLElement>('#panel');
 if (!panelRoot) throw new Error('Pathlab: the #panel element is missing from index.html');
 
 // ---------------------------------------------------------------------------------------------------------
-// Document, derived geometry, editor state
+// Document and the derived path: every commit, undo and redo recomputes the path in the path store, first.
 const model = createPathModel({ parameterize, reparameterize });
 const state = createEditorState();
 const baseStore = createStore(EMPTY_DOCUMENT);
-let panel: Panel | undefined;
-/** The region the frame draws over the static layer (see onDocument), and the static layer's version. */
-let live: LiveRegion | null = null;
-let backgroundVersion = 0;
+const store = createPathStore(baseStore, model, showError);
 
 function showError(error: unknown): void {
   const text = error instanceof Error ? error.message : String(error);
-  if (panel) panel.showMessage(text, 'error');
-  else console.warn(`Pathlab: ${text}`);
+  panel.showMessage(text, 'error');
 }
 
-/** Every commit (editor, panel, persistence) goes through this guard: a document the math rejects is not committed. */
-const store = guardStore(
-  baseStore,
-  (next, change) => {
-    model.update(next, change);
-  },
-  showError,
-);
+/** What the static layer shows; rebuilt when the document changes, read by every frame. */
+let picture: PathPicture = pictureOf(store.doc);
+/** The region the frame draws over the static layer (see onDocument), and the static layer's version. */
+let live: LiveRegion | null = null;
+/** The part of the picture the frame draws over the static layer: the live region (see onDocument). */
+let livePart: { readonly kind: 'only'; readonly live: LiveRegion } | null = null;
+let backgroundVersion = 0;
 
-function pushReadouts(): void {
-  panel?.setReadouts({
+function pictureOf(doc: PathDocument): PathPicture {
+  const s = doc.settings;
+  return {
+    points: doc.points,
+    closed: s.closed && doc.points.length >= 3,
+    samples: model.samples,
+    grain: s.grain,
+    markers: model.markers,
+    density: s.density,
+    markersAlongPath: model.markersAlongPath,
+    showPolygon: s.showPolygon,
+    showCurve: s.showCurve,
+    showMarkers: s.showMarkers,
+  };
+}
+
+function onDocument(doc: PathDocument, change: Change): void {
+  if (state.selected !== null && state.selected >= doc.points.length) state.selected = null;
+  picture = pictureOf(doc);
+  // One point moving (a drag, a nudge): the static layer keeps everything else and the frame redraws the
+  // few segments around it. Any other change rebuilds the static layer.
+  if (change.kind === 'point') {
+    if (live?.index !== change.index) {
+      const range = model.affected(change.index);
+      live = { index: change.index, first: range.first, last: range.last };
+      livePart = { kind: 'only', live };
+      backgroundVersion++;
+    }
+  } else {
+    live = null;
+    livePart = null;
+    backgroundVersion++;
+  }
+  panel.setReadouts({
     pathLength: model.arc.length,
     samples: model.samples.length / 2,
     interpolationMs: model.timings.interpolationMs,
     parameterisationMs: model.timings.parameterisationMs,
   });
-}
-
-function onDocument(doc: PathDocument, change: Change): void {
-  try {
-    model.update(doc, change); // a no-op when the guard already computed this document
-  } catch (error) {
-    showError(error);
-  }
-  if (state.selected !== null && state.selected >= doc.points.length) state.selected = null;
-  // One point moving (a drag, a nudge): the static layer keeps everything else and the frame redraws the
-  // few segments around it. Any other change rebuilds the static layer.
-  if (change.kind === 'point') {
-    if (live === null || live.index !== change.index) {
-      const range = model.affected(change.index);
-      live = { index: change.index, first: range.first, last: range.last };
-      backgroundVersion++;
-    }
-  } else {
-    live = null;
-    backgroundVersion++;
-  }
-  pushReadouts();
   requestRender();
 }
-baseStore.subscribe(onDocument);
+
+// ---------------------------------------------------------------------------------------------------------
+// The animation: one state, stepped once per frame; the commands below change it between frames.
+const animation = createAnimationState();
+const reducedMotion = window.matchMedia('(prefers-reduced-motion: reduce)').matches;
+const stepInput: { now: number; settings: MotionSettings; path: typeof model; reducedMotion: boolean } = {
+  now: 0,
+  settings: store.doc.settings,
+  path: model,
+  reducedMotion,
+};
+document.addEventListener('visibilitychange', () => {
+  setHidden(animation, document.hidden);
+  if (!document.hidden) requestRender();
+});
 
 // ---------------------------------------------------------------------------------------------------------
 // Panel and editor
@@ -104,31 +136,24 @@ const editor = setupEditor(canvas, {
   requestRender,
   onError: showError,
 });
-panel = setupPanel(panelRoot, store, {
+const panel = setupPanel(panelRoot, store, {
   togglePlay: () => {
-    playback.togglePlay();
+    setPlaying(animation, !animation.clock.playing);
+    panel.setPlaying(animation.clock.playing);
+    requestRender();
   },
   restart: () => {
-    playback.restart();
+    restartAnimation(animation);
+    requestRender();
   },
   fit: () => {
     editor.fit();
   },
 });
-
-// Playback (issue 5, src/ui/playback.ts): the clock, the sprite, its telemetry and the motion plots.
+baseStore.subscribe(onDocument);
 // The ui pieces get their drawings from here: ui and render are peers.
 const plots = setupPlots(panelRoot, { drawPlotsStatic, drawPlotsMarker, plotRanges });
-const playback = setupPlayback({
-  store,
-  model,
-  panel: () => panel,
-  plots,
-  sprites: { drawCar, drawWalker },
-  requestRender,
-  win: window,
-});
-panel.setPlaying(playback.playing);
+const animationView = createAnimationView(panel, plots);
 
 // ---------------------------------------------------------------------------------------------------------
 // Canvas size: HiDPI and resizes. The view is kept, so points stay where they are on screen; only when a
@@ -151,28 +176,32 @@ function resize(): void {
 }
 
 // ---------------------------------------------------------------------------------------------------------
-// The one requestAnimationFrame loop. The static layer (grid, polygon, curve, markers, points) is cached and
-// redrawn only when the path, a setting, the view or the size changed; each frame blits it and draws the
-// dynamic things on top: the selection and the sprite.
+// The one requestAnimationFrame loop: step the animation, then draw. The static layer (grid, polygon,
+// curve, markers, points) is cached and redrawn only when the path, a setting, the view or the size
+// changed; each frame blits it and draws the dynamic things on top: the live region, the selection and the
+// sprite.
 const staticLayer = createStaticLayer();
 const LIVE_UNDER: PathLayers = { lines: true, markers: true, points: false };
 const LIVE_POINTS: PathLayers = { lines: false, markers: false, points: true };
-
-/** Draws the moving sprite each frame (issue 5 sets it); the context carries the world transform. */
-const drawSprite: ((ctx: CanvasRenderingContext2D, view: View, now: number) => void) | null = playback.draw;
-/** Whether the loop must keep running without new input (true while the sprite plays). */
-const animating = (): boolean => playback.animating && drawSprite !== null;
+/** The static layer's scene, one record rewritten each frame. */
+const scene: { -readonly [K in keyof StaticScene]: StaticScene[K] } = {
+  version: 0,
+  picture,
+  view: state.view,
+  width: 1,
+  height: 1,
+  dpr: 1,
+  hint: 'Click to add points',
+  live: null,
+};
 
 /**
- * Work per frame, ms (rAF callback start to end of drawing), oldest first: at least the last FRAME_LOG
- * frames (all of them before that), at most 2 × FRAME_LOG. Trimmed by half at a time, so the trim's copy
- * happens once per FRAME_LOG frames rather than every frame.
+ * Test build only: work per frame, ms (rAF callback start to end of drawing), oldest first, at least the
+ * last FRAME_LOG frames and at most 2 × FRAME_LOG (trimmed by half at a time, so the copy happens once per
+ * FRAME_LOG frames); and `flush`, which ends each frame with a 1-pixel read-back so that the browser
+ * rasterises the frame's drawing before the time is taken.
  */
 const frameTimes: number[] = [];
-/**
- * flush: end each frame with a 1-pixel read-back, which makes the browser rasterise the frame's drawing
- * before the time is taken (canvas drawing is otherwise deferred to the compositor). Benchmarks only.
- */
 const frameOptions = { flush: false };
 const FRAME_LOG = 5000;
 let frameRequested = false;
@@ -185,51 +214,53 @@ function requestRender(): void {
 
 function frame(now: number): void {
   frameRequested = false;
-  const start = performance.now();
+  const start = TEST_BUILD ? performance.now() : 0;
   if ((window.devicePixelRatio || 1) !== dpr) resize();
   const doc = store.doc;
   const s = doc.settings;
-  const picture: PathPicture = {
-    points: doc.points,
-    closed: s.closed && doc.points.length >= 3,
-    samples: model.samples,
-    grain: s.grain,
-    markers: model.markers,
-    density: s.density,
-    markersAlongPath: model.markersAlongPath,
-    showPolygon: s.showPolygon,
-    showCurve: s.showCurve,
-    showMarkers: s.showMarkers,
-  };
-  staticLayer.update({
-    version: backgroundVersion,
-    picture,
-    view: state.view,
-    width: size.width,
-    height: size.height,
-    dpr,
-    hint: 'Click to add points',
-    live,
-  });
+
+  // Update: one pure step of the animation state.
+  stepInput.now = now;
+  stepInput.settings = s;
+  stepAnimation(animation, stepInput);
+
+  // Draw: everything below only reads.
+  scene.version = backgroundVersion;
+  scene.picture = picture;
+  scene.view = state.view;
+  scene.width = size.width;
+  scene.height = size.height;
+  scene.dpr = dpr;
+  scene.live = live;
+  staticLayer.update(scene);
   staticLayer.blit(ctx!);
   setWorldTransform(ctx!, state.view, dpr);
-  if (live) {
+  if (livePart) {
     // Split layer (markers along the whole path, which all move): live lines, all markers, then the points
     // layer and the live points over them.
-    drawPath(ctx!, picture, state.view.scale, dpr, { kind: 'only', live }, staticLayer.split ? LIVE_UNDER : undefined);
+    drawPath(ctx!, picture, state.view.scale, dpr, livePart, staticLayer.split ? LIVE_UNDER : undefined);
     if (staticLayer.split) {
       staticLayer.blitPoints(ctx!);
       setWorldTransform(ctx!, state.view, dpr);
-      drawPath(ctx!, picture, state.view.scale, dpr, { kind: 'only', live }, LIVE_POINTS);
+      drawPath(ctx!, picture, state.view.scale, dpr, livePart, LIVE_POINTS);
     }
   }
   const selected = state.selected === null ? undefined : doc.points[state.selected];
   if (selected) drawSelection(ctx!, selected, state.view.scale);
-  if (drawSprite) drawSprite(ctx!, state.view, now);
-  if (frameOptions.flush) ctx!.getImageData(0, 0, 1, 1);
-  frameTimes.push(performance.now() - start);
-  if (frameTimes.length >= 2 * FRAME_LOG) frameTimes.splice(0, frameTimes.length - FRAME_LOG);
-  if (animating()) requestRender();
+  if (animation.visible) {
+    ctx!.save();
+    // The sprite keeps its size on screen: its px are CSS px, so divide by the zoom.
+    if (s.sprite === 'walker') drawWalker(ctx!, animation.pose, { size: WALKER_SIZE / state.view.scale });
+    else drawCar(ctx!, animation.pose, { size: CAR_SIZE / state.view.scale });
+    ctx!.restore();
+  }
+  animationView.show(animation, model, s);
+  if (TEST_BUILD) {
+    if (frameOptions.flush) ctx!.getImageData(0, 0, 1, 1);
+    frameTimes.push(performance.now() - start);
+    if (frameTimes.length >= 2 * FRAME_LOG) frameTimes.splice(0, frameTimes.length - FRAME_LOG);
+  }
+  if (isAnimating(animation)) requestRender();
 }
 
 // ---------------------------------------------------------------------------------------------------------
@@ -251,7 +282,7 @@ function watchPixelRatio(): void {
 watchPixelRatio();
 resize();
 
-// Persistence (issue 6): restores the autosaved document (or opens a share link), then autosaves.
+// Persistence: restores the autosaved document (or opens a share link), then autosaves.
 setupPersistence({
   root: panelRoot,
   store,
@@ -264,15 +295,14 @@ setupPersistence({
 });
 onDocument(store.doc, { kind: 'all' });
 
-// ---------------------------------------------------------------------------------------------------------
-// Test and benchmark hook (tests/e2e, scripts/bench-browser.mjs): read the document and the view, load a
-// document, and read the per-frame work times. Not an API for users.
-window.__pathlab = {
-  store,
-  model,
-  state,
-  frameTimes,
-  frameOptions,
-  staticRebuilds: () => staticLayer.rebuilds,
-  playback,
-};
+if (TEST_BUILD) {
+  installTestHook({
+    store,
+    model,
+    state,
+    animation,
+    frameTimes,
+    frameOptions,
+    staticRebuilds: () => staticLayer.rebuilds,
+  });
+}

@@ -2,7 +2,7 @@ import { addPoint, deletePoint, insertPoint, movePoint, type CommitOptions, type
 import type { EditorState } from './editorState';
 import { hitPath, hitPoint } from './hitTest';
 import { isTypingTarget } from './isTypingTarget';
-import type { PathModel } from './pathModel';
+import type { PathModel } from '../path';
 import { fitView, panBy, screen, toWorld, world, zoomAbout, type ScreenPoint } from '../view';
 
 export interface EditorDeps {

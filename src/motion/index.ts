@@ -1,8 +1,30 @@
 export { LOOP_MODES, PROFILE_KINDS, type LoopMode, type Profile, type ProfileKind } from './types';
 export { distanceFraction, inverseDistanceFraction, validateProfile } from './distanceFraction';
-export { createPlayback, durationFor, type Playback, type PlaybackOptions } from './playback';
+export {
+  clockAdvance,
+  clockDistance,
+  createClock,
+  createPlayback,
+  durationFor,
+  type ClockState,
+  type Playback,
+  type PlaybackOptions,
+} from './clock';
 export { updateHeading, wrapAngle, type HeadingOptions, type HeadingState } from './heading';
-// The sprite's telemetry, position and plotted series (issue 5).
+// The sprite's telemetry, position and plotted series.
 export { createTelemetry, type Telemetry, type TelemetryOptions } from './telemetry';
-export { createPathPosition, pathPosition, type ArcLookup, type PathPosition } from './pathPosition';
+export { createPathPosition, pathPosition, type PathPosition, type SplineParameter } from './pathPosition';
 export { motionSeries, type MotionSeries, type MotionSeriesInput } from './motionSeries';
+export { copyAnimationState, createAnimationState, type AnimationState, type SpritePose } from './animationState';
+export {
+  fractionAtDistance,
+  isAnimating,
+  restartAnimation,
+  setHidden,
+  setPlaying,
+  stepAnimation,
+  type DrivenPath,
+  type MotionSettings,
+  type StepInput,
+} from './stepAnimation';
+export { plotTimeFraction } from './plotTimeFraction';

@@ -1,5 +1,6 @@
 import type { Spline } from '../spline/types';
-import { createPathPosition, pathPosition, type ArcLookup } from './pathPosition';
+import type { ArcLength } from '../spline';
+import { createPathPosition, pathPosition } from './pathPosition';
 
 /** One traversal of the path sampled at n ≥ 2 uniform times t_k = duration · k / (n − 1). */
 export interface MotionSeries {
@@ -16,7 +17,7 @@ export interface MotionSeries {
 }
 
 export interface MotionSeriesInput {
-  arc: ArcLookup;
+  arc: ArcLength;
   spline: Spline;
   /** Arc-length parameterisation on (fraction of distance) or off (fraction of the spline parameter). */
   arcLength: boolean;

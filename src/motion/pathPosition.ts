@@ -1,28 +1,4 @@
-import type { Spline } from '../spline/types';
-
-/**
- * A point of an arc-length table: position px, angle rad, segment and u, and the exact tangent dP/du (px
- * per unit u), exactly (0, 0) where the curve stops. src/spline's ArcLength always fills the tangent; a
- * table that does not is read through the spline's derivative at (segment, u).
- */
-export interface ArcLookupPoint {
-  x: number;
-  y: number;
-  angle: number;
-  segment: number;
-  u: number;
-  tx?: number;
-  ty?: number;
-}
-
-/** What pathPosition needs of an arc-length table (src/spline's ArcLength satisfies it). */
-export interface ArcLookup {
-  /** Total arc length, px. */
-  readonly length: number;
-  /** The point at arc distance s px. */
-  at(s: number, out?: ArcLookupPoint): ArcLookupPoint;
-  distanceAt(segment: number, u: number): number;
-}
+import { newArcPoint, type ArcLength, type Spline } from '../spline';
 
 /** Where the sprite is for a fraction of the way along the path. Reused when passed as `out`. */
 export interface PathPosition {
@@ -43,7 +19,13 @@ export function createPathPosition(): PathPosition {
   return { x: 0, y: 0, tx: 0, ty: 0, distance: 0 };
 }
 
-const scratch: ArcLookupPoint = { x: 0, y: 0, angle: 0, segment: 0, u: 0, tx: 0, ty: 0 };
+const scratch = newArcPoint();
+
+/** Where on the spline a position lies: segment index and parameter u ∈ [0, 1] within it. */
+export interface SplineParameter {
+  segment: number;
+  u: number;
+}
 
 /**
  * The point at `fraction` ∈ [0, 1] (clamped) of the motion along the path. With `arcLength` the fraction
@@ -51,16 +33,18 @@ const scratch: ArcLookupPoint = { x: 0, y: 0, angle: 0, segment: 0, u: 0, tx: 0,
  * spline parameter (segment + u), so equal fractions cover unequal distances — the "before" picture.
  */
 export function pathPosition(
-  arc: ArcLookup,
+  arc: ArcLength,
   spline: Spline,
   arcLength: boolean,
   fraction: number,
   out: PathPosition = createPathPosition(),
+  where?: SplineParameter,
 ): PathPosition {
   const n = spline.segmentCount;
   const f = Math.min(Math.max(Number.isFinite(fraction) ? fraction : 0, 0), 1);
   if (n === 0) {
     out.x = out.y = out.tx = out.ty = out.distance = 0;
+    if (where) where.segment = where.u = 0;
     return out;
   }
   if (arcLength) {
@@ -70,10 +54,12 @@ export function pathPosition(
     out.y = p.y;
     // d(position)/d(fraction) = L along the unit tangent; the table's exact tangent is (0, 0) where the
     // curve stops, and so is this one.
-    const c = spline.coefficients;
-    const o = 8 * p.segment;
-    const tx = p.tx ?? (3 * c[o]! * p.u + 2 * c[o + 1]!) * p.u + c[o + 2]!;
-    const ty = p.ty ?? (3 * c[o + 4]! * p.u + 2 * c[o + 5]!) * p.u + c[o + 6]!;
+    const tx = p.tx;
+    const ty = p.ty;
+    if (where) {
+      where.segment = p.segment;
+      where.u = p.u;
+    }
     const speed = Math.hypot(tx, ty);
     out.tx = speed > 0 ? (L * tx) / speed : 0;
     out.ty = speed > 0 ? (L * ty) / speed : 0;
@@ -91,5 +77,9 @@ export function pathPosition(
   out.tx = n * ((3 * c[o]! * u + 2 * c[o + 1]!) * u + c[o + 2]!);
   out.ty = n * ((3 * c[o + 4]! * u + 2 * c[o + 5]!) * u + c[o + 6]!);
   out.distance = arc.distanceAt(segment, u);
+  if (where) {
+    where.segment = segment;
+    where.u = u;
+  }
   return out;
 }

@@ -57,8 +57,9 @@ export async function sprite(
   page: Page,
 ): Promise<{ x: number; y: number; angle: number; mirrored: boolean; distance: number }> {
   return page.evaluate(() => {
-    const s = window.__pathlab!.playback!.sprite;
-    return { x: s.x, y: s.y, angle: s.angle, mirrored: s.mirrored, distance: s.distance };
+    const a = window.__pathlab!.animation;
+    const s = a.pose;
+    return { x: s.x, y: s.y, angle: s.angle, mirrored: s.mirrored, distance: a.position.distance };
   });
 }
 
@@ -66,7 +67,7 @@ export async function sprite(
 export async function spriteOnScreen(page: Page): Promise<{ x: number; y: number }> {
   return page.evaluate(() => {
     const h = window.__pathlab!;
-    const s = h.playback!.sprite;
+    const s = h.animation.pose;
     const v = h.state.view;
     return { x: s.x * v.scale + v.offsetX, y: s.y * v.scale + v.offsetY };
   });

@@ -2,7 +2,7 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { movePoint, setSettings } from '../../src/document/edits';
 import { EMPTY_DOCUMENT, type PathDocument, type Settings } from '../../src/document/types';
-import { createPathModel } from '../../src/editor/pathModel';
+import { createPathModel } from '../../src/path/pathModel';
 import { parameterize, reparameterize } from '../../src/spline';
 import { expectClose } from '../helpers/close';
 
@@ -227,5 +227,29 @@ describe('the path model (recompute pipeline)', () => {
     model.update(faster.doc, faster.change);
     expect(model.samples).toBe(samples);
     expect(model.lastUpdate).toBe('none');
+  });
+});
+
+describe('the path model buffers', () => {
+  it('samples and markers of a recompute of the same size land in the buffers already there', () => {
+    const model = createPathModel(arcs);
+    const points = [
+      { x: 0, y: 0 },
+      { x: 100, y: 50 },
+      { x: 200, y: -20 },
+      { x: 300, y: 40 },
+    ];
+    model.update(docOf(points, { grain: 32 }));
+    const samples = model.samples.buffer;
+    const markers = model.markers.buffer;
+    model.update(docOf(points, { grain: 32, tension: 0.2 }));
+    expect(model.lastUpdate).toBe('full');
+    expect(model.samples.buffer).toBe(samples);
+    expect(model.markers.buffer).toBe(markers);
+    // And they hold the new curve, not the old one: equal to a fresh model's.
+    const fresh = createPathModel(arcs);
+    fresh.update(docOf(points, { grain: 32, tension: 0.2 }));
+    expectArraysClose(model.samples, fresh.samples, 0, 'samples');
+    expectArraysClose(model.markers, fresh.markers, 0, 'markers');
   });
 });

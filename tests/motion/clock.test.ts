@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { createPlayback, durationFor } from '../../src/motion/playback';
+import { createPlayback, durationFor } from '../../src/motion/clock';
 import { distanceFraction } from '../../src/motion/distanceFraction';
 import type { Profile } from '../../src/motion/types';
 import { expectClose } from '../helpers/close';

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { createPlayback, distanceFraction, type Profile } from '../../src/motion';
-import { plotTimeFraction } from '../../src/ui/playback';
+import { plotTimeFraction } from '../../src/motion/plotTimeFraction';
 import { expectClose } from '../helpers/close';
 
 const PROFILES: readonly Profile[] = [

@@ -1,0 +1,204 @@
+import { DEFAULT_SETTINGS, type Change, type PathDocument, type Settings } from '../document';
+import {
+  affectedSegments,
+  createSpline,
+  sampleSpline,
+  type ArcLength,
+  type ArcMethod,
+  type SegmentRange,
+  type Spline,
+} from '../spline';
+import { markerCoordinates, writeMarkers } from './markers';
+import { resample } from './resample';
+import { sameCurve, splineOptions } from './splineOptions';
+
+/** The arc-length functions the model calls (src/spline's `parameterize` and `reparameterize`). */
+export interface Parameterizer {
+  parameterize(spline: Spline, options: { method: ArcMethod }): ArcLength;
+  /** A new table for `spline` that reuses `prev` outside segments first … last (inclusive, may wrap). */
+  reparameterize(prev: ArcLength, spline: Spline, first: number, last: number): ArcLength;
+}
+
+/** Timings of the last recompute, measured around the real calls, ms. */
+export interface PathTimings {
+  /** createSpline + sampling. */
+  interpolationMs: number;
+  /** parameterize / reparameterize. */
+  parameterisationMs: number;
+}
+
+/**
+ * The geometry derived from the document: the spline, its sampled polyline, its arc-length table and the
+ * markers. `version` grows with every recompute, so caches (the static layer, the animation) know when to
+ * rebuild. Only src/path's store calls `update`; everything else reads.
+ */
+export interface PathModel {
+  readonly doc: PathDocument | null;
+  readonly spline: Spline;
+  /**
+   * The curve's polyline, world px, x/y interleaved: `grain` samples per segment, joints once. A view of a
+   * buffer the model reuses: it is rewritten by the next recompute, so read it, do not keep it.
+   */
+  readonly samples: Float64Array;
+  /**
+   * Marker positions, world px, x/y interleaved (layout: see writeMarkers in markers.ts): with arc length
+   * on, spread at equal arc-length spacing along the whole path; off, `density` per segment at equal steps
+   * of u. A reused buffer too. See `markersAlongPath`.
+   */
+  readonly markers: Float64Array;
+  /** true: `markers` are spread along the whole path (arc length on), so a moved point may move all of them. */
+  readonly markersAlongPath: boolean;
+  readonly arc: ArcLength;
+  readonly version: number;
+  readonly timings: PathTimings;
+  /** How the last recompute of a new document went: 'none' (geometry kept), 'partial' (some segments), 'full'. */
+  readonly lastUpdate: 'none' | 'partial' | 'full';
+  /**
+   * Brings the geometry up to date with `doc`. A `point` change recomputes only the segments that point
+   * affects. On an error (e.g. a RangeError from the math) it throws and keeps the previous state.
+   */
+  update(doc: PathDocument, change?: Change): void;
+  /** The segments control point `index` of the current document shapes (inclusive; may wrap when closed). */
+  affected(index: number): SegmentRange;
+}
+
+/**
+ * `buffer` when it can hold `length` numbers and is not far too large, else a new one with some room to
+ * grow (a path that gains a point at a time does not reallocate at every click).
+ */
+function reuse(buffer: Float64Array, length: number): Float64Array {
+  if (buffer.length >= length && buffer.length <= 4 * length + 1024) return buffer;
+  return new Float64Array(Math.ceil(length * 1.25));
+}
+
+/** Creates the recompute pipeline; it starts with an empty path. */
+export function createPathModel(arcs: Parameterizer): PathModel {
+  let doc: PathDocument | null = null;
+  let spline = createSpline([], { kind: 'cardinal' });
+  /** The buffers behind `samples` and `markers`, grown when a path needs more and otherwise reused. */
+  let sampleBuffer: Float64Array = new Float64Array(0);
+  let markerBuffer: Float64Array = new Float64Array(0);
+  let samples = sampleBuffer;
+  let markers = markerBuffer;
+  let arc = arcs.parameterize(spline, { method: DEFAULT_SETTINGS.arcMethod });
+  let markersAlongPath = DEFAULT_SETTINGS.arcLength;
+  let version = 0;
+  let lastUpdate: PathModel['lastUpdate'] = 'none';
+  const timings: PathTimings = { interpolationMs: 0, parameterisationMs: 0 };
+
+  /** All the markers of `sp` for settings `s`, into the reused buffer. */
+  function allMarkers(s: Settings, points: number, sp: Spline, table: ArcLength): void {
+    const closed = s.closed && points >= 3;
+    const size = markerCoordinates(s, sp.segmentCount, closed);
+    markerBuffer = reuse(markerBuffer, size);
+    markers = markerBuffer.subarray(0, size);
+    writeMarkers(s, closed, sp, table, markers);
+    markersAlongPath = s.arcLength;
+  }
+
+  function full(next: PathDocument): void {
+    const s = next.settings;
+    const t0 = performance.now();
+    const sp = createSpline(next.points, splineOptions(s));
+    const t1 = performance.now();
+    const table = arcs.parameterize(sp, { method: s.arcMethod });
+    const t2 = performance.now();
+    // Written into the reused buffers only now that nothing can throw any more.
+    const length = sp.segmentCount > 0 ? 2 * (sp.segmentCount * s.grain + 1) : 0;
+    sampleBuffer = reuse(sampleBuffer, length);
+    samples = sampleSpline(sp, s.grain, sampleBuffer);
+    const t3 = performance.now();
+    allMarkers(s, next.points.length, sp, table);
+    spline = sp;
+    arc = table;
+    timings.interpolationMs = t1 - t0 + (t3 - t2);
+    timings.parameterisationMs = t2 - t1;
+    lastUpdate = 'full';
+  }
+
+  /** One point moved: new coefficients, then resample and re-measure only the affected segments. */
+  function partial(next: PathDocument, index: number): void {
+    const s = next.settings;
+    const t0 = performance.now();
+    const sp = createSpline(next.points, splineOptions(s));
+    const range = affectedSegments(next.points.length, splineOptions(s), index);
+    const t1 = performance.now();
+    const table = range.last < range.first ? arc : arcs.reparameterize(arc, sp, range.first, range.last);
+    const t2 = performance.now();
+    // Written in place only now that nothing can throw any more.
+    resample(sp, s.grain, range.first, range.last, samples);
+    const t3 = performance.now();
+    if (range.last >= range.first) {
+      const closed = s.closed && next.points.length >= 3;
+      writeMarkers(s, closed, sp, table, markers, range.first, range.last);
+    }
+    spline = sp;
+    arc = table;
+    timings.interpolationMs = t1 - t0 + (t3 - t2);
+    timings.parameterisationMs = t2 - t1;
+    lastUpdate = 'partial';
+  }
+
+  return {
+    get doc() {
+      return doc;
+    },
+    get spline() {
+      return spline;
+    },
+    get samples() {
+      return samples;
+    },
+    get markers() {
+      return markers;
+    },
+    get markersAlongPath() {
+      return markersAlongPath;
+    },
+    get arc() {
+      return arc;
+    },
+    get version() {
+      return version;
+    },
+    get timings() {
+      return timings;
+    },
+    get lastUpdate() {
+      return lastUpdate;
+    },
+    affected(index) {
+      if (doc === null || index < 0 || index >= doc.points.length) return { first: 0, last: -1 };
+      return affectedSegments(doc.points.length, splineOptions(doc.settings), index);
+    },
+    update(next, change = { kind: 'all' }) {
+      if (next === doc) return;
+      const prev = doc;
+      if (
+        prev === null ||
+        prev.points.length !== next.points.length ||
+        !sameCurve(prev.settings, next.settings) ||
+        prev.settings.grain !== next.settings.grain ||
+        prev.settings.arcMethod !== next.settings.arcMethod
+      ) {
+        full(next);
+      } else if (prev.points === next.points) {
+        // Only settings that do not shape the curve changed: markers at most.
+        const a = prev.settings;
+        const b = next.settings;
+        if (a.density !== b.density || a.arcLength !== b.arcLength) allMarkers(b, next.points.length, spline, arc);
+        lastUpdate = 'none';
+      } else if (change.kind === 'point' && samplesFit(samples, spline, prev.settings.grain)) {
+        partial(next, change.index);
+      } else {
+        full(next);
+      }
+      doc = next;
+      version++;
+    },
+  };
+}
+
+function samplesFit(samples: Float64Array, spline: Spline, grain: number): boolean {
+  return samples.length === (spline.segmentCount > 0 ? 2 * (spline.segmentCount * grain + 1) : 0);
+}

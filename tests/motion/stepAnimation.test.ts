@@ -1,0 +1,181 @@
+import { describe, expect, it } from 'vitest';
+import {
+  copyAnimationState,
+  createAnimationState,
+  isAnimating,
+  restartAnimation,
+  setHidden,
+  setPlaying,
+  stepAnimation,
+  type AnimationState,
+  type DrivenPath,
+  type MotionSettings,
+} from '../../src/motion';
+import { createSpline, parameterize, type Point } from '../../src/spline';
+import { expectClose, expectPointClose } from '../helpers/close';
+
+const WAVE: Point[] = [
+  { x: 0, y: 0 },
+  { x: 100, y: 40 },
+  { x: 220, y: -30 },
+  { x: 300, y: 60 },
+  { x: 420, y: 10 },
+];
+
+function pathOf(points: readonly Point[], version = 1): DrivenPath {
+  const spline = createSpline(points, { kind: 'cardinal' });
+  return { spline, arc: parameterize(spline), version };
+}
+
+const SETTINGS: MotionSettings = { speed: 200, profile: { kind: 'uniform' }, loop: 'loop', arcLength: true };
+
+/** Steps `state` in place through frames `dt` ms apart, starting at `from` ms. Returns the last time. */
+function run(
+  state: AnimationState,
+  path: DrivenPath,
+  frames: number,
+  dt = 16,
+  settings: MotionSettings = SETTINGS,
+  from = 1000,
+): number {
+  let now = from;
+  for (let k = 0; k < frames; k++, now += dt) stepAnimation(state, { now, settings, path, reducedMotion: false });
+  return now - dt;
+}
+
+describe('stepAnimation', () => {
+  it('on an empty path: nothing shows, nothing plays, and Play stays armed', () => {
+    const a = createAnimationState();
+    const empty = pathOf([]);
+    run(a, empty, 3);
+    expect([a.visible, a.drivable, a.clock.playing, a.started]).toEqual([false, false, false, true]);
+    setPlaying(a, true);
+    run(a, empty, 3);
+    expect(a.clock.playing).toBe(true);
+    expect(a.visible).toBe(false);
+    expect(isAnimating(a)).toBe(false);
+  });
+
+  it('a path there on the first frame starts playing, unless the user prefers reduced motion', () => {
+    const path = pathOf(WAVE);
+    const a = createAnimationState();
+    stepAnimation(a, { now: 0, settings: SETTINGS, path, reducedMotion: false });
+    expect([a.clock.playing, a.visible, isAnimating(a)]).toEqual([true, true, true]);
+    const b = createAnimationState();
+    stepAnimation(b, { now: 0, settings: SETTINGS, path, reducedMotion: true });
+    expect([b.clock.playing, b.visible, isAnimating(b)]).toEqual([false, false, false]);
+  });
+
+  it('drives at the target speed with arc length on: distance = speed × elapsed time, odometer too', () => {
+    const path = pathOf(WAVE);
+    const a = createAnimationState();
+    // The first frame decides autoplay and the second sets the time reference: 51 frames, 49 steps.
+    run(a, path, 51);
+    expectClose(a.position.distance, (200 * 49 * 16) / 1000, 1e-9);
+    expectClose(a.pose.odometer, a.position.distance, 1e-9);
+    // The measured speed is the target speed (the path is smooth; the meter reads chords over 250 ms).
+    expectClose(a.measuredSpeed, 200, 2e-3);
+    expect(a.dt).toBe(16);
+  });
+
+  it('places the sprite at P(u) of the segment and u it reports, in both parameterisations', () => {
+    const path = pathOf(WAVE);
+    for (const arcLength of [true, false]) {
+      const a = createAnimationState();
+      run(a, path, 40, 16, { ...SETTINGS, arcLength });
+      const p = path.spline.point(a.where.segment, a.where.u);
+      expectPointClose(a.pose, p, 1e-9);
+      expectClose(a.position.distance, path.arc.distanceAt(a.where.segment, a.where.u), 1e-9);
+    }
+  });
+
+  it('writes only `out`: the previous state is left as it was, and out equals an in-place step', () => {
+    const path = pathOf(WAVE);
+    const prev = createAnimationState();
+    run(prev, path, 10);
+    const snapshot = createAnimationState();
+    copyAnimationState(prev, snapshot);
+    const out = createAnimationState();
+    stepAnimation(prev, { now: 2000, settings: SETTINGS, path, reducedMotion: false }, out);
+    expect(prev).toEqual(snapshot);
+    stepAnimation(prev, { now: 2000, settings: SETTINGS, path, reducedMotion: false });
+    expect(out).toEqual(prev);
+  });
+
+  it('two states are two sprites: arc length on and off move differently on the same clock', () => {
+    const path = pathOf(WAVE);
+    const exact = createAnimationState();
+    const uniformU = createAnimationState();
+    run(exact, path, 30);
+    run(uniformU, path, 30, 16, { ...SETTINGS, arcLength: false });
+    expect(exact.clock.timeFraction).toBe(uniformU.clock.timeFraction);
+    expect(Math.abs(exact.position.distance - uniformU.position.distance)).toBeGreaterThan(1);
+  });
+
+  it("a 'once' run stops at the end of the path with the speed at 0", () => {
+    const path = pathOf(WAVE);
+    const a = createAnimationState();
+    const frames = Math.ceil(path.arc.length / 200 / 0.016) + 5;
+    run(a, path, frames, 16, { ...SETTINGS, loop: 'once' });
+    expect(a.clock.playing).toBe(false);
+    expect(a.clock.finished).toBe(true);
+    expectClose(a.position.distance, path.arc.length, 1e-9);
+    expect(a.measuredSpeed).toBe(0);
+  });
+
+  it('stands still while the page is hidden, and measures the first step after it from itself', () => {
+    const path = pathOf(WAVE);
+    const a = createAnimationState();
+    const last = run(a, path, 5);
+    const before = a.position.distance;
+    setHidden(a, true);
+    run(a, path, 5, 16, SETTINGS, last + 16);
+    expect(a.position.distance).toBe(before);
+    setHidden(a, false);
+    stepAnimation(a, { now: last + 10_000, settings: SETTINGS, path, reducedMotion: false });
+    expect(a.position.distance).toBe(before); // a first frame measures no step
+  });
+
+  it('when the path goes away it pauses, rewinds and hides the sprite', () => {
+    const a = createAnimationState();
+    const last = run(a, pathOf(WAVE), 20);
+    run(a, pathOf([], 2), 1, 16, SETTINGS, last + 16);
+    expect([a.clock.playing, a.visible, a.shown, a.clock.timeFraction]).toEqual([false, false, false, 0]);
+  });
+
+  it('switching arc length off keeps the sprite at the same distance along the path', () => {
+    const path = pathOf(WAVE);
+    const a = createAnimationState();
+    const last = run(a, path, 30);
+    const d = a.position.distance;
+    setPlaying(a, false);
+    stepAnimation(a, { now: last + 16, settings: { ...SETTINGS, arcLength: false }, path, reducedMotion: false });
+    expectClose(a.position.distance, d, 1e-9);
+  });
+
+  it('restart puts the sprite back at the start keeping pause; the odometer never decreases', () => {
+    const path = pathOf(WAVE);
+    const a = createAnimationState();
+    const last = run(a, path, 30, 16, { ...SETTINGS, loop: 'ping-pong' });
+    const odometer = a.pose.odometer;
+    setPlaying(a, false);
+    restartAnimation(a);
+    stepAnimation(a, { now: last + 16, settings: { ...SETTINGS, loop: 'ping-pong' }, path, reducedMotion: false });
+    expect(a.clock.playing).toBe(false);
+    expect(a.position.distance).toBe(0);
+    expect(a.pose.odometer).toBe(odometer);
+  });
+
+  it('counts a change of what the motion depends on, so the plots can redraw', () => {
+    const path = pathOf(WAVE);
+    const a = createAnimationState();
+    run(a, path, 3);
+    const v = a.motionVersion;
+    run(a, path, 3, 16, SETTINGS, 2000);
+    expect(a.motionVersion).toBe(v);
+    run(a, path, 1, 16, { ...SETTINGS, speed: 300 }, 3000);
+    expect(a.motionVersion).toBe(v + 1);
+    run(a, pathOf(WAVE, 7), 1, 16, { ...SETTINGS, speed: 300 }, 3100);
+    expect(a.motionVersion).toBe(v + 2);
+  });
+});

@@ -1,0 +1,62 @@
+import { describe, expect, it } from 'vitest';
+import { addPoint, createStore, EMPTY_DOCUMENT, setSettings, type PathDocument } from '../../src/document';
+import { createPathModel, createPathStore } from '../../src/path';
+import { parameterize, reparameterize } from '../../src/spline';
+
+const arcs = { parameterize, reparameterize };
+
+function setup(): {
+  store: ReturnType<typeof createPathStore>;
+  model: ReturnType<typeof createPathModel>;
+  errors: unknown[];
+} {
+  const model = createPathModel(arcs);
+  const errors: unknown[] = [];
+  const store = createPathStore(createStore(EMPTY_DOCUMENT), model, (e) => errors.push(e));
+  return { store, model, errors };
+}
+
+const withPoints = (doc: PathDocument, n: number): PathDocument => {
+  let d = doc;
+  for (let i = 0; i < n; i++) d = addPoint(d, { x: 40 * i, y: (i % 2) * 30 }).doc;
+  return d;
+};
+
+describe('the path store', () => {
+  it('recomputes the path before a commit lands, so every listener sees it current', () => {
+    const { store, model } = setup();
+    const seen: number[] = [];
+    store.subscribe((doc) => seen.push(model.doc === doc ? model.spline.segmentCount : -1));
+    store.commit(withPoints(store.doc, 4));
+    expect(seen).toEqual([3]);
+  });
+
+  it('refuses a document the math rejects: the error is reported, nothing is committed', () => {
+    const { store, model, errors } = setup();
+    store.commit(withPoints(store.doc, 3));
+    const before = store.doc;
+    const version = model.version;
+    const bad = { ...before, settings: { ...before.settings, grain: 0 } };
+    store.commit(bad);
+    expect(store.doc).toBe(before);
+    expect(model.doc).toBe(before);
+    expect(model.version).toBe(version);
+    expect(errors).toHaveLength(1);
+    expect(errors[0]).toBeInstanceOf(RangeError);
+    expect(store.canUndo).toBe(true);
+    store.undo();
+    expect(store.doc).toBe(EMPTY_DOCUMENT);
+  });
+
+  it('undo and redo bring the path along', () => {
+    const { store, model } = setup();
+    store.commit(withPoints(store.doc, 5));
+    store.commit(setSettings(store.doc, { closed: true }).doc);
+    expect(model.spline.segmentCount).toBe(5);
+    store.undo();
+    expect(model.doc).toBe(store.doc);
+    expect(model.spline.segmentCount).toBe(4);
+    store.redo();
+    expect(model.spline.segmentCount).toBe(5);
+  });
+});
