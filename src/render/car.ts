@@ -176,7 +176,7 @@ function drawWheel(ctx: Ctx2D, cx: number, angle: number, rim: CanvasGradient): 
  * so, wheels turned by the odometer (rolling without slipping), with a soft contact shadow. Leaves the
  * context's state as it found it.
  */
-export function drawCar(ctx: Ctx2D, pose: SpritePose, style: CarStyle): void {
+export function drawCar(ctx: Ctx2D, pose: Readonly<SpritePose>, style: CarStyle): void {
   if (!(style.size > 0)) return;
   art ??= buildArt();
   const bodyColour = style.body ?? '#d9412f';

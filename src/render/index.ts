@@ -19,4 +19,6 @@ export { THEME } from './theme';
 export { exportSvg, type SvgExportOptions } from './exportSvg';
 export { drawCar } from './car';
 export { drawWalker } from './walker';
-export { drawPlotsMarker, drawPlotsStatic, plotRanges } from './plots';
+export { CAR_SIZE, drawSprite, WALKER_SIZE, type DrawSprite } from './drawSprite';
+export type { SpritePose } from './spritePose';
+export { drawPlotsMarker, drawPlotsStatic, plotRanges } from './drawPlots';

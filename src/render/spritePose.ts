@@ -25,7 +25,7 @@ export interface SpritePose {
  * scale(−1, 1): its nose points along the heading and its wheels stay down, where rotating by the heading
  * alone would draw it upside down. The caller saves and restores the context.
  */
-export function enterSpriteFrame(ctx: Ctx2D, pose: SpritePose): void {
+export function enterSpriteFrame(ctx: Ctx2D, pose: Readonly<SpritePose>): void {
   ctx.translate(pose.x, pose.y);
   ctx.rotate(pose.angle);
   if (pose.mirrored) ctx.scale(-1, 1);

@@ -95,7 +95,7 @@ function shoe(ctx: Ctx2D, x: number, y: number): void {
  * so, gait phase from the odometer (feet planted, no sliding), with a soft shadow at its feet. Leaves the
  * context's state as it found it.
  */
-export function drawWalker(ctx: Ctx2D, pose: SpritePose, style: WalkerStyle): void {
+export function drawWalker(ctx: Ctx2D, pose: Readonly<SpritePose>, style: WalkerStyle): void {
   if (!(style.size > 0)) return;
   const k = style.size / 100;
   const j = walkerJoints(walkerPhase(pose.odometer, walkerStride(style.size)), joints);

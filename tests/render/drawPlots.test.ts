@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { niceCeil, plotLayout, plotRanges, seriesAt } from '../../src/render/plots';
+import { niceCeil, plotLayout, plotRanges, seriesAt } from '../../src/render/drawPlots';
 import { expectClose } from '../helpers/close';
 
 describe('plot axis tops', () => {

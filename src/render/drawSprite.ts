@@ -1,0 +1,32 @@
+// The sprite the document asks for (car or walker), drawn at its pose at a constant size on screen.
+import type { SpriteKind } from '../document';
+import { drawCar } from './car';
+import type { Ctx2D } from './context';
+import type { SpritePose } from './spritePose';
+import { drawWalker } from './walker';
+
+/** Car length, nose to tail, CSS px. */
+export const CAR_SIZE = 56;
+/** Walker height, head to sole, CSS px. */
+export const WALKER_SIZE = 46;
+
+/** Draws one sprite at `pose` on a context carrying the world transform; `size` in the same px as the pose. */
+export type DrawSprite = (ctx: Ctx2D, pose: Readonly<SpritePose>, style: { size: number }) => void;
+
+/** Each sprite kind's drawing and its size on screen, CSS px. */
+const SPRITES: Readonly<Record<SpriteKind, { draw: DrawSprite; size: number }>> = {
+  car: { draw: drawCar, size: CAR_SIZE },
+  walker: { draw: drawWalker, size: WALKER_SIZE },
+};
+
+/**
+ * Draws the `kind` sprite at `pose` (world px) on a context carrying the world transform of a view zoomed by
+ * `scale` (screen px per world px, > 0). The size is divided by the zoom, so the sprite keeps its CSS px
+ * size on screen whatever the zoom. Leaves the context's state as it found it.
+ */
+export function drawSprite(ctx: Ctx2D, kind: SpriteKind, pose: Readonly<SpritePose>, scale: number): void {
+  const sprite = SPRITES[kind];
+  ctx.save();
+  sprite.draw(ctx, pose, { size: sprite.size / scale });
+  ctx.restore();
+}
