@@ -5,17 +5,17 @@ import type {} from '../../src/editor/testHook';
 import type {} from '../../src/ui/playback';
 import type { Settings } from '../../src/document/types';
 import type { Point } from '../../src/spline/types';
-import { openApp, type AppPage, type OpenOptions } from './harness';
+import { openApp, prepare, type AppPage, type OpenOptions } from './harness';
 
 /** Opens the app on a fake clock that only moves when the test runs it (clock.runFor). */
 export async function openAppWithClock(options: OpenOptions = {}): Promise<AppPage> {
-  const app = await openApp(options);
-  // The clock is installed into every new document of the page: reload so the app starts on it.
-  await app.page.clock.install({ time: 1_000_000 });
-  await app.page.reload({ waitUntil: 'load' });
-  await app.page.getByLabel('Path editor').waitFor();
-  await app.page.clock.pauseAt(1_000_000 + 5_000);
-  return app;
+  return prepare(await openApp(options), async (page) => {
+    // The clock is installed into every new document of the page: reload so the app starts on it.
+    await page.clock.install({ time: 1_000_000 });
+    await page.reload({ waitUntil: 'load' });
+    await page.getByLabel('Path editor').waitFor();
+    await page.clock.pauseAt(1_000_000 + 5_000);
+  });
 }
 
 /** Loads a document with these points and settings (over the defaults) through the store, as one edit. */

@@ -2,7 +2,7 @@ import { mkdirSync } from 'node:fs';
 import { join } from 'node:path';
 import type { Page } from 'playwright-core';
 import { afterAll, describe, expect, it } from 'vitest';
-import { closeBrowser, screenshot, SCREENSHOT_DIR } from './harness';
+import { closeBrowser, screenshot, SCREENSHOT_DIR, withApp } from './harness';
 import { loadPath, openAppWithClock, readoutText, run, setPlaying, sprite, spriteOnScreen } from './carHelpers';
 
 afterAll(closeBrowser);
@@ -82,76 +82,76 @@ async function carPixels(page: Page): Promise<{ above: number; below: number; li
 
 describe('pictures of the sprites on the path', () => {
   it('the car sits on the path heading right, heading down and heading left mirrored, never upside down', async () => {
-    const { page, context, errors } = await openAppWithClock();
-    await loadPath(page, HOOK, { loop: 'once', speed: 200 });
-    await page.getByRole('button', { name: 'Restart', exact: true }).click();
-    await setPlaying(page, true);
+    await withApp(openAppWithClock(), async ({ page, errors }) => {
+      await loadPath(page, HOOK, { loop: 'once', speed: 200 });
+      await page.getByRole('button', { name: 'Restart', exact: true }).click();
+      await setPlaying(page, true);
 
-    await driveUntil(page, (s) => s.x > 400);
-    await run(page, 100);
-    expect(await readoutText(page, 'Heading')).not.toContain('mirrored');
-    const right = await carPixels(page);
-    expect(right.below).toBeGreaterThan(20);
-    expect(right.above).toBeLessThan(right.below / 4);
-    expect(right.lights).toBeGreaterThan(0);
-    expect(right.lightX).toBeGreaterThan(15);
-    await screenshot(page, 'car-heading-right');
-    await closeUp(page, 'car-heading-right');
+      await driveUntil(page, (s) => s.x > 400);
+      await run(page, 100);
+      expect(await readoutText(page, 'Heading')).not.toContain('mirrored');
+      const right = await carPixels(page);
+      expect(right.below).toBeGreaterThan(20);
+      expect(right.above).toBeLessThan(right.below / 4);
+      expect(right.lights).toBeGreaterThan(0);
+      expect(right.lightX).toBeGreaterThan(15);
+      await screenshot(page, 'car-heading-right');
+      await closeUp(page, 'car-heading-right');
 
-    await driveUntil(page, (s) => s.y > 300);
-    const down = await readoutText(page, 'Heading');
-    expect(Math.abs(parseFloat(down) - 90)).toBeLessThan(10);
-    await screenshot(page, 'car-heading-down');
-    await closeUp(page, 'car-heading-down');
+      await driveUntil(page, (s) => s.y > 300);
+      const down = await readoutText(page, 'Heading');
+      expect(Math.abs(parseFloat(down) - 90)).toBeLessThan(10);
+      await screenshot(page, 'car-heading-down');
+      await closeUp(page, 'car-heading-down');
 
-    await driveUntil(page, (s) => s.y > 440 && s.x < 400);
-    expect(await readoutText(page, 'Heading')).toMatch(/^(180|-?17\d)° mirrored$/);
-    const left = await carPixels(page);
-    expect(left.below).toBeGreaterThan(20);
-    expect(left.above).toBeLessThan(left.below / 4);
-    expect(left.lights).toBeGreaterThan(0);
-    expect(left.lightX).toBeLessThan(-15);
-    await screenshot(page, 'car-heading-left-mirrored');
-    await closeUp(page, 'car-heading-left-mirrored');
-    expect(errors).toEqual([]);
-    await context.close();
+      await driveUntil(page, (s) => s.y > 440 && s.x < 400);
+      expect(await readoutText(page, 'Heading')).toMatch(/^(180|-?17\d)° mirrored$/);
+      const left = await carPixels(page);
+      expect(left.below).toBeGreaterThan(20);
+      expect(left.above).toBeLessThan(left.below / 4);
+      expect(left.lights).toBeGreaterThan(0);
+      expect(left.lightX).toBeLessThan(-15);
+      await screenshot(page, 'car-heading-left-mirrored');
+      await closeUp(page, 'car-heading-left-mirrored');
+      expect(errors).toEqual([]);
+    });
   });
 
   it('the walker walks the path, mirrored on the way left', async () => {
-    const { page, context, errors } = await openAppWithClock();
-    await loadPath(page, HOOK, { loop: 'once', speed: 120, sprite: 'walker' });
-    await page.getByRole('button', { name: 'Restart', exact: true }).click();
-    await setPlaying(page, true);
-    await driveUntil(page, (s) => s.x > 300);
-    await screenshot(page, 'walker-heading-right');
-    await closeUp(page, 'walker-heading-right');
-    await driveUntil(page, (s) => s.y > 440 && s.x < 500, 40_000);
-    expect(await readoutText(page, 'Heading')).toContain('mirrored');
-    await closeUp(page, 'walker-heading-left-mirrored');
-    expect(errors).toEqual([]);
-    await context.close();
+    await withApp(openAppWithClock(), async ({ page, errors }) => {
+      await loadPath(page, HOOK, { loop: 'once', speed: 120, sprite: 'walker' });
+      await page.getByRole('button', { name: 'Restart', exact: true }).click();
+      await setPlaying(page, true);
+      await driveUntil(page, (s) => s.x > 300);
+      await screenshot(page, 'walker-heading-right');
+      await closeUp(page, 'walker-heading-right');
+      await driveUntil(page, (s) => s.y > 440 && s.x < 500, 40_000);
+      expect(await readoutText(page, 'Heading')).toContain('mirrored');
+      await closeUp(page, 'walker-heading-left-mirrored');
+      expect(errors).toEqual([]);
+    });
   });
 
   it('the motion plots show s(t) and v(t) with a marker that moves while playing', async () => {
-    const { page, context, errors } = await openAppWithClock();
-    await loadPath(page, HOOK, { loop: 'loop', speed: 200, profile: { kind: 'ease-in-out' } });
-    await setPlaying(page, true);
-    await run(page, 1500);
-    const plots = page.getByRole('img', { name: 'Distance–time and speed–time plots' });
-    await plots.scrollIntoViewIfNeeded();
-    const pixels = () => plots.evaluate((c) => (c as HTMLCanvasElement).toDataURL());
-    const before = await pixels();
-    await run(page, 500);
-    expect(await pixels()).not.toBe(before);
-    await setPlaying(page, false);
-    const paused = await pixels();
-    await run(page, 500);
-    expect(await pixels()).toBe(paused);
-    mkdirSync(SCREENSHOT_DIR, { recursive: true });
-    await page
-      .getByRole('region', { name: 'Motion plots' })
-      .screenshot({ path: join(SCREENSHOT_DIR, 'motion-plots.png') });
-    expect(errors).toEqual([]);
-    await context.close();
+    await withApp(openAppWithClock(), async ({ page, errors }) => {
+      await loadPath(page, HOOK, { loop: 'loop', speed: 200, profile: { kind: 'ease-in-out' } });
+      await setPlaying(page, true);
+      await run(page, 1500);
+      const plots = page.getByRole('img', { name: 'Distance–time and speed–time plots' });
+      await plots.scrollIntoViewIfNeeded();
+      const pixels = () => plots.evaluate((c) => (c as HTMLCanvasElement).toDataURL());
+      const before = await pixels();
+      await run(page, 500);
+      expect(await pixels()).not.toBe(before);
+      await setPlaying(page, false);
+      const paused = await pixels();
+      await run(page, 500);
+      expect(await pixels()).toBe(paused);
+      mkdirSync(SCREENSHOT_DIR, { recursive: true });
+      await page
+        .getByRole('region', { name: 'Motion plots' })
+        .screenshot({ path: join(SCREENSHOT_DIR, 'motion-plots.png') });
+      expect(errors).toEqual([]);
+    });
   });
 });

@@ -1,8 +1,7 @@
 // Helpers for the editor's browser tests: canvas pixels, the app's test hook, frames.
 import type { BrowserContextOptions, Page } from 'playwright-core';
-import { inject } from 'vitest';
 import type {} from '../../src/editor/testHook';
-import { launchBrowser, openApp, type AppPage, type OpenOptions } from './harness';
+import { openApp, openAppIn, prepare, type AppPage, type OpenOptions } from './harness';
 
 export interface XY {
   x: number;
@@ -20,29 +19,18 @@ export const FIVE: readonly XY[] = [
 
 /** Opens the app (harness openApp), waits for the canvas and pauses the sprite, so the canvas holds still. */
 export async function openEditor(options: OpenOptions = {}): Promise<AppPage> {
-  const app = await openApp(options);
-  await app.page.getByLabel('Path editor').waitFor();
-  await pausePlayback(app.page);
-  return app;
+  return prepare(await openApp(options), editorReady);
 }
 
-/**
- * Like openEditor, in a browser context made with `contextOptions` (touch, a device scale factor …),
- * collecting console errors and page errors the same way.
- */
+/** Like openEditor, in a browser context made with `contextOptions` (touch, a device scale factor …). */
 export async function openEditorWith(contextOptions: BrowserContextOptions): Promise<AppPage> {
-  const browser = await launchBrowser();
-  const context = await browser.newContext(contextOptions);
-  const page = await context.newPage();
-  const errors: string[] = [];
-  page.on('pageerror', (e) => errors.push(`pageerror: ${e.message}`));
-  page.on('console', (m) => {
-    if (m.type() === 'error') errors.push(`console: ${m.text()}`);
-  });
-  await page.goto(inject('baseURL'));
+  return prepare(await openAppIn(contextOptions), editorReady);
+}
+
+/** Waits for the canvas and pauses the sprite. */
+async function editorReady(page: Page): Promise<void> {
   await page.getByLabel('Path editor').waitFor();
   await pausePlayback(page);
-  return { page, context, errors };
 }
 
 /** The curve's colour (src/render/theme.ts THEME.curve) and the markers'. */

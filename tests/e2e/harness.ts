@@ -1,8 +1,9 @@
 // Shared helpers for the browser tests: one headless Chromium per test file, a page on the built app
-// that records console and page errors, and screenshots saved as PNG under test-results/screenshots/.
+// that records console and page errors, closed by withApp whether the test passes or fails, and
+// screenshots saved as PNG under test-results/screenshots/.
 import { mkdirSync } from 'node:fs';
 import { join } from 'node:path';
-import { chromium, type Browser, type BrowserContext, type Page } from 'playwright-core';
+import { chromium, type Browser, type BrowserContext, type BrowserContextOptions, type Page } from 'playwright-core';
 import { inject } from 'vitest';
 import { CHROMIUM_ARGS } from '../../scripts/find-chromium.mjs';
 
@@ -45,21 +46,67 @@ export interface OpenOptions {
 
 /** Opens the app in a fresh browser context (fresh storage) and waits for it to load. */
 export async function openApp(options: OpenOptions = {}): Promise<AppPage> {
+  return openAppIn(
+    {
+      viewport: options.viewport ?? { width: 1280, height: 800 },
+      deviceScaleFactor: 1,
+      reducedMotion: options.reducedMotion ?? 'no-preference',
+    },
+    options,
+  );
+}
+
+/**
+ * Opens the app in a fresh browser context made with `contextOptions` (touch, a device scale factor …),
+ * recording console errors and page errors, and waits for it to load.
+ */
+export async function openAppIn(
+  contextOptions: BrowserContextOptions,
+  options: Pick<OpenOptions, 'path' | 'initScript'> = {},
+): Promise<AppPage> {
   const b = await launchBrowser();
-  const context = await b.newContext({
-    viewport: options.viewport ?? { width: 1280, height: 800 },
-    deviceScaleFactor: 1,
-    reducedMotion: options.reducedMotion ?? 'no-preference',
-  });
-  const page = await context.newPage();
+  const context = await b.newContext(contextOptions);
   const errors: string[] = [];
-  page.on('console', (msg) => {
-    if (msg.type() === 'error') errors.push(`console: ${msg.text()}`);
-  });
-  page.on('pageerror', (err) => errors.push(`pageerror: ${err.message}`));
-  if (options.initScript) await page.addInitScript(options.initScript);
-  await page.goto(new URL(options.path ?? '', inject('baseURL')).href, { waitUntil: 'load' });
-  return { page, context, errors };
+  try {
+    const page = await context.newPage();
+    page.on('console', (msg) => {
+      if (msg.type() === 'error') errors.push(`console: ${msg.text()}`);
+    });
+    page.on('pageerror', (err) => errors.push(`pageerror: ${err.message}`));
+    if (options.initScript) await page.addInitScript(options.initScript);
+    await page.goto(new URL(options.path ?? '', inject('baseURL')).href, { waitUntil: 'load' });
+    return { page, context, errors };
+  } catch (error) {
+    await context.close();
+    throw error;
+  }
+}
+
+/**
+ * Runs `setup` on a newly opened app and returns the app; if `setup` throws, closes the app's context
+ * before rethrowing, so that an app that failed to get ready is never left open.
+ */
+export async function prepare(app: AppPage, setup: (page: Page) => Promise<void>): Promise<AppPage> {
+  try {
+    await setup(app.page);
+  } catch (error) {
+    await app.context.close();
+    throw error;
+  }
+  return app;
+}
+
+/**
+ * Runs `test` on the app `open` resolves to and closes the app's browser context afterwards, whether the
+ * test passed or threw; resolves to what `test` returns.
+ */
+export async function withApp<T>(open: Promise<AppPage>, test: (app: AppPage) => Promise<T>): Promise<T> {
+  const app = await open;
+  try {
+    return await test(app);
+  } finally {
+    await app.context.close();
+  }
 }
 
 /** Saves a PNG of what the user sees to test-results/screenshots/<name>.png and returns its path. */

@@ -5,7 +5,7 @@ import type { Page } from 'playwright-core';
 import { parseDocument } from '../../src/document/schema';
 import type { PathDocument } from '../../src/document/types';
 import { canvasOrigin, docJSON, nextFrames } from './editorHelpers';
-import { closeBrowser, openApp, screenshot } from './harness';
+import { closeBrowser, openApp, screenshot, withApp } from './harness';
 import { cspViolations, recordCspViolations, waitForSave } from './persistenceHelpers';
 import { seededRandom } from '../helpers/random';
 
@@ -219,37 +219,37 @@ function monkey(random: () => number, box: { width: number; height: number }) {
 
 describe('monkey test', () => {
   it(`${ACTIONS} seeded random actions end with no page error and a valid saved document that reloads`, async () => {
-    const { page, context, errors } = await openApp({ initScript: recordCspViolations });
-    const canvas = page.getByLabel('Path editor');
-    await canvas.waitFor();
-    const box = (await canvas.boundingBox())!;
-    const { next, counts } = monkey(seededRandom(SEED), box);
-    for (let i = 0; i < ACTIONS; i++) {
-      const [name, act] = next();
-      counts[name] = (counts[name] ?? 0) + 1;
-      try {
-        await act(page);
-      } catch (e) {
-        throw new Error(`action ${i} (${name}) failed: ${e instanceof Error ? e.message : String(e)}`);
+    await withApp(openApp({ initScript: recordCspViolations }), async ({ page, errors }) => {
+      const canvas = page.getByLabel('Path editor');
+      await canvas.waitFor();
+      const box = (await canvas.boundingBox())!;
+      const { next, counts } = monkey(seededRandom(SEED), box);
+      for (let i = 0; i < ACTIONS; i++) {
+        const [name, act] = next();
+        counts[name] = (counts[name] ?? 0) + 1;
+        try {
+          await act(page);
+        } catch (e) {
+          throw new Error(`action ${i} (${name}) failed: ${e instanceof Error ? e.message : String(e)}`, { cause: e });
+        }
+        if (errors.length) throw new Error(`after action ${i} (${name}): ${errors.join('\n')}`);
       }
-      if (errors.length) throw new Error(`after action ${i} (${name}): ${errors.join('\n')}`);
-    }
-    // Stop playback so the document is still while it is compared.
-    const pause = page.getByRole('button', { name: 'Pause', exact: true });
-    if (await pause.count()) await pause.click();
-    await nextFrames(page);
-    await screenshot(page, 'persistence-monkey-end');
-    console.log(`monkey: ${JSON.stringify(counts)}`);
+      // Stop playback so the document is still while it is compared.
+      const pause = page.getByRole('button', { name: 'Pause', exact: true });
+      if (await pause.count()) await pause.click();
+      await nextFrames(page);
+      await screenshot(page, 'persistence-monkey-end');
+      console.log(`monkey: ${JSON.stringify(counts)}`);
 
-    const onScreen = JSON.parse(await docJSON(page)) as PathDocument;
-    const saved = parseDocument(await waitForSave(page));
-    expect(saved).toEqual({ ok: true, doc: onScreen });
-    await page.reload({ waitUntil: 'load' });
-    await nextFrames(page);
-    expect(JSON.parse(await docJSON(page))).toEqual(onScreen);
-    await screenshot(page, 'persistence-monkey-reloaded');
-    expect(await cspViolations(page)).toEqual([]);
-    expect(errors).toEqual([]);
-    await context.close();
+      const onScreen = JSON.parse(await docJSON(page)) as PathDocument;
+      const saved = parseDocument(await waitForSave(page));
+      expect(saved).toEqual({ ok: true, doc: onScreen });
+      await page.reload({ waitUntil: 'load' });
+      await nextFrames(page);
+      expect(JSON.parse(await docJSON(page))).toEqual(onScreen);
+      await screenshot(page, 'persistence-monkey-reloaded');
+      expect(await cspViolations(page)).toEqual([]);
+      expect(errors).toEqual([]);
+    });
   }, 600_000);
 });
