@@ -1,4 +1,5 @@
 import { afterAll, describe, expect, it } from 'vitest';
+import { readoutText } from './carHelpers';
 import { closeBrowser, screenshot, withApp } from './harness';
 import {
   CURVE_RGB,
@@ -53,8 +54,9 @@ describe('drawing a path on the canvas', () => {
       const length = await readoutNumber(page, 'Path length');
       expect(length).toBeGreaterThan(chords * 0.999);
       expect(length).toBeLessThan(chords * 1.3);
-      expect(await readoutNumber(page, 'Interpolation time')).toBeGreaterThanOrEqual(0);
-      expect(await readoutNumber(page, 'Parameterisation time')).toBeGreaterThanOrEqual(0);
+      // The timings are measured durations, shown in ms with two decimals (never "—", NaN or negative).
+      expect(await readoutText(page, 'Interpolation time')).toMatch(/^\d+\.\d{2} ms$/);
+      expect(await readoutText(page, 'Parameterisation time')).toMatch(/^\d+\.\d{2} ms$/);
       await screenshot(page, 'editor-five-points');
       expect(errors).toEqual([]);
     });
