@@ -1,7 +1,7 @@
 import { defineConfig, type Plugin } from 'vite';
 
 /**
- * The Content-Security-Policy of the built app (issue 6): scripts and styles only from our own files
+ * The Content-Security-Policy of the built app: scripts and styles only from our own files
  * (no inline script, no eval), images also from blob:/data: (PNG export, inlined assets), no plugins,
  * no forms, no <base> games. Added to the built index.html only, because Vite's dev server injects an
  * inline HMR client and inline styles that such a policy (rightly) refuses.

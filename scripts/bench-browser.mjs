@@ -1,7 +1,7 @@
 // `npm run bench:browser`: the editor's frame budget on a 1,000-point path with grain 64, in headless
 // Chromium. Builds the app to a temp dir and serves it with vite preview on a free loopback port
 // (serveBuiltApp, scripts/serve-app.mjs), loads the
-// path through the app's test hook (window.__pathlab, see src/editor/testHook.ts), drags a point for 2 s,
+// path through the app's test hook (window.__pathlab, see src/testHook.ts; served from the test build), drags a point for 2 s,
 // then plays for 2 s, and prints per phase:
 //   frame work  — rAF callback start to end of drawing, measured in the page with performance.now()
 //                 (main.ts records it in __pathlab.frameTimes);

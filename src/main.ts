@@ -14,12 +14,11 @@ import {
 import { createPathModel, createPathStore } from './path';
 import {
   createStaticLayer,
-  drawCar,
   drawPath,
   drawPlotsMarker,
   drawPlotsStatic,
   drawSelection,
-  drawWalker,
+  drawSprite,
   exportSvg,
   plotRanges,
   setWorldTransform,
@@ -35,9 +34,6 @@ import { setupPanel } from './ui/panel';
 import { setupPersistence } from './ui/persistence';
 import { setupPlots } from './ui/plots';
 import { allVisible, fitView } from './view';
-
-const CAR_SIZE = 56;
-const WALKER_SIZE = 46;
 
 // ---------------------------------------------------------------------------------------------------------
 // DOM
@@ -247,13 +243,7 @@ function frame(now: number): void {
   }
   const selected = state.selected === null ? undefined : doc.points[state.selected];
   if (selected) drawSelection(ctx!, selected, state.view.scale);
-  if (animation.visible) {
-    ctx!.save();
-    // The sprite keeps its size on screen: its px are CSS px, so divide by the zoom.
-    if (s.sprite === 'walker') drawWalker(ctx!, animation.pose, { size: WALKER_SIZE / state.view.scale });
-    else drawCar(ctx!, animation.pose, { size: CAR_SIZE / state.view.scale });
-    ctx!.restore();
-  }
+  if (animation.visible) drawSprite(ctx!, s.sprite, animation.pose, state.view.scale);
   animationView.show(animation, model, s);
   if (TEST_BUILD) {
     if (frameOptions.flush) ctx!.getImageData(0, 0, 1, 1);

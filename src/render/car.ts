@@ -1,7 +1,8 @@
 // The car sprite, drawn in code: a small side-view hatchback whose wheels roll with the distance travelled.
 // Art is laid out in a 100-unit box (x ∈ [−50, 50], nose at +x, y down) and scaled to the requested size.
 import type { Ctx2D } from './context';
-import { enterSpriteFrame, type SpritePose } from './spritePose';
+import type { SpritePose } from '../motion';
+import { enterSpriteFrame } from './enterSpriteFrame';
 
 /** Wheel radius and wheel centres in art units (the car is 100 units long). */
 const WHEEL_R = 10;

@@ -2,7 +2,7 @@
 import type { SpriteKind } from '../document';
 import { drawCar } from './car';
 import type { Ctx2D } from './context';
-import type { SpritePose } from './spritePose';
+import type { SpritePose } from '../motion';
 import { drawWalker } from './walker';
 
 /** Car length, nose to tail, CSS px. */

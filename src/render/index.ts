@@ -20,5 +20,4 @@ export { exportSvg, type SvgExportOptions } from './exportSvg';
 export { drawCar } from './car';
 export { drawWalker } from './walker';
 export { CAR_SIZE, drawSprite, WALKER_SIZE, type DrawSprite } from './drawSprite';
-export type { SpritePose } from './spritePose';
 export { drawPlotsMarker, drawPlotsStatic, plotRanges } from './drawPlots';

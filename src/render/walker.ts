@@ -1,7 +1,8 @@
 // The walker sprite, drawn in code: a side-view figure whose gait advances with the distance walked.
 // Art is laid out 100 units tall (see walkerGait.ts), facing +x, and scaled to the requested height.
 import type { Ctx2D } from './context';
-import { enterSpriteFrame, type SpritePose } from './spritePose';
+import type { SpritePose } from '../motion';
+import { enterSpriteFrame } from './enterSpriteFrame';
 import { createWalkerJoints, GROUND_Y, STRIDE, walkerJoints, walkerPhase } from './walkerGait';
 
 export interface WalkerStyle {

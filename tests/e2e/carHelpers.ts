@@ -1,8 +1,7 @@
 // Helpers for the car's browser tests: a fake clock (Playwright's page.clock), documents loaded through the
 // test hook, readouts read as numbers.
 import type { Page } from 'playwright-core';
-import type {} from '../../src/editor/testHook';
-import type {} from '../../src/ui/playback';
+import type {} from '../../src/testHook';
 import type { Settings } from '../../src/document/types';
 import type { Point } from '../../src/spline/types';
 import { openApp, prepare, type AppPage, type OpenOptions } from './harness';

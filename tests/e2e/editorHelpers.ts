@@ -1,6 +1,6 @@
 // Helpers for the editor's browser tests: canvas pixels, the app's test hook, frames.
 import type { BrowserContextOptions, Page } from 'playwright-core';
-import type {} from '../../src/editor/testHook';
+import type {} from '../../src/testHook';
 import { openApp, openAppIn, prepare, type AppPage, type OpenOptions } from './harness';
 
 export interface XY {

@@ -1,7 +1,7 @@
 // Helpers for the persistence browser tests: the saved value, the alert, files to import, CSP violations.
 import { readFileSync } from 'node:fs';
 import type { Download, Page } from 'playwright-core';
-import type {} from '../../src/editor/testHook';
+import type {} from '../../src/testHook';
 import { AUTOSAVE_KEY } from '../../src/document/autosave';
 
 export { AUTOSAVE_KEY };

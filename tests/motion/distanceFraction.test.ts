@@ -6,7 +6,7 @@ import { expectClose } from '../helpers/close';
 import { compositeGauss } from '../helpers/reference';
 
 /**
- * Each profile's speed law as the issue and Parent (ch. 3) state it, up to a constant: the test normalises
+ * Each profile's speed law as Parent (Computer Animation, ch. 3) states it, up to a constant: the test normalises
  * it by its own integral, so distanceFraction′ must equal law / ∫law.
  */
 function lawOf(profile: Profile): (u: number) => number {

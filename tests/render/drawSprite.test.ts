@@ -2,7 +2,7 @@ import { afterAll, beforeAll, describe, expect, it, vi } from 'vitest';
 import { drawCar } from '../../src/render/car';
 import type { Ctx2D } from '../../src/render/context';
 import { CAR_SIZE, drawSprite, WALKER_SIZE } from '../../src/render/drawSprite';
-import type { SpritePose } from '../../src/render/spritePose';
+import type { SpritePose } from '../../src/motion';
 import { drawWalker } from '../../src/render/walker';
 
 type Call = readonly unknown[];

@@ -1,0 +1,14 @@
+import type { SpritePose } from '../motion';
+import type { Ctx2D } from './context';
+
+/**
+ * Moves `ctx` into the sprite's frame: origin at the pose, +x along the heading, +y "down" for the sprite
+ * (towards its wheels or feet). A mirrored sprite is rotated by heading − π and then flipped with
+ * scale(−1, 1): its nose points along the heading and its wheels stay down, where rotating by the heading
+ * alone would draw it upside down. The caller saves and restores the context.
+ */
+export function enterSpriteFrame(ctx: Ctx2D, pose: Readonly<SpritePose>): void {
+  ctx.translate(pose.x, pose.y);
+  ctx.rotate(pose.angle);
+  if (pose.mirrored) ctx.scale(-1, 1);
+}
