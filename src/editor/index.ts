@@ -11,4 +11,4 @@ export {
   type PathModel,
   type PathTimings,
 } from './pathModel';
-export { setupEditor, type Editor, type EditorDeps } from './setupEditor';
+export { setupEditor, type Editor, type EditorDeps, type EditorModel } from './setupEditor';

@@ -1,0 +1,67 @@
+import { describe, expect, it } from 'vitest';
+import { createStore, EMPTY_DOCUMENT } from '../../src/document';
+import { createEditorState } from '../../src/editor/editorState';
+import { setupEditor } from '../../src/editor/setupEditor';
+import { ListenerLedger } from './listenerLedger';
+
+/** A canvas stand-in: listeners and a style are all setupEditor touches until an event arrives. */
+class FakeCanvas extends ListenerLedger {
+  readonly style = { cursor: '' };
+}
+
+function editorOn(canvas: FakeCanvas, keys: ListenerLedger) {
+  const store = createStore(EMPTY_DOCUMENT);
+  const editor = setupEditor(canvas as unknown as HTMLCanvasElement, {
+    store,
+    model: { samples: new Float64Array(0) },
+    state: createEditorState(),
+    keyTarget: keys as unknown as Window,
+    size: () => ({ width: 800, height: 600 }),
+    requestRender: () => undefined,
+    onError: (error) => {
+      throw error;
+    },
+  });
+  return { editor, store };
+}
+
+describe('setupEditor', () => {
+  it('listens for the pointer, wheel and context menu on the canvas and for keys on the window', () => {
+    const canvas = new FakeCanvas();
+    const keys = new ListenerLedger();
+    editorOn(canvas, keys);
+    expect(canvas.added.sort()).toEqual(
+      ['contextmenu', 'pointercancel', 'pointerdown', 'pointermove', 'pointerup', 'wheel'].sort(),
+    );
+    expect(keys.added.sort()).toEqual(['blur', 'keydown', 'keyup']);
+    expect(canvas.style.cursor).toBe('crosshair');
+  });
+
+  it('destroy removes every listener it added, the context menu one included', () => {
+    const canvas = new FakeCanvas();
+    const keys = new ListenerLedger();
+    const { editor } = editorOn(canvas, keys);
+    expect(canvas.liveTypes()).toContain('contextmenu');
+    editor.destroy();
+    expect(canvas.liveTypes()).toEqual([]);
+    expect(keys.liveTypes()).toEqual([]);
+  });
+
+  it('after destroy a right click keeps its menu and Ctrl+Z does not undo', () => {
+    const canvas = new FakeCanvas();
+    const keys = new ListenerLedger();
+    const { editor, store } = editorOn(canvas, keys);
+    const menu = new Event('contextmenu', { cancelable: true });
+    canvas.dispatchEvent(menu);
+    expect(menu.defaultPrevented).toBe(true);
+
+    store.commit({ ...EMPTY_DOCUMENT, points: [{ x: 1, y: 2 }] });
+    editor.destroy();
+    const after = new Event('contextmenu', { cancelable: true });
+    canvas.dispatchEvent(after);
+    expect(after.defaultPrevented).toBe(false);
+    const undo = Object.assign(new Event('keydown', { cancelable: true }), { key: 'z', ctrlKey: true });
+    keys.dispatchEvent(undo);
+    expect(store.doc.points).toHaveLength(1);
+  });
+});
