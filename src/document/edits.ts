@@ -1,4 +1,5 @@
 import type { Point } from '../spline/types';
+import { checkNumber } from './checkNumber';
 import type { Change } from './store';
 import { LIMITS, type PathDocument, type Settings } from './types';
 
@@ -76,7 +77,7 @@ export function clearPoints(doc: PathDocument): Edit {
 /**
  * Changes one or more settings. Values that equal the current ones change nothing, and when none
  * differs the same document is returned (so the store records no undo step).
- * Numeric settings are checked against LIMITS; grain and density must be integers.
+ * Numeric settings are checked against LIMITS with checkNumber (a RangeError with its message).
  */
 export function setSettings(doc: PathDocument, patch: Partial<Settings>): Edit {
   checkSettings(patch);
@@ -87,7 +88,9 @@ export function setSettings(doc: PathDocument, patch: Partial<Settings>): Edit {
     if (!sameValue(doc.settings[key], value)) changed = true;
   }
   if (!changed) return { doc, change: { kind: 'settings' } };
-  const defined = Object.fromEntries(Object.entries(patch).filter(([, v]) => v !== undefined));
+  // A JS caller may pass `{ tension: undefined }`: such keys keep the current value.
+  const entries: [string, unknown][] = Object.entries(patch);
+  const defined = Object.fromEntries(entries.filter(([, v]) => v !== undefined));
   const settings: Settings = { ...doc.settings, ...defined };
   return { doc: { ...doc, settings }, change: { kind: 'settings' } };
 }
@@ -106,24 +109,14 @@ function sameValue(a: unknown, b: unknown): boolean {
   return false;
 }
 
-function checkRange(
-  name: 'tension' | 'grain' | 'density' | 'speed',
-  value: number | undefined,
-  integer: boolean,
-): void {
-  if (value === undefined) return;
-  const { min, max } = LIMITS[name];
-  if (!Number.isFinite(value) || value < min || value > max || (integer && !Number.isInteger(value))) {
-    const kind = integer ? 'an integer' : 'a number';
-    throw new RangeError(
-      `${name[0]!.toUpperCase()}${name.slice(1)} must be ${kind} in [${min}, ${max}]; got ${String(value)}.`,
-    );
-  }
-}
+/** The numeric settings and their names in messages. */
+const NUMERIC_LABELS = { tension: 'Tension', grain: 'Grain', density: 'Density', speed: 'Speed' } as const;
 
 function checkSettings(patch: Partial<Settings>): void {
-  checkRange('tension', patch.tension, false);
-  checkRange('grain', patch.grain, true);
-  checkRange('density', patch.density, true);
-  checkRange('speed', patch.speed, false);
+  for (const key of Object.keys(NUMERIC_LABELS) as (keyof typeof NUMERIC_LABELS)[]) {
+    const value = patch[key];
+    if (value === undefined) continue;
+    const wrong = checkNumber(value, { label: NUMERIC_LABELS[key], ...LIMITS[key] });
+    if (wrong !== undefined) throw new RangeError(wrong);
+  }
 }

@@ -8,7 +8,7 @@
  *   "points": [[120, 80], [200.5, 140]],
  *   "settings": { "kind": "cardinal", "tension": 0.5, "ends": "reflect", "closed": false,
  *                 "grain": 16, "density": 4, "showPolygon": true, "showMarkers": true,
- *                 "showCurve": true, "arcLength": true, "arcMethod": "simpson", "speed": 200,
+ *                 "showCurve": true, "arcLength": true, "arcMethod": "gauss", "speed": 200,
  *                 "profile": { "kind": "uniform" }, "loop": "loop", "sprite": "car" }
  * }
  * ```

@@ -56,12 +56,17 @@ export const DEFAULT_SETTINGS: Settings = {
 
 export const EMPTY_DOCUMENT: PathDocument = { points: [], settings: DEFAULT_SETTINGS };
 
-/** Allowed ranges of the numeric settings, shared by the panel's inputs and the schema validator. */
+/**
+ * Allowed ranges of the numeric settings (see checkNumber.ts), shared by the panel's inputs, the edits and
+ * the schema validator. `step` is the panel's input and slider step.
+ */
 export const LIMITS = {
-  tension: { min: 0, max: 2, step: 0.05 },
-  grain: { min: 1, max: 256, step: 1 },
-  density: { min: 0, max: 64, step: 1 },
-  speed: { min: 1, max: 5000, step: 1 },
+  tension: { min: 0, max: 2, step: 0.05, integer: false },
+  grain: { min: 1, max: 256, step: 1, integer: true },
+  density: { min: 0, max: 64, step: 1, integer: true },
+  speed: { min: 1, max: 5000, step: 1, integer: false, unit: 'px/s' },
+  /** k1, k2 (sine pieces) and t1, t2 (parabolic): time fractions of a motion profile. */
+  profileFraction: { min: 0, max: 1, step: 0.05, integer: false },
   /** Most control points a document may hold. */
   points: { max: 100_000 },
 } as const;

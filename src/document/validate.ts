@@ -1,6 +1,7 @@
 import { ENDS, SPLINE_KINDS as KINDS, type Point } from '../spline/types';
 import { ARC_METHODS } from '../spline/parameterize';
 import { LOOP_MODES as LOOPS, PROFILE_KINDS, type Profile } from '../motion/types';
+import { checkNumber, type NumberRange } from './checkNumber';
 import { DEFAULT_SETTINGS, LIMITS, SPRITE_KINDS as SPRITES, type PathDocument, type Settings } from './types';
 
 /** The value of the `format` key of every Pathlab document. */
@@ -55,10 +56,11 @@ function finite(v: unknown, where: string): number {
   return v;
 }
 
-function inRange(v: unknown, where: string, min: number, max: number, integer = false): number {
+/** A finite number that checkNumber accepts for `range`; the message names the field by `where`. */
+function ranged(v: unknown, where: string, range: NumberRange): number {
   const n = finite(v, where);
-  if (integer && !Number.isInteger(n)) fail(`${where} must be a whole number from ${min} to ${max} (got ${n}).`);
-  if (n < min || n > max) fail(`${where} must be from ${min} to ${max} (got ${n}).`);
+  const wrong = checkNumber(n, { label: where, ...range });
+  if (wrong !== undefined) fail(wrong);
   return n + 0; // -0 → 0, so a saved document reads back identical
 }
 
@@ -106,8 +108,8 @@ function profile(v: unknown): Profile {
   if (!isObject(v)) fail(`settings.profile must be an object like {"kind": "uniform"} (got ${describe(v)}).`);
   const kind = oneOf(own(v, 'kind'), 'settings.profile.kind', PROFILE_KINDS);
   const pair = (a: string, b: string): [number, number] => {
-    const lo = inRange(own(v, a), `settings.profile.${a}`, 0, 1);
-    const hi = inRange(own(v, b), `settings.profile.${b}`, 0, 1);
+    const lo = ranged(own(v, a), `settings.profile.${a}`, LIMITS.profileFraction);
+    const hi = ranged(own(v, b), `settings.profile.${b}`, LIMITS.profileFraction);
     if (lo > hi) fail(`settings.profile.${a} (${lo}) must not exceed settings.profile.${b} (${hi}).`);
     return [lo, hi];
   };
@@ -130,20 +132,19 @@ function settings(v: unknown): Settings {
     const x = own(v, key);
     return x === undefined ? (DEFAULT_SETTINGS[key] as T) : read(x, `settings.${key}`);
   };
-  const { tension, grain, density, speed } = LIMITS;
   return {
     kind: get('kind', (x, w) => oneOf(x, w, KINDS)),
-    tension: get('tension', (x, w) => inRange(x, w, tension.min, tension.max)),
+    tension: get('tension', (x, w) => ranged(x, w, LIMITS.tension)),
     ends: get('ends', (x, w) => oneOf(x, w, ENDS)),
     closed: get('closed', bool),
-    grain: get('grain', (x, w) => inRange(x, w, grain.min, grain.max, true)),
-    density: get('density', (x, w) => inRange(x, w, density.min, density.max, true)),
+    grain: get('grain', (x, w) => ranged(x, w, LIMITS.grain)),
+    density: get('density', (x, w) => ranged(x, w, LIMITS.density)),
     showPolygon: get('showPolygon', bool),
     showMarkers: get('showMarkers', bool),
     showCurve: get('showCurve', bool),
     arcLength: get('arcLength', bool),
     arcMethod: get('arcMethod', (x, w) => oneOf(x, w, ARC_METHODS)),
-    speed: get('speed', (x, w) => inRange(x, w, speed.min, speed.max)),
+    speed: get('speed', (x, w) => ranged(x, w, LIMITS.speed)),
     profile: get('profile', profile),
     loop: get('loop', (x, w) => oneOf(x, w, LOOPS)),
     sprite: get('sprite', (x, w) => oneOf(x, w, SPRITES)),

@@ -1,7 +1,9 @@
 // Seeded fast-check generators of documents, shared by the schema, share-link and autosave tests.
 import fc from 'fast-check';
-import type { Profile } from '../../src/motion/types';
-import { LIMITS, type PathDocument, type Settings } from '../../src/document/types';
+import { LOOP_MODES, PROFILE_KINDS, type Profile } from '../../src/motion/types';
+import { LIMITS, SPRITE_KINDS, type PathDocument, type Settings } from '../../src/document/types';
+import { ARC_METHODS } from '../../src/spline/parameterize';
+import { ENDS, SPLINE_KINDS } from '../../src/spline/types';
 
 /** The one seed of the document property tests, so a failure replays. */
 export const SEED = 20_261_213;
@@ -12,21 +14,22 @@ const unitPair = fc
   .tuple(fc.double({ min: 0, max: 1, noNaN: true }), fc.double({ min: 0, max: 1, noNaN: true }))
   .map(([a, b]) => [Math.min(a, b) + 0, Math.max(a, b) + 0] as const);
 
+/** The profile kinds without parameters. */
+const PLAIN_KINDS = PROFILE_KINDS.filter(
+  (kind): kind is Exclude<Profile['kind'], 'sine-pieces' | 'parabolic'> =>
+    kind !== 'sine-pieces' && kind !== 'parabolic',
+);
+
 export const profileArb: fc.Arbitrary<Profile> = fc.oneof(
-  fc.constantFrom<Profile>(
-    { kind: 'uniform' },
-    { kind: 'accelerate' },
-    { kind: 'decelerate' },
-    { kind: 'ease-in-out' },
-  ),
+  fc.constantFrom(...PLAIN_KINDS).map((kind): Profile => ({ kind })),
   unitPair.map(([k1, k2]): Profile => ({ kind: 'sine-pieces', k1, k2 })),
   unitPair.map(([t1, t2]): Profile => ({ kind: 'parabolic', t1, t2 })),
 );
 
 export const settingsArb: fc.Arbitrary<Settings> = fc.record({
-  kind: fc.constantFrom('cardinal', 'blended-parabola', 'b-spline', 'bezier'),
+  kind: fc.constantFrom(...SPLINE_KINDS),
   tension: fc.double({ min: LIMITS.tension.min, max: LIMITS.tension.max, noNaN: true }).map((v) => v + 0),
-  ends: fc.constantFrom('reflect', 'duplicate', 'none'),
+  ends: fc.constantFrom(...ENDS),
   closed: fc.boolean(),
   grain: fc.integer({ min: LIMITS.grain.min, max: LIMITS.grain.max }),
   density: fc.integer({ min: LIMITS.density.min, max: LIMITS.density.max }),
@@ -34,11 +37,11 @@ export const settingsArb: fc.Arbitrary<Settings> = fc.record({
   showMarkers: fc.boolean(),
   showCurve: fc.boolean(),
   arcLength: fc.boolean(),
-  arcMethod: fc.constantFrom('simpson', 'gauss', 'chords'),
+  arcMethod: fc.constantFrom(...ARC_METHODS),
   speed: fc.double({ min: LIMITS.speed.min, max: LIMITS.speed.max, noNaN: true }),
   profile: profileArb,
-  loop: fc.constantFrom('once', 'loop', 'ping-pong'),
-  sprite: fc.constantFrom('car', 'walker'),
+  loop: fc.constantFrom(...LOOP_MODES),
+  sprite: fc.constantFrom(...SPRITE_KINDS),
 });
 
 /** Valid documents: up to `maxPoints` points anywhere in the accepted coordinate range. */

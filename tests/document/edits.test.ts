@@ -89,7 +89,7 @@ describe('document edits', () => {
   it('settings out of their limits are refused with a message naming the setting', () => {
     expect(() => setSettings(EMPTY_DOCUMENT, { tension: 2.5 })).toThrow(/Tension/);
     expect(() => setSettings(EMPTY_DOCUMENT, { grain: 0 })).toThrow(/Grain/);
-    expect(() => setSettings(EMPTY_DOCUMENT, { grain: 2.5 })).toThrow(/integer/);
+    expect(() => setSettings(EMPTY_DOCUMENT, { grain: 2.5 })).toThrow(/whole number/);
     expect(() => setSettings(EMPTY_DOCUMENT, { density: LIMITS.density.max + 1 })).toThrow(/Density/);
     expect(() => setSettings(EMPTY_DOCUMENT, { speed: Number.NaN })).toThrow(/Speed/);
   });

@@ -3,7 +3,10 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { parseDocument, serialize, toSerialized } from '../../src/document/schema';
-import { DEFAULT_SETTINGS, type PathDocument } from '../../src/document/types';
+import { DEFAULT_SETTINGS, SPRITE_KINDS, type PathDocument } from '../../src/document/types';
+import { LOOP_MODES, PROFILE_KINDS } from '../../src/motion/types';
+import { ARC_METHODS } from '../../src/spline/parameterize';
+import { ENDS, SPLINE_KINDS } from '../../src/spline/types';
 import { SEED, documentArb } from './arbitraries';
 
 const has = (o: object, k: string): boolean => Object.prototype.hasOwnProperty.call(o, k);
@@ -13,7 +16,7 @@ const num = (v: unknown, lo: number, hi: number): boolean =>
 const int = (v: unknown, lo: number, hi: number): boolean => num(v, lo, hi) && Number.isInteger(v);
 const bool = (v: unknown): boolean => typeof v === 'boolean';
 const among =
-  (...allowed: string[]) =>
+  (allowed: readonly string[]) =>
   (v: unknown): boolean =>
     typeof v === 'string' && allowed.includes(v);
 
@@ -22,13 +25,13 @@ function profileOk(p: unknown): boolean {
   const k = p.kind;
   if (k === 'sine-pieces') return num(p.k1, 0, 1) && num(p.k2, 0, 1) && (p.k1 as number) <= (p.k2 as number);
   if (k === 'parabolic') return num(p.t1, 0, 1) && num(p.t2, 0, 1) && (p.t1 as number) <= (p.t2 as number);
-  return among('uniform', 'accelerate', 'decelerate', 'ease-in-out')(k);
+  return among(PROFILE_KINDS.filter((kind) => kind !== 'sine-pieces' && kind !== 'parabolic'))(k);
 }
 
 const SETTING_CHECKS: Record<string, (v: unknown) => boolean> = {
-  kind: among('cardinal', 'blended-parabola', 'b-spline', 'bezier'),
+  kind: among(SPLINE_KINDS),
   tension: (v) => num(v, 0, 2),
-  ends: among('reflect', 'duplicate', 'none'),
+  ends: among(ENDS),
   closed: bool,
   grain: (v) => int(v, 1, 256),
   density: (v) => int(v, 0, 64),
@@ -36,11 +39,11 @@ const SETTING_CHECKS: Record<string, (v: unknown) => boolean> = {
   showMarkers: bool,
   showCurve: bool,
   arcLength: bool,
-  arcMethod: among('simpson', 'gauss', 'chords'),
+  arcMethod: among(ARC_METHODS),
   speed: (v) => num(v, 1, 5000),
   profile: profileOk,
-  loop: among('once', 'loop', 'ping-pong'),
-  sprite: among('car', 'walker'),
+  loop: among(LOOP_MODES),
+  sprite: among(SPRITE_KINDS),
 };
 
 const coordOk = (v: unknown): boolean => num(v, -1e9, 1e9);
@@ -65,7 +68,9 @@ function oracleAccepts(v: unknown): boolean {
 /** The document the oracle expects from an accepted value. */
 function oracleDocument(v: Record<string, unknown>): PathDocument {
   const points = (v.points as unknown[]).map((p) =>
-    Array.isArray(p) ? { x: p[0] + 0, y: p[1] + 0 } : { x: (p as { x: number }).x + 0, y: (p as { y: number }).y + 0 },
+    Array.isArray(p)
+      ? { x: (p[0] as number) + 0, y: (p[1] as number) + 0 }
+      : { x: (p as { x: number }).x + 0, y: (p as { y: number }).y + 0 },
   );
   const s = (v.settings ?? {}) as Record<string, unknown>;
   const settings: Record<string, unknown> = {};
@@ -93,7 +98,8 @@ function agreesWithOracle(value: unknown): void {
   expect(fromValue.ok).toBe(expected);
   if (fromValue.ok) expect(fromValue.doc).toEqual(oracleDocument(value as Record<string, unknown>));
   else expect(fromValue.error.length).toBeGreaterThan(0);
-  const text = JSON.stringify(value);
+  // undefined for a value JSON cannot hold (undefined itself, a function).
+  const text = JSON.stringify(value) as string | undefined;
   if (text === undefined) return;
   // JSON text loses -0 and non-finite numbers (they become 0 / null), so the text gets its own verdict.
   const reparsed: unknown = JSON.parse(text);
@@ -151,7 +157,7 @@ function mutate(base: unknown, m: Mutation): unknown {
   const key = m.target === 'points' ? String(m.index % (points.length + 1)) : m.key;
   if (m.op === 'delete') {
     if (Array.isArray(target)) target.splice(Number(key) || 0, 1);
-    else delete target[key];
+    else Reflect.deleteProperty(target, key);
   } else (target as Record<string, unknown>)[key] = m.value;
   return root;
 }

@@ -1,3 +1,4 @@
+import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import {
   FORMAT,
@@ -138,12 +139,12 @@ describe('parseDocument rejects what is not a document', () => {
     expect(s({ kind: 'catmull' })).toMatch(
       /^settings\.kind must be one of "cardinal", "blended-parabola", "b-spline", "bezier"/,
     );
-    expect(s({ tension: 2.5 })).toBe('settings.tension must be from 0 to 2 (got 2.5).');
-    expect(s({ tension: -0.01 })).toMatch(/settings\.tension must be from 0 to 2/);
+    expect(s({ tension: 2.5 })).toBe('settings.tension must be a number from 0 to 2 (got 2.5).');
+    expect(s({ tension: -0.01 })).toMatch(/settings\.tension must be a number from 0 to 2/);
     expect(s({ tension: '0.5' })).toMatch(/settings\.tension is not a finite number/);
     expect(s({ ends: 'clamp' })).toMatch(/settings\.ends/);
     expect(s({ closed: 1 })).toBe('settings.closed must be true or false (got 1).');
-    expect(s({ grain: 0 })).toMatch(/settings\.grain must be from 1 to 256/);
+    expect(s({ grain: 0 })).toMatch(/settings\.grain must be a whole number from 1 to 256/);
     expect(s({ grain: 257 })).toMatch(/settings\.grain/);
     expect(s({ grain: 16.5 })).toBe('settings.grain must be a whole number from 1 to 256 (got 16.5).');
     expect(s({ density: -1 })).toMatch(/settings\.density/);
@@ -153,7 +154,7 @@ describe('parseDocument rejects what is not a document', () => {
     expect(s({ showCurve: 0 })).toMatch(/settings\.showCurve/);
     expect(s({ arcLength: 'true' })).toMatch(/settings\.arcLength/);
     expect(s({ arcMethod: 'romberg' })).toMatch(/settings\.arcMethod/);
-    expect(s({ speed: 0 })).toMatch(/settings\.speed must be from 1 to 5000/);
+    expect(s({ speed: 0 })).toMatch(/settings\.speed must be a number from 1 to 5000 px\/s/);
     expect(s({ speed: 5001 })).toMatch(/settings\.speed/);
     expect(s({ loop: 'forever' })).toMatch(/settings\.loop/);
     expect(s({ sprite: 'plane' })).toMatch(/settings\.sprite/);
@@ -169,7 +170,7 @@ describe('parseDocument rejects what is not a document', () => {
     expect(p({ kind: 'sine-pieces', k1: 0.8, k2: 0.2 })).toBe(
       'settings.profile.k1 (0.8) must not exceed settings.profile.k2 (0.2).',
     );
-    expect(p({ kind: 'parabolic', t1: -0.1, t2: 0.5 })).toMatch(/settings\.profile\.t1 must be from 0 to 1/);
+    expect(p({ kind: 'parabolic', t1: -0.1, t2: 0.5 })).toMatch(/settings\.profile\.t1 must be a number from 0 to 1/);
     expect(p({ kind: 'parabolic', t1: 0.1, t2: 1.5 })).toMatch(/settings\.profile\.t2/);
   });
 
@@ -296,5 +297,16 @@ describe('utf8Length', () => {
     for (const s of ['', 'abc', 'é', '€', '😀', 'a😀é€', '\ud800', '\udc00x', '\ud800\ud800']) {
       expect(utf8Length(s)).toBe(new TextEncoder().encode(s).length);
     }
+  });
+});
+
+describe('the schema comment', () => {
+  it('shows an example document that reads back as the default settings', () => {
+    const source = readFileSync(new URL('../../src/document/schema.ts', import.meta.url), 'utf8');
+    const block = /```json\n([\s\S]*?)```/.exec(source)?.[1];
+    expect(block).toBeDefined();
+    const json = (block ?? '').replace(/^ \*/gm, '');
+    const r = parseDocument(json);
+    expect(r.ok && r.doc.settings).toEqual(DEFAULT_SETTINGS);
   });
 });

@@ -131,9 +131,9 @@ describe('share links', () => {
   it('passes a schema error through, naming the field', async () => {
     const bad = new TextEncoder().encode('{"format":"pathlab","version":1,"points":[[1,2],[3,"x"]]}');
     const r = await decodeShareHash(`#doc=j${toBase64Url(bad)}`);
-    expect(r).toEqual({ ok: false, error: expect.stringMatching(/points\[1\]\.y is not a finite number/) });
+    expect(r).toEqual({ ok: false, error: expect.stringMatching(/points\[1\]\.y is not a finite number/) as unknown });
     const notUtf8 = await decodeShareHash(`#doc=j${toBase64Url(new Uint8Array([0x7b, 0xff, 0xfe]))}`);
-    expect(notUtf8).toEqual({ ok: false, error: expect.stringMatching(/not UTF-8/) });
+    expect(notUtf8).toEqual({ ok: false, error: expect.stringMatching(/not UTF-8/) as unknown });
   });
 
   it(
@@ -143,7 +143,7 @@ describe('share links', () => {
       const hash = `#doc=z${toBase64Url(bomb)}`;
       expect(hash.length).toBeLessThan(20_000);
       const r = await decodeShareHash(hash);
-      expect(r).toEqual({ ok: false, error: expect.stringMatching(/larger than 10\.0 MB/) });
+      expect(r).toEqual({ ok: false, error: expect.stringMatching(/larger than 10\.0 MB/) as unknown });
     },
     SLOW_TEST_TIMEOUT_MS,
   );

@@ -166,7 +166,7 @@ describe('export and import', () => {
       [
         'grain.json',
         '{"format":"pathlab","version":1,"points":[],"settings":{"grain":0}}',
-        /settings\.grain must be from 1 to 256/,
+        /settings\.grain must be a whole number from 1 to 256/,
       ],
       ['many.json', many, /points has 100001 points; the limit is 100000/],
       [
