@@ -85,21 +85,30 @@ export function numberControl(o: NumberOptions): NumberControl {
   return { row, input, slider };
 }
 
-/** A labelled select with `[value, text]` options. */
-export function selectControl(
+export interface SelectControl<T extends string> {
+  row: HTMLDivElement;
+  select: HTMLSelectElement;
+  /** The chosen option's value, one of the values the select was built with. */
+  value(): T;
+}
+
+/** A labelled select offering `values` in their order, each shown as `labels[value]`. */
+export function selectControl<T extends string>(
   label: string,
-  options: readonly (readonly [string, string])[],
-): { row: HTMLDivElement; select: HTMLSelectElement } {
+  values: readonly T[],
+  labels: Readonly<Record<T, string>>,
+): SelectControl<T> {
   const row = el('div', 'pl-row pl-row-select');
   const select = el('select', 'pl-select');
   select.id = uid('sel');
-  for (const [value, text] of options) {
-    const opt = el('option', undefined, text);
+  for (const value of values) {
+    const opt = el('option', undefined, labels[value]);
     opt.value = value;
     select.append(opt);
   }
   row.append(labelFor(select, label), select);
-  return { row, select };
+  // The select holds only the options built above, so its value is always one of `values`.
+  return { row, select, value: () => select.value as T };
 }
 
 /** A checkbox with its label after it. */

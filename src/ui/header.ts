@@ -4,11 +4,17 @@ import { el } from './controls';
 import { icon } from './icons';
 import { createMascot } from './mascot';
 
+export interface Header {
+  readonly element: HTMLElement;
+  /** Removes the toggle's listener. */
+  destroy(): void;
+}
+
 /**
  * Prepares `root`'s header (creating one with the title if index.html has none) and returns it.
  * The toggle collapses `body` by setting `is-collapsed` on `root`.
  */
-export function setupHeader(root: HTMLElement, body: HTMLElement): HTMLElement {
+export function setupHeader(root: HTMLElement, body: HTMLElement): Header {
   let header = root.querySelector('header');
   if (!header) {
     header = el('header');
@@ -21,11 +27,17 @@ export function setupHeader(root: HTMLElement, body: HTMLElement): HTMLElement {
   toggle.setAttribute('aria-expanded', 'true');
   toggle.setAttribute('aria-controls', body.id);
   toggle.append(el('span', 'pl-button-text', 'Settings'), icon('chevron'));
-  toggle.addEventListener('click', () => {
+  const onToggle = (): void => {
     const open = toggle.getAttribute('aria-expanded') !== 'true';
     toggle.setAttribute('aria-expanded', String(open));
     root.classList.toggle('is-collapsed', !open);
-  });
+  };
+  toggle.addEventListener('click', onToggle);
   header.append(createMascot(), toggle);
-  return header;
+  return {
+    element: header,
+    destroy() {
+      toggle.removeEventListener('click', onToggle);
+    },
+  };
 }

@@ -1,4 +1,4 @@
-// The header's mascot: a tiny car driving along a wavy road, as the original lab had an animated mascot.
+// The header's mascot: a tiny car driving along a wavy road.
 // The motion is CSS (offset-path along the same path the road draws) and stops under
 // prefers-reduced-motion: reduce (see panel.css).
 

@@ -13,8 +13,11 @@ export interface MessageView {
   readonly owner: string;
 }
 
-/** Builds the message area; it stays in the DOM (live regions must exist before they speak). */
-export function createMessage(): MessageView {
+/**
+ * Builds the message area; it stays in the DOM (live regions must exist before they speak). Aborting
+ * `signal` removes the dismiss button's listener.
+ */
+export function createMessage(signal?: AbortSignal): MessageView {
   const element = el('div', 'pl-message is-empty');
   const alert = el('div', 'pl-message-text');
   alert.setAttribute('role', 'alert');
@@ -33,9 +36,13 @@ export function createMessage(): MessageView {
     element.classList.toggle('is-empty', text === '');
     if (alert.textContent !== text) alert.textContent = text;
   };
-  dismiss.addEventListener('click', () => {
-    show('', 'info', '');
-  });
+  dismiss.addEventListener(
+    'click',
+    () => {
+      show('', 'info', '');
+    },
+    { signal },
+  );
 
   return {
     element,

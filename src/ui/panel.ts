@@ -2,32 +2,25 @@
 // Every change goes through the store as a settings commit; the panel re-renders from the store, so undo,
 // redo and loading a document update it too.
 import './panel.css';
-import { clearPoints, LIMITS, setSettings, type Settings, type Store } from '../document';
-import type { Profile } from '../motion/types';
-import { checkboxControl, el, group, hint, numberControl, selectControl, type NumberControl } from './controls';
+import { clearPoints, setSettings, type Settings, type Store } from '../document';
+import { el } from './controls';
 import { createFieldErrors } from './fieldErrors';
 import { setupHeader } from './header';
 import { createHelp } from './help';
 import { icon, type IconName } from './icons';
 import { createMessage } from './message';
+import { wireNumericFields } from './numericFields';
 import type { MessageLevel, Panel, PanelActions } from './panelTypes';
-import { createParamPairs, readPair } from './profileParams';
+import { isPairKind } from './profileParams';
 import { createReadouts } from './readouts';
-import { validateNumber, type NumberSpec } from './validateNumber';
-
-type NumericKey = 'tension' | 'grain' | 'density' | 'speed';
-
-interface NumericField {
-  key: NumericKey;
-  spec: NumberSpec;
-  ctl: NumberControl;
-}
-
-const TENSION_HINT = 'τ = 0: straight segments; 0.5: Catmull-Rom; higher swings wider.';
-const TENSION_OFF = 'Tension applies to Cardinal curves only.';
-const ENDS_HINT = 'How an open curve reaches its first and last points.';
-const ENDS_OFF_BEZIER = 'Bézier curves have no end rule.';
-const ENDS_OFF_CLOSED = 'A closed curve has no ends.';
+import {
+  createSettingsControls,
+  ENDS_HINT,
+  ENDS_OFF_BEZIER,
+  ENDS_OFF_CLOSED,
+  TENSION_HINT,
+  TENSION_OFF,
+} from './settingsControls';
 
 function button(name: IconName, label: string, className = ''): HTMLButtonElement {
   const b = el('button', `pl-button ${className}`.trim());
@@ -46,12 +39,15 @@ function setText(node: HTMLElement, text: string): void {
 
 /** Builds the panel inside `root` (the page's `<aside>`), keeping its header's title. */
 export function setupPanel(root: HTMLElement, store: Store, actions: PanelActions): Panel {
+  // One signal removes every listener the panel adds.
+  const listening = new AbortController();
+  const signal = listening.signal;
   root.classList.add('pl-panel');
   const body = el('div', 'pl-body');
   body.id = 'pl-panel-body';
-  setupHeader(root, body);
+  const header = setupHeader(root, body);
 
-  const message = createMessage();
+  const message = createMessage(signal);
 
   // --- actions
   const play = button('play', 'Play', 'is-primary');
@@ -69,18 +65,21 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
   editing.append(undo, redo, clear, fit);
   actionBar.append(playback, editing);
 
-  play.addEventListener('click', () => {
+  const onClick = (target: HTMLElement, run: () => void): void => {
+    target.addEventListener('click', run, { signal });
+  };
+  onClick(play, () => {
     actions.togglePlay();
   });
-  restart.addEventListener('click', () => {
+  onClick(restart, () => {
     actions.restart();
   });
-  fit.addEventListener('click', () => {
+  onClick(fit, () => {
     actions.fit();
   });
-  undo.addEventListener('click', () => store.undo());
-  redo.addEventListener('click', () => store.redo());
-  clear.addEventListener('click', () => {
+  onClick(undo, () => store.undo());
+  onClick(redo, () => store.redo());
+  onClick(clear, () => {
     const edit = clearPoints(store.doc);
     store.commit(edit.doc, { change: edit.change });
   });
@@ -104,153 +103,53 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
     if (store.doc !== edit.doc) render(true);
   };
 
-  // --- curve
-  const curveGroup = group('Path');
-  const kind = selectControl('Curve', [
-    ['cardinal', 'Cardinal'],
-    ['blended-parabola', 'Blended Parabolas'],
-    ['b-spline', 'B-spline (uniform cubic)'],
-    ['bezier', 'Bézier'],
-  ]);
-  const tension = numberControl({ label: 'Tension', ...LIMITS.tension, slider: true });
-  const tensionHint = hint(tension.input, TENSION_HINT);
-  tension.row.append(tensionHint);
-  const ends = selectControl('Ends', [
-    ['reflect', 'Reflect'],
-    ['duplicate', 'Duplicate'],
-    ['none', 'None'],
-  ]);
-  const endsHint = hint(ends.select, ENDS_HINT);
-  ends.row.append(endsHint);
-  const closed = checkboxControl('Closed');
-  curveGroup.append(kind.row, tension.row, ends.row, closed.row);
-
-  // --- drawing
-  const drawGroup = group('Drawing');
-  const grain = numberControl({ label: 'Grain', ...LIMITS.grain, slider: true });
-  grain.row.append(hint(grain.input, 'Curve samples per segment.'));
-  const density = numberControl({ label: 'Density', ...LIMITS.density, slider: true });
-  density.row.append(hint(density.input, 'Markers per segment.'));
-  const showPolygon = checkboxControl('Show control polygon');
-  const showMarkers = checkboxControl('Show markers');
-  const showCurve = checkboxControl('Show curve');
-  const shows = el('div', 'pl-checks');
-  shows.append(showPolygon.row, showMarkers.row, showCurve.row);
-  drawGroup.append(grain.row, density.row, shows);
-
-  // --- motion
-  const motionGroup = group('Movement');
-  const arcLength = checkboxControl('Arc-length parameterisation');
-  const arcMethod = selectControl('Arc-length method', [
-    ['simpson', 'Simpson'],
-    ['gauss', 'Gauss–Legendre'],
-    ['chords', 'Chords'],
-  ]);
-  const speed = numberControl({ label: 'Target speed', ...LIMITS.speed, unit: 'px/s', slider: true });
-  const motion = selectControl('Motion', [
-    ['uniform', 'Uniform'],
-    ['accelerate', 'Accelerate'],
-    ['decelerate', 'Decelerate'],
-    ['ease-in-out', 'Ease in–out'],
-    ['sine-pieces', 'Sine pieces'],
-    ['parabolic', 'Parabolic'],
-  ]);
-  const pairs = createParamPairs();
-  const loop = selectControl('Loop', [
-    ['once', 'Once'],
-    ['loop', 'Loop'],
-    ['ping-pong', 'Ping-pong'],
-  ]);
-  const sprite = selectControl('Sprite', [
-    ['car', 'Car'],
-    ['walker', 'Walker'],
-  ]);
-  motionGroup.append(arcLength.row, arcMethod.row, speed.row, motion.row, ...pairs.map((p) => p.row));
-  motionGroup.append(loop.row, sprite.row);
-
+  const c = createSettingsControls();
+  const { kind, tension, tensionHint, ends, endsHint, arcMethod, motion, loop, sprite, pairs, numeric, checks } = c;
   const readouts = createReadouts();
-  body.append(curveGroup, drawGroup, motionGroup, readouts.element, createHelp());
+  body.append(...c.groups, readouts.element, createHelp());
   root.append(message.element, actionBar, body);
 
-  // --- numeric settings: number input + slider, live, one undo step per drag or typing run
-  const numeric: readonly NumericField[] = [
-    { key: 'tension', spec: { label: 'Tension', ...LIMITS.tension }, ctl: tension },
-    { key: 'grain', spec: { label: 'Grain', ...LIMITS.grain, integer: true }, ctl: grain },
-    { key: 'density', spec: { label: 'Density', ...LIMITS.density, integer: true }, ctl: density },
-    { key: 'speed', spec: { label: 'Target speed', ...LIMITS.speed, unit: 'px/s' }, ctl: speed },
-  ];
-  for (const f of numeric) {
-    const { input, slider } = f.ctl;
-    input.addEventListener('input', () => {
-      const r = validateNumber(input.value, f.spec, input.validity.badInput);
-      if (!r.ok) {
-        errors.set(input, r.message);
-        return;
-      }
-      errors.clear(input);
-      if (slider) slider.value = String(r.value);
-      commitSettings({ [f.key]: r.value }, `field:${f.key}`);
-    });
-    input.addEventListener('change', () => {
+  // --- numeric settings and profile parameters: live, one undo step per drag or typing run
+  wireNumericFields(numeric, pairs, {
+    errors,
+    commit: commitSettings,
+    endMerge: () => {
       store.endMerge();
-    });
-    if (!slider) continue;
-    slider.addEventListener('input', () => {
-      input.value = slider.value;
-      errors.clear(input);
-      commitSettings({ [f.key]: Number(slider.value) }, `slider:${f.key}`);
-    });
-    slider.addEventListener('change', () => {
-      store.endMerge();
-    });
-  }
-
-  // --- profile parameters: committed only as a valid, ordered pair
-  for (const p of pairs) {
-    for (const input of [p.low.input, p.high.input]) {
-      input.addEventListener('input', () => {
-        const profile = readPair(p, input, errors);
-        if (profile) commitSettings({ profile }, `field:${p.kind}`);
-      });
-      input.addEventListener('change', () => {
-        store.endMerge();
-      });
-    }
-  }
+    },
+    signal,
+  });
 
   // --- selects and checkboxes: one undo step each
-  kind.select.addEventListener('change', () => {
-    commitSettings({ kind: kind.select.value as Settings['kind'] });
+  const onChange = (target: HTMLElement, run: () => void): void => {
+    target.addEventListener('change', run, { signal });
+  };
+  onChange(kind.select, () => {
+    commitSettings({ kind: kind.value() });
   });
-  ends.select.addEventListener('change', () => {
-    commitSettings({ ends: ends.select.value as Settings['ends'] });
+  onChange(ends.select, () => {
+    commitSettings({ ends: ends.value() });
   });
-  arcMethod.select.addEventListener('change', () => {
-    commitSettings({ arcMethod: arcMethod.select.value as Settings['arcMethod'] });
+  onChange(arcMethod.select, () => {
+    commitSettings({ arcMethod: arcMethod.value() });
   });
-  loop.select.addEventListener('change', () => {
-    commitSettings({ loop: loop.select.value as Settings['loop'] });
+  onChange(loop.select, () => {
+    commitSettings({ loop: loop.value() });
   });
-  sprite.select.addEventListener('change', () => {
-    commitSettings({ sprite: sprite.select.value as Settings['sprite'] });
+  onChange(sprite.select, () => {
+    commitSettings({ sprite: sprite.value() });
   });
-  motion.select.addEventListener('change', () => {
-    const value = motion.select.value as Profile['kind'];
+  onChange(motion.select, () => {
+    const value = motion.value();
+    if (!isPairKind(value)) {
+      commitSettings({ profile: { kind: value } });
+      return;
+    }
+    // A pair profile comes back with the parameters last used for it.
     const p = pairs.find((q) => q.kind === value);
-    const profile: Profile = p
-      ? p.profile(...p.memory)
-      : { kind: value as 'uniform' | 'accelerate' | 'decelerate' | 'ease-in-out' };
-    commitSettings({ profile });
+    if (p) commitSettings({ profile: p.profile(...p.memory) });
   });
-  const checks: readonly [HTMLInputElement, 'closed' | 'showPolygon' | 'showMarkers' | 'showCurve' | 'arcLength'][] = [
-    [closed.input, 'closed'],
-    [showPolygon.input, 'showPolygon'],
-    [showMarkers.input, 'showMarkers'],
-    [showCurve.input, 'showCurve'],
-    [arcLength.input, 'arcLength'],
-  ];
   for (const [input, key] of checks) {
-    input.addEventListener('change', () => {
+    onChange(input, () => {
       commitSettings({ [key]: input.checked });
     });
   }
@@ -312,7 +211,7 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
     setDisabled(undo, !store.canUndo);
     setDisabled(redo, !store.canRedo);
   };
-  store.subscribe((_doc, change) => {
+  const unsubscribe = store.subscribe((_doc, change) => {
     render(change.kind === 'all');
   });
   render(true);
@@ -331,6 +230,11 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
     },
     showMessage(text: string, level: MessageLevel = 'info') {
       message.show(text, level, text ? 'app' : '');
+    },
+    destroy() {
+      listening.abort();
+      header.destroy();
+      unsubscribe();
     },
   };
 }

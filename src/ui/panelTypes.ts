@@ -39,4 +39,6 @@ export interface Panel {
   setPlaying(playing: boolean): void;
   /** Shows a message to the user in the panel's role="alert" element; an empty text clears it. */
   showMessage(text: string, level?: MessageLevel): void;
+  /** Removes every listener the panel added and its store subscription. */
+  destroy(): void;
 }

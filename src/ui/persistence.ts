@@ -17,8 +17,9 @@ import {
   type StorageLike,
   type Store,
 } from '../document';
-import { el, group, uid } from './controls';
 import { canvasPng, downloadBlob } from './download';
+import { listenForFileDrops } from './fileDrops';
+import { createFileSection } from './fileSection';
 import type { Panel } from './panelTypes';
 
 /** Links longer than this may be cut by chat apps and some browsers, characters. */
@@ -47,15 +48,9 @@ export interface Persistence {
   ready: Promise<void>;
   /** Opens JSON text as the document (an undoable commit); false, with a message, when it is invalid. */
   importText(text: string, source: string): boolean;
+  /** Removes every listener the File section added and stops autosaving (a pending save is written first). */
+  destroy(): void;
 }
-
-function button(label: string): HTMLButtonElement {
-  const b = el('button', 'pl-button', label);
-  b.type = 'button';
-  return b;
-}
-
-const hasFiles = (e: DragEvent): boolean => Array.from(e.dataTransfer?.types ?? []).includes('Files');
 
 /**
  * Builds the File section (buttons "Export JSON", "Export SVG", "Export PNG", "Share link", the file
@@ -70,6 +65,9 @@ const hasFiles = (e: DragEvent): boolean => Array.from(e.dataTransfer?.types ?? 
 export function setupPersistence(options: PersistenceOptions): Persistence {
   const { store, canvas, panel, exportSvg } = options;
   const getStorage = options.getStorage ?? (() => window.localStorage);
+  // One signal removes every listener added below.
+  const listening = new AbortController();
+  const signal = listening.signal;
   const say = (text: string, level: 'error' | 'warning' | 'info'): void => {
     panel.showMessage(text, level);
     // The File section sits low in a scrolling panel: bring the message into view, without animation.
@@ -77,34 +75,9 @@ export function setupPersistence(options: PersistenceOptions): Persistence {
   };
 
   // --- DOM ------------------------------------------------------------------------------------------
-  const section = group('File', 'pl-file');
-  const exportJson = button('Export JSON');
-  const exportSvgButton = button('Export SVG');
-  const exportPng = button('Export PNG');
-  const shareButton = button('Share link');
-  const importLabel = el('label', 'pl-button pl-file-import');
-  const importInput = el('input', 'pl-file-input');
-  importInput.type = 'file';
-  importInput.accept = '.json,application/json';
-  importLabel.append(el('span', undefined, 'Import'), importInput);
-  const buttons = el('div', 'pl-file-buttons');
-  buttons.append(importLabel, exportJson, exportSvgButton, exportPng, shareButton);
-
-  const shareRow = el('div', 'pl-row pl-file-share');
-  const shareOut = el('input', 'pl-file-share-url');
-  shareOut.type = 'text';
-  shareOut.readOnly = true;
-  shareOut.id = uid('share');
-  const shareLabel = el('label', 'pl-label', 'Share URL');
-  shareLabel.htmlFor = shareOut.id;
-  shareRow.append(shareLabel, shareOut);
-  shareRow.hidden = true;
-
-  const status = el('p', 'pl-hint pl-file-status');
-  status.setAttribute('role', 'status');
-  const hint = el('p', 'pl-hint', 'Or drop a .json file on the canvas.');
-  section.append(buttons, hint, shareRow, status);
-  (options.root.querySelector('.pl-body') ?? options.root).append(section);
+  const fileSection = createFileSection();
+  const { importInput, shareRow, shareOut, status } = fileSection;
+  (options.root.querySelector('.pl-body') ?? options.root).append(fileSection.section);
 
   // --- Loading --------------------------------------------------------------------------------------
   /** Commits `doc` as the document; true when the store took it (the editor may refuse a document). */
@@ -163,12 +136,20 @@ export function setupPersistence(options: PersistenceOptions): Persistence {
   else if (restored.kind === 'corrupt') say(restored.message, 'warning');
   setStatus(restored.kind === 'unavailable' ? restored.message : null);
   const autosave = startAutosave(store, { getStorage, onStatus: setStatus });
-  window.addEventListener('pagehide', () => {
-    autosave.flush();
-  });
-  document.addEventListener('visibilitychange', () => {
-    if (document.visibilityState === 'hidden') autosave.flush();
-  });
+  window.addEventListener(
+    'pagehide',
+    () => {
+      autosave.flush();
+    },
+    { signal },
+  );
+  document.addEventListener(
+    'visibilitychange',
+    () => {
+      if (document.visibilityState === 'hidden') autosave.flush();
+    },
+    { signal },
+  );
 
   // --- Share links ----------------------------------------------------------------------------------
   const openHash = async (undoable: boolean): Promise<void> => {
@@ -191,9 +172,9 @@ export function setupPersistence(options: PersistenceOptions): Persistence {
     );
   };
   const ready = openHash(restoredSomething);
-  window.addEventListener('hashchange', () => void openHash(true));
+  window.addEventListener('hashchange', () => void openHash(true), { signal });
 
-  shareButton.addEventListener('click', async () => {
+  const share = async (): Promise<void> => {
     const url = new URL(window.location.href);
     url.hash = (await encodeShareHash(store.doc)).slice(1);
     const link = url.href;
@@ -216,61 +197,70 @@ export function setupPersistence(options: PersistenceOptions): Persistence {
         : `Copy the share link from the Share URL box (this page may not use the clipboard).${long}`,
       long ? 'warning' : 'info',
     );
-  });
-  shareOut.addEventListener('focus', () => {
-    shareOut.select();
-  });
+  };
+  fileSection.shareButton.addEventListener('click', () => void share(), { signal });
+  shareOut.addEventListener(
+    'focus',
+    () => {
+      shareOut.select();
+    },
+    { signal },
+  );
 
   // --- Export ---------------------------------------------------------------------------------------
-  exportJson.addEventListener('click', () => {
-    downloadBlob(new Blob([serialize(store.doc, { pretty: true })], { type: 'application/json' }), 'pathlab.json');
-  });
-  exportSvgButton.addEventListener('click', () => {
-    try {
-      downloadBlob(new Blob([exportSvg(store.doc)], { type: 'image/svg+xml' }), 'pathlab.svg');
-    } catch (e) {
-      say(`The SVG could not be made: ${e instanceof Error ? e.message : String(e)}`, 'error');
-    }
-  });
-  exportPng.addEventListener('click', async () => {
+  fileSection.exportJson.addEventListener(
+    'click',
+    () => {
+      downloadBlob(new Blob([serialize(store.doc, { pretty: true })], { type: 'application/json' }), 'pathlab.json');
+    },
+    { signal },
+  );
+  fileSection.exportSvg.addEventListener(
+    'click',
+    () => {
+      try {
+        downloadBlob(new Blob([exportSvg(store.doc)], { type: 'image/svg+xml' }), 'pathlab.svg');
+      } catch (e) {
+        say(`The SVG could not be made: ${e instanceof Error ? e.message : String(e)}`, 'error');
+      }
+    },
+    { signal },
+  );
+  const savePng = async (): Promise<void> => {
     try {
       downloadBlob(await canvasPng(canvas), 'pathlab.png');
     } catch (e) {
       say(e instanceof Error ? e.message : String(e), 'error');
     }
-  });
+  };
+  fileSection.exportPng.addEventListener('click', () => void savePng(), { signal });
 
   // --- Import: the file input and dropping on the canvas ---------------------------------------------
-  importInput.addEventListener('change', () => {
-    const file = importInput.files?.[0];
-    importInput.value = ''; // choosing the same file again fires change again
-    if (file) void importFile(file);
-  });
-  canvas.addEventListener('dragover', (e) => {
-    if (!hasFiles(e)) return;
-    e.preventDefault();
-    if (e.dataTransfer) e.dataTransfer.dropEffect = 'copy';
-    canvas.classList.add('pl-drop-target');
-  });
-  canvas.addEventListener('dragleave', () => {
-    canvas.classList.remove('pl-drop-target');
-  });
-  canvas.addEventListener('drop', (e) => {
-    canvas.classList.remove('pl-drop-target');
-    const file = e.dataTransfer?.files[0];
-    if (!file) return;
-    e.preventDefault();
-    void importFile(file);
-  });
-  // A file dropped anywhere else must not make the browser navigate away from the user's work.
-  window.addEventListener('dragover', (e) => {
-    if (hasFiles(e)) e.preventDefault();
-  });
-  window.addEventListener('drop', (e) => {
-    if (e.defaultPrevented || !hasFiles(e)) return;
-    e.preventDefault();
-    say('Drop the file on the canvas to open it.', 'info');
+  importInput.addEventListener(
+    'change',
+    () => {
+      const file = importInput.files?.[0];
+      importInput.value = ''; // choosing the same file again fires change again
+      if (file) void importFile(file);
+    },
+    { signal },
+  );
+  listenForFileDrops(canvas, {
+    onFile: (f) => void importFile(f),
+    onMissed: () => {
+      say('Drop the file on the canvas to open it.', 'info');
+    },
+    signal,
   });
 
-  return { autosave, ready, importText };
+  return {
+    autosave,
+    ready,
+    importText,
+    destroy() {
+      listening.abort();
+      autosave.flush();
+      autosave.dispose();
+    },
+  };
 }

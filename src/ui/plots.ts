@@ -37,6 +37,8 @@ export interface Plots {
   setSeries(series: MotionSeries | null): void;
   /** Moves the marker to t s into the traversal (clamped to the series' duration). */
   setTime(t: number): void;
+  /** Stops watching the canvas size. */
+  destroy(): void;
 }
 
 /**
@@ -101,7 +103,8 @@ export function setupPlots(root: HTMLElement, draw: PlotsDrawing): Plots {
     staticDirty = true;
     render();
   };
-  new ResizeObserver(resize).observe(canvas);
+  const sizes = new ResizeObserver(resize);
+  sizes.observe(canvas);
   resize();
 
   return {
@@ -117,6 +120,9 @@ export function setupPlots(root: HTMLElement, draw: PlotsDrawing): Plots {
       if (next === time && !frameDirty) return;
       time = next;
       render();
+    },
+    destroy() {
+      sizes.disconnect();
     },
   };
 }

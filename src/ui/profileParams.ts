@@ -1,12 +1,18 @@
 // The parameters of the two piecewise motion profiles: k1, k2 (sine pieces) and t1, t2 (parabolic),
 // time fractions in [0, 1] with low ≤ high. Both fields are checked together; the pair is committed only
 // when both are valid and in order.
-import type { Profile } from '../motion/types';
+import { LIMITS, type NumberSpec } from '../document';
+import { PROFILE_KINDS, type Profile, type ProfileKind } from '../motion/types';
 import { el, hint, numberControl, type NumberControl } from './controls';
 import type { FieldErrors } from './fieldErrors';
-import { orderMessage, validateNumber, type NumberSpec } from './validateNumber';
+import { orderMessage, validateNumber } from './validateNumber';
 
-export type PairKind = 'sine-pieces' | 'parabolic';
+/** The profiles with a pair of parameters. */
+type PairProfile = Extract<Profile, { k1: number } | { t1: number }>;
+/** The profile kinds with a pair of parameters: sine-pieces and parabolic. */
+export type PairKind = PairProfile['kind'];
+/** The profile kinds without parameters. */
+export type PlainKind = Exclude<ProfileKind, PairKind>;
 
 export interface ParamPair {
   readonly kind: PairKind;
@@ -22,16 +28,38 @@ export interface ParamPair {
   values(p: Profile): [number, number] | undefined;
 }
 
-const RANGE = { min: 0, max: 1, step: 0.05 } as const;
+const RANGE = LIMITS.profileFraction;
 const DEFAULTS: [number, number] = [0.25, 0.75];
 
-function build(
-  kind: PairKind,
-  names: readonly [string, string],
-  hints: readonly [string, string],
-  profile: ParamPair['profile'],
-  values: ParamPair['values'],
-): ParamPair {
+/** What each pair shows and how it maps to its profile. */
+interface PairSpec {
+  readonly names: readonly [string, string];
+  readonly hints: readonly [string, string];
+  readonly profile: (low: number, high: number) => Profile;
+  readonly values: (p: Profile) => [number, number] | undefined;
+}
+
+const PAIRS: Readonly<Record<PairKind, PairSpec>> = {
+  'sine-pieces': {
+    names: ['k1', 'k2'],
+    hints: ['Where the sine ease-in ends (time fraction).', 'Where the ease-out starts.'],
+    profile: (k1, k2) => ({ kind: 'sine-pieces', k1, k2 }),
+    values: (p) => (p.kind === 'sine-pieces' ? [p.k1, p.k2] : undefined),
+  },
+  parabolic: {
+    names: ['t1', 't2'],
+    hints: ['Where constant acceleration ends (time fraction).', 'Where deceleration starts.'],
+    profile: (t1, t2) => ({ kind: 'parabolic', t1, t2 }),
+    values: (p) => (p.kind === 'parabolic' ? [p.t1, p.t2] : undefined),
+  },
+};
+
+/** True for the profile kinds with a pair of parameters. */
+export function isPairKind(kind: ProfileKind): kind is PairKind {
+  return Object.hasOwn(PAIRS, kind);
+}
+
+function build(kind: PairKind, { names, hints, profile, values }: PairSpec): ParamPair {
   const low = numberControl({ label: names[0], ...RANGE });
   const high = numberControl({ label: names[1], ...RANGE });
   low.row.append(hint(low.input, hints[0]));
@@ -42,24 +70,9 @@ function build(
   return { kind, low, high, row, memory: [...DEFAULTS], profile, values };
 }
 
-/** Builds both pairs (hidden until their profile is chosen). */
+/** Builds both pairs (hidden until their profile is chosen), in PROFILE_KINDS order. */
 export function createParamPairs(): readonly ParamPair[] {
-  return [
-    build(
-      'sine-pieces',
-      ['k1', 'k2'],
-      ['Where the sine ease-in ends (time fraction).', 'Where the ease-out starts.'],
-      (k1, k2) => ({ kind: 'sine-pieces', k1, k2 }),
-      (p) => (p.kind === 'sine-pieces' ? [p.k1, p.k2] : undefined),
-    ),
-    build(
-      'parabolic',
-      ['t1', 't2'],
-      ['Where constant acceleration ends (time fraction).', 'Where deceleration starts.'],
-      (t1, t2) => ({ kind: 'parabolic', t1, t2 }),
-      (p) => (p.kind === 'parabolic' ? [p.t1, p.t2] : undefined),
-    ),
-  ];
+  return PROFILE_KINDS.filter(isPairKind).map((kind) => build(kind, PAIRS[kind]));
 }
 
 function spec(input: HTMLInputElement): NumberSpec {

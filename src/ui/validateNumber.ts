@@ -1,47 +1,26 @@
-/** What a numeric field accepts: its user-facing name, closed range and whether it takes whole numbers. */
-export interface NumberSpec {
-  /** The field's name as the user sees it, e.g. "Tension". */
-  readonly label: string;
-  readonly min: number;
-  readonly max: number;
-  /** Whole numbers only (Grain, Density). Default false. */
-  readonly integer?: boolean;
-  /** Unit appended to numbers in messages, e.g. "px/s". */
-  readonly unit?: string;
-}
+import { checkNumber, requirement, type NumberSpec } from '../document';
 
 export type FieldResult = { ok: true; value: number } | { ok: false; message: string };
 
 // A plain decimal as people type it: no hex, no "Infinity", no surrounding junk.
 const DECIMAL = /^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$/;
 
-/** "from 0 to 2 px/s", the range phrase every message uses. */
-export function rangeText(spec: NumberSpec): string {
-  const unit = spec.unit ? ` ${spec.unit}` : '';
-  return `from ${spec.min} to ${spec.max}${unit}`;
-}
-
 /**
- * Parses what the user typed into a numeric field. `badInput` is the browser's own verdict
- * (`input.validity.badInput`) for text it refuses to hand over as a value, such as "1e".
- * On failure the message names the field and the allowed range, ready to show as is.
+ * Parses what the user typed into a numeric field and checks it with checkNumber. `badInput` is the
+ * browser's own verdict (`input.validity.badInput`) for text it refuses to hand over as a value, such as
+ * "1e". On failure the message names the field and what it accepts, ready to show as is.
  */
 export function validateNumber(raw: string, spec: NumberSpec, badInput = false): FieldResult {
   const text = raw.trim();
-  const whole = spec.integer ? 'a whole number' : 'a number';
   if (badInput || (text !== '' && !DECIMAL.test(text))) {
-    return { ok: false, message: `${spec.label} must be ${whole} ${rangeText(spec)}.` };
+    return { ok: false, message: `${spec.label} must be ${requirement(spec)}.` };
   }
   if (text === '') {
-    return { ok: false, message: `${spec.label} is empty: enter ${whole} ${rangeText(spec)}.` };
+    return { ok: false, message: `${spec.label} is empty: enter ${requirement(spec)}.` };
   }
   const value = Number(text);
-  if (!Number.isFinite(value) || value < spec.min || value > spec.max) {
-    return { ok: false, message: `${spec.label} must be ${rangeText(spec)} (you entered ${text}).` };
-  }
-  if (spec.integer && !Number.isInteger(value)) {
-    return { ok: false, message: `${spec.label} must be ${whole} ${rangeText(spec)} (you entered ${text}).` };
-  }
+  const wrong = checkNumber(value, spec, text);
+  if (wrong !== undefined) return { ok: false, message: wrong };
   // -0 and +0 are the same setting.
   return { ok: true, value: value === 0 ? 0 : value };
 }

@@ -135,7 +135,7 @@ describe('the control panel', () => {
     expect(before).toBeGreaterThan(0);
 
     await tension.fill('5');
-    expect(await alertText(page)).toBe('Tension must be from 0 to 2 (you entered 5).');
+    expect(await alertText(page)).toBe('Tension must be a number from 0 to 2 (got 5).');
     expect(await tension.getAttribute('aria-invalid')).toBe('true');
     expect(await pathLength(page)).toBe(before); // the curve kept τ = 0.5
 
@@ -155,11 +155,11 @@ describe('the control panel', () => {
     expect(await tension.inputValue()).toBe('1');
 
     await number(page, 'Grain').fill('2.5');
-    expect(await alertText(page)).toBe('Grain must be a whole number from 1 to 256 (you entered 2.5).');
+    expect(await alertText(page)).toBe('Grain must be a whole number from 1 to 256 (got 2.5).');
     await number(page, 'Grain').fill('300');
-    expect(await alertText(page)).toBe('Grain must be from 1 to 256 (you entered 300).');
+    expect(await alertText(page)).toBe('Grain must be a whole number from 1 to 256 (got 300).');
     await number(page, 'Target speed').fill('0');
-    expect(await alertText(page)).toBe('Target speed must be from 1 to 5000 px/s (you entered 0).');
+    expect(await alertText(page)).toBe('Target speed must be a number from 1 to 5000 px/s (got 0).');
     // Undo rewrites every field from the document, which clears their errors.
     await undo.click();
     expect(await tension.inputValue()).toBe('0.5');
@@ -375,7 +375,7 @@ describe('the control panel', () => {
     const { page, context, errors } = await openApp();
     // Trigger a field error, then dismiss it: the alert empties but the field stays marked.
     await number(page, 'Density').fill('65');
-    expect(await alertText(page)).toBe('Density must be from 0 to 64 (you entered 65).');
+    expect(await alertText(page)).toBe('Density must be a whole number from 0 to 64 (got 65).');
     const box = page.locator('.pl-message');
     expect(await box.getAttribute('data-level')).toBe('error');
     await page.getByRole('button', { name: 'Dismiss message' }).click();

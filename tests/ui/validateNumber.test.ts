@@ -1,7 +1,8 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { LIMITS } from '../../src/document/types';
-import { orderMessage, validateNumber, type NumberSpec } from '../../src/ui/validateNumber';
+import type { NumberSpec } from '../../src/document/checkNumber';
+import { orderMessage, validateNumber } from '../../src/ui/validateNumber';
 
 const TENSION: NumberSpec = { label: 'Tension', ...LIMITS.tension };
 const GRAIN: NumberSpec = { label: 'Grain', ...LIMITS.grain, integer: true };
@@ -30,14 +31,14 @@ describe('validateNumber', () => {
   });
 
   it('rejects values outside the range, quoting what was typed and the unit', () => {
-    expect(message('5', TENSION)).toBe('Tension must be from 0 to 2 (you entered 5).');
-    expect(message('-0.05', TENSION)).toBe('Tension must be from 0 to 2 (you entered -0.05).');
-    expect(message('0', SPEED)).toBe('Target speed must be from 1 to 5000 px/s (you entered 0).');
-    expect(message('1e9', SPEED)).toContain('(you entered 1e9)');
+    expect(message('5', TENSION)).toBe('Tension must be a number from 0 to 2 (got 5).');
+    expect(message('-0.05', TENSION)).toBe('Tension must be a number from 0 to 2 (got -0.05).');
+    expect(message('0', SPEED)).toBe('Target speed must be a number from 1 to 5000 px/s (got 0).');
+    expect(message('1e9', SPEED)).toContain('(got 1e9)');
   });
 
   it('rejects fractions in a whole-number field', () => {
-    expect(message('2.5', GRAIN)).toBe('Grain must be a whole number from 1 to 256 (you entered 2.5).');
+    expect(message('2.5', GRAIN)).toBe('Grain must be a whole number from 1 to 256 (got 2.5).');
   });
 
   it('accepts both ends of the range and trims spaces', () => {
