@@ -2,4 +2,4 @@
 export { createEditorState, type EditorState } from './editorState';
 export { hitPath, hitPoint, segmentSpan, type Insertion } from './hitTest';
 export { isTypingTarget } from './isTypingTarget';
-export { setupEditor, type Editor, type EditorDeps } from './setupEditor';
+export { setupEditor, type Editor, type EditorDeps, type EditorModel } from './setupEditor';
