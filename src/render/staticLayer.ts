@@ -51,7 +51,16 @@ export function createStaticLayer(): StaticLayer {
   const pointsCanvas = new OffscreenCanvas(1, 1);
   const pointsCtx = pointsCanvas.getContext('2d');
   if (!pointsCtx) throw new Error('Pathlab: this browser gives no offscreen 2D canvas context');
-  let last: StaticScene | null = null;
+  /** What the layer was last drawn for (copied, so the caller may reuse one scene record). */
+  const last = {
+    drawn: false,
+    version: 0,
+    view: null as View | null,
+    width: 0,
+    height: 0,
+    dpr: 0,
+    live: null as LiveRegion | null,
+  };
   let rebuilds = 0;
   let split = false;
 
@@ -64,7 +73,7 @@ export function createStaticLayer(): StaticLayer {
     },
     update(scene) {
       if (
-        last !== null &&
+        last.drawn &&
         last.version === scene.version &&
         last.view === scene.view &&
         last.width === scene.width &&
@@ -101,7 +110,13 @@ export function createStaticLayer(): StaticLayer {
         setWorldTransform(pointsCtx, scene.view, scene.dpr);
         drawPath(pointsCtx, pic, scene.view.scale, scene.dpr, part, POINTS);
       }
-      last = scene;
+      last.drawn = true;
+      last.version = scene.version;
+      last.view = scene.view;
+      last.width = scene.width;
+      last.height = scene.height;
+      last.dpr = scene.dpr;
+      last.live = scene.live;
       rebuilds++;
       return true;
     },
