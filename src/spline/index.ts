@@ -26,4 +26,6 @@ export {
   type ParameterizeOptions,
 } from './parameterize';
 export { adaptiveSimpson, type Integrand } from './integrate';
-export { gaussLegendreRule, speedIntegral, speedZeros } from './speedIntegral';
+export { gaussLegendreRule } from './gaussLegendreRule';
+export { speedIntegral } from './speedIntegral';
+export { speedZeros } from './speedZeros';

@@ -1,5 +1,6 @@
 import { adaptiveSimpson, type Integrand } from './integrate';
-import { speedIntegral, speedIntegrals, speedZeros } from './speedIntegral';
+import { speedIntegral, speedIntegrals } from './speedIntegral';
+import { speedZeros } from './speedZeros';
 import { speedMinima } from './speedMinima';
 import type { Spline } from './types';
 

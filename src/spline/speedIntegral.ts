@@ -15,8 +15,8 @@
  * for each half — so intervals shrink towards a near-cusp until the zero is relatively far away.
  */
 
-/** Most nodes of one Gauss–Legendre rule used; more would bisect less but cost more per interval. */
-export const MAX_NODES = 24;
+import { rhoOf, semiMajorSquared } from './bernsteinRho';
+import { MAX_NODES, NODES, OFFSET, WEIGHTS } from './gaussLegendreRule';
 
 /**
  * Largest ρ used. It keeps R and M finite where P′ has no zeros (ρ = ∞) or they are far away; a larger ρ
@@ -28,143 +28,6 @@ const SEMI_MAJOR_SQUARED_CAP = ((RHO_CAP + 1 / RHO_CAP) / 2) ** 2;
 /** Bisections stop at intervals this narrow (u is in [0, 1]): below it rounding dominates any rule. */
 const MIN_HALF_WIDTH = 1e-15;
 const BOUND_FACTOR = 64 / 15;
-
-/** Nodes (x) and weights (w) on [−1, 1] of the rules n = 1 … MAX_NODES; rule n starts at OFFSET[n]. */
-const OFFSET = new Int32Array(MAX_NODES + 2);
-const NODES = new Float64Array(((MAX_NODES + 1) * MAX_NODES) / 2);
-const WEIGHTS = new Float64Array(NODES.length);
-
-/** Legendre Pₙ(x) and its derivative by the three-term recurrence. */
-function legendre(n: number, x: number): { p: number; dp: number } {
-  let p0 = 1;
-  let p1 = x;
-  for (let k = 2; k <= n; k++) {
-    const p2 = ((2 * k - 1) * x * p1 - (k - 1) * p0) / k;
-    p0 = p1;
-    p1 = p2;
-  }
-  return { p: p1, dp: (n * (x * p1 - p0)) / (x * x - 1) };
-}
-
-for (let n = 1, at = 0; n <= MAX_NODES; n++) {
-  OFFSET[n] = at;
-  for (let i = 1; i <= n; i++, at++) {
-    if (n === 1) {
-      NODES[at] = 0;
-      WEIGHTS[at] = 2;
-      continue;
-    }
-    // Newton from Tricomi's estimate of the i-th root; it converges to full precision in a few steps.
-    let x = Math.cos((Math.PI * (i - 0.25)) / (n + 0.5));
-    for (let step = 0; step < 100; step++) {
-      const { p, dp } = legendre(n, x);
-      const dx = p / dp;
-      x -= dx;
-      if (Math.abs(dx) <= 1e-16) break;
-    }
-    const { dp } = legendre(n, x);
-    NODES[at] = x;
-    WEIGHTS[at] = 2 / ((1 - x * x) * dp * dp);
-  }
-}
-OFFSET[MAX_NODES + 1] = NODES.length;
-
-/** The n-point Gauss–Legendre rule on [−1, 1] (1 ≤ n ≤ MAX_NODES), as used here: for tests and tools. */
-export function gaussLegendreRule(n: number): { nodes: Float64Array; weights: Float64Array } {
-  if (!(Number.isInteger(n) && n >= 1 && n <= MAX_NODES)) {
-    throw new RangeError(`Gauss–Legendre rules here have 1 to ${MAX_NODES} nodes, not ${n}.`);
-  }
-  return { nodes: NODES.slice(OFFSET[n], OFFSET[n + 1]), weights: WEIGHTS.slice(OFFSET[n], OFFSET[n + 1]) };
-}
-
-/**
- * The complex zeros z₁, z₂ of one segment's P′ (see the module comment), written to out[at … at + 3] as
- * Re z₁, Im z₁, Re z₂, Im z₂; an absent zero (P′ linear or constant) is NaN. Only |Im z| and the
- * distance to the real interval matter: each zero stands for itself and its conjugate.
- * @param coefficients power-basis coefficients, 8 per segment ([ax, bx, cx, dx, ay, by, cy, dy]).
- * @param offset index of the segment's first coefficient (8 · segment).
- */
-export function speedZeros(coefficients: Float64Array, offset: number, out: Float64Array, at: number): void {
-  const c = coefficients;
-  const ax = 3 * c[offset]!;
-  const ay = 3 * c[offset + 4]!;
-  const bx = 2 * c[offset + 1]!;
-  const by = 2 * c[offset + 5]!;
-  const cx = c[offset + 2]!;
-  const cy = c[offset + 6]!;
-  // D = B² − 4AC and its square root, the sign taken along B so that q = −(B + √D)/2 does not cancel.
-  const dr = bx * bx - by * by - 4 * (ax * cx - ay * cy);
-  const di = 2 * bx * by - 4 * (ax * cy + ay * cx);
-  const modulus = Math.sqrt(dr * dr + di * di);
-  // √D = sr + i·si with sr² − si² = dr and 2·sr·si = di: take the larger part from (|D| ± dr)/2, which
-  // does not cancel, and the other from di (computing both from |D| ± dr loses half the digits of the
-  // smaller one when D is near the real axis).
-  let sr = 0;
-  let si = 0;
-  if (dr >= 0) {
-    sr = Math.sqrt((modulus + dr) / 2);
-    si = sr > 0 ? di / (2 * sr) : 0;
-  } else {
-    si = Math.sqrt((modulus - dr) / 2);
-    if (di < 0) si = -si;
-    sr = di / (2 * si);
-  }
-  if (bx * sr + by * si < 0) {
-    sr = -sr;
-    si = -si;
-  }
-  const qx = -(bx + sr) / 2;
-  const qy = -(by + si) / 2;
-  const qq = qx * qx + qy * qy;
-  const aa = ax * ax + ay * ay;
-  out[at] = NaN;
-  out[at + 1] = NaN;
-  out[at + 2] = NaN;
-  out[at + 3] = NaN;
-  if (qq > 0) {
-    // z₂ = C / q; z₁ = q / A (absent when A = 0: P′ is linear).
-    out[at + 2] = (cx * qx + cy * qy) / qq;
-    out[at + 3] = (cy * qx - cx * qy) / qq;
-    if (aa > 0) {
-      out[at] = (qx * ax + qy * ay) / aa;
-      out[at + 1] = (qy * ax - qx * ay) / aa;
-    }
-  } else if (aa > 0) {
-    // q = 0 means B = 0 and AC = 0, so C = 0: P′ = A u², a double zero at 0.
-    out[at] = 0;
-    out[at + 1] = 0;
-    out[at + 2] = 0;
-    out[at + 3] = 0;
-  }
-}
-
-/**
- * e² for the ellipse with foci c ± h through z = (zx, zy), e its semi-major axis in units of h: with
- * w = (z − c)/h, e = (|w − 1| + |w + 1|)/2, and squaring gives e² = (|w|² + 1 + |w² − 1|)/2 (one square
- * root instead of two). NaN when z is NaN (absent).
- */
-function semiMajorSquared(zx: number, zy: number, c: number, h: number): number {
-  const wx = (zx - c) / h;
-  const wy = zy / h;
-  const re = wx * wx - wy * wy - 1;
-  const im = 2 * wx * wy;
-  return (wx * wx + wy * wy + 1 + Math.sqrt(re * re + im * im)) / 2;
-}
-
-/** ρ = e + √(e² − 1) of the ellipse whose semi-major axis squared is e2 (so ρ + 1/ρ = 2e). */
-function rhoOf(e2: number): number {
-  return Math.sqrt(e2) + Math.sqrt(Math.max(0, e2 - 1));
-}
-
-/**
- * ρ of the Bernstein ellipse of the interval with centre c and half-width h that passes through z = (zx, zy):
- * its semi-axes sum to ρ in units of h. 1 when z lies on the interval (up to rounding: near 1, ρ − 1 carries
- * about half the digits, which is harmless because no rule is accepted until ρ exceeds 1 by far more);
- * NaN when z is NaN (absent).
- */
-export function bernsteinRho(zx: number, zy: number, c: number, h: number): number {
-  return rhoOf(semiMajorSquared(zx, zy, c, h));
-}
 
 /**
  * Pending intervals of speedIntegral: (a, b, tolerance) triples. Each bisection replaces an interval by its
