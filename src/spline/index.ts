@@ -14,7 +14,6 @@ export { sampleSpline } from './sampleSpline';
 export { segmentCountFor } from './segmentCountFor';
 export { affectedSegments, type SegmentRange } from './affectedSegments';
 export { bezierControlPoints } from './toBezier';
-// Arc length (parameterize etc.) is exported below by its own module.
 export {
   ARC_METHODS,
   newArcPoint,

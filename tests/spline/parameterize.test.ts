@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { newArcPoint, parameterize, type ArcMethod } from '../../src/spline/parameterize';
+import { ARC_METHODS, MEASURES, newArcPoint, parameterize, type ArcMethod } from '../../src/spline/parameterize';
 import { createSpline } from '../../src/spline/createSpline';
 import type { Point, Spline } from '../../src/spline/types';
 import { expectClose } from '../helpers/close';
@@ -87,6 +87,25 @@ describe('parameterize: degenerate inputs', () => {
     expect(() => parameterize(line, { tolerance: 0.1 })).toThrow(RangeError);
     expect(() => parameterize(line, { method: 'chords', chords: 2.5 })).toThrow(/Chords/);
     expect(() => parameterize(line, { method: 'chords', chords: 0 })).toThrow(RangeError);
+  });
+
+  it('has one measure per listed method, and parameterize accepts exactly the listed methods', () => {
+    expect(Object.keys(MEASURES).sort()).toEqual([...ARC_METHODS].sort());
+    const line = polylineSpline([
+      { x: 0, y: 0 },
+      { x: 3, y: 4 },
+    ]);
+    for (const method of ARC_METHODS) {
+      const arc = parameterize(line, { method });
+      expect(arc.method).toBe(method);
+      expectClose(arc.length, 5, 1e-14, `${method} length`);
+    }
+    // Near misses and names every object has (a lookup in the table alone would accept 'toString').
+    for (const method of ['Gauss', 'gauss ', '', 'toString', 'constructor', '__proto__']) {
+      expect(() => parameterize(line, { method: method as ArcMethod })).toThrow(
+        `Arc-length method must be 'simpson', 'gauss' or 'chords', not ${method}.`,
+      );
+    }
   });
 
   it('distanceAt rejects a segment out of range or a NaN parameter, and clamps u', () => {

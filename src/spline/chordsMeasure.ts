@@ -1,0 +1,31 @@
+import type { Measure, MeasuredTable } from './measure';
+
+/**
+ * 'chords': each entry is the chord between consecutive points of a polyline sampled at equal steps of u, as
+ * three.js's Curve.getLengths does; inside an entry, arc length is taken as linear in u. Approximate: the
+ * chords are shorter than the arc. Kept for comparison with the exact methods.
+ */
+function measureSegment(table: MeasuredTable, segment: number): void {
+  const { coefficients: c, per, lengths } = table;
+  const o = 8 * segment;
+  const base = segment * per;
+  let px = c[o + 3]!;
+  let py = c[o + 7]!;
+  for (let k = 1; k <= per; k++) {
+    const u = k / per;
+    const x = ((c[o]! * u + c[o + 1]!) * u + c[o + 2]!) * u + c[o + 3]!;
+    const y = ((c[o + 4]! * u + c[o + 5]!) * u + c[o + 6]!) * u + c[o + 7]!;
+    lengths[base + k - 1] = Math.hypot(x - px, y - py);
+    px = x;
+    py = y;
+  }
+}
+
+/** The 'chords' method: `chords` entries per segment, linear inside each. */
+export const CHORDS_MEASURE: Measure = {
+  entries: (chords) => chords,
+  segmentDataSize: 0,
+  measureSegment,
+  partial: (table, _segment, u0, v, sub) => sub * (v - u0) * table.per,
+  invert: (_table, _segment, u0, u1, r, sub) => u0 + (u1 - u0) * Math.min(1, r / sub),
+};

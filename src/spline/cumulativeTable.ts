@@ -1,0 +1,104 @@
+import { fillArcPoint } from './fillArcPoint';
+import type { Measure, MeasuredTable } from './measure';
+import { newArcPoint, type ArcLength, type ArcPoint } from './arcLength';
+import type { ArcMethod } from './parameterize';
+import type { Spline } from './types';
+
+/**
+ * The arc-length table behind parameterize: `per` entries per segment, their lengths accumulated in one
+ * Float64Array across all segments. Whatever the method, the table and its search are the same; the method's
+ * Measure fills the entries and measures inside one.
+ */
+export class CumulativeTable implements ArcLength, MeasuredTable {
+  readonly segmentCount: number;
+  length = 0;
+  readonly per: number;
+  readonly lengths: Float64Array;
+  /** Arc distance at each node, px; cumulative[0] = 0, cumulative[per · segmentCount] = length. */
+  readonly cumulative: Float64Array;
+  readonly segmentData: Float64Array;
+  readonly coefficients: Float64Array;
+
+  /** @param reuse a table of the same spline size and method whose entries and segment data are copied. */
+  constructor(
+    readonly spline: Spline,
+    readonly method: ArcMethod,
+    readonly measure: Measure,
+    readonly tolerance: number,
+    readonly chords: number,
+    reuse: CumulativeTable | null,
+  ) {
+    this.segmentCount = spline.segmentCount;
+    this.coefficients = spline.coefficients;
+    this.per = measure.entries(chords);
+    const size = this.per * this.segmentCount;
+    this.lengths = reuse ? new Float64Array(reuse.lengths) : new Float64Array(size);
+    this.cumulative = new Float64Array(size + 1);
+    this.segmentData = reuse
+      ? new Float64Array(reuse.segmentData)
+      : new Float64Array(measure.segmentDataSize * this.segmentCount);
+  }
+
+  /** Measures segments first … last (the others keep their entries) and, unless told not to, re-accumulates. */
+  measureSegments(first: number, last: number, accumulate = true): void {
+    for (let i = first; i <= last; i++) this.measure.measureSegment(this, i);
+    if (!accumulate) return;
+    // Re-accumulating all of it costs one addition per node, nothing next to the integration.
+    const { lengths, cumulative } = this;
+    let sum = 0;
+    for (let j = 0; j < lengths.length; j++) {
+      sum += lengths[j]!;
+      cumulative[j + 1] = sum;
+    }
+    this.length = sum;
+  }
+
+  at(s: number, out: ArcPoint = newArcPoint()): ArcPoint {
+    const n = this.lengths.length;
+    if (n === 0) throw new RangeError('The path has no segments: it needs more control points.');
+    const { cumulative, length, per } = this;
+    const d = s > 0 ? (s < length ? s : length) : 0;
+    // Largest node j ∈ [0, n − 1] with cumulative[j] ≤ d (skips zero-length entries forward).
+    let lo = 0;
+    let hi = n - 1;
+    while (lo < hi) {
+      const mid = (lo + hi + 1) >> 1;
+      if (cumulative[mid]! <= d) lo = mid;
+      else hi = mid - 1;
+    }
+    const segment = (lo / per) | 0;
+    const k = lo - segment * per;
+    const u0 = k / per;
+    const u1 = (k + 1) / per;
+    const sub = this.lengths[lo]!;
+    let u: number;
+    if (sub > 0) u = this.measure.invert(this, segment, u0, u1, d - cumulative[lo]!, sub);
+    else u = d >= length ? u1 : u0;
+    return fillArcPoint(out, this.coefficients, this.segmentCount, segment, u, d);
+  }
+
+  atParameter(f: number, out: ArcPoint = newArcPoint()): ArcPoint {
+    const n = this.segmentCount;
+    if (n === 0) throw new RangeError('The path has no segments: it needs more control points.');
+    const t = (f > 0 ? (f < 1 ? f : 1) : 0) * n;
+    const segment = Math.min(n - 1, Math.floor(t));
+    const u = t - segment;
+    return fillArcPoint(out, this.coefficients, n, segment, u, this.distanceAt(segment, u));
+  }
+
+  distanceAt(segment: number, u: number): number {
+    if (!(Number.isInteger(segment) && segment >= 0 && segment < this.segmentCount)) {
+      throw new RangeError(`Segment index must be an integer in [0, ${this.segmentCount - 1}], got ${segment}.`);
+    }
+    if (Number.isNaN(u)) throw new RangeError('The spline parameter u must be a number in [0, 1], got NaN.');
+    const { per } = this;
+    const v = u > 0 ? (u < 1 ? u : 1) : 0;
+    const k = Math.min(per - 1, Math.floor(v * per));
+    const j = segment * per + k;
+    const u0 = k / per;
+    const start = this.cumulative[j]!;
+    const sub = this.lengths[j]!;
+    if (v === u0 || !(sub > 0)) return start;
+    return start + this.measure.partial(this, segment, u0, v, sub);
+  }
+}
