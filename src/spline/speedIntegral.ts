@@ -15,8 +15,14 @@
  * for each half — so intervals shrink towards a near-cusp until the zero is relatively far away.
  */
 
-import { rhoOf, semiMajorSquared } from './bernsteinRho';
-import { MAX_NODES, NODES, OFFSET, WEIGHTS } from './gaussLegendreRule';
+import * as ellipse from './bernsteinRho';
+import * as rules from './gaussLegendreRule';
+
+// Bound to module constants once at load: the inner loop reads them per node and per interval, and under
+// Vitest's module transform (npm run bench, the unit tests) each use of an imported name is a getter call
+// on the exporting module, which made parameterize about 3× slower. A bundled build hoists them anyway.
+const { rhoOf, semiMajorSquared } = ellipse;
+const { MAX_NODES, NODES, OFFSET, WEIGHTS } = rules;
 
 /**
  * Largest ρ used. It keeps R and M finite where P′ has no zeros (ρ = ∞) or they are far away; a larger ρ
