@@ -1,4 +1,5 @@
-import { isClosed, resolveOptions } from './resolveOptions';
+import { isClosed } from './isClosed';
+import { resolveOptions } from './resolveOptions';
 import { segmentCountFor } from './segmentCountFor';
 import type { SplineOptions } from './types';
 

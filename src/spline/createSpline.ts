@@ -1,5 +1,6 @@
 import { basisFor, type Basis } from './bases';
-import { isClosed, resolveOptions } from './resolveOptions';
+import { isClosed } from './isClosed';
+import { resolveOptions } from './resolveOptions';
 import { segmentCountFor } from './segmentCountFor';
 import type { Ends, Point, Spline, SplineOptions } from './types';
 

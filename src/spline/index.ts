@@ -12,6 +12,7 @@ export {
 export { createSpline, splineFromCoefficients } from './createSpline';
 export { sampleSpline } from './sampleSpline';
 export { segmentCountFor } from './segmentCountFor';
+export { isClosed } from './isClosed';
 export { affectedSegments, type SegmentRange } from './affectedSegments';
 export { bezierControlPoints } from './toBezier';
 export {

@@ -1,5 +1,5 @@
 import { DEFAULT_TENSION } from './bases';
-import type { Ends, SplineKind, SplineOptions } from './types';
+import { ENDS, SPLINE_KINDS, type Ends, type SplineKind, type SplineOptions } from './types';
 
 /** SplineOptions with every default filled in and every value checked. */
 export interface ResolvedOptions {
@@ -10,28 +10,21 @@ export interface ResolvedOptions {
   readonly ends: Ends;
 }
 
-const KINDS: readonly SplineKind[] = ['cardinal', 'blended-parabola', 'b-spline', 'bezier'];
-const ENDS: readonly Ends[] = ['reflect', 'duplicate', 'none'];
-
 /**
  * Fills the defaults (tension 0.5, open, ends 'reflect') and validates the options.
  * @throws TypeError for an unknown kind or ends mode; RangeError for a non-finite tension.
  */
 export function resolveOptions(options: SplineOptions): ResolvedOptions {
   const { kind, tension = DEFAULT_TENSION, closed = false, ends = 'reflect' } = options;
-  if (!KINDS.includes(kind)) {
-    throw new TypeError(`Unknown spline kind ${JSON.stringify(kind)}; use one of ${KINDS.join(', ')}.`);
+  // Typed callers can pass only listed values, but a JS caller or a document may pass anything.
+  if (!(SPLINE_KINDS as readonly unknown[]).includes(kind)) {
+    throw new TypeError(`Unknown spline kind ${JSON.stringify(kind)}; use one of ${SPLINE_KINDS.join(', ')}.`);
   }
-  if (!ENDS.includes(ends)) {
+  if (!(ENDS as readonly unknown[]).includes(ends)) {
     throw new TypeError(`Unknown ends mode ${JSON.stringify(ends)}; use one of ${ENDS.join(', ')}.`);
   }
   if (typeof tension !== 'number' || !Number.isFinite(tension)) {
     throw new RangeError(`Tension must be a finite number; got ${String(tension)}.`);
   }
-  return { kind, tension, closed: closed, ends };
-}
-
-/** Whether a curve over `pointCount` points really closes: closed was asked for and n ≥ 3. */
-export function isClosed(pointCount: number, options: ResolvedOptions): boolean {
-  return options.closed && pointCount >= 3;
+  return { kind, tension, closed, ends };
 }
