@@ -23,10 +23,12 @@ export function createSpline(points: readonly Point[], options: SplineOptions): 
   const xs = new Float64Array(n);
   const ys = new Float64Array(n);
   for (let i = 0; i < n; i++) {
-    const p = points[i];
-    if (p === undefined || p === null || typeof p !== 'object') {
+    // Typed as Point, but a JS caller's array may hold holes, null or numbers.
+    const entry: unknown = points[i];
+    if (typeof entry !== 'object' || entry === null) {
       throw new TypeError(`Point ${i} is missing; every control point must be an {x, y} object.`);
     }
+    const p = entry as Point;
     if (!Number.isFinite(p.x) || !Number.isFinite(p.y)) {
       throw new RangeError(
         `Point ${i} has a non-finite coordinate (x = ${String(p.x)}, y = ${String(p.y)}); ` +
