@@ -5,7 +5,7 @@ import { randomWalk } from '../tests/helpers/cubicSpline';
 import { seededRandom } from '../tests/helpers/random';
 import { compareWithThree, formatComparison, medianMs, referenceLength } from './compare-three';
 
-// Issue 3, Performance: parameterize on 1,000 control points (median ≤ 1 ms), at(s) (median ≤ 1 µs), simpson
+// Measures parameterize on 1,000 control points (target: median ≤ 1 ms), at(s) (median ≤ 1 µs), simpson
 // against gauss, and the three.js CatmullRomCurve3 comparison. The figures below are printed once, before the
 // Vitest bench table; `npm run bench` shows both. This is a benchmark, never a timed test.
 

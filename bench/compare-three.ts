@@ -3,7 +3,7 @@ import { createSpline, parameterize, newArcPoint, type ArcMethod, type Point, ty
 import { compositeGauss, speedOf } from '../tests/helpers/reference';
 
 /**
- * Issue 3's peer comparison, printed by bench/arclength.bench.ts: our parameterize against three.js's
+ * The peer comparison printed by bench/arclength.bench.ts: our parameterize against three.js's
  * CatmullRomCurve3 length table on the same points.
  *
  * Fairness: three's open CatmullRomCurve3 extrapolates its end points as 2P₀ − P₁ and 2Pₙ₋₁ − Pₙ₋₂ and its

@@ -7,7 +7,7 @@ const random = seededRandom(20260213);
 const POINTS: Point[] = Array.from({ length: 1000 }, () => ({ x: random() * 1920, y: random() * 1080 }));
 const GRAIN = 64;
 
-// Issue 2, Performance: sampleSpline on 1,000 control points at grain 64 (999 segments, 63,937 samples),
+// Measures sampleSpline on 1,000 control points at grain 64 (999 segments, 63,937 samples), target
 // median ≤ 1 ms. Run with `npm run bench`; this is a benchmark, never a timed test.
 describe('spline, 1,000 control points', () => {
   const cardinal = createSpline(POINTS, { kind: 'cardinal' });

@@ -5,8 +5,9 @@ export type BasisRow = readonly [number, number, number, number];
 
 /**
  * A cubic basis: P(u) = [u³ u² u 1] · (matrix / divisor) · [W₀ W₁ W₂ W₃]ᵀ for a window of four points.
- * Row r holds the weights for u^(3−r); column c weights window point W_c. The divisor is kept apart (as
- * the issue writes ½[…] and ⅙[…]) so integer weights stay exact and each coefficient is rounded once.
+ * Row r holds the weights for u^(3−r); column c weights window point W_c. The divisor is kept apart (the
+ * matrices are usually written ½[…] and ⅙[…]) so integer weights stay exact and each coefficient is rounded
+ * once.
  */
 export interface Basis {
   readonly matrix: readonly [BasisRow, BasisRow, BasisRow, BasisRow];
@@ -17,7 +18,8 @@ export interface Basis {
 export const DEFAULT_TENSION = 0.5;
 
 /**
- * The cardinal basis M(τ) (issue 2 §3). The tangent at window point W₁ is τ(W₂ − W₀).
+ * The cardinal basis M(τ), the usual matrix form of the cardinal spline (Catmull-Rom at τ = 0.5). The
+ * tangent at window point W₁ is τ(W₂ − W₀).
  * τ is three.js's `tension`; d3-shape's cardinal tension t corresponds to τ = (1 − t)/2.
  * @param tension τ, any finite number (the app offers [0, 2]).
  */

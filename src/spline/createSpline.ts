@@ -5,7 +5,7 @@ import { segmentCountFor } from './segmentCountFor';
 import type { Ends, Point, Spline, SplineOptions } from './types';
 
 /**
- * Builds a piecewise cubic curve through (or near) the control points, issue 2 §3:
+ * Builds a piecewise cubic curve through (or near) the control points:
  * - cardinal, blended-parabola, b-spline are windowed: the points are extended to
  *   E = [phantom, P₀ … Pₙ₋₁, phantom] (ends 'reflect': 2P₀ − P₁ and 2Pₙ₋₁ − Pₙ₋₂; 'duplicate': P₀ and
  *   Pₙ₋₁; 'none': no phantoms) and segment i uses Eᵢ … Eᵢ₊₃. Closed (n ≥ 3): n segments, window

@@ -12,9 +12,9 @@ import { expectClose } from '../helpers/close';
 
 const scaled = (b: Basis): number[][] => b.matrix.map((row) => row.map((v) => v / b.divisor));
 
-describe('basis matrices (issue 2 §3)', () => {
+describe('basis matrices', () => {
   it('cardinal M(τ) is [[-τ, 2-τ, τ-2, τ], [2τ, τ-3, 3-2τ, -τ], [-τ, 0, τ, 0], [0, 1, 0, 0]]', () => {
-    // τ = 0.5 written out: row 2 is [1, −2.5, 2, −0.5] (the seed's "3/τ+1" typo would give another row).
+    // τ = 0.5 written out: row 2 is [2τ, τ − 3, 3 − 2τ, −τ] = [1, −2.5, 2, −0.5].
     expect(scaled(cardinalBasis(0.5))).toEqual([
       [-0.5, 1.5, -1.5, 0.5],
       [1, -2.5, 2, -0.5],
@@ -29,7 +29,7 @@ describe('basis matrices (issue 2 §3)', () => {
     ]);
   });
 
-  it('blended-parabola, b-spline and bezier are the issue matrices with their factors', () => {
+  it('blended-parabola, b-spline and bezier are the standard matrices with their factors', () => {
     expect(BLENDED_PARABOLA_BASIS.divisor).toBe(2);
     expect(BLENDED_PARABOLA_BASIS.matrix).toEqual([
       [-1, 3, -3, 1],

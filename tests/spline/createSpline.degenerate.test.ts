@@ -190,7 +190,7 @@ describe('segmentCountFor', () => {
     }
   });
 
-  it('follows the issue: n − 1 with phantoms, n − 3 without, n closed', () => {
+  it('counts n − 1 segments with phantoms, n − 3 without, n closed; bezier one per three points', () => {
     expect(segmentCountFor(10, { kind: 'cardinal' })).toBe(9);
     expect(segmentCountFor(10, { kind: 'b-spline', ends: 'none' })).toBe(7);
     expect(segmentCountFor(10, { kind: 'blended-parabola', closed: true })).toBe(10);

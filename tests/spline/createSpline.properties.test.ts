@@ -27,7 +27,7 @@ function near(actual: Point, expected: Point, scale: number, what: string, tol =
   );
 }
 
-/** The window points of segment i, rebuilt here from the rules (not from the implementation). */
+/** The window points of segment i, rebuilt here from createSpline's documented rules (not from its code). */
 function windowOf(ps: readonly Point[], ends: Ends, closed: boolean, i: number): Point[] {
   const n = ps.length;
   if (closed && n >= 3) return [-1, 0, 1, 2].map((k) => ps[(((i + k) % n) + n) % n]!);

@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { createSpline, type Point } from '../../src/spline';
 import { expectPointClose } from '../helpers/close';
 
-// Worked values, computed by hand from the matrices, never from the implementation.
+// Worked values, computed by hand from the basis matrices, never from the implementation.
 // The running example: P = (0,0), (1,2), (3,3), (4,0).
 // Reflect phantoms: 2P₀ − P₁ = (−1,−2) and 2P₃ − P₂ = (5,−3).
 const P: Point[] = [
