@@ -5,7 +5,7 @@ import type { Measure, MeasuredTable } from './measure';
  * three.js's Curve.getLengths does; inside an entry, arc length is taken as linear in u. Approximate: the
  * chords are shorter than the arc. Kept for comparison with the exact methods.
  */
-function measureSegment(table: MeasuredTable, segment: number): void {
+function measureChords(table: MeasuredTable, segment: number): void {
   const { coefficients: c, per, lengths } = table;
   const o = 8 * segment;
   const base = segment * per;
@@ -25,7 +25,7 @@ function measureSegment(table: MeasuredTable, segment: number): void {
 export const CHORDS_MEASURE: Measure = {
   entries: (chords) => chords,
   segmentDataSize: 0,
-  measureSegment,
+  measureSegment: measureChords,
   partial: (table, _segment, u0, v, sub) => sub * (v - u0) * table.per,
   invert: (_table, _segment, u0, u1, r, sub) => u0 + (u1 - u0) * Math.min(1, r / sub),
 };

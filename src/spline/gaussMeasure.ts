@@ -19,7 +19,7 @@ const NEWTON_MAX_STEPS = 60;
  * 'gauss': each entry by speedIntegral's adaptive Gauss–Legendre rule, whose order and bisections come from a
  * proven error bound, within the tolerance relative to the segment's control polygon.
  */
-function measureSegment(table: MeasuredTable, segment: number): void {
+function measureGauss(table: MeasuredTable, segment: number): void {
   const { coefficients: c, per } = table;
   const o = 8 * segment;
   speedZeros(c, o, table.segmentData, ZEROS * segment);
@@ -28,7 +28,7 @@ function measureSegment(table: MeasuredTable, segment: number): void {
 }
 
 /** ∫ from u0 to v of |P′(u)| du by the bounded Gauss rule, within the table's tolerance relative to `sub`. */
-function partial(table: MeasuredTable, segment: number, u0: number, v: number, sub: number): number {
+function gaussPartial(table: MeasuredTable, segment: number, u0: number, v: number, sub: number): number {
   const { coefficients, segmentData } = table;
   return speedIntegral(coefficients, 8 * segment, segmentData, ZEROS * segment, u0, v, table.tolerance * sub);
 }
@@ -37,7 +37,7 @@ function partial(table: MeasuredTable, segment: number, u0: number, v: number, s
  * Newton on the arc distance from u0, safeguarded by bisection. Each step integrates only its own correction,
  * so speedIntegral takes as few nodes as that width and its distance from the zeros allow.
  */
-function invert(table: MeasuredTable, segment: number, u0: number, u1: number, r: number, sub: number): number {
+function newtonInvert(table: MeasuredTable, segment: number, u0: number, u1: number, r: number, sub: number): number {
   const { coefficients: c, segmentData } = table;
   const o = 8 * segment;
   const z = ZEROS * segment;
@@ -75,7 +75,7 @@ function invert(table: MeasuredTable, segment: number, u0: number, u1: number, r
 export const GAUSS_MEASURE: Measure = {
   entries: () => SUBDIVISIONS,
   segmentDataSize: ZEROS,
-  measureSegment,
-  partial,
-  invert,
+  measureSegment: measureGauss,
+  partial: gaussPartial,
+  invert: newtonInvert,
 };

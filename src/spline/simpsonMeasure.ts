@@ -77,7 +77,7 @@ function simpson(a: number, b: number, tolerance: number): number {
  * relative to the segment's control polygon (the rule's own estimate, not a proven bound). P′'s zeros are
  * kept too, for GAUSS_MEASURE's partial and invert.
  */
-function measureSegment(table: MeasuredTable, segment: number): void {
+function measureSimpson(table: MeasuredTable, segment: number): void {
   const { coefficients: c, per, lengths } = table;
   const o = 8 * segment;
   speedZeros(c, o, table.segmentData, GAUSS_MEASURE.segmentDataSize * segment);
@@ -91,7 +91,7 @@ function measureSegment(table: MeasuredTable, segment: number): void {
 export const SIMPSON_MEASURE: Measure = {
   entries: GAUSS_MEASURE.entries,
   segmentDataSize: GAUSS_MEASURE.segmentDataSize,
-  measureSegment,
+  measureSegment: measureSimpson,
   partial: GAUSS_MEASURE.partial,
   invert: GAUSS_MEASURE.invert,
 };
