@@ -1,10 +1,11 @@
 import { basisFor, type Basis } from './bases';
-import { isClosed, resolveOptions } from './resolveOptions';
+import { isClosed } from './isClosed';
+import { resolveOptions } from './resolveOptions';
 import { segmentCountFor } from './segmentCountFor';
 import type { Ends, Point, Spline, SplineOptions } from './types';
 
 /**
- * Builds a piecewise cubic curve through (or near) the control points, issue 2 §3:
+ * Builds a piecewise cubic curve through (or near) the control points:
  * - cardinal, blended-parabola, b-spline are windowed: the points are extended to
  *   E = [phantom, P₀ … Pₙ₋₁, phantom] (ends 'reflect': 2P₀ − P₁ and 2Pₙ₋₁ − Pₙ₋₂; 'duplicate': P₀ and
  *   Pₙ₋₁; 'none': no phantoms) and segment i uses Eᵢ … Eᵢ₊₃. Closed (n ≥ 3): n segments, window
@@ -22,10 +23,12 @@ export function createSpline(points: readonly Point[], options: SplineOptions): 
   const xs = new Float64Array(n);
   const ys = new Float64Array(n);
   for (let i = 0; i < n; i++) {
-    const p = points[i];
-    if (p === undefined || p === null || typeof p !== 'object') {
+    // Typed as Point, but a JS caller's array may hold holes, null or numbers.
+    const entry: unknown = points[i];
+    if (typeof entry !== 'object' || entry === null) {
       throw new TypeError(`Point ${i} is missing; every control point must be an {x, y} object.`);
     }
+    const p = entry as Point;
     if (!Number.isFinite(p.x) || !Number.isFinite(p.y)) {
       throw new RangeError(
         `Point ${i} has a non-finite coordinate (x = ${String(p.x)}, y = ${String(p.y)}); ` +

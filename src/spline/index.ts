@@ -12,9 +12,9 @@ export {
 export { createSpline, splineFromCoefficients } from './createSpline';
 export { sampleSpline } from './sampleSpline';
 export { segmentCountFor } from './segmentCountFor';
+export { isClosed } from './isClosed';
 export { affectedSegments, type SegmentRange } from './affectedSegments';
 export { bezierControlPoints } from './toBezier';
-// Arc length (parameterize etc.) is exported below by its own module.
 export {
   ARC_METHODS,
   newArcPoint,
@@ -26,4 +26,6 @@ export {
   type ParameterizeOptions,
 } from './parameterize';
 export { adaptiveSimpson, type Integrand } from './integrate';
-export { gaussLegendreRule, speedIntegral, speedZeros } from './speedIntegral';
+export { gaussLegendreRule } from './gaussLegendreRule';
+export { speedIntegral } from './speedIntegral';
+export { speedZeros } from './speedZeros';
