@@ -27,7 +27,7 @@ import {
   type PathPicture,
   type StaticScene,
 } from './render';
-import { parameterize, reparameterize } from './spline';
+import { isClosed, parameterize, reparameterize } from './spline';
 import { TEST_BUILD, installTestHook } from './testHook';
 import { createAnimationView } from './ui/animationView';
 import { setupPanel } from './ui/panel';
@@ -68,7 +68,7 @@ function pictureOf(doc: PathDocument): PathPicture {
   const s = doc.settings;
   return {
     points: doc.points,
-    closed: s.closed && doc.points.length >= 3,
+    closed: isClosed(doc.points.length, s),
     samples: model.samples,
     grain: s.grain,
     markers: model.markers,

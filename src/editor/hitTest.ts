@@ -1,5 +1,5 @@
 import type { Settings } from '../document';
-import type { Point } from '../spline';
+import { isClosed, type Point } from '../spline';
 import { toScreen, type ScreenPoint, type View, type WorldPoint, world } from '../view';
 
 /**
@@ -44,10 +44,6 @@ function nearestOnSegment(px: number, py: number, ax: number, ay: number, bx: nu
   out.y = ay + t * dy;
   out.t = t;
   out.d2 = (px - out.x) ** 2 + (py - out.y) ** 2;
-}
-
-function isClosed(n: number, settings: Settings): boolean {
-  return settings.closed && n >= 3;
 }
 
 /** Polygon edges: j joins P_j and P_(j+1 mod n); the closing edge exists only on a closed path. */

@@ -1,6 +1,7 @@
 import { DEFAULT_SETTINGS, type Change, type PathDocument, type Settings } from '../document';
 import {
   affectedSegments,
+  isClosed,
   createSpline,
   sampleSpline,
   type ArcLength,
@@ -88,7 +89,7 @@ export function createPathModel(arcs: Parameterizer): PathModel {
 
   /** All the markers of `sp` for settings `s`, into the reused buffer. */
   function allMarkers(s: Settings, points: number, sp: Spline, table: ArcLength): void {
-    const closed = s.closed && points >= 3;
+    const closed = isClosed(points, s);
     const size = markerCoordinates(s, sp.segmentCount, closed);
     markerBuffer = reuse(markerBuffer, size);
     markers = markerBuffer.subarray(0, size);
@@ -129,7 +130,7 @@ export function createPathModel(arcs: Parameterizer): PathModel {
     resample(sp, s.grain, range.first, range.last, samples);
     const t3 = performance.now();
     if (range.last >= range.first) {
-      const closed = s.closed && next.points.length >= 3;
+      const closed = isClosed(next.points.length, s);
       writeMarkers(s, closed, sp, table, markers, range.first, range.last);
     }
     spline = sp;

@@ -1,6 +1,6 @@
 import type { PathDocument } from '../document/types';
 import { splineOptions } from '../path';
-import { bezierControlPoints, createSpline } from '../spline';
+import { bezierControlPoints, createSpline, isClosed } from '../spline';
 import { THEME } from './theme';
 
 /** Decimals kept in SVG numbers: 1e-6 px, far below anything a renderer or a plotter resolves. */
@@ -83,7 +83,7 @@ export function exportSvg(doc: PathDocument, options: SvgExportOptions = {}): st
     lastY = cp[o + 7]!;
   }
 
-  const polygonClosed = settings.closed && points.length >= 3;
+  const polygonClosed = isClosed(points.length, settings);
   const polyPoints = points.map((p) => `${f(p.x)},${f(p.y)}`).join(' ');
   const title = escapeXml(options.title ?? 'Pathlab path');
   const r = THEME.pointRadius;
