@@ -1,4 +1,4 @@
-import type { ArcLength, Spline } from '../spline';
+import { newArcPoint, type ArcLength, type Spline } from '../spline';
 import { copyAnimationState, type AnimationState } from './animationState';
 import {
   clockAdvance,
@@ -63,7 +63,7 @@ export function fractionAtDistance(arc: ArcLength, segments: number, arcLength: 
   const p = arc.at(distance, scratch);
   return (p.segment + p.u) / segments;
 }
-const scratch = { x: 0, y: 0, angle: 0, segment: 0, u: 0, distance: 0, tx: 0, ty: 0 };
+const scratch = newArcPoint();
 
 /** The heading's options, shared by every frame (the defaults). */
 const HEADING_OPTIONS = {};

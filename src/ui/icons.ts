@@ -1,7 +1,7 @@
 // The panel's icons: one small set drawn for this project on a 24 × 24 grid, 2 px round strokes, built with
 // DOM APIs (no markup strings). Decorative: the buttons carry the names.
 
-const SVG_NS = 'http://www.w3.org/2000/svg';
+export const SVG_NS = 'http://www.w3.org/2000/svg';
 
 export type IconName = 'play' | 'pause' | 'restart' | 'undo' | 'redo' | 'clear' | 'fit' | 'chevron' | 'close' | 'help';
 

@@ -1,8 +1,7 @@
 // The header's mascot: a tiny car driving along a wavy road.
 // The motion is CSS (offset-path along the same path the road draws) and stops under
 // prefers-reduced-motion: reduce (see panel.css).
-
-const SVG_NS = 'http://www.w3.org/2000/svg';
+import { SVG_NS } from './icons';
 
 /** The road, in the mascot box's px (140 × 36); panel.css moves the car along the same path. */
 export const MASCOT_ROAD = 'M2 26C22 26 30 8 50 8S78 28 98 28S122 12 138 12';
