@@ -29,6 +29,8 @@ export function createReadouts(): ReadoutView {
   element.append(grid);
   const outputs = new Map<Key, HTMLOutputElement>();
   const texts = new Map<Key, string>();
+  /** The value each readout last showed: an unchanged number is not formatted again. */
+  const values = new Map<Key, number>();
   for (const [key, label, format] of ROWS) {
     const out = el('output', 'pl-readout');
     out.id = uid(key);
@@ -54,15 +56,20 @@ export function createReadouts(): ReadoutView {
 
   return {
     element,
-    update(values) {
+    update(next) {
       for (const [key, , format] of ROWS) {
         if (key === 'heading') continue;
-        const v = values[key];
-        if (v !== undefined) write(key, format(v));
+        const v = next[key];
+        if (v === undefined || v === values.get(key)) continue;
+        values.set(key, v);
+        write(key, format(v));
       }
-      if (values.heading !== undefined || values.mirrored !== undefined) {
-        heading = values.heading ?? heading;
-        mirrored = values.mirrored ?? mirrored;
+      if (
+        (next.heading !== undefined && next.heading !== heading) ||
+        (next.mirrored !== undefined && next.mirrored !== mirrored)
+      ) {
+        heading = next.heading ?? heading;
+        mirrored = next.mirrored ?? mirrored;
         write('heading', formatHeading(heading, mirrored));
       }
     },
