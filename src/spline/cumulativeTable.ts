@@ -1,8 +1,11 @@
-import { fillArcPoint } from './fillArcPoint';
+import * as fill from './fillArcPoint';
 import type { Measure, MeasuredTable } from './measure';
 import { newArcPoint, type ArcLength, type ArcPoint } from './arcLength';
 import type { ArcMethod } from './parameterize';
 import type { Spline } from './types';
+
+// Bound once at load: see speedIntegral.ts on why hot paths do not call through an imported name.
+const { fillArcPoint } = fill;
 
 /**
  * The arc-length table behind parameterize: `per` entries per segment, their lengths accumulated in one

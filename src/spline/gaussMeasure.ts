@@ -1,7 +1,12 @@
-import { controlPolygonLength } from './controlPolygonLength';
+import * as polygon from './controlPolygonLength';
 import type { Measure, MeasuredTable } from './measure';
-import { speedIntegral, speedIntegrals } from './speedIntegral';
-import { speedZeros } from './speedZeros';
+import * as integral from './speedIntegral';
+import * as zeros from './speedZeros';
+
+// Bound once at load: see speedIntegral.ts on why hot paths do not call through an imported name.
+const { controlPolygonLength } = polygon;
+const { speedIntegral, speedIntegrals } = integral;
+const { speedZeros } = zeros;
 
 /**
  * Table entries per segment for the exact methods. Shorter entries make the s → u inversion cheaper but the

@@ -1,9 +1,16 @@
-import { controlPolygonLength } from './controlPolygonLength';
+import * as polygon from './controlPolygonLength';
 import { GAUSS_MEASURE } from './gaussMeasure';
-import { adaptiveSimpson, type Integrand } from './integrate';
+import * as integrate from './integrate';
+import type { Integrand } from './integrate';
 import type { Measure, MeasuredTable } from './measure';
-import { speedMinima } from './speedMinima';
-import { speedZeros } from './speedZeros';
+import * as minimaOf from './speedMinima';
+import * as zeros from './speedZeros';
+
+// Bound once at load: see speedIntegral.ts on why hot paths do not call through an imported name.
+const { controlPolygonLength } = polygon;
+const { adaptiveSimpson } = integrate;
+const { speedMinima } = minimaOf;
+const { speedZeros } = zeros;
 
 /** A speed minimum is sharp when |P′(m)| < |P″(m)| / SHARP (see findKinks). */
 const SHARP = 4;
@@ -11,17 +18,14 @@ const SHARP = 4;
 // The segment being measured: its P′(u) = (p2·u + p1)·u + p0 per coordinate and its sharp speed minima
 // (NaN when absent). One module-level integrand reads them, so adaptiveSimpson calls one function
 // monomorphically and measuring allocates nothing.
-let px2 = 0;
-let px1 = 0;
-let px0 = 0;
-let py2 = 0;
-let py1 = 0;
-let py0 = 0;
+// d = [px2, px1, px0, py2, py1, py0]: one typed array rather than six module variables, which a closure
+// would read with a binding check each.
+const d = new Float64Array(6);
 const minima = new Float64Array(2);
 
 const speed: Integrand = (u: number): number => {
-  const dx = (px2 * u + px1) * u + px0;
-  const dy = (py2 * u + py1) * u + py0;
+  const dx = (d[0]! * u + d[1]!) * u + d[2]!;
+  const dy = (d[3]! * u + d[4]!) * u + d[5]!;
   return Math.sqrt(dx * dx + dy * dy);
 };
 
@@ -43,12 +47,12 @@ function findKinks(c: Float64Array, o: number): void {
     if (SHARP * SHARP * (dx * dx + dy * dy) < ddx * ddx + ddy * ddy) minima[kept++] = m;
   }
   for (let k = kept; k < 2; k++) minima[k] = NaN;
-  px2 = 3 * c[o]!;
-  px1 = 2 * c[o + 1]!;
-  px0 = c[o + 2]!;
-  py2 = 3 * c[o + 4]!;
-  py1 = 2 * c[o + 5]!;
-  py0 = c[o + 6]!;
+  d[0] = 3 * c[o]!;
+  d[1] = 2 * c[o + 1]!;
+  d[2] = c[o + 2]!;
+  d[3] = 3 * c[o + 4]!;
+  d[4] = 2 * c[o + 5]!;
+  d[5] = c[o + 6]!;
 }
 
 /**
