@@ -9,7 +9,7 @@ import {
   setHidden,
   setPlaying,
   stepAnimation,
-  type MotionSettings,
+  type StepInput,
 } from './motion';
 import { createPathModel, createPathStore } from './path';
 import {
@@ -19,6 +19,7 @@ import {
   drawPlotsStatic,
   drawSelection,
   drawSprite,
+  pathPicture,
   exportSvg,
   plotRanges,
   setWorldTransform,
@@ -27,8 +28,8 @@ import {
   type PathPicture,
   type StaticScene,
 } from './render';
-import { isClosed, parameterize, reparameterize } from './spline';
-import { TEST_BUILD, installTestHook } from './testHook';
+import { parameterize, reparameterize } from './spline';
+import { TEST_BUILD, endFrame, installTestHook } from './testHook';
 import { createAnimationView } from './ui/animationView';
 import { setupPanel } from './ui/panel';
 import { setupPersistence } from './ui/persistence';
@@ -51,38 +52,25 @@ const state = createEditorState();
 const baseStore = createStore(EMPTY_DOCUMENT);
 const store = createPathStore(baseStore, model, showError);
 
+/** Where errors are shown: the console until the panel exists, then the panel's alert. */
+let showMessage = (text: string): void => {
+  console.warn(`Pathlab: ${text}`);
+};
 function showError(error: unknown): void {
-  const text = error instanceof Error ? error.message : String(error);
-  panel.showMessage(text, 'error');
+  showMessage(error instanceof Error ? error.message : String(error));
 }
 
 /** What the static layer shows; rebuilt when the document changes, read by every frame. */
-let picture: PathPicture = pictureOf(store.doc);
+let picture: PathPicture = pathPicture(store.doc, model);
 /** The region the frame draws over the static layer (see onDocument), and the static layer's version. */
 let live: LiveRegion | null = null;
 /** The part of the picture the frame draws over the static layer: the live region (see onDocument). */
 let livePart: { readonly kind: 'only'; readonly live: LiveRegion } | null = null;
 let backgroundVersion = 0;
 
-function pictureOf(doc: PathDocument): PathPicture {
-  const s = doc.settings;
-  return {
-    points: doc.points,
-    closed: isClosed(doc.points.length, s),
-    samples: model.samples,
-    grain: s.grain,
-    markers: model.markers,
-    density: s.density,
-    markersAlongPath: model.markersAlongPath,
-    showPolygon: s.showPolygon,
-    showCurve: s.showCurve,
-    showMarkers: s.showMarkers,
-  };
-}
-
 function onDocument(doc: PathDocument, change: Change): void {
   if (state.selected !== null && state.selected >= doc.points.length) state.selected = null;
-  picture = pictureOf(doc);
+  picture = pathPicture(doc, model);
   // One point moving (a drag, a nudge): the static layer keeps everything else and the frame redraws the
   // few segments around it. Any other change rebuilds the static layer.
   if (change.kind === 'point') {
@@ -109,8 +97,10 @@ function onDocument(doc: PathDocument, change: Change): void {
 // ---------------------------------------------------------------------------------------------------------
 // The animation: one state, stepped once per frame; the commands below change it between frames.
 const animation = createAnimationState();
+// A page can load hidden (a background tab): the clock stands still until it is shown.
+setHidden(animation, document.hidden);
 const reducedMotion = window.matchMedia('(prefers-reduced-motion: reduce)').matches;
-const stepInput: { now: number; settings: MotionSettings; path: typeof model; reducedMotion: boolean } = {
+const stepInput: { -readonly [K in keyof StepInput]: StepInput[K] } = {
   now: 0,
   settings: store.doc.settings,
   path: model,
@@ -146,6 +136,9 @@ const panel = setupPanel(panelRoot, store, {
     editor.fit();
   },
 });
+showMessage = (text) => {
+  panel.showMessage(text, 'error');
+};
 baseStore.subscribe(onDocument);
 // The ui pieces get their drawings from here: ui and render are peers.
 const plots = setupPlots(panelRoot, { drawPlotsStatic, drawPlotsMarker, plotRanges });
@@ -191,15 +184,6 @@ const scene: { -readonly [K in keyof StaticScene]: StaticScene[K] } = {
   live: null,
 };
 
-/**
- * Test build only: work per frame, ms (rAF callback start to end of drawing), oldest first, at least the
- * last FRAME_LOG frames and at most 2 × FRAME_LOG (trimmed by half at a time, so the copy happens once per
- * FRAME_LOG frames); and `flush`, which ends each frame with a 1-pixel read-back so that the browser
- * rasterises the frame's drawing before the time is taken.
- */
-const frameTimes: number[] = [];
-const frameOptions = { flush: false };
-const FRAME_LOG = 5000;
 let frameRequested = false;
 
 function requestRender(): void {
@@ -245,11 +229,7 @@ function frame(now: number): void {
   if (selected) drawSelection(ctx!, selected, state.view.scale);
   if (animation.visible) drawSprite(ctx!, s.sprite, animation.pose, state.view.scale);
   animationView.show(animation, model, s);
-  if (TEST_BUILD) {
-    if (frameOptions.flush) ctx!.getImageData(0, 0, 1, 1);
-    frameTimes.push(performance.now() - start);
-    if (frameTimes.length >= 2 * FRAME_LOG) frameTimes.splice(0, frameTimes.length - FRAME_LOG);
-  }
+  if (TEST_BUILD) endFrame(ctx!, start);
   if (isAnimating(animation)) requestRender();
 }
 
@@ -291,8 +271,6 @@ if (TEST_BUILD) {
     model,
     state,
     animation,
-    frameTimes,
-    frameOptions,
     staticRebuilds: () => staticLayer.rebuilds,
   });
 }

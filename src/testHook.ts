@@ -8,19 +8,12 @@ import type { PathModel } from './path';
  * document, the geometry, the view, the animation state and the work per frame. It exists only in the test
  * build (`vite build --mode test`); the product bundle has none of it. Not an API for users.
  */
-export interface PathlabHook {
+export interface PathlabHook extends FrameLog {
   readonly store: Store;
   readonly model: PathModel;
   readonly state: EditorState;
   /** The car's animation state as last stepped. */
   readonly animation: Readonly<AnimationState>;
-  /**
-   * Work per frame, ms (rAF callback start to end of drawing), the most recent frames last: at least the
-   * last 5,000 frames, at most 10,000 (trimmed by half at a time). Emptied by setting its length to 0.
-   */
-  readonly frameTimes: number[];
-  /** flush: rasterise each frame before its time is taken (a 1-pixel read-back), for benchmarks. */
-  readonly frameOptions: { flush: boolean };
   /** How many times the static layer was redrawn. */
   staticRebuilds(): number;
 }
@@ -34,7 +27,34 @@ declare global {
 /** Whether this is the test build: a constant, so the product build drops every use of the hook. */
 export const TEST_BUILD = import.meta.env.MODE === 'test';
 
-/** Publishes the hook on `window`. */
-export function installTestHook(hook: PathlabHook): void {
-  window.__pathlab = hook;
+/** The work per frame the benchmarks read. */
+export interface FrameLog {
+  /**
+   * Work per frame, ms (rAF callback start to end of drawing), the most recent frames last: at least the
+   * last FRAME_LOG frames, at most 2 × FRAME_LOG (trimmed by half at a time, so the copy happens once per
+   * FRAME_LOG frames). Emptied by setting its length to 0.
+   */
+  readonly frameTimes: number[];
+  /** flush: rasterise each frame before its time is taken (a 1-pixel read-back), for benchmarks. */
+  readonly frameOptions: { flush: boolean };
+}
+
+const FRAME_LOG = 5000;
+const log: FrameLog = { frameTimes: [], frameOptions: { flush: false } };
+
+/**
+ * Ends a frame that started at `start` (performance.now()): with `flush`, a 1-pixel read-back first makes
+ * the browser rasterise the frame's drawing (canvas drawing is otherwise deferred to the compositor), then
+ * the frame's work is logged.
+ */
+export function endFrame(ctx: CanvasRenderingContext2D, start: number): void {
+  if (log.frameOptions.flush) ctx.getImageData(0, 0, 1, 1);
+  const times = log.frameTimes;
+  times.push(performance.now() - start);
+  if (times.length >= 2 * FRAME_LOG) times.splice(0, times.length - FRAME_LOG);
+}
+
+/** Publishes the hook, with the frame log, on `window`. */
+export function installTestHook(hook: Omit<PathlabHook, keyof FrameLog>): void {
+  window.__pathlab = { ...hook, ...log };
 }

@@ -56,7 +56,10 @@ function checkDuration(ms: number): number {
 
 function checkLoop(loop: LoopMode): LoopMode {
   if (!(LOOP_MODES as readonly string[]).includes(loop)) {
-    throw new RangeError(`Loop mode must be 'once', 'loop' or 'ping-pong', got ${JSON.stringify(loop)}.`);
+    const modes = LOOP_MODES.map((m) => `'${m}'`);
+    throw new RangeError(
+      `Loop mode must be ${modes.slice(0, -1).join(', ')} or ${modes[modes.length - 1]!}, got ${JSON.stringify(loop)}.`,
+    );
   }
   return loop;
 }

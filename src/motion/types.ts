@@ -1,15 +1,3 @@
-/**
- * A motion profile: how the fraction of distance travelled grows with the fraction of time elapsed.
- * sine-pieces and parabolic follow Parent, Computer Animation, ch. 3 (k1 ≤ k2 and t1 ≤ t2 in [0, 1]).
- */
-export type Profile =
-  | { kind: 'uniform' }
-  | { kind: 'accelerate' }
-  | { kind: 'decelerate' }
-  | { kind: 'ease-in-out' }
-  | { kind: 'sine-pieces'; k1: number; k2: number }
-  | { kind: 'parabolic'; t1: number; t2: number };
-
 /** The profile kinds, in the order the panel offers them: the one list the clock, the schema and the panel use. */
 export const PROFILE_KINDS = [
   'uniform',
@@ -20,6 +8,18 @@ export const PROFILE_KINDS = [
   'parabolic',
 ] as const;
 export type ProfileKind = (typeof PROFILE_KINDS)[number];
+
+/** The profile kinds that carry two parameters (the others have none). */
+type ParameterisedKind = 'sine-pieces' | 'parabolic';
+
+/**
+ * A motion profile: how the fraction of distance travelled grows with the fraction of time elapsed.
+ * sine-pieces and parabolic follow Parent, Computer Animation, ch. 3 (k1 ≤ k2 and t1 ≤ t2 in [0, 1]).
+ */
+export type Profile =
+  | { kind: Exclude<ProfileKind, ParameterisedKind> }
+  | { kind: Extract<ProfileKind, 'sine-pieces'>; k1: number; k2: number }
+  | { kind: Extract<ProfileKind, 'parabolic'>; t1: number; t2: number };
 
 /** What happens at the end of the path. */
 export const LOOP_MODES = ['once', 'loop', 'ping-pong'] as const;

@@ -189,7 +189,12 @@ export function createPathModel(arcs: Parameterizer): PathModel {
         const b = next.settings;
         if (a.density !== b.density || a.arcLength !== b.arcLength) allMarkers(b, next.points.length, spline, arc);
         lastUpdate = 'none';
-      } else if (change.kind === 'point' && samplesFit(samples, spline, prev.settings.grain)) {
+      } else if (
+        change.kind === 'point' &&
+        samplesFit(samples, spline, prev.settings.grain) &&
+        prev.settings.density === next.settings.density &&
+        prev.settings.arcLength === next.settings.arcLength
+      ) {
         partial(next, change.index);
       } else {
         full(next);

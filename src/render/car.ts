@@ -57,7 +57,7 @@ interface CarPaints {
 
 let art: CarArt | undefined;
 // Gradients belong to a context; they are built once per context and colour, not per frame.
-const paints = new WeakMap<Ctx2D, Map<string, CarPaints>>();
+const paints = new WeakMap<Ctx2D, Map<string, Map<string, CarPaints>>>();
 
 function buildArt(): CarArt {
   const body = new Path2D();
@@ -108,8 +108,12 @@ function paintsFor(ctx: Ctx2D, bodyColour: string, lower: string): CarPaints {
     byColour = new Map();
     paints.set(ctx, byColour);
   }
-  const key = `${bodyColour}|${lower}`;
-  let p = byColour.get(key);
+  let byLower = byColour.get(bodyColour);
+  if (!byLower) {
+    byLower = new Map();
+    byColour.set(bodyColour, byLower);
+  }
+  let p = byLower.get(lower);
   if (!p) {
     const bodyFill = ctx.createLinearGradient(0, -22, 0, 14);
     bodyFill.addColorStop(0, bodyColour);
@@ -128,7 +132,7 @@ function paintsFor(ctx: Ctx2D, bodyColour: string, lower: string): CarPaints {
     shadow.addColorStop(0.6, 'rgba(20, 24, 32, 0.2)');
     shadow.addColorStop(1, 'rgba(20, 24, 32, 0)');
     p = { bodyFill, glass, rim, shadow };
-    byColour.set(key, p);
+    byLower.set(lower, p);
   }
   return p;
 }

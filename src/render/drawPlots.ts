@@ -20,15 +20,36 @@ const TITLE = 16;
 const AXIS = 14;
 const GAP = 8;
 
-/** The two plot areas, distance on top and speed below, inside a canvas of width × height CSS px. */
-export function plotLayout(width: number, height: number): { distance: PlotBox; speed: PlotBox } {
+/** Where the two plots go: distance on top, speed below. */
+export interface PlotLayout {
+  readonly distance: PlotBox;
+  readonly speed: PlotBox;
+}
+
+/**
+ * The two plot areas, distance on top and speed below, inside a canvas of width × height CSS px; written into
+ * `out` when given (the marker is drawn every frame, so its layout is one reused record).
+ */
+export function plotLayout(
+  width: number,
+  height: number,
+  out: PlotLayout = { distance: { x: 0, y: 0, w: 0, h: 0 }, speed: { x: 0, y: 0, w: 0, h: 0 } },
+): PlotLayout {
   const w = Math.max(1, width - MARGIN_LEFT - MARGIN_RIGHT);
   const each = Math.max(1, (height - GAP - 2 * (TITLE + AXIS)) / 2);
-  return {
-    distance: { x: MARGIN_LEFT, y: TITLE, w, h: each },
-    speed: { x: MARGIN_LEFT, y: TITLE + each + AXIS + GAP + TITLE, w, h: each },
-  };
+  const { distance, speed } = out;
+  distance.x = MARGIN_LEFT;
+  distance.y = TITLE;
+  distance.w = w;
+  distance.h = each;
+  speed.x = MARGIN_LEFT;
+  speed.y = TITLE + each + AXIS + GAP + TITLE;
+  speed.w = w;
+  speed.h = each;
+  return out;
 }
+
+const markerLayout = plotLayout(1, 1);
 
 /** The smallest of 1, 2, 2.5, 5 × 10^k at or above v (> 0); 1 for v ≤ 0 or non-finite v. */
 export function niceCeil(v: number): number {
@@ -185,7 +206,7 @@ export function drawPlotsMarker(
   t: number,
 ): void {
   if (series.distance.length < 2) return;
-  const layout = plotLayout(width, height);
+  const layout = plotLayout(width, height, markerLayout);
   const fx = Math.min(Math.max(t / series.duration, 0), 1);
   marker(ctx, layout.distance, fx, seriesAt(series.distance, series.duration, t) / range.distance);
   marker(ctx, layout.speed, fx, seriesAt(series.speed, series.duration, t) / range.speed);

@@ -19,6 +19,9 @@ const SPRITES: Readonly<Record<SpriteKind, { draw: DrawSprite; size: number }>> 
   walker: { draw: drawWalker, size: WALKER_SIZE },
 };
 
+/** The style handed to the sprite's drawing: one record, rewritten each frame. */
+const style = { size: 0 };
+
 /**
  * Draws the `kind` sprite at `pose` (world px) on a context carrying the world transform of a view zoomed by
  * `scale` (screen px per world px, > 0). The size is divided by the zoom, so the sprite keeps its CSS px
@@ -26,7 +29,8 @@ const SPRITES: Readonly<Record<SpriteKind, { draw: DrawSprite; size: number }>> 
  */
 export function drawSprite(ctx: Ctx2D, kind: SpriteKind, pose: Readonly<SpritePose>, scale: number): void {
   const sprite = SPRITES[kind];
+  style.size = sprite.size / scale;
   ctx.save();
-  sprite.draw(ctx, pose, { size: sprite.size / scale });
+  sprite.draw(ctx, pose, style);
   ctx.restore();
 }

@@ -21,3 +21,4 @@ export { drawCar } from './car';
 export { drawWalker } from './walker';
 export { CAR_SIZE, drawSprite, WALKER_SIZE, type DrawSprite } from './drawSprite';
 export { drawPlotsMarker, drawPlotsStatic, plotRanges } from './drawPlots';
+export { pathPicture } from './pathPicture';

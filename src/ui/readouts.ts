@@ -57,7 +57,11 @@ export function createReadouts(): ReadoutView {
   return {
     element,
     update(next) {
-      for (const [key, , format] of ROWS) {
+      // An indexed loop: destructuring each row would make an iterator every frame.
+      for (let r = 0; r < ROWS.length; r++) {
+        const row = ROWS[r]!;
+        const key = row[0];
+        const format = row[2];
         if (key === 'heading') continue;
         const v = next[key];
         if (v === undefined || v === values.get(key)) continue;

@@ -8,6 +8,8 @@ import { canvasOrigin, docJSON, nextFrames } from './editorHelpers';
 import { closeBrowser, openApp, screenshot, withApp } from './harness';
 import { cspViolations, recordCspViolations, waitForSave } from './persistenceHelpers';
 import { seededRandom } from '../helpers/random';
+import { ENDS, SPLINE_KINDS } from '../../src/spline/types';
+import { LOOP_MODES, PROFILE_KINDS } from '../../src/motion/types';
 
 afterAll(closeBrowser);
 
@@ -124,9 +126,7 @@ function monkey(random: () => number, box: { width: number; height: number }) {
       'curve',
       5,
       async (page) => {
-        await page
-          .getByRole('combobox', { name: 'Curve', exact: true })
-          .selectOption(pick(['cardinal', 'blended-parabola', 'b-spline', 'bezier']));
+        await page.getByRole('combobox', { name: 'Curve', exact: true }).selectOption(pick([...SPLINE_KINDS]));
       },
     ],
     [
@@ -134,7 +134,7 @@ function monkey(random: () => number, box: { width: number; height: number }) {
       2,
       async (page) => {
         const s = page.getByRole('combobox', { name: 'Ends', exact: true });
-        await enabledThen(s, () => s.selectOption(pick(['reflect', 'duplicate', 'none'])).then(() => undefined));
+        await enabledThen(s, () => s.selectOption(pick([...ENDS])).then(() => undefined));
       },
     ],
     [
@@ -165,8 +165,8 @@ function monkey(random: () => number, box: { width: number; height: number }) {
       2,
       async (page) => {
         const [name, values] = pick([
-          ['Motion', ['uniform', 'accelerate', 'decelerate', 'ease-in-out', 'sine-pieces', 'parabolic']],
-          ['Loop', ['once', 'loop', 'ping-pong']],
+          ['Motion', [...PROFILE_KINDS]],
+          ['Loop', [...LOOP_MODES]],
         ] as const);
         const s = page.getByRole('combobox', { name, exact: true });
         await enabledThen(s, () => s.selectOption(pick(values)).then(() => undefined));

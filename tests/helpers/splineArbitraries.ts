@@ -1,8 +1,9 @@
 import fc from 'fast-check';
 import type { Ends, SplineKind, SplineOptions } from '../../src/spline';
+import { ENDS as ALL_ENDS, SPLINE_KINDS } from '../../src/spline/types';
 
-export const KINDS: readonly SplineKind[] = ['cardinal', 'blended-parabola', 'b-spline', 'bezier'];
-export const ENDS: readonly Ends[] = ['reflect', 'duplicate', 'none'];
+export const KINDS: readonly SplineKind[] = SPLINE_KINDS;
+export const ENDS: readonly Ends[] = ALL_ENDS;
 
 /** Random spline options of every kind, end mode and closed flag, with the given tension values. */
 export function splineOptions(

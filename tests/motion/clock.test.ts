@@ -4,6 +4,7 @@ import { createPlayback, durationFor } from '../../src/motion/clock';
 import { distanceFraction } from '../../src/motion/distanceFraction';
 import type { Profile } from '../../src/motion/types';
 import { expectClose } from '../helpers/close';
+import { LOOP_MODES } from '../../src/motion/types';
 
 describe('durationFor', () => {
   it('is length / speed in ms, 0 for no length, and rejects a speed that is not positive', () => {
@@ -155,7 +156,7 @@ describe('playback clock', () => {
           minLength: 1,
           maxLength: 12,
         }),
-        fc.constantFrom('once', 'loop', 'ping-pong' as const),
+        fc.constantFrom(...LOOP_MODES),
         (steps, loop) => {
           const clock = createPlayback({ duration: 1500, loop });
           clock.play();

@@ -136,6 +136,16 @@ describe('stepAnimation', () => {
     expect(a.position.distance).toBe(before); // a first frame measures no step
   });
 
+  it('a state hidden before its first frame stands still and does not keep the loop running', () => {
+    const path = pathOf(WAVE);
+    const a = createAnimationState();
+    setHidden(a, true); // a page loaded in a background tab
+    run(a, path, 10);
+    expect(a.clock.playing).toBe(true);
+    expect(a.clock.timeFraction).toBe(0);
+    expect(isAnimating(a)).toBe(false);
+  });
+
   it('when the path goes away it pauses, rewinds and hides the sprite', () => {
     const a = createAnimationState();
     const last = run(a, pathOf(WAVE), 20);

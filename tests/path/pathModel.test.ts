@@ -5,6 +5,7 @@ import { EMPTY_DOCUMENT, type PathDocument, type Settings } from '../../src/docu
 import { createPathModel } from '../../src/path/pathModel';
 import { parameterize, reparameterize } from '../../src/spline';
 import { expectClose } from '../helpers/close';
+import { SPLINE_KINDS } from '../../src/spline/types';
 
 const arcs = { parameterize, reparameterize };
 
@@ -163,7 +164,7 @@ describe('the path model (recompute pipeline)', () => {
   });
 
   it('a moved point recomputes only the affected segments, with the same result as a full recompute', () => {
-    const kinds: Settings['kind'][] = ['cardinal', 'blended-parabola', 'b-spline', 'bezier'];
+    const kinds: readonly Settings['kind'][] = SPLINE_KINDS;
     const coord = fc.double({ min: -500, max: 500, noNaN: true });
     const pt = fc.record({ x: coord, y: coord });
     fc.assert(

@@ -5,8 +5,9 @@ import { escapeXml, exportSvg, formatNumber } from '../../src/render/exportSvg';
 import { createSpline } from '../../src/spline';
 import type { Point, SplineKind } from '../../src/spline/types';
 import { expectClose } from '../helpers/close';
+import { ENDS, SPLINE_KINDS } from '../../src/spline/types';
 
-const KINDS: SplineKind[] = ['cardinal', 'blended-parabola', 'b-spline', 'bezier'];
+const KINDS: readonly SplineKind[] = SPLINE_KINDS;
 
 /** A generous ceiling for the heavy tests, not a speed claim: the machine is shared. */
 const SLOW_TEST_TIMEOUT_MS = 120_000;
@@ -168,7 +169,7 @@ describe('exportSvg', () => {
       ];
       for (const kind of KINDS) {
         for (const closed of [false, true]) {
-          for (const ends of ['reflect', 'duplicate', 'none'] as const) {
+          for (const ends of ENDS) {
             for (const tension of [0, 0.5, 1.35, 2]) expectReproduces(docOf(pts, { kind, closed, ends, tension }));
           }
         }
@@ -186,7 +187,7 @@ describe('exportSvg', () => {
           fc.array(fc.record({ x: coord, y: coord }), { minLength: 0, maxLength: 12 }),
           fc.constantFrom(...KINDS),
           fc.boolean(),
-          fc.constantFrom('reflect', 'duplicate', 'none'),
+          fc.constantFrom(...ENDS),
           fc.double({ min: 0, max: 2, noNaN: true }),
           (points, kind, closed, ends, tension) => {
             // Control points are rounded to 1e-6 px, and the Bézier weights sum to 1.

@@ -7,6 +7,7 @@ import {
   type SplineOptions,
 } from '../../src/spline';
 import { expectClose, expectPointClose } from '../helpers/close';
+import { SPLINE_KINDS } from '../../src/spline/types';
 
 const ALL_OPTIONS: readonly SplineOptions[] = [
   { kind: 'cardinal' },
@@ -62,7 +63,7 @@ describe('degenerate inputs', () => {
   });
 
   it('closed with two points acts as open', () => {
-    for (const kind of ['cardinal', 'blended-parabola', 'b-spline', 'bezier'] as const) {
+    for (const kind of SPLINE_KINDS) {
       const open = createSpline(pts(0, 0, 10, 20), { kind });
       const closed = createSpline(pts(0, 0, 10, 20), { kind, closed: true });
       expect(closed.segmentCount).toBe(open.segmentCount);

@@ -3,6 +3,7 @@ import { describe, expect, it } from 'vitest';
 import { createSpline, sampleSpline, type Ends, type Point, type Spline } from '../../src/spline';
 import { expectClose, expectPointClose } from '../helpers/close';
 import { splineOptions } from '../helpers/splineArbitraries';
+import { ENDS } from '../../src/spline/types';
 
 // Seeded, so a failure reproduces; fast-check prints the shrunk counterexample.
 const RUNS = { seed: 0x5eed2026, numRuns: 300 } as const;
@@ -11,7 +12,7 @@ const coord = fc.double({ min: -1000, max: 1000, noNaN: true });
 const point = fc.record({ x: coord, y: coord });
 const points = (minLength: number, maxLength = 12) => fc.array(point, { minLength, maxLength });
 const tension = fc.oneof(fc.constantFrom(0, 0.5, 1, 2), fc.double({ min: -1, max: 2, noNaN: true }));
-const endsArb = fc.constantFrom<Ends>('reflect', 'duplicate', 'none');
+const endsArb = fc.constantFrom<Ends>(...ENDS);
 const options = splineOptions(tension);
 
 /** The largest coordinate magnitude, at least 1: errors are judged relative to it. */

@@ -5,8 +5,9 @@ import { createSpline } from '../../src/spline/createSpline';
 import { affectedSegments } from '../../src/spline/affectedSegments';
 import type { Point, SplineKind, SplineOptions } from '../../src/spline/types';
 import { expectClose } from '../helpers/close';
+import { ENDS, SPLINE_KINDS } from '../../src/spline/types';
 
-const KINDS: SplineKind[] = ['cardinal', 'blended-parabola', 'b-spline', 'bezier'];
+const KINDS: readonly SplineKind[] = SPLINE_KINDS;
 
 const pointArb = fc.record({
   x: fc.integer({ min: -500, max: 500 }),
@@ -20,7 +21,7 @@ const optionsArb: fc.Arbitrary<SplineOptions> = fc.record({
   kind: fc.constantFrom(...KINDS),
   tension: fc.constantFrom(0, 0.5, 1, 2),
   closed: fc.boolean(),
-  ends: fc.constantFrom('reflect' as const, 'duplicate' as const, 'none' as const),
+  ends: fc.constantFrom(...ENDS),
 });
 
 /** Points along a gentle sine wave (amplitude 120 px, wavelength 1,130 px), spaced 24–56 px apart: a smooth path. */

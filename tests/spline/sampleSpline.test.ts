@@ -3,6 +3,7 @@ import { describe, expect, it } from 'vitest';
 import { createSpline, sampleSpline, type Point } from '../../src/spline';
 import { expectClose } from '../helpers/close';
 import { splineOptions } from '../helpers/splineArbitraries';
+import { SPLINE_KINDS } from '../../src/spline/types';
 
 const P: Point[] = [
   { x: 0, y: 0 },
@@ -71,7 +72,7 @@ describe('sampleSpline', () => {
   });
 
   it('closed curves end where they start', () => {
-    for (const kind of ['cardinal', 'blended-parabola', 'b-spline', 'bezier'] as const) {
+    for (const kind of SPLINE_KINDS) {
       const out = sampleSpline(createSpline(P, { kind, closed: true }), 5);
       expectClose(out[out.length - 2]!, out[0]!, 1e-12, `${kind} x`);
       expectClose(out[out.length - 1]!, out[1]!, 1e-12, `${kind} y`);

@@ -6,6 +6,7 @@ import { parameterize } from '../../src/spline/parameterize';
 import { expectClose } from '../helpers/close';
 import { abs, complexArb, segmentWithZeros, speed, zerosOf } from '../helpers/complexSegment';
 import { legendreRule } from '../helpers/reference';
+import { ARC_METHODS } from '../../src/spline/parameterize';
 
 /**
  * High-precision ∫ₐᵇ speed, independent of the code under test: 20-point Gauss on panels graded
@@ -164,7 +165,7 @@ describe('speedIntegral', () => {
 
   it('parameterize refuses a spline with a coefficient that is not finite, naming the segment', () => {
     const values = Float64Array.from([1, 0, 1, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, Infinity, 0, 0]);
-    for (const method of ['gauss', 'simpson', 'chords'] as const) {
+    for (const method of ARC_METHODS) {
       expect(() => parameterize(splineFromCoefficients(values), { method })).toThrow(/Segment 1 .*not a finite number/);
     }
   });

@@ -65,7 +65,7 @@ describe('speedMinima', () => {
       }),
       { seed: 9, numRuns: 60 },
     );
-    // The cases that broke before the split: a cusp just past the node at u = ¼.
+    // A cusp just past (or just before) the table node at u = ¼: the hardest place for an unsplit rule.
     for (const c of [0.2501, 0.251, 0.2449]) {
       expect(Math.abs(parameterize(handSpline(cuspAt(c))).length - cuspLength(c))).toBeLessThanOrEqual(1e-9);
     }
