@@ -1,15 +1,6 @@
 export { LOOP_MODES, PROFILE_KINDS, type LoopMode, type Profile, type ProfileKind } from './types';
 export { distanceFraction, inverseDistanceFraction, validateProfile } from './distanceFraction';
-export {
-  clockAdvance,
-  clockDistance,
-  createClock,
-  createPlayback,
-  durationFor,
-  type ClockState,
-  type Playback,
-  type PlaybackOptions,
-} from './clock';
+export { createPlayback, durationFor, type ClockState, type Playback, type PlaybackOptions } from './clock';
 export { updateHeading, wrapAngle, type HeadingOptions, type HeadingState } from './heading';
 // The sprite's telemetry, position and plotted series.
 export { createTelemetry, type Telemetry, type TelemetryOptions } from './telemetry';
@@ -17,7 +8,6 @@ export { createPathPosition, pathPosition, type PathPosition, type SplineParamet
 export { motionSeries, type MotionSeries, type MotionSeriesInput } from './motionSeries';
 export { copyAnimationState, createAnimationState, type AnimationState, type SpritePose } from './animationState';
 export {
-  fractionAtDistance,
   isAnimating,
   restartAnimation,
   setHidden,

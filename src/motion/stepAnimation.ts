@@ -58,7 +58,7 @@ function sameProfile(a: Profile, b: Profile): boolean {
  * The motion fraction (from the start of the path, as clockSeek takes it) that puts the sprite at arc
  * distance `distance` px under the given parameterisation.
  */
-export function fractionAtDistance(arc: ArcLength, segments: number, arcLength: boolean, distance: number): number {
+function fractionAtDistance(arc: ArcLength, segments: number, arcLength: boolean, distance: number): number {
   if (arcLength) return distance / arc.length;
   const p = arc.at(distance, scratch);
   return (p.segment + p.u) / segments;

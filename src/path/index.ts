@@ -2,4 +2,4 @@
 // place (the path store's commit) and read by the editor, the renderer, the animation and the panel.
 export { createPathModel, type Parameterizer, type PathModel, type PathTimings } from './pathModel';
 export { createPathStore } from './pathStore';
-export { sameCurve, splineOptions } from './splineOptions';
+export { splineOptions } from './splineOptions';

@@ -4,7 +4,6 @@ export {
   allVisible,
   fitView,
   IDENTITY_VIEW,
-  MAX_FIT_SCALE,
   MAX_SCALE,
   MIN_SCALE,
   panBy,
