@@ -227,7 +227,7 @@ function frame(now: number): void {
   }
   const selected = state.selected === null ? undefined : doc.points[state.selected];
   if (selected) drawSelection(ctx!, selected, state.view.scale);
-  if (animation.visible) drawSprite(ctx!, s.sprite, animation.pose, state.view.scale);
+  if (animation.visible) drawSprite(ctx!, s.sprite, animation.pose, state.view.scale, s.spriteAnchor);
   animationView.show(animation, model, s);
   if (TEST_BUILD) endFrame(ctx!, start);
   if (isAnimating(animation)) requestRender();

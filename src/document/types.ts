@@ -6,6 +6,13 @@ import type { LoopMode, Profile } from '../motion/types';
 export const SPRITE_KINDS = ['car', 'walker'] as const;
 export type SpriteKind = (typeof SPRITE_KINDS)[number];
 
+/**
+ * Where the sprite stands relative to the path point it is at: on the path (wheels or feet on the line, the
+ * body on the side the sprite's "up" is) or centred on it.
+ */
+export const SPRITE_ANCHORS = ['path', 'centre'] as const;
+export type SpriteAnchor = (typeof SPRITE_ANCHORS)[number];
+
 /** Every user setting that the document saves, exports and undoes. */
 export interface Settings {
   readonly kind: SplineKind;
@@ -28,6 +35,7 @@ export interface Settings {
   readonly profile: Profile;
   readonly loop: LoopMode;
   readonly sprite: SpriteKind;
+  readonly spriteAnchor: SpriteAnchor;
 }
 
 /** The user's document: the control points (world px) and the settings. Immutable: edits make new ones. */
@@ -52,6 +60,7 @@ export const DEFAULT_SETTINGS: Settings = {
   profile: { kind: 'uniform' },
   loop: 'loop',
   sprite: 'car',
+  spriteAnchor: 'path',
 };
 
 export const EMPTY_DOCUMENT: PathDocument = { points: [], settings: DEFAULT_SETTINGS };

@@ -1,5 +1,6 @@
 // The car sprite, drawn in code: a small side-view hatchback whose wheels roll with the distance travelled.
 // Art is laid out in a 100-unit box (x ∈ [−50, 50], nose at +x, y down) and scaled to the requested size.
+import type { SpriteAnchor } from '../document';
 import type { Ctx2D } from './context';
 import type { SpritePose } from '../motion';
 import { enterSpriteFrame } from './enterSpriteFrame';
@@ -20,6 +21,13 @@ export interface CarStyle {
   lower?: string;
   /** Outline, seams and handles, any CSS colour. */
   trim?: string;
+  /** 'path': the tyres touch the path point; 'centre' (the default): the car's middle is on it. */
+  anchor?: SpriteAnchor;
+}
+
+/** How far below the car's middle its tyres touch the road, px, for a car `size` px long. */
+export function carGroundOffset(size: number): number {
+  return (size * (WHEEL_Y + WHEEL_R)) / 100;
 }
 
 /** The wheel radius, px, of a car `size` px long. */
@@ -177,7 +185,7 @@ function drawWheel(ctx: Ctx2D, cx: number, angle: number, rim: CanvasGradient): 
 }
 
 /**
- * Draws the car at `pose`: centred on the pose point, nose along the heading, mirrored when the pose says
+ * Draws the car at `pose`: its tyres on the pose point (anchor 'path') or its middle on it, nose along the heading, mirrored when the pose says
  * so, wheels turned by the odometer (rolling without slipping), with a soft contact shadow. Leaves the
  * context's state as it found it.
  */
@@ -191,7 +199,7 @@ export function drawCar(ctx: Ctx2D, pose: Readonly<SpritePose>, style: CarStyle)
   const spin = wheelAngle(pose.odometer, carWheelRadius(style.size));
 
   ctx.save();
-  enterSpriteFrame(ctx, pose);
+  enterSpriteFrame(ctx, pose, pose.angle, style.anchor === 'path' ? carGroundOffset(style.size) : 0);
   ctx.scale(k, k);
   ctx.lineJoin = 'round';
 

@@ -1,5 +1,6 @@
 // The walker sprite, drawn in code: a side-view figure whose gait advances with the distance walked.
 // Art is laid out 100 units tall (see walkerGait.ts), facing +x, and scaled to the requested height.
+import type { SpriteAnchor } from '../document';
 import type { Ctx2D } from './context';
 import type { SpritePose } from '../motion';
 import { enterSpriteFrame } from './enterSpriteFrame';
@@ -8,6 +9,19 @@ import { createWalkerJoints, GROUND_Y, STRIDE, walkerJoints, walkerPhase } from 
 export interface WalkerStyle {
   /** Height of the figure, head to sole, px. */
   size: number;
+  /** 'path': the soles on the pose point; 'centre' (the default): the figure's middle on it. */
+  anchor?: SpriteAnchor;
+}
+
+/** The walker's largest lean with the slope, rad: beyond it he stays upright rather than tipping over. */
+export const MAX_LEAN = (25 * Math.PI) / 180;
+
+/**
+ * The walker's rotation for a sprite rotation `angle` (the heading, or heading − π when mirrored, rad):
+ * he leans with the slope up to ±MAX_LEAN, so on a steep or vertical stretch he still stands upright.
+ */
+export function walkerLean(angle: number): number {
+  return Math.max(-MAX_LEAN, Math.min(MAX_LEAN, angle));
 }
 
 /** Distance the walker covers per gait cycle, px, for a figure `size` px tall. */
@@ -92,8 +106,8 @@ function shoe(ctx: Ctx2D, x: number, y: number): void {
 }
 
 /**
- * Draws the walker at `pose`: centred on the pose point, facing the heading, mirrored when the pose says
- * so, gait phase from the odometer (feet planted, no sliding), with a soft shadow at its feet. Leaves the
+ * Draws the walker at `pose`: his soles on the pose point (anchor 'path') or his middle on it, upright and
+ * leaning with the slope by at most MAX_LEAN, facing the heading, mirrored when the pose says so, gait phase from the odometer (feet planted, no sliding), with a soft shadow at its feet. Leaves the
  * context's state as it found it.
  */
 export function drawWalker(ctx: Ctx2D, pose: Readonly<SpritePose>, style: WalkerStyle): void {
@@ -102,7 +116,7 @@ export function drawWalker(ctx: Ctx2D, pose: Readonly<SpritePose>, style: Walker
   const j = walkerJoints(walkerPhase(pose.odometer, walkerStride(style.size)), joints);
 
   ctx.save();
-  enterSpriteFrame(ctx, pose);
+  enterSpriteFrame(ctx, pose, walkerLean(pose.angle), style.anchor === 'path' ? GROUND_Y * k : 0);
   ctx.scale(k, k);
   ctx.lineCap = 'round';
   ctx.lineJoin = 'round';

@@ -1,7 +1,7 @@
 // The text of each option in the panel's selects, one record per list. The options come from the lists
 // themselves (SPLINE_KINDS, ENDS, ...), in their order; a `Record` over each list's type makes a new kind
 // without a label a type error.
-import type { SpriteKind } from '../document';
+import type { SpriteAnchor, SpriteKind } from '../document';
 import type { LoopMode, ProfileKind } from '../motion/types';
 import type { ArcMethod } from '../spline/parameterize';
 import type { Ends, SplineKind } from '../spline/types';
@@ -43,4 +43,9 @@ export const LOOP_MODE_LABELS: Readonly<Record<LoopMode, string>> = {
 export const SPRITE_KIND_LABELS: Readonly<Record<SpriteKind, string>> = {
   car: 'Car',
   walker: 'Walker',
+};
+
+export const SPRITE_ANCHOR_LABELS: Readonly<Record<SpriteAnchor, string>> = {
+  path: 'On the path',
+  centre: 'Centred',
 };

@@ -104,7 +104,21 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
   };
 
   const c = createSettingsControls();
-  const { kind, tension, tensionHint, ends, endsHint, arcMethod, motion, loop, sprite, pairs, numeric, checks } = c;
+  const {
+    kind,
+    tension,
+    tensionHint,
+    ends,
+    endsHint,
+    arcMethod,
+    motion,
+    loop,
+    sprite,
+    spriteAnchor,
+    pairs,
+    numeric,
+    checks,
+  } = c;
   const readouts = createReadouts();
   body.append(...c.groups, readouts.element, createHelp());
   root.append(message.element, actionBar, body);
@@ -137,6 +151,9 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
   });
   onChange(sprite.select, () => {
     commitSettings({ sprite: sprite.value() });
+  });
+  onChange(spriteAnchor.select, () => {
+    commitSettings({ spriteAnchor: spriteAnchor.value() });
   });
   onChange(motion.select, () => {
     const value = motion.value();
@@ -181,6 +198,7 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
       writeSelect(motion.select, s.profile.kind);
       writeSelect(loop.select, s.loop);
       writeSelect(sprite.select, s.sprite);
+      writeSelect(spriteAnchor.select, s.spriteAnchor);
       for (const [input, key] of checks) if (input.checked !== s[key]) input.checked = s[key];
 
       const cardinal = s.kind === 'cardinal';

@@ -1,6 +1,6 @@
 // The panel's three settings sections, Path, Drawing and Movement: every control with its label and hint,
 // the selects built from the one list of each kind (SPLINE_KINDS, ENDS, ...).
-import { LIMITS, SPRITE_KINDS, type NumberSpec, type SpriteKind } from '../document';
+import { LIMITS, SPRITE_ANCHORS, SPRITE_KINDS, type NumberSpec, type SpriteAnchor, type SpriteKind } from '../document';
 import { LOOP_MODES, PROFILE_KINDS, type LoopMode, type ProfileKind } from '../motion/types';
 import { ARC_METHODS, type ArcMethod } from '../spline/parameterize';
 import { ENDS, SPLINE_KINDS, type Ends, type SplineKind } from '../spline/types';
@@ -20,6 +20,7 @@ import {
   LOOP_MODE_LABELS,
   PROFILE_KIND_LABELS,
   SPLINE_KIND_LABELS,
+  SPRITE_ANCHOR_LABELS,
   SPRITE_KIND_LABELS,
 } from './optionLabels';
 import { createParamPairs, type ParamPair } from './profileParams';
@@ -52,6 +53,7 @@ export interface SettingsControls {
   readonly motion: SelectControl<ProfileKind>;
   readonly loop: SelectControl<LoopMode>;
   readonly sprite: SelectControl<SpriteKind>;
+  readonly spriteAnchor: SelectControl<SpriteAnchor>;
   /** The profile parameter pairs, each hidden unless its profile is chosen. */
   readonly pairs: readonly ParamPair[];
   /** Tension, Grain, Density and Target speed. */
@@ -97,7 +99,9 @@ export function createSettingsControls(): SettingsControls {
   const loop = selectControl('Loop', LOOP_MODES, LOOP_MODE_LABELS);
   const sprite = selectControl('Sprite', SPRITE_KINDS, SPRITE_KIND_LABELS);
   motionGroup.append(arcLength.row, arcMethod.row, speed.row, motion.row, ...pairs.map((p) => p.row));
-  motionGroup.append(loop.row, sprite.row);
+  const spriteAnchor = selectControl('Sprite anchor', SPRITE_ANCHORS, SPRITE_ANCHOR_LABELS);
+  spriteAnchor.row.append(hint(spriteAnchor.select, 'Wheels or feet on the line, or the sprite centred on it.'));
+  motionGroup.append(loop.row, sprite.row, spriteAnchor.row);
 
   const field = (key: NumericKey, label: string, ctl: NumberControl): NumericField => ({
     key,
@@ -115,6 +119,7 @@ export function createSettingsControls(): SettingsControls {
     motion,
     loop,
     sprite,
+    spriteAnchor,
     pairs,
     numeric: [
       field('tension', 'Tension', tension),

@@ -158,6 +158,7 @@ describe('parseDocument rejects what is not a document', () => {
     expect(s({ speed: 5001 })).toMatch(/settings\.speed/);
     expect(s({ loop: 'forever' })).toMatch(/settings\.loop/);
     expect(s({ sprite: 'plane' })).toMatch(/settings\.sprite/);
+    expect(s({ spriteAnchor: 'top' })).toMatch(/settings\.spriteAnchor must be one of "path", "centre"/);
   });
 
   it('rejects malformed motion profiles', () => {

@@ -90,9 +90,10 @@ describe('pictures of the sprites on the path', () => {
       await driveUntil(page, (s) => s.x > 400);
       await run(page, 100);
       expect(await readoutText(page, 'Heading')).not.toContain('mirrored');
+      // Standing on the path (the default anchor), the tyres are just above the path point.
       const right = await carPixels(page);
-      expect(right.below).toBeGreaterThan(20);
-      expect(right.above).toBeLessThan(right.below / 4);
+      expect(right.above).toBeGreaterThan(20);
+      expect(right.below).toBeLessThan(right.above / 4);
       expect(right.lights).toBeGreaterThan(0);
       expect(right.lightX).toBeGreaterThan(15);
       await screenshot(page, 'car-heading-right');
@@ -107,12 +108,20 @@ describe('pictures of the sprites on the path', () => {
       await driveUntil(page, (s) => s.y > 440 && s.x < 400);
       expect(await readoutText(page, 'Heading')).toMatch(/^(180|-?17\d)° mirrored$/);
       const left = await carPixels(page);
-      expect(left.below).toBeGreaterThan(20);
-      expect(left.above).toBeLessThan(left.below / 4);
+      expect(left.above).toBeGreaterThan(20);
+      expect(left.below).toBeLessThan(left.above / 4);
       expect(left.lights).toBeGreaterThan(0);
       expect(left.lightX).toBeLessThan(-15);
       await screenshot(page, 'car-heading-left-mirrored');
       await closeUp(page, 'car-heading-left-mirrored');
+
+      // "Centred" puts the car's middle on the point: the tyres are below it again.
+      await page.getByLabel('Sprite anchor').selectOption({ label: 'Centred' });
+      await run(page, 50);
+      const centred = await carPixels(page);
+      expect(centred.below).toBeGreaterThan(20);
+      expect(centred.above).toBeLessThan(centred.below / 4);
+      await closeUp(page, 'car-centred');
       expect(errors).toEqual([]);
     });
   });

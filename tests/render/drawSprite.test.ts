@@ -1,9 +1,10 @@
 import { afterAll, beforeAll, describe, expect, it, vi } from 'vitest';
-import { drawCar } from '../../src/render/car';
+import { carGroundOffset, drawCar } from '../../src/render/car';
 import type { Ctx2D } from '../../src/render/context';
 import { CAR_SIZE, drawSprite, WALKER_SIZE } from '../../src/render/drawSprite';
 import type { SpritePose } from '../../src/motion';
-import { drawWalker } from '../../src/render/walker';
+import { drawWalker, MAX_LEAN, walkerLean } from '../../src/render/walker';
+import { GROUND_Y } from '../../src/render/walkerGait';
 
 type Call = readonly unknown[];
 
@@ -55,7 +56,7 @@ describe('drawSprite', () => {
       drawSprite(ctx, 'car', POSE, 2);
     });
     const car = callsOf((ctx) => {
-      drawCar(ctx, POSE, { size: CAR_SIZE / 2 });
+      drawCar(ctx, POSE, { size: CAR_SIZE / 2, anchor: 'path' });
     });
     expect(car.length).toBeGreaterThan(10);
     expect(calls).toEqual([['save'], ...car, ['restore']]);
@@ -66,7 +67,7 @@ describe('drawSprite', () => {
       drawSprite(ctx, 'walker', POSE, 0.5);
     });
     const walker = callsOf((ctx) => {
-      drawWalker(ctx, POSE, { size: WALKER_SIZE / 0.5 });
+      drawWalker(ctx, POSE, { size: WALKER_SIZE / 0.5, anchor: 'path' });
     });
     expect(walker.length).toBeGreaterThan(10);
     expect(calls).toEqual([['save'], ...walker, ['restore']]);
@@ -80,5 +81,73 @@ describe('drawSprite', () => {
       drawSprite(ctx, 'walker', POSE, 1);
     });
     expect(car).not.toEqual(walker);
+  });
+});
+
+/** The calls up to and including the first `scale(k, k)` into art units: how the sprite's frame is set up. */
+function frameCalls(calls: Call[]): Call[] {
+  const end = calls.findIndex((c) => c[0] === 'scale' && c[1] === c[2] && c[1] !== -1);
+  return calls.slice(0, end);
+}
+
+describe('the sprite on the road', () => {
+  const upright: SpritePose = { x: 10, y: 20, angle: 0.3, mirrored: false, odometer: 0 };
+
+  it("puts the car's tyres on the path point: the frame is lifted by the tyres' depth below its middle", () => {
+    expect(carGroundOffset(CAR_SIZE)).toBeCloseTo((56 * 22) / 100, 12);
+    const onPath = frameCalls(
+      callsOf((ctx) => {
+        drawSprite(ctx, 'car', upright, 1, 'path');
+      }),
+    );
+    const centred = frameCalls(
+      callsOf((ctx) => {
+        drawSprite(ctx, 'car', upright, 1, 'centre');
+      }),
+    );
+    expect(onPath).toContainEqual(['translate', 10, 20]);
+    expect(onPath).toContainEqual(['rotate', 0.3]);
+    expect(onPath).toContainEqual(['translate', 0, -carGroundOffset(CAR_SIZE)]);
+    expect(centred.some((c) => c[0] === 'translate' && c[1] === 0)).toBe(false);
+  });
+
+  it('lifts the car by its screen size whatever the zoom, and keeps turning with the tangent', () => {
+    const steep: SpritePose = { ...upright, angle: 1.4 };
+    const calls = frameCalls(
+      callsOf((ctx) => {
+        drawSprite(ctx, 'car', steep, 4, 'path');
+      }),
+    );
+    expect(calls).toContainEqual(['rotate', 1.4]);
+    expect(calls).toContainEqual(['translate', 0, -carGroundOffset(CAR_SIZE / 4)]);
+  });
+
+  it('stands the walker on his soles, leaning with the slope by at most 25°', () => {
+    expect(MAX_LEAN).toBeCloseTo((25 * Math.PI) / 180, 15);
+    expect(walkerLean(0.2)).toBe(0.2);
+    expect(walkerLean(-0.2)).toBe(-0.2);
+    expect(walkerLean(Math.PI / 2)).toBe(MAX_LEAN);
+    expect(walkerLean(-Math.PI / 2 - 0.1)).toBe(-MAX_LEAN);
+    const vertical: SpritePose = { ...upright, angle: Math.PI / 2 };
+    const calls = frameCalls(
+      callsOf((ctx) => {
+        drawSprite(ctx, 'walker', vertical, 1, 'path');
+      }),
+    );
+    expect(calls).toContainEqual(['rotate', MAX_LEAN]);
+    expect(calls).toContainEqual(['translate', 0, -(GROUND_Y * WALKER_SIZE) / 100]);
+    expect(calls.some((c) => c[0] === 'rotate' && c[1] === Math.PI / 2)).toBe(false);
+  });
+
+  it('still mirrors the walker by direction, and centres him when asked', () => {
+    const left: SpritePose = { ...upright, angle: -0.1, mirrored: true };
+    const calls = frameCalls(
+      callsOf((ctx) => {
+        drawSprite(ctx, 'walker', left, 1, 'centre');
+      }),
+    );
+    expect(calls).toContainEqual(['rotate', -0.1]);
+    expect(calls).toContainEqual(['scale', -1, 1]);
+    expect(calls.some((c) => c[0] === 'translate' && c[1] === 0)).toBe(false);
   });
 });
