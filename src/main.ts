@@ -17,6 +17,7 @@ import {
   drawPath,
   drawPlotsMarker,
   drawPlotsStatic,
+  drawKeyboardCursor,
   drawSelection,
   drawSprite,
   pathPicture,
@@ -44,6 +45,7 @@ const ctx = canvas.getContext('2d');
 if (!ctx) throw new Error('Pathlab: this browser gives no 2D canvas context');
 const panelRoot = document.querySelector<HTMLElement>('#panel');
 if (!panelRoot) throw new Error('Pathlab: the #panel element is missing from index.html');
+const editorStatus = document.querySelector<HTMLElement>('#editor-status');
 
 // ---------------------------------------------------------------------------------------------------------
 // Document and the derived path: every commit, undo and redo recomputes the path in the path store, first.
@@ -121,6 +123,9 @@ const editor = setupEditor(canvas, {
   size: () => size,
   requestRender,
   onError: showError,
+  announce: (text) => {
+    if (editorStatus && editorStatus.textContent !== text) editorStatus.textContent = text;
+  },
 });
 const panel = setupPanel(panelRoot, store, {
   togglePlay: () => {
@@ -134,6 +139,12 @@ const panel = setupPanel(panelRoot, store, {
   },
   fit: () => {
     editor.fit();
+  },
+  selectedPoint: () => state.selected,
+  selectPoint: (index) => {
+    if (state.selected === index) return;
+    state.selected = index;
+    requestRender();
   },
 });
 showMessage = (text) => {
@@ -227,6 +238,8 @@ function frame(now: number): void {
   }
   const selected = state.selected === null ? undefined : doc.points[state.selected];
   if (selected) drawSelection(ctx!, selected, state.view.scale);
+  if (state.cursor) drawKeyboardCursor(ctx!, state.cursor, state.view.scale);
+  panel.showSelection(state.selected);
   if (animation.visible) drawSprite(ctx!, s.sprite, animation.pose, state.view.scale, s.spriteAnchor);
   animationView.show(animation, model, s);
   if (TEST_BUILD) endFrame(ctx!, start);

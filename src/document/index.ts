@@ -7,6 +7,7 @@ export { createStore, HISTORY_LIMIT } from './store';
 export type { Edit } from './edits';
 export { addPoint, clearPoints, deletePoint, insertPoint, movePoint, setSettings } from './edits';
 export {
+  COORDINATE_LIMIT,
   formatBytes,
   overSizeLimit,
   parseDocument,

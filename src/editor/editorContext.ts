@@ -1,4 +1,5 @@
 import type { CommitOptions, Edit } from '../document';
+import type { Point } from '../spline/types';
 import { screen, type ScreenPoint } from '../view';
 import type { EditorDeps } from './setupEditor';
 
@@ -8,22 +9,46 @@ export interface EditorContext {
   readonly deps: EditorDeps;
   /** Space is held: a drag pans the view and the cursor is a hand. */
   spaceHeld: boolean;
+  /** True while a pointer gesture focuses the canvas (so the keyboard cursor does not show). */
+  focusFromPointer: boolean;
   /** Commits the edit `make` builds; when it throws, reports it through `deps.onError` and returns false. */
   apply(make: () => Edit, options?: CommitOptions): boolean;
-  /** Selects point `index` (or none), asking for a render when the selection changed. */
+  /**
+   * Selects point `index` (or none), asking for a render and announcing the point when the selection
+   * changed; the keyboard cursor, when shown, moves to the point.
+   */
   select(index: number | null): void;
+  /** Announces the selected point ("Point 3 of 8 at (412, 233)"), or that none is selected. */
+  announceSelection(): void;
   /** Sets the canvas cursor, touching the DOM only when it changes. */
   setCursor(cursor: string): void;
   /** The event's position on the canvas, CSS px from its top-left corner. */
   local(e: MouseEvent): ScreenPoint;
 }
 
+function pointsText(n: number): string {
+  return n === 1 ? '1 point' : `${n} points`;
+}
+
+/** "Point 3 of 8 at (412, 233)": point `index` (0-based) of `n`, its coordinates rounded to world px. */
+export function pointAnnouncement(index: number, n: number, p: Point): string {
+  return `Point ${index + 1} of ${n} at (${Math.round(p.x)}, ${Math.round(p.y)})`;
+}
+
 export function createEditorContext(canvas: HTMLCanvasElement, deps: EditorDeps): EditorContext {
   const { store, state } = deps;
+  const announceSelection = (): void => {
+    if (!deps.announce) return;
+    const index = state.selected;
+    const n = store.doc.points.length;
+    const p = index === null ? undefined : store.doc.points[index];
+    deps.announce(p && index !== null ? pointAnnouncement(index, n, p) : `No point selected; ${pointsText(n)}.`);
+  };
   return {
     canvas,
     deps,
     spaceHeld: false,
+    focusFromPointer: false,
     apply(make, options = {}) {
       try {
         const edit = make();
@@ -37,9 +62,13 @@ export function createEditorContext(canvas: HTMLCanvasElement, deps: EditorDeps)
     select(index) {
       if (state.selected !== index) {
         state.selected = index;
+        const p = index === null ? undefined : store.doc.points[index];
+        if (p && state.cursor) state.cursor = { x: p.x, y: p.y };
+        announceSelection();
         deps.requestRender();
       }
     },
+    announceSelection,
     setCursor(cursor) {
       if (canvas.style.cursor !== cursor) canvas.style.cursor = cursor;
     },

@@ -63,7 +63,10 @@ export function createPointerGestures(ctx: EditorContext): PointerGestures {
       return;
     }
     if (e.button !== 0) return;
+    // A pointer's focus is not a keyboard user's: the keyboard cursor stays hidden.
+    ctx.focusFromPointer = true;
     canvas.focus({ preventScroll: true });
+    ctx.focusFromPointer = false;
     const doc = store.doc;
     const index = hitPoint(doc.points, state.view, at, hitRadius(e.pointerType));
     canvas.setPointerCapture(e.pointerId);

@@ -29,6 +29,8 @@ export interface EditorDeps {
   requestRender(): void;
   /** An edit failed: tell the user (the document stays as it was). */
   onError(error: unknown): void;
+  /** Says `text` to a screen reader (a polite live region): the selected point, the keyboard cursor. */
+  announce?(text: string): void;
 }
 
 export interface Editor {
@@ -74,6 +76,8 @@ export function setupEditor(canvas: HTMLCanvasElement, deps: EditorDeps): Editor
   deps.keyTarget.addEventListener('keydown', keys.onKeyDown, { signal });
   deps.keyTarget.addEventListener('keyup', keys.onKeyUp, { signal });
   deps.keyTarget.addEventListener('blur', keys.onBlur, { signal });
+  canvas.addEventListener('focus', keys.onCanvasFocus, { signal });
+  canvas.addEventListener('blur', keys.onCanvasBlur, { signal });
   ctx.setCursor('crosshair');
 
   return {

@@ -4,5 +4,6 @@ export { drawPath, drawSelection, type LiveRegion, type PathLayers, type PathPic
 export { createStaticLayer, type StaticScene } from './staticLayer';
 export { exportSvg } from './exportSvg';
 export { drawSprite } from './drawSprite';
+export { drawKeyboardCursor } from './drawKeyboardCursor';
 export { drawPlotsMarker, drawPlotsStatic, plotRanges } from './drawPlots';
 export { pathPicture } from './pathPicture';

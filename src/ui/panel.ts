@@ -11,6 +11,7 @@ import { icon, type IconName } from './icons';
 import { createMessage } from './message';
 import { wireNumericFields } from './numericFields';
 import type { MessageLevel, Panel, PanelActions } from './panelTypes';
+import { createPointsTable } from './pointsTable';
 import { isPairKind } from './profileParams';
 import { createReadouts } from './readouts';
 import {
@@ -120,7 +121,17 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
     checks,
   } = c;
   const readouts = createReadouts();
-  body.append(...c.groups, readouts.element, createHelp());
+  const points = createPointsTable({
+    store,
+    message,
+    selected: () => actions.selectedPoint(),
+    select: (index) => {
+      actions.selectPoint(index);
+    },
+    signal,
+  });
+  const [pathGroup, ...otherGroups] = c.groups;
+  body.append(pathGroup!, points.element, ...otherGroups, readouts.element, createHelp());
   root.append(message.element, actionBar, body);
 
   // --- numeric settings and profile parameters: live, one undo step per drag or typing run
@@ -245,6 +256,9 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
       playing = next;
       if (playText) playText.textContent = next ? 'Pause' : 'Play';
       play.firstElementChild?.replaceWith(icon(next ? 'pause' : 'play'));
+    },
+    showSelection: (index) => {
+      points.showSelection(index);
     },
     showMessage(text: string, level: MessageLevel = 'info') {
       message.show(text, level, text ? 'app' : '');

@@ -8,6 +8,10 @@ export interface PanelActions {
   restart(): void;
   /** Frame the whole path in the canvas. */
   fit(): void;
+  /** The selected control point's index, or null. */
+  selectedPoint(): number | null;
+  /** Selects control point `index` on the canvas. */
+  selectPoint(index: number): void;
 }
 
 /** Live figures shown in the panel's <output> readouts. Omitted fields keep their last value. */
@@ -39,6 +43,8 @@ export interface Panel {
   setPlaying(playing: boolean): void;
   /** Shows a message to the user in the panel's role="alert" element; an empty text clears it. */
   showMessage(text: string, level?: MessageLevel): void;
+  /** Follows the canvas's selection in the "Points" table (cheap when it did not change). */
+  showSelection(index: number | null): void;
   /** Removes every listener the panel added and its store subscription. */
   destroy(): void;
 }
