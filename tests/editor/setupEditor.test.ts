@@ -31,7 +31,7 @@ describe('setupEditor', () => {
     const keys = new ListenerLedger();
     editorOn(canvas, keys);
     expect(canvas.added.sort()).toEqual(
-      ['contextmenu', 'pointercancel', 'pointerdown', 'pointermove', 'pointerup', 'wheel'].sort(),
+      ['blur', 'contextmenu', 'focus', 'pointercancel', 'pointerdown', 'pointermove', 'pointerup', 'wheel'].sort(),
     );
     expect(keys.added.sort()).toEqual(['blur', 'keydown', 'keyup']);
     expect(canvas.style.cursor).toBe('crosshair');
