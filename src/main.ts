@@ -32,6 +32,7 @@ import {
 import { parameterize, reparameterize } from './spline';
 import { TEST_BUILD, endFrame, installTestHook } from './testHook';
 import { createAnimationView } from './ui/animationView';
+import { LECTURE_PLOT_SCALE, LECTURE_SCALE, setupLectureMode } from './ui/lectureMode';
 import { setupPanel } from './ui/panel';
 import { setupPersistence } from './ui/persistence';
 import { setupPlots } from './ui/plots';
@@ -121,6 +122,7 @@ const editor = setupEditor(canvas, {
   state,
   keyTarget: window,
   size: () => size,
+  pixelScale: () => pixelScale,
   requestRender,
   onError: showError,
   announce: (text) => {
@@ -158,12 +160,15 @@ const animationView = createAnimationView(panel, plots);
 // ---------------------------------------------------------------------------------------------------------
 // Canvas size: HiDPI and resizes. The view is kept, so points stay where they are on screen; only when a
 // resize would push points that were visible out of the canvas is the path framed again.
+// `size` is in drawing px: CSS px divided by pixelScale (2 in lecture mode, where everything draws twice as
+// large); `dpr` is device px per drawing px.
 let size = { width: 1, height: 1 };
 let dpr = 1;
+let pixelScale = 1;
 function resize(): void {
   const rect = canvas!.getBoundingClientRect();
-  const next = { width: Math.max(1, rect.width), height: Math.max(1, rect.height) };
-  const nextDpr = window.devicePixelRatio || 1;
+  const next = { width: Math.max(1, rect.width / pixelScale), height: Math.max(1, rect.height / pixelScale) };
+  const nextDpr = (window.devicePixelRatio || 1) * pixelScale;
   const points = store.doc.points;
   const wasVisible = allVisible(state.view, points, size.width, size.height);
   const visibleNow = allVisible(state.view, points, next.width, next.height);
@@ -206,7 +211,7 @@ function requestRender(): void {
 function frame(now: number): void {
   frameRequested = false;
   const start = TEST_BUILD ? performance.now() : 0;
-  if ((window.devicePixelRatio || 1) !== dpr) resize();
+  if ((window.devicePixelRatio || 1) * pixelScale !== dpr) resize();
   const doc = store.doc;
   const s = doc.settings;
 
@@ -264,6 +269,22 @@ function watchPixelRatio(): void {
 }
 watchPixelRatio();
 resize();
+
+// Lecture mode draws the canvas twice as large and re-frames the path in the new layout.
+setupLectureMode({
+  root: document.documentElement,
+  button: panel.lectureButton,
+  onChange: (on) => {
+    pixelScale = on ? LECTURE_SCALE : 1;
+    plots.setScale(on ? LECTURE_PLOT_SCALE : 1);
+    // The layout changes with the class: measure once it has.
+    requestAnimationFrame(() => {
+      resize();
+      editor.fit();
+    });
+  },
+  signal: new AbortController().signal,
+});
 
 // Persistence: restores the autosaved document (or opens a share link), then autosaves.
 setupPersistence({

@@ -22,7 +22,7 @@ export interface EditorContext {
   announceSelection(): void;
   /** Sets the canvas cursor, touching the DOM only when it changes. */
   setCursor(cursor: string): void;
-  /** The event's position on the canvas, CSS px from its top-left corner. */
+  /** The event's position on the canvas, drawing px (CSS px / pixelScale) from its top-left corner. */
   local(e: MouseEvent): ScreenPoint;
 }
 
@@ -74,7 +74,8 @@ export function createEditorContext(canvas: HTMLCanvasElement, deps: EditorDeps)
     },
     local(e) {
       const r = canvas.getBoundingClientRect();
-      return screen(e.clientX - r.left, e.clientY - r.top);
+      const k = deps.pixelScale?.() ?? 1;
+      return screen((e.clientX - r.left) / k, (e.clientY - r.top) / k);
     },
   };
 }

@@ -23,8 +23,10 @@ export interface EditorDeps {
   readonly state: EditorState;
   /** The window that receives the keyboard shortcuts. */
   readonly keyTarget: Window;
-  /** Canvas size, CSS px. */
+  /** Canvas size in the drawing's px (CSS px divided by pixelScale). */
   size(): { width: number; height: number };
+  /** CSS px per drawing px: 1, or more when the canvas draws enlarged (lecture mode). Default 1. */
+  pixelScale?(): number;
   /** Something the user sees changed (view, selection, hover). */
   requestRender(): void;
   /** An edit failed: tell the user (the document stays as it was). */

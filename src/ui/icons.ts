@@ -3,7 +3,8 @@
 
 export const SVG_NS = 'http://www.w3.org/2000/svg';
 
-export type IconName = 'play' | 'pause' | 'restart' | 'undo' | 'redo' | 'clear' | 'fit' | 'chevron' | 'close' | 'help';
+export type IconName =
+  'play' | 'pause' | 'restart' | 'undo' | 'redo' | 'clear' | 'fit' | 'chevron' | 'close' | 'help' | 'lecture';
 
 // Each icon is a list of path data strings.
 const PATHS: Record<IconName, readonly string[]> = {
@@ -16,6 +17,7 @@ const PATHS: Record<IconName, readonly string[]> = {
   fit: ['M4 9V4h5', 'M15 4h5v5', 'M20 15v5h-5', 'M9 20H4v-5', 'M9 12h6', 'M12 9v6'],
   chevron: ['M6 9l6 6 6-6'],
   close: ['M6 6l12 12', 'M18 6 6 18'],
+  lecture: ['M3 5h18v11H3z', 'M12 16v4', 'M8 20h8', 'M7 12l3-3 2 2 4-4'],
   help: ['M12 21a9 9 0 1 0 0-18 9 9 0 0 0 0 18z', 'M9.5 9.5a2.5 2.5 0 1 1 3.5 2.3c-.6.3-1 .9-1 1.6v.6', 'M12 17h.01'],
 };
 

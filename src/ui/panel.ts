@@ -57,13 +57,15 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
   const redo = button('redo', 'Redo');
   const clear = button('clear', 'Clear');
   const fit = button('fit', 'Fit');
+  const lecture = button('lecture', 'Lecture mode', 'is-lecture-toggle');
+  lecture.title = 'Lecture mode (F): full screen, large type; Escape leaves';
   const actionBar = el('div', 'pl-actions');
   actionBar.setAttribute('role', 'group');
   actionBar.setAttribute('aria-label', 'Actions');
   const playback = el('div', 'pl-actions-play');
   playback.append(play, restart);
   const editing = el('div', 'pl-actions-edit');
-  editing.append(undo, redo, clear, fit);
+  editing.append(undo, redo, clear, fit, lecture);
   actionBar.append(playback, editing);
 
   const onClick = (target: HTMLElement, run: () => void): void => {
@@ -248,6 +250,7 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
   let playing = false;
   const playText = play.querySelector<HTMLElement>('.pl-button-text');
   return {
+    lectureButton: lecture,
     setReadouts: (values) => {
       readouts.update(values);
     },

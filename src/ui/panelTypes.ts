@@ -37,6 +37,8 @@ export interface Readouts {
 export type MessageLevel = 'error' | 'warning' | 'info';
 
 export interface Panel {
+  /** The "Lecture mode" toggle (src/ui/lectureMode.ts wires it). */
+  readonly lectureButton: HTMLButtonElement;
   /** Updates the readouts; writes to the DOM only what changed. */
   setReadouts(values: Partial<Readouts>): void;
   /** Shows "Pause" while playing, "Play" while paused. */

@@ -37,6 +37,8 @@ export interface Plots {
   setSeries(series: MotionSeries | null): void;
   /** Moves the marker to t s into the traversal (clamped to the series' duration). */
   setTime(t: number): void;
+  /** Draws the plots `k` times as large (axes, labels, curves): 1, or more for lecture mode. */
+  setScale(k: number): void;
   /** Stops watching the canvas size. */
   destroy(): void;
 }
@@ -68,6 +70,7 @@ export function setupPlots(root: HTMLElement, draw: PlotsDrawing): Plots {
   let width = 0;
   let height = 0;
   let dpr = 1;
+  let scale = 1;
   let time = 0;
   let staticDirty = true;
   let frameDirty = true;
@@ -91,9 +94,9 @@ export function setupPlots(root: HTMLElement, draw: PlotsDrawing): Plots {
 
   const resize = (): void => {
     const box = canvas.getBoundingClientRect();
-    dpr = window.devicePixelRatio || 1;
-    width = box.width;
-    height = box.height;
+    dpr = (window.devicePixelRatio || 1) * scale;
+    width = box.width / scale;
+    height = box.height / scale;
     const w = Math.max(1, Math.round(width * dpr));
     const h = Math.max(1, Math.round(height * dpr));
     if (canvas.width !== w || canvas.height !== h) {
@@ -120,6 +123,11 @@ export function setupPlots(root: HTMLElement, draw: PlotsDrawing): Plots {
       if (next === time && !frameDirty) return;
       time = next;
       render();
+    },
+    setScale(k) {
+      if (!(k > 0) || k === scale) return;
+      scale = k;
+      resize();
     },
     destroy() {
       sizes.disconnect();
