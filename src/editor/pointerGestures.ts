@@ -1,5 +1,5 @@
 import { addPoint, insertPoint, movePoint } from '../document';
-import { panBy, toWorld, world, type ScreenPoint } from '../view';
+import { panBy, screen, toWorld, world, zoomAbout, type ScreenPoint } from '../view';
 import type { EditorContext } from './editorContext';
 import { hitPath, hitPoint } from './hitTest';
 
@@ -10,12 +10,17 @@ const CLICK_SLOP = 5;
 /** Two clicks within this time (ms) and distance (CSS px) are a double click. */
 const DOUBLE_MS = 450;
 const DOUBLE_PX = 10;
+/** A touch or pen press held this long (ms) without moving inserts a point on the curve under it. */
+export const LONG_PRESS_MS = 550;
 
 type Gesture =
   | { kind: 'none' }
   | { kind: 'press'; id: number; start: ScreenPoint; alt: boolean; moved: boolean; last: ScreenPoint }
   | { kind: 'drag'; id: number; index: number; merge: string; dx: number; dy: number }
-  | { kind: 'pan'; id: number; last: ScreenPoint };
+  | { kind: 'pan'; id: number; last: ScreenPoint }
+  | { kind: 'pinch'; a: number; b: number; mid: ScreenPoint; span: number }
+  /** A gesture that is over though its pointer is still down (a long press that inserted, a pinch's last finger). */
+  | { kind: 'spent'; id: number };
 
 /** The hit radius for a pointer type ("mouse", "pen", "touch"; anything else counts as a mouse), px. */
 function hitRadius(pointerType: string): number {
@@ -34,7 +39,8 @@ export interface PointerGestures {
 /**
  * The pointer gestures on the canvas: a click on empty canvas adds a point at the end; a drag on a point
  * moves it; Alt-click or double-click on the curve or polygon inserts a point there; space-drag,
- * middle-drag or a drag on empty canvas pans.
+ * middle-drag or a drag on empty canvas pans. Touch: two fingers pinch to zoom about their midpoint and
+ * pan as it moves; a touch or pen press held still for LONG_PRESS_MS on the curve inserts a point there.
  */
 export function createPointerGestures(ctx: EditorContext): PointerGestures {
   const { canvas, deps } = ctx;
@@ -42,6 +48,23 @@ export function createPointerGestures(ctx: EditorContext): PointerGestures {
   let gesture: Gesture = { kind: 'none' };
   let lastClick: { at: ScreenPoint; time: number } | null = null;
   let dragCount = 0;
+  /** Where each finger on the canvas is (touch pointers only), drawing px. */
+  const touches = new Map<number, ScreenPoint>();
+  let longPress: ReturnType<typeof setTimeout> | undefined;
+  const stopLongPress = (): void => {
+    if (longPress !== undefined) clearTimeout(longPress);
+    longPress = undefined;
+  };
+
+  const midpoint = (a: ScreenPoint, b: ScreenPoint): ScreenPoint => screen((a.x + b.x) / 2, (a.y + b.y) / 2);
+
+  /** Two fingers down: whatever the first one was doing ends (a drag keeps what it did) and a pinch starts. */
+  const startPinch = (): void => {
+    stopLongPress();
+    if (gesture.kind === 'drag') store.endMerge();
+    const [[a, pa], [b, pb]] = [...touches.entries()] as [[number, ScreenPoint], [number, ScreenPoint]];
+    gesture = { kind: 'pinch', a, b, mid: midpoint(pa, pb), span: Math.max(1, Math.hypot(pb.x - pa.x, pb.y - pa.y)) };
+  };
 
   /** Inserts a point on the polygon or curve under `at`; false when neither is there. */
   const insertAt = (at: ScreenPoint, radius: number): boolean => {
@@ -53,8 +76,16 @@ export function createPointerGestures(ctx: EditorContext): PointerGestures {
   };
 
   const onPointerDown = (e: PointerEvent): void => {
-    if (gesture.kind !== 'none') return;
     const at = ctx.local(e);
+    if (e.pointerType === 'touch') {
+      touches.set(e.pointerId, at);
+      if (touches.size === 2 && gesture.kind !== 'pinch' && gesture.kind !== 'pan') {
+        canvas.setPointerCapture(e.pointerId);
+        startPinch();
+        return;
+      }
+    }
+    if (gesture.kind !== 'none') return;
     if (e.button === 1 || (e.button === 0 && ctx.spaceHeld)) {
       e.preventDefault();
       canvas.setPointerCapture(e.pointerId);
@@ -79,11 +110,38 @@ export function createPointerGestures(ctx: EditorContext): PointerGestures {
       return;
     }
     gesture = { kind: 'press', id: e.pointerId, start: at, last: at, alt: e.altKey, moved: false };
+    if (e.pointerType === 'touch' || e.pointerType === 'pen') {
+      const id = e.pointerId;
+      const radius = hitRadius(e.pointerType);
+      stopLongPress();
+      longPress = setTimeout(() => {
+        longPress = undefined;
+        const g = gesture;
+        if (g.kind !== 'press' || g.id !== id || g.moved) return;
+        if (insertAt(g.start, radius)) gesture = { kind: 'spent', id };
+      }, LONG_PRESS_MS);
+    }
   };
 
   const onPointerMove = (e: PointerEvent): void => {
     const at = ctx.local(e);
+    if (e.pointerType === 'touch' && touches.has(e.pointerId)) touches.set(e.pointerId, at);
     const g = gesture;
+    if (g.kind === 'pinch') {
+      if (e.pointerId !== g.a && e.pointerId !== g.b) return;
+      const pa = touches.get(g.a);
+      const pb = touches.get(g.b);
+      if (!pa || !pb) return;
+      const mid = midpoint(pa, pb);
+      const span = Math.max(1, Math.hypot(pb.x - pa.x, pb.y - pa.y));
+      // Pan with the midpoint, then zoom about it by the change in the fingers' spread.
+      state.view = zoomAbout(panBy(state.view, mid.x - g.mid.x, mid.y - g.mid.y), mid, span / g.span);
+      g.mid = mid;
+      g.span = span;
+      deps.requestRender();
+      return;
+    }
+    if (g.kind === 'spent') return;
     if (g.kind === 'none') {
       const over = hitPoint(store.doc.points, state.view, at, hitRadius(e.pointerType)) >= 0;
       ctx.setCursor(ctx.spaceHeld ? 'grab' : over ? 'pointer' : 'crosshair');
@@ -102,6 +160,7 @@ export function createPointerGestures(ctx: EditorContext): PointerGestures {
     } else {
       if (!g.moved && Math.hypot(at.x - g.start.x, at.y - g.start.y) > CLICK_SLOP) {
         g.moved = true;
+        stopLongPress();
         ctx.setCursor('grabbing');
       }
       if (g.moved) {
@@ -114,8 +173,18 @@ export function createPointerGestures(ctx: EditorContext): PointerGestures {
   };
 
   const finish = (e: PointerEvent, cancelled: boolean): void => {
+    touches.delete(e.pointerId);
     const g = gesture;
+    if (g.kind === 'pinch') {
+      if (e.pointerId !== g.a && e.pointerId !== g.b) return;
+      if (canvas.hasPointerCapture(e.pointerId)) canvas.releasePointerCapture(e.pointerId);
+      // The other finger stays down but starts nothing until it lifts.
+      const other = e.pointerId === g.a ? g.b : g.a;
+      gesture = touches.has(other) ? { kind: 'spent', id: other } : { kind: 'none' };
+      return;
+    }
     if (g.kind === 'none' || e.pointerId !== g.id) return;
+    stopLongPress();
     gesture = { kind: 'none' };
     if (canvas.hasPointerCapture(e.pointerId)) canvas.releasePointerCapture(e.pointerId);
     ctx.setCursor(ctx.spaceHeld ? 'grab' : 'crosshair');
@@ -125,6 +194,7 @@ export function createPointerGestures(ctx: EditorContext): PointerGestures {
       return;
     }
     if (g.kind !== 'press' || g.moved || cancelled) return;
+    // (A spent gesture — a long press that inserted, a pinch's last finger — ends here with nothing to do.)
     const at = g.start;
     const radius = hitRadius(e.pointerType);
     const double =

@@ -11,6 +11,7 @@ import { icon, type IconName } from './icons';
 import { createMessage } from './message';
 import { wireNumericFields } from './numericFields';
 import type { MessageLevel, Panel, PanelActions } from './panelTypes';
+import { createPhoneViews } from './phoneViews';
 import { createPointsTable } from './pointsTable';
 import { isPairKind } from './profileParams';
 import { createReadouts } from './readouts';
@@ -134,7 +135,7 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
   });
   const [pathGroup, ...otherGroups] = c.groups;
   body.append(pathGroup!, points.element, ...otherGroups, readouts.element, createHelp());
-  root.append(message.element, actionBar, body);
+  root.append(message.element, actionBar, createPhoneViews(root, signal), body);
 
   // --- numeric settings and profile parameters: live, one undo step per drag or typing run
   wireNumericFields(numeric, pairs, {
