@@ -17,6 +17,7 @@ import {
   drawPath,
   drawPlotsMarker,
   drawPlotsStatic,
+  drawKeyboardCursor,
   drawSelection,
   drawSprite,
   pathPicture,
@@ -31,6 +32,7 @@ import {
 import { parameterize, reparameterize } from './spline';
 import { TEST_BUILD, endFrame, installTestHook } from './testHook';
 import { createAnimationView } from './ui/animationView';
+import { LECTURE_PLOT_SCALE, LECTURE_SCALE, setupLectureMode } from './ui/lectureMode';
 import { setupPanel } from './ui/panel';
 import { setupPersistence } from './ui/persistence';
 import { setupPlots } from './ui/plots';
@@ -44,6 +46,7 @@ const ctx = canvas.getContext('2d');
 if (!ctx) throw new Error('Pathlab: this browser gives no 2D canvas context');
 const panelRoot = document.querySelector<HTMLElement>('#panel');
 if (!panelRoot) throw new Error('Pathlab: the #panel element is missing from index.html');
+const editorStatus = document.querySelector<HTMLElement>('#editor-status');
 
 // ---------------------------------------------------------------------------------------------------------
 // Document and the derived path: every commit, undo and redo recomputes the path in the path store, first.
@@ -119,8 +122,12 @@ const editor = setupEditor(canvas, {
   state,
   keyTarget: window,
   size: () => size,
+  pixelScale: () => pixelScale,
   requestRender,
   onError: showError,
+  announce: (text) => {
+    if (editorStatus && editorStatus.textContent !== text) editorStatus.textContent = text;
+  },
 });
 const panel = setupPanel(panelRoot, store, {
   togglePlay: () => {
@@ -135,6 +142,12 @@ const panel = setupPanel(panelRoot, store, {
   fit: () => {
     editor.fit();
   },
+  selectedPoint: () => state.selected,
+  selectPoint: (index) => {
+    if (state.selected === index) return;
+    state.selected = index;
+    requestRender();
+  },
 });
 showMessage = (text) => {
   panel.showMessage(text, 'error');
@@ -147,12 +160,15 @@ const animationView = createAnimationView(panel, plots);
 // ---------------------------------------------------------------------------------------------------------
 // Canvas size: HiDPI and resizes. The view is kept, so points stay where they are on screen; only when a
 // resize would push points that were visible out of the canvas is the path framed again.
+// `size` is in drawing px: CSS px divided by pixelScale (2 in lecture mode, where everything draws twice as
+// large); `dpr` is device px per drawing px.
 let size = { width: 1, height: 1 };
 let dpr = 1;
+let pixelScale = 1;
 function resize(): void {
   const rect = canvas!.getBoundingClientRect();
-  const next = { width: Math.max(1, rect.width), height: Math.max(1, rect.height) };
-  const nextDpr = window.devicePixelRatio || 1;
+  const next = { width: Math.max(1, rect.width / pixelScale), height: Math.max(1, rect.height / pixelScale) };
+  const nextDpr = (window.devicePixelRatio || 1) * pixelScale;
   const points = store.doc.points;
   const wasVisible = allVisible(state.view, points, size.width, size.height);
   const visibleNow = allVisible(state.view, points, next.width, next.height);
@@ -195,7 +211,7 @@ function requestRender(): void {
 function frame(now: number): void {
   frameRequested = false;
   const start = TEST_BUILD ? performance.now() : 0;
-  if ((window.devicePixelRatio || 1) !== dpr) resize();
+  if ((window.devicePixelRatio || 1) * pixelScale !== dpr) resize();
   const doc = store.doc;
   const s = doc.settings;
 
@@ -227,7 +243,9 @@ function frame(now: number): void {
   }
   const selected = state.selected === null ? undefined : doc.points[state.selected];
   if (selected) drawSelection(ctx!, selected, state.view.scale);
-  if (animation.visible) drawSprite(ctx!, s.sprite, animation.pose, state.view.scale);
+  if (state.cursor) drawKeyboardCursor(ctx!, state.cursor, state.view.scale);
+  panel.showSelection(state.selected);
+  if (animation.visible) drawSprite(ctx!, s.sprite, animation.pose, state.view.scale, s.spriteAnchor);
   animationView.show(animation, model, s);
   if (TEST_BUILD) endFrame(ctx!, start);
   if (isAnimating(animation)) requestRender();
@@ -251,6 +269,22 @@ function watchPixelRatio(): void {
 }
 watchPixelRatio();
 resize();
+
+// Lecture mode draws the canvas twice as large and re-frames the path in the new layout.
+setupLectureMode({
+  root: document.documentElement,
+  button: panel.lectureButton,
+  onChange: (on) => {
+    pixelScale = on ? LECTURE_SCALE : 1;
+    plots.setScale(on ? LECTURE_PLOT_SCALE : 1);
+    // The layout changes with the class: measure once it has.
+    requestAnimationFrame(() => {
+      resize();
+      editor.fit();
+    });
+  },
+  signal: new AbortController().signal,
+});
 
 // Persistence: restores the autosaved document (or opens a share link), then autosaves.
 setupPersistence({

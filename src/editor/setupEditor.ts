@@ -23,12 +23,16 @@ export interface EditorDeps {
   readonly state: EditorState;
   /** The window that receives the keyboard shortcuts. */
   readonly keyTarget: Window;
-  /** Canvas size, CSS px. */
+  /** Canvas size in the drawing's px (CSS px divided by pixelScale). */
   size(): { width: number; height: number };
+  /** CSS px per drawing px: 1, or more when the canvas draws enlarged (lecture mode). Default 1. */
+  pixelScale?(): number;
   /** Something the user sees changed (view, selection, hover). */
   requestRender(): void;
   /** An edit failed: tell the user (the document stays as it was). */
   onError(error: unknown): void;
+  /** Says `text` to a screen reader (a polite live region): the selected point, the keyboard cursor. */
+  announce?(text: string): void;
 }
 
 export interface Editor {
@@ -74,6 +78,8 @@ export function setupEditor(canvas: HTMLCanvasElement, deps: EditorDeps): Editor
   deps.keyTarget.addEventListener('keydown', keys.onKeyDown, { signal });
   deps.keyTarget.addEventListener('keyup', keys.onKeyUp, { signal });
   deps.keyTarget.addEventListener('blur', keys.onBlur, { signal });
+  canvas.addEventListener('focus', keys.onCanvasFocus, { signal });
+  canvas.addEventListener('blur', keys.onCanvasBlur, { signal });
   ctx.setCursor('crosshair');
 
   return {

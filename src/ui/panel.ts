@@ -11,6 +11,8 @@ import { icon, type IconName } from './icons';
 import { createMessage } from './message';
 import { wireNumericFields } from './numericFields';
 import type { MessageLevel, Panel, PanelActions } from './panelTypes';
+import { createPhoneViews } from './phoneViews';
+import { createPointsTable } from './pointsTable';
 import { isPairKind } from './profileParams';
 import { createReadouts } from './readouts';
 import {
@@ -56,13 +58,15 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
   const redo = button('redo', 'Redo');
   const clear = button('clear', 'Clear');
   const fit = button('fit', 'Fit');
+  const lecture = button('lecture', 'Lecture mode', 'is-lecture-toggle');
+  lecture.title = 'Lecture mode (F): full screen, large type; Escape leaves';
   const actionBar = el('div', 'pl-actions');
   actionBar.setAttribute('role', 'group');
   actionBar.setAttribute('aria-label', 'Actions');
   const playback = el('div', 'pl-actions-play');
   playback.append(play, restart);
   const editing = el('div', 'pl-actions-edit');
-  editing.append(undo, redo, clear, fit);
+  editing.append(undo, redo, clear, fit, lecture);
   actionBar.append(playback, editing);
 
   const onClick = (target: HTMLElement, run: () => void): void => {
@@ -104,10 +108,34 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
   };
 
   const c = createSettingsControls();
-  const { kind, tension, tensionHint, ends, endsHint, arcMethod, motion, loop, sprite, pairs, numeric, checks } = c;
+  const {
+    kind,
+    tension,
+    tensionHint,
+    ends,
+    endsHint,
+    arcMethod,
+    motion,
+    loop,
+    sprite,
+    spriteAnchor,
+    pairs,
+    numeric,
+    checks,
+  } = c;
   const readouts = createReadouts();
-  body.append(...c.groups, readouts.element, createHelp());
-  root.append(message.element, actionBar, body);
+  const points = createPointsTable({
+    store,
+    message,
+    selected: () => actions.selectedPoint(),
+    select: (index) => {
+      actions.selectPoint(index);
+    },
+    signal,
+  });
+  const [pathGroup, ...otherGroups] = c.groups;
+  body.append(pathGroup!, points.element, ...otherGroups, readouts.element, createHelp());
+  root.append(message.element, actionBar, createPhoneViews(root, signal), body);
 
   // --- numeric settings and profile parameters: live, one undo step per drag or typing run
   wireNumericFields(numeric, pairs, {
@@ -137,6 +165,9 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
   });
   onChange(sprite.select, () => {
     commitSettings({ sprite: sprite.value() });
+  });
+  onChange(spriteAnchor.select, () => {
+    commitSettings({ spriteAnchor: spriteAnchor.value() });
   });
   onChange(motion.select, () => {
     const value = motion.value();
@@ -181,6 +212,7 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
       writeSelect(motion.select, s.profile.kind);
       writeSelect(loop.select, s.loop);
       writeSelect(sprite.select, s.sprite);
+      writeSelect(spriteAnchor.select, s.spriteAnchor);
       for (const [input, key] of checks) if (input.checked !== s[key]) input.checked = s[key];
 
       const cardinal = s.kind === 'cardinal';
@@ -219,6 +251,7 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
   let playing = false;
   const playText = play.querySelector<HTMLElement>('.pl-button-text');
   return {
+    lectureButton: lecture,
     setReadouts: (values) => {
       readouts.update(values);
     },
@@ -227,6 +260,9 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
       playing = next;
       if (playText) playText.textContent = next ? 'Pause' : 'Play';
       play.firstElementChild?.replaceWith(icon(next ? 'pause' : 'play'));
+    },
+    showSelection: (index) => {
+      points.showSelection(index);
     },
     showMessage(text: string, level: MessageLevel = 'info') {
       message.show(text, level, text ? 'app' : '');
