@@ -73,6 +73,8 @@ export const BEZIER_BASIS: Basis = {
  * The basis of a curve kind. A kind is its basis plus a windowing rule (see createSpline); the table
  * lives here so no kind needs a class of its own.
  * @param tension τ, used by 'cardinal' only.
+ * @throws TypeError for 'catmull-rom' (α > 0 makes each segment's weights depend on its knot intervals),
+ *   'kochanek-bartels' and 'natural': they have no single basis matrix, each segment has its own coefficients.
  */
 export function basisFor(kind: SplineKind, tension: number = DEFAULT_TENSION): Basis {
   switch (kind) {
@@ -84,5 +86,11 @@ export function basisFor(kind: SplineKind, tension: number = DEFAULT_TENSION): B
       return B_SPLINE_BASIS;
     case 'bezier':
       return BEZIER_BASIS;
+    case 'catmull-rom':
+    case 'kochanek-bartels':
+    case 'natural':
+      throw new TypeError(
+        `The ${kind} curve has no single basis matrix: each segment has its own coefficients (see createSpline).`,
+      );
   }
 }

@@ -1,8 +1,12 @@
-import { basisFor, type Basis } from './bases';
+import { basisFor, DEFAULT_TENSION, type Basis } from './bases';
+import { fillCatmullRom } from './catmullRomAlpha';
+import { fillKochanekBartels } from './kochanekBartels';
+import { fillNatural } from './naturalSpline';
+import { windowPoints } from './windowPoints';
 import { isClosed } from './isClosed';
 import { resolveOptions } from './resolveOptions';
 import { segmentCountFor } from './segmentCountFor';
-import type { Ends, Point, Spline, SplineOptions } from './types';
+import type { Point, Spline, SplineOptions } from './types';
 
 /**
  * Builds a piecewise cubic curve through (or near) the control points:
@@ -10,12 +14,18 @@ import type { Ends, Point, Spline, SplineOptions } from './types';
  *   E = [phantom, P₀ … Pₙ₋₁, phantom] (ends 'reflect': 2P₀ − P₁ and 2Pₙ₋₁ − Pₙ₋₂; 'duplicate': P₀ and
  *   Pₙ₋₁; 'none': no phantoms) and segment i uses Eᵢ … Eᵢ₊₃. Closed (n ≥ 3): n segments, window
  *   Pᵢ₋₁ … Pᵢ₊₂ mod n. Closed with fewer points acts as open.
+ * - catmull-rom (α > 0) and kochanek-bartels use the same windows and ends, each segment a Hermite cubic
+ *   with the tangents of its kind (catmullRomAlpha.ts, kochanekBartels.ts); catmull-rom with α = 0 is
+ *   cardinal at τ = 0.5.
+ * - natural: the C² interpolating cubic through P₀ … Pₙ₋₁ (n − 1 segments; closed n ≥ 3: periodic, n
+ *   segments); `ends` does not apply (naturalSpline.ts).
  * - bezier: segment k uses P₃ₖ … P₃ₖ₊₃; one or two leftover points make a final linear or quadratic
  *   segment, stored exactly as a cubic in the power basis. Closed (n ≥ 3): the same over P₀ … Pₙ₋₁, P₀.
  * The power-basis coefficients of every segment are computed here, once.
  * @param points control points, world px; fewer than a kind needs give 0 segments (no exception).
  * @throws RangeError naming the index of a point with a non-finite coordinate, or for a non-finite
- *   tension; TypeError for a missing point or an unknown kind / ends mode.
+ *   tension, or an α / TCB value out of range (see resolveOptions); TypeError for a missing point or an
+ *   unknown kind / ends mode.
  */
 export function createSpline(points: readonly Point[], options: SplineOptions): Spline {
   const resolved = resolveOptions(options);
@@ -41,61 +51,29 @@ export function createSpline(points: readonly Point[], options: SplineOptions): 
   const count = segmentCountFor(n, resolved);
   const coefficients = new Float64Array(8 * count);
   const closed = isClosed(n, resolved);
-  if (resolved.kind === 'bezier') {
+  if (count === 0) return splineFromCoefficients(coefficients);
+  const { kind } = resolved;
+  if (kind === 'bezier') {
     fillBezier(coefficients, count, xs, ys, closed);
+  } else if (kind === 'natural') {
+    fillNatural(coefficients, xs, ys, closed);
   } else {
-    fillWindowed(coefficients, count, xs, ys, basisFor(resolved.kind, resolved.tension), closed, resolved.ends);
+    const { ex, ey, offset } = windowPoints(xs, ys, closed, resolved.ends);
+    if (kind === 'kochanek-bartels') {
+      fillKochanekBartels(coefficients, count, ex, ey, offset, n, resolved);
+    } else if (kind === 'catmull-rom' && resolved.alpha > 0) {
+      fillCatmullRom(coefficients, count, ex, ey, resolved.alpha);
+    } else {
+      // α = 0 is the uniform Catmull-Rom: exactly cardinal at τ = 0.5 (as d3's curveCatmullRom.alpha(0)).
+      const basis = kind === 'catmull-rom' ? basisFor('cardinal', DEFAULT_TENSION) : basisFor(kind, resolved.tension);
+      fillWindowed(coefficients, count, ex, ey, basis);
+    }
   }
   return splineFromCoefficients(coefficients);
 }
 
-/** Extends the points by the phantoms (open) and applies the basis to every window. */
-function fillWindowed(
-  out: Float64Array,
-  count: number,
-  xs: Float64Array,
-  ys: Float64Array,
-  basis: Basis,
-  closed: boolean,
-  ends: Ends,
-): void {
-  const n = xs.length;
-  if (count === 0) return;
-  let ex: Float64Array;
-  let ey: Float64Array;
-  if (closed) {
-    // E = [Pₙ₋₁, P₀ … Pₙ₋₁, P₀, P₁]: segment i's window Pᵢ₋₁ … Pᵢ₊₂ (mod n) is then Eᵢ … Eᵢ₊₃.
-    ex = new Float64Array(n + 3);
-    ey = new Float64Array(n + 3);
-    for (let k = 0; k < n + 3; k++) {
-      const j = (k - 1 + n) % n;
-      ex[k] = xs[j]!;
-      ey[k] = ys[j]!;
-    }
-  } else if (ends === 'none') {
-    ex = xs;
-    ey = ys;
-  } else {
-    ex = new Float64Array(n + 2);
-    ey = new Float64Array(n + 2);
-    ex.set(xs, 1);
-    ey.set(ys, 1);
-    const x0 = xs[0]!,
-      y0 = ys[0]!,
-      xl = xs[n - 1]!,
-      yl = ys[n - 1]!;
-    if (ends === 'reflect') {
-      ex[0] = 2 * x0 - xs[1]!;
-      ey[0] = 2 * y0 - ys[1]!;
-      ex[n + 1] = 2 * xl - xs[n - 2]!;
-      ey[n + 1] = 2 * yl - ys[n - 2]!;
-    } else {
-      ex[0] = x0;
-      ey[0] = y0;
-      ex[n + 1] = xl;
-      ey[n + 1] = yl;
-    }
-  }
+/** Applies the basis to every window of the extended points. */
+function fillWindowed(out: Float64Array, count: number, ex: Float64Array, ey: Float64Array, basis: Basis): void {
   for (let i = 0; i < count; i++) {
     applyBasis(out, 8 * i, basis, ex, i);
     applyBasis(out, 8 * i + 4, basis, ey, i);

@@ -1,4 +1,15 @@
-export { ENDS, SPLINE_KINDS, type Ends, type Point, type Spline, type SplineKind, type SplineOptions } from './types';
+export {
+  ENDS,
+  SPLINE_KINDS,
+  type Ends,
+  type Point,
+  type Spline,
+  type SplineKind,
+  type SplineOptions,
+  type Tcb,
+} from './types';
+export { DEFAULT_ALPHA } from './resolveOptions';
+export { KNOT_EPSILON } from './catmullRomAlpha';
 export {
   B_SPLINE_BASIS,
   BEZIER_BASIS,

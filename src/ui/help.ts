@@ -53,8 +53,38 @@ export function createHelp(): HTMLDetailsElement {
         'handles that set the direction and pull.',
     ),
     p(
+      strong('Catmull-Rom (α)'),
+      ' passes through every point with knots spaced by distance to the power α, for unevenly clicked ' +
+        'points: α = 0 is uniform (Cardinal τ = 0.5), α = 0.5 centripetal (no cusps or loops inside a ' +
+        'segment), α = 1 chordal. d3-shape: ',
+      code('curveCatmullRom.alpha(α)'),
+      '; three.js: ',
+      code("CatmullRomCurve3(points, closed, 'centripetal')"),
+      ' or ',
+      code("'chordal'"),
+      '.',
+    ),
+    p(
+      strong('Kochanek–Bartels'),
+      ' (TCB) is the keyframe animator’s spline: through every point, with tension (tighter), continuity ' +
+        '(corners) and bias (overshoot before or after) for the whole curve or per selected point; all 0 is ' +
+        'Catmull-Rom. Neither d3-shape nor three.js has it; with T = C = B = 0 it equals d3’s ',
+      code('curveCardinal.tension(0)'),
+      ' and three.js’s ',
+      code("CatmullRomCurve3(points, closed, 'catmullrom', 0.5)"),
+      '.',
+    ),
+    p(
+      strong('Natural cubic'),
+      ' passes through every point with continuous curvature (C²), the draughtsman’s flexible spline; ' +
+        'moving one point moves the whole curve a little, and open ends are straight (zero curvature), so ' +
+        'Ends do not apply. d3-shape: ',
+      code('curveNatural'),
+      '; three.js has no equivalent.',
+    ),
+    p(
       strong('Ends'),
-      ' decide how open Cardinal, Blended Parabola and B-spline curves reach their first and last points: ' +
+      ' decide how open Cardinal, Blended Parabola, B-spline, Catmull-Rom (α) and Kochanek–Bartels curves reach their first and last points: ' +
         'reflect a phantom point past the end, repeat the end point, or add nothing and stop one segment ' +
         'short of each end (none).',
     ),

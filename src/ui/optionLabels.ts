@@ -11,6 +11,9 @@ export const SPLINE_KIND_LABELS: Readonly<Record<SplineKind, string>> = {
   'blended-parabola': 'Blended Parabolas',
   'b-spline': 'B-spline (uniform cubic)',
   bezier: 'Bézier',
+  'catmull-rom': 'Catmull-Rom (α)',
+  'kochanek-bartels': 'Kochanek–Bartels',
+  natural: 'Natural cubic',
 };
 
 export const END_LABELS: Readonly<Record<Ends, string>> = {

@@ -27,6 +27,17 @@ function changedSegments(ps: readonly Point[], o: SplineOptions, index: number, 
   return out;
 }
 
+/** Whether two consecutive points (cyclically) coincide before or after point `index` moves by (dx, dy). */
+function hasCoincidentNeighbours(ps: readonly Point[], index: number, dx: number, dy: number): boolean {
+  const moved = ps.map((p, k) => (k === index ? { x: p.x + dx, y: p.y + dy } : p));
+  return [ps, moved].some((set) =>
+    set.some((p, k) => {
+      const q = set[(k + 1) % set.length]!;
+      return set.length > 1 && p.x === q.x && p.y === q.y;
+    }),
+  );
+}
+
 describe('affectedSegments', () => {
   it('a bad point index or count throws a RangeError', () => {
     expect(() => affectedSegments(0, { kind: 'cardinal' }, 0)).toThrow(RangeError);
@@ -94,7 +105,14 @@ describe('affectedSegments', () => {
           expect(range.first).toBeGreaterThanOrEqual(0);
           expect(range.first).toBeLessThan(count);
           expect(range.last - range.first).toBeLessThan(count);
-          expect(members(range, count)).toEqual(changedSegments(ps, o, index, dx, dy));
+          const changed = changedSegments(ps, o, index, dx, dy);
+          // Catmull-Rom (α > 0) on a segment of zero length has zero end tangents, so it stops depending on
+          // its outer window points: there the range may name more than changed, never less.
+          if (o.kind === 'catmull-rom' && (o.alpha ?? 0.5) > 0 && hasCoincidentNeighbours(ps, index, dx, dy)) {
+            expect(members(range, count)).toEqual(expect.arrayContaining(changed));
+          } else {
+            expect(members(range, count)).toEqual(changed);
+          }
         },
       ),
       { seed: 0xaff5e9, numRuns: 1000 },

@@ -1,6 +1,6 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { createSpline, sampleSpline, type Ends, type Point, type Spline } from '../../src/spline';
+import { createSpline, sampleSpline, type Ends, type Point, type Spline, type Tcb } from '../../src/spline';
 import { expectClose, expectPointClose } from '../helpers/close';
 import { splineOptions } from '../helpers/splineArbitraries';
 import { ENDS } from '../../src/spline/types';
@@ -245,7 +245,14 @@ describe('every kind', () => {
         const ps = o.kind === 'bezier' ? ps0.slice(0, ps0.length - ((ps0.length - 1) % 3)) : ps0;
         const opts = o.kind === 'bezier' ? { ...o, closed: false } : o;
         const s = createSpline(ps, opts);
-        const r = createSpline([...ps].reverse(), opts);
+        // Kochanek–Bartels run backwards swaps the leaving and arriving tangents: bias changes sign and
+        // each point keeps its own override.
+        const flip = (t: Tcb | undefined): Tcb | undefined =>
+          t === undefined ? undefined : { ...t, ...(t.bias === undefined ? {} : { bias: -t.bias }) };
+        const own = Array.from({ length: ps.length }, (_, k) => opts.tcb?.[k]);
+        const reversedOpts =
+          opts.kind === 'kochanek-bartels' ? { ...opts, kb: flip(opts.kb), tcb: own.reverse().map(flip) } : opts;
+        const r = createSpline([...ps].reverse(), reversedOpts);
         const count = s.segmentCount;
         expect(r.segmentCount).toBe(count);
         const closed = opts.closed === true && ps.length >= 3;
