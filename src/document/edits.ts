@@ -1,7 +1,7 @@
 import type { Point } from '../spline/types';
 import { checkNumber } from './checkNumber';
 import type { Change } from './store';
-import { LIMITS, type PathDocument, type Settings } from './types';
+import { LIMITS, type PathDocument, type PointTcb, type Settings } from './types';
 
 /** The result of an edit: the new document and a hint for the store about what changed. */
 export interface Edit {
@@ -41,7 +41,41 @@ export function movePoint(doc: PathDocument, index: number, p: Point): Edit {
   const old = doc.points[index]!;
   if (old.x === p.x && old.y === p.y) return { doc, change: { kind: 'point', index } };
   const points = doc.points.slice();
-  points[index] = { x: p.x, y: p.y };
+  // The point keeps its own Kochanek–Bartels overrides where it goes.
+  points[index] = old.tcb === undefined ? { x: p.x, y: p.y } : { x: p.x, y: p.y, tcb: old.tcb };
+  return { doc: { ...doc, points }, change: { kind: 'point', index } };
+}
+
+/** A change to a point's Kochanek–Bartels overrides: a number sets one, null clears it, undefined keeps it. */
+export type PointTcbPatch = { readonly [K in keyof PointTcb]?: number | null };
+
+const TCB_LABELS = { tension: 'Point tension', continuity: 'Point continuity', bias: 'Point bias' } as const;
+
+/**
+ * Sets or clears Kochanek–Bartels overrides of point `index` (each ∈ [−1, 1]; null clears one, and a point
+ * left with none has no `tcb`). Nothing changing returns the same document (no undo step).
+ * @throws RangeError for a bad index or a value out of range, naming the field.
+ */
+export function setPointTcb(doc: PathDocument, index: number, patch: PointTcbPatch): Edit {
+  checkIndex(doc, index, 'change');
+  const old = doc.points[index]!;
+  const next: { tension?: number; continuity?: number; bias?: number } = {};
+  for (const key of Object.keys(TCB_LABELS) as (keyof PointTcb)[]) {
+    const value = patch[key];
+    if (value === null) continue; // cleared
+    if (value === undefined) {
+      const kept = old.tcb?.[key];
+      if (kept !== undefined) next[key] = kept;
+      continue;
+    }
+    const wrong = checkNumber(value, { label: TCB_LABELS[key], ...LIMITS.pointTcb });
+    if (wrong !== undefined) throw new RangeError(wrong);
+    next[key] = value + 0;
+  }
+  const same = (['tension', 'continuity', 'bias'] as const).every((k) => old.tcb?.[k] === next[k]);
+  if (same) return { doc, change: { kind: 'point', index } };
+  const points = doc.points.slice();
+  points[index] = Object.keys(next).length === 0 ? { x: old.x, y: old.y } : { x: old.x, y: old.y, tcb: next };
   return { doc: { ...doc, points }, change: { kind: 'point', index } };
 }
 
@@ -110,7 +144,16 @@ function sameValue(a: unknown, b: unknown): boolean {
 }
 
 /** The numeric settings and their names in messages. */
-const NUMERIC_LABELS = { tension: 'Tension', grain: 'Grain', density: 'Density', speed: 'Speed' } as const;
+const NUMERIC_LABELS = {
+  tension: 'Tension',
+  grain: 'Grain',
+  density: 'Density',
+  speed: 'Speed',
+  alpha: 'Alpha',
+  kbTension: 'TCB tension',
+  kbContinuity: 'Continuity',
+  kbBias: 'Bias',
+} as const;
 
 function checkSettings(patch: Partial<Settings>): void {
   for (const key of Object.keys(NUMERIC_LABELS) as (keyof typeof NUMERIC_LABELS)[]) {

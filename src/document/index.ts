@@ -1,11 +1,11 @@
 // What the other folders use from the document: its types, the undo store and the pure edits.
-export type { PathDocument, Settings, SpriteKind } from './types';
+export type { ControlPoint, PathDocument, PointTcb, Settings, SpriteKind } from './types';
 export { DEFAULT_SETTINGS, EMPTY_DOCUMENT, LIMITS, SPRITE_KINDS } from './types';
 export { checkNumber, requirement, type NumberRange, type NumberSpec } from './checkNumber';
 export type { Change, CommitOptions, Listener, Store } from './store';
 export { createStore, HISTORY_LIMIT } from './store';
-export type { Edit } from './edits';
-export { addPoint, clearPoints, deletePoint, insertPoint, movePoint, setSettings } from './edits';
+export type { Edit, PointTcbPatch } from './edits';
+export { addPoint, clearPoints, deletePoint, insertPoint, movePoint, setPointTcb, setSettings } from './edits';
 export {
   formatBytes,
   overSizeLimit,

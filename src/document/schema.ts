@@ -1,21 +1,29 @@
 /**
- * @file The saved form of a Pathlab document (JSON), version 1:
+ * @file The saved form of a Pathlab document (JSON), version 2:
  *
  * ```json
  * {
  *   "format": "pathlab",
- *   "version": 1,
- *   "points": [[120, 80], [200.5, 140]],
+ *   "version": 2,
+ *   "points": [[120, 80], [200.5, 140, { "tension": 0.5, "bias": -0.25 }]],
  *   "settings": { "kind": "cardinal", "tension": 0.5, "ends": "reflect", "closed": false,
  *                 "grain": 16, "density": 4, "showPolygon": true, "showMarkers": true,
  *                 "showCurve": true, "arcLength": true, "arcMethod": "gauss", "speed": 200,
- *                 "profile": { "kind": "uniform" }, "loop": "loop", "sprite": "car" }
+ *                 "profile": { "kind": "uniform" }, "loop": "loop", "sprite": "car",
+ *                 "alpha": 0.5, "kbTension": 0, "kbContinuity": 0, "kbBias": 0 }
  * }
  * ```
  *
- * - `format` must be `"pathlab"` and `version` must be `1`: anything else is refused, never guessed at.
- * - `points`: at most `LIMITS.points.max` control points in world px, each `[x, y]` or `{ "x": x, "y": y }`
- *   (serialize writes `[x, y]`); every coordinate a finite number with |v| ≤ `COORDINATE_LIMIT`.
+ * - `format` must be `"pathlab"` and `version` must be `2` or `1`: anything else (a later version
+ *   included) is refused with a message naming it, never guessed at.
+ * - Version 1 (files, autosaves and share links written before version 2) is migrated on reading: it is
+ *   read by its own rules — the kinds cardinal, blended-parabola, b-spline and bezier, `[x, y]` points — and
+ *   the settings version 2 added (`alpha`, `kbTension`, `kbContinuity`, `kbBias`) take their defaults, so it
+ *   opens exactly as before.
+ * - `points`: at most `LIMITS.points.max` control points in world px, each `[x, y]`, `[x, y, tcb]` or
+ *   `{ "x": x, "y": y, "tcb": tcb }` (serialize writes the arrays); every coordinate a finite number with
+ *   |v| ≤ `COORDINATE_LIMIT`. `tcb` is the point's Kochanek–Bartels override, `{ "tension", "continuity",
+ *   "bias" }`, each optional and in [−1, 1].
  * - `settings`: optional, and so is each setting in it: a missing one takes its default from
  *   DEFAULT_SETTINGS (older files stay readable when a setting is added). A present setting of the wrong
  *   type or out of its range (LIMITS) is refused with a message naming it — never silently clamped.
@@ -26,12 +34,11 @@
  *   opens.
  * - Text input is limited to `MAX_DOCUMENT_BYTES` (UTF-8).
  */
-import type { Point } from '../spline/types';
 import type { Profile } from '../motion/types';
-import { DEFAULT_SETTINGS, type PathDocument, type Settings } from './types';
+import { DEFAULT_SETTINGS, type ControlPoint, type PathDocument, type PointTcb, type Settings } from './types';
 import { FORMAT, VERSION, validateDocument, type ParseResult } from './validate';
 
-export { COORDINATE_LIMIT, FORMAT, VERSION, validateDocument, type ParseResult } from './validate';
+export { COORDINATE_LIMIT, FORMAT, READ_VERSIONS, VERSION, validateDocument, type ParseResult } from './validate';
 
 /** Largest document text accepted (files, pasted text, share links after decompression), bytes. */
 export const MAX_DOCUMENT_BYTES = 10 * 1024 * 1024;
@@ -40,7 +47,7 @@ export const MAX_DOCUMENT_BYTES = 10 * 1024 * 1024;
 export interface SerializedDocument {
   format: typeof FORMAT;
   version: typeof VERSION;
-  points: [number, number][];
+  points: ([number, number] | [number, number, PointTcb])[];
   settings: Record<string, unknown>;
 }
 
@@ -56,6 +63,15 @@ function profileData(p: Profile): Profile {
   }
 }
 
+/** Only the override's own values, in a fixed order. */
+function tcbData(t: PointTcb): PointTcb {
+  const out: { tension?: number; continuity?: number; bias?: number } = {};
+  if (t.tension !== undefined) out.tension = t.tension;
+  if (t.continuity !== undefined) out.continuity = t.continuity;
+  if (t.bias !== undefined) out.bias = t.bias;
+  return out;
+}
+
 /** The document as the plain JSON value of the schema (keys in a fixed order). */
 export function toSerialized(doc: PathDocument): SerializedDocument {
   const s: Settings = doc.settings;
@@ -66,20 +82,20 @@ export function toSerialized(doc: PathDocument): SerializedDocument {
   return {
     format: FORMAT,
     version: VERSION,
-    points: doc.points.map((p: Point) => [p.x, p.y]),
+    points: doc.points.map((p: ControlPoint) => (p.tcb === undefined ? [p.x, p.y] : [p.x, p.y, tcbData(p.tcb)])),
     settings,
   };
 }
 
 /**
- * The document as schema-version-1 JSON text. `pretty` puts each point and setting on its own line
+ * The document as schema-version-2 JSON text. `pretty` puts each point and setting on its own line
  * (for files people may read); the default is compact (autosave, share links). Numbers are written
  * exactly (JSON's shortest round-trip form), so parseDocument(serialize(doc)) equals doc.
  */
 export function serialize(doc: PathDocument, options: { pretty?: boolean } = {}): string {
   const data = toSerialized(doc);
   if (!options.pretty) return JSON.stringify(data);
-  const points = data.points.map((p) => `    [${p[0]}, ${p[1]}]`).join(',\n');
+  const points = data.points.map((p) => `    ${JSON.stringify(p).replace(/,/g, ', ')}`).join(',\n');
   const settings = JSON.stringify(data.settings, null, 2).replace(/\n/g, '\n  ');
   return [
     '{',

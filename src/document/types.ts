@@ -6,6 +6,21 @@ import type { LoopMode, Profile } from '../motion/types';
 export const SPRITE_KINDS = ['car', 'walker'] as const;
 export type SpriteKind = (typeof SPRITE_KINDS)[number];
 
+/**
+ * Kochanek–Bartels overrides of one control point, each ∈ [−1, 1]; a missing one takes the curve's setting.
+ * Kept on the point so inserting, deleting and undoing points keep them in step.
+ */
+export interface PointTcb {
+  readonly tension?: number;
+  readonly continuity?: number;
+  readonly bias?: number;
+}
+
+/** A control point of the document, world px, with its optional Kochanek–Bartels overrides. */
+export interface ControlPoint extends Point {
+  readonly tcb?: PointTcb;
+}
+
 /** Every user setting that the document saves, exports and undoes. */
 export interface Settings {
   readonly kind: SplineKind;
@@ -28,11 +43,17 @@ export interface Settings {
   readonly profile: Profile;
   readonly loop: LoopMode;
   readonly sprite: SpriteKind;
+  /** Catmull-Rom (α) knot exponent α ∈ [0, 1]: 0 uniform, 0.5 centripetal, 1 chordal. */
+  readonly alpha: number;
+  /** Kochanek–Bartels tension T ∈ [−1, 1] (τ = (1 − T)/2), continuity C and bias B of every point. */
+  readonly kbTension: number;
+  readonly kbContinuity: number;
+  readonly kbBias: number;
 }
 
 /** The user's document: the control points (world px) and the settings. Immutable: edits make new ones. */
 export interface PathDocument {
-  readonly points: readonly Point[];
+  readonly points: readonly ControlPoint[];
   readonly settings: Settings;
 }
 
@@ -52,6 +73,10 @@ export const DEFAULT_SETTINGS: Settings = {
   profile: { kind: 'uniform' },
   loop: 'loop',
   sprite: 'car',
+  alpha: 0.5,
+  kbTension: 0,
+  kbContinuity: 0,
+  kbBias: 0,
 };
 
 export const EMPTY_DOCUMENT: PathDocument = { points: [], settings: DEFAULT_SETTINGS };
@@ -67,6 +92,12 @@ export const LIMITS = {
   speed: { min: 1, max: 5000, step: 1, integer: false, unit: 'px/s' },
   /** k1, k2 (sine pieces) and t1, t2 (parabolic): time fractions of a motion profile. */
   profileFraction: { min: 0, max: 1, step: 0.05, integer: false },
+  alpha: { min: 0, max: 1, step: 0.05, integer: false },
+  kbTension: { min: -1, max: 1, step: 0.05, integer: false },
+  kbContinuity: { min: -1, max: 1, step: 0.05, integer: false },
+  kbBias: { min: -1, max: 1, step: 0.05, integer: false },
+  /** A point's own Kochanek–Bartels tension, continuity or bias. */
+  pointTcb: { min: -1, max: 1, step: 0.05, integer: false },
   /** Most control points a document may hold. */
   points: { max: 100_000 },
 } as const;

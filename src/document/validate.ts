@@ -1,14 +1,35 @@
-import { ENDS, SPLINE_KINDS as KINDS, type Point } from '../spline/types';
+import { ENDS, SPLINE_KINDS as KINDS } from '../spline/types';
 import { ARC_METHODS } from '../spline/parameterize';
 import { LOOP_MODES as LOOPS, PROFILE_KINDS, type Profile } from '../motion/types';
 import { checkNumber, type NumberRange } from './checkNumber';
-import { DEFAULT_SETTINGS, LIMITS, SPRITE_KINDS as SPRITES, type PathDocument, type Settings } from './types';
+import {
+  DEFAULT_SETTINGS,
+  LIMITS,
+  SPRITE_KINDS as SPRITES,
+  type ControlPoint,
+  type PathDocument,
+  type PointTcb,
+  type Settings,
+} from './types';
 
 /** The value of the `format` key of every Pathlab document. */
 export const FORMAT = 'pathlab';
 
-/** The schema version this build writes and the only one it reads. */
-export const VERSION = 1;
+/** The schema version this build writes. */
+export const VERSION = 2;
+
+/** The schema versions this build reads: version 1 files are migrated on reading (see schema.ts). */
+export const READ_VERSIONS = [1, 2] as const;
+type ReadVersion = (typeof READ_VERSIONS)[number];
+
+/**
+ * The curve kinds of version 1, the first four of SPLINE_KINDS: a version-1 file naming a later kind was
+ * never written and is refused as it always was.
+ */
+const V1_KINDS = KINDS.slice(0, 4);
+
+/** The settings version 2 added; a version-1 file's keys of these names are ignored, as unknown keys were. */
+const V2_SETTINGS = ['alpha', 'kbTension', 'kbContinuity', 'kbBias'] as const;
 
 /** Largest |coordinate| accepted, world px: beyond it the cubic coefficients lose all precision. */
 export const COORDINATE_LIMIT = 1e9;
@@ -82,21 +103,49 @@ function coordinate(v: unknown, where: string): number {
   return n + 0;
 }
 
-function points(v: unknown): Point[] {
+/** A point's Kochanek–Bartels overrides (version 2); an empty object is no override. */
+function pointTcb(v: unknown, where: string): PointTcb | undefined {
+  if (!isObject(v)) fail(`${where} must be an object like {"tension": 0.5} (got ${describe(v)}).`);
+  const out: { tension?: number; continuity?: number; bias?: number } = {};
+  for (const key of ['tension', 'continuity', 'bias'] as const) {
+    const x = own(v, key);
+    if (x !== undefined) out[key] = ranged(x, `${where}.${key}`, LIMITS.pointTcb);
+  }
+  return Object.keys(out).length > 0 ? out : undefined;
+}
+
+function point(x: number, y: number, tcb: PointTcb | undefined): ControlPoint {
+  return tcb === undefined ? { x, y } : { x, y, tcb };
+}
+
+function points(v: unknown, version: ReadVersion): ControlPoint[] {
   if (v === undefined) fail('points is missing: expected an array of [x, y] pairs.');
   if (!Array.isArray(v)) fail(`points must be an array of [x, y] pairs (got ${describe(v)}).`);
   if (v.length > LIMITS.points.max) {
     fail(`points has ${v.length} points; the limit is ${LIMITS.points.max}.`);
   }
-  const out: Point[] = new Array<Point>(v.length);
+  const out: ControlPoint[] = new Array<ControlPoint>(v.length);
   for (let i = 0; i < v.length; i++) {
     const p: unknown = v[i];
     const where = `points[${i}]`;
     if (Array.isArray(p)) {
-      if (p.length !== 2) fail(`${where} must be [x, y] (got an array of ${p.length}).`);
-      out[i] = { x: coordinate(p[0], `${where}.x`), y: coordinate(p[1], `${where}.y`) };
+      // Version 2 adds an optional third element: the point's Kochanek–Bartels overrides.
+      if (p.length !== 2 && !(version === 2 && p.length === 3)) {
+        fail(
+          version === 2
+            ? `${where} must be [x, y] (got an array of ${p.length}); a third element may hold its overrides.`
+            : `${where} must be [x, y] (got an array of ${p.length}).`,
+        );
+      }
+      if (p.length === 3 && !isObject(p[2])) {
+        fail(`${where} must be [x, y] or [x, y, {"tension": …}] (got ${describe(p[2])} as its third element).`);
+      }
+      const tcb = p.length === 3 ? pointTcb(p[2], `${where}[2]`) : undefined;
+      out[i] = point(coordinate(p[0], `${where}.x`), coordinate(p[1], `${where}.y`), tcb);
     } else if (isObject(p)) {
-      out[i] = { x: coordinate(own(p, 'x'), `${where}.x`), y: coordinate(own(p, 'y'), `${where}.y`) };
+      const t = version === 2 ? own(p, 'tcb') : undefined;
+      const tcb = t === undefined ? undefined : pointTcb(t, `${where}.tcb`);
+      out[i] = point(coordinate(own(p, 'x'), `${where}.x`), coordinate(own(p, 'y'), `${where}.y`), tcb);
     } else {
       fail(`${where} must be [x, y] or {"x": x, "y": y} (got ${describe(p)}).`);
     }
@@ -124,16 +173,17 @@ function profile(v: unknown): Profile {
   return { kind };
 }
 
-function settings(v: unknown): Settings {
+function settings(v: unknown, version: ReadVersion): Settings {
   if (v === undefined) return DEFAULT_SETTINGS;
   if (!isObject(v)) fail(`settings must be an object (got ${describe(v)}).`);
+  const later: readonly string[] = version === 1 ? V2_SETTINGS : [];
   // A missing setting takes its default; a present one must be right.
   const get = <T>(key: keyof Settings, read: (x: unknown, where: string) => T): T => {
-    const x = own(v, key);
+    const x = later.includes(key) ? undefined : own(v, key);
     return x === undefined ? (DEFAULT_SETTINGS[key] as T) : read(x, `settings.${key}`);
   };
   return {
-    kind: get('kind', (x, w) => oneOf(x, w, KINDS)),
+    kind: get('kind', (x, w) => oneOf(x, w, version === 1 ? V1_KINDS : KINDS)),
     tension: get('tension', (x, w) => ranged(x, w, LIMITS.tension)),
     ends: get('ends', (x, w) => oneOf(x, w, ENDS)),
     closed: get('closed', bool),
@@ -148,6 +198,10 @@ function settings(v: unknown): Settings {
     profile: get('profile', profile),
     loop: get('loop', (x, w) => oneOf(x, w, LOOPS)),
     sprite: get('sprite', (x, w) => oneOf(x, w, SPRITES)),
+    alpha: get('alpha', (x, w) => ranged(x, w, LIMITS.alpha)),
+    kbTension: get('kbTension', (x, w) => ranged(x, w, LIMITS.kbTension)),
+    kbContinuity: get('kbContinuity', (x, w) => ranged(x, w, LIMITS.kbContinuity)),
+    kbBias: get('kbBias', (x, w) => ranged(x, w, LIMITS.kbBias)),
   };
 }
 
@@ -171,18 +225,23 @@ export function validateDocument(value: unknown): ParseResult {
       };
     }
     const version = own(value, 'version');
-    if (version !== VERSION) {
+    if (version !== 1 && version !== 2) {
       return {
         ok: false,
         error:
           version === undefined
             ? `version is missing (expected ${VERSION}).`
             : typeof version === 'number'
-              ? `Unsupported version ${version}: this Pathlab reads version ${VERSION}.`
-              : `version must be the number ${VERSION} (got ${describe(version)}).`,
+              ? `Unsupported version ${version}: this Pathlab reads versions 1 and 2.`
+              : `version must be the number 1 or 2 (got ${describe(version)}).`,
       };
     }
-    return { ok: true, doc: { points: points(own(value, 'points')), settings: settings(own(value, 'settings')) } };
+    // Version 1 migrates by reading it with its own rules: its four kinds, [x, y] points, and the
+    // settings version 2 added left at their defaults.
+    return {
+      ok: true,
+      doc: { points: points(own(value, 'points'), version), settings: settings(own(value, 'settings'), version) },
+    };
   } catch (e) {
     if (e instanceof SchemaError) return { ok: false, error: e.message };
     return { ok: false, error: `The document could not be read: ${e instanceof Error ? e.message : String(e)}.` };

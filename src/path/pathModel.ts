@@ -100,7 +100,7 @@ export function createPathModel(arcs: Parameterizer): PathModel {
   function full(next: PathDocument): void {
     const s = next.settings;
     const t0 = performance.now();
-    const sp = createSpline(next.points, splineOptions(s));
+    const sp = createSpline(next.points, splineOptions(s, next.points));
     const t1 = performance.now();
     const table = arcs.parameterize(sp, { method: s.arcMethod });
     const t2 = performance.now();
@@ -121,8 +121,8 @@ export function createPathModel(arcs: Parameterizer): PathModel {
   function partial(next: PathDocument, index: number): void {
     const s = next.settings;
     const t0 = performance.now();
-    const sp = createSpline(next.points, splineOptions(s));
-    const range = affectedSegments(next.points.length, splineOptions(s), index);
+    const sp = createSpline(next.points, splineOptions(s, next.points));
+    const range = affectedSegments(next.points.length, splineOptions(s, next.points), index);
     const t1 = performance.now();
     const table = range.last < range.first ? arc : arcs.reparameterize(arc, sp, range.first, range.last);
     const t2 = performance.now();
@@ -170,7 +170,7 @@ export function createPathModel(arcs: Parameterizer): PathModel {
     },
     affected(index) {
       if (doc === null || index < 0 || index >= doc.points.length) return { first: 0, last: -1 };
-      return affectedSegments(doc.points.length, splineOptions(doc.settings), index);
+      return affectedSegments(doc.points.length, splineOptions(doc.settings, doc.points), index);
     },
     update(next, change = { kind: 'all' }) {
       if (next === doc) return;

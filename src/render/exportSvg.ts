@@ -41,7 +41,7 @@ export interface SvgExportOptions {
 export function exportSvg(doc: PathDocument, options: SvgExportOptions = {}): string {
   const { points, settings } = doc;
   const margin = options.margin ?? 24;
-  const spline = createSpline(points, splineOptions(settings));
+  const spline = createSpline(points, splineOptions(settings, points));
   const cp = bezierControlPoints(spline);
 
   let minX = Infinity;

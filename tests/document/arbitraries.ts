@@ -1,7 +1,7 @@
 // Seeded fast-check generators of documents, shared by the schema, share-link and autosave tests.
 import fc from 'fast-check';
 import { LOOP_MODES, PROFILE_KINDS, type Profile } from '../../src/motion/types';
-import { LIMITS, SPRITE_KINDS, type PathDocument, type Settings } from '../../src/document/types';
+import { LIMITS, SPRITE_KINDS, type ControlPoint, type PathDocument, type Settings } from '../../src/document/types';
 import { ARC_METHODS } from '../../src/spline/parameterize';
 import { ENDS, SPLINE_KINDS } from '../../src/spline/types';
 
@@ -26,6 +26,19 @@ export const profileArb: fc.Arbitrary<Profile> = fc.oneof(
   unitPair.map(([t1, t2]): Profile => ({ kind: 'parabolic', t1, t2 })),
 );
 
+/** A Kochanek–Bartels value in [−1, 1]. */
+const tcbValue = fc.double({ min: -1, max: 1, noNaN: true }).map((v) => v + 0);
+
+/** A point's Kochanek–Bartels overrides: one to three of the values. */
+const pointTcbArb = fc
+  .record({ tension: tcbValue, continuity: tcbValue, bias: tcbValue }, { requiredKeys: [] })
+  .filter((t) => Object.keys(t).length > 0);
+
+/** A control point, now and then with overrides. */
+const controlPointArb: fc.Arbitrary<ControlPoint> = fc
+  .tuple(coordinate, coordinate, fc.option(pointTcbArb, { nil: undefined, freq: 4 }))
+  .map(([x, y, tcb]) => (tcb === undefined ? { x, y } : { x, y, tcb }));
+
 export const settingsArb: fc.Arbitrary<Settings> = fc.record({
   kind: fc.constantFrom(...SPLINE_KINDS),
   tension: fc.double({ min: LIMITS.tension.min, max: LIMITS.tension.max, noNaN: true }).map((v) => v + 0),
@@ -42,12 +55,16 @@ export const settingsArb: fc.Arbitrary<Settings> = fc.record({
   profile: profileArb,
   loop: fc.constantFrom(...LOOP_MODES),
   sprite: fc.constantFrom(...SPRITE_KINDS),
+  alpha: fc.double({ min: 0, max: 1, noNaN: true }).map((v) => v + 0),
+  kbTension: tcbValue,
+  kbContinuity: tcbValue,
+  kbBias: tcbValue,
 });
 
 /** Valid documents: up to `maxPoints` points anywhere in the accepted coordinate range. */
 export function documentArb(maxPoints = 40): fc.Arbitrary<PathDocument> {
   return fc.record({
-    points: fc.array(fc.record({ x: coordinate, y: coordinate }), { maxLength: maxPoints }),
+    points: fc.array(controlPointArb, { maxLength: maxPoints }),
     settings: settingsArb,
   });
 }

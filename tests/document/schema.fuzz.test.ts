@@ -44,38 +44,70 @@ const SETTING_CHECKS: Record<string, (v: unknown) => boolean> = {
   profile: profileOk,
   loop: among(LOOP_MODES),
   sprite: among(SPRITE_KINDS),
+  alpha: (v) => num(v, 0, 1),
+  kbTension: (v) => num(v, -1, 1),
+  kbContinuity: (v) => num(v, -1, 1),
+  kbBias: (v) => num(v, -1, 1),
 };
 
 const coordOk = (v: unknown): boolean => num(v, -1e9, 1e9);
 
-/** The oracle: does this JSON value satisfy the schema? */
+/** The settings version 2 added: a version-1 file's keys of these names are ignored. */
+const V2_ONLY = ['alpha', 'kbTension', 'kbContinuity', 'kbBias'];
+/** The kinds version 1 knew. */
+const V1_KINDS = ['cardinal', 'blended-parabola', 'b-spline', 'bezier'];
+
+/** A point's overrides (version 2): an object whose tension, continuity, bias, where present, are in [−1, 1]. */
+const tcbOk = (t: unknown): boolean =>
+  isObj(t) && ['tension', 'continuity', 'bias'].every((k) => !has(t, k) || num(t[k], -1, 1));
+
+/** The oracle: does this JSON value satisfy the schema (version 2, or version 1 by its own rules)? */
 function oracleAccepts(v: unknown): boolean {
-  if (!isObj(v) || v.format !== 'pathlab' || v.version !== 1 || !has(v, 'format') || !has(v, 'version')) return false;
+  if (!isObj(v) || !has(v, 'format') || !has(v, 'version') || v.format !== 'pathlab') return false;
+  if (v.version !== 1 && v.version !== 2) return false;
+  const v2 = v.version === 2;
   if (!has(v, 'points') || !Array.isArray(v.points) || v.points.length > 100_000) return false;
   for (const p of v.points as unknown[]) {
     if (Array.isArray(p)) {
-      if (p.length !== 2 || !coordOk(p[0]) || !coordOk(p[1])) return false;
+      if (!(p.length === 2 || (v2 && p.length === 3)) || !coordOk(p[0]) || !coordOk(p[1])) return false;
+      if (p.length === 3 && !tcbOk(p[2])) return false;
     } else if (isObj(p)) {
       if (!has(p, 'x') || !has(p, 'y') || !coordOk(p.x) || !coordOk(p.y)) return false;
+      if (v2 && has(p, 'tcb') && !tcbOk(p.tcb)) return false;
     } else return false;
   }
   if (!has(v, 'settings')) return true;
   const s = v.settings;
   if (!isObj(s)) return false;
-  return Object.entries(SETTING_CHECKS).every(([k, ok]) => !has(s, k) || ok(s[k]));
+  return Object.entries(SETTING_CHECKS).every(
+    ([k, ok]) => !has(s, k) || (!v2 && V2_ONLY.includes(k)) || (k === 'kind' && !v2 ? among(V1_KINDS)(s[k]) : ok(s[k])),
+  );
+}
+
+/** The overrides the oracle expects from an accepted point's tcb value (none when it gives no value). */
+function oracleTcb(t: unknown): Record<string, number> | undefined {
+  if (!isObj(t)) return undefined;
+  const out: Record<string, number> = {};
+  for (const k of ['tension', 'continuity', 'bias']) if (has(t, k)) out[k] = (t[k] as number) + 0;
+  return Object.keys(out).length > 0 ? out : undefined;
 }
 
 /** The document the oracle expects from an accepted value. */
 function oracleDocument(v: Record<string, unknown>): PathDocument {
-  const points = (v.points as unknown[]).map((p) =>
-    Array.isArray(p)
+  const v2 = v.version === 2;
+  const points = (v.points as unknown[]).map((p) => {
+    const point = Array.isArray(p)
       ? { x: (p[0] as number) + 0, y: (p[1] as number) + 0 }
-      : { x: (p as { x: number }).x + 0, y: (p as { y: number }).y + 0 },
-  );
+      : { x: (p as { x: number }).x + 0, y: (p as { y: number }).y + 0 };
+    const raw: unknown = !v2 ? undefined : Array.isArray(p) ? p[2] : (p as Record<string, unknown>).tcb;
+    const tcb = oracleTcb(raw);
+    return tcb === undefined ? point : { ...point, tcb };
+  });
   const s = (v.settings ?? {}) as Record<string, unknown>;
   const settings: Record<string, unknown> = {};
   for (const k of Object.keys(DEFAULT_SETTINGS)) {
-    let value = has(s, k) ? s[k] : DEFAULT_SETTINGS[k as keyof typeof DEFAULT_SETTINGS];
+    const read = has(s, k) && (v2 || !V2_ONLY.includes(k));
+    let value = read ? s[k] : DEFAULT_SETTINGS[k as keyof typeof DEFAULT_SETTINGS];
     if (typeof value === 'number') value += 0;
     if (k === 'profile') {
       const p = value as Record<string, number | string>;
@@ -114,7 +146,7 @@ const mutationArb = fc.record({
   target: fc.constantFrom('top', 'points', 'point', 'settings', 'profile'),
   op: fc.constantFrom('set', 'delete'),
   key: fc.oneof(
-    fc.constantFrom('format', 'version', 'points', 'settings', 'x', 'y', '0', '1', '2', ...SETTING_KEYS),
+    fc.constantFrom('format', 'version', 'points', 'settings', 'x', 'y', 'tcb', '0', '1', '2', ...SETTING_KEYS),
     fc.string({ maxLength: 4 }),
   ),
   index: fc.nat(60),
@@ -185,7 +217,7 @@ describe('schema fuzz (seeded)', () => {
       const near = fc.record(
         {
           format: fc.constantFrom('pathlab', 'Pathlab', 1),
-          version: fc.constantFrom(1, 2, '1', 1.0),
+          version: fc.constantFrom(1, 2, 3, '1', 1.0),
           points: fc.array(fc.oneof(fc.tuple(fc.double(), fc.double()), fc.jsonValue({ maxDepth: 1 })), {
             maxLength: 8,
           }),

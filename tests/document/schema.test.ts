@@ -69,7 +69,7 @@ describe('parseDocument rejects what is not a document', () => {
 
   it('rejects a missing, unknown or wrong-typed version', () => {
     expect(errorOf({ format: 'pathlab', points: [] })).toMatch(/version is missing/);
-    expect(errorOf(valid({ version: 2 }))).toBe('Unsupported version 2: this Pathlab reads version 1.');
+    expect(errorOf(valid({ version: 3 }))).toBe('Unsupported version 3: this Pathlab reads versions 1 and 2.');
     expect(errorOf(valid({ version: 0 }))).toMatch(/Unsupported version 0/);
     expect(errorOf(valid({ version: '1' }))).toMatch(/version must be the number 1/);
     expect(errorOf(valid({ version: 1.5 }))).toMatch(/Unsupported version 1.5/);
@@ -266,7 +266,7 @@ describe('serialize', () => {
   it('writes the format, the version, points as pairs and every setting', () => {
     const data = JSON.parse(serialize(doc)) as Record<string, unknown>;
     expect(data.format).toBe('pathlab');
-    expect(data.version).toBe(1);
+    expect(data.version).toBe(2);
     expect(data.points).toEqual([
       [0.30000000000000004, -1e-300],
       [123456789.123, 5e-324],
