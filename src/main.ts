@@ -135,6 +135,7 @@ const panel = setupPanel(panelRoot, store, {
   fit: () => {
     editor.fit();
   },
+  selectedPoint: () => state.selected,
 });
 showMessage = (text) => {
   panel.showMessage(text, 'error');
@@ -229,6 +230,7 @@ function frame(now: number): void {
   if (selected) drawSelection(ctx!, selected, state.view.scale);
   if (animation.visible) drawSprite(ctx!, s.sprite, animation.pose, state.view.scale);
   animationView.show(animation, model, s);
+  panel.syncSelection();
   if (TEST_BUILD) endFrame(ctx!, start);
   if (isAnimating(animation)) requestRender();
 }

@@ -6,6 +6,7 @@ import { clearPoints, setSettings, type Settings, type Store } from '../document
 import { el } from './controls';
 import { createFieldErrors } from './fieldErrors';
 import { setupHeader } from './header';
+import { createPointTcbGroup } from './curveFields';
 import { createHelp } from './help';
 import { icon, type IconName } from './icons';
 import { createMessage } from './message';
@@ -18,6 +19,7 @@ import {
   ENDS_HINT,
   ENDS_OFF_BEZIER,
   ENDS_OFF_CLOSED,
+  ENDS_OFF_NATURAL,
   TENSION_HINT,
   TENSION_OFF,
 } from './settingsControls';
@@ -106,7 +108,8 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
   const c = createSettingsControls();
   const { kind, tension, tensionHint, ends, endsHint, arcMethod, motion, loop, sprite, pairs, numeric, checks } = c;
   const readouts = createReadouts();
-  body.append(...c.groups, readouts.element, createHelp());
+  const pointGroup = createPointTcbGroup(store, actions.selectedPoint ?? (() => null), errors, signal);
+  body.append(c.groups[0]!, pointGroup.element, ...c.groups.slice(1), readouts.element, createHelp());
   root.append(message.element, actionBar, body);
 
   // --- numeric settings and profile parameters: live, one undo step per drag or typing run
@@ -187,9 +190,19 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
       setDisabled(tension.input, !cardinal);
       if (tension.slider) setDisabled(tension.slider, !cardinal);
       setText(tensionHint, cardinal ? TENSION_HINT : TENSION_OFF);
-      const endsOff = s.kind === 'bezier' || s.closed;
+      const endsOff = s.kind === 'bezier' || s.kind === 'natural' || s.closed;
       setDisabled(ends.select, endsOff);
-      setText(endsHint, s.kind === 'bezier' ? ENDS_OFF_BEZIER : s.closed ? ENDS_OFF_CLOSED : ENDS_HINT);
+      setText(
+        endsHint,
+        s.kind === 'bezier'
+          ? ENDS_OFF_BEZIER
+          : s.kind === 'natural'
+            ? ENDS_OFF_NATURAL
+            : s.closed
+              ? ENDS_OFF_CLOSED
+              : ENDS_HINT,
+      );
+      c.curveFields.showFor(s.kind);
       setDisabled(arcMethod.select, !s.arcLength);
 
       const prof = s.profile;
@@ -210,6 +223,7 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
     }
     setDisabled(undo, !store.canUndo);
     setDisabled(redo, !store.canRedo);
+    pointGroup.sync(force);
   };
   const unsubscribe = store.subscribe((_doc, change) => {
     render(change.kind === 'all');
@@ -221,6 +235,9 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
   return {
     setReadouts: (values) => {
       readouts.update(values);
+    },
+    syncSelection() {
+      pointGroup.sync();
     },
     setPlaying(next) {
       if (next === playing) return;

@@ -8,6 +8,8 @@ export interface PanelActions {
   restart(): void;
   /** Frame the whole path in the canvas. */
   fit(): void;
+  /** The selected control point's index, or null (for the "Selected point" group). */
+  readonly selectedPoint?: () => number | null;
 }
 
 /** Live figures shown in the panel's <output> readouts. Omitted fields keep their last value. */
@@ -35,6 +37,8 @@ export type MessageLevel = 'error' | 'warning' | 'info';
 export interface Panel {
   /** Updates the readouts; writes to the DOM only what changed. */
   setReadouts(values: Partial<Readouts>): void;
+  /** Shows the selected point's overrides after the selection changed (cheap when nothing did). */
+  syncSelection(): void;
   /** Shows "Pause" while playing, "Play" while paused. */
   setPlaying(playing: boolean): void;
   /** Shows a message to the user in the panel's role="alert" element; an empty text clears it. */

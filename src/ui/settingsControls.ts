@@ -22,9 +22,10 @@ import {
   SPLINE_KIND_LABELS,
   SPRITE_KIND_LABELS,
 } from './optionLabels';
+import { createCurveSettingFields, type CurveSettingFields } from './curveFields';
 import { createParamPairs, type ParamPair } from './profileParams';
 
-export type NumericKey = 'tension' | 'grain' | 'density' | 'speed';
+export type NumericKey = 'tension' | 'grain' | 'density' | 'speed' | 'alpha' | 'kbTension' | 'kbContinuity' | 'kbBias';
 export type CheckKey = 'closed' | 'showPolygon' | 'showMarkers' | 'showCurve' | 'arcLength';
 
 /** A numeric setting's field: its number input (and slider) and what it accepts. */
@@ -39,6 +40,7 @@ export const TENSION_OFF = 'Tension applies to Cardinal curves only.';
 export const ENDS_HINT = 'How an open curve reaches its first and last points.';
 export const ENDS_OFF_BEZIER = 'Bézier curves have no end rule.';
 export const ENDS_OFF_CLOSED = 'A closed curve has no ends.';
+export const ENDS_OFF_NATURAL = 'Natural cubic ends are straight (zero curvature): Ends do not apply.';
 
 export interface SettingsControls {
   /** The sections, in panel order: Path, Drawing, Movement. */
@@ -48,6 +50,8 @@ export interface SettingsControls {
   readonly tensionHint: HTMLParagraphElement;
   readonly ends: SelectControl<Ends>;
   readonly endsHint: HTMLParagraphElement;
+  /** Alpha and the Kochanek–Bartels fields, shown for their kinds. */
+  readonly curveFields: CurveSettingFields;
   readonly arcMethod: SelectControl<ArcMethod>;
   readonly motion: SelectControl<ProfileKind>;
   readonly loop: SelectControl<LoopMode>;
@@ -72,7 +76,8 @@ export function createSettingsControls(): SettingsControls {
   const endsHint = hint(ends.select, ENDS_HINT);
   ends.row.append(endsHint);
   const closed = checkboxControl('Closed');
-  curveGroup.append(kind.row, tension.row, ends.row, closed.row);
+  const curveFields = createCurveSettingFields();
+  curveGroup.append(kind.row, tension.row, ...curveFields.rows, ends.row, closed.row);
 
   // --- drawing
   const drawGroup = group('Drawing');
@@ -111,6 +116,7 @@ export function createSettingsControls(): SettingsControls {
     tensionHint,
     ends,
     endsHint,
+    curveFields,
     arcMethod,
     motion,
     loop,
@@ -121,6 +127,7 @@ export function createSettingsControls(): SettingsControls {
       field('grain', 'Grain', grain),
       field('density', 'Density', density),
       field('speed', 'Target speed', speed),
+      ...curveFields.numeric,
     ],
     checks: [
       [closed.input, 'closed'],

@@ -37,7 +37,15 @@ describe('the control panel', () => {
     await withApp(openApp(), async ({ page, errors }) => {
       const curve = page.getByRole('combobox', { name: 'Curve', exact: true });
       const values = await curve.locator('option').evaluateAll((os) => os.map((o) => (o as HTMLOptionElement).value));
-      expect(values).toEqual(['cardinal', 'blended-parabola', 'b-spline', 'bezier']);
+      expect(values).toEqual([
+        'cardinal',
+        'blended-parabola',
+        'b-spline',
+        'bezier',
+        'catmull-rom',
+        'kochanek-bartels',
+        'natural',
+      ]);
 
       for (const name of ['Tension', 'Grain', 'Density', 'Target speed']) {
         const input = page.getByLabel(name, exact);
