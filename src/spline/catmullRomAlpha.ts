@@ -27,18 +27,21 @@ export function fillCatmullRom(
   alpha: number,
 ): void {
   if (count === 0) return;
+  // d[k] = |E[k+1] − E[k]|^α from the squared distance; 0 for a zero-length chord. Square roots for the
+  // centripetal and chordal presets: Math.pow is several times slower than Math.sqrt.
+  const d = new Float64Array(count + 2);
   const half = alpha / 2;
-  // d_k = |E_{k+1} − E_k|^α from the squared distance (one pow, no sqrt); 0 for a zero-length chord.
-  const interval = (k: number): number => {
+  for (let k = 0; k < count + 2; k++) {
     const dx = ex[k + 1]! - ex[k]!;
     const dy = ey[k + 1]! - ey[k]!;
     const d2 = dx * dx + dy * dy;
-    return d2 <= EPSILON_SQUARED ? 0 : Math.pow(d2, half);
-  };
-  let d0 = interval(0);
-  let d1 = interval(1);
+    d[k] =
+      d2 <= EPSILON_SQUARED ? 0 : alpha === 0.5 ? Math.sqrt(Math.sqrt(d2)) : alpha === 1 ? Math.sqrt(d2) : d2 ** half;
+  }
   for (let i = 0; i < count; i++) {
-    const d2 = interval(i + 2);
+    const d0 = d[i]!,
+      d1 = d[i + 1]!,
+      d2 = d[i + 2]!;
     const o = 8 * i;
     // Weights of (W₁ − W₀), (W₂ − W₁) in m₁ and of (W₃ − W₂), (W₂ − W₁) in m₂.
     let a0 = 0,
@@ -65,7 +68,5 @@ export function fillCatmullRom(
       const m2 = b0 * (w3 - w2) + b1 * (w2 - w1);
       writeHermite(out, o + 4 * axis, w1, w2, m1, m2);
     }
-    d0 = d1;
-    d1 = d2;
   }
 }
