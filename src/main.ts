@@ -247,6 +247,7 @@ function frame(now: number): void {
   panel.showSelection(state.selected);
   if (animation.visible) drawSprite(ctx!, s.sprite, animation.pose, state.view.scale, s.spriteAnchor);
   animationView.show(animation, model, s);
+  panel.syncSelection();
   if (TEST_BUILD) endFrame(ctx!, start);
   if (isAnimating(animation)) requestRender();
 }

@@ -6,6 +6,7 @@ import { clearPoints, setSettings, type Settings, type Store } from '../document
 import { el } from './controls';
 import { createFieldErrors } from './fieldErrors';
 import { setupHeader } from './header';
+import { createPointTcbGroup } from './curveFields';
 import { createHelp } from './help';
 import { icon, type IconName } from './icons';
 import { createMessage } from './message';
@@ -20,6 +21,7 @@ import {
   ENDS_HINT,
   ENDS_OFF_BEZIER,
   ENDS_OFF_CLOSED,
+  ENDS_OFF_NATURAL,
   TENSION_HINT,
   TENSION_OFF,
 } from './settingsControls';
@@ -133,8 +135,9 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
     },
     signal,
   });
+  const pointGroup = createPointTcbGroup(store, () => actions.selectedPoint(), errors, signal);
   const [pathGroup, ...otherGroups] = c.groups;
-  body.append(pathGroup!, points.element, ...otherGroups, readouts.element, createHelp());
+  body.append(pathGroup!, pointGroup.element, points.element, ...otherGroups, readouts.element, createHelp());
   root.append(message.element, actionBar, createPhoneViews(root, signal), body);
 
   // --- numeric settings and profile parameters: live, one undo step per drag or typing run
@@ -219,9 +222,19 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
       setDisabled(tension.input, !cardinal);
       if (tension.slider) setDisabled(tension.slider, !cardinal);
       setText(tensionHint, cardinal ? TENSION_HINT : TENSION_OFF);
-      const endsOff = s.kind === 'bezier' || s.closed;
+      const endsOff = s.kind === 'bezier' || s.kind === 'natural' || s.closed;
       setDisabled(ends.select, endsOff);
-      setText(endsHint, s.kind === 'bezier' ? ENDS_OFF_BEZIER : s.closed ? ENDS_OFF_CLOSED : ENDS_HINT);
+      setText(
+        endsHint,
+        s.kind === 'bezier'
+          ? ENDS_OFF_BEZIER
+          : s.kind === 'natural'
+            ? ENDS_OFF_NATURAL
+            : s.closed
+              ? ENDS_OFF_CLOSED
+              : ENDS_HINT,
+      );
+      c.curveFields.showFor(s.kind);
       setDisabled(arcMethod.select, !s.arcLength);
 
       const prof = s.profile;
@@ -242,6 +255,7 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
     }
     setDisabled(undo, !store.canUndo);
     setDisabled(redo, !store.canRedo);
+    pointGroup.sync(force);
   };
   const unsubscribe = store.subscribe((_doc, change) => {
     render(change.kind === 'all');
@@ -254,6 +268,9 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
     lectureButton: lecture,
     setReadouts: (values) => {
       readouts.update(values);
+    },
+    syncSelection() {
+      pointGroup.sync();
     },
     setPlaying(next) {
       if (next === playing) return;

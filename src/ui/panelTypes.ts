@@ -41,6 +41,8 @@ export interface Panel {
   readonly lectureButton: HTMLButtonElement;
   /** Updates the readouts; writes to the DOM only what changed. */
   setReadouts(values: Partial<Readouts>): void;
+  /** Shows the selected point's overrides after the selection changed (cheap when nothing did). */
+  syncSelection(): void;
   /** Shows "Pause" while playing, "Play" while paused. */
   setPlaying(playing: boolean): void;
   /** Shows a message to the user in the panel's role="alert" element; an empty text clears it. */

@@ -23,9 +23,10 @@ import {
   SPRITE_ANCHOR_LABELS,
   SPRITE_KIND_LABELS,
 } from './optionLabels';
+import { createCurveSettingFields, type CurveSettingFields } from './curveFields';
 import { createParamPairs, type ParamPair } from './profileParams';
 
-export type NumericKey = 'tension' | 'grain' | 'density' | 'speed';
+export type NumericKey = 'tension' | 'grain' | 'density' | 'speed' | 'alpha' | 'kbTension' | 'kbContinuity' | 'kbBias';
 export type CheckKey = 'closed' | 'showPolygon' | 'showMarkers' | 'showCurve' | 'arcLength';
 
 /** A numeric setting's field: its number input (and slider) and what it accepts. */
@@ -40,6 +41,7 @@ export const TENSION_OFF = 'Tension applies to Cardinal curves only.';
 export const ENDS_HINT = 'How an open curve reaches its first and last points.';
 export const ENDS_OFF_BEZIER = 'Bézier curves have no end rule.';
 export const ENDS_OFF_CLOSED = 'A closed curve has no ends.';
+export const ENDS_OFF_NATURAL = 'Natural cubic ends are straight (zero curvature): Ends do not apply.';
 
 export interface SettingsControls {
   /** The sections, in panel order: Path, Drawing, Movement. */
@@ -49,6 +51,8 @@ export interface SettingsControls {
   readonly tensionHint: HTMLParagraphElement;
   readonly ends: SelectControl<Ends>;
   readonly endsHint: HTMLParagraphElement;
+  /** Alpha and the Kochanek–Bartels fields, shown for their kinds. */
+  readonly curveFields: CurveSettingFields;
   readonly arcMethod: SelectControl<ArcMethod>;
   readonly motion: SelectControl<ProfileKind>;
   readonly loop: SelectControl<LoopMode>;
@@ -74,7 +78,8 @@ export function createSettingsControls(): SettingsControls {
   const endsHint = hint(ends.select, ENDS_HINT);
   ends.row.append(endsHint);
   const closed = checkboxControl('Closed');
-  curveGroup.append(kind.row, tension.row, ends.row, closed.row);
+  const curveFields = createCurveSettingFields();
+  curveGroup.append(kind.row, tension.row, ...curveFields.rows, ends.row, closed.row);
 
   // --- drawing
   const drawGroup = group('Drawing');
@@ -115,6 +120,7 @@ export function createSettingsControls(): SettingsControls {
     tensionHint,
     ends,
     endsHint,
+    curveFields,
     arcMethod,
     motion,
     loop,
@@ -126,6 +132,7 @@ export function createSettingsControls(): SettingsControls {
       field('grain', 'Grain', grain),
       field('density', 'Density', density),
       field('speed', 'Target speed', speed),
+      ...curveFields.numeric,
     ],
     checks: [
       [closed.input, 'closed'],
