@@ -23,9 +23,10 @@ export const AUTOSAVE_DELAY_MS = 200;
 export type Restored =
   /** Nothing saved yet. */
   | { kind: 'none' }
-  | { kind: 'restored'; doc: PathDocument }
-  /** Something is saved but it is not a valid document; `message` is for the user. */
-  | { kind: 'corrupt'; message: string }
+  /** `text` is the stored text it was read from. */
+  | { kind: 'restored'; doc: PathDocument; text: string }
+  /** Something is saved but it is not a valid document; `message` is for the user, `text` is what is saved. */
+  | { kind: 'corrupt'; message: string; text: string }
   /** Storage cannot be read at all; `message` is for the user. */
   | { kind: 'unavailable'; message: string };
 
@@ -62,10 +63,11 @@ export function restoreSaved(getStorage: () => StorageLike, key = AUTOSAVE_KEY):
   }
   if (text === null) return { kind: 'none' };
   const result = parseDocument(text);
-  if (result.ok) return { kind: 'restored', doc: result.doc };
+  if (result.ok) return { kind: 'restored', doc: result.doc, text };
   return {
     kind: 'corrupt',
     message: `The autosaved document could not be restored, so Pathlab starts with an empty path. ${result.error}`,
+    text,
   };
 }
 
@@ -80,23 +82,43 @@ export interface AutosaveOptions {
    * Called only when the state changes, so a full disk does not repeat the same warning on every edit.
    */
   onStatus: (warning: string | null) => void;
+  /** The text now in storage that this tab restored (or has kept elsewhere): overwriting it loses nothing. */
+  savedText?: string | null;
+  /**
+   * Called before a save would overwrite a text this tab did not write (another tab's save): it must keep
+   * that text elsewhere (Recent) and return null, or return a warning, and then nothing is written.
+   */
+  keepForeign?: (text: string) => string | null;
 }
 
 export interface Autosave {
   /** Saves now if a save is pending (e.g. on `pagehide`). */
   flush(): void;
+  /** Schedules a save of the current document even though it did not change (e.g. to reclaim the storage). */
+  saveSoon(): void;
   /** True while a change waits for its save. */
   readonly pending: boolean;
   /** Stops listening and drops a pending save. */
   dispose(): void;
 }
 
-/** Saves `store`'s document `delayMs` after the last change (a trailing debounce). */
+/** The autosave of a tab that must not write (storage unreadable, or an unreadable save not yet kept elsewhere). */
+export const NO_AUTOSAVE: Autosave = {
+  flush: () => undefined,
+  saveSoon: () => undefined,
+  pending: false,
+  dispose: () => undefined,
+};
+
+/**
+ * Saves `store`'s document `delayMs` after the last change (a trailing debounce). Each save first reads
+ * what is stored: a text this tab did not write goes to `keepForeign` before it is overwritten.
+ */
 export function startAutosave(store: Store, options: AutosaveOptions): Autosave {
   const key = options.key ?? AUTOSAVE_KEY;
   const delay = options.delayMs ?? AUTOSAVE_DELAY_MS;
   let timer: ReturnType<typeof setTimeout> | undefined;
-  let lastSaved: string | undefined;
+  let lastSaved: string | null | undefined = options.savedText;
   let warning: string | null = null;
 
   const report = (next: string | null): void => {
@@ -110,7 +132,22 @@ export function startAutosave(store: Store, options: AutosaveOptions): Autosave 
     const text = serialize(store.doc);
     if (text === lastSaved) return;
     try {
-      options.getStorage().setItem(key, text);
+      const storage = options.getStorage();
+      // Never overwrite what another tab saved without keeping it first.
+      const current = storage.getItem(key);
+      if (current === text) {
+        lastSaved = text;
+        report(null);
+        return;
+      }
+      if (current !== null && current !== lastSaved && options.keepForeign) {
+        const refused = options.keepForeign(current);
+        if (refused !== null) {
+          report(refused);
+          return;
+        }
+      }
+      storage.setItem(key, text);
       lastSaved = text;
       report(null);
     } catch (e) {
@@ -118,16 +155,21 @@ export function startAutosave(store: Store, options: AutosaveOptions): Autosave 
     }
   };
 
-  const unsubscribe = store.subscribe(() => {
+  const schedule = (): void => {
     if (timer !== undefined) clearTimeout(timer);
     timer = setTimeout(save, delay);
-  });
+  };
+  const unsubscribe = store.subscribe(schedule);
 
   return {
     flush() {
       if (timer === undefined) return;
       clearTimeout(timer);
       save();
+    },
+    saveSoon() {
+      lastSaved = undefined;
+      schedule();
     },
     get pending() {
       return timer !== undefined;

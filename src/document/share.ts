@@ -5,9 +5,11 @@
  * - tag `z`: compressed with `CompressionStream('deflate-raw')` (every current browser; path JSON
  *   shrinks 3–5×), or
  * - tag `j`: uncompressed, where the browser has no CompressionStream,
- * and `<data>` is base64url without padding (RFC 4648 §5: only `A–Z a–z 0–9 - _`, safe in any URL).
+ * and `<data>` is base64url (RFC 4648 §5: only `A–Z a–z 0–9 - _`, safe in any URL), written without
+ * padding; padding (`=`, or `%3D` where a chat app escaped it) is accepted when reading.
  * Decoding never trusts the link: the data is size-capped before and during decompression (no
- * decompression bomb), must be valid UTF-8, and then goes through parseDocument like any file.
+ * decompression bomb: the compressed bytes go in small slices and reading stops as soon as the output
+ * passes the limit), must be valid UTF-8, and then goes through parseDocument like any file.
  */
 import { MAX_DOCUMENT_BYTES, formatBytes, parseDocument, serialize, type ParseResult } from './schema';
 import type { PathDocument } from './types';
@@ -28,9 +30,13 @@ export function toBase64Url(bytes: Uint8Array): string {
   return btoa(binary).replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '');
 }
 
-/** base64url (padding optional) → bytes; null when the text is not base64url. */
-export function fromBase64Url(text: string): Uint8Array | null {
+/** base64url (padding optional: `=` or `%3D`) → bytes; null when the text is not base64url. */
+export function fromBase64Url(data: string): Uint8Array | null {
+  const padded = data.replace(/%3D/gi, '=');
+  const text = padded.replace(/={1,2}$/, '');
   if (!/^[A-Za-z0-9_-]*$/.test(text) || text.length % 4 === 1) return null;
+  // Padding, when present, must complete the last group of four (RFC 4648 §3.2).
+  if (padded.length !== text.length && padded.length % 4 !== 0) return null;
   let binary: string;
   try {
     binary = atob(text.replace(/-/g, '+').replace(/_/g, '/'));
@@ -66,11 +72,42 @@ async function readAll(stream: ReadableStream<Uint8Array>, limit: number): Promi
   return out;
 }
 
+/**
+ * Compressed bytes fed to the decompressor per step. A browser's DecompressionStream inflates each input
+ * chunk to its end in one task, and deflate expands at most 1032:1 (RFC 1951: a 258-byte match per ~2
+ * bits), so a 4 KB slice yields at most ~4 MB per task: a bomb is stopped within three slices of the
+ * 10 MB limit, in a few milliseconds each, holding little more than the limit in memory.
+ */
+const INFLATE_SLICE = 4096;
+
+/** `bytes` as a stream of `slice`-byte chunks, made only as the reader pulls (no read-ahead). */
+function sliced(bytes: Uint8Array, slice: number): ReadableStream<Uint8Array> {
+  let at = 0;
+  return new ReadableStream<Uint8Array>(
+    {
+      pull(controller) {
+        if (at >= bytes.length) {
+          controller.close();
+          return;
+        }
+        controller.enqueue(bytes.slice(at, at + slice));
+        at += slice;
+      },
+    },
+    { highWaterMark: 0 },
+  );
+}
+
 /** `bytes` piped through a (de)compression stream. */
-function through(bytes: Uint8Array, codec: CompressionStream | DecompressionStream): ReadableStream<Uint8Array> {
+function through(
+  bytes: Uint8Array,
+  codec: CompressionStream | DecompressionStream,
+  slice = Infinity,
+): ReadableStream<Uint8Array> {
   // The DOM typings declare the codecs' writable side as BufferSource, which Uint8Array is.
   const pair = codec as unknown as ReadableWritablePair<Uint8Array, Uint8Array>;
-  return new Blob([bytes as Uint8Array<ArrayBuffer>]).stream().pipeThrough(pair);
+  const source = Number.isFinite(slice) ? sliced(bytes, slice) : new Blob([bytes as Uint8Array<ArrayBuffer>]).stream();
+  return source.pipeThrough(pair);
 }
 
 /** The hash (starting with `#`) that carries `doc`. `compress: false` forces the plain `j` form. */
@@ -90,6 +127,19 @@ export function shareData(hash: string): string | null {
     if (eq > 0 && part.slice(0, eq) === SHARE_PARAM) return part.slice(eq + 1);
   }
   return null;
+}
+
+/**
+ * The hash without its `doc` parameter ('' when nothing else is left), so that opening a link keeps
+ * whatever else the hash carries: `#a=1&doc=…` → `#a=1`.
+ */
+export function withoutShareData(hash: string): string {
+  const h = hash.startsWith('#') ? hash.slice(1) : hash;
+  const rest = h.split('&').filter((part) => {
+    const eq = part.indexOf('=');
+    return !(eq > 0 && part.slice(0, eq) === SHARE_PARAM) && part !== '';
+  });
+  return rest.length ? `#${rest.join('&')}` : '';
 }
 
 const failed = (why: string): ParseResult => ({ ok: false, error: `This share link cannot be opened: ${why}` });
@@ -112,7 +162,7 @@ export async function decodeShareHash(hash: string): Promise<ParseResult | null>
     if (tag === 'z') {
       if (typeof DecompressionStream !== 'function') return failed('this browser cannot decompress it.');
       try {
-        utf8 = await readAll(through(bytes, new DecompressionStream('deflate-raw')), MAX_DOCUMENT_BYTES);
+        utf8 = await readAll(through(bytes, new DecompressionStream('deflate-raw'), INFLATE_SLICE), MAX_DOCUMENT_BYTES);
       } catch {
         return failed('its data is damaged (it does not decompress); was the link copied in full?');
       }

@@ -24,6 +24,7 @@ function fail(message: string): never {
 
 /** A short, safe description of a value for messages (never the whole value). */
 function describe(v: unknown): string {
+  if (v === undefined) return 'nothing';
   if (v === null) return 'null';
   if (Array.isArray(v)) return 'an array';
   switch (typeof v) {

@@ -1,5 +1,6 @@
-// The File section's elements: the Import file input, the Export and Share buttons, the read-only
-// Share URL box and the autosave status line. persistence.ts wires them.
+// The File section's elements: the Import file input, the Export, Share and Recent buttons, the read-only
+// Share URL box, the prompt shown when another tab saved, and the autosave status line. persistence.ts
+// wires them.
 import { el, group, uid } from './controls';
 
 export interface FileSection {
@@ -9,6 +10,15 @@ export interface FileSection {
   readonly exportSvg: HTMLButtonElement;
   readonly exportPng: HTMLButtonElement;
   readonly shareButton: HTMLButtonElement;
+  /** Opens the Recent dialog (the kept versions). */
+  readonly recentButton: HTMLButtonElement;
+  /** The prompt after another tab saved: its text and its two choices; hidden until then. */
+  readonly otherTab: {
+    readonly row: HTMLDivElement;
+    readonly text: HTMLParagraphElement;
+    readonly loadNewer: HTMLButtonElement;
+    readonly keepMine: HTMLButtonElement;
+  };
   /** The row of the Share URL box; hidden until a link is made. */
   readonly shareRow: HTMLDivElement;
   readonly shareOut: HTMLInputElement;
@@ -35,7 +45,22 @@ export function createFileSection(): FileSection {
   importInput.accept = '.json,application/json';
   importLabel.append(el('span', undefined, 'Import'), importInput);
   const buttons = el('div', 'pl-file-buttons');
-  buttons.append(importLabel, exportJson, exportSvg, exportPng, shareButton);
+  const recentButton = button('Recent');
+  recentButton.setAttribute('aria-haspopup', 'dialog');
+  buttons.append(importLabel, exportJson, exportSvg, exportPng, shareButton, recentButton);
+
+  const otherRow = el('div', 'pl-file-other-tab');
+  otherRow.setAttribute('role', 'group');
+  otherRow.setAttribute('aria-label', 'Another tab saved');
+  const otherText = el('p', 'pl-file-other-text');
+  otherText.id = uid('other-tab');
+  otherRow.setAttribute('aria-describedby', otherText.id);
+  const loadNewer = button('Load newer');
+  const keepMine = button('Keep mine');
+  const otherButtons = el('div', 'pl-file-other-buttons');
+  otherButtons.append(loadNewer, keepMine);
+  otherRow.append(otherText, otherButtons);
+  otherRow.hidden = true;
 
   const shareRow = el('div', 'pl-row pl-file-share');
   const shareOut = el('input', 'pl-file-share-url');
@@ -50,6 +75,18 @@ export function createFileSection(): FileSection {
   const status = el('p', 'pl-hint pl-file-status');
   status.setAttribute('role', 'status');
   const hint = el('p', 'pl-hint', 'Or drop a .json file on the canvas.');
-  section.append(buttons, hint, shareRow, status);
-  return { section, importInput, exportJson, exportSvg, exportPng, shareButton, shareRow, shareOut, status };
+  section.append(otherRow, buttons, hint, shareRow, status);
+  return {
+    section,
+    importInput,
+    exportJson,
+    exportSvg,
+    exportPng,
+    shareButton,
+    recentButton,
+    otherTab: { row: otherRow, text: otherText, loadNewer, keepMine },
+    shareRow,
+    shareOut,
+    status,
+  };
 }

@@ -1,6 +1,8 @@
 // Keeping the user's work: autosave and restore, Import (file input and drop on the canvas), Export JSON /
-// SVG / PNG, and share links. Every document that comes in goes through parseDocument first; a bad one
-// only produces a message, and the current document stays exactly as it was.
+// SVG / PNG, share links, and Recent (the versions kept). Every document that comes in goes through
+// parseDocument first; a bad one only produces a message, and the current document stays exactly as it
+// was. Whatever replaces the current document (an import, a link, an example, a restore, another tab's
+// save) first files the current work in Recent, so closing the tab never loses it.
 import './persistence.css';
 import {
   decodeShareHash,
@@ -14,13 +16,17 @@ import {
   startAutosave,
   type Autosave,
   type PathDocument,
-  type StorageLike,
   type Store,
 } from '../document';
+import { NO_AUTOSAVE } from '../document/autosave';
+import { withoutShareData } from '../document/share';
+import { fileVersion, type VersionStorage } from '../document/versions';
 import { canvasPng, downloadBlob } from './download';
 import { listenForFileDrops } from './fileDrops';
 import { createFileSection } from './fileSection';
+import { listenForOtherTabs } from './otherTab';
 import type { Panel } from './panelTypes';
+import { setupRecent } from './recent';
 
 /** Links longer than this may be cut by chat apps and some browsers, characters. */
 const LONG_LINK = 32_000;
@@ -39,7 +45,7 @@ export interface PersistenceOptions {
   /** Called after a document came in from storage, a file or a link (e.g. to frame it in the view). */
   onLoad?: () => void;
   /** The storage to autosave to; default `window.localStorage` (read lazily: reading it can throw). */
-  getStorage?: () => StorageLike;
+  getStorage?: () => VersionStorage;
 }
 
 export interface Persistence {
@@ -48,6 +54,17 @@ export interface Persistence {
   ready: Promise<void>;
   /** Opens JSON text as the document (an undoable commit); false, with a message, when it is invalid. */
   importText(text: string, source: string): boolean;
+  /**
+   * Files the current document in Recent (nothing when it has no points). Call it before replacing the
+   * document by anything the user did not type (an example, say). Returns null when it is kept, else a
+   * sentence for the user saying why not.
+   */
+  fileCurrentWork(): string | null;
+  /**
+   * Claims the document for a new arrival: an import or link still being read when another arrives is
+   * abandoned. Returns a check that is true while this arrival is still the newest.
+   */
+  claim(): () => boolean;
   /** Removes every listener the File section added and stops autosaving (a pending save is written first). */
   destroy(): void;
 }
@@ -79,6 +96,28 @@ export function setupPersistence(options: PersistenceOptions): Persistence {
   const { importInput, shareRow, shareOut, status } = fileSection;
   (options.root.querySelector('.pl-body') ?? options.root).append(fileSection.section);
 
+  // --- Keeping versions -------------------------------------------------------------------------------
+  const fileCurrentWork = (): string | null => {
+    const doc = store.doc;
+    if (doc.points.length === 0) return null;
+    const kept = fileVersion(getStorage, serialize(doc), { points: doc.points.length });
+    return kept.ok
+      ? null
+      : `Your previous path could not be kept in Recent (${kept.message}); Undo brings it back while this tab is open.`;
+  };
+  /** What to add to a message after filing: nothing when the previous work is kept. */
+  const filed = (): string => {
+    const why = fileCurrentWork();
+    return why === null ? '' : ` ${why}`;
+  };
+  // The newest arrival wins: each import, link or load takes a ticket, and one that finishes reading after a
+  // newer one was chosen is dropped.
+  let newest = 0;
+  const claim = (): (() => boolean) => {
+    const ticket = ++newest;
+    return () => ticket === newest;
+  };
+
   // --- Loading --------------------------------------------------------------------------------------
   /** Commits `doc` as the document; true when the store took it (the editor may refuse a document). */
   const load = (doc: PathDocument, undoable: boolean): boolean => {
@@ -91,37 +130,52 @@ export function setupPersistence(options: PersistenceOptions): Persistence {
   };
 
   const importText = (text: string, source: string): boolean => {
+    claim();
     const result = parseDocument(text);
     if (!result.ok) {
       say(`${source} was not opened: ${result.error} Your path is unchanged.`, 'error');
       return false;
     }
+    const note = filed();
     if (!load(result.doc, true)) return false;
     const n = result.doc.points.length;
-    say(`Opened ${source}: ${n} point${n === 1 ? '' : 's'}. Undo brings back the previous path.`, 'info');
+    say(`Opened ${source}: ${n} point${n === 1 ? '' : 's'}. Undo brings back the previous path.${note}`, 'info');
     return true;
   };
 
   const importFile = async (file: File): Promise<void> => {
+    const current = claim();
     const source = `“${file.name}”`;
     if (file.size > MAX_DOCUMENT_BYTES) {
       say(`${source} was not opened: the file is ${overSizeLimit(file.size)}. Your path is unchanged.`, 'error');
       return;
     }
-    let text: string;
+    let bytes: ArrayBuffer;
     try {
-      text = await file.text();
+      bytes = await file.arrayBuffer();
     } catch (e) {
+      if (!current()) return;
       say(
         `${source} could not be read (${e instanceof Error ? e.message : String(e)}). Your path is unchanged.`,
         'error',
       );
       return;
     }
+    if (!current()) return;
+    let text: string;
+    try {
+      // Strict: invalid bytes are refused, not replaced by U+FFFD (which would also inflate the size).
+      text = new TextDecoder('utf-8', { fatal: true }).decode(bytes);
+    } catch {
+      const size = file.size.toLocaleString('en-US');
+      say(`${source} was not opened: it is not UTF-8 text (${size} bytes). Your path is unchanged.`, 'error');
+      return;
+    }
     importText(text, source);
   };
 
-  // --- Autosave: restore first, then save every change ----------------------------------------------
+  // --- Autosave: restore first (an unreadable save is kept aside), then save every change ------------
+  let warningShown: string | null = null;
   const setStatus = (warning: string | null): void => {
     // The warning's lead ("Autosave is off", "Autosave failed") stays visible after the alert is dismissed.
     status.textContent = warning
@@ -129,13 +183,54 @@ export function setupPersistence(options: PersistenceOptions): Persistence {
       : 'Autosave on: your path is kept in this browser.';
     status.classList.toggle('is-warning', warning !== null);
     if (warning) say(warning, 'warning');
+    // Saving works again: the warning goes too, unless another message has replaced it.
+    else if (warningShown !== null && alertText() === warningShown) panel.showMessage('', 'info');
+    warningShown = warning;
   };
+  const alertText = (): string => options.root.querySelector('[role="alert"]')?.textContent ?? '';
   const restored = restoreSaved(getStorage);
   let restoredSomething = false;
-  if (restored.kind === 'restored') restoredSomething = load(restored.doc, false);
-  else if (restored.kind === 'corrupt') say(restored.message, 'warning');
-  setStatus(restored.kind === 'unavailable' ? restored.message : null);
-  const autosave = startAutosave(store, { getStorage, onStatus: setStatus });
+  /** The stored text this tab may overwrite, because it is this tab's or is kept elsewhere. */
+  let savedText: string | null = null;
+  /** Why this tab must not write at all, or null. */
+  let off: string | null = null;
+  /** An unreadable save that could not be filed in Recent: still offered for download. */
+  let unfiled: string | null = null;
+  if (restored.kind === 'restored') {
+    restoredSomething = load(restored.doc, false);
+    savedText = restored.text;
+  } else if (restored.kind === 'corrupt') {
+    const kept = fileVersion(getStorage, restored.text, { points: null });
+    if (kept.ok) {
+      savedText = restored.text;
+      say(`${restored.message} The unreadable save is kept in Recent, where you can download it.`, 'warning');
+    } else {
+      unfiled = restored.text;
+      off =
+        `Autosave is off: the autosaved document cannot be read and could not be kept aside (${kept.message}), ` +
+        'so Pathlab does not overwrite it. Open Recent to download it; use Export JSON to keep your work.';
+      say(`${restored.message} ${off}`, 'warning');
+    }
+  } else if (restored.kind === 'unavailable') {
+    // Storage that cannot be read is never written: a save could overwrite work this tab never saw.
+    off = restored.message;
+  }
+  setStatus(off);
+  const autosave: Autosave =
+    off === null
+      ? startAutosave(store, {
+          getStorage,
+          onStatus: setStatus,
+          savedText,
+          keepForeign: (text) => {
+            const r = parseDocument(text);
+            const kept = fileVersion(getStorage, text, { points: r.ok ? r.doc.points.length : null });
+            return kept.ok
+              ? null
+              : `Autosave paused: another tab's save could not be kept in Recent (${kept.message}), so it was not overwritten. Use Export JSON to keep your work.`;
+          },
+        })
+      : NO_AUTOSAVE;
   window.addEventListener(
     'pagehide',
     () => {
@@ -155,24 +250,70 @@ export function setupPersistence(options: PersistenceOptions): Persistence {
   const openHash = async (undoable: boolean): Promise<void> => {
     const hash = window.location.hash;
     if (shareData(hash) === null) return;
+    const current = claim();
     const result = await decodeShareHash(hash);
-    if (!result) return;
+    if (!result || !current()) return;
     if (!result.ok) {
       say(`${result.error} Your path is unchanged.`, 'error');
       return;
     }
+    const note = filed();
     if (!load(result.doc, undoable)) return;
+    // Only the document leaves the address bar: anything else in the hash stays.
     const url = new URL(window.location.href);
-    url.hash = '';
+    url.hash = withoutShareData(hash);
     history.replaceState(history.state, '', url.href.replace(/#$/, ''));
     const n = result.doc.points.length;
     say(
-      `Opened a shared path: ${n} point${n === 1 ? '' : 's'}.${undoable ? ' Undo brings back your previous path.' : ''}`,
+      `Opened a shared path: ${n} point${n === 1 ? '' : 's'}.${undoable ? ' Undo brings back your previous path.' : ''}${note}`,
       'info',
     );
   };
   const ready = openHash(restoredSomething);
   window.addEventListener('hashchange', () => void openHash(true), { signal });
+
+  // --- Recent, and another tab's saves -------------------------------------------------------------
+  setupRecent(fileSection.recentButton, {
+    getStorage,
+    unfiled: () => unfiled,
+    restore: (doc, when) => {
+      claim();
+      const note = filed();
+      if (!load(doc, true)) return;
+      const n = doc.points.length;
+      say(
+        `Restored the version of ${when}: ${n} point${n === 1 ? '' : 's'}. Undo brings back the previous path.${note}`,
+        'info',
+      );
+    },
+    say,
+    signal,
+  });
+  listenForOtherTabs(fileSection.otherTab, {
+    store,
+    getStorage,
+    onNewer: () => {
+      fileSection.otherTab.row.scrollIntoView({ block: 'nearest' });
+    },
+    loadNewer: (doc) => {
+      claim();
+      const note = filed();
+      if (!load(doc, true)) return;
+      const n = doc.points.length;
+      const yours = note === '' ? ' Yours is kept in Recent.' : note;
+      say(`Loaded the other tab's version: ${n} point${n === 1 ? '' : 's'}. Undo brings back yours.${yours}`, 'info');
+    },
+    keepMine: (why) => {
+      autosave.saveSoon();
+      say(
+        why === null
+          ? "Kept your version; the other tab's is kept in Recent."
+          : `Kept your version, but the other tab's could not be kept in Recent (${why}).`,
+        why === null ? 'info' : 'warning',
+      );
+    },
+    signal,
+  });
 
   const share = async (): Promise<void> => {
     const url = new URL(window.location.href);
@@ -257,6 +398,8 @@ export function setupPersistence(options: PersistenceOptions): Persistence {
     autosave,
     ready,
     importText,
+    fileCurrentWork,
+    claim,
     destroy() {
       listening.abort();
       autosave.flush();

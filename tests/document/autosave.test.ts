@@ -80,7 +80,7 @@ describe('restoreSaved', () => {
     const doc: PathDocument = { points: [{ x: 0.1, y: 1 / 3 }], settings: { ...DEFAULT_SETTINGS, grain: 99 } };
     const s = new FakeStorage();
     s.data.set(AUTOSAVE_KEY, serialize(doc));
-    expect(restoreSaved(() => s)).toEqual({ kind: 'restored', doc });
+    expect(restoreSaved(() => s)).toEqual({ kind: 'restored', doc, text: serialize(doc) });
   });
 });
 
