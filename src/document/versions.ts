@@ -116,7 +116,7 @@ export interface FileOptions {
 /**
  * Keeps `text` as the newest version. A text already kept moves to the top with the new time (the list
  * holds distinct documents). Older versions are dropped past {@link VERSIONS_LIMIT} or the budget, and
- * when the storage is full. Never throws.
+ * when the storage is full and dropping them makes room. Never throws.
  */
 export function fileVersion(getStorage: () => VersionStorage, text: string, options: FileOptions): FileResult {
   if (text.length > VERSIONS_BUDGET_CHARS) {
@@ -166,7 +166,10 @@ export function fileVersion(getStorage: () => VersionStorage, text: string, opti
       storage.setItem(VERSIONS_KEY, JSON.stringify(kept));
       return { ok: true, entry };
     } catch (e) {
-      if (kept.length <= 1) {
+      // Older versions go only when removing them all would make room: a text that cannot fit anyway
+      // must not take the others with it.
+      const older = kept.slice(1).reduce((sum, k) => sum + k.chars, 0);
+      if (kept.length <= 1 || older < (same ? 0 : text.length)) {
         if (!same) drop(entry);
         return { ok: false, message: `the browser’s storage for this site is full (${errorName(e)})` };
       }

@@ -175,6 +175,86 @@ describe('startAutosave', () => {
   });
 });
 
+describe('another writer', () => {
+  it('keeps a text this tab did not write before overwriting it, and never passes its own', () => {
+    const s = new FakeStorage();
+    s.data.set(AUTOSAVE_KEY, serialize(withPoints(EMPTY_DOCUMENT, 1)));
+    const kept: string[] = [];
+    const store = createStore(EMPTY_DOCUMENT);
+    startAutosave(store, {
+      getStorage: () => s,
+      onStatus: () => undefined,
+      savedText: s.getItem(AUTOSAVE_KEY),
+      keepForeign: (t) => (kept.push(t), null),
+    });
+    store.commit(withPoints(store.doc, 2));
+    vi.advanceTimersByTime(AUTOSAVE_DELAY_MS);
+    expect(kept).toEqual([]); // the restored text is this tab's own
+    const theirs = serialize(withPoints(EMPTY_DOCUMENT, 7));
+    s.data.set(AUTOSAVE_KEY, theirs); // another tab saves
+    store.commit(withPoints(store.doc, 3));
+    vi.advanceTimersByTime(AUTOSAVE_DELAY_MS);
+    expect(kept).toEqual([theirs]);
+    expect(parseDocument(s.getItem(AUTOSAVE_KEY)!)).toEqual({ ok: true, doc: store.doc });
+  });
+
+  it('writes nothing while the other text cannot be kept, and says why', () => {
+    const s = new FakeStorage();
+    const theirs = '{"format":"pathlab","version":2}';
+    s.data.set(AUTOSAVE_KEY, theirs);
+    const statuses: (string | null)[] = [];
+    const store = createStore(EMPTY_DOCUMENT);
+    startAutosave(store, {
+      getStorage: () => s,
+      onStatus: (w) => statuses.push(w),
+      keepForeign: () => 'Autosave paused: no room.',
+    });
+    store.commit(withPoints(store.doc, 2));
+    vi.advanceTimersByTime(AUTOSAVE_DELAY_MS);
+    expect(s.getItem(AUTOSAVE_KEY)).toBe(theirs);
+    expect(s.writes).toBe(0);
+    expect(statuses).toEqual(['Autosave paused: no room.']);
+  });
+
+  it('saveSoon writes the unchanged document over another tab’s save', () => {
+    const s = new FakeStorage();
+    const store = createStore(withPoints(EMPTY_DOCUMENT, 2));
+    const kept: string[] = [];
+    const autosave = startAutosave(store, {
+      getStorage: () => s,
+      onStatus: () => undefined,
+      keepForeign: (t) => (kept.push(t), null),
+    });
+    s.data.set(AUTOSAVE_KEY, 'theirs');
+    autosave.saveSoon();
+    vi.advanceTimersByTime(AUTOSAVE_DELAY_MS);
+    expect(kept).toEqual(['theirs']);
+    expect(parseDocument(s.getItem(AUTOSAVE_KEY)!)).toEqual({ ok: true, doc: store.doc });
+  });
+
+  it('a save whose storage cannot be read writes nothing', () => {
+    const s = new FakeStorage();
+    s.data.set(AUTOSAVE_KEY, 'earlier work');
+    const statuses: (string | null)[] = [];
+    const store = createStore(EMPTY_DOCUMENT);
+    startAutosave(store, {
+      getStorage: () => ({
+        getItem: () => {
+          throw new DOMException('denied', 'SecurityError');
+        },
+        setItem: (k, v) => {
+          s.setItem(k, v);
+        },
+      }),
+      onStatus: (w) => statuses.push(w),
+    });
+    store.commit(withPoints(store.doc, 2));
+    vi.advanceTimersByTime(AUTOSAVE_DELAY_MS);
+    expect(s.getItem(AUTOSAVE_KEY)).toBe('earlier work');
+    expect(statuses).toEqual([expect.stringMatching(/Autosave is off.*SecurityError/)]);
+  });
+});
+
 describe('storageWarning', () => {
   it('recognises quota errors by name and legacy code', () => {
     expect(storageWarning({ name: 'NS_ERROR_DOM_QUOTA_REACHED' })).toMatch(/full/);

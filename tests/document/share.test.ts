@@ -1,7 +1,14 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { MAX_DOCUMENT_BYTES, serialize } from '../../src/document/schema';
-import { decodeShareHash, encodeShareHash, fromBase64Url, shareData, toBase64Url } from '../../src/document/share';
+import {
+  decodeShareHash,
+  encodeShareHash,
+  fromBase64Url,
+  shareData,
+  toBase64Url,
+  withoutShareData,
+} from '../../src/document/share';
 import { DEFAULT_SETTINGS, EMPTY_DOCUMENT, type PathDocument } from '../../src/document/types';
 import { SEED, documentArb } from './arbitraries';
 
@@ -44,6 +51,19 @@ describe('base64url', () => {
     expect(fromBase64Url('abc%')).toBeNull();
   });
 
+  it('accepts padding, written as = or as %3D, only where it completes the last group', () => {
+    const bytes = new Uint8Array([104, 105]); // "hi": base64 "aGk="
+    expect(fromBase64Url('aGk')).toEqual(bytes);
+    expect(fromBase64Url('aGk=')).toEqual(bytes);
+    expect(fromBase64Url('aGk%3D')).toEqual(bytes);
+    expect(fromBase64Url('aA==')).toEqual(new Uint8Array([104]));
+    expect(fromBase64Url('aA%3d%3D')).toEqual(new Uint8Array([104]));
+    expect(fromBase64Url('aGk==')).toBeNull();
+    expect(fromBase64Url('aA=')).toBeNull();
+    expect(fromBase64Url('aG=k')).toBeNull();
+    expect(fromBase64Url('aGk===')).toBeNull();
+  });
+
   it(
     'round-trips any bytes (seeded, 500 runs)',
     () => {
@@ -66,6 +86,15 @@ describe('shareData', () => {
     expect(shareData('#doc=zABC')).toBe('zABC');
     expect(shareData('#x=1&doc=jQQ')).toBe('jQQ');
     expect(shareData('doc=')).toBe('');
+  });
+
+  it('withoutShareData removes only the doc parameter', () => {
+    expect(withoutShareData('')).toBe('');
+    expect(withoutShareData('#doc=zABC')).toBe('');
+    expect(withoutShareData('#a=1&doc=zABC')).toBe('#a=1');
+    expect(withoutShareData('#doc=zABC&a=1&b')).toBe('#a=1&b');
+    expect(withoutShareData('#section-2')).toBe('#section-2');
+    expect(withoutShareData('#docs=1&doc=j')).toBe('#docs=1');
   });
 });
 
@@ -126,6 +155,14 @@ describe('share links', () => {
     expect(await err('#doc=qABCD')).toMatch(/unknown encoding/);
     expect(await err('#doc=zAB$D')).toMatch(/not base64url/);
     expect(await err(good.slice(0, good.length - 12))).toMatch(/damaged|does not decompress/);
+  });
+
+  it('opens a link whose data carries base64 padding', async () => {
+    const text = new TextEncoder().encode(serialize(doc));
+    const data = btoa(String.fromCharCode(...text)).replace(/\+/g, '-').replace(/\//g, '_');
+    expect(data).toMatch(/=$/); // the fixture must need padding for the test to mean anything
+    expect(await decodeShareHash(`#doc=j${data}`)).toEqual({ ok: true, doc });
+    expect(await decodeShareHash(`#doc=j${data.replace(/=/g, '%3D')}`)).toEqual({ ok: true, doc });
   });
 
   it('passes a schema error through, naming the field', async () => {
