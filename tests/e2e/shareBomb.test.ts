@@ -1,0 +1,94 @@
+// A 1 GB deflate bomb in a share link is refused cheaply: within 500 ms, with no main-thread task over
+// 100 ms (the Long Tasks API) and under 50 MB of extra memory (V8's heap plus ArrayBuffer backing stores,
+// sampled over the DevTools protocol while the link is read).
+import { deflateRawSync, constants } from 'node:zlib';
+import { afterAll, describe, expect, it } from 'vitest';
+import { closeBrowser, openApp, withApp } from './harness';
+import { alertText } from './persistenceHelpers';
+
+afterAll(closeBrowser);
+
+const MB = 1024 * 1024;
+
+/**
+ * `megabytes` MB of zeros as raw deflate, made without holding them: one 1 MB piece compressed with a sync
+ * flush (it ends on a byte boundary in a non-final block and refers to nothing before it), repeated, then
+ * an empty final fixed-Huffman block (bits 1, 01, 0000000 → bytes 0x03 0x00; RFC 1951 §3.2.3, §3.2.6).
+ */
+function zeroBomb(megabytes: number): Buffer {
+  const piece = deflateRawSync(Buffer.alloc(MB), { finishFlush: constants.Z_SYNC_FLUSH, level: 9 });
+  return Buffer.concat([...Array<Buffer>(megabytes).fill(piece), Buffer.from([0x03, 0x00])]);
+}
+
+const toBase64Url = (b: Buffer): string => b.toString('base64url');
+
+interface Figures {
+  ms: number;
+  longest: number;
+  tasks: number[];
+}
+
+describe('a decompression bomb in a share link', () => {
+  it('a 1 GB bomb is refused within 500 ms, no task over 100 ms, under 50 MB extra memory', async () => {
+    const hash = `#doc=z${toBase64Url(zeroBomb(1024))}`;
+    expect(hash.length).toBeLessThan(2 * MB); // a URL Chromium accepts
+    await withApp(openApp(), async ({ page, errors }) => {
+      await page.getByLabel('Path editor').waitFor();
+      const cdp = await page.context().newCDPSession(page);
+      await cdp.send('HeapProfiler.collectGarbage');
+      const heap = async (): Promise<number> => {
+        const h = await cdp.send('Runtime.getHeapUsage');
+        return h.usedSize + h.backingStorageSize;
+      };
+      const base = await heap();
+      // Long tasks from here on, and the time from setting the hash to the refusal in the alert.
+      await page.evaluate(() => {
+        const w = window as unknown as { __tasks: number[] };
+        w.__tasks = [];
+        new PerformanceObserver((list) => {
+          for (const e of list.getEntries()) w.__tasks.push(e.duration);
+        }).observe({ type: 'longtask' });
+      });
+      let peak = base;
+      const run = { sampling: true };
+      const sampler = (async () => {
+        while (run.sampling) {
+          peak = Math.max(peak, await heap());
+          await new Promise((r) => setTimeout(r, 5));
+        }
+      })();
+      const figures = await page.evaluate(async (h) => {
+        const alert = document.querySelector('[role="alert"]')!;
+        const start = performance.now();
+        const refused = new Promise<number>((resolve) => {
+          const seen = new MutationObserver(() => {
+            if (alert.textContent.includes('share link')) {
+              seen.disconnect();
+              resolve(performance.now() - start);
+            }
+          });
+          seen.observe(alert, { childList: true, characterData: true, subtree: true });
+        });
+        window.location.hash = h;
+        const ms = await refused;
+        // Long-task entries arrive after their task: give them a moment.
+        await new Promise((r) => setTimeout(r, 300));
+        const tasks = (window as unknown as { __tasks: number[] }).__tasks;
+        return { ms, longest: Math.max(0, ...tasks), tasks } satisfies Figures;
+      }, hash);
+      run.sampling = false;
+      await sampler;
+      const extraMB = (peak - base) / MB;
+      console.log(
+        `1 GB bomb: refused in ${figures.ms.toFixed(0)} ms, longest task ${figures.longest.toFixed(0)} ms ` +
+          `(${figures.tasks.length} over 50 ms), extra memory at peak ${extraMB.toFixed(1)} MB`,
+      );
+      expect(await alertText(page)).toMatch(/This share link cannot be opened: its document is larger than 10\.0 MB/);
+      expect(figures.ms).toBeLessThan(500);
+      expect(figures.longest).toBeLessThan(100);
+      expect(extraMB).toBeLessThan(50);
+      expect(await page.evaluate(() => window.__pathlab!.store.doc.points.length)).toBe(0);
+      expect(errors).toEqual([]);
+    });
+  });
+});
