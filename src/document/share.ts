@@ -30,13 +30,23 @@ export function toBase64Url(bytes: Uint8Array): string {
   return btoa(binary).replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '');
 }
 
-/** base64url (padding optional: `=` or `%3D`) → bytes; null when the text is not base64url. */
-export function fromBase64Url(data: string): Uint8Array | null {
-  const padded = data.replace(/%3D/gi, '=');
+/**
+ * The base64url text without its padding (`=` or `%3D`, optional), or null when it is not base64url:
+ * a character outside the alphabet, an impossible length, or padding that does not complete the last
+ * group of four (RFC 4648 §3.2). Checks only: decodes nothing.
+ */
+function unpadded(data: string): string | null {
+  const padded = data.replace(/(?:=|%3D){1,2}$/i, (pad) => pad.replace(/%3D/gi, '='));
   const text = padded.replace(/={1,2}$/, '');
   if (!/^[A-Za-z0-9_-]*$/.test(text) || text.length % 4 === 1) return null;
-  // Padding, when present, must complete the last group of four (RFC 4648 §3.2).
   if (padded.length !== text.length && padded.length % 4 !== 0) return null;
+  return text;
+}
+
+/** base64url (padding optional: `=` or `%3D`) → bytes; null when the text is not base64url. */
+export function fromBase64Url(data: string): Uint8Array | null {
+  const text = unpadded(data);
+  if (text === null) return null;
   let binary: string;
   try {
     binary = atob(text.replace(/-/g, '+').replace(/_/g, '/'));
@@ -75,47 +85,65 @@ async function readAll(stream: ReadableStream<Uint8Array>, limit: number): Promi
 /**
  * Compressed bytes fed to the decompressor per step. A browser's DecompressionStream inflates each input
  * chunk to its end in one task, and deflate expands at most 1032:1 (RFC 1951: a 258-byte match per ~2
- * bits), so a 4 KB slice yields at most ~4 MB per task: a bomb is stopped within three slices of the
- * 10 MB limit, in a few milliseconds each, holding little more than the limit in memory.
+ * bits), so a 1 KB slice yields at most ~1 MB per task: a bomb is stopped about ten slices past the
+ * start, holding little more than the 10 MB limit in memory. The base64 text is decoded slice by slice
+ * too, so a bomb's megabytes of text are never decoded at all.
  */
-const INFLATE_SLICE = 4096;
+const INFLATE_SLICE_BYTES = 1023;
 
-/** `bytes` as a stream of `slice`-byte chunks, made only as the reader pulls (no read-ahead). */
-function sliced(bytes: Uint8Array, slice: number): ReadableStream<Uint8Array> {
+/**
+ * Work between two yields to the event loop, ms. Stream reads resolve as microtasks, so without a yield
+ * the whole decompression would run as one task however it is sliced.
+ */
+const YIELD_AFTER_MS = 8;
+
+const nextTask = (): Promise<void> =>
+  new Promise((resolve) => {
+    setTimeout(resolve, 0);
+  });
+
+/**
+ * Unpadded base64url `text` (checked by unpadded) as a stream of decoded slices, made only as the reader
+ * pulls, yielding to the event loop after every {@link YIELD_AFTER_MS} of work.
+ */
+function decodedSlices(text: string, bytesPerSlice: number): ReadableStream<Uint8Array> {
+  const step = (bytesPerSlice / 3) * 4; // whole groups of four characters
   let at = 0;
+  let since = performance.now();
   return new ReadableStream<Uint8Array>(
     {
-      pull(controller) {
-        if (at >= bytes.length) {
+      async pull(controller) {
+        if (performance.now() - since > YIELD_AFTER_MS) {
+          await nextTask();
+          since = performance.now();
+        }
+        if (at >= text.length) {
           controller.close();
           return;
         }
-        controller.enqueue(bytes.slice(at, at + slice));
-        at += slice;
+        const bytes = fromBase64Url(text.slice(at, at + step));
+        at += step;
+        if (bytes) controller.enqueue(bytes);
+        else controller.error(new TypeError('not base64url'));
       },
     },
     { highWaterMark: 0 },
   );
 }
 
-/** `bytes` piped through a (de)compression stream. */
-function through(
-  bytes: Uint8Array,
-  codec: CompressionStream | DecompressionStream,
-  slice = Infinity,
-): ReadableStream<Uint8Array> {
-  // The DOM typings declare the codecs' writable side as BufferSource, which Uint8Array is.
-  const pair = codec as unknown as ReadableWritablePair<Uint8Array, Uint8Array>;
-  const source = Number.isFinite(slice) ? sliced(bytes, slice) : new Blob([bytes as Uint8Array<ArrayBuffer>]).stream();
-  return source.pipeThrough(pair);
-}
+/** The DOM typings declare the codecs' writable side as BufferSource, which Uint8Array is. */
+const codecPair = (codec: CompressionStream | DecompressionStream): ReadableWritablePair<Uint8Array, Uint8Array> =>
+  codec as unknown as ReadableWritablePair<Uint8Array, Uint8Array>;
 
 /** The hash (starting with `#`) that carries `doc`. `compress: false` forces the plain `j` form. */
 export async function encodeShareHash(doc: PathDocument, options: { compress?: boolean } = {}): Promise<string> {
   const utf8 = new TextEncoder().encode(serialize(doc));
   const canCompress = typeof CompressionStream === 'function' && options.compress !== false;
   if (!canCompress) return `#${SHARE_PARAM}=j${toBase64Url(utf8)}`;
-  const packed = await readAll(through(utf8, new CompressionStream('deflate-raw')), Infinity);
+  const packed = await readAll(
+    new Blob([utf8]).stream().pipeThrough(codecPair(new CompressionStream('deflate-raw'))),
+    Infinity,
+  );
   return `#${SHARE_PARAM}=z${toBase64Url(packed!)}`;
 }
 
@@ -156,17 +184,23 @@ export async function decodeShareHash(hash: string): Promise<ParseResult | null>
     const tag = data.charAt(0);
     if (tag !== 'z' && tag !== 'j')
       return failed('it was not made by Pathlab (unknown encoding), or it was cut short.');
-    const bytes = fromBase64Url(data.slice(1));
-    if (!bytes) return failed('its data is damaged (not base64url); was the link copied in full?');
-    let utf8: Uint8Array | null = bytes;
+    const body = unpadded(data.slice(1));
+    if (body === null) return failed('its data is damaged (not base64url); was the link copied in full?');
+    let utf8: Uint8Array | null;
     if (tag === 'z') {
       if (typeof DecompressionStream !== 'function') return failed('this browser cannot decompress it.');
       try {
-        utf8 = await readAll(through(bytes, new DecompressionStream('deflate-raw'), INFLATE_SLICE), MAX_DOCUMENT_BYTES);
+        const inflated = decodedSlices(body, INFLATE_SLICE_BYTES).pipeThrough(
+          codecPair(new DecompressionStream('deflate-raw')),
+        );
+        utf8 = await readAll(inflated, MAX_DOCUMENT_BYTES);
       } catch {
         return failed('its data is damaged (it does not decompress); was the link copied in full?');
       }
       if (!utf8) return failed(`its document is larger than ${formatBytes(MAX_DOCUMENT_BYTES)}.`);
+    } else {
+      utf8 = fromBase64Url(body);
+      if (!utf8) return failed('its data is damaged (not base64url); was the link copied in full?');
     }
     let text: string;
     try {

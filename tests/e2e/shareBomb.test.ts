@@ -24,71 +24,91 @@ const toBase64Url = (b: Buffer): string => b.toString('base64url');
 
 interface Figures {
   ms: number;
+  setMs: number;
   longest: number;
   tasks: number[];
 }
 
 describe('a decompression bomb in a share link', () => {
-  it('a 1 GB bomb is refused within 500 ms, no task over 100 ms, under 50 MB extra memory', async () => {
-    const hash = `#doc=z${toBase64Url(zeroBomb(1024))}`;
-    expect(hash.length).toBeLessThan(2 * MB); // a URL Chromium accepts
-    await withApp(openApp(), async ({ page, errors }) => {
-      await page.getByLabel('Path editor').waitFor();
-      const cdp = await page.context().newCDPSession(page);
-      await cdp.send('HeapProfiler.collectGarbage');
-      const heap = async (): Promise<number> => {
-        const h = await cdp.send('Runtime.getHeapUsage');
-        return h.usedSize + h.backingStorageSize;
-      };
-      const base = await heap();
-      // Long tasks from here on, and the time from setting the hash to the refusal in the alert.
-      await page.evaluate(() => {
-        const w = window as unknown as { __tasks: number[] };
-        w.__tasks = [];
-        new PerformanceObserver((list) => {
-          for (const e of list.getEntries()) w.__tasks.push(e.duration);
-        }).observe({ type: 'longtask' });
-      });
-      let peak = base;
-      const run = { sampling: true };
-      const sampler = (async () => {
-        while (run.sampling) {
-          peak = Math.max(peak, await heap());
-          await new Promise((r) => setTimeout(r, 5));
-        }
-      })();
-      const figures = await page.evaluate(async (h) => {
-        const alert = document.querySelector('[role="alert"]')!;
-        const start = performance.now();
-        const refused = new Promise<number>((resolve) => {
-          const seen = new MutationObserver(() => {
-            if (alert.textContent.includes('share link')) {
-              seen.disconnect();
-              resolve(performance.now() - start);
-            }
-          });
-          seen.observe(alert, { childList: true, characterData: true, subtree: true });
+  it(
+    'a 1 GB bomb is refused within 500 ms, no task over 100 ms, under 50 MB extra memory',
+    { timeout: 120_000 },
+    async () => {
+      const hash = `#doc=z${toBase64Url(zeroBomb(1024))}`;
+      expect(hash.length).toBeLessThan(2 * MB); // a URL Chromium accepts
+      await withApp(openApp(), async ({ page, errors }) => {
+        await page.getByLabel('Path editor').waitFor();
+        const cdp = await page.context().newCDPSession(page);
+        await cdp.send('HeapProfiler.collectGarbage');
+        const heap = async (): Promise<number> => {
+          const h = await cdp.send('Runtime.getHeapUsage');
+          return h.usedSize + h.backingStorageSize;
+        };
+        const base = await heap();
+        // Long tasks from here on, and the time from setting the hash to the refusal in the alert.
+        await page.evaluate(() => {
+          const w = window as unknown as { __tasks: { start: number; duration: number }[] };
+          w.__tasks = [];
+          new PerformanceObserver((list) => {
+            for (const e of list.getEntries()) w.__tasks.push({ start: e.startTime, duration: e.duration });
+          }).observe({ type: 'longtask' });
         });
-        window.location.hash = h;
-        const ms = await refused;
-        // Long-task entries arrive after their task: give them a moment.
-        await new Promise((r) => setTimeout(r, 300));
-        const tasks = (window as unknown as { __tasks: number[] }).__tasks;
-        return { ms, longest: Math.max(0, ...tasks), tasks } satisfies Figures;
-      }, hash);
-      run.sampling = false;
-      await sampler;
-      const extraMB = (peak - base) / MB;
-      console.log(
-        `1 GB bomb: refused in ${figures.ms.toFixed(0)} ms, longest task ${figures.longest.toFixed(0)} ms ` +
-          `(${figures.tasks.length} over 50 ms), extra memory at peak ${extraMB.toFixed(1)} MB`,
-      );
-      expect(await alertText(page)).toMatch(/This share link cannot be opened: its document is larger than 10\.0 MB/);
-      expect(figures.ms).toBeLessThan(500);
-      expect(figures.longest).toBeLessThan(100);
-      expect(extraMB).toBeLessThan(50);
-      expect(await page.evaluate(() => window.__pathlab!.store.doc.points.length)).toBe(0);
-      expect(errors).toEqual([]);
-    });
-  });
+        let peak = base;
+        const run = { sampling: true };
+        const sampler = (async () => {
+          while (run.sampling) {
+            peak = Math.max(peak, await heap());
+            await new Promise((r) => setTimeout(r, 5));
+          }
+        })();
+        const figures = await page.evaluate(async (h) => {
+          const alert = document.querySelector('[role="alert"]')!;
+          // From the moment the app hears of the link (a capturing listener at the window runs before the
+          // app's own) to the refusal in the alert.
+          let start = 0;
+          window.addEventListener(
+            'hashchange',
+            () => {
+              start = performance.now();
+            },
+            { capture: true, once: true },
+          );
+          const refused = new Promise<number>((resolve) => {
+            const seen = new MutationObserver(() => {
+              if (alert.textContent.includes('share link')) {
+                seen.disconnect();
+                resolve(performance.now());
+              }
+            });
+            seen.observe(alert, { childList: true, characterData: true, subtree: true });
+          });
+          // The browser's own work on a 1.4 MB URL happens here, in the setter, before the app sees anything.
+          const set = performance.now();
+          window.location.hash = h;
+          const setMs = performance.now() - set;
+          const end = await refused;
+          // Long-task entries arrive after their task: give them a moment.
+          await new Promise((r) => setTimeout(r, 300));
+          const tasks = (window as unknown as { __tasks: { start: number; duration: number }[] }).__tasks
+            .filter((t) => t.start + t.duration > start)
+            .map((t) => t.duration);
+          return { ms: end - start, setMs, longest: Math.max(0, ...tasks), tasks } satisfies Figures;
+        }, hash);
+        run.sampling = false;
+        await sampler;
+        const extraMB = (peak - base) / MB;
+        console.log(
+          `1 GB bomb: the browser took ${figures.setMs.toFixed(0)} ms to take the ${(hash.length / MB).toFixed(2)} MB URL; ` +
+            `then refused in ${figures.ms.toFixed(0)} ms, longest task ${figures.longest.toFixed(0)} ms ` +
+            `(${figures.tasks.length} over 50 ms), extra memory at peak ${extraMB.toFixed(1)} MB`,
+        );
+        expect(await alertText(page)).toMatch(/This share link cannot be opened: its document is larger than 10\.0 MB/);
+        expect(figures.ms).toBeLessThan(500);
+        expect(figures.longest).toBeLessThan(100);
+        expect(extraMB).toBeLessThan(50);
+        expect(await page.evaluate(() => window.__pathlab!.store.doc.points.length)).toBe(0);
+        expect(errors).toEqual([]);
+      });
+    },
+  );
 });
