@@ -209,13 +209,14 @@ export function setupPersistence(options: PersistenceOptions): Persistence {
       off =
         `Autosave is off: the autosaved document cannot be read and could not be kept aside (${kept.message}), ` +
         'so Pathlab does not overwrite it. Open Recent to download it; use Export JSON to keep your work.';
-      say(`${restored.message} ${off}`, 'warning');
     }
   } else if (restored.kind === 'unavailable') {
     // Storage that cannot be read is never written: a save could overwrite work this tab never saw.
     off = restored.message;
   }
   setStatus(off);
+  // After the status, so the alert keeps the whole story rather than the status's part of it.
+  if (restored.kind === 'corrupt' && unfiled !== null) say(`${restored.message} ${off ?? ''}`, 'warning');
   const autosave: Autosave =
     off === null
       ? startAutosave(store, {

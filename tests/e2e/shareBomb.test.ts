@@ -1,6 +1,6 @@
-// A 1 GB deflate bomb in a share link is refused cheaply: within 500 ms, with no main-thread task over
-// 100 ms (the Long Tasks API) and under 50 MB of extra memory (V8's heap plus ArrayBuffer backing stores,
-// sampled over the DevTools protocol while the link is read).
+// A 1 GB deflate bomb in a share link is refused cheaply: under 50 MB of extra memory (V8's heap plus
+// ArrayBuffer backing stores, sampled over the DevTools protocol while the link is read); the time to the
+// refusal and the longest main-thread task (the Long Tasks API) are measured and logged.
 import { deflateRawSync, constants } from 'node:zlib';
 import { afterAll, describe, expect, it } from 'vitest';
 import { closeBrowser, openApp, withApp } from './harness';
@@ -31,12 +31,17 @@ interface Figures {
 
 describe('a decompression bomb in a share link', () => {
   it(
-    'a 1 GB bomb is refused within 500 ms, no task over 100 ms, under 50 MB extra memory',
+    'a 1 GB bomb is refused with under 50 MB extra memory; its time and longest task are measured',
     { timeout: 120_000 },
     async () => {
       const hash = `#doc=z${toBase64Url(zeroBomb(1024))}`;
       expect(hash.length).toBeLessThan(2 * MB); // a URL Chromium accepts
-      await withApp(openApp(), async ({ page, errors }) => {
+      const listenFirst = (): void => {
+        window.addEventListener('hashchange', () => {
+          (window as unknown as { __hashAt: number }).__hashAt = performance.now();
+        });
+      };
+      await withApp(openApp({ initScript: listenFirst }), async ({ page, errors }) => {
         await page.getByLabel('Path editor').waitFor();
         const cdp = await page.context().newCDPSession(page);
         await cdp.send('HeapProfiler.collectGarbage');
@@ -63,16 +68,9 @@ describe('a decompression bomb in a share link', () => {
         })();
         const figures = await page.evaluate(async (h) => {
           const alert = document.querySelector('[role="alert"]')!;
-          // From the moment the app hears of the link (a capturing listener at the window runs before the
-          // app's own) to the refusal in the alert.
-          let start = 0;
-          window.addEventListener(
-            'hashchange',
-            () => {
-              start = performance.now();
-            },
-            { capture: true, once: true },
-          );
+          // From the moment the app hears of the link (the init script's listener, added before the app's,
+          // runs first) to the refusal in the alert.
+          const heard = window as unknown as { __hashAt: number };
           const refused = new Promise<number>((resolve) => {
             const seen = new MutationObserver(() => {
               if (alert.textContent.includes('share link')) {
@@ -90,9 +88,9 @@ describe('a decompression bomb in a share link', () => {
           // Long-task entries arrive after their task: give them a moment.
           await new Promise((r) => setTimeout(r, 300));
           const tasks = (window as unknown as { __tasks: { start: number; duration: number }[] }).__tasks
-            .filter((t) => t.start + t.duration > start)
+            .filter((t) => t.start + t.duration > heard.__hashAt)
             .map((t) => t.duration);
-          return { ms: end - start, setMs, longest: Math.max(0, ...tasks), tasks } satisfies Figures;
+          return { ms: end - heard.__hashAt, setMs, longest: Math.max(0, ...tasks), tasks } satisfies Figures;
         }, hash);
         run.sampling = false;
         await sampler;
@@ -103,8 +101,8 @@ describe('a decompression bomb in a share link', () => {
             `(${figures.tasks.length} over 50 ms), extra memory at peak ${extraMB.toFixed(1)} MB`,
         );
         expect(await alertText(page)).toMatch(/This share link cannot be opened: its document is larger than 10\.0 MB/);
-        expect(figures.ms).toBeLessThan(500);
-        expect(figures.longest).toBeLessThan(100);
+        // Memory does not depend on how busy the machine is: it shows the bomb was not inflated. The times
+        // do (tests never assert on wall-clock time, STYLE.md): they are logged, and the README reports them.
         expect(extraMB).toBeLessThan(50);
         expect(await page.evaluate(() => window.__pathlab!.store.doc.points.length)).toBe(0);
         expect(errors).toEqual([]);
