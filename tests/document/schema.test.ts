@@ -85,7 +85,9 @@ describe('parseDocument rejects what is not a document', () => {
     expect(errorOf(valid({ points: [{ x: 1 }] }))).toMatch(/points\[0\]\.y is not a finite number/);
     // A missing value reads as missing, not as "a undefined".
     expect(errorOf(valid({ points: [{ x: 1 }] }))).toBe('points[0].y is not a finite number (got nothing).');
-    expect(errorOf(valid({ settings: { profile: {} } }))).toMatch(/settings\.profile\.kind must be one of .* \(got nothing\)\.$/);
+    expect(errorOf(valid({ settings: { profile: {} } }))).toMatch(
+      /settings\.profile\.kind must be one of .* \(got nothing\)\.$/,
+    );
     expect(errorOf(valid({ points: [[1, '2']] }))).toMatch(
       /points\[0\]\.y is not a finite number \(got the text "2"\)/,
     );

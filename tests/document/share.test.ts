@@ -159,7 +159,9 @@ describe('share links', () => {
 
   it('opens a link whose data carries base64 padding', async () => {
     const text = new TextEncoder().encode(serialize(doc));
-    const data = btoa(String.fromCharCode(...text)).replace(/\+/g, '-').replace(/\//g, '_');
+    const data = btoa(String.fromCharCode(...text))
+      .replace(/\+/g, '-')
+      .replace(/\//g, '_');
     expect(data).toMatch(/=$/); // the fixture must need padding for the test to mean anything
     expect(await decodeShareHash(`#doc=j${data}`)).toEqual({ ok: true, doc });
     expect(await decodeShareHash(`#doc=j${data.replace(/=/g, '%3D')}`)).toEqual({ ok: true, doc });

@@ -94,7 +94,10 @@ describe('versions', () => {
     expect(list.map((e) => e.points)).toEqual([3, 2]);
     expect(list.reduce((n, e) => n + e.chars, 0)).toBeLessThanOrEqual(VERSIONS_BUDGET_CHARS);
     const huge = fileVersion(() => s, text(9, VERSIONS_BUDGET_CHARS), { points: 9 });
-    expect(huge).toEqual({ ok: false, message: expect.stringMatching(/more than the 3,000,000 Recent keeps/) as unknown });
+    expect(huge).toEqual({
+      ok: false,
+      message: expect.stringMatching(/more than the 3,000,000 Recent keeps/) as unknown,
+    });
     expect(listVersions(() => s).map((e) => e.points)).toEqual([3, 2]);
   });
 
