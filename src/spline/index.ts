@@ -29,3 +29,8 @@ export { adaptiveSimpson, type Integrand } from './integrate';
 export { gaussLegendreRule } from './gaussLegendreRule';
 export { speedIntegral } from './speedIntegral';
 export { speedZeros } from './speedZeros';
+export { BEZIER_MATRIX, FIXED_MATRIX_KINDS, basisMatrix, blendingWeights, hasFixedMatrix } from './basisMatrix';
+export { WINDOW_ROLES, segmentWindow, type WindowOptions, type WindowPoint, type WindowRole } from './segmentWindow';
+export { segmentForm, type SegmentForm } from './segmentForm';
+export { CONTINUITIES, jointAtPoint, jointContinuity, type Continuity, type Joint } from './jointContinuity';
+export { curvature, curvatureComb } from './curvature';
