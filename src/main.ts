@@ -31,6 +31,8 @@ import {
 import { parameterize, reparameterize } from './spline';
 import { TEST_BUILD, endFrame, installTestHook } from './testHook';
 import { createAnimationView } from './ui/animationView';
+import { setupHeadingConvention } from './ui/headingConvention';
+import { setupMathToggle } from './ui/mathToggle';
 import { setupPanel } from './ui/panel';
 import { setupPersistence } from './ui/persistence';
 import { setupPlots } from './ui/plots';
@@ -143,6 +145,20 @@ baseStore.subscribe(onDocument);
 // The ui pieces get their drawings from here: ui and render are peers.
 const plots = setupPlots(panelRoot, { drawPlotsStatic, drawPlotsMarker, plotRanges });
 const animationView = createAnimationView(panel, plots);
+// The heading convention beside the readouts, and "Show math" under them (the math view loads on first use).
+const readoutsBox = panelRoot.querySelector<HTMLElement>('.pl-readouts');
+const headingOutput = readoutsBox?.querySelector<HTMLElement>('output[id^="pl-heading-"]');
+if (readoutsBox && headingOutput) setupHeadingConvention(readoutsBox, headingOutput, store);
+const math = setupMathToggle(readoutsBox ?? panelRoot, {
+  store,
+  model,
+  editor: state,
+  animation,
+  canvas,
+  requestRender,
+  loadDrawing: () => import('./render/mathDrawing'),
+  onError: showError,
+});
 
 // ---------------------------------------------------------------------------------------------------------
 // Canvas size: HiDPI and resizes. The view is kept, so points stay where they are on screen; only when a
@@ -228,6 +244,8 @@ function frame(now: number): void {
   const selected = state.selected === null ? undefined : doc.points[state.selected];
   if (selected) drawSelection(ctx!, selected, state.view.scale);
   if (animation.visible) drawSprite(ctx!, s.sprite, animation.pose, state.view.scale);
+  setWorldTransform(ctx!, state.view, dpr);
+  math.frame(ctx!, state.view.scale);
   animationView.show(animation, model, s);
   if (TEST_BUILD) endFrame(ctx!, start);
   if (isAnimating(animation)) requestRender();

@@ -1,6 +1,6 @@
 // What the other folders use from the document: its types, the undo store and the pure edits.
-export type { PathDocument, Settings, SpriteKind } from './types';
-export { DEFAULT_SETTINGS, EMPTY_DOCUMENT, LIMITS, SPRITE_KINDS } from './types';
+export type { HeadingConvention, PathDocument, Settings, SpriteKind } from './types';
+export { DEFAULT_SETTINGS, EMPTY_DOCUMENT, HEADING_CONVENTIONS, LIMITS, SPRITE_KINDS } from './types';
 export { checkNumber, requirement, type NumberRange, type NumberSpec } from './checkNumber';
 export type { Change, CommitOptions, Listener, Store } from './store';
 export { createStore, HISTORY_LIMIT } from './store';

@@ -9,7 +9,8 @@
  *   "settings": { "kind": "cardinal", "tension": 0.5, "ends": "reflect", "closed": false,
  *                 "grain": 16, "density": 4, "showPolygon": true, "showMarkers": true,
  *                 "showCurve": true, "arcLength": true, "arcMethod": "gauss", "speed": 200,
- *                 "profile": { "kind": "uniform" }, "loop": "loop", "sprite": "car" }
+ *                 "profile": { "kind": "uniform" }, "loop": "loop", "sprite": "car",
+ *                 "headingConvention": "math" }
  * }
  * ```
  *

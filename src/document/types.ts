@@ -6,6 +6,13 @@ import type { LoopMode, Profile } from '../motion/types';
 export const SPRITE_KINDS = ['car', 'walker'] as const;
 export type SpriteKind = (typeof SPRITE_KINDS)[number];
 
+/**
+ * How the Heading readout measures a direction: 'math', counter-clockwise from +x with y up, as students
+ * learn angles; 'screen', clockwise from +x with y down, as the canvas draws them.
+ */
+export const HEADING_CONVENTIONS = ['math', 'screen'] as const;
+export type HeadingConvention = (typeof HEADING_CONVENTIONS)[number];
+
 /** Every user setting that the document saves, exports and undoes. */
 export interface Settings {
   readonly kind: SplineKind;
@@ -28,6 +35,7 @@ export interface Settings {
   readonly profile: Profile;
   readonly loop: LoopMode;
   readonly sprite: SpriteKind;
+  readonly headingConvention: HeadingConvention;
 }
 
 /** The user's document: the control points (world px) and the settings. Immutable: edits make new ones. */
@@ -52,6 +60,7 @@ export const DEFAULT_SETTINGS: Settings = {
   profile: { kind: 'uniform' },
   loop: 'loop',
   sprite: 'car',
+  headingConvention: 'math',
 };
 
 export const EMPTY_DOCUMENT: PathDocument = { points: [], settings: DEFAULT_SETTINGS };

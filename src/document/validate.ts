@@ -2,7 +2,14 @@ import { ENDS, SPLINE_KINDS as KINDS, type Point } from '../spline/types';
 import { ARC_METHODS } from '../spline/parameterize';
 import { LOOP_MODES as LOOPS, PROFILE_KINDS, type Profile } from '../motion/types';
 import { checkNumber, type NumberRange } from './checkNumber';
-import { DEFAULT_SETTINGS, LIMITS, SPRITE_KINDS as SPRITES, type PathDocument, type Settings } from './types';
+import {
+  DEFAULT_SETTINGS,
+  HEADING_CONVENTIONS,
+  LIMITS,
+  SPRITE_KINDS as SPRITES,
+  type PathDocument,
+  type Settings,
+} from './types';
 
 /** The value of the `format` key of every Pathlab document. */
 export const FORMAT = 'pathlab';
@@ -148,6 +155,7 @@ function settings(v: unknown): Settings {
     profile: get('profile', profile),
     loop: get('loop', (x, w) => oneOf(x, w, LOOPS)),
     sprite: get('sprite', (x, w) => oneOf(x, w, SPRITES)),
+    headingConvention: get('headingConvention', (x, w) => oneOf(x, w, HEADING_CONVENTIONS)),
   };
 }
 

@@ -24,7 +24,7 @@ export interface Readouts {
   distance: number;
   /** The sprite's measured speed, px/s. */
   speed: number;
-  /** The sprite's heading, degrees (0 = right, clockwise positive on screen). */
+  /** The sprite's heading, degrees (0 = right), in the document's heading convention (see headingConvention.ts). */
   heading: number;
   /** Whether the sprite is drawn mirrored. */
   mirrored: boolean;

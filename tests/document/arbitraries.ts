@@ -1,7 +1,7 @@
 // Seeded fast-check generators of documents, shared by the schema, share-link and autosave tests.
 import fc from 'fast-check';
 import { LOOP_MODES, PROFILE_KINDS, type Profile } from '../../src/motion/types';
-import { LIMITS, SPRITE_KINDS, type PathDocument, type Settings } from '../../src/document/types';
+import { HEADING_CONVENTIONS, LIMITS, SPRITE_KINDS, type PathDocument, type Settings } from '../../src/document/types';
 import { ARC_METHODS } from '../../src/spline/parameterize';
 import { ENDS, SPLINE_KINDS } from '../../src/spline/types';
 
@@ -42,6 +42,7 @@ export const settingsArb: fc.Arbitrary<Settings> = fc.record({
   profile: profileArb,
   loop: fc.constantFrom(...LOOP_MODES),
   sprite: fc.constantFrom(...SPRITE_KINDS),
+  headingConvention: fc.constantFrom(...HEADING_CONVENTIONS),
 });
 
 /** Valid documents: up to `maxPoints` points anywhere in the accepted coordinate range. */

@@ -3,7 +3,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { parseDocument, serialize, toSerialized } from '../../src/document/schema';
-import { DEFAULT_SETTINGS, SPRITE_KINDS, type PathDocument } from '../../src/document/types';
+import { DEFAULT_SETTINGS, HEADING_CONVENTIONS, SPRITE_KINDS, type PathDocument } from '../../src/document/types';
 import { LOOP_MODES, PROFILE_KINDS } from '../../src/motion/types';
 import { ARC_METHODS } from '../../src/spline/parameterize';
 import { ENDS, SPLINE_KINDS } from '../../src/spline/types';
@@ -44,6 +44,7 @@ const SETTING_CHECKS: Record<string, (v: unknown) => boolean> = {
   profile: profileOk,
   loop: among(LOOP_MODES),
   sprite: among(SPRITE_KINDS),
+  headingConvention: among(HEADING_CONVENTIONS),
 };
 
 const coordOk = (v: unknown): boolean => num(v, -1e9, 1e9);

@@ -100,7 +100,8 @@ describe('pictures of the sprites on the path', () => {
 
       await driveUntil(page, (s) => s.y > 300);
       const down = await readoutText(page, 'Heading');
-      expect(Math.abs(parseFloat(down) - 90)).toBeLessThan(10);
+      // The readout's default convention is the math one (counter-clockwise, y up): down the screen is −90°.
+      expect(Math.abs(parseFloat(down) + 90)).toBeLessThan(10);
       await screenshot(page, 'car-heading-down');
       await closeUp(page, 'car-heading-down');
 
