@@ -193,6 +193,14 @@ try {
   await setFlush(true);
   const dragFlushed = await dragPhase();
   const playingFlushed = await playPhase();
+  // The same play phases with the math view open (loaded on first use, so its load is not in the figures).
+  await setFlush(false);
+  await page.getByRole('checkbox', { name: 'Show math', exact: true }).check();
+  await page.getByRole('region', { name: 'Math', exact: true }).waitFor();
+  const playingMath = await playPhase();
+  await setFlush(true);
+  const playingMathFlushed = await playPhase();
+  await setFlush(false);
   if (hasPlay) await pause.click().catch(() => undefined);
 
   console.log(
@@ -211,6 +219,9 @@ try {
   console.log('with each frame rasterised before its time is taken (1-pixel read-back, an upper bound):');
   console.log(line('drag  frame work, flushed', stats(dragFlushed.frames)));
   console.log(line('play  frame work, flushed', stats(playingFlushed.frames)));
+  console.log('with the math view open ("Show math"):');
+  console.log(line('play  frame work, math', stats(playingMath.frames)));
+  console.log(line('play  frame work, math, flushed', stats(playingMathFlushed.frames)));
   console.log(`static layer full redraw (settings change, undo, load; sprite paused, ${REBUILDS} times):`);
   console.log(line('redraw frame work', stats(rebuild)));
   console.log(line('redraw frame work, flushed', stats(rebuildFlushed)));
