@@ -75,17 +75,33 @@ export function createMathView(anchor: HTMLElement, deps: MathDeps, drawing: Mat
   let wasPlaying = false;
 
   // What the DOM shows, to skip unchanged work.
-  let formKey = '';
+  /** The path version, segment and settings the tables show (-1: nothing shown, −2: the empty state). */
+  let formVersion = -1;
+  let formSegment = -1;
+  let formSettings: unknown = null;
   let form: SegmentForm | null = null;
   let shownU = Number.NaN;
-  let jointKey = '';
+  let jointVersion = -1;
+  let jointSelected: number | null = -1;
   let combVersion = -1;
   let comb: Float64Array | undefined;
   const weights = new Float64Array(4);
   const point = { x: 0, y: 0 };
   let plotRange: [number, number] = [0, 1];
   let plotLayer: HTMLCanvasElement | null = null;
-  let plotSize = '';
+  /** The plot's CSS size, from a ResizeObserver (reading the layout each frame would force it). */
+  let plotWidth = 0;
+  let plotHeight = 0;
+  let plotSized = false;
+  const plotObserver = new ResizeObserver((entries) => {
+    const box = entries[entries.length - 1]!.contentRect;
+    plotWidth = box.width;
+    plotHeight = box.height;
+    plotSized = false;
+    shownU = Number.NaN;
+    deps.requestRender();
+  });
+  plotObserver.observe(dom.plot);
 
   const place = (): CurvePlace | null => {
     const a = deps.animation;
@@ -137,9 +153,10 @@ export function createMathView(anchor: HTMLElement, deps: MathDeps, drawing: Mat
   function showForm(segment: number): void {
     const doc = deps.store.doc;
     const s = doc.settings;
-    const key = `${deps.model.version}|${segment}|${s.kind}|${s.tension}|${s.ends}|${s.closed}`;
-    if (key === formKey) return;
-    formKey = key;
+    if (formVersion === deps.model.version && formSegment === segment && formSettings === s) return;
+    formVersion = deps.model.version;
+    formSegment = segment;
+    formSettings = s;
     const spline = deps.model.spline;
     const previous = form;
     form = segmentForm(spline, doc.points, s, segment);
@@ -180,7 +197,7 @@ export function createMathView(anchor: HTMLElement, deps: MathDeps, drawing: Mat
     const m = form.matrix;
     plotRange = drawing.basisPlotRange(m);
     plotLayer ??= document.createElement('canvas');
-    plotSize = '';
+    plotSized = false;
     sizePlot();
     writeLegend(m);
   }
@@ -188,19 +205,17 @@ export function createMathView(anchor: HTMLElement, deps: MathDeps, drawing: Mat
   /** Sizes the plot canvas and its cached layer to the CSS box, and draws the curves into the layer. */
   function sizePlot(): void {
     if (!form || !plotLayer) return;
-    const rect = dom.plot.getBoundingClientRect();
+    if (plotSized || plotWidth === 0) return;
+    plotSized = true;
     const dpr = window.devicePixelRatio || 1;
-    const size = `${rect.width}x${rect.height}x${dpr}`;
-    if (size === plotSize || rect.width === 0) return;
-    plotSize = size;
     for (const c of [dom.plot, plotLayer]) {
-      c.width = Math.round(rect.width * dpr);
-      c.height = Math.round(rect.height * dpr);
+      c.width = Math.round(plotWidth * dpr);
+      c.height = Math.round(plotHeight * dpr);
     }
     const ctx = plotLayer.getContext('2d');
     if (!ctx) return;
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    drawing.drawBasisPlot(ctx, rect.width, rect.height, form.matrix, plotRange);
+    drawing.drawBasisPlot(ctx, plotWidth, plotHeight, form.matrix, plotRange);
     shownU = Number.NaN;
   }
 
@@ -266,9 +281,9 @@ export function createMathView(anchor: HTMLElement, deps: MathDeps, drawing: Mat
   function showJoint(): void {
     const doc = deps.store.doc;
     const selected = deps.editor.selected;
-    const key = `${deps.model.version}|${selected ?? -1}`;
-    if (key === jointKey) return;
-    jointKey = key;
+    if (jointVersion === deps.model.version && jointSelected === selected) return;
+    jointVersion = deps.model.version;
+    jointSelected = selected;
     const spline = deps.model.spline;
     if (selected === null) {
       writeCell(dom.joint, '— (select a point)', '');
@@ -292,8 +307,8 @@ export function createMathView(anchor: HTMLElement, deps: MathDeps, drawing: Mat
   };
 
   function showEmpty(): void {
-    if (formKey === 'empty') return;
-    formKey = 'empty';
+    if (formVersion === -2) return;
+    formVersion = -2;
     form = null;
     shownU = Number.NaN;
     writeCell(dom.segment, '— (no curve yet)', '');
@@ -305,9 +320,9 @@ export function createMathView(anchor: HTMLElement, deps: MathDeps, drawing: Mat
       open = next;
       dom.region.hidden = !next;
       if (next) {
-        formKey = '';
-        jointKey = '';
-        plotSize = '';
+        formVersion = -1;
+        jointVersion = -1;
+        plotSized = false;
       }
     },
     frame(ctx, scale) {
@@ -339,6 +354,7 @@ export function createMathView(anchor: HTMLElement, deps: MathDeps, drawing: Mat
     },
     destroy() {
       listening.abort();
+      plotObserver.disconnect();
       dom.region.remove();
     },
   };
