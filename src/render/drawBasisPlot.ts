@@ -1,4 +1,4 @@
-import { blendingWeights } from '../spline';
+import { blendingWeights } from '../spline/basisMatrix';
 import type { Ctx2D } from './context';
 import { WINDOW_COLOURS } from './mathOverlay';
 

@@ -1,4 +1,5 @@
-import type { Point, WindowPoint } from '../spline';
+import type { WindowPoint } from '../spline/segmentWindow';
+import type { Point } from '../spline/types';
 import type { Ctx2D } from './context';
 
 /** The four window points' colours, W₀ … W₃: the same in the canvas overlay, the plot and the tables. */

@@ -29,8 +29,6 @@ export { adaptiveSimpson, type Integrand } from './integrate';
 export { gaussLegendreRule } from './gaussLegendreRule';
 export { speedIntegral } from './speedIntegral';
 export { speedZeros } from './speedZeros';
-export { BEZIER_MATRIX, FIXED_MATRIX_KINDS, basisMatrix, blendingWeights, hasFixedMatrix } from './basisMatrix';
-export { WINDOW_ROLES, segmentWindow, type WindowOptions, type WindowPoint, type WindowRole } from './segmentWindow';
-export { segmentForm, type SegmentForm } from './segmentForm';
-export { CONTINUITIES, jointAtPoint, jointContinuity, type Continuity, type Joint } from './jointContinuity';
-export { curvature, curvatureComb } from './curvature';
+// The math view's modules (basisMatrix, segmentWindow, segmentForm, jointContinuity, curvature) are not
+// re-exported here: the view loads on first use and imports them from their files, so that the bundler
+// keeps them out of the initial chunk (a re-export here places them in it).

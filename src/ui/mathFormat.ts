@@ -1,5 +1,6 @@
 // Text of the math view's numbers: decimals with the ASCII minus (parseFloat reads them back), never "-0".
-import type { Continuity, WindowPoint } from '../spline';
+import type { Continuity } from '../spline/jointContinuity';
+import type { WindowPoint } from '../spline/segmentWindow';
 
 /** `value` with `digits` decimals; a value that rounds to zero shows as zero. Non-finite: "—". */
 export function fixed(value: number, digits: number): string {

@@ -2,18 +2,14 @@
 // u slider (while paused), with the basis functions, the joint continuity of the selected point and the
 // curvature comb. Loaded on first use by mathToggle.ts. Each frame reads the stepped animation state and
 // writes the DOM only where a value changed; the tables change only with the segment or the curve.
-import {
-  basisFor,
-  blendingWeights,
-  curvatureComb,
-  hasFixedMatrix,
-  jointAtPoint,
-  jointContinuity,
-  segmentForm,
-  type Point,
-  type SegmentForm,
-  type WindowPoint,
-} from '../spline';
+// The spline's math-view modules come from their files, not the folder index (see src/spline/index.ts).
+import { basisFor } from '../spline/bases';
+import { blendingWeights, hasFixedMatrix } from '../spline/basisMatrix';
+import { curvatureComb } from '../spline/curvature';
+import { jointAtPoint, jointContinuity } from '../spline/jointContinuity';
+import { segmentForm, type SegmentForm } from '../spline/segmentForm';
+import type { WindowPoint } from '../spline/segmentWindow';
+import type { Point } from '../spline/types';
 import { CONTINUITY_TEXT, factorText, fixed, matrixEntry, subscript, windowLabel } from './mathFormat';
 import { nearestPlace, type CurvePlace } from './mathScrub';
 import type { MathDeps } from './mathToggle';

@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { SPLINE_KINDS, basisMatrix, blendingWeights, hasFixedMatrix, type SplineKind } from '../../src/spline';
+import { SPLINE_KINDS, type SplineKind } from '../../src/spline';
+import { basisMatrix, blendingWeights, hasFixedMatrix } from '../../src/spline/basisMatrix';
 import { expectClose } from '../helpers/close';
 
 /** The textbook matrices, written out as decimals (factors multiplied in), rows for u³, u², u, 1. */

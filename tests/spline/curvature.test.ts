@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { createSpline, curvature, curvatureComb, splineFromCoefficients } from '../../src/spline';
+import { createSpline, splineFromCoefficients } from '../../src/spline';
+import { curvature, curvatureComb } from '../../src/spline/curvature';
 import { expectClose } from '../helpers/close';
 
 describe('curvature', () => {

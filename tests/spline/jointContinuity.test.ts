@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { createSpline, jointAtPoint, jointContinuity, type Point, type SplineOptions } from '../../src/spline';
+import { createSpline, type Point, type SplineOptions } from '../../src/spline';
+import { jointAtPoint, jointContinuity } from '../../src/spline/jointContinuity';
 
 const P: Point[] = [
   { x: 0, y: 0 },

@@ -1,14 +1,9 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import {
-  blendingWeights,
-  createSpline,
-  segmentForm,
-  segmentWindow,
-  splineFromCoefficients,
-  type Point,
-  type SplineOptions,
-} from '../../src/spline';
+import { createSpline, splineFromCoefficients, type Point, type SplineOptions } from '../../src/spline';
+import { blendingWeights } from '../../src/spline/basisMatrix';
+import { segmentForm } from '../../src/spline/segmentForm';
+import { segmentWindow } from '../../src/spline/segmentWindow';
 import { expectClose } from '../helpers/close';
 import { splineOptions } from '../helpers/splineArbitraries';
 

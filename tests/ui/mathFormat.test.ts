@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { CONTINUITIES } from '../../src/spline';
+import { CONTINUITIES } from '../../src/spline/jointContinuity';
 import { CONTINUITY_TEXT, factorText, fixed, matrixEntry, subscript, windowLabel } from '../../src/ui/mathFormat';
 import { headingIn } from '../../src/ui/headingConvention';
 
