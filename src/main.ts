@@ -32,7 +32,9 @@ import {
 import { parameterize, reparameterize } from './spline';
 import { TEST_BUILD, endFrame, installTestHook } from './testHook';
 import { createAnimationView } from './ui/animationView';
+import { setupHeadingConvention } from './ui/headingConvention';
 import { LECTURE_PLOT_SCALE, LECTURE_SCALE, setupLectureMode } from './ui/lectureMode';
+import { setupMathToggle } from './ui/mathToggle';
 import { setupPanel } from './ui/panel';
 import { setupPersistence } from './ui/persistence';
 import { setupPlots } from './ui/plots';
@@ -156,6 +158,20 @@ baseStore.subscribe(onDocument);
 // The ui pieces get their drawings from here: ui and render are peers.
 const plots = setupPlots(panelRoot, { drawPlotsStatic, drawPlotsMarker, plotRanges });
 const animationView = createAnimationView(panel, plots);
+// The heading convention beside the readouts, and "Show math" under them (the math view loads on first use).
+const readoutsBox = panelRoot.querySelector<HTMLElement>('.pl-readouts');
+const headingOutput = readoutsBox?.querySelector<HTMLElement>('output[id^="pl-heading-"]');
+if (readoutsBox && headingOutput) setupHeadingConvention(readoutsBox, headingOutput, store);
+const math = setupMathToggle(readoutsBox ?? panelRoot, {
+  store,
+  model,
+  editor: state,
+  animation,
+  canvas,
+  requestRender,
+  loadDrawing: () => import('./render/mathDrawing'),
+  onError: showError,
+});
 
 // ---------------------------------------------------------------------------------------------------------
 // Canvas size: HiDPI and resizes. The view is kept, so points stay where they are on screen; only when a
@@ -246,6 +262,8 @@ function frame(now: number): void {
   if (state.cursor) drawKeyboardCursor(ctx!, state.cursor, state.view.scale);
   panel.showSelection(state.selected);
   if (animation.visible) drawSprite(ctx!, s.sprite, animation.pose, state.view.scale, s.spriteAnchor);
+  setWorldTransform(ctx!, state.view, dpr);
+  math.frame(ctx!, state.view.scale);
   animationView.show(animation, model, s);
   panel.syncSelection();
   if (TEST_BUILD) endFrame(ctx!, start);

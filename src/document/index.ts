@@ -1,6 +1,14 @@
 // What the other folders use from the document: its types, the undo store and the pure edits.
-export type { ControlPoint, PathDocument, PointTcb, Settings, SpriteAnchor, SpriteKind } from './types';
-export { DEFAULT_SETTINGS, EMPTY_DOCUMENT, LIMITS, SPRITE_ANCHORS, SPRITE_KINDS } from './types';
+export type {
+  ControlPoint,
+  HeadingConvention,
+  PathDocument,
+  PointTcb,
+  Settings,
+  SpriteAnchor,
+  SpriteKind,
+} from './types';
+export { DEFAULT_SETTINGS, EMPTY_DOCUMENT, HEADING_CONVENTIONS, LIMITS, SPRITE_ANCHORS, SPRITE_KINDS } from './types';
 export { checkNumber, requirement, type NumberRange, type NumberSpec } from './checkNumber';
 export type { Change, CommitOptions, Listener, Store } from './store';
 export { createStore, HISTORY_LIMIT } from './store';

@@ -10,7 +10,8 @@
  *                 "grain": 16, "density": 4, "showPolygon": true, "showMarkers": true,
  *                 "showCurve": true, "arcLength": true, "arcMethod": "gauss", "speed": 200,
  *                 "profile": { "kind": "uniform" }, "loop": "loop", "sprite": "car",
- *                 "alpha": 0.5, "kbTension": 0, "kbContinuity": 0, "kbBias": 0 }
+ *                 "alpha": 0.5, "kbTension": 0, "kbContinuity": 0, "kbBias": 0,
+ *                 "spriteAnchor": "path", "headingConvention": "math" }
  * }
  * ```
  *

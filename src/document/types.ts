@@ -28,6 +28,13 @@ export interface ControlPoint extends Point {
   readonly tcb?: PointTcb;
 }
 
+/**
+ * How the Heading readout measures a direction: 'math', counter-clockwise from +x with y up, as students
+ * learn angles; 'screen', clockwise from +x with y down, as the canvas draws them.
+ */
+export const HEADING_CONVENTIONS = ['math', 'screen'] as const;
+export type HeadingConvention = (typeof HEADING_CONVENTIONS)[number];
+
 /** Every user setting that the document saves, exports and undoes. */
 export interface Settings {
   readonly kind: SplineKind;
@@ -57,6 +64,7 @@ export interface Settings {
   readonly kbTension: number;
   readonly kbContinuity: number;
   readonly kbBias: number;
+  readonly headingConvention: HeadingConvention;
 }
 
 /** The user's document: the control points (world px) and the settings. Immutable: edits make new ones. */
@@ -86,6 +94,7 @@ export const DEFAULT_SETTINGS: Settings = {
   kbTension: 0,
   kbContinuity: 0,
   kbBias: 0,
+  headingConvention: 'math',
 };
 
 export const EMPTY_DOCUMENT: PathDocument = { points: [], settings: DEFAULT_SETTINGS };

@@ -10,6 +10,7 @@ import {
   type ControlPoint,
   type PathDocument,
   type PointTcb,
+  HEADING_CONVENTIONS,
   type Settings,
 } from './types';
 
@@ -205,6 +206,7 @@ function settings(v: unknown, version: ReadVersion): Settings {
     kbTension: get('kbTension', (x, w) => ranged(x, w, LIMITS.kbTension)),
     kbContinuity: get('kbContinuity', (x, w) => ranged(x, w, LIMITS.kbContinuity)),
     kbBias: get('kbBias', (x, w) => ranged(x, w, LIMITS.kbBias)),
+    headingConvention: get('headingConvention', (x, w) => oneOf(x, w, HEADING_CONVENTIONS)),
   };
 }
 

@@ -40,3 +40,6 @@ export { adaptiveSimpson, type Integrand } from './integrate';
 export { gaussLegendreRule } from './gaussLegendreRule';
 export { speedIntegral } from './speedIntegral';
 export { speedZeros } from './speedZeros';
+// The math view's modules (basisMatrix, segmentWindow, segmentForm, jointContinuity, curvature) are not
+// re-exported here: the view loads on first use and imports them from their files, so that the bundler
+// keeps them out of the initial chunk (a re-export here places them in it).

@@ -2,6 +2,7 @@
 import fc from 'fast-check';
 import { LOOP_MODES, PROFILE_KINDS, type Profile } from '../../src/motion/types';
 import {
+  HEADING_CONVENTIONS,
   LIMITS,
   SPRITE_ANCHORS,
   SPRITE_KINDS,
@@ -67,6 +68,7 @@ export const settingsArb: fc.Arbitrary<Settings> = fc.record({
   kbTension: tcbValue,
   kbContinuity: tcbValue,
   kbBias: tcbValue,
+  headingConvention: fc.constantFrom(...HEADING_CONVENTIONS),
 });
 
 /** Valid documents: up to `maxPoints` points anywhere in the accepted coordinate range. */

@@ -27,6 +27,7 @@ const ADDED = {
   kbContinuity: DEFAULT_SETTINGS.kbContinuity,
   kbBias: DEFAULT_SETTINGS.kbBias,
   spriteAnchor: DEFAULT_SETTINGS.spriteAnchor,
+  headingConvention: DEFAULT_SETTINGS.headingConvention,
 };
 
 describe('version 1 documents open exactly as before', () => {

@@ -3,7 +3,13 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { parseDocument, serialize, toSerialized } from '../../src/document/schema';
-import { DEFAULT_SETTINGS, SPRITE_ANCHORS, SPRITE_KINDS, type PathDocument } from '../../src/document/types';
+import {
+  DEFAULT_SETTINGS,
+  HEADING_CONVENTIONS,
+  SPRITE_ANCHORS,
+  SPRITE_KINDS,
+  type PathDocument,
+} from '../../src/document/types';
 import { LOOP_MODES, PROFILE_KINDS } from '../../src/motion/types';
 import { ARC_METHODS } from '../../src/spline/parameterize';
 import { ENDS, SPLINE_KINDS } from '../../src/spline/types';
@@ -49,6 +55,7 @@ const SETTING_CHECKS: Record<string, (v: unknown) => boolean> = {
   kbTension: (v) => num(v, -1, 1),
   kbContinuity: (v) => num(v, -1, 1),
   kbBias: (v) => num(v, -1, 1),
+  headingConvention: among(HEADING_CONVENTIONS),
 };
 
 const coordOk = (v: unknown): boolean => num(v, -1e9, 1e9);
