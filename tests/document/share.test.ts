@@ -158,7 +158,10 @@ describe('share links', () => {
   });
 
   it('opens a link whose data carries base64 padding', async () => {
-    const text = new TextEncoder().encode(serialize(doc));
+    // JSON allows trailing spaces: one or two make the byte count no multiple of 3, so base64 needs padding.
+    let json = serialize(doc);
+    while (json.length % 3 === 0) json += ' ';
+    const text = new TextEncoder().encode(json);
     const data = btoa(String.fromCharCode(...text))
       .replace(/\+/g, '-')
       .replace(/\//g, '_');

@@ -60,7 +60,7 @@ describe('basisMatrix', () => {
 
   it('a kind without one fixed matrix gets none (its segments show their own form)', () => {
     expect(basisMatrix('centripetal' as SplineKind, 0.5)).toBeNull();
-    expect(hasFixedMatrix('natural' as SplineKind)).toBe(false);
+    expect(hasFixedMatrix('natural')).toBe(false);
   });
 
   it('is the textbook matrix of every kind at τ = 0, 0.5 and 1.2, as decimals', () => {

@@ -99,7 +99,7 @@ describe('segmentForm', () => {
     const form = segmentForm(
       own,
       [],
-      { kind: 'natural' as 'cardinal', tension: 0.5, closed: false, ends: 'reflect' },
+      { kind: 'natural', tension: 0.5, closed: false, ends: 'reflect' },
       0,
     )!;
     expect(form.fixed).toBe(false);
