@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { SPLINE_KINDS, type SplineKind } from '../../src/spline';
-import { basisMatrix, blendingWeights, hasFixedMatrix } from '../../src/spline/basisMatrix';
+import { basisMatrix, blendingWeights, FIXED_MATRIX_KINDS, hasFixedMatrix } from '../../src/spline/basisMatrix';
 import { expectClose } from '../helpers/close';
 
 /** The textbook matrices, written out as decimals (factors multiplied in), rows for u³, u², u, 1. */
@@ -54,8 +54,11 @@ const TEXTBOOK = (kind: SplineKind, tension: number): number[][] =>
         : BEZIER;
 
 describe('basisMatrix', () => {
-  it('every kind of the list has one fixed matrix', () => {
-    for (const kind of SPLINE_KINDS) expect(hasFixedMatrix(kind)).toBe(true);
+  it('the four uniform kinds have one fixed matrix; Catmull-Rom (α), Kochanek–Bartels and natural do not', () => {
+    for (const kind of FIXED_MATRIX_KINDS) expect(hasFixedMatrix(kind)).toBe(true);
+    const others = SPLINE_KINDS.filter((k) => !FIXED_MATRIX_KINDS.includes(k));
+    expect(others).toEqual(['catmull-rom', 'kochanek-bartels', 'natural']);
+    for (const kind of others) expect(basisMatrix(kind, 0.5)).toBeNull();
   });
 
   it('a kind without one fixed matrix gets none (its segments show their own form)', () => {
@@ -64,7 +67,7 @@ describe('basisMatrix', () => {
   });
 
   it('is the textbook matrix of every kind at τ = 0, 0.5 and 1.2, as decimals', () => {
-    for (const kind of SPLINE_KINDS) {
+    for (const kind of FIXED_MATRIX_KINDS) {
       for (const tension of [0, 0.5, 1.2])
         expectMatrix(basisMatrix(kind, tension), TEXTBOOK(kind, tension), `${kind} τ=${tension}`);
     }
@@ -80,7 +83,7 @@ describe('blendingWeights', () => {
   });
 
   it('are U·M and sum to 1 for every u and kind (the curve is an affine combination)', () => {
-    for (const kind of SPLINE_KINDS) {
+    for (const kind of FIXED_MATRIX_KINDS) {
       for (const tension of [0, 0.5, 1.2]) {
         const m = basisMatrix(kind, tension)!;
         for (let k = 0; k <= 20; k++) {
