@@ -14,6 +14,14 @@ export function formatLength(px: number): string {
   return Number.isFinite(px) ? `${fixed(px, 1)} px` : NONE;
 }
 
+/**
+ * The path length in px with three decimals, "1234.568 px": fine enough that a grain or an arc-length method
+ * change shows in the readout. Non-finite values show "—".
+ */
+export function formatPathLength(px: number): string {
+  return Number.isFinite(px) ? `${fixed(px, 3)} px` : NONE;
+}
+
 /** A count, whole: "1024". */
 export function formatCount(n: number): string {
   return Number.isFinite(n) ? String(Math.round(n)) : NONE;

@@ -1,13 +1,13 @@
 // The panel's live readouts: <output> elements with labels, written only when their text changes
 // (setReadouts runs every frame).
 import { el, group, uid } from './controls';
-import { formatCount, formatHeading, formatLength, formatMs, formatSpeed } from './formatReadout';
+import { formatCount, formatHeading, formatLength, formatMs, formatPathLength, formatSpeed } from './formatReadout';
 import type { Readouts } from './panelTypes';
 
 type Key = Exclude<keyof Readouts, 'mirrored'>;
 
 const ROWS: readonly (readonly [Key, string, (v: number) => string])[] = [
-  ['pathLength', 'Path length', formatLength],
+  ['pathLength', 'Path length', formatPathLength],
   ['samples', 'Samples', formatCount],
   ['interpolationMs', 'Interpolation time', formatMs],
   ['parameterisationMs', 'Parameterisation time', formatMs],

@@ -6,13 +6,14 @@ import {
   formatHeading,
   formatLength,
   formatMs,
+  formatPathLength,
   formatSpeed,
   wrapDegrees,
 } from '../../src/ui/formatReadout';
 
 describe('readout formats', () => {
   it('show a dash for values that are not finite', () => {
-    for (const f of [formatLength, formatCount, formatMs, formatSpeed]) {
+    for (const f of [formatLength, formatPathLength, formatCount, formatMs, formatSpeed]) {
       expect(f(Number.NaN)).toBe('—');
       expect(f(Number.POSITIVE_INFINITY)).toBe('—');
     }
@@ -22,12 +23,15 @@ describe('readout formats', () => {
 
   it('show zero without a minus sign', () => {
     expect(formatLength(-0.01)).toBe('0.0 px');
+    expect(formatPathLength(-0.0001)).toBe('0.000 px');
     expect(formatMs(-0.001)).toBe('0.00 ms');
     expect(formatSpeed(-0)).toBe('0.0 px/s');
     expect(formatHeading(-0.3, false)).toBe('0°');
   });
 
-  it('give lengths one decimal, times two, speeds one and counts none', () => {
+  it('give the path length three decimals, other lengths one, times two, speeds one and counts none', () => {
+    expect(formatPathLength(1234.5678)).toBe('1234.568 px');
+    expect(formatPathLength(0.0004)).toBe('0.000 px');
     expect(formatLength(1234.54)).toBe('1234.5 px');
     expect(formatMs(0.1234)).toBe('0.12 ms');
     expect(formatMs(12)).toBe('12.00 ms');
@@ -61,6 +65,7 @@ describe('readout formats', () => {
     fc.assert(
       fc.property(fc.double({ min: -1e6, max: 1e6, noNaN: true }), (v) => {
         expectClose(parseFloat(formatLength(v)), v, 0.05 / Math.max(1, Math.abs(v)) + 1e-12, 'length');
+        expectClose(parseFloat(formatPathLength(v)), v, 0.0005 / Math.max(1, Math.abs(v)) + 1e-12, 'path length');
         expectClose(parseFloat(formatSpeed(v)), v, 0.05 / Math.max(1, Math.abs(v)) + 1e-12, 'speed');
         expectClose(parseFloat(formatMs(v)), v, 0.005 / Math.max(1, Math.abs(v)) + 1e-12, 'ms');
         const h = parseFloat(formatHeading(v, v > 0));
