@@ -31,6 +31,7 @@ import {
 import { parameterize, reparameterize } from './spline';
 import { TEST_BUILD, endFrame, installTestHook } from './testHook';
 import { createAnimationView } from './ui/animationView';
+import { setupCompare } from './ui/compareSection';
 import { setupPanel } from './ui/panel';
 import { setupPersistence } from './ui/persistence';
 import { setupPlots } from './ui/plots';
@@ -72,8 +73,9 @@ function onDocument(doc: PathDocument, change: Change): void {
   if (state.selected !== null && state.selected >= doc.points.length) state.selected = null;
   picture = pathPicture(doc, model);
   // One point moving (a drag, a nudge): the static layer keeps everything else and the frame redraws the
-  // few segments around it. Any other change rebuilds the static layer.
-  if (change.kind === 'point') {
+  // few segments around it. Any other change rebuilds the static layer, and so does every change while
+  // compare curves (which one point changes along their whole length) are drawn in it.
+  if (change.kind === 'point' && !compare.underlay) {
     if (live?.index !== change.index) {
       const range = model.affected(change.index);
       live = { index: change.index, first: range.first, last: range.last };
@@ -143,6 +145,18 @@ baseStore.subscribe(onDocument);
 // The ui pieces get their drawings from here: ui and render are peers.
 const plots = setupPlots(panelRoot, { drawPlotsStatic, drawPlotsMarker, plotRanges });
 const animationView = createAnimationView(panel, plots);
+const compare = setupCompare(panelRoot, {
+  store,
+  model,
+  plots,
+  invalidate: () => {
+    live = null;
+    livePart = null;
+    backgroundVersion++;
+    requestRender();
+  },
+  requestRender,
+});
 
 // ---------------------------------------------------------------------------------------------------------
 // Canvas size: HiDPI and resizes. The view is kept, so points stay where they are on screen; only when a
@@ -182,6 +196,7 @@ const scene: { -readonly [K in keyof StaticScene]: StaticScene[K] } = {
   dpr: 1,
   hint: 'Click to add points',
   live: null,
+  underlay: null,
 };
 
 let frameRequested = false;
@@ -202,6 +217,7 @@ function frame(now: number): void {
   // Update: one pure step of the animation state.
   stepInput.now = now;
   stepInput.settings = s;
+  compare.step(animation, stepInput);
   stepAnimation(animation, stepInput);
 
   // Draw: everything below only reads.
@@ -212,6 +228,7 @@ function frame(now: number): void {
   scene.height = size.height;
   scene.dpr = dpr;
   scene.live = live;
+  scene.underlay = compare.underlay;
   staticLayer.update(scene);
   staticLayer.blit(ctx!);
   setWorldTransform(ctx!, state.view, dpr);
@@ -227,6 +244,7 @@ function frame(now: number): void {
   }
   const selected = state.selected === null ? undefined : doc.points[state.selected];
   if (selected) drawSelection(ctx!, selected, state.view.scale);
+  compare.drawCar(ctx!, s.sprite, state.view.scale);
   if (animation.visible) drawSprite(ctx!, s.sprite, animation.pose, state.view.scale);
   animationView.show(animation, model, s);
   if (TEST_BUILD) endFrame(ctx!, start);
@@ -271,6 +289,7 @@ if (TEST_BUILD) {
     model,
     state,
     animation,
+    compareAnimation: compare.animation,
     staticRebuilds: () => staticLayer.rebuilds,
   });
 }

@@ -14,6 +14,8 @@ export interface PathlabHook extends FrameLog {
   readonly state: EditorState;
   /** The car's animation state as last stepped. */
   readonly animation: Readonly<AnimationState>;
+  /** The uniform-u car's animation state ("Uniform-u car" in the Compare section), stepped while it is on. */
+  readonly compareAnimation: Readonly<AnimationState>;
   /** How many times the static layer was redrawn. */
   staticRebuilds(): number;
 }

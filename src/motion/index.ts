@@ -18,3 +18,4 @@ export {
   type StepInput,
 } from './stepAnimation';
 export { plotTimeFraction } from './plotTimeFraction';
+export { followAnimation, startFollowing } from './followAnimation';

@@ -82,13 +82,15 @@ function maxOf(values: Float64Array): number {
   return m;
 }
 
-/** Top of each plot's value axis for a series. */
-export function plotRanges(series: MotionSeries): { distance: number; speed: number } {
-  return {
-    distance: niceCeil(Math.max(series.length, maxOf(series.distance))),
-    speed: niceCeil(1.08 * Math.max(series.target, maxOf(series.speed))),
-  };
+/** Top of each plot's value axis for a series, and for a second series drawn with it when given. */
+export function plotRanges(series: MotionSeries, second?: MotionSeries | null): { distance: number; speed: number } {
+  const distance = Math.max(series.length, maxOf(series.distance), second ? maxOf(second.distance) : 0);
+  const speed = Math.max(series.target, maxOf(series.speed), second ? maxOf(second.speed) : 0);
+  return { distance: niceCeil(distance), speed: niceCeil(1.08 * speed) };
 }
+
+/** The second series' colour (the uniform-u car): the compare car's violet, translucent like the car. */
+export const SECOND_SERIES_COLOUR = 'rgba(112, 72, 232, 0.85)';
 
 function formatTick(v: number): string {
   if (v >= 10000) return `${Math.round(v / 1000)}k`;
@@ -130,7 +132,7 @@ function frame(ctx: Ctx2D, box: PlotBox, title: string, top: number, duration: n
   ctx.fillText('0 s', box.x, box.y + box.h + 3);
 }
 
-function curve(ctx: Ctx2D, box: PlotBox, values: Float64Array, top: number): void {
+function curve(ctx: Ctx2D, box: PlotBox, values: Float64Array, top: number, colour: string = THEME.curve): void {
   const n = values.length;
   ctx.beginPath();
   for (let k = 0; k < n; k++) {
@@ -139,14 +141,23 @@ function curve(ctx: Ctx2D, box: PlotBox, values: Float64Array, top: number): voi
     if (k === 0) ctx.moveTo(x, y);
     else ctx.lineTo(x, y);
   }
-  ctx.strokeStyle = THEME.curve;
+  ctx.strokeStyle = colour;
   ctx.lineWidth = 1.75;
   ctx.lineJoin = 'round';
   ctx.stroke();
 }
 
-/** Draws the plots' axes and curves (or a hint with no series) on a cleared area of width × height. */
-export function drawPlotsStatic(ctx: Ctx2D, width: number, height: number, series: MotionSeries | null): void {
+/**
+ * Draws the plots' axes and curves (or a hint with no series) on a cleared area of width × height; a
+ * `second` series (another sprite's motion over the same traversal) is drawn under the first in violet.
+ */
+export function drawPlotsStatic(
+  ctx: Ctx2D,
+  width: number,
+  height: number,
+  series: MotionSeries | null,
+  second?: MotionSeries | null,
+): void {
   ctx.clearRect(0, 0, width, height);
   const layout = plotLayout(width, height);
   if (!series || series.distance.length < 2) {
@@ -157,7 +168,7 @@ export function drawPlotsStatic(ctx: Ctx2D, width: number, height: number, serie
     ctx.fillText('Add two points to see the motion.', width / 2, height / 2);
     return;
   }
-  const range = plotRanges(series);
+  const range = plotRanges(series, second);
   frame(ctx, layout.distance, 'Distance s(t), px', range.distance, series.duration);
   frame(ctx, layout.speed, 'Speed v(t), px/s', range.speed, series.duration);
   const b = layout.speed;
@@ -171,11 +182,15 @@ export function drawPlotsStatic(ctx: Ctx2D, width: number, height: number, serie
   ctx.lineTo(b.x + b.w, ty);
   ctx.stroke();
   ctx.restore();
+  if (second && second.distance.length >= 2) {
+    curve(ctx, layout.distance, second.distance, range.distance, SECOND_SERIES_COLOUR);
+    curve(ctx, layout.speed, second.speed, range.speed, SECOND_SERIES_COLOUR);
+  }
   curve(ctx, layout.distance, series.distance, range.distance);
   curve(ctx, layout.speed, series.speed, range.speed);
 }
 
-function marker(ctx: Ctx2D, box: PlotBox, fx: number, fy: number): void {
+function marker(ctx: Ctx2D, box: PlotBox, fx: number, fy: number, colour: string = THEME.selected): void {
   const x = box.x + box.w * fx;
   const y = box.y + box.h * (1 - Math.min(fy, 1.02));
   ctx.beginPath();
@@ -186,7 +201,7 @@ function marker(ctx: Ctx2D, box: PlotBox, fx: number, fy: number): void {
   ctx.stroke();
   ctx.beginPath();
   ctx.arc(x, y, 3.5, 0, 2 * Math.PI);
-  ctx.fillStyle = THEME.selected;
+  ctx.fillStyle = colour;
   ctx.fill();
   ctx.strokeStyle = '#ffffff';
   ctx.lineWidth = 1.5;
@@ -195,7 +210,8 @@ function marker(ctx: Ctx2D, box: PlotBox, fx: number, fy: number): void {
 
 /**
  * Draws the present-time markers (time t s into the traversal) over the static plots; `range` is
- * plotRanges(series), computed once per series rather than per frame.
+ * plotRanges(series, second), computed once per series rather than per frame. A `second` series (drawn
+ * with drawPlotsStatic) gets its own dots at the same time.
  */
 export function drawPlotsMarker(
   ctx: Ctx2D,
@@ -204,10 +220,16 @@ export function drawPlotsMarker(
   series: MotionSeries,
   range: { distance: number; speed: number },
   t: number,
+  second?: MotionSeries | null,
 ): void {
   if (series.distance.length < 2) return;
   const layout = plotLayout(width, height, markerLayout);
   const fx = Math.min(Math.max(t / series.duration, 0), 1);
+  if (second && second.distance.length >= 2) {
+    const d = seriesAt(second.distance, second.duration, t) / range.distance;
+    marker(ctx, layout.distance, fx, d, SECOND_SERIES_COLOUR);
+    marker(ctx, layout.speed, fx, seriesAt(second.speed, second.duration, t) / range.speed, SECOND_SERIES_COLOUR);
+  }
   marker(ctx, layout.distance, fx, seriesAt(series.distance, series.duration, t) / range.distance);
   marker(ctx, layout.speed, fx, seriesAt(series.speed, series.duration, t) / range.speed);
 }

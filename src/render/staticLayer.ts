@@ -18,6 +18,11 @@ export interface StaticScene {
   readonly hint: string;
   /** Left out of the layer, for the frame to draw on top (a point being dragged); null: everything. */
   readonly live: LiveRegion | null;
+  /**
+   * Drawn after the grid and before the path, with the world transform set (`scale`: the view's zoom): other
+   * curves on the same points. A change to what it draws must come with a new `version`.
+   */
+  readonly underlay?: ((ctx: Ctx2D, scale: number) => void) | null;
 }
 
 export interface StaticLayer {
@@ -96,6 +101,7 @@ export function createStaticLayer(): StaticLayer {
       drawGrid(ctx, scene.view, scene.width, scene.height);
       if (scene.picture.points.length === 0) drawHint(ctx, scene.hint, scene.width, scene.height);
       setWorldTransform(ctx, scene.view, scene.dpr);
+      scene.underlay?.(ctx, scene.view.scale);
       const pic = scene.picture;
       const part = scene.live ? ({ kind: 'except', live: scene.live } as const) : ({ kind: 'all' } as const);
       split = scene.live !== null && pic.markersAlongPath && pic.showMarkers && pic.markers.length > 0;

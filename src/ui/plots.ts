@@ -15,8 +15,17 @@ export interface PlotRange {
  * caller sets the device-pixel transform.
  */
 export interface PlotsDrawing {
-  /** Draws the axes and the curves of `series` (or an empty frame for null) into a `width`×`height` box. */
-  drawPlotsStatic(ctx: CanvasRenderingContext2D, width: number, height: number, series: MotionSeries | null): void;
+  /**
+   * Draws the axes and the curves of `series` (or an empty frame for null) into a `width`×`height` box, with
+   * a second series' curves when given.
+   */
+  drawPlotsStatic(
+    ctx: CanvasRenderingContext2D,
+    width: number,
+    height: number,
+    series: MotionSeries | null,
+    second?: MotionSeries | null,
+  ): void;
   /** Draws the markers at t s into the traversal over the static plots; `range` is plotRanges(series). */
   drawPlotsMarker(
     ctx: CanvasRenderingContext2D,
@@ -25,9 +34,10 @@ export interface PlotsDrawing {
     series: MotionSeries,
     range: PlotRange,
     t: number,
+    second?: MotionSeries | null,
   ): void;
-  /** The value axes' tops for a series. */
-  plotRanges(series: MotionSeries): PlotRange;
+  /** The value axes' tops for a series (and a second one drawn with it). */
+  plotRanges(series: MotionSeries, second?: MotionSeries | null): PlotRange;
 }
 
 export interface Plots {
@@ -35,6 +45,11 @@ export interface Plots {
   readonly element: HTMLElement;
   /** New curves: call when the profile, the path, the speed or the parameterisation changed. */
   setSeries(series: MotionSeries | null): void;
+  /**
+   * A second sprite's motion over the same traversal (the uniform-u car), drawn beside the first with its
+   * own markers at the same time; null removes it. `label` names it in the note under the plots.
+   */
+  setSecond(series: MotionSeries | null, label?: string): void;
   /** Moves the marker to t s into the traversal (clamped to the series' duration). */
   setTime(t: number): void;
   /** Stops watching the canvas size. */
@@ -56,7 +71,8 @@ export function setupPlots(root: HTMLElement, draw: PlotsDrawing): Plots {
   canvas.setAttribute('role', 'img');
   canvas.setAttribute('aria-label', 'Distance–time and speed–time plots');
   const note = document.createElement('p');
-  note.textContent = 'One traversal; dashed: target speed.';
+  const NOTE = 'One traversal; dashed: target speed.';
+  note.textContent = NOTE;
   section.append(title, canvas, note);
   (root.querySelector('.pl-body') ?? root).append(section);
 
@@ -64,6 +80,7 @@ export function setupPlots(root: HTMLElement, draw: PlotsDrawing): Plots {
   const layer = document.createElement('canvas');
   const layerCtx = layer.getContext('2d');
   let series: MotionSeries | null = null;
+  let second: MotionSeries | null = null;
   let range: PlotRange = { distance: 1, speed: 1 };
   let width = 0;
   let height = 0;
@@ -76,7 +93,7 @@ export function setupPlots(root: HTMLElement, draw: PlotsDrawing): Plots {
     if (!ctx || !layerCtx || width <= 0 || height <= 0) return;
     if (staticDirty) {
       layerCtx.setTransform(dpr, 0, 0, dpr, 0, 0);
-      draw.drawPlotsStatic(layerCtx, width, height, series);
+      draw.drawPlotsStatic(layerCtx, width, height, series, second);
       staticDirty = false;
     }
     ctx.setTransform(1, 0, 0, 1, 0, 0);
@@ -84,7 +101,7 @@ export function setupPlots(root: HTMLElement, draw: PlotsDrawing): Plots {
     ctx.drawImage(layer, 0, 0);
     if (series) {
       ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-      draw.drawPlotsMarker(ctx, width, height, series, range, time);
+      draw.drawPlotsMarker(ctx, width, height, series, range, time, second);
     }
     frameDirty = false;
   };
@@ -111,7 +128,14 @@ export function setupPlots(root: HTMLElement, draw: PlotsDrawing): Plots {
     element: section,
     setSeries(next) {
       series = next && next.distance.length >= 2 && next.duration > 0 ? next : null;
-      if (series) range = draw.plotRanges(series);
+      if (series) range = draw.plotRanges(series, second);
+      staticDirty = true;
+      render();
+    },
+    setSecond(next, label) {
+      second = next && next.distance.length >= 2 && next.duration > 0 ? next : null;
+      if (series) range = draw.plotRanges(series, second);
+      note.textContent = second && label ? `${NOTE} ${label}` : NOTE;
       staticDirty = true;
       render();
     },
