@@ -220,7 +220,7 @@ export function setupCompareView(
     for (const [method, { label, tds }] of cells) {
       const r = rows.get(method);
       if (!r) continue;
-      if (method === 'drawn-chords') setText(label, `${METHOD_LABELS[method]} (grain ${s.grain} per segment)`);
+      if (method === 'drawn-chords') setText(label, `${METHOD_LABELS[method]} (grain ${s.grain})`);
       setText(tds[0]!, r.length.toFixed(3));
       setText(tds[1]!, formatError(r.relativeError));
       setText(tds[2]!, r.ms.toFixed(3));

@@ -308,7 +308,7 @@ describe('the Compare fieldset', () => {
       expect(coarse.map((r) => r.name)).toEqual([
         'Gauss–Legendre',
         'Simpson',
-        'Chords over the drawn samples (grain 8 per segment)',
+        'Chords over the drawn samples (grain 8)',
         '200 chords (three.js default)',
       ]);
       const length = await readout(page, 'Path length');
@@ -322,7 +322,7 @@ describe('the Compare fieldset', () => {
       await page.getByRole('status').filter({ hasText: 'press' }).waitFor();
       await button.click();
       const fine = await read();
-      expect(fine[2]!.name).toBe('Chords over the drawn samples (grain 64 per segment)');
+      expect(fine[2]!.name).toBe('Chords over the drawn samples (grain 64)');
       expect(fine[2]!.length).not.toBe(coarse[2]!.length);
       expect(fine[2]!.error).toBeLessThan(coarse[2]!.error);
       // The exact rows and three.js's whole-curve chords do not depend on the grain.
