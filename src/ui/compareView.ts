@@ -126,8 +126,12 @@ export function setupCompareView(
     drawCompareCurves(ctx, curves, scale);
   };
 
+  /** The kind the ghost legend was written for: it changes only with the kind, not with every edit. */
+  let legendKind: SplineKind | null = null;
   const writeGhostLegend = (): void => {
     const kind = store.doc.settings.kind;
+    if (kind === legendKind) return;
+    legendKind = kind;
     const items = ghostKinds(kind).map((k) => legendItem(ghostColour(k), SPLINE_KIND_LABELS[k], true));
     const note = el(
       'li',
