@@ -37,6 +37,19 @@ describe('plot axis tops', () => {
     };
     expect(plotRanges(series)).toEqual({ distance: 500, speed: 500 });
   });
+
+  it('make room for a second series drawn with the first (the uniform-u car), and ignore a null one', () => {
+    const series = {
+      duration: 2,
+      distance: Float64Array.of(0, 100, 400),
+      speed: Float64Array.of(100, 290, 100),
+      target: 200,
+      length: 400,
+    };
+    const second = { ...series, distance: Float64Array.of(0, 300, 400), speed: Float64Array.of(50, 700, 50) };
+    expect(plotRanges(series, second)).toEqual({ distance: 500, speed: 1000 });
+    expect(plotRanges(series, null)).toEqual(plotRanges(series));
+  });
 });
 
 describe('plot series lookup', () => {
