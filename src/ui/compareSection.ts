@@ -1,11 +1,10 @@
 // The panel's "Compare" fieldset: the same points under other kinds and tensions, a car moving by equal
 // steps of u beside the exact one, and the arc-length methods side by side. Only the controls are built at
 // start; what they do (compareView.ts) is loaded with the first use.
-import type { Store } from '../document';
+import type { SpriteKind, Store } from '../document';
 import { createAnimationState, type AnimationState, type StepInput } from '../motion';
 import type { PathModel } from '../path';
 import type { Ctx2D } from '../render/context';
-import type { SpriteKind } from '../document';
 import { checkboxControl, el, group, hint } from './controls';
 import type { Plots } from './plots';
 
