@@ -35,6 +35,7 @@ import { createAnimationView } from './ui/animationView';
 import { setupHeadingConvention } from './ui/headingConvention';
 import { LECTURE_PLOT_SCALE, LECTURE_SCALE, setupLectureMode } from './ui/lectureMode';
 import { setupMathToggle } from './ui/mathToggle';
+import { setupCompare } from './ui/compareSection';
 import { setupPanel } from './ui/panel';
 import { setupPersistence } from './ui/persistence';
 import { setupPlots } from './ui/plots';
@@ -77,8 +78,9 @@ function onDocument(doc: PathDocument, change: Change): void {
   if (state.selected !== null && state.selected >= doc.points.length) state.selected = null;
   picture = pathPicture(doc, model);
   // One point moving (a drag, a nudge): the static layer keeps everything else and the frame redraws the
-  // few segments around it. Any other change rebuilds the static layer.
-  if (change.kind === 'point') {
+  // few segments around it. Any other change rebuilds the static layer, and so does every change while
+  // compare curves (which one point changes along their whole length) are drawn in it.
+  if (change.kind === 'point' && !compare.underlay) {
     if (live?.index !== change.index) {
       const range = model.affected(change.index);
       live = { index: change.index, first: range.first, last: range.last };
@@ -172,6 +174,18 @@ const math = setupMathToggle(readoutsBox ?? panelRoot, {
   loadDrawing: () => import('./render/mathDrawing'),
   onError: showError,
 });
+const compare = setupCompare(panelRoot, {
+  store,
+  model,
+  plots,
+  invalidate: () => {
+    live = null;
+    livePart = null;
+    backgroundVersion++;
+    requestRender();
+  },
+  requestRender,
+});
 
 // ---------------------------------------------------------------------------------------------------------
 // Canvas size: HiDPI and resizes. The view is kept, so points stay where they are on screen; only when a
@@ -214,6 +228,7 @@ const scene: { -readonly [K in keyof StaticScene]: StaticScene[K] } = {
   dpr: 1,
   hint: 'Click to add points',
   live: null,
+  underlay: null,
 };
 
 let frameRequested = false;
@@ -234,6 +249,7 @@ function frame(now: number): void {
   // Update: one pure step of the animation state.
   stepInput.now = now;
   stepInput.settings = s;
+  compare.step(animation, stepInput);
   stepAnimation(animation, stepInput);
 
   // Draw: everything below only reads.
@@ -244,6 +260,7 @@ function frame(now: number): void {
   scene.height = size.height;
   scene.dpr = dpr;
   scene.live = live;
+  scene.underlay = compare.underlay;
   staticLayer.update(scene);
   staticLayer.blit(ctx!);
   setWorldTransform(ctx!, state.view, dpr);
@@ -261,6 +278,7 @@ function frame(now: number): void {
   if (selected) drawSelection(ctx!, selected, state.view.scale);
   if (state.cursor) drawKeyboardCursor(ctx!, state.cursor, state.view.scale);
   panel.showSelection(state.selected);
+  compare.drawCar(ctx!, s.sprite, state.view.scale);
   if (animation.visible) drawSprite(ctx!, s.sprite, animation.pose, state.view.scale, s.spriteAnchor);
   setWorldTransform(ctx!, state.view, dpr);
   math.frame(ctx!, state.view.scale);
@@ -324,6 +342,7 @@ if (TEST_BUILD) {
     model,
     state,
     animation,
+    compareAnimation: compare.animation,
     staticRebuilds: () => staticLayer.rebuilds,
   });
 }

@@ -96,12 +96,7 @@ describe('segmentForm', () => {
     expect(tail.window[1]!.x).toBeCloseTo(300 + 100 / 3, 12);
     // A spline of some other kind (here given by its coefficients) is shown in its own form.
     const own = splineFromCoefficients(Float64Array.from([1, 2, 3, 4, 5, 6, 7, 8]));
-    const form = segmentForm(
-      own,
-      [],
-      { kind: 'natural', tension: 0.5, closed: false, ends: 'reflect' },
-      0,
-    )!;
+    const form = segmentForm(own, [], { kind: 'natural', tension: 0.5, closed: false, ends: 'reflect' }, 0)!;
     expect(form.fixed).toBe(false);
     const w = blendingWeights(form.matrix, 0.3);
     const x = form.window.reduce((sum, b, i) => sum + w[i]! * b.x, 0);
