@@ -31,6 +31,7 @@ import {
 import { parameterize, reparameterize } from './spline';
 import { TEST_BUILD, endFrame, installTestHook } from './testHook';
 import { createAnimationView } from './ui/animationView';
+import { setupExamples } from './ui/examples';
 import { setupPanel } from './ui/panel';
 import { setupPersistence } from './ui/persistence';
 import { setupPlots } from './ui/plots';
@@ -91,12 +92,16 @@ function onDocument(doc: PathDocument, change: Change): void {
     interpolationMs: model.timings.interpolationMs,
     parameterisationMs: model.timings.parameterisationMs,
   });
+  panel.setPlayable(drivable());
   requestRender();
 }
 
 // ---------------------------------------------------------------------------------------------------------
 // The animation: one state, stepped once per frame; the commands below change it between frames.
 const animation = createAnimationState();
+// A page never starts playing by itself, whether it opens empty or restores saved work: a reload looks like
+// a first visit, and an idle page stays still (WCAG 2.2.2) until the user presses Play.
+animation.started = true;
 // A page can load hidden (a background tab): the clock stands still until it is shown.
 setHidden(animation, document.hidden);
 const reducedMotion = window.matchMedia('(prefers-reduced-motion: reduce)').matches;
@@ -121,13 +126,26 @@ const editor = setupEditor(canvas, {
   size: () => size,
   requestRender,
   onError: showError,
-});
-const panel = setupPanel(panelRoot, store, {
   togglePlay: () => {
-    setPlaying(animation, !animation.clock.playing);
-    panel.setPlaying(animation.clock.playing);
-    requestRender();
+    togglePlay();
   },
+  showHelp: () => {
+    panel.openHelp();
+  },
+});
+/** Play or pause; Play does nothing without a path to drive on (the panel's button is disabled then). */
+function togglePlay(): void {
+  const playing = animation.clock.playing;
+  if (!playing && !drivable()) return;
+  setPlaying(animation, !playing);
+  panel.setPlaying(animation.clock.playing);
+  requestRender();
+}
+function drivable(): boolean {
+  return model.spline.segmentCount > 0 && model.arc.length > 0;
+}
+const panel = setupPanel(panelRoot, store, {
+  togglePlay,
   restart: () => {
     restartAnimation(animation);
     requestRender();
@@ -259,6 +277,12 @@ setupPersistence({
   canvas,
   panel,
   exportSvg: (doc) => exportSvg(doc),
+  onLoad: () => {
+    editor.fit();
+  },
+});
+setupExamples(panelRoot, canvas.parentElement ?? document.body, {
+  store,
   onLoad: () => {
     editor.fit();
   },

@@ -6,8 +6,6 @@ import type { EditorDeps } from './setupEditor';
 export interface EditorContext {
   readonly canvas: HTMLCanvasElement;
   readonly deps: EditorDeps;
-  /** Space is held: a drag pans the view and the cursor is a hand. */
-  spaceHeld: boolean;
   /** Commits the edit `make` builds; when it throws, reports it through `deps.onError` and returns false. */
   apply(make: () => Edit, options?: CommitOptions): boolean;
   /** Selects point `index` (or none), asking for a render when the selection changed. */
@@ -23,7 +21,6 @@ export function createEditorContext(canvas: HTMLCanvasElement, deps: EditorDeps)
   return {
     canvas,
     deps,
-    spaceHeld: false,
     apply(make, options = {}) {
       try {
         const edit = make();

@@ -6,17 +6,18 @@ import { isTypingTarget } from './isTypingTarget';
 export interface EditorKeys {
   readonly onKeyDown: (e: KeyboardEvent) => void;
   readonly onKeyUp: (e: KeyboardEvent) => void;
-  /** The window lost focus: a held space is released without a keyup. */
+  /** The window lost focus: a run of nudges ends without a keyup. */
   readonly onBlur: () => void;
 }
 
 /**
  * The editor's keyboard shortcuts: Delete/Backspace deletes the selected point; Escape clears the
  * selection; Ctrl/Cmd+Z undoes, Ctrl/Cmd+Shift+Z and Ctrl+Y redo; arrow keys nudge the selected point by
- * 1 world px (Shift: 10), one undo step per run of presses; space held makes a drag pan. `idle` tells
- * whether a pointer gesture is under way (the cursor is left to it then).
+ * 1 world px (Shift: 10), one undo step per run of presses; Space plays and pauses while the canvas has
+ * the focus (panning is a drag on empty canvas or with the middle button); `?` opens the help. An open
+ * modal dialog owns the keys.
  */
-export function createEditorKeys(ctx: EditorContext, idle: () => boolean): EditorKeys {
+export function createEditorKeys(ctx: EditorContext): EditorKeys {
   const { store, state } = ctx.deps;
   let nudgeCount = 0;
   let nudging: string | null = null;
@@ -31,6 +32,7 @@ export function createEditorKeys(ctx: EditorContext, idle: () => boolean): Edito
   };
 
   const onKeyDown = (e: KeyboardEvent): void => {
+    if (e.target instanceof Element && e.target.closest('dialog[open]')) return;
     const mod = e.ctrlKey || e.metaKey;
     if (mod && !e.altKey) {
       const key = e.key.toLowerCase();
@@ -43,14 +45,17 @@ export function createEditorKeys(ctx: EditorContext, idle: () => boolean): Edito
       }
       return;
     }
+    if (e.key === '?' && !e.altKey && !isTypingTarget(e.target, true)) {
+      e.preventDefault();
+      ctx.deps.showHelp?.();
+      return;
+    }
     if (isTypingTarget(e.target)) return;
     switch (e.key) {
       case ' ':
+        if (e.target !== ctx.canvas) return;
         e.preventDefault();
-        if (!ctx.spaceHeld) {
-          ctx.spaceHeld = true;
-          if (idle()) ctx.setCursor('grab');
-        }
+        if (!e.repeat) ctx.deps.togglePlay?.();
         return;
       case 'Delete':
       case 'Backspace': {
@@ -80,10 +85,6 @@ export function createEditorKeys(ctx: EditorContext, idle: () => boolean): Edito
   };
 
   const onKeyUp = (e: KeyboardEvent): void => {
-    if (e.key === ' ') {
-      ctx.spaceHeld = false;
-      if (idle()) ctx.setCursor('crosshair');
-    }
     if (e.key.startsWith('Arrow') && nudging !== null) {
       nudging = null;
       store.endMerge();
@@ -94,7 +95,9 @@ export function createEditorKeys(ctx: EditorContext, idle: () => boolean): Edito
     onKeyDown,
     onKeyUp,
     onBlur: () => {
-      ctx.spaceHeld = false;
+      if (nudging === null) return;
+      nudging = null;
+      store.endMerge();
     },
   };
 }

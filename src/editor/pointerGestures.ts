@@ -33,8 +33,8 @@ export interface PointerGestures {
 
 /**
  * The pointer gestures on the canvas: a click on empty canvas adds a point at the end; a drag on a point
- * moves it; Alt-click or double-click on the curve or polygon inserts a point there; space-drag,
- * middle-drag or a drag on empty canvas pans.
+ * moves it; Alt-click or double-click on the curve or polygon inserts a point there; a middle-button drag
+ * or a drag on empty canvas pans.
  */
 export function createPointerGestures(ctx: EditorContext): PointerGestures {
   const { canvas, deps } = ctx;
@@ -55,7 +55,7 @@ export function createPointerGestures(ctx: EditorContext): PointerGestures {
   const onPointerDown = (e: PointerEvent): void => {
     if (gesture.kind !== 'none') return;
     const at = ctx.local(e);
-    if (e.button === 1 || (e.button === 0 && ctx.spaceHeld)) {
+    if (e.button === 1) {
       e.preventDefault();
       canvas.setPointerCapture(e.pointerId);
       gesture = { kind: 'pan', id: e.pointerId, last: at };
@@ -83,7 +83,7 @@ export function createPointerGestures(ctx: EditorContext): PointerGestures {
     const g = gesture;
     if (g.kind === 'none') {
       const over = hitPoint(store.doc.points, state.view, at, hitRadius(e.pointerType)) >= 0;
-      ctx.setCursor(ctx.spaceHeld ? 'grab' : over ? 'pointer' : 'crosshair');
+      ctx.setCursor(over ? 'pointer' : 'crosshair');
       return;
     }
     if (e.pointerId !== g.id) return;
@@ -115,7 +115,7 @@ export function createPointerGestures(ctx: EditorContext): PointerGestures {
     if (g.kind === 'none' || e.pointerId !== g.id) return;
     gesture = { kind: 'none' };
     if (canvas.hasPointerCapture(e.pointerId)) canvas.releasePointerCapture(e.pointerId);
-    ctx.setCursor(ctx.spaceHeld ? 'grab' : 'crosshair');
+    ctx.setCursor('crosshair');
     if (g.kind === 'drag') {
       store.endMerge();
       lastClick = { at: ctx.local(e), time: e.timeStamp };

@@ -29,6 +29,10 @@ export interface EditorDeps {
   requestRender(): void;
   /** An edit failed: tell the user (the document stays as it was). */
   onError(error: unknown): void;
+  /** Space on the focused canvas: play or pause. */
+  togglePlay?(): void;
+  /** `?`: open the help. */
+  showHelp?(): void;
 }
 
 export interface Editor {
@@ -41,14 +45,14 @@ export interface Editor {
 /**
  * Turns Pointer Events, wheel and keys on the canvas into document edits and view changes: the pointer
  * gestures (pointerGestures.ts) add, move and insert points and pan; the keys (editorKeys.ts) delete,
- * nudge, undo and redo; the wheel zooms about the pointer; the context menu is suppressed so a right
+ * nudge, undo and redo, play and open the help; the wheel zooms about the pointer; the context menu is suppressed so a right
  * click does nothing.
  */
 export function setupEditor(canvas: HTMLCanvasElement, deps: EditorDeps): Editor {
   const { store, state } = deps;
   const ctx = createEditorContext(canvas, deps);
   const pointer = createPointerGestures(ctx);
-  const keys = createEditorKeys(ctx, pointer.idle);
+  const keys = createEditorKeys(ctx);
 
   const onWheel = (e: WheelEvent): void => {
     e.preventDefault();
@@ -79,7 +83,7 @@ export function setupEditor(canvas: HTMLCanvasElement, deps: EditorDeps): Editor
   return {
     fit() {
       const { width, height } = deps.size();
-      state.view = fitView(store.doc.points, width, height);
+      state.view = fitView(store.doc.points, width, height, undefined, deps.model.samples);
       deps.requestRender();
     },
     destroy() {

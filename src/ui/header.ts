@@ -1,12 +1,17 @@
-// The panel header: the page's title, the mascot, and the toggle that folds the settings away on a phone
-// (where the panel is a sheet below the canvas; panel.css shows the toggle only there).
+// The panel header: the page's title, the mascot, the "Help" button, and the toggle that folds the settings
+// away on a phone (where the panel is a sheet below the canvas; panel.css shows the toggle only there).
 import { el } from './controls';
+import { createHelpSheet } from './help';
 import { icon } from './icons';
 import { createMascot } from './mascot';
 
 export interface Header {
   readonly element: HTMLElement;
-  /** Removes the toggle's listener. */
+  /** Opens the help sheet (built on first use). */
+  openHelp(): void;
+  /** The car plays (true) or stands (false): the mascot drives along while it plays. */
+  setDriving(driving: boolean): void;
+  /** Removes the buttons' listeners. */
   destroy(): void;
 }
 
@@ -33,11 +38,34 @@ export function setupHeader(root: HTMLElement, body: HTMLElement): Header {
     root.classList.toggle('is-collapsed', !open);
   };
   toggle.addEventListener('click', onToggle);
-  header.append(createMascot(), toggle);
+
+  const help = el('button', 'pl-button pl-help-button');
+  help.type = 'button';
+  help.title = 'Help: gestures and shortcuts (?)';
+  help.setAttribute('aria-haspopup', 'dialog');
+  help.append(icon('help'), el('span', 'pl-button-text', 'Help'));
+  let sheet: HTMLDialogElement | null = null;
+  const openHelp = (): void => {
+    if (!sheet) {
+      sheet = createHelpSheet();
+      document.body.append(sheet);
+    }
+    if (!sheet.open) sheet.showModal();
+  };
+  help.addEventListener('click', openHelp);
+
+  const mascot = createMascot();
+  header.append(mascot, help, toggle);
   return {
     element: header,
+    openHelp,
+    setDriving(driving) {
+      mascot.classList.toggle('is-driving', driving);
+    },
     destroy() {
       toggle.removeEventListener('click', onToggle);
+      help.removeEventListener('click', openHelp);
+      sheet?.remove();
     },
   };
 }

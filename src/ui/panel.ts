@@ -3,7 +3,7 @@
 // redo and loading a document update it too.
 import './panel.css';
 import { clearPoints, setSettings, type Settings, type Store } from '../document';
-import { el } from './controls';
+import { el, hint } from './controls';
 import { createFieldErrors } from './fieldErrors';
 import { setupHeader } from './header';
 import { createHelp } from './help';
@@ -22,12 +22,18 @@ import {
   TENSION_OFF,
 } from './settingsControls';
 
-function button(name: IconName, label: string, className = ''): HTMLButtonElement {
+/** A button with an icon, its name, and a title saying what it does and its shortcut. */
+function button(name: IconName, label: string, title: string, className = ''): HTMLButtonElement {
   const b = el('button', `pl-button ${className}`.trim());
   b.type = 'button';
+  b.title = title;
   b.append(icon(name), el('span', 'pl-button-text', label));
   return b;
 }
+
+const PLAY_TITLE = 'Play (Space, with the canvas focused)';
+const PAUSE_TITLE = 'Pause (Space, with the canvas focused)';
+export const PLAY_HINT = 'Add two points on the canvas, or pick an example, to play.';
 
 function setDisabled(control: HTMLInputElement | HTMLSelectElement | HTMLButtonElement, off: boolean): void {
   if (control.disabled !== off) control.disabled = off;
@@ -50,12 +56,12 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
   const message = createMessage(signal);
 
   // --- actions
-  const play = button('play', 'Play', 'is-primary');
-  const restart = button('restart', 'Restart');
-  const undo = button('undo', 'Undo');
-  const redo = button('redo', 'Redo');
-  const clear = button('clear', 'Clear');
-  const fit = button('fit', 'Fit');
+  const play = button('play', 'Play', PLAY_TITLE, 'is-primary');
+  const restart = button('restart', 'Restart', 'Back to the start of the path');
+  const undo = button('undo', 'Undo', 'Undo (Ctrl+Z, ⌘Z)');
+  const redo = button('redo', 'Redo', 'Redo (Ctrl+Shift+Z or Ctrl+Y, ⇧⌘Z)');
+  const clear = button('clear', 'Clear', 'Remove every point (Undo brings them back)');
+  const fit = button('fit', 'Fit', 'Frame the whole path in the canvas');
   const actionBar = el('div', 'pl-actions');
   actionBar.setAttribute('role', 'group');
   actionBar.setAttribute('aria-label', 'Actions');
@@ -63,7 +69,9 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
   playback.append(play, restart);
   const editing = el('div', 'pl-actions-edit');
   editing.append(undo, redo, clear, fit);
-  actionBar.append(playback, editing);
+  const playHint = hint(play, PLAY_HINT);
+  playHint.classList.add('pl-play-hint');
+  actionBar.append(playback, playHint, editing);
 
   const onClick = (target: HTMLElement, run: () => void): void => {
     target.addEventListener('click', run, { signal });
@@ -109,13 +117,14 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
   body.append(...c.groups, readouts.element, createHelp());
   root.append(message.element, actionBar, body);
 
-  // --- numeric settings and profile parameters: live, one undo step per drag or typing run
-  wireNumericFields(numeric, pairs, {
+  // --- numeric settings and profile parameters: typed values on Enter or blur, sliders live
+  const fields = wireNumericFields(numeric, pairs, {
     errors,
     commit: commitSettings,
     endMerge: () => {
       store.endMerge();
     },
+    settings: () => store.doc.settings,
     signal,
   });
 
@@ -156,9 +165,10 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
 
   // --- render from the store, touching the DOM only where a value changed
   const writeNumber = (input: HTMLInputElement, value: number, force: boolean): void => {
-    if (errors.has(input)) {
+    if (errors.has(input) || fields.typing.has(input)) {
       if (!force) return; // keep what the user is typing
       errors.clear(input);
+      fields.typing.delete(input);
     }
     if (input.value === '' || Number(input.value) !== value) input.value = String(value);
   };
@@ -212,6 +222,8 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
     setDisabled(redo, !store.canRedo);
   };
   const unsubscribe = store.subscribe((_doc, change) => {
+    // An edit went through: a refused value's message is old news.
+    errors.resolved();
     render(change.kind === 'all');
   });
   render(true);
@@ -226,7 +238,17 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
       if (next === playing) return;
       playing = next;
       if (playText) playText.textContent = next ? 'Pause' : 'Play';
+      play.title = next ? PAUSE_TITLE : PLAY_TITLE;
       play.firstElementChild?.replaceWith(icon(next ? 'pause' : 'play'));
+      header.setDriving(next);
+    },
+    setPlayable(playable) {
+      setDisabled(play, !playable);
+      if (playHint.hidden === playable) return;
+      playHint.hidden = playable;
+    },
+    openHelp: () => {
+      header.openHelp();
     },
     showMessage(text: string, level: MessageLevel = 'info') {
       message.show(text, level, text ? 'app' : '');

@@ -37,6 +37,10 @@ export interface Panel {
   setReadouts(values: Partial<Readouts>): void;
   /** Shows "Pause" while playing, "Play" while paused. */
   setPlaying(playing: boolean): void;
+  /** Whether there is a path to drive on: without one, Play is disabled and a hint says why. */
+  setPlayable(playable: boolean): void;
+  /** Opens the help sheet (gestures and shortcuts). */
+  openHelp(): void;
   /** Shows a message to the user in the panel's role="alert" element; an empty text clears it. */
   showMessage(text: string, level?: MessageLevel): void;
   /** Removes every listener the panel added and its store subscription. */

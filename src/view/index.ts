@@ -3,6 +3,7 @@
 export {
   allVisible,
   fitView,
+  FIT_MARGIN,
   IDENTITY_VIEW,
   MAX_SCALE,
   MIN_SCALE,

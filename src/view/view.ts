@@ -52,10 +52,23 @@ export function panBy(view: View, dx: number, dy: number): View {
 }
 
 /**
- * The view that frames `points` in a width × height (CSS px) canvas with `margin` px around them, at most
- * at MAX_FIT_SCALE. No points: the identity.
+ * The least margin fitView leaves on each side, as a fraction of the canvas's width (left and right) and
+ * height (top and bottom): 5 % clear, plus room for the points' rings and the curve's stroke.
  */
-export function fitView(points: readonly Point[], width: number, height: number, margin = 40): View {
+export const FIT_MARGIN = 0.06;
+
+/**
+ * The view that frames `points` (and `samples`, world px x/y interleaved: the curve, which may swing outside
+ * its points) in a width × height (CSS px) canvas, leaving at least `margin` px and FIT_MARGIN of the canvas
+ * on every side, at most at MAX_FIT_SCALE. Nothing to frame: the identity.
+ */
+export function fitView(
+  points: readonly Point[],
+  width: number,
+  height: number,
+  margin = 40,
+  samples?: ArrayLike<number>,
+): View {
   if (points.length === 0 || width <= 0 || height <= 0) return IDENTITY_VIEW;
   let minX = Infinity,
     minY = Infinity,
@@ -67,10 +80,19 @@ export function fitView(points: readonly Point[], width: number, height: number,
     if (p.y < minY) minY = p.y;
     if (p.y > maxY) maxY = p.y;
   }
+  const n = samples ? samples.length - (samples.length % 2) : 0;
+  for (let i = 0; i < n; i += 2) {
+    const x = samples![i]!;
+    const y = samples![i + 1]!;
+    if (x < minX) minX = x;
+    if (x > maxX) maxX = x;
+    if (y < minY) minY = y;
+    if (y > maxY) maxY = y;
+  }
   const w = Math.max(maxX - minX, 1e-9);
   const h = Math.max(maxY - minY, 1e-9);
-  const availW = Math.max(width - 2 * margin, 1);
-  const availH = Math.max(height - 2 * margin, 1);
+  const availW = Math.max(width - 2 * Math.max(margin, FIT_MARGIN * width), 1);
+  const availH = Math.max(height - 2 * Math.max(margin, FIT_MARGIN * height), 1);
   const scale = Math.min(MAX_SCALE, Math.max(MIN_SCALE, Math.min(MAX_FIT_SCALE, availW / w, availH / h)));
   const cx = (minX + maxX) / 2;
   const cy = (minY + maxY) / 2;

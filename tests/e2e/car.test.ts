@@ -226,7 +226,7 @@ describe('the car drives along the path', () => {
     });
   });
 
-  it('a path restored on load starts playing; a path being drawn waits for Play', async () => {
+  it('a path restored on load waits for Play, as a first visit and a path being drawn do', async () => {
     await withApp(openApp(), async ({ page, errors }) => {
       await loadPath(page, WAVE);
       await page.waitForTimeout(300);
@@ -234,7 +234,11 @@ describe('the car drives along the path', () => {
       expect(await readout(page, 'Distance')).toBe(0);
       await waitForSave(page);
       await page.reload({ waitUntil: 'load' });
-      await page.getByRole('button', { name: 'Pause', exact: true }).waitFor();
+      await page.waitForFunction(() => window.__pathlab!.store.doc.points.length === 5);
+      await page.waitForTimeout(400);
+      await expect(page.getByRole('button', { name: 'Play', exact: true }).count()).resolves.toBe(1);
+      expect(await readout(page, 'Distance')).toBe(0);
+      await setPlaying(page, true);
       await page.waitForTimeout(400);
       expect(await readout(page, 'Distance')).toBeGreaterThan(0);
       expect(errors).toEqual([]);

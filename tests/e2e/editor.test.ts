@@ -77,6 +77,7 @@ describe('drawing a path on the canvas', () => {
 
       const midBefore = await curvePoint(page, 1, 0.5);
       await page.getByLabel('Tension', { exact: true }).fill('1.5');
+      await page.getByLabel('Tension', { exact: true }).press('Enter');
       await changed('Tension');
       const midAfter = await curvePoint(page, 1, 0.5);
       expect(Math.hypot(midAfter.x - midBefore.x, midAfter.y - midBefore.y)).toBeGreaterThan(3);
@@ -92,6 +93,7 @@ describe('drawing a path on the canvas', () => {
       await screenshot(page, 'editor-b-spline');
 
       await page.getByLabel('Grain', { exact: true }).fill('2');
+      await page.getByLabel('Grain', { exact: true }).press('Enter');
       await changed('Grain');
       expect(await readoutNumber(page, 'Samples')).toBe(4 * 2 + 1);
 
@@ -105,9 +107,11 @@ describe('drawing a path on the canvas', () => {
       const markersBefore = await countColour(page, MARKER_RGB, 30);
       expect(markersBefore).toBeGreaterThan(noMarkers + 20);
       await page.getByLabel('Density', { exact: true }).fill('0');
+      await page.getByLabel('Density', { exact: true }).press('Enter');
       await changed('Density');
       expect(await countColour(page, MARKER_RGB, 30)).toBe(noMarkers);
       await page.getByLabel('Density', { exact: true }).fill('12');
+      await page.getByLabel('Density', { exact: true }).press('Enter');
       await changed('Density');
       expect(await countColour(page, MARKER_RGB, 30)).toBeGreaterThan(markersBefore);
       await screenshot(page, 'editor-density-12');
@@ -128,6 +132,7 @@ describe('drawing a path on the canvas', () => {
     await withApp(openEditor(), async ({ page, errors }) => {
       // A straight line, τ = 0 (no overshoot): segments of 60, 540 and 60 px whose arc lengths are their chords.
       await page.getByLabel('Tension', { exact: true }).fill('0');
+      await page.getByLabel('Tension', { exact: true }).press('Enter');
       const line = [
         { x: 100, y: 300 },
         { x: 160, y: 300 },

@@ -136,7 +136,7 @@ describe('editing points on the canvas', () => {
     });
   });
 
-  it('the wheel zooms about the pointer, a space-drag pans, Fit frames the path; points stay put in the document', async () => {
+  it('the wheel zooms about the pointer, a drag on empty canvas or with the middle button pans, Fit frames the path; points stay put in the document', async () => {
     await withApp(openWithFive(), async ({ page, errors }) => {
       const o = await canvasOrigin(page);
       const view = () => page.evaluate(() => ({ ...window.__pathlab!.state.view }));
@@ -148,12 +148,10 @@ describe('editing points on the canvas', () => {
       // The world point under the pointer (point 1) stays under it.
       expect(Math.abs(260 * zoomed.scale + zoomed.offsetX - 260)).toBeLessThan(0.5);
       await page.getByLabel('Path editor').focus();
-      await page.keyboard.down(' ');
       await page.mouse.move(o.x + 500, o.y + 500);
       await page.mouse.down();
       await page.mouse.move(o.x + 450, o.y + 470, { steps: 3 });
       await page.mouse.up();
-      await page.keyboard.up(' ');
       const panned = await view();
       expect(panned.offsetX - zoomed.offsetX).toBeCloseTo(-50, 5);
       expect(panned.offsetY - zoomed.offsetY).toBeCloseTo(-30, 5);

@@ -135,15 +135,18 @@ describe('the control panel', () => {
       expect(before).toBeGreaterThan(0);
 
       await tension.fill('5');
+      await tension.press('Enter');
       expect(await alertText(page)).toBe('Tension must be a number from 0 to 2 (got 5).');
       expect(await tension.getAttribute('aria-invalid')).toBe('true');
       expect(await pathLength(page)).toBe(before); // the curve kept τ = 0.5
 
       await tension.fill('');
+      await tension.press('Enter');
       expect(await alertText(page)).toBe('Tension is empty: enter a number from 0 to 2.');
       expect(await pathLength(page)).toBe(before);
 
       await tension.fill('1');
+      await tension.press('Enter');
       expect(await alertText(page)).toBe('');
       expect(await tension.getAttribute('aria-invalid')).toBeNull();
       expect(await pathLength(page)).not.toBe(before);
@@ -155,10 +158,13 @@ describe('the control panel', () => {
       expect(await tension.inputValue()).toBe('1');
 
       await number(page, 'Grain').fill('2.5');
+      await number(page, 'Grain').press('Enter');
       expect(await alertText(page)).toBe('Grain must be a whole number from 1 to 256 (got 2.5).');
       await number(page, 'Grain').fill('300');
+      await number(page, 'Grain').press('Enter');
       expect(await alertText(page)).toBe('Grain must be a whole number from 1 to 256 (got 300).');
       await number(page, 'Target speed').fill('0');
+      await number(page, 'Target speed').press('Enter');
       expect(await alertText(page)).toBe('Target speed must be a number from 1 to 5000 px/s (got 0).');
       // Undo rewrites every field from the document, which clears their errors.
       await undo.click();
@@ -184,9 +190,11 @@ describe('the control panel', () => {
       expect(await k2.inputValue()).toBe('0.75');
 
       await k1.fill('0.9');
+      await k1.press('Enter');
       expect(await alertText(page)).toBe('k1 must not be greater than k2: choose k1 ≤ k2 (now 0.9 > 0.75).');
       expect(await k1.getAttribute('aria-invalid')).toBe('true');
       await k2.fill('0.95');
+      await k2.press('Enter');
       expect(await alertText(page)).toBe('');
       expect(await k1.getAttribute('aria-invalid')).toBeNull();
 
@@ -220,6 +228,7 @@ describe('the control panel', () => {
       await closed.check();
       expect(await ends.isDisabled()).toBe(true);
       await number(page, 'Density').fill('9');
+      await number(page, 'Density').press('Enter');
       await page.getByRole('checkbox', { name: 'Show markers', exact: true }).uncheck();
 
       for (let i = 0; i < 6; i += 1) await undo.click();
@@ -241,7 +250,7 @@ describe('the control panel', () => {
     });
   });
 
-  it('clears the path as one undoable step, and names the play button Pause while playing', async () => {
+  it('clears the path as one undoable step, disables Play on the empty path with a hint, and names the play button Pause while playing', async () => {
     await withApp(openApp(), async ({ page, errors }) => {
       await drawPath(page);
       const length = await pathLength(page);
@@ -252,6 +261,18 @@ describe('the control panel', () => {
       expect(await pathLength(page)).toBe(length);
       await page.getByRole('button', { name: 'Redo', exact: true }).click();
       expect(await pathLength(page)).toBe(0);
+
+      // Nothing to drive on: Play is disabled, and the hint it is described by says what to do.
+      const play = page.getByRole('button', { name: 'Play', exact: true });
+      expect(await play.isDisabled()).toBe(true);
+      const hint = await play.evaluate((b) => {
+        const ids = (b.getAttribute('aria-describedby') ?? '').split(' ');
+        const el = ids.map((id) => document.getElementById(id)).find((e) => e !== null);
+        return el && !el.hidden ? el.textContent : null;
+      });
+      expect(hint).toBe('Add two points on the canvas, or pick an example, to play.');
+      await page.getByRole('button', { name: 'Undo', exact: true }).click();
+      expect(await play.isEnabled()).toBe(true);
 
       await page.getByRole('button', { name: 'Play', exact: true }).click();
       expect(await page.getByRole('button', { name: 'Pause', exact: true }).count()).toBe(1);
@@ -302,8 +323,8 @@ describe('the control panel', () => {
       expect(await number(page, 'Tension').inputValue()).toBe('0.6');
       await page.getByRole('button', { name: 'Undo', exact: true }).focus();
       await page.keyboard.press('Enter');
-      // Each key press on a slider is its own step (a change event ends the run).
-      expect(await number(page, 'Tension').inputValue()).toBe('0.55');
+      // A run of key presses on one slider is one undo step (leaving the slider ends the run).
+      expect(await number(page, 'Tension').inputValue()).toBe('0.5');
       expect(errors).toEqual([]);
     });
   });
@@ -366,6 +387,7 @@ describe('the control panel', () => {
       await page.getByRole('checkbox', { name: 'Show markers', exact: true }).check();
       expect(await writes()).toBe(0);
       await number(page, 'Tension').fill('1');
+      await number(page, 'Tension').press('Enter');
       expect(await writes()).toBeGreaterThan(0);
       expect(errors).toEqual([]);
     });
@@ -373,14 +395,16 @@ describe('the control panel', () => {
 
   it('shows app messages in the alert, which the user can dismiss', async () => {
     await withApp(openApp(), async ({ page, errors }) => {
-      // Trigger a field error, then dismiss it: the alert empties but the field stays marked.
+      // Trigger a field error, then dismiss it: the alert empties, and the field, left, shows the document's value.
       await number(page, 'Density').fill('65');
+      await number(page, 'Density').press('Enter');
       expect(await alertText(page)).toBe('Density must be a whole number from 0 to 64 (got 65).');
       const box = page.locator('.pl-message');
       expect(await box.getAttribute('data-level')).toBe('error');
       await page.getByRole('button', { name: 'Dismiss message' }).click();
       expect(await alertText(page)).toBe('');
-      expect(await number(page, 'Density').getAttribute('aria-invalid')).toBe('true');
+      expect(await number(page, 'Density').getAttribute('aria-invalid')).toBeNull();
+      expect(await number(page, 'Density').inputValue()).toBe('4');
       expect(errors).toEqual([]);
     });
   });

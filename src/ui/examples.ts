@@ -1,0 +1,123 @@
+// Starting from something: the "Example" select at the top of the panel, and the same examples offered on
+// the empty canvas. Every load goes through loadExample, one undoable step.
+import './examples.css';
+import { EXAMPLES, type Example } from '../document/examples';
+import type { PathDocument, Store } from '../document';
+import { el, uid } from './controls';
+
+export interface ExamplesDeps {
+  /** The store all commits go through. */
+  readonly store: Store;
+  /** Called before an example replaces `current`: where the work in hand can be kept. */
+  readonly beforeLoad?: (current: PathDocument, example: Example) => void;
+  /** Called after the example became the document (e.g. to frame it in the view). */
+  readonly onLoad?: (example: Example) => void;
+}
+
+/**
+ * Makes `example` the document as one undoable step (Undo brings back what was there). False when the
+ * store refused it (a guarded store says why).
+ */
+export function loadExample(example: Example, deps: ExamplesDeps): boolean {
+  const { store } = deps;
+  deps.beforeLoad?.(store.doc, example);
+  // A fresh record, so that loading the same example again is still a commit.
+  const doc: PathDocument = { points: example.doc.points, settings: example.doc.settings };
+  store.endMerge();
+  store.commit(doc, { change: { kind: 'all' } });
+  store.endMerge();
+  if (store.doc !== doc) return false;
+  deps.onLoad?.(example);
+  return true;
+}
+
+export interface ExamplesUi {
+  /** Removes the listeners and the store subscription. */
+  destroy(): void;
+}
+
+/**
+ * Builds the "Example" select (with the chosen example's description below it) after the panel's action
+ * bar in `panelRoot`, and the offer of the examples on the empty canvas in `stage`, shown while the document
+ * has no points.
+ */
+export function setupExamples(panelRoot: HTMLElement, stage: HTMLElement, deps: ExamplesDeps): ExamplesUi {
+  const listening = new AbortController();
+  const signal = listening.signal;
+
+  // --- the select
+  const row = el('div', 'pl-row pl-row-select pl-examples');
+  const select = el('select', 'pl-select');
+  select.id = uid('sel');
+  const label = el('label', 'pl-label', 'Example');
+  label.htmlFor = select.id;
+  const none = el('option', undefined, 'Choose…');
+  none.value = '';
+  select.append(none);
+  for (const e of EXAMPLES) {
+    const opt = el('option', undefined, e.name);
+    opt.value = e.id;
+    select.append(opt);
+  }
+  const about = el('p', 'pl-hint pl-example-about');
+  about.id = uid('hint');
+  about.setAttribute('aria-live', 'polite');
+  select.setAttribute('aria-describedby', about.id);
+  row.append(label, select, about);
+  const actions = panelRoot.querySelector('.pl-actions');
+  if (actions) actions.after(row);
+  else panelRoot.append(row);
+
+  const load = (example: Example): void => {
+    if (!loadExample(example, deps)) return;
+    select.value = example.id;
+    about.textContent = example.description;
+  };
+  select.addEventListener(
+    'change',
+    () => {
+      const example = EXAMPLES.find((e) => e.id === select.value);
+      if (example) load(example);
+    },
+    { signal },
+  );
+
+  // --- the offer on the empty canvas
+  const offer = el('div', 'pl-offer');
+  offer.setAttribute('role', 'group');
+  offer.setAttribute('aria-label', 'Start from an example');
+  const list = el('ul', 'pl-offer-list');
+  for (const e of EXAMPLES) {
+    const b = el('button', 'pl-button', e.name);
+    b.type = 'button';
+    b.title = e.description;
+    b.addEventListener(
+      'click',
+      () => {
+        load(e);
+      },
+      { signal },
+    );
+    const item = el('li');
+    item.append(b);
+    list.append(item);
+  }
+  offer.append(el('p', 'pl-offer-lead', 'Click to add points, or start from an example:'), list);
+  stage.append(offer);
+
+  const show = (doc: PathDocument): void => {
+    const empty = doc.points.length === 0;
+    if (offer.hidden === empty) offer.hidden = !empty;
+  };
+  const unsubscribe = deps.store.subscribe(show);
+  show(deps.store.doc);
+
+  return {
+    destroy() {
+      listening.abort();
+      unsubscribe();
+      row.remove();
+      offer.remove();
+    },
+  };
+}
