@@ -1,6 +1,6 @@
-// The header's mascot: a tiny car driving along a wavy road.
-// The motion is CSS (offset-path along the same path the road draws) and stops under
-// prefers-reduced-motion: reduce (see panel.css).
+// The header's mascot: a tiny car on a wavy road. It rests on an idle page and drives while hovered and
+// while the car on the canvas plays (the header sets `is-driving`). The motion is CSS (offset-path along the
+// same path the road draws) and never runs under prefers-reduced-motion: reduce (see panel.css).
 import { SVG_NS } from './icons';
 
 /** The road, in the mascot box's px (140 × 36); panel.css moves the car along the same path. */

@@ -1,6 +1,6 @@
 // Quiet when idle, and accessible: axe-core finds no violation on the empty page, with a path, playing, with
-// the help open and on a phone; the header mascot drives once, then only on hover or while the car plays;
-// an idle page requests no frames.
+// the help open and on a phone; the header mascot drives only while hovered or while the car plays; an idle
+// page requests no frames.
 import { createRequire } from 'node:module';
 import { afterAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
@@ -57,13 +57,9 @@ describe('accessibility and an idle page', () => {
     });
   });
 
-  it('the mascot drives once, then rests; it drives again on hover and while the car plays', async () => {
+  it('the mascot rests on an idle page; it drives while hovered and while the car plays', async () => {
     await withApp(openApp(), async ({ page, errors }) => {
-      expect(await running(page, '.pl-mascot-car')).toBe(1);
-      // Skip to the end of the first drive.
-      await page.evaluate(() => {
-        for (const a of document.querySelector('.pl-mascot')!.getAnimations({ subtree: true })) a.finish();
-      });
+      await page.mouse.move(5, 5);
       expect(await page.evaluate(() => document.getAnimations().filter((a) => a.playState === 'running').length)).toBe(
         0,
       );

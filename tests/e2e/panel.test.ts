@@ -1,6 +1,7 @@
 import { afterAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { closeBrowser, openApp, withApp } from './harness';
+import type {} from '../../src/testHook';
 
 afterAll(closeBrowser);
 
@@ -194,11 +195,25 @@ describe('the control panel', () => {
       expect(await alertText(page)).toBe('k1 must not be greater than k2: choose k1 ≤ k2 (now 0.9 > 0.75).');
       expect(await k1.getAttribute('aria-invalid')).toBe('true');
       await k2.fill('0.95');
+      // Leaving k1 put the document's 0.25 back in it.
+      expect(await k1.inputValue()).toBe('0.25');
       await k2.press('Enter');
       expect(await alertText(page)).toBe('');
       expect(await k1.getAttribute('aria-invalid')).toBeNull();
+      // In order now: k2 first, then k1.
+      await k1.fill('0.9');
+      await k1.press('Enter');
+      expect(await alertText(page)).toBe('');
+      expect(await page.evaluate(() => window.__pathlab!.store.doc.settings.profile)).toEqual({
+        kind: 'sine-pieces',
+        k1: 0.9,
+        k2: 0.95,
+      });
 
-      // Two steps: the profile choice, then the valid pair (0.9, 0.95). The bad k1 alone was never committed.
+      // Three steps: the profile choice, (0.25, 0.95), then (0.9, 0.95). The bad k1 alone was never committed.
+      await undo.click();
+      expect(await k1.inputValue()).toBe('0.25');
+      expect(await k2.inputValue()).toBe('0.95');
       await undo.click();
       expect(await k1.inputValue()).toBe('0.25');
       expect(await k2.inputValue()).toBe('0.75');
@@ -409,9 +424,10 @@ describe('the control panel', () => {
     });
   });
 
-  it('drives the header car, and holds it still under prefers-reduced-motion', async () => {
+  it('drives the header car while hovered, and holds it still under prefers-reduced-motion', async () => {
     const moving = await withApp(openApp(), async ({ page, errors }) => {
       const car = page.locator('.pl-mascot-car');
+      await page.locator('.pl-mascot').hover();
       expect(await car.evaluate((e) => e.getAnimations().length)).toBeGreaterThan(0);
       expect(await page.locator('.pl-mascot').getAttribute('aria-hidden')).toBe('true');
       return { errors };
@@ -419,6 +435,7 @@ describe('the control panel', () => {
 
     await withApp(openApp({ reducedMotion: 'reduce' }), async (still) => {
       const car2 = still.page.locator('.pl-mascot-car');
+      await still.page.locator('.pl-mascot').hover();
       expect(await car2.evaluate((e) => e.getAnimations().length)).toBe(0);
       expect(
         await still.page

@@ -2,6 +2,7 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import {
   allVisible,
+  FIT_MARGIN,
   fitView,
   IDENTITY_VIEW,
   MAX_SCALE,
@@ -49,6 +50,28 @@ describe('the view transform', () => {
     expectPointClose(toWorld(z, anchor), before, 1e-12);
     expect(zoomAbout(v, anchor, 1e9).scale).toBe(MAX_SCALE);
     expect(zoomAbout(v, anchor, 1e-9).scale).toBe(MIN_SCALE);
+  });
+
+  it('fit leaves at least 5 % of the canvas clear on every side, around the curve as well as the points', () => {
+    expect(FIT_MARGIN).toBeGreaterThanOrEqual(0.05);
+    const pts = [world(0, 0), world(100, 0), world(200, 0)];
+    // A curve that swings 40 px above and below its points.
+    const samples = new Float64Array([0, 0, 50, -40, 100, 0, 150, 40, 200, 0]);
+    for (const [w, h] of [
+      [1400, 900],
+      [390, 420],
+      [3000, 400],
+    ] as const) {
+      const v = fitView(pts, w, h, 0, samples);
+      for (let i = 0; i < samples.length; i += 2) {
+        const p = toScreen(v, world(samples[i]!, samples[i + 1]!));
+        expect(Math.min(p.x, w - p.x) / w).toBeGreaterThanOrEqual(0.05 - 1e-12);
+        expect(Math.min(p.y, h - p.y) / h).toBeGreaterThanOrEqual(0.05 - 1e-12);
+      }
+    }
+    // Without the samples the swing is not framed: it would cross the top edge of a short canvas.
+    const pointsOnly = fitView(pts, 3000, 300, 0);
+    expect(toScreen(pointsOnly, world(50, -40)).y).toBeLessThan(0.05 * 300);
   });
 
   it('fit frames every point inside the canvas with its margin', () => {
