@@ -5,7 +5,7 @@ import { createRequire } from 'node:module';
 import { afterAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import type {} from '../../src/testHook';
-import { closeBrowser, openApp, openAppIn, withApp } from './harness';
+import { closeBrowser, openApp, openAppIn, screenshot, withApp } from './harness';
 
 afterAll(closeBrowser);
 
@@ -51,6 +51,7 @@ describe('accessibility and an idle page', () => {
   it('axe-core: no violation on a phone (390 × 844), empty and with a path', async () => {
     await withApp(openForAxe(390, 844), async ({ page, errors }) => {
       expect(await violations(page), 'empty page').toEqual([]);
+      await screenshot(page, 'phone-empty');
       await page.getByRole('combobox', { name: 'Example', exact: true }).selectOption('race-track');
       expect(await violations(page), 'with a path').toEqual([]);
       expect(errors).toEqual([]);
