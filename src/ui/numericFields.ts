@@ -133,25 +133,20 @@ export function wireNumericFields(
     });
     on(input, 'blur', () => {
       endMerge();
-      if (errors.has(input)) {
-        // Refused on Enter and already said: the field goes back to the document's value.
-        typing.delete(input);
-        showDocument();
-        afterPress(() => {
-          errors.clear(input);
-        });
-        return;
-      }
-      if (!typing.has(input)) return;
+      if (!typing.has(input) && !errors.has(input)) return;
       const r = validateNumber(input.value, f.spec, input.validity.badInput);
       if (r.ok) {
         attempt();
         return;
       }
-      revert();
+      // Refused: the field goes back to the document's value, and says why unless Enter already did.
+      const said = errors.message(input) === r.message;
+      typing.delete(input);
+      showDocument();
       const text = `${r.message} ${f.spec.label} stays ${input.value}.`;
       afterPress(() => {
-        errors.note(text);
+        errors.clear(input);
+        if (!said) errors.note(text);
       });
     });
 
@@ -216,31 +211,25 @@ export function wireNumericFields(
       });
       on(input, 'blur', () => {
         endMerge();
-        const marked = inputs.some((i) => errors.has(i));
-        if (!marked && !typing.has(input)) return;
-        if (!marked) {
-          // Checked as the pair, without marking: a refused pair is said in the alert once the fields are back.
-          const scratch = createScratchErrors();
-          const profile = readPair(p, input, scratch);
-          if (profile) {
-            attempt(input);
-            return;
-          }
-          revert();
-          const [low, high] = inputs.map((i) => `${i.labels?.[0]?.textContent ?? 'Value'} = ${i.value}`);
-          const text = `${scratch.last} Kept ${low ?? ''} and ${high ?? ''}.`;
-          afterPress(() => {
-            errors.note(text);
-          });
+        if (!inputs.some((i) => typing.has(i) || errors.has(i))) return;
+        // Checked as the pair without marking anything: a valid, ordered pair is committed.
+        const scratch = createScratchErrors();
+        if (readPair(p, input, scratch)) {
+          attempt(input);
           return;
         }
+        // Refused: both fields go back to the document's values, and say why unless Enter already did.
+        const said = inputs.some((i) => errors.message(i) === scratch.last);
         const values = p.values(deps.settings().profile) ?? p.memory;
         inputs.forEach((i, k) => {
           typing.delete(i);
           i.value = String(values[k]);
         });
+        const [low, high] = inputs.map((i) => `${i.labels?.[0]?.textContent ?? 'Value'} = ${i.value}`);
+        const text = `${scratch.last} Kept ${low ?? ''} and ${high ?? ''}.`;
         afterPress(() => {
           for (const i of inputs) errors.clear(i);
+          if (!said) errors.note(text);
         });
       });
     }

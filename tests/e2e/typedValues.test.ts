@@ -109,9 +109,15 @@ describe('typed values', () => {
       expect(await alertText(page)).toBe('');
       expect(await page.locator('[aria-invalid="true"]').count()).toBe(0);
 
+      // Refused on Enter, then corrected: leaving the field applies the corrected value.
+      await field(page, 'Grain').fill('400');
+      await field(page, 'Grain').press('Enter');
+      expect(await field(page, 'Grain').getAttribute('aria-invalid')).toBe('true');
       await field(page, 'Grain').fill('40');
       await field(page, 'Grain').blur();
       expect(await setting(page, 'grain')).toBe(40);
+      expect(await field(page, 'Grain').getAttribute('aria-invalid')).toBeNull();
+      expect(await alertText(page)).toBe('');
       await undo.click();
       expect(await setting(page, 'grain')).toBe(16);
       expect(await setting(page, 'density')).toBe(9);
