@@ -7,8 +7,6 @@ import type { EditorDeps } from './setupEditor';
 export interface EditorContext {
   readonly canvas: HTMLCanvasElement;
   readonly deps: EditorDeps;
-  /** Space is held: a drag pans the view and the cursor is a hand. */
-  spaceHeld: boolean;
   /** True while a pointer gesture focuses the canvas (so the keyboard cursor does not show). */
   focusFromPointer: boolean;
   /** Commits the edit `make` builds; when it throws, reports it through `deps.onError` and returns false. */
@@ -47,7 +45,6 @@ export function createEditorContext(canvas: HTMLCanvasElement, deps: EditorDeps)
   return {
     canvas,
     deps,
-    spaceHeld: false,
     focusFromPointer: false,
     apply(make, options = {}) {
       try {

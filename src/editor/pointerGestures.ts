@@ -38,9 +38,9 @@ export interface PointerGestures {
 
 /**
  * The pointer gestures on the canvas: a click on empty canvas adds a point at the end; a drag on a point
- * moves it; Alt-click or double-click on the curve or polygon inserts a point there; space-drag,
- * middle-drag or a drag on empty canvas pans. Touch: two fingers pinch to zoom about their midpoint and
- * pan as it moves; a touch or pen press held still for LONG_PRESS_MS on the curve inserts a point there.
+ * moves it; Alt-click or double-click on the curve or polygon inserts a point there; a middle-button drag
+ * or a drag on empty canvas pans. Touch: two fingers pinch to zoom about their midpoint and pan as it
+ * moves; a touch or pen press held still for LONG_PRESS_MS on the curve inserts a point there.
  */
 export function createPointerGestures(ctx: EditorContext): PointerGestures {
   const { canvas, deps } = ctx;
@@ -86,7 +86,7 @@ export function createPointerGestures(ctx: EditorContext): PointerGestures {
       }
     }
     if (gesture.kind !== 'none') return;
-    if (e.button === 1 || (e.button === 0 && ctx.spaceHeld)) {
+    if (e.button === 1) {
       e.preventDefault();
       canvas.setPointerCapture(e.pointerId);
       gesture = { kind: 'pan', id: e.pointerId, last: at };
@@ -144,7 +144,7 @@ export function createPointerGestures(ctx: EditorContext): PointerGestures {
     if (g.kind === 'spent') return;
     if (g.kind === 'none') {
       const over = hitPoint(store.doc.points, state.view, at, hitRadius(e.pointerType)) >= 0;
-      ctx.setCursor(ctx.spaceHeld ? 'grab' : over ? 'pointer' : 'crosshair');
+      ctx.setCursor(over ? 'pointer' : 'crosshair');
       return;
     }
     if (e.pointerId !== g.id) return;
@@ -187,7 +187,7 @@ export function createPointerGestures(ctx: EditorContext): PointerGestures {
     stopLongPress();
     gesture = { kind: 'none' };
     if (canvas.hasPointerCapture(e.pointerId)) canvas.releasePointerCapture(e.pointerId);
-    ctx.setCursor(ctx.spaceHeld ? 'grab' : 'crosshair');
+    ctx.setCursor('crosshair');
     if (g.kind === 'drag') {
       store.endMerge();
       lastClick = { at: ctx.local(e), time: e.timeStamp };

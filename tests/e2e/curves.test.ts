@@ -47,6 +47,7 @@ describe('the newer curve kinds in the panel', () => {
       const centripetal = await pathLength(page);
       expect(centripetal).not.toBeCloseTo(cardinal, 3);
       await field(page, 'Alpha').fill('1');
+      await field(page, 'Alpha').press('Enter');
       await expect.poll(() => page.evaluate(() => window.__pathlab!.store.doc.settings.alpha)).toBe(1);
       expect(await pathLength(page)).not.toBeCloseTo(centripetal, 3);
 

@@ -85,6 +85,7 @@ describe('the math view', () => {
       };
       for (const tension of ['0', '0.5', '1.2']) {
         await page.getByRole('spinbutton', { name: 'Tension', exact: true }).fill(tension);
+        await page.getByRole('spinbutton', { name: 'Tension', exact: true }).press('Enter');
         await check(CARDINAL[tension]!, `cardinal τ=${tension}`);
       }
       for (const kind of ['blended-parabola', 'b-spline', 'bezier'] as const) {

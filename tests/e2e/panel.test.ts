@@ -1,6 +1,7 @@
 import { afterAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { closeBrowser, openApp, withApp } from './harness';
+import type {} from '../../src/testHook';
 
 afterAll(closeBrowser);
 
@@ -143,15 +144,18 @@ describe('the control panel', () => {
       expect(before).toBeGreaterThan(0);
 
       await tension.fill('5');
+      await tension.press('Enter');
       expect(await alertText(page)).toBe('Tension must be a number from 0 to 2 (got 5).');
       expect(await tension.getAttribute('aria-invalid')).toBe('true');
       expect(await pathLength(page)).toBe(before); // the curve kept τ = 0.5
 
       await tension.fill('');
+      await tension.press('Enter');
       expect(await alertText(page)).toBe('Tension is empty: enter a number from 0 to 2.');
       expect(await pathLength(page)).toBe(before);
 
       await tension.fill('1');
+      await tension.press('Enter');
       expect(await alertText(page)).toBe('');
       expect(await tension.getAttribute('aria-invalid')).toBeNull();
       expect(await pathLength(page)).not.toBe(before);
@@ -163,10 +167,13 @@ describe('the control panel', () => {
       expect(await tension.inputValue()).toBe('1');
 
       await number(page, 'Grain').fill('2.5');
+      await number(page, 'Grain').press('Enter');
       expect(await alertText(page)).toBe('Grain must be a whole number from 1 to 256 (got 2.5).');
       await number(page, 'Grain').fill('300');
+      await number(page, 'Grain').press('Enter');
       expect(await alertText(page)).toBe('Grain must be a whole number from 1 to 256 (got 300).');
       await number(page, 'Target speed').fill('0');
+      await number(page, 'Target speed').press('Enter');
       expect(await alertText(page)).toBe('Target speed must be a number from 1 to 5000 px/s (got 0).');
       // Undo rewrites every field from the document, which clears their errors.
       await undo.click();
@@ -192,13 +199,29 @@ describe('the control panel', () => {
       expect(await k2.inputValue()).toBe('0.75');
 
       await k1.fill('0.9');
+      await k1.press('Enter');
       expect(await alertText(page)).toBe('k1 must not be greater than k2: choose k1 ≤ k2 (now 0.9 > 0.75).');
       expect(await k1.getAttribute('aria-invalid')).toBe('true');
       await k2.fill('0.95');
+      // Leaving k1 put the document's 0.25 back in it.
+      expect(await k1.inputValue()).toBe('0.25');
+      await k2.press('Enter');
       expect(await alertText(page)).toBe('');
       expect(await k1.getAttribute('aria-invalid')).toBeNull();
+      // In order now: k2 first, then k1.
+      await k1.fill('0.9');
+      await k1.press('Enter');
+      expect(await alertText(page)).toBe('');
+      expect(await page.evaluate(() => window.__pathlab!.store.doc.settings.profile)).toEqual({
+        kind: 'sine-pieces',
+        k1: 0.9,
+        k2: 0.95,
+      });
 
-      // Two steps: the profile choice, then the valid pair (0.9, 0.95). The bad k1 alone was never committed.
+      // Three steps: the profile choice, (0.25, 0.95), then (0.9, 0.95). The bad k1 alone was never committed.
+      await undo.click();
+      expect(await k1.inputValue()).toBe('0.25');
+      expect(await k2.inputValue()).toBe('0.95');
       await undo.click();
       expect(await k1.inputValue()).toBe('0.25');
       expect(await k2.inputValue()).toBe('0.75');
@@ -228,6 +251,7 @@ describe('the control panel', () => {
       await closed.check();
       expect(await ends.isDisabled()).toBe(true);
       await number(page, 'Density').fill('9');
+      await number(page, 'Density').press('Enter');
       await page.getByRole('checkbox', { name: 'Show markers', exact: true }).uncheck();
 
       for (let i = 0; i < 6; i += 1) await undo.click();
@@ -249,7 +273,7 @@ describe('the control panel', () => {
     });
   });
 
-  it('clears the path as one undoable step, and names the play button Pause while playing', async () => {
+  it('clears the path as one undoable step, disables Play on the empty path with a hint, and names the play button Pause while playing', async () => {
     await withApp(openApp(), async ({ page, errors }) => {
       await drawPath(page);
       const length = await pathLength(page);
@@ -260,6 +284,18 @@ describe('the control panel', () => {
       expect(await pathLength(page)).toBe(length);
       await page.getByRole('button', { name: 'Redo', exact: true }).click();
       expect(await pathLength(page)).toBe(0);
+
+      // Nothing to drive on: Play is disabled, and the hint it is described by says what to do.
+      const play = page.getByRole('button', { name: 'Play', exact: true });
+      expect(await play.isDisabled()).toBe(true);
+      const hint = await play.evaluate((b) => {
+        const ids = (b.getAttribute('aria-describedby') ?? '').split(' ');
+        const el = ids.map((id) => document.getElementById(id)).find((e) => e !== null);
+        return el && !el.hidden ? el.textContent : null;
+      });
+      expect(hint).toBe('Add two points on the canvas, or pick an example, to play.');
+      await page.getByRole('button', { name: 'Undo', exact: true }).click();
+      expect(await play.isEnabled()).toBe(true);
 
       await page.getByRole('button', { name: 'Play', exact: true }).click();
       expect(await page.getByRole('button', { name: 'Pause', exact: true }).count()).toBe(1);
@@ -310,8 +346,8 @@ describe('the control panel', () => {
       expect(await number(page, 'Tension').inputValue()).toBe('0.6');
       await page.getByRole('button', { name: 'Undo', exact: true }).focus();
       await page.keyboard.press('Enter');
-      // Each key press on a slider is its own step (a change event ends the run).
-      expect(await number(page, 'Tension').inputValue()).toBe('0.55');
+      // A run of key presses on one slider is one undo step (leaving the slider ends the run).
+      expect(await number(page, 'Tension').inputValue()).toBe('0.5');
       expect(errors).toEqual([]);
     });
   });
@@ -374,6 +410,7 @@ describe('the control panel', () => {
       await page.getByRole('checkbox', { name: 'Show markers', exact: true }).check();
       expect(await writes()).toBe(0);
       await number(page, 'Tension').fill('1');
+      await number(page, 'Tension').press('Enter');
       expect(await writes()).toBeGreaterThan(0);
       expect(errors).toEqual([]);
     });
@@ -381,21 +418,24 @@ describe('the control panel', () => {
 
   it('shows app messages in the alert, which the user can dismiss', async () => {
     await withApp(openApp(), async ({ page, errors }) => {
-      // Trigger a field error, then dismiss it: the alert empties but the field stays marked.
+      // Trigger a field error, then dismiss it: the alert empties, and the field, left, shows the document's value.
       await number(page, 'Density').fill('65');
+      await number(page, 'Density').press('Enter');
       expect(await alertText(page)).toBe('Density must be a whole number from 0 to 64 (got 65).');
       const box = page.locator('.pl-message');
       expect(await box.getAttribute('data-level')).toBe('error');
       await page.getByRole('button', { name: 'Dismiss message' }).click();
       expect(await alertText(page)).toBe('');
-      expect(await number(page, 'Density').getAttribute('aria-invalid')).toBe('true');
+      expect(await number(page, 'Density').getAttribute('aria-invalid')).toBeNull();
+      expect(await number(page, 'Density').inputValue()).toBe('4');
       expect(errors).toEqual([]);
     });
   });
 
-  it('drives the header car, and holds it still under prefers-reduced-motion', async () => {
+  it('drives the header car while hovered, and holds it still under prefers-reduced-motion', async () => {
     const moving = await withApp(openApp(), async ({ page, errors }) => {
       const car = page.locator('.pl-mascot-car');
+      await page.locator('.pl-mascot').hover();
       expect(await car.evaluate((e) => e.getAnimations().length)).toBeGreaterThan(0);
       expect(await page.locator('.pl-mascot').getAttribute('aria-hidden')).toBe('true');
       return { errors };
@@ -403,6 +443,7 @@ describe('the control panel', () => {
 
     await withApp(openApp({ reducedMotion: 'reduce' }), async (still) => {
       const car2 = still.page.locator('.pl-mascot-car');
+      await still.page.locator('.pl-mascot').hover();
       expect(await car2.evaluate((e) => e.getAnimations().length)).toBe(0);
       expect(
         await still.page
