@@ -31,6 +31,7 @@ import {
 import { parameterize, reparameterize } from './spline';
 import { TEST_BUILD, endFrame, installTestHook } from './testHook';
 import { createAnimationView } from './ui/animationView';
+import { setupExportMotion } from './ui/exportMotion';
 import { setupPanel } from './ui/panel';
 import { setupPersistence } from './ui/persistence';
 import { setupPlots } from './ui/plots';
@@ -253,7 +254,7 @@ watchPixelRatio();
 resize();
 
 // Persistence: restores the autosaved document (or opens a share link), then autosaves.
-setupPersistence({
+const persistence = setupPersistence({
   root: panelRoot,
   store,
   canvas,
@@ -261,6 +262,17 @@ setupPersistence({
   exportSvg: (doc) => exportSvg(doc),
   onLoad: () => {
     editor.fit();
+  },
+});
+// Video, keyframes and CSS animation exports, in the File section; their code loads on first use.
+setupExportMotion({
+  section: persistence.section,
+  store,
+  model,
+  canvas: () => ({ view: state.view, width: size.width, height: size.height, dpr }),
+  load: () => import('./render/motionExports'),
+  say: (text, level) => {
+    panel.showMessage(text, level);
   },
 });
 onDocument(store.doc, { kind: 'all' });

@@ -18,3 +18,13 @@ export {
   type StepInput,
 } from './stepAnimation';
 export { plotTimeFraction } from './plotTimeFraction';
+export {
+  FRAME_RATES,
+  createTraversal,
+  sampleTraversal,
+  traversalDuration,
+  traversalFrameCount,
+  type FrameRate,
+  type Traversal,
+  type TraversalSamples,
+} from './traversal';

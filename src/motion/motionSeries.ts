@@ -33,7 +33,7 @@ export interface MotionSeriesInput {
 const H = 1e-5;
 
 /** d fraction / du by second-order differences: central inside, three-point one-sided at the ends. */
-function rate(fraction: (u: number) => number, u: number): number {
+export function rate(fraction: (u: number) => number, u: number): number {
   if (u < H) return (-3 * fraction(u) + 4 * fraction(u + H) - fraction(u + 2 * H)) / (2 * H);
   if (u > 1 - H) return (3 * fraction(u) - 4 * fraction(u - H) + fraction(u - 2 * H)) / (2 * H);
   return (fraction(u + H) - fraction(u - H)) / (2 * H);

@@ -1,6 +1,7 @@
 import type { PathDocument } from '../document/types';
 import { splineOptions } from '../path';
 import { bezierControlPoints, createSpline, isClosed } from '../spline';
+import { bezierPathData } from './bezierPathData';
 import { THEME } from './theme';
 
 /** Decimals kept in SVG numbers: 1e-6 px, far below anything a renderer or a plotter resolves. */
@@ -65,23 +66,7 @@ export function exportSvg(doc: PathDocument, options: SvgExportOptions = {}): st
   const w = Math.max(maxX - minX + 2 * margin, 1);
   const h = Math.max(maxY - minY + 2 * margin, 1);
 
-  // One subpath while segments join; a new M where a segment does not start at the previous end.
-  const d: string[] = [];
-  let lastX = NaN;
-  let lastY = NaN;
-  for (let o = 0; o < cp.length; o += 8) {
-    const sx = cp[o]!;
-    const sy = cp[o + 1]!;
-    if (!(
-      Math.abs(sx - lastX) <= 1e-9 * Math.max(1, Math.abs(sx)) &&
-      Math.abs(sy - lastY) <= 1e-9 * Math.max(1, Math.abs(sy))
-    )) {
-      d.push(`M${f(sx)} ${f(sy)}`);
-    }
-    d.push(`C${f(cp[o + 2]!)} ${f(cp[o + 3]!)} ${f(cp[o + 4]!)} ${f(cp[o + 5]!)} ${f(cp[o + 6]!)} ${f(cp[o + 7]!)}`);
-    lastX = cp[o + 6]!;
-    lastY = cp[o + 7]!;
-  }
+  const d = bezierPathData(spline);
 
   const polygonClosed = isClosed(points.length, settings);
   const polyPoints = points.map((p) => `${f(p.x)},${f(p.y)}`).join(' ');
@@ -102,10 +87,10 @@ export function exportSvg(doc: PathDocument, options: SvgExportOptions = {}): st
       '  </g>',
     );
   }
-  if (d.length) {
+  if (d) {
     lines.push(
       `  <g id="curve" fill="none" stroke="${THEME.curve}" stroke-width="${THEME.curveWidth}" stroke-linecap="round" stroke-linejoin="round">`,
-      `    <path d="${d.join(' ')}"/>`,
+      `    <path d="${d}"/>`,
       '  </g>',
     );
   }

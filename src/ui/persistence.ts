@@ -44,6 +44,8 @@ export interface PersistenceOptions {
 
 export interface Persistence {
   autosave: Autosave;
+  /** The File section, for other exports to add their controls to. */
+  section: HTMLFieldSetElement;
   /** Resolves once a share link in the URL (if any) has been handled. */
   ready: Promise<void>;
   /** Opens JSON text as the document (an undoable commit); false, with a message, when it is invalid. */
@@ -255,6 +257,7 @@ export function setupPersistence(options: PersistenceOptions): Persistence {
 
   return {
     autosave,
+    section: fileSection.section,
     ready,
     importText,
     destroy() {

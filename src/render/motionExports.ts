@@ -1,0 +1,7 @@
+// What the motion exports draw and write with, loaded on first use (a chunk of its own).
+export { bezierPathData, curveBox } from './bezierPathData';
+export { exportCssAnimation, type CssAnimation } from './exportCssAnimation';
+export { keyframesCsv, keyframesJson } from './exportKeyframes';
+export { SPRITE_BOX, spriteImage } from './spriteImage';
+export { createVideoFrameCanvas, type VideoFrameCanvas } from './videoFrame';
+export { pathPicture } from './pathPicture';
