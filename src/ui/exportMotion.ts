@@ -3,17 +3,14 @@
 // files and encodes the video is loaded on first use; this module only builds the controls.
 import './exportMotion.css';
 import type { PathDocument, Store } from '../document';
-import { FRAME_RATES, createTraversal, sampleTraversal, type FrameRate } from '../motion';
+import { FRAME_RATES, type FrameRate } from '../motion';
 import type { PathModel } from '../path';
 import type { View } from '../view';
 import { el, selectControl } from './controls';
-import { downloadBlob } from './download';
-import { exportFileName } from './exportFileName';
+import type { ActionContext, MotionExportKit } from './exportMotionActions';
 import type { MessageLevel } from './panelTypes';
 
-/** What the exports draw and write with (src/render/motionExports.ts), loaded on first use. */
-export type MotionExportKit = typeof import('../render/motionExports');
-
+/** The video sizes offered: the editor canvas as it is (device px), or a fixed HD size. */
 export const VIDEO_SIZES = ['canvas', '1280x720', '1920x1080'] as const;
 export type VideoSize = (typeof VIDEO_SIZES)[number];
 const VIDEO_SIZE_LABELS: Readonly<Record<VideoSize, string>> = {
@@ -26,9 +23,6 @@ const FRAME_RATE_LABELS = Object.fromEntries(FRAME_RATE_VALUES.map((v) => [v, `$
   `${FrameRate}`,
   string
 >;
-
-/** The CSS animation's keyframes are chosen from samples this many per second. */
-const CSS_SAMPLE_RATE = 240;
 
 export interface ExportMotionOptions {
   /** The File section: the controls are appended to it. */
@@ -52,15 +46,6 @@ function button(label: string): HTMLButtonElement {
   const b = el('button', 'pl-button', label);
   b.type = 'button';
   return b;
-}
-
-const even = (v: number): number => Math.max(2, 2 * Math.round(v / 2));
-
-/** The video's size, px: the canvas in device px, or a fixed size; even, as H.264 needs. */
-function videoSize(choice: VideoSize, canvas: { width: number; height: number; dpr: number }): [number, number] {
-  if (choice === '1280x720') return [1280, 720];
-  if (choice === '1920x1080') return [1920, 1080];
-  return [even(canvas.width * canvas.dpr), even(canvas.height * canvas.dpr)];
 }
 
 const message = (e: unknown): string => (e instanceof Error ? e.message : String(e));
@@ -106,83 +91,45 @@ export function setupExportMotion(options: ExportMotionOptions): ExportMotion {
     });
   };
 
-  // --- Keyframes ------------------------------------------------------------------------------------
-  const saveKeyframes = async (format: 'csv' | 'json'): Promise<void> => {
-    const doc = drivable('export');
-    if (!doc) return;
-    const kit = await options.load();
-    const samples = sampleTraversal(doc.settings, model, fps());
-    const text = format === 'csv' ? kit.keyframesCsv(samples) : kit.keyframesJson(samples);
-    const type = format === 'csv' ? 'text/csv' : 'application/json';
-    downloadBlob(new Blob([text], { type }), exportFileName('keyframes', format));
-    say(
-      `Saved ${samples.t.length} keyframes at ${fps()} fps (one traversal, ${samples.duration.toFixed(2)} s).`,
-      'info',
-    );
+  type Actions = typeof import('./exportMotionActions');
+  /** Loads the actions and the kit, and gives the context to act in; null when there is no path. */
+  const prepare = async (what: string): Promise<[Actions, ActionContext] | null> => {
+    const doc = drivable(what);
+    if (!doc) return null;
+    const [actions, kit] = await Promise.all([import('./exportMotionActions'), options.load()]);
+    return [actions, { doc, model, fps: fps(), kit, say }];
   };
+  const action = (what: string, act: (a: Actions, c: ActionContext) => unknown) =>
+    run(async () => {
+      const ready = await prepare(what);
+      if (ready) await act(...ready);
+    });
   keyframes.addEventListener(
     'click',
-    run(() => saveKeyframes('csv')),
+    action('export', (a, c) => {
+      a.saveKeyframes(c, 'csv');
+    }),
     { signal },
   );
   keyframesJson.addEventListener(
     'click',
-    run(() => saveKeyframes('json')),
+    action('export', (a, c) => {
+      a.saveKeyframes(c, 'json');
+    }),
     { signal },
   );
-
-  // --- CSS animation --------------------------------------------------------------------------------
-  const cssAnimation = async (doc: PathDocument): Promise<ReturnType<MotionExportKit['exportCssAnimation']>> => {
-    const kit = await options.load();
-    const blob = await kit.spriteImage(doc.settings.sprite);
-    const url = await new Promise<string>((resolve, reject) => {
-      const reader = new FileReader();
-      reader.onload = () => {
-        resolve(typeof reader.result === 'string' ? reader.result : '');
-      };
-      reader.onerror = () => {
-        reject(new Error('The sprite picture could not be read.'));
-      };
-      reader.readAsDataURL(blob);
-    });
-    const box = kit.curveBox(model.spline, kit.SPRITE_BOX / 2 + 8);
-    return kit.exportCssAnimation({
-      pathData: kit.bezierPathData(model.spline),
-      samples: sampleTraversal(doc.settings, model, CSS_SAMPLE_RATE),
-      length: model.arc.length,
-      loop: doc.settings.loop,
-      box,
-      sprite: { url, size: kit.SPRITE_BOX },
-    });
-  };
   css.addEventListener(
     'click',
-    run(async () => {
-      const doc = drivable('export');
-      if (!doc) return;
-      const animation = await cssAnimation(doc);
-      downloadBlob(new Blob([animation.html], { type: 'text/html' }), exportFileName('animation', 'html'));
-      say('Saved the CSS animation: open the HTML file in a browser.', 'info');
-    }),
+    action('export', (a, c) => a.saveCssAnimation(c)),
     { signal },
   );
   copyCss.addEventListener(
     'click',
-    run(async () => {
-      const doc = drivable('copy');
-      if (!doc) return;
-      const animation = await cssAnimation(doc);
-      try {
-        await navigator.clipboard.writeText(`<style>\n${animation.css}</style>\n${animation.markup}`);
-      } catch {
-        throw new Error('The CSS was not copied: this page may not use the clipboard. Use Export CSS animation.');
-      }
-      say('Copied the CSS animation (style and markup) to the clipboard.', 'info');
-    }),
+    action('copy', (a, c) => a.copyCssAnimation(c)),
     { signal },
   );
 
-  // --- Video ----------------------------------------------------------------------------------------
+  // --- Video: one recording at a time, with a progress bar and Cancel while it runs ------------------
   let recording: AbortController | null = null;
   const setRecording = (on: boolean): void => {
     record.disabled = on;
@@ -190,45 +137,25 @@ export function setupExportMotion(options: ExportMotionOptions): ExportMotion {
     if (on) progress.value = 0;
   };
   const recordVideo = async (): Promise<void> => {
-    const doc = drivable('record');
-    if (!doc || recording) return;
+    if (recording) return;
     const job = new AbortController();
     recording = job;
     setRecording(true);
     try {
-      const [kit, recorder] = await Promise.all([options.load(), import('./exportMotionRecord')]);
-      const rate = fps();
-      const traversal = createTraversal(doc.settings, model, rate);
-      const c = options.canvas();
-      const [width, height] = videoSize(size.value(), c);
-      const frames = kit.createVideoFrameCanvas({
-        picture: kit.pathPicture(doc, model),
-        view: c.view,
-        canvasWidth: c.width,
-        canvasHeight: c.height,
-        width,
-        height,
-        sprite: doc.settings.sprite,
-      });
-      progress.max = traversal.count;
-      const result = await recorder.recordVideo({
-        canvas: frames.canvas,
-        fps: rate,
-        count: traversal.count,
-        drawFrame: (k) => {
-          const state = traversal.frame(k);
-          frames.draw(state.pose, state.visible);
+      const ready = await prepare('record');
+      if (!ready) return;
+      const [actions, context] = ready;
+      await actions.recordTraversal(context, {
+        size: size.value(),
+        canvas: options.canvas(),
+        onStart: (count) => {
+          progress.max = count;
         },
         onProgress: (done) => {
           progress.value = done;
         },
         signal: job.signal,
       });
-      downloadBlob(result.blob, exportFileName('video', result.extension));
-      say(
-        `Saved a ${width}×${height} video: ${traversal.count} frames at ${rate} fps (${(traversal.count / rate).toFixed(2)} s).`,
-        'info',
-      );
     } catch (e) {
       if (e instanceof DOMException && e.name === 'AbortError') say('Recording cancelled: no video was saved.', 'info');
       else say(`The video was not recorded: ${message(e)}`, 'error');

@@ -13,7 +13,7 @@ import { mkdirSync, writeFileSync } from 'node:fs';
 afterAll(closeBrowser);
 
 const exact = { exact: true } as const;
-const MEDIABUNNY = join(process.cwd(), 'node_modules/mediabunny/dist/bundles/mediabunny.cjs');
+const MEDIABUNNY = join(process.cwd(), 'node_modules/mediabunny/dist/bundles/mediabunny.min.cjs');
 const DATED = /^pathlab-[a-z]+-\d{4}-\d{2}-\d{2}\.[a-z0-9]+$/;
 
 /** A short S across the canvas, ~430 px. */

@@ -1,0 +1,61 @@
+// `npm run measure:exports`: the size of every motion export of one demo path, and how long recording the
+// video takes against its length. Builds and serves the test build, loads the path through the test hook,
+// clicks each export button as a user would and prints what was downloaded (name, bytes, time).
+import { statSync } from 'node:fs';
+import { chromium } from 'playwright-core';
+import { CHROMIUM_ARGS, findChromium, HOW_TO_GET_CHROMIUM } from './find-chromium.mjs';
+import { serveBuiltApp } from './serve-app.mjs';
+
+// The demo path: a winding road across the canvas (world px), about 1,130 px long, with default settings.
+const POINTS = [
+  { x: 90, y: 460 },
+  { x: 230, y: 230 },
+  { x: 400, y: 370 },
+  { x: 520, y: 120 },
+  { x: 700, y: 180 },
+  { x: 820, y: 390 },
+];
+
+const executablePath = findChromium();
+if (!executablePath) {
+  console.error(HOW_TO_GET_CHROMIUM);
+  process.exit(1);
+}
+const app = await serveBuiltApp();
+const browser = await chromium.launch({ executablePath, headless: true, args: CHROMIUM_ARGS });
+try {
+  const page = await browser.newPage({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
+  await page.goto(app.url, { waitUntil: 'load' });
+  await page.evaluate((points) => {
+    const h = window.__pathlab;
+    h.store.commit({ points, settings: h.store.doc.settings });
+    h.state.selected = null;
+  }, POINTS);
+  const length = await page.evaluate(() => window.__pathlab.model.arc.length);
+  const speed = await page.evaluate(() => window.__pathlab.store.doc.settings.speed);
+  console.log(
+    `Demo path: ${POINTS.length} points, ${length.toFixed(0)} px, ${speed} px/s, one traversal ${(length / speed).toFixed(2)} s.`,
+  );
+  const save = async (button, options = {}) => {
+    if (options.rate) await page.getByRole('combobox', { name: 'Frame rate', exact: true }).selectOption(options.rate);
+    if (options.size) await page.getByRole('combobox', { name: 'Video size', exact: true }).selectOption(options.size);
+    const start = performance.now();
+    const [download] = await Promise.all([
+      page.waitForEvent('download', { timeout: 600_000 }),
+      page.getByRole('button', { name: button, exact: true }).click(),
+    ]);
+    const bytes = statSync(await download.path()).size;
+    const seconds = (performance.now() - start) / 1000;
+    const what = [button, options.rate && `${options.rate} fps`, options.size].filter(Boolean).join(', ');
+    console.log(`${what}: ${download.suggestedFilename()} ${(bytes / 1024).toFixed(1)} KiB in ${seconds.toFixed(1)} s`);
+  };
+  await save('Export keyframes', { rate: '30' });
+  await save('Keyframes JSON', { rate: '30' });
+  await save('Export CSS animation');
+  await save('Record video', { rate: '30', size: 'canvas' });
+  await save('Record video', { rate: '30', size: '1280x720' });
+  await save('Record video', { rate: '60', size: '1920x1080' });
+} finally {
+  await browser.close();
+  await app.close();
+}
