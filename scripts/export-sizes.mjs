@@ -47,11 +47,19 @@ try {
     const bytes = statSync(await download.path()).size;
     const seconds = (performance.now() - start) / 1000;
     const what = [button, options.rate && `${options.rate} fps`, options.size].filter(Boolean).join(', ');
-    console.log(`${what}: ${download.suggestedFilename()} ${(bytes / 1024).toFixed(1)} KiB in ${seconds.toFixed(1)} s`);
+    const said = ((await page.getByRole('alert').textContent()) ?? '').trim();
+    console.log(
+      `${what}: ${download.suggestedFilename()} ${(bytes / 1024).toFixed(1)} KiB in ${seconds.toFixed(1)} s. ${said}`,
+    );
   };
+  // The document exports of the File section, for comparison.
+  await save('Export JSON');
+  await save('Export SVG');
+  await save('Export PNG');
   await save('Export keyframes', { rate: '30' });
   await save('Keyframes JSON', { rate: '30' });
   await save('Export CSS animation');
+  await save('Export SVG animation');
   await save('Record video', { rate: '30', size: 'canvas' });
   await save('Record video', { rate: '30', size: '1280x720' });
   await save('Record video', { rate: '60', size: '1920x1080' });

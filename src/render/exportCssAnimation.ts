@@ -4,13 +4,8 @@
 // keyframed flip for the mirror, all taken from Pathlab's own step of the animation.
 import type { LoopMode, TraversalSamples } from '../motion';
 import { escapeXml, formatNumber } from './exportSvg';
-import { simplifyKeyframes } from './simplifyKeyframes';
+import { motionKeyframes } from './motionKeyframes';
 import { THEME } from './theme';
-
-/** Largest gap, px, between the page's distance keyframes (interpolated linearly) and Pathlab's. */
-export const DISTANCE_TOLERANCE = 0.25;
-/** Largest gap, degrees, between the page's heading keyframes and Pathlab's. */
-export const HEADING_TOLERANCE = 0.25;
 
 export interface CssAnimationInput {
   /** The path as SVG/CSS path data (bezierPathData). */
@@ -44,55 +39,20 @@ const f = formatNumber;
 /** A keyframe selector, percent of the animation with 1e-4 % steps. */
 const pct = (t: number, total: number): string => `${String(Math.round((t / total) * 1e6) / 1e4)}%`;
 
-/** Headings made continuous (no jump across ±180°), so that interpolating them turns the short way. */
-function unwrapDegrees(angles: ArrayLike<number>, out: Float64Array): Float64Array {
-  let prev = 0;
-  for (let i = 0; i < angles.length; i++) {
-    let a = angles[i]!;
-    if (i > 0) a = prev + ((((a - prev + 180) % 360) + 360) % 360) - 180;
-    out[i] = a;
-    prev = a;
-  }
-  return out;
-}
-
 /**
- * The CSS animation of one traversal. Keyframe times are the samples' times, so the page is at Pathlab's
- * distance at every sample within DISTANCE_TOLERANCE (linear between chosen samples) and its heading within
- * HEADING_TOLERANCE. The traversal's closing keyframe (100 %) is at the traversal's end: the path's end
- * for 'once' and 'loop', its start again for 'ping-pong'.
+ * The CSS animation of one traversal, from its motionKeyframes: the page is at Pathlab's distance at every
+ * sample within DISTANCE_TOLERANCE and its heading within HEADING_TOLERANCE.
+ * @throws RangeError when the traversal takes no time.
  */
 export function exportCssAnimation(input: CssAnimationInput): CssAnimation {
-  const { samples, length, box, sprite } = input;
-  const T = samples.duration;
-  if (!(T > 0)) throw new RangeError('There is no motion to export: the path has no length.');
-  // The rows up to the end, and the closing row at T: the end of the path, or (ping-pong) its start.
-  let n = 0;
-  while (n < samples.t.length && samples.t[n]! < T - 1e-9) n++;
-  const t = new Float64Array(n + 1);
-  const s = new Float64Array(n + 1);
-  const heading = new Float64Array(n + 1);
-  t.set(samples.t.subarray(0, n));
-  s.set(samples.s.subarray(0, n));
-  unwrapDegrees(samples.angle.subarray(0, Math.min(n + 1, samples.angle.length)), heading);
-  t[n] = T;
-  s[n] = input.loop === 'ping-pong' ? 0 : length;
-  if (samples.angle.length <= n) heading[n] = heading[n - 1]!;
-
-  const distanceKeys = simplifyKeyframes(t, s, DISTANCE_TOLERANCE);
-  const headingKeys = simplifyKeyframes(t, heading, HEADING_TOLERANCE);
-  const distance = distanceKeys.map((i) => `  ${pct(t[i]!, T)} { offset-distance: ${f(s[i]!)}px; }`);
-  const rotate = headingKeys.map((i) => `  ${pct(t[i]!, T)} { offset-rotate: ${f(heading[i]!)}deg; }`);
+  const { box, sprite } = input;
+  const keys = motionKeyframes(input.samples, input.length, input.loop);
+  const T = keys.duration;
+  const distance = keys.distance.map(([t, s]) => `  ${pct(t, T)} { offset-distance: ${f(s)}px; }`);
+  const rotate = keys.heading.map(([t, a]) => `  ${pct(t, T)} { offset-rotate: ${f(a)}deg; }`);
   // The mirror, as Pathlab draws it (rotate by heading − 180°, then flip left-to-right), is a rotation by
   // the heading and a flip upside down: steps hold each keyframe's value until the next.
-  const mirror: string[] = [];
-  let last = -1;
-  for (let i = 0; i < n; i++) {
-    const m = samples.mirrored[i]!;
-    if (m !== last) mirror.push(`  ${pct(t[i]!, T)} { transform: ${m ? 'scaleY(-1)' : 'none'}; }`);
-    last = m;
-  }
-  mirror.push(`  100% { transform: ${last === 1 ? 'scaleY(-1)' : 'none'}; }`);
+  const mirror = keys.mirror.map(([t, m]) => `  ${pct(t, T)} { transform: ${m ? 'scaleY(-1)' : 'none'}; }`);
 
   const count = input.loop === 'once' ? '1' : 'infinite';
   const duration = `${f(T)}s`;
@@ -168,6 +128,6 @@ export function exportCssAnimation(input: CssAnimationInput): CssAnimation {
     css,
     markup,
     html,
-    keyframes: { distance: distanceKeys.length, heading: headingKeys.length, mirror: mirror.length },
+    keyframes: { distance: distance.length, heading: rotate.length, mirror: mirror.length },
   };
 }

@@ -1,5 +1,5 @@
 // The motion exports in the File section: "Record video" (with "Frame rate" and "Video size"), "Export
-// keyframes" (CSV), "Keyframes JSON", "Export CSS animation" and "Copy CSS". The code that writes the
+// keyframes" (CSV), "Keyframes JSON", "Export CSS animation", "Copy CSS" and "Export SVG animation". The code that writes the
 // files and encodes the video is loaded on first use; this module only builds the controls.
 import './exportMotion.css';
 import type { PathDocument, Store } from '../document';
@@ -65,8 +65,9 @@ export function setupExportMotion(options: ExportMotionOptions): ExportMotion {
   const keyframesJson = button('Keyframes JSON');
   const css = button('Export CSS animation');
   const copyCss = button('Copy CSS');
+  const svg = button('Export SVG animation');
   const buttons = el('div', 'pl-file-buttons');
-  buttons.append(record, keyframes, keyframesJson, css, copyCss);
+  buttons.append(record, keyframes, keyframesJson, css, copyCss, svg);
   const progressRow = el('div', 'pl-export-progress');
   const progress = el('progress');
   progress.setAttribute('aria-label', 'Recording');
@@ -121,6 +122,11 @@ export function setupExportMotion(options: ExportMotionOptions): ExportMotion {
   css.addEventListener(
     'click',
     action('export', (a, c) => a.saveCssAnimation(c)),
+    { signal },
+  );
+  svg.addEventListener(
+    'click',
+    action('export', (a, c) => a.saveSvgAnimation(c)),
     { signal },
   );
   copyCss.addEventListener(

@@ -49,17 +49,29 @@ function dataUrl(blob: Blob): Promise<string> {
   });
 }
 
-async function cssAnimation(c: ActionContext): Promise<ReturnType<MotionExportKit['exportCssAnimation']>> {
+/** What the CSS and SVG animations are made from: the path, one traversal sampled densely, the sprite. */
+async function animationInput(c: ActionContext): Promise<Parameters<MotionExportKit['exportCssAnimation']>[0]> {
   const { kit, model, doc } = c;
   const url = await dataUrl(await kit.spriteImage(doc.settings.sprite));
-  return kit.exportCssAnimation({
+  return {
     pathData: kit.bezierPathData(model.spline),
     samples: sampleTraversal(doc.settings, model, CSS_SAMPLE_RATE),
     length: model.arc.length,
     loop: doc.settings.loop,
     box: kit.curveBox(model.spline, kit.SPRITE_BOX / 2 + 8),
     sprite: { url, size: kit.SPRITE_BOX },
-  });
+  };
+}
+
+async function cssAnimation(c: ActionContext): Promise<ReturnType<MotionExportKit['exportCssAnimation']>> {
+  return c.kit.exportCssAnimation(await animationInput(c));
+}
+
+/** Saves the animation as an SVG file animated with animateMotion (SMIL). */
+export async function saveSvgAnimation(c: ActionContext): Promise<void> {
+  const svg = c.kit.exportSvgAnimation(await animationInput(c));
+  downloadBlob(new Blob([svg], { type: 'image/svg+xml' }), exportFileName('animation', 'svg'));
+  c.say('Saved the SVG animation: open the SVG file in a browser.', 'info');
 }
 
 /** Saves the CSS animation as a standalone HTML page. */

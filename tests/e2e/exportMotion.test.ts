@@ -7,7 +7,7 @@ import type { Page } from 'playwright-core';
 import { distanceFraction, pathPosition, traversalDuration } from '../../src/motion';
 import { loadPath } from './carHelpers';
 import { appDrawing, crop, documentAndPath, download, frameState } from './exportMotionHelpers';
-import { closeBrowser, openApp, type AppPage } from './harness';
+import { SCREENSHOT_DIR, closeBrowser, openApp, type AppPage } from './harness';
 import { mkdirSync, writeFileSync } from 'node:fs';
 
 afterAll(closeBrowser);
@@ -150,6 +150,7 @@ describe('motion exports', () => {
     const bar = page.getByRole('progressbar', { name: 'Recording', ...exact });
     await bar.waitFor();
     await page.waitForFunction(() => Number(document.querySelector('progress')?.value) > 0);
+    await page.locator('.pl-file').screenshot({ path: join(SCREENSHOT_DIR, 'export-motion-recording.png') });
     await page.getByRole('button', { name: 'Cancel', ...exact }).click();
     await bar.waitFor({ state: 'hidden' });
     expect(await alertText(page)).toMatch(/cancelled/i);
@@ -180,7 +181,7 @@ describe('motion exports', () => {
     expect(await page.evaluate(() => JSON.stringify(window.__pathlab!.store.doc))).toBe(before);
   });
 
-  it('the CSS animation page, paused at 50 instants, has the sprite within 1 px of Pathlab at each', async () => {
+  it('the CSS animation page and the SVG animation, paused at 50 instants, have the sprite within 1 px of Pathlab at each', async () => {
     const { page, context } = app;
     // Right, round a U-turn and back left (the mirror flips), there and back, easing in and out.
     const U = [
@@ -232,6 +233,35 @@ describe('motion exports', () => {
     expect(centres[0]!.n).toBe(3);
     expect(worst).toBeLessThan(1);
 
+    // The SVG animation (animateMotion), paused at the same instants through SVG's own clock.
+    const svgFile = await download(page, () =>
+      page.getByRole('button', { name: 'Export SVG animation', ...exact }).click(),
+    );
+    expect(svgFile.name).toMatch(/^pathlab-animation-\d{4}-\d{2}-\d{2}\.svg$/);
+    const svgViewer = await context.newPage();
+    await svgViewer.setContent(svgFile.bytes.toString('utf8').replace(/^<\?xml[^>]*>/, ''));
+    const svgCentres = await svgViewer.evaluate((ts) => {
+      const svg = document.querySelector('svg')!;
+      const image = svg.querySelector('image')!;
+      const [x0, y0] = svg.getAttribute('viewBox')!.split(' ').map(Number) as [number, number];
+      svg.pauseAnimations();
+      return ts.map((t) => {
+        svg.setCurrentTime(t);
+        const r = image.getBoundingClientRect();
+        const o = svg.getBoundingClientRect();
+        return { x: r.x + r.width / 2 - o.x + x0, y: r.y + r.height / 2 - o.y + y0 };
+      });
+    }, times);
+    await svgViewer.close();
+    let svgWorst = 0;
+    times.forEach((t, i) => {
+      const lap = Math.floor(t / D);
+      const f = distanceFraction(doc.settings.profile, t / D - lap);
+      const p = pathPosition(model.arc, model.spline, doc.settings.arcLength, lap % 2 === 1 ? 1 - f : f);
+      svgWorst = Math.max(svgWorst, Math.hypot(svgCentres[i]!.x - p.x, svgCentres[i]!.y - p.y));
+    });
+    expect(svgWorst).toBeLessThan(1);
+
     // Copy CSS: just the style and the markup.
     await context.grantPermissions(['clipboard-read', 'clipboard-write']);
     await page.getByRole('button', { name: 'Copy CSS', ...exact }).click();
@@ -240,7 +270,6 @@ describe('motion exports', () => {
     expect(copied).toMatch(/^<style>/);
     expect(copied).toContain('class="pathlab-stage"');
     expect(copied).not.toMatch(/<html|<script/i);
-    console.log('css worst', worst);
   });
 
   it('Export keyframes and Keyframes JSON save one traversal at the frame rate', async () => {
