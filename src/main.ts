@@ -37,6 +37,7 @@ import { LECTURE_PLOT_SCALE, LECTURE_SCALE, setupLectureMode } from './ui/lectur
 import { setupMathToggle } from './ui/mathToggle';
 import { setupCompare } from './ui/compareSection';
 import { setupExamples } from './ui/examples';
+import { setupExportMotion } from './ui/exportMotion';
 import { setupPanel } from './ui/panel';
 import { setupPersistence } from './ui/persistence';
 import { setupPlots } from './ui/plots';
@@ -342,7 +343,7 @@ setupLectureMode({
 });
 
 // Persistence: restores the autosaved document (or opens a share link), then autosaves.
-setupPersistence({
+const persistence = setupPersistence({
   root: panelRoot,
   store,
   canvas,
@@ -354,8 +355,24 @@ setupPersistence({
 });
 setupExamples(panelRoot, canvas.parentElement ?? document.body, {
   store,
+  // The work in hand goes to Recent before an example replaces it.
+  beforeLoad: () => {
+    const why = persistence.fileCurrentWork();
+    if (why) panel.showMessage(why, 'warning');
+  },
   onLoad: () => {
     editor.fit();
+  },
+});
+// Video, keyframes and CSS animation exports, in the File section; their code loads on first use.
+setupExportMotion({
+  section: persistence.section,
+  store,
+  model,
+  canvas: () => ({ view: state.view, width: size.width, height: size.height, dpr }),
+  load: () => import('./render/motionExports'),
+  say: (text, level) => {
+    panel.showMessage(text, level);
   },
 });
 onDocument(store.doc, { kind: 'all' });

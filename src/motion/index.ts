@@ -19,3 +19,13 @@ export {
 } from './stepAnimation';
 export { plotTimeFraction } from './plotTimeFraction';
 export { followAnimation, startFollowing } from './followAnimation';
+export {
+  FRAME_RATES,
+  createTraversal,
+  sampleTraversal,
+  traversalDuration,
+  traversalFrameCount,
+  type FrameRate,
+  type Traversal,
+  type TraversalSamples,
+} from './traversal';
