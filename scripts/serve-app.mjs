@@ -22,12 +22,30 @@ export function freePort() {
 /**
  * Builds the app's test build (`--mode test`: the production build plus the `window.__pathlab` hook the
  * browser tests and benchmarks read, src/testHook.ts) and serves it on 127.0.0.1.
- * @returns {Promise<{ url: string, close: () => Promise<void> }>} the app's URL and a function that stops
- *   the server and removes the build.
+ * @returns {Promise<{ url: string, outDir: string, close: () => Promise<void> }>} the app's URL, the
+ *   folder of the build, and a function that stops the server and removes the build.
  */
 export async function serveBuiltApp() {
   const outDir = mkdtempSync(join(tmpdir(), 'pathlab-app-'));
   await build({ mode: 'test', logLevel: 'warn', build: { outDir, emptyOutDir: true } });
+  const server = await serveFolder(outDir);
+  return {
+    url: server.url,
+    outDir,
+    close: async () => {
+      await server.close();
+      rmSync(outDir, { recursive: true, force: true });
+    },
+  };
+}
+
+/**
+ * Serves a built app's folder with `vite preview` (and so with the preview headers of vite.config.ts) on
+ * a free port of 127.0.0.1.
+ * @param {string} outDir the folder of a build
+ * @returns {Promise<{ url: string, close: () => Promise<void> }>} its URL and a function that stops the server
+ */
+export async function serveFolder(outDir) {
   const port = await freePort();
   const server = await preview({
     logLevel: 'warn',
@@ -36,9 +54,6 @@ export async function serveBuiltApp() {
   });
   return {
     url: `http://127.0.0.1:${port}/`,
-    close: async () => {
-      await new Promise((resolve) => server.httpServer.close(() => resolve(undefined)));
-      rmSync(outDir, { recursive: true, force: true });
-    },
+    close: () => new Promise((resolve) => server.httpServer.close(() => resolve(undefined))),
   };
 }

@@ -34,6 +34,7 @@ import { createAnimationView } from './ui/animationView';
 import { setupPanel } from './ui/panel';
 import { setupPersistence } from './ui/persistence';
 import { setupPlots } from './ui/plots';
+import { startPwa } from './pwaStart';
 import { allVisible, fitView } from './view';
 
 // ---------------------------------------------------------------------------------------------------------
@@ -264,6 +265,8 @@ setupPersistence({
   },
 });
 onDocument(store.doc, { kind: 'all' });
+// Offline use: the service worker and its update prompt (not in the dev server).
+startPwa();
 
 if (TEST_BUILD) {
   installTestHook({

@@ -6,6 +6,8 @@ import { serveBuiltApp } from '../../scripts/serve-app.mjs';
 declare module 'vitest' {
   export interface ProvidedContext {
     baseURL: string;
+    /** The folder of the test build the server at baseURL serves. */
+    appDir: string;
     chromiumPath: string;
   }
 }
@@ -19,6 +21,7 @@ export async function setup(project: TestProject): Promise<void> {
   const app = await serveBuiltApp();
   close = app.close;
   project.provide('baseURL', app.url);
+  project.provide('appDir', app.outDir);
   project.provide('chromiumPath', chromium);
 }
 

@@ -1,0 +1,23 @@
+/**
+ * Whether this page registers the service worker, by the build's mode: the product build (`production`)
+ * does; the dev server (`development`) never does (it serves modules, not the precached build); the test
+ * build (`test`) only when the page's URL asks for it with `?sw`, so that the browser tests that do not
+ * test offline use run without a worker between them and the server. (The mode, not `DEV`: a build run
+ * under Vitest has NODE_ENV=test and so `DEV` true.)
+ */
+export function wantsServiceWorker(url: URL, mode: string, hasWorkers: boolean): boolean {
+  if (!hasWorkers) return false;
+  return mode === 'production' || (mode === 'test' && url.searchParams.has('sw'));
+}
+
+/**
+ * Registers the service worker, where wanted, and shows the update prompt when a new deployment is
+ * waiting. The registration code (workbox-window) is loaded on first use, after the app has started.
+ */
+export function startPwa(): void {
+  const url = new URL(window.location.href);
+  if (!wantsServiceWorker(url, import.meta.env.MODE, 'serviceWorker' in navigator)) return;
+  void import('./pwaPrompt').then((m) => {
+    m.setupPwaPrompt(document.body);
+  });
+}
