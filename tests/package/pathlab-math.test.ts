@@ -7,8 +7,8 @@ import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { buildLib, PACKAGE_DIR } from '../../scripts/build-lib.mjs';
-import { createSpline, parameterize } from '../../src/spline';
-import { distanceFraction, PROFILE_KINDS } from '../../src/motion';
+import * as spline from '../../src/spline';
+import * as motion from '../../src/motion';
 import { expectClose } from '../helpers/close';
 
 const POINTS = [
@@ -36,6 +36,11 @@ console.log(JSON.stringify({
   line: [line.length, line.at(150).x, line.at(150).y],
   profiles: PROFILE_KINDS.filter((k) => k !== 'sine-pieces' && k !== 'parabolic').map((kind) => distanceFraction({ kind }, 0.3)),
   playback: typeof createPlayback,
+  exports: {
+    root: Object.keys(await import('pathlab-math')).sort(),
+    spline: Object.keys(await import('pathlab-math/spline')).sort(),
+    motion: Object.keys(await import('pathlab-math/motion')).sort(),
+  },
 }));
 `;
 
@@ -57,6 +62,8 @@ export const wrong: SplineKind = 'spiral';
 `;
 
 function expected() {
+  const { createSpline, parameterize } = spline;
+  const { distanceFraction, PROFILE_KINDS } = motion;
   const arc = parameterize(createSpline(POINTS, { kind: 'cardinal', tension: 0.5 }));
   const half = arc.at(arc.length / 2);
   return {
@@ -97,6 +104,7 @@ beforeAll(async () => {
     cwd: project,
     encoding: 'utf8',
   });
+  writeFileSync(join(project, 'use.mjs'), USE);
 }, 180_000);
 
 afterAll(() => {
@@ -112,13 +120,13 @@ describe('the pathlab-math package', () => {
   });
 
   it('computes from Node what the source computes: a spline, its arc length, at(s), the profiles', () => {
-    writeFileSync(join(project, 'use.mjs'), USE);
     const got = JSON.parse(execFileSync(process.execPath, ['use.mjs'], { cwd: project, encoding: 'utf8' })) as {
       length: number;
       half: number[];
       line: number[];
       profiles: number[];
       playback: string;
+      exports: { root: string[]; spline: string[]; motion: string[] };
     };
     const want = expected();
     expectClose(got.length, want.length, undefined, 'length');
@@ -134,6 +142,15 @@ describe('the pathlab-math package', () => {
     expectClose(got.line[1]!, 150, 1e-9, 'line at(150).x');
     expectClose(got.line[2]!, 0, 1e-9, 'line at(150).y');
     expect(got.playback).toBe('function');
+  });
+
+  it('exports exactly what src/spline/index.ts and src/motion/index.ts export', () => {
+    const got = JSON.parse(execFileSync(process.execPath, ['use.mjs'], { cwd: project, encoding: 'utf8' })) as {
+      exports: { root: string[]; spline: string[]; motion: string[] };
+    };
+    expect(got.exports.spline).toEqual(Object.keys(spline).sort());
+    expect(got.exports.motion).toEqual(Object.keys(motion).sort());
+    expect(got.exports.root).toEqual([...Object.keys(spline), ...Object.keys(motion)].sort());
   });
 
   it('type-checks a consumer under Node ESM resolution, and rejects a wrong type', { timeout: 120_000 }, () => {
