@@ -41,6 +41,7 @@ import { setupExportMotion } from './ui/exportMotion';
 import { setupPanel } from './ui/panel';
 import { setupPersistence } from './ui/persistence';
 import { setupPlots } from './ui/plots';
+import { startPwa } from './pwaStart';
 import { allVisible, fitView } from './view';
 
 // ---------------------------------------------------------------------------------------------------------
@@ -376,6 +377,8 @@ setupExportMotion({
   },
 });
 onDocument(store.doc, { kind: 'all' });
+// Offline use: the service worker and its update prompt (not in the dev server).
+startPwa();
 
 if (TEST_BUILD) {
   installTestHook({
