@@ -1,6 +1,13 @@
 import { bench, describe } from 'vitest';
 import { CatmullRomCurve3, Vector3 } from 'three';
-import { createSpline, newArcPoint, parameterize, reparameterize, type Point } from '../src/spline';
+import {
+  createSpline,
+  newArcPoint,
+  parameterize,
+  reparameterize,
+  sampleEqualDistances,
+  type Point,
+} from '../src/spline';
 import { randomWalk } from '../tests/helpers/cubicSpline';
 import { seededRandom } from '../tests/helpers/random';
 import { compareWithThree, formatComparison, medianMs, referenceLength } from './compare-three';
@@ -84,6 +91,20 @@ describe('arc length, 1,000 control points (cardinal)', () => {
     for (let k = 0; k < CALLS; k++) {
       phase = (phase + 0.6180339887498949) % 1;
       arc.at(phase * arc.length, out);
+    }
+  });
+  // The markers of 1,000 points at density 4: 3,997 points at equal arc length, by one sweep and by at(s).
+  const MARKERS = 4 * screen.segmentCount + 1;
+  const markerBuffer = new Float64Array(2 * MARKERS);
+  bench(`sampleEqualDistances, ${MARKERS} markers (one sweep)`, () => {
+    sampleEqualDistances(arc, arc.length / (MARKERS - 1), MARKERS, markerBuffer, true);
+  });
+  bench(`at(k·L/M) for the same ${MARKERS} markers`, () => {
+    const step = arc.length / (MARKERS - 1);
+    for (let k = 0; k < MARKERS; k++) {
+      arc.at(k * step, out);
+      markerBuffer[2 * k] = out.x;
+      markerBuffer[2 * k + 1] = out.y;
     }
   });
   bench(`atParameter(f) × ${CALLS}`, () => {

@@ -1,5 +1,5 @@
 import type { Settings } from '../document/types';
-import { newArcPoint, type ArcLength, type Spline } from '../spline';
+import { sampleEqualDistances, type ArcLength, type Spline } from '../spline';
 
 /** Number of marker coordinates (x and y each count) a path of `segments` segments carries. */
 export function markerCoordinates(settings: Settings, segments: number, closed: boolean): number {
@@ -8,8 +8,6 @@ export function markerCoordinates(settings: Settings, segments: number, closed: 
   return 2 * (settings.arcLength && !closed ? total + 1 : total);
 }
 
-const pos = newArcPoint();
-
 /**
  * Writes the markers into `out` (which must hold exactly markerCoordinates(...) numbers), world px, x/y
  * interleaved. With arc length on: M = density × segmentCount markers at equal arc-length spacing L/M along
@@ -17,8 +15,8 @@ const pos = newArcPoint();
  * end is its start). Off: `density` per segment at u = j/density (j = 0 … density − 1), segment i's at
  * [2·density·i, 2·density·(i + 1)); then only segments first … last (inclusive; may wrap past the last
  * segment on a closed curve) are rewritten, since the others did not move. With arc length on every marker
- * is recomputed (a moved point changes the total length, hence the spacing), by `at(s)` into one reused
- * record.
+ * is recomputed (a moved point changes the total length, hence the spacing), in one sweep along the arc
+ * table (sampleEqualDistances).
  */
 export function writeMarkers(
   settings: Settings,
@@ -33,13 +31,8 @@ export function writeMarkers(
   if (size === 0) return;
   const d = settings.density;
   if (settings.arcLength) {
-    const step = table.length / (d * spline.segmentCount);
-    for (let k = 0, w = 0; w < size; k++) {
-      // The last marker of an open path is its end exactly (k·step may round past or short of it).
-      table.at(2 * k + 2 < size || closed ? k * step : table.length, pos);
-      out[w++] = pos.x;
-      out[w++] = pos.y;
-    }
+    // One sweep along the table; the last marker of an open path is its end exactly.
+    sampleEqualDistances(table, table.length / (d * spline.segmentCount), size / 2, out, !closed);
     return;
   }
   const count = spline.segmentCount;

@@ -21,11 +21,17 @@ function measureChords(table: MeasuredTable, segment: number): void {
   }
 }
 
+function chordInvert(_table: MeasuredTable, _segment: number, u0: number, u1: number, r: number, sub: number): number {
+  return u0 + (u1 - u0) * Math.min(1, r / sub);
+}
+
 /** The 'chords' method: `chords` entries per segment, linear inside each. */
 export const CHORDS_MEASURE: Measure = {
   entries: (chords) => chords,
   segmentDataSize: 0,
   measureSegment: measureChords,
   partial: (table, _segment, u0, v, sub) => sub * (v - u0) * table.per,
-  invert: (_table, _segment, u0, u1, r, sub) => u0 + (u1 - u0) * Math.min(1, r / sub),
+  invert: chordInvert,
+  // Linear inside a chord: a known point on the way changes nothing.
+  invertFrom: chordInvert,
 };

@@ -38,15 +38,42 @@ function gaussPartial(table: MeasuredTable, segment: number, u0: number, v: numb
   return speedIntegral(coefficients, 8 * segment, segmentData, ZEROS * segment, u0, v, table.tolerance * sub);
 }
 
-/**
- * Newton on the arc distance from u0, safeguarded by bisection. Each step integrates only its own correction,
- * so speedIntegral takes as few nodes as that width and its distance from the zeros allow.
- */
+/** Newton on the arc distance inside the whole entry: see newtonBetween. */
 function newtonInvert(table: MeasuredTable, segment: number, u0: number, u1: number, r: number, sub: number): number {
+  return newtonBetween(table, segment, u0, u1, r, sub, u0, 0);
+}
+
+/** Steps start from a known end when the target is within this fraction of the span from it. */
+const NEAR_END = 0.2;
+
+/**
+ * The u ∈ [ua, u1] at arc distance r from u0, where ua's distance ra ≤ r is known: Chebyshev's method (the
+ * second-order Taylor step, Newton's with the curvature term) safeguarded by bisection. It starts from ua or
+ * u1 when r is near either, else from the cubic Hermite interpolant of u(r) on [ua, u1], whose end slopes
+ * du/dr are the reciprocal speeds there (the chord where that is not monotone: Fritsch and Carlson's
+ * condition, both slopes ≤ 3 in units of the chord), integrated from the nearer end. Each step integrates
+ * only its own correction.
+ *
+ * The step δ from u solves s(u) + s′·δ + ½·s″·δ² = r, so Taylor's remainder bounds its error by
+ * |s‴(ξ)|·|δ|³/6. With v = |P′|, s′ = v, s″ = P′·P″/v and s‴ = (|P″|² + P′·P‴)/v − (P′·P″)²/v³, so
+ * |s‴| ≤ 2·K²/m + |P‴| where K bounds |P″| and m > 0 bounds v from below between u and u + δ. When that
+ * bound is within the Newton tolerance the step is taken without measuring the result: usually one or two
+ * integrals per call, none for a short step along a sweep.
+ */
+function newtonBetween(
+  table: MeasuredTable,
+  segment: number,
+  _u0: number,
+  u1: number,
+  r: number,
+  sub: number,
+  ua: number,
+  ra: number,
+): number {
   const { coefficients: c, segmentData } = table;
   const o = 8 * segment;
   const z = ZEROS * segment;
-  // P′(u) = (p2·u + p1)·u + p0 per coordinate.
+  // P′(u) = (p2·u + p1)·u + p0 per coordinate; P″ = 2·p2·u + p1; P‴ = 2·p2.
   const px2 = 3 * c[o]!;
   const px1 = 2 * c[o + 1]!;
   const px0 = c[o + 2]!;
@@ -55,10 +82,41 @@ function newtonInvert(table: MeasuredTable, segment: number, u0: number, u1: num
   const py0 = c[o + 6]!;
   const tol = table.tolerance * sub;
   const eps = NEWTON_TOLERANCE * sub;
-  let lo = u0;
+  const ax2 = 2 * Math.abs(px2);
+  const ay2 = 2 * Math.abs(py2);
+  const third = Math.sqrt(ax2 * ax2 + ay2 * ay2);
+  const w = u1 - ua;
+  const span = sub - ra;
+  const t = span > 0 ? (r - ra) / span : 0;
+  let u: number;
+  let f: number;
+  if (t <= NEAR_END) {
+    u = ua;
+    f = ra;
+  } else if (t >= 1 - NEAR_END) {
+    u = u1;
+    f = sub;
+  } else {
+    u = ua + w * t;
+    const ax = (px2 * ua + px1) * ua + px0;
+    const ay = (py2 * ua + py1) * ua + py0;
+    const bx = (px2 * u1 + px1) * u1 + px0;
+    const by = (py2 * u1 + py1) * u1 + py0;
+    // Slopes of h(t) = (u − ua)/w at t = 0 and 1: span / (w · speed).
+    const m0 = span / (w * Math.sqrt(ax * ax + ay * ay));
+    const m1 = span / (w * Math.sqrt(bx * bx + by * by));
+    if (m0 <= 3 && m1 <= 3) {
+      const t1 = 1 - t;
+      // Hermite basis: h = t²(3 − 2t) + m0·t·(1 − t)² − m1·t²·(1 − t).
+      u = ua + w * (t * t * (3 - 2 * t) + t * t1 * (m0 * t1 - m1 * t));
+    }
+    f =
+      u - ua <= u1 - u
+        ? ra + speedIntegral(c, o, segmentData, z, ua, u, tol)
+        : sub - speedIntegral(c, o, segmentData, z, u, u1, tol);
+  }
+  let lo = ua;
   let hi = u1;
-  let u = u0 + (u1 - u0) * (r / sub);
-  let f = speedIntegral(c, o, segmentData, z, u0, u, tol);
   for (let step = 0; step < NEWTON_MAX_STEPS; step++) {
     const g = f - r;
     if (Math.abs(g) <= eps) break;
@@ -67,9 +125,24 @@ function newtonInvert(table: MeasuredTable, segment: number, u0: number, u1: num
     if (hi - lo <= 4 * Number.EPSILON) break;
     const dx = (px2 * u + px1) * u + px0;
     const dy = (py2 * u + py1) * u + py0;
-    // At zero speed (a cusp) the Newton step is infinite or NaN and fails the bracket test: bisect.
-    let next = u - g / Math.sqrt(dx * dx + dy * dy);
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    const ex = 2 * px2 * u + px1;
+    const ey = 2 * py2 * u + py1;
+    const v = Math.sqrt(dx * dx + dy * dy);
+    // δ of ½·s″·δ² + v·δ + g = 0 nearest 0, in the form without cancellation; Newton's where it has none.
+    const disc = v * v - (2 * g * (dx * ex + dy * ey)) / v;
+    const delta = disc >= 0 ? (-2 * g) / (v + Math.sqrt(disc)) : -g / v;
+    // At zero speed (a cusp) the step is infinite or NaN and fails the bracket test: bisect.
+    let next = u + delta;
+    if (next > lo && next < hi) {
+      const d = Math.abs(delta);
+      const kx = Math.abs(ex) + ax2 * d;
+      const ky = Math.abs(ey) + ay2 * d;
+      const k = Math.sqrt(kx * kx + ky * ky);
+      const m = v - k * d;
+      if (m > 0 && disc >= 0 && ((2 * k * k) / m + third) * d * d * d <= 6 * eps) return next;
+    } else {
+      next = 0.5 * (lo + hi);
+    }
     f += speedIntegral(c, o, segmentData, z, u, next, tol);
     u = next;
   }
@@ -83,4 +156,5 @@ export const GAUSS_MEASURE: Measure = {
   measureSegment: measureGauss,
   partial: gaussPartial,
   invert: newtonInvert,
+  invertFrom: newtonBetween,
 };

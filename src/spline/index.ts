@@ -11,6 +11,7 @@ export {
 } from './bases';
 export { createSpline, splineFromCoefficients } from './createSpline';
 export { sampleSpline } from './sampleSpline';
+export { sampleEqualDistances } from './sampleEqualDistances';
 export { segmentCountFor } from './segmentCountFor';
 export { isClosed } from './isClosed';
 export { affectedSegments, type SegmentRange } from './affectedSegments';

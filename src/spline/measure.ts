@@ -35,4 +35,18 @@ export interface Measure {
   readonly partial: (table: MeasuredTable, segment: number, u0: number, v: number, sub: number) => number;
   /** The u ∈ [u0, u1] where the arc length from u0 is r (0 ≤ r ≤ sub), in the entry of length `sub` > 0. */
   readonly invert: (table: MeasuredTable, segment: number, u0: number, u1: number, r: number, sub: number) => number;
+  /**
+   * As invert, when a point ua ∈ [u0, u1] at distance ra ≤ r from u0 is known (the previous of a sweep of
+   * increasing distances): the answer lies in [ua, u1], and a method may start from ua.
+   */
+  readonly invertFrom: (
+    table: MeasuredTable,
+    segment: number,
+    u0: number,
+    u1: number,
+    r: number,
+    sub: number,
+    ua: number,
+    ra: number,
+  ) => number;
 }

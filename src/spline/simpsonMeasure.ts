@@ -98,4 +98,5 @@ export const SIMPSON_MEASURE: Measure = {
   measureSegment: measureSimpson,
   partial: GAUSS_MEASURE.partial,
   invert: GAUSS_MEASURE.invert,
+  invertFrom: GAUSS_MEASURE.invertFrom,
 };

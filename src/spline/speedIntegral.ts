@@ -31,6 +31,9 @@ const { MAX_NODES, NODES, OFFSET, WEIGHTS } = rules;
 const RHO_CAP = 64;
 /** e² of the ellipse with ρ = RHO_CAP, e = (ρ + 1/ρ)/2 its semi-major axis (see semiMajorSquared). */
 const SEMI_MAJOR_SQUARED_CAP = ((RHO_CAP + 1 / RHO_CAP) / 2) ** 2;
+/** ρ and e of the capped ellipse, as rhoOf and Math.sqrt compute them from SEMI_MAJOR_SQUARED_CAP. */
+const RHO_OF_CAP = rhoOf(SEMI_MAJOR_SQUARED_CAP);
+const SEMI_MAJOR_CAP = Math.sqrt(SEMI_MAJOR_SQUARED_CAP);
 /** Bisections stop at intervals this narrow (u is in [0, 1]): below it rounding dominates any rule. */
 const MIN_HALF_WIDTH = 1e-15;
 const BOUND_FACTOR = 64 / 15;
@@ -127,13 +130,23 @@ export function speedIntegrals(
       const tol = stack[3 * top + 2]!;
       const c = (lo + hi) / 2;
       const h = (hi - lo) / 2;
-      // The nearest zero sets the ellipse (NaN, an absent zero, never wins the comparisons).
+      // The nearest zero sets the ellipse (NaN, an absent zero, never wins the comparisons). Its semi-major
+      // axis e (in units of h) is at least |z − c|/h, since |w − 1| + |w + 1| ≥ |2w|: a zero at least
+      // SEMI_MAJOR_CAP·h away leaves the cap, which skips the square roots on short intervals.
+      const lim = SEMI_MAJOR_SQUARED_CAP * h * h;
+      const q1x = z1x - c;
+      const q2x = z2x - c;
       let e2 = SEMI_MAJOR_SQUARED_CAP;
-      const e1 = semiMajorSquared(z1x, z1y, c, h);
-      if (e1 < e2) e2 = e1;
-      const e3 = semiMajorSquared(z2x, z2y, c, h);
-      if (e3 < e2) e2 = e3;
-      const rho = rhoOf(e2);
+      let rho = RHO_OF_CAP;
+      let e = SEMI_MAJOR_CAP;
+      if (q1x * q1x + z1y * z1y < lim || q2x * q2x + z2y * z2y < lim) {
+        const e1 = semiMajorSquared(z1x, z1y, c, h);
+        if (e1 < e2) e2 = e1;
+        const e3 = semiMajorSquared(z2x, z2y, c, h);
+        if (e3 < e2) e2 = e3;
+        rho = rhoOf(e2);
+        e = Math.sqrt(e2);
+      }
       // |P′(c + w)| per coordinate ≤ |P′(c)| + |P″(c)|·|w| + |p₂|·|w|²: M on a disc of radius R about c.
       const d0x = Math.abs((p2x * c + p1x) * c + p0x);
       const d0y = Math.abs((p2y * c + p1y) * c + p0y);
@@ -141,7 +154,7 @@ export function speedIntegrals(
       const d1y = Math.abs(2 * p2y * c + p1y);
       let n = 0;
       if (rho > 1) {
-        const R = h * Math.sqrt(e2); // the ellipse's semi-major axis
+        const R = h * e; // the ellipse's semi-major axis
         const mx = d0x + (d1x + abs2x * R) * R;
         const my = d0y + (d1y + abs2y * R) * R;
         const shrink = 1 / (rho * rho);
