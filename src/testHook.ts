@@ -35,12 +35,18 @@ export interface FrameLog {
    * FRAME_LOG frames). Emptied by setting its length to 0.
    */
   readonly frameTimes: number[];
-  /** flush: rasterise each frame before its time is taken (a 1-pixel read-back), for benchmarks. */
-  readonly frameOptions: { flush: boolean };
+  /**
+   * flush: rasterise each frame before its time is taken (a 1-pixel read-back), for benchmarks. exactCurve:
+   * stroke every sample of the curve (no simplification), the reference the picture tests compare with.
+   */
+  readonly frameOptions: { flush: boolean; exactCurve: boolean };
 }
 
 const FRAME_LOG = 5000;
-const log: FrameLog = { frameTimes: [], frameOptions: { flush: false } };
+const log: FrameLog = { frameTimes: [], frameOptions: { flush: false, exactCurve: false } };
+
+/** The test build's drawing options (see FrameLog); read only behind TEST_BUILD. */
+export const testFrameOptions: FrameLog['frameOptions'] = log.frameOptions;
 
 /**
  * Ends a frame that started at `start` (performance.now()): with `flush`, a 1-pixel read-back first makes

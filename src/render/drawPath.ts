@@ -1,7 +1,9 @@
 import type { Point } from '../spline';
+import { TEST_BUILD, testFrameOptions } from '../testHook';
 import type { Ctx2D } from './context';
 import { dotStamp } from './dotStamp';
 import { drawMarkers } from './drawMarkers';
+import { createPolylineSimplifier } from './polylineSimplifier';
 import { THEME } from './theme';
 
 /** What the static picture of a path shows: plain data, world px. */
@@ -116,6 +118,9 @@ export function drawPath(
   if (layers.lines && pic.showCurve && segments > 0) {
     ctx.strokeStyle = THEME.curve;
     ctx.lineWidth = THEME.curveWidth * px;
+    // Samples within a tenth of a device pixel of the line drawn past them are left out: the stroke then
+    // covers the same pixels as every sample would, up to a few anti-aliasing levels (tests/e2e/curvePicture).
+    const tolerance = TEST_BUILD && testFrameOptions.exactCurve ? 0 : SIMPLIFY_DEVICE_PX / (scale * dpr);
     // Stroked in runs of about CHUNK samples: a software rasteriser strokes one huge self-overlapping path
     // far more slowly than many short ones, and round caps hide the seams.
     const perRun = Math.max(1, Math.floor(CHUNK / grain));
@@ -124,23 +129,32 @@ export function drawPath(
     ctx.beginPath();
     for (let i = 0; i < segments; i++) {
       if (!want(segLive(i))) {
-        if (drawing) ctx.stroke();
+        if (drawing) {
+          simplifier.end();
+          ctx.stroke();
+        }
         drawing = false;
         continue;
       }
       if (!drawing || run >= perRun) {
-        if (drawing) ctx.stroke();
+        if (drawing) {
+          simplifier.end();
+          ctx.stroke();
+        }
         ctx.beginPath();
         const o = 2 * i * grain;
-        ctx.moveTo(samples[o]!, samples[o + 1]!);
+        simplifier.begin(ctx, samples[o]!, samples[o + 1]!, tolerance);
         drawing = true;
         run = 0;
       }
       const end = 2 * (i + 1) * grain;
-      for (let k = 2 * i * grain + 2; k <= end; k += 2) ctx.lineTo(samples[k]!, samples[k + 1]!);
+      for (let k = 2 * i * grain + 2; k <= end; k += 2) simplifier.point(samples[k]!, samples[k + 1]!);
       run++;
     }
-    if (drawing) ctx.stroke();
+    if (drawing) {
+      simplifier.end();
+      ctx.stroke();
+    }
   }
   if (layers.markers && pic.showMarkers && markers.length > 0 && density > 0) {
     if (!pic.markersAlongPath) {
@@ -162,6 +176,9 @@ export function drawPath(
 
 /** Samples per stroked run of the curve. */
 const CHUNK = 128;
+/** How far, device px, a left-out sample may lie from the curve drawn. */
+const SIMPLIFY_DEVICE_PX = 0.1;
+const simplifier = createPolylineSimplifier();
 
 /** Highlights the selected control point with a ring and a filled centre (world transform set). */
 export function drawSelection(ctx: Ctx2D, p: Point, scale: number): void {
