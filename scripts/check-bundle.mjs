@@ -1,8 +1,18 @@
 // After `vite build`: the product bundle must carry nothing for tests (src/testHook.ts exists only in the
 // test build, `vite build --mode test`). Fails the build when the hook's name, the frame log or the frame
-// flush shows up in any script or page of the build, or when there is no script to check at all.
+// flush shows up in any script or page of the build, or when there is no script to check at all. Then it
+// prints the initial JavaScript (what index.html loads before anything is used: its module scripts and
+// their modulepreloads) gzipped, and fails when that is over INITIAL_BUDGET_BYTES; chunks loaded on first
+// use (dynamic import()) are listed apart.
 import { readdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
+import { gzipSync } from 'node:zlib';
+
+/**
+ * Budget of the initial JavaScript, bytes of gzip (level 9). The goal is 30 kB; this is a ratchet just above
+ * today's figure, to be lowered as code moves into chunks loaded on first use.
+ */
+const INITIAL_BUDGET_BYTES = 37_000;
 
 const dir = process.argv[2] ?? 'dist';
 const FORBIDDEN = ['__pathlab', 'frameTimes', 'frameOptions', 'staticRebuilds', 'getImageData'];
@@ -31,3 +41,28 @@ if (found.length > 0) {
   process.exit(1);
 }
 console.log(`check-bundle: no test hook in the ${checked.length} scripts and pages under ${dir}`);
+
+const gzipBytes = (file) => gzipSync(readFileSync(file), { level: 9 }).length;
+const kB = (bytes) => `${(bytes / 1000).toFixed(1)} kB`;
+const html = readFileSync(join(dir, 'index.html'), 'utf8');
+const initial = [
+  ...html.matchAll(/<script[^>]*type="module"[^>]*src="([^"]+)"/g),
+  ...html.matchAll(/<link[^>]*rel="modulepreload"[^>]*href="([^"]+)"/g),
+].map((m) => join(dir, m[1].replace(/^\//, '')));
+if (initial.length === 0) {
+  console.error(`check-bundle: ${dir}/index.html loads no module script: nothing to measure.`);
+  process.exit(1);
+}
+const initialBytes = initial.reduce((sum, file) => sum + gzipBytes(file), 0);
+const lazy = checked.filter((f) => /\.m?js$/.test(f) && !initial.includes(f) && f.includes('assets'));
+const lazyText = lazy.map((f) => `${f.replace(/^.*\//, '')} ${kB(gzipBytes(f))}`).join(', ');
+console.log(
+  `check-bundle: initial JavaScript ${kB(initialBytes)} gzip (budget ${kB(INITIAL_BUDGET_BYTES)}); ` +
+    `loaded on first use: ${lazy.length ? lazyText : 'nothing'}`,
+);
+if (initialBytes > INITIAL_BUDGET_BYTES) {
+  console.error(
+    `check-bundle: the initial JavaScript is over its budget by ${kB(initialBytes - INITIAL_BUDGET_BYTES)}.`,
+  );
+  process.exit(1);
+}

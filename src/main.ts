@@ -20,7 +20,6 @@ import {
   drawSelection,
   drawSprite,
   pathPicture,
-  exportSvg,
   plotRanges,
   setWorldTransform,
   type LiveRegion,
@@ -258,7 +257,8 @@ setupPersistence({
   store,
   canvas,
   panel,
-  exportSvg: (doc) => exportSvg(doc),
+  // Loaded on first use: the initial bundle stays small.
+  exportSvg: async (doc) => (await import('./render/exportSvg')).exportSvg(doc),
   onLoad: () => {
     editor.fit();
   },

@@ -2,6 +2,7 @@ import type { Store } from './document';
 import type { EditorState } from './editor';
 import type { AnimationState } from './motion';
 import type { PathModel } from './path';
+import { CURVE_TOLERANCE_PX, curveTolerance } from './render/curveTolerance';
 
 /**
  * `window.__pathlab`: what the browser tests (tests/e2e) and `npm run bench:browser` read and drive — the
@@ -43,10 +44,18 @@ export interface FrameLog {
 }
 
 const FRAME_LOG = 5000;
-const log: FrameLog = { frameTimes: [], frameOptions: { flush: false, exactCurve: false } };
-
-/** The test build's drawing options (see FrameLog); read only behind TEST_BUILD. */
-export const testFrameOptions: FrameLog['frameOptions'] = log.frameOptions;
+const log: FrameLog = {
+  frameTimes: [],
+  frameOptions: {
+    flush: false,
+    get exactCurve() {
+      return curveTolerance.devicePx === 0;
+    },
+    set exactCurve(exact: boolean) {
+      curveTolerance.devicePx = exact ? 0 : CURVE_TOLERANCE_PX;
+    },
+  },
+};
 
 /**
  * Ends a frame that started at `start` (performance.now()): with `flush`, a 1-pixel read-back first makes

@@ -1,8 +1,8 @@
 import type { Point } from '../spline';
-import { TEST_BUILD, testFrameOptions } from '../testHook';
 import type { Ctx2D } from './context';
 import { dotStamp } from './dotStamp';
 import { drawMarkers } from './drawMarkers';
+import { curveTolerance } from './curveTolerance';
 import { createPolylineSimplifier } from './polylineSimplifier';
 import { THEME } from './theme';
 
@@ -120,7 +120,7 @@ export function drawPath(
     ctx.lineWidth = THEME.curveWidth * px;
     // Samples within a tenth of a device pixel of the line drawn past them are left out: the stroke then
     // covers the same pixels as every sample would, up to a few anti-aliasing levels (tests/e2e/curvePicture).
-    const tolerance = TEST_BUILD && testFrameOptions.exactCurve ? 0 : SIMPLIFY_DEVICE_PX / (scale * dpr);
+    const tolerance = curveTolerance.devicePx / (scale * dpr);
     // Stroked in runs of about CHUNK samples: a software rasteriser strokes one huge self-overlapping path
     // far more slowly than many short ones, and round caps hide the seams.
     const perRun = Math.max(1, Math.floor(CHUNK / grain));
@@ -176,8 +176,6 @@ export function drawPath(
 
 /** Samples per stroked run of the curve. */
 const CHUNK = 128;
-/** How far, device px, a left-out sample may lie from the curve drawn. */
-const SIMPLIFY_DEVICE_PX = 0.1;
 const simplifier = createPolylineSimplifier();
 
 /** Highlights the selected control point with a ring and a filled centre (world transform set). */

@@ -2,7 +2,6 @@
 export { setWorldTransform } from './context';
 export { drawPath, drawSelection, type LiveRegion, type PathLayers, type PathPicture } from './drawPath';
 export { createStaticLayer, type StaticScene } from './staticLayer';
-export { exportSvg } from './exportSvg';
 export { drawSprite } from './drawSprite';
 export { drawPlotsMarker, drawPlotsStatic, plotRanges } from './drawPlots';
 export { pathPicture } from './pathPicture';

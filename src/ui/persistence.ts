@@ -34,8 +34,8 @@ export interface PersistenceOptions {
   canvas: HTMLCanvasElement;
   /** Where messages for the user go (the role="alert" element). */
   panel: Pick<Panel, 'showMessage'>;
-  /** The document as SVG text, for Export SVG (src/render's exportSvg, passed in by main.ts). */
-  exportSvg: (doc: PathDocument) => string;
+  /** The document as SVG text, for Export SVG (src/render's exportSvg, loaded on first use by main.ts). */
+  exportSvg: (doc: PathDocument) => Promise<string>;
   /** Called after a document came in from storage, a file or a link (e.g. to frame it in the view). */
   onLoad?: () => void;
   /** The storage to autosave to; default `window.localStorage` (read lazily: reading it can throw). */
@@ -218,11 +218,14 @@ export function setupPersistence(options: PersistenceOptions): Persistence {
   fileSection.exportSvg.addEventListener(
     'click',
     () => {
-      try {
-        downloadBlob(new Blob([exportSvg(store.doc)], { type: 'image/svg+xml' }), 'pathlab.svg');
-      } catch (e) {
-        say(`The SVG could not be made: ${e instanceof Error ? e.message : String(e)}`, 'error');
-      }
+      exportSvg(store.doc).then(
+        (svg) => {
+          downloadBlob(new Blob([svg], { type: 'image/svg+xml' }), 'pathlab.svg');
+        },
+        (e: unknown) => {
+          say(`The SVG could not be made: ${e instanceof Error ? e.message : String(e)}`, 'error');
+        },
+      );
     },
     { signal },
   );
