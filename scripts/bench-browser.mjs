@@ -21,6 +21,8 @@ const GRAIN = 64;
 const PHASE_MS = 2000;
 const WARMUP_MOVES = 10;
 const REBUILDS = 8;
+/** Larger documents measured after the 1,000-point ones (BENCH_LARGE=10000,100000 to choose). */
+const LARGE = (process.env.BENCH_LARGE ?? '10000,100000').split(',').filter(Boolean).map(Number);
 
 function stats(values) {
   const v = [...values].sort((a, b) => a - b);
@@ -195,6 +197,55 @@ try {
   const playingFlushed = await playPhase();
   if (hasPlay) await pause.click().catch(() => undefined);
 
+  // Larger documents, grain 16: the same serpentine with more rows, loaded through the store (what an import
+  // or a share link commits), then dragged and played, frames flushed. The load's time is from the commit to
+  // the end of the next frame; "longest task" is the longest main-thread task the page reported meanwhile
+  // (PerformanceObserver 'longtask', tasks over 50 ms; 0 when there was none).
+  async function largePhase(n) {
+    const loaded = await page.evaluate(
+      (count) =>
+        new Promise((resolve) => {
+          const h = window.__pathlab;
+          const tasks = [];
+          const observer = new PerformanceObserver((list) => {
+            for (const e of list.getEntries()) tasks.push(e.duration);
+          });
+          observer.observe({ type: 'longtask' });
+          const perRow = 200;
+          const points = [];
+          for (let i = 0; i < count; i++) {
+            const row = Math.floor(i / perRow);
+            const k = i % perRow;
+            const col = row % 2 === 0 ? k : perRow - 1 - k;
+            points.push({ x: 10 + col * 6, y: 10 + row * 8 + (k % 2) * 3 });
+          }
+          h.frameOptions.flush = true;
+          const t0 = performance.now();
+          h.store.commit({ points, settings: { ...h.store.doc.settings, grain: 16 } });
+          // Scale 1, the middle point (the one dragged) at the middle of the canvas.
+          const mid = points[count / 2];
+          h.state.view = { scale: 1, offsetX: 0, offsetY: 300 - mid.y };
+          requestAnimationFrame(() => {
+            requestAnimationFrame(() => {
+              const firstFrame = performance.now() - t0;
+              setTimeout(() => {
+                observer.disconnect();
+                resolve({ firstFrame, longest: Math.max(0, ...tasks), samples: h.model.samples.length / 2 });
+              }, 100);
+            });
+          });
+        }),
+      n,
+    );
+    const drag = await dragPhase();
+    const playing = await playPhase();
+    if ((await pause.count()) > 0) await pause.click();
+    const redraws = await rebuildPhase(true);
+    return { n, loaded, drag, playing, redraws };
+  }
+  const large = [];
+  for (const n of LARGE) large.push(await largePhase(n));
+
   console.log(
     `Pathlab browser benchmark: ${POINTS} points, grain ${GRAIN} (${target.samples} samples), Chromium headless, software rendering`,
   );
@@ -214,6 +265,16 @@ try {
   console.log(`static layer full redraw (settings change, undo, load; sprite paused, ${REBUILDS} times):`);
   console.log(line('redraw frame work', stats(rebuild)));
   console.log(line('redraw frame work, flushed', stats(rebuildFlushed)));
+  for (const r of large) {
+    console.log(
+      `${r.n} points, grain 16 (${r.loaded.samples} samples), frames flushed: load to first frame ${fmt(r.loaded.firstFrame)} ms, ` +
+        `longest task ${fmt(r.loaded.longest)} ms`,
+    );
+    console.log(line(`${r.n}: drag frame work`, stats(r.drag.frames)));
+    console.log(line(`${r.n}: drag input work`, stats(r.drag.input)));
+    console.log(line(`${r.n}: play frame work`, stats(r.playing.frames)));
+    console.log(line(`${r.n}: redraw frame work`, stats(r.redraws)));
+  }
   if (!hasPlay) console.log('play: no Play button found');
   if (wasPlaying) console.log('the app starts playing: the sprite also ran during the drag phases');
   console.log('targets while dragging: median ≤ 8 ms, p95 ≤ 16 ms (frame work)');

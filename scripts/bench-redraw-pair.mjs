@@ -1,0 +1,81 @@
+// `node scripts/bench-redraw-pair.mjs <checkout A> <checkout B> [points] [grain] [reps]`: the full redraw of the
+// static layer in two builds of the app, measured in one headless Chromium, alternating between the two pages
+// so that both see the same machine load. Builds each checkout's test build into a temp dir, loads the
+// bench's serpentine (1,000 points, grain 64 by default) through the test hook, pauses the sprite, flushes
+// each frame (1-pixel read-back), then times `reps` redraws of three kinds: a settings commit that changes
+// nothing (the static layer alone), a tension change and a grain change (full recompute and redraw).
+import { chromium } from 'playwright-core';
+import { build, preview } from 'vite';
+import { mkdtempSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { CHROMIUM_ARGS, findChromium } from './find-chromium.mjs';
+const [rootA, rootB] = process.argv.slice(2, 4);
+const N = Number(process.argv[4] ?? 1000),
+  GRAIN = Number(process.argv[5] ?? 64),
+  REPS = Number(process.argv[6] ?? 30);
+const browser = await chromium.launch({ executablePath: findChromium(), headless: true, args: CHROMIUM_ARGS });
+const pages = [],
+  servers = [];
+for (const root of [rootA, rootB]) {
+  const outDir = mkdtempSync(join(tmpdir(), 'prof-'));
+  await build({ root, mode: 'test', logLevel: 'warn', build: { outDir, emptyOutDir: true } });
+  const server = await preview({
+    root,
+    logLevel: 'warn',
+    build: { outDir },
+    preview: { host: '127.0.0.1', port: 0, open: false },
+  });
+  servers.push(server);
+  const page = await browser.newPage({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
+  await page.goto(server.resolvedUrls.local[0]);
+  await page.getByLabel('Path editor').waitFor();
+  await page.evaluate(
+    ({ n, grain }) => {
+      const h = window.__pathlab;
+      const points = [];
+      const perRow = 40;
+      for (let i = 0; i < n; i++) {
+        const row = Math.floor(i / perRow);
+        const k = i % perRow;
+        const col = row % 2 === 0 ? k : perRow - 1 - k;
+        points.push({ x: 30 + col * 22, y: 25 + row * 30 + (k % 2) * 8 });
+      }
+      h.store.commit({ points, settings: { ...h.store.doc.settings, grain } });
+      h.frameOptions.flush = true;
+      const pause = [...document.querySelectorAll('button')].find((b) => b.textContent?.trim() === 'Pause');
+      pause?.click();
+    },
+    { n: N, grain: GRAIN },
+  );
+  pages.push(page);
+}
+const redraw = (page, kind) =>
+  page.evaluate(
+    (kind) =>
+      new Promise((resolve) => {
+        const h = window.__pathlab;
+        const doc = h.store.doc;
+        h.frameTimes.length = 0;
+        if (kind === 'tension')
+          h.store.commit({ ...doc, settings: { ...doc.settings, tension: doc.settings.tension === 0.5 ? 0.55 : 0.5 } });
+        else if (kind === 'grain')
+          h.store.commit({ ...doc, settings: { ...doc.settings, grain: doc.settings.grain === 64 ? 63 : 64 } });
+        else h.store.commit({ ...doc, settings: { ...doc.settings } }, { change: { kind: 'settings' } });
+        requestAnimationFrame(() => requestAnimationFrame(() => resolve(Math.max(...h.frameTimes))));
+      }),
+    kind,
+  );
+for (const kind of ['redraw', 'tension', 'grain']) {
+  const t = [[], []];
+  for (let r = 0; r < REPS; r++) for (let i = 0; i < 2; i++) t[i].push(await redraw(pages[i], kind));
+  const q = (v, p) => {
+    const s = [...v].sort((a, b) => a - b);
+    return s[Math.min(s.length - 1, Math.floor(p * s.length))].toFixed(1);
+  };
+  console.log(
+    `${kind} (flushed, ${N} pts, grain ${GRAIN}): A median ${q(t[0], 0.5)} p95 ${q(t[0], 0.95)} | B median ${q(t[1], 0.5)} p95 ${q(t[1], 0.95)}`,
+  );
+}
+await browser.close();
+for (const s of servers) s.httpServer.close();
