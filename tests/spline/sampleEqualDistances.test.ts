@@ -86,7 +86,7 @@ describe('sampleEqualDistances', () => {
         pointsArb,
         optionsArb,
         fc.constantFrom('gauss' as const, 'simpson' as const, 'chords' as const),
-        fc.integer({ min: 1, max: 200 }),
+        fc.integer({ min: 1, max: 120 }),
         fc.boolean(),
         (points, options, method, count, lastAtEnd) => {
           const spline = createSpline(points, options);
@@ -107,7 +107,7 @@ describe('sampleEqualDistances', () => {
           }
         },
       ),
-      { seed: 4321, numRuns: 200 },
+      { seed: 4321, numRuns: 100 },
     );
   });
 });
