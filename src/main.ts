@@ -21,7 +21,6 @@ import {
   drawSelection,
   drawSprite,
   pathPicture,
-  exportSvg,
   plotRanges,
   setWorldTransform,
   type LiveRegion,
@@ -349,7 +348,8 @@ const persistence = setupPersistence({
   store,
   canvas,
   panel,
-  exportSvg: (doc) => exportSvg(doc),
+  // Loaded on first use: the initial bundle stays small.
+  exportSvg: async (doc) => (await import('./render/exportSvg')).exportSvg(doc),
   onLoad: () => {
     editor.fit();
   },

@@ -2,6 +2,7 @@ import type { Store } from './document';
 import type { EditorState } from './editor';
 import type { AnimationState } from './motion';
 import type { PathModel } from './path';
+import { CURVE_TOLERANCE_PX, curveTolerance } from './render/curveTolerance';
 
 /**
  * `window.__pathlab`: what the browser tests (tests/e2e) and `npm run bench:browser` read and drive — the
@@ -37,12 +38,26 @@ export interface FrameLog {
    * FRAME_LOG frames). Emptied by setting its length to 0.
    */
   readonly frameTimes: number[];
-  /** flush: rasterise each frame before its time is taken (a 1-pixel read-back), for benchmarks. */
-  readonly frameOptions: { flush: boolean };
+  /**
+   * flush: rasterise each frame before its time is taken (a 1-pixel read-back), for benchmarks. exactCurve:
+   * stroke every sample of the curve (no simplification), the reference the picture tests compare with.
+   */
+  readonly frameOptions: { flush: boolean; exactCurve: boolean };
 }
 
 const FRAME_LOG = 5000;
-const log: FrameLog = { frameTimes: [], frameOptions: { flush: false } };
+const log: FrameLog = {
+  frameTimes: [],
+  frameOptions: {
+    flush: false,
+    get exactCurve() {
+      return curveTolerance.devicePx === 0;
+    },
+    set exactCurve(exact: boolean) {
+      curveTolerance.devicePx = exact ? 0 : CURVE_TOLERANCE_PX;
+    },
+  },
+};
 
 /**
  * Ends a frame that started at `start` (performance.now()): with `flush`, a 1-pixel read-back first makes
