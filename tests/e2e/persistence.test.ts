@@ -167,7 +167,7 @@ describe('export and import', () => {
       });
       const cases: [string, string | Buffer, RegExp][] = [
         ['notes.json', 'this is not json', /“notes.json” was not opened: Not JSON/],
-        ['v2.json', '{"format":"pathlab","version":2,"points":[]}', /Unsupported version 2/],
+        ['v3.json', '{"format":"pathlab","version":3,"points":[]}', /Unsupported version 3/],
         ['other.json', '{"format":"svg","version":1,"points":[]}', /format must be "pathlab"/],
         [
           'inf.json',

@@ -37,7 +37,7 @@ describe('versions', () => {
     async () => {
       const unreadable: [string, string][] = [
         ['truncated JSON', '{"format":"pathlab","version":1,"points":[[0,0],[1'],
-        ['a newer version', '{"format":"pathlab","version":2,"points":[[1,2]]}'],
+        ['a newer version', '{"format":"pathlab","version":3,"points":[[1,2]]}'],
         ['a value out of range', '{"format":"pathlab","version":1,"points":[],"settings":{"grain":999}}'],
         ['the text undefined', 'undefined'],
         ['an empty string', ''],
