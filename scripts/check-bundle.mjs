@@ -17,6 +17,12 @@ const INITIAL_BUDGET_BYTES = 54_000;
 
 const dir = process.argv[2] ?? 'dist';
 const FORBIDDEN = ['__pathlab', 'frameTimes', 'frameOptions', 'staticRebuilds', 'getImageData'];
+/**
+ * Chunks a library loaded on first use may legitimately call getImageData in (Mediabunny reads a canvas's
+ * pixels when it builds a video frame); the frame flush it stands for lives in testHook.ts, which only the
+ * entry chunk could carry, and the other words are still forbidden everywhere.
+ */
+const MAY_READ_PIXELS = /exportMotionRecord-[\w-]+\.js$/;
 
 /** Every .js, .mjs and .html file under `root`, recursively (source maps hold source text, not code). */
 function files(root) {
@@ -35,7 +41,10 @@ if (!checked.some((f) => /\.m?js$/.test(f))) {
 const found = [];
 for (const file of checked) {
   const text = readFileSync(file, 'utf8');
-  for (const word of FORBIDDEN) if (text.includes(word)) found.push(`${file}: ${word}`);
+  for (const word of FORBIDDEN) {
+    if (word === 'getImageData' && MAY_READ_PIXELS.test(file)) continue;
+    if (text.includes(word)) found.push(`${file}: ${word}`);
+  }
 }
 if (found.length > 0) {
   console.error(`The product bundle carries test-only code:\n  ${found.join('\n  ')}`);

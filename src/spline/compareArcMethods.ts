@@ -7,6 +7,10 @@ import { countGaussEvaluations, countSimpsonEvaluations } from './countSpeedEval
 import { parameterize, type ParameterizeOptions } from './parameterize';
 import type { Spline } from './types';
 
+// The High Resolution Time clock, global in browsers and Node; declared here so the math stays free of the DOM
+// and Node type libraries (the package build has neither).
+declare const performance: { now(): number };
+
 /** The compared methods, in table order: the one list the table, its tests and its labels use. */
 export const COMPARED_METHODS = ['gauss', 'simpson', 'drawn-chords', 'three-chords'] as const;
 export type ComparedMethod = (typeof COMPARED_METHODS)[number];

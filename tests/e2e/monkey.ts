@@ -172,8 +172,9 @@ function monkey(random: () => number, box: { width: number; height: number }) {
       'play',
       2,
       async (page) => {
+        // Play is disabled while there is no path to drive on: then it is a no-op, as for a user.
         const b = page.getByRole('button', { name: /^(Play|Pause)$/ });
-        await b.click();
+        await enabledThen(b, () => b.click());
       },
     ],
     [

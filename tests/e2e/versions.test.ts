@@ -5,6 +5,7 @@ import { afterAll, describe, expect, it } from 'vitest';
 import { serialize } from '../../src/document/schema';
 import { encodeShareHash } from '../../src/document/share';
 import { DEFAULT_SETTINGS, type PathDocument } from '../../src/document/types';
+import { AUTOSAVE_KEY } from '../../src/document/autosave';
 import { closeBrowser, screenshot } from './harness';
 import { alertText, importFile, waitForSave } from './persistenceHelpers';
 import {
@@ -45,12 +46,18 @@ describe('versions', () => {
       await withSession(async (s) => {
         let page = await s.open();
         for (const [what, text] of unreadable) {
-          await seedAutosave(page, text);
+          // The page's own save of the last edit may still land (and, rightly, file the seed in Recent
+          // first): seed again until the seed stays, so the reload restores the seed itself.
+          for (;;) {
+            await seedAutosave(page, text);
+            await page.waitForTimeout(500);
+            if ((await page.evaluate((key) => localStorage.getItem(key), AUTOSAVE_KEY)) === text) break;
+          }
           await page.reload({ waitUntil: 'load' });
           await page.getByLabel('Path editor').waitFor();
-          expect(await alertText(page), what).toMatch(
-            /could not be restored.*kept in Recent, where you can download it/,
-          );
+          await expect
+            .poll(() => alertText(page), { message: what })
+            .toMatch(/could not be restored.*kept in Recent, where you can download it/);
           // The first edit saves over it: it must have been kept first.
           await addPoints(page, 1);
           await waitForSavedPoints(page, 1);
