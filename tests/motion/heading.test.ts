@@ -148,3 +148,45 @@ describe('updateHeading', () => {
     expectClose(same.heading, -Math.PI / 2, 1e-15);
   });
 });
+
+describe('updateHeading at its edges', () => {
+  it('accepts a hysteresis of 0 and rejects a negative one', () => {
+    expect(updateHeading(null, 1, 0, 16, { hysteresis: 0 }).heading).toBe(0);
+    expect(() => updateHeading(null, 1, 0, 16, { hysteresis: -0.01 })).toThrow(/hysteresis/);
+  });
+
+  it('smooths by default: one frame turns only part of the way, by 1 − e^(−dt/τ)', () => {
+    const start = updateHeading(null, 1, 0, 16);
+    const next = updateHeading(start, Math.cos(1), Math.sin(1), 50);
+    expectClose(next.heading, 1 - Math.exp(-1), 1e-12);
+    const slower = updateHeading(start, Math.cos(1), Math.sin(1), 50, { turnTimeMs: 100 });
+    expectClose(slower.heading, 1 - Math.exp(-0.5), 1e-12);
+  });
+
+  it('no time or negative time does not turn at all', () => {
+    const start = updateHeading(null, 1, 0, 16);
+    expect(updateHeading(start, 0, 1, 0).heading).toBe(0);
+    expect(updateHeading(start, 0, 1, -16).heading).toBe(0);
+  });
+
+  it('a tangent along +x (ty = 0) is a direction, not a standstill', () => {
+    const up = updateHeading(null, 0, -1, 16);
+    const right = updateHeading(up, 1, 0, 16, { smoothing: false });
+    expect(right.target).toBe(0);
+    expect(right.heading).toBe(0);
+  });
+
+  it('straight up or down is not mirrored on the first frame', () => {
+    expect(updateHeading(null, 0, 1, 16).mirrored).toBe(false);
+    expect(updateHeading(null, 0, -1, 16).mirrored).toBe(false);
+  });
+
+  it('with no hysteresis, exactly vertical is never mirrored (both comparisons are strict)', () => {
+    const vertical = (previousMirrored: boolean): boolean => {
+      const previous: HeadingState = { heading: 0, angle: 0, mirrored: previousMirrored, target: 0 };
+      return updateHeading(previous, 0, 1, 16, { smoothing: false, hysteresis: 0 }).mirrored;
+    };
+    expect(vertical(false)).toBe(false);
+    expect(vertical(true)).toBe(false);
+  });
+});
