@@ -82,3 +82,12 @@ describe('basis matrices', () => {
     expect(basisFor('bezier')).toBe(BEZIER_BASIS);
   });
 });
+
+describe('basisFor, kinds without one basis matrix', () => {
+  it('catmull-rom, kochanek-bartels and natural are a TypeError naming the kind', () => {
+    for (const kind of ['catmull-rom', 'kochanek-bartels', 'natural'] as const) {
+      expect(() => basisFor(kind)).toThrow(TypeError);
+      expect(() => basisFor(kind)).toThrow(`The ${kind} curve has no single basis matrix`);
+    }
+  });
+});
