@@ -88,6 +88,8 @@ const TOUR: readonly Point[] = [
 
 /** Settings every picture starts from: what is shown, and a sprite that runs once at a fixed speed. */
 const BASE: Partial<Settings> = {
+  kind: 'cardinal',
+  tension: 0.5,
   closed: false,
   showCurve: true,
   showMarkers: true,
@@ -152,11 +154,12 @@ describe('pictures of the canvas', () => {
     }
   }
 
-  // TOUR: along the top heading right, back along the bottom heading left, up the left side.
+  // TOUR: along the top heading right, back along the bottom heading left, up the left side. The Heading
+  // readout is in the default math convention (counter-clockwise from +x, y up): up the screen is +90°.
   const sprites: { name: string; sprite: Settings['sprite']; heading: RegExp }[] = [
     { name: 'car-heading-right', sprite: 'car', heading: /^0°$/u },
     { name: 'car-heading-left-mirrored', sprite: 'car', heading: /^180° mirrored$/u },
-    { name: 'car-heading-up', sprite: 'car', heading: /^-(8\d|9\d|10\d)°( mirrored)?$/u },
+    { name: 'car-heading-up', sprite: 'car', heading: /^(8\d|9\d|10\d)°( mirrored)?$/u },
     { name: 'walker-heading-right', sprite: 'walker', heading: /^0°$/u },
     { name: 'walker-heading-left-mirrored', sprite: 'walker', heading: /^180° mirrored$/u },
   ];
