@@ -81,9 +81,9 @@ describe('the newer curve kinds in the panel', () => {
       const c = await drawPath(page);
       await curve(page).selectOption({ label: 'Kochanek–Bartels' });
       const group = page.getByRole('group', { name: 'Selected point', exact: true });
-      // Nothing selected: no group (the last click added, and so selected, nothing yet).
+      // Nothing selected: no group. The group follows the selection on the next animation frame, so poll.
       await page.keyboard.press('Escape');
-      await expect(group.isVisible()).resolves.toBe(false);
+      await expect.poll(() => group.isVisible()).toBe(false);
       // Pressing on point 2 selects it.
       await page.mouse.click(c.x + POINTS[2][0], c.y + POINTS[2][1]);
       await expect.poll(() => group.isVisible()).toBe(true);
