@@ -58,7 +58,10 @@ export interface MathDom {
 const U_POWERS = ['u³', 'u²', 'u', '1'] as const;
 const COEFFICIENT_ROWS = ['a (u³)', 'b (u²)', 'c (u)', 'd (1)'] as const;
 
-/** A table with a caption (its accessible name) and a header row; returns the table and its body. */
+/**
+ * A table with a caption (its accessible name) and a header row whose first cell names the row headers;
+ * returns the table and its body.
+ */
 function table(
   caption: string,
   columns: readonly string[],
@@ -100,7 +103,7 @@ export function createMathDom(): MathDom {
   region.hidden = true;
   const formula = el('p', 'pl-math-formula', 'P(u) = U · M · B, with U = [u³ u² u 1]');
 
-  const m = table('Basis matrix M', ['', ...[0, 1, 2, 3].map((i) => `W${subscript(i)}`)]);
+  const m = table('Basis matrix M', ['Power', ...[0, 1, 2, 3].map((i) => `W${subscript(i)}`)]);
   const matrix: Cell[] = [];
   for (let r = 0; r < 4; r++) {
     const tr = el('tr');
@@ -118,7 +121,7 @@ export function createMathDom(): MathDom {
   matrixNote.id = uid('math-note');
   m.table.setAttribute('aria-describedby', matrixNote.id);
 
-  const b = table('Control points B', ['', 'x', 'y']);
+  const b = table('Control points B', ['Point', 'x', 'y']);
   const windowRows = [0, 1, 2, 3].map((slot) => {
     const tr = el('tr');
     const head = el('th', undefined, `W${subscript(slot)}`);
@@ -131,7 +134,7 @@ export function createMathDom(): MathDom {
     return { head, x: cell(x), y: cell(y) };
   });
 
-  const k = table('Coefficients M·B', ['', 'x', 'y']);
+  const k = table('Coefficients M·B', ['Term', 'x', 'y']);
   const coefficients: Cell[] = [];
   for (const name of COEFFICIENT_ROWS) {
     const tr = el('tr');

@@ -1,5 +1,5 @@
 // Quiet when idle, and accessible: axe-core finds no violation on the empty page, with a path, playing, with
-// the help open and on a phone; the header mascot drives only while hovered or while the car plays; an idle
+// the help open, with the math view, the comparisons, Recent and lecture mode open, and on a phone; the header mascot drives only while hovered or while the car plays; an idle
 // page requests no frames.
 import { createRequire } from 'node:module';
 import { afterAll, describe, expect, it } from 'vitest';
@@ -44,6 +44,33 @@ describe('accessibility and an idle page', () => {
       await page.getByRole('button', { name: 'Help', exact: true }).click();
       await page.getByRole('dialog', { name: 'Help' }).waitFor();
       expect(await violations(page), 'help open').toEqual([]);
+      expect(errors).toEqual([]);
+    });
+  });
+
+  it('axe-core: no violation with the math view, the comparisons, Recent and lecture mode open', async () => {
+    await withApp(openForAxe(1400, 900), async ({ page, errors }) => {
+      await page.getByRole('combobox', { name: 'Example', exact: true }).selectOption('race-track');
+      await page.getByRole('checkbox', { name: 'Show math', exact: true }).check();
+      await page.getByRole('region', { name: 'Math', exact: true }).waitFor();
+      await page.getByRole('img', { name: 'Basis functions', exact: true }).waitFor();
+      expect(await violations(page), 'math view open').toEqual([]);
+      for (const name of ['Ghost curves', 'Tension sweep', 'Uniform-u car', 'Curvature comb']) {
+        await page.getByRole('checkbox', { name, exact: true }).check();
+      }
+      await page.getByRole('button', { name: 'Compare arc-length methods', exact: true }).click();
+      await page.getByRole('table', { name: 'Arc-length methods', exact: true }).locator('td').first().waitFor();
+      expect(await violations(page), 'comparisons on').toEqual([]);
+      await page.getByRole('button', { name: 'Recent', exact: true }).click();
+      await page.getByRole('dialog', { name: 'Recent versions' }).waitFor();
+      expect(await violations(page), 'Recent open').toEqual([]);
+      await page.keyboard.press('Escape');
+      await page.getByRole('dialog', { name: 'Recent versions' }).waitFor({ state: 'hidden' });
+      await page.getByRole('button', { name: 'Lecture mode', exact: true }).click();
+      await expect
+        .poll(() => page.getByRole('button', { name: 'Lecture mode' }).getAttribute('aria-pressed'))
+        .toBe('true');
+      expect(await violations(page), 'lecture mode').toEqual([]);
       expect(errors).toEqual([]);
     });
   });
