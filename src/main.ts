@@ -297,7 +297,7 @@ function frame(now: number): void {
   if (selected) drawSelection(ctx!, selected, state.view.scale);
   if (state.cursor) drawKeyboardCursor(ctx!, state.cursor, state.view.scale);
   panel.showSelection(state.selected);
-  compare.drawCar(ctx!, s.sprite, state.view.scale);
+  compare.drawCar(ctx!, s.sprite, state.view.scale, s.spriteAnchor);
   if (animation.visible) drawSprite(ctx!, s.sprite, animation.pose, state.view.scale, s.spriteAnchor);
   setWorldTransform(ctx!, state.view, dpr);
   math.frame(ctx!, state.view.scale);

@@ -1,4 +1,4 @@
-import type { SpriteKind } from '../document';
+import type { SpriteAnchor, SpriteKind } from '../document';
 import type { SpritePose } from '../motion';
 import type { Ctx2D } from './context';
 import { drawSprite } from './drawSprite';
@@ -14,9 +14,10 @@ export function drawTranslucentSprite(
   pose: Readonly<SpritePose>,
   scale: number,
   alpha: number,
+  anchor?: SpriteAnchor,
 ): void {
   ctx.save();
   ctx.globalAlpha *= alpha;
-  drawSprite(ctx, kind, pose, scale);
+  drawSprite(ctx, kind, pose, scale, anchor);
   ctx.restore();
 }

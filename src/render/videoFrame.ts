@@ -1,6 +1,6 @@
 // One video frame as the app draws it: the static picture (grid, polygon, curve, markers, points) and the
 // sprite at its pose, on a canvas of the video's size.
-import type { SpriteKind } from '../document';
+import type { SpriteAnchor, SpriteKind } from '../document';
 import type { SpritePose } from '../motion';
 import type { View } from '../view';
 import { setWorldTransform } from './context';
@@ -18,6 +18,8 @@ export interface VideoFrameScene {
   readonly width: number;
   readonly height: number;
   readonly sprite: SpriteKind;
+  /** Where the sprite stands: on the path (the default) or centred on it, as the editor draws it. */
+  readonly spriteAnchor?: SpriteAnchor;
 }
 
 export interface VideoFrameCanvas {
@@ -61,7 +63,7 @@ export function createVideoFrameCanvas(scene: VideoFrameScene): VideoFrameCanvas
     draw(pose, visible) {
       layer.blit(ctx);
       setWorldTransform(ctx, view, k);
-      if (visible) drawSprite(ctx, scene.sprite, pose, view.scale);
+      if (visible) drawSprite(ctx, scene.sprite, pose, view.scale, scene.spriteAnchor);
     },
   };
 }

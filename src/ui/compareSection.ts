@@ -1,7 +1,7 @@
 // The panel's "Compare" fieldset: the same points under other kinds and tensions, a car moving by equal
 // steps of u beside the exact one, and the arc-length methods side by side. Only the controls are built at
 // start; what they do (compareView.ts) is loaded with the first use.
-import type { SpriteKind, Store } from '../document';
+import type { SpriteAnchor, SpriteKind, Store } from '../document';
 import { createAnimationState, type AnimationState, type StepInput } from '../motion';
 import type { PathModel } from '../path';
 import type { Ctx2D } from '../render/context';
@@ -38,7 +38,7 @@ export interface CompareTools {
   /** Steps the uniform-u car beside `leader` (call before the leader's own step, with its input). */
   step(leader: Readonly<AnimationState>, input: StepInput): void;
   /** Draws the uniform-u car, when on and visible (world transform set). */
-  drawCar(ctx: Ctx2D, sprite: SpriteKind, scale: number): void;
+  drawCar(ctx: Ctx2D, sprite: SpriteKind, scale: number, anchor: SpriteAnchor): void;
 }
 
 /** The section as the app sees it: no-ops until the tools are loaded. */
@@ -131,8 +131,8 @@ export function setupCompare(root: HTMLElement, host: CompareHost): Compare {
     step(leader, input) {
       tools.step(leader, input);
     },
-    drawCar(ctx, sprite, scale) {
-      tools.drawCar(ctx, sprite, scale);
+    drawCar(ctx, sprite, scale, anchor) {
+      tools.drawCar(ctx, sprite, scale, anchor);
     },
   };
 }

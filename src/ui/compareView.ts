@@ -279,9 +279,9 @@ export function setupCompareView(
         plots.setSecond(series, PLOT_LABEL);
       }
     },
-    drawCar(ctx, sprite, scale) {
+    drawCar(ctx, sprite, scale, anchor) {
       if (controls.uniformCar.checked && animation.visible) {
-        drawTranslucentSprite(ctx, sprite, animation.pose, scale, CAR_ALPHA);
+        drawTranslucentSprite(ctx, sprite, animation.pose, scale, CAR_ALPHA, anchor);
       }
     },
   };

@@ -127,6 +127,7 @@ export async function recordTraversal(c: ActionContext, o: RecordOptions): Promi
     width,
     height,
     sprite: doc.settings.sprite,
+    spriteAnchor: doc.settings.spriteAnchor,
   });
   o.onStart(traversal.count);
   const result = await recorder.recordVideo({

@@ -1,7 +1,9 @@
 import { afterAll, beforeAll, describe, expect, it, vi } from 'vitest';
+import { SPRITE_ANCHORS } from '../../src/document';
 import { carGroundOffset, drawCar } from '../../src/render/car';
 import type { Ctx2D } from '../../src/render/context';
 import { CAR_SIZE, drawSprite, WALKER_SIZE } from '../../src/render/drawSprite';
+import { drawTranslucentSprite } from '../../src/render/drawTranslucentSprite';
 import type { SpritePose } from '../../src/motion';
 import { drawWalker, MAX_LEAN, walkerLean } from '../../src/render/walker';
 import { GROUND_Y } from '../../src/render/walkerGait';
@@ -149,5 +151,29 @@ describe('the sprite on the road', () => {
     expect(calls).toContainEqual(['rotate', -0.1]);
     expect(calls).toContainEqual(['scale', -1, 1]);
     expect(calls.some((c) => c[0] === 'translate' && c[1] === 0)).toBe(false);
+  });
+});
+
+describe('drawTranslucentSprite', () => {
+  it('draws what drawSprite draws with the same anchor, inside one more save and restore', () => {
+    for (const anchor of SPRITE_ANCHORS) {
+      const plain = callsOf((ctx) => {
+        drawSprite(ctx, 'car', POSE, 2, anchor);
+      });
+      const faint = callsOf((ctx) => {
+        drawTranslucentSprite(ctx, 'car', POSE, 2, 0.4, anchor);
+      });
+      expect(faint[0]).toEqual(['save']);
+      expect(faint.at(-1)).toEqual(['restore']);
+      // Setting globalAlpha (*=) reads it first: the recorder logs the write.
+      expect(faint.slice(2, -1)).toEqual(plain);
+    }
+    const centred = callsOf((ctx) => {
+      drawTranslucentSprite(ctx, 'car', POSE, 2, 0.4, 'centre');
+    });
+    const onPath = callsOf((ctx) => {
+      drawTranslucentSprite(ctx, 'car', POSE, 2, 0.4, 'path');
+    });
+    expect(centred).not.toEqual(onPath);
   });
 });
