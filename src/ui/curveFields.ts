@@ -63,8 +63,10 @@ export interface PointTcbGroup {
 }
 
 /**
- * The "Selected point" group: shown for Kochanek–Bartels curves while a point is selected. Typing commits
- * live (one undo step per typing run, like the other number fields); "Clear" removes that override.
+ * The "Selected point" group: shown for Kochanek–Bartels curves while a point is selected. Like the other
+ * number fields, typed text commits on Enter or when the field is left (an empty field uses the curve's
+ * value again), Escape puts the document's value back, and a run of arrow steps is one undo step; "Clear"
+ * removes that override.
  * @param selected the selected point's index, or null.
  */
 export function createPointTcbGroup(
@@ -79,6 +81,8 @@ export function createPointTcbGroup(
   const fields: { key: keyof PointTcb; label: string; ctl: NumberControl; clear: HTMLButtonElement }[] = [];
   let shownIndex: number | null = null;
   let shownDoc: unknown = null;
+  /** The fields holding typed text not committed yet: sync leaves them alone. */
+  const typing = new Set<HTMLInputElement>();
 
   const commit = (index: number, patch: PointTcbPatch, merge?: string): void => {
     const edit = setPointTcb(store.doc, index, patch);
@@ -93,34 +97,61 @@ export function createPointTcbGroup(
     ctl.row.append(clear);
     fields.push({ key, label, ctl, clear });
     const spec = { label, ...LIMITS.pointTcb };
-    ctl.input.addEventListener(
-      'input',
-      () => {
-        const index = selected();
-        if (index === null) return;
-        if (ctl.input.value.trim() === '' && !ctl.input.validity.badInput) {
-          // An emptied field uses the curve's value again.
-          errors.clear(ctl.input);
-          commit(index, { [key]: null }, `point:${key}`);
-          return;
-        }
-        const r = validateNumber(ctl.input.value, spec, ctl.input.validity.badInput);
-        if (!r.ok) {
-          errors.set(ctl.input, r.message);
-          return;
-        }
+    const on = <K extends keyof HTMLElementEventMap>(type: K, run: (e: HTMLElementEventMap[K]) => void): void => {
+      ctl.input.addEventListener(type, run, { signal });
+    };
+    /** Commits what the field holds (empty: the curve's value again); false, with a message, if refused. */
+    const attempt = (index: number, merge?: string): boolean => {
+      typing.delete(ctl.input);
+      if (ctl.input.value.trim() === '' && !ctl.input.validity.badInput) {
         errors.clear(ctl.input);
-        commit(index, { [key]: r.value }, `point:${key}`);
-      },
-      { signal },
-    );
-    ctl.input.addEventListener(
-      'change',
-      () => {
+        commit(index, { [key]: null }, merge);
+        return true;
+      }
+      const r = validateNumber(ctl.input.value, spec, ctl.input.validity.badInput);
+      if (!r.ok) {
+        errors.set(ctl.input, r.message);
+        return false;
+      }
+      errors.clear(ctl.input);
+      commit(index, { [key]: r.value }, merge);
+      errors.resolved();
+      return true;
+    };
+    const revert = (): void => {
+      typing.delete(ctl.input);
+      errors.clear(ctl.input);
+      view.sync(true);
+    };
+    // As every number field: typing commits on Enter or on leaving the field, the browser's steps at once.
+    on('input', (e) => {
+      const index = selected();
+      if (index === null) return;
+      if (e instanceof InputEvent) typing.add(ctl.input);
+      else attempt(index, `point:${key}`);
+    });
+    on('keydown', (e) => {
+      const index = selected();
+      if (index === null) return;
+      if (e.key === 'Enter') {
         store.endMerge();
-      },
-      { signal },
-    );
+        attempt(index);
+      } else if (e.key === 'Escape' && (typing.has(ctl.input) || errors.has(ctl.input))) {
+        e.preventDefault();
+        e.stopPropagation();
+        revert();
+      }
+    });
+    on('blur', () => {
+      store.endMerge();
+      const index = selected();
+      if (index === null || (!typing.has(ctl.input) && !errors.has(ctl.input))) return;
+      if (!attempt(index)) {
+        const message = errors.message(ctl.input) ?? '';
+        revert();
+        errors.note(`${message} ${label} stays ${ctl.input.value === '' ? 'the curve’s' : ctl.input.value}.`);
+      }
+    });
     clear.addEventListener(
       'click',
       () => {
@@ -136,7 +167,7 @@ export function createPointTcbGroup(
   }
   element.append(...fields.map((f) => f.ctl.row), note);
 
-  return {
+  const view: PointTcbGroup = {
     element,
     sync(force = false) {
       const doc = store.doc;
@@ -149,8 +180,11 @@ export function createPointTcbGroup(
       const on = doc.settings.kind === 'kochanek-bartels' && point !== undefined;
       if (element.hidden === on) element.hidden = !on;
       for (const f of fields) {
-        if (!on || indexChanged || force) errors.clear(f.ctl.input);
-        if (!on || errors.has(f.ctl.input)) continue; // keep what the user is typing
+        if (!on || indexChanged || force) {
+          errors.clear(f.ctl.input);
+          typing.delete(f.ctl.input);
+        }
+        if (!on || typing.has(f.ctl.input) || errors.has(f.ctl.input)) continue; // keep what the user is typing
         const value = point.tcb?.[f.key];
         const text = value === undefined ? '' : String(value);
         if (f.ctl.input.value !== text && !(value !== undefined && Number(f.ctl.input.value) === value)) {
@@ -164,4 +198,5 @@ export function createPointTcbGroup(
       }
     },
   };
+  return view;
 }

@@ -110,4 +110,40 @@ describe('the newer curve kinds in the panel', () => {
       expect(errors).toEqual([]);
     });
   });
+
+  it('a point override commits on Enter or blur, never half-typed; a refused value changes nothing', async () => {
+    await withApp(openApp(), async ({ page, errors }) => {
+      const c = await drawPath(page);
+      await curve(page).selectOption({ label: 'Kochanek–Bartels' });
+      await page.mouse.click(c.x + POINTS[2][0], c.y + POINTS[2][1]);
+      const bias = field(page, 'Point bias');
+      await bias.waitFor();
+      const tcb = () => page.evaluate(() => window.__pathlab!.store.doc.points[2]!.tcb ?? null);
+      // Half-typed text is not applied: "-" and "-0." are not values yet.
+      await bias.click();
+      await page.keyboard.type('-0.', { delay: 20 });
+      await page.waitForTimeout(100);
+      expect(await tcb()).toBeNull();
+      await page.keyboard.type('4');
+      await page.keyboard.press('Enter');
+      await expect.poll(tcb).toEqual({ bias: -0.4 });
+      // Out of range: a message next to the field and in the alert, nothing changes; Escape puts -0.4 back.
+      await bias.fill('3');
+      await bias.press('Enter');
+      await expect.poll(() => page.getByRole('alert').first().textContent()).toMatch(/Point bias/);
+      expect(await tcb()).toEqual({ bias: -0.4 });
+      await bias.press('Escape');
+      await expect.poll(() => bias.inputValue()).toBe('-0.4');
+      // Left with a refused value: the field goes back to the document's value.
+      await bias.fill('3');
+      await bias.press('Tab');
+      await expect.poll(() => bias.inputValue()).toBe('-0.4');
+      expect(await tcb()).toEqual({ bias: -0.4 });
+      // An arrow step applies at once.
+      await bias.focus();
+      await bias.press('ArrowUp');
+      await expect.poll(async () => (await tcb())?.bias).toBeGreaterThan(-0.4);
+      expect(errors).toEqual([]);
+    });
+  });
 });
