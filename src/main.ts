@@ -189,6 +189,7 @@ const math = setupMathToggle(readoutsBox ?? panelRoot, {
   editor: state,
   animation,
   canvas,
+  pixelScale: () => pixelScale,
   requestRender,
   loadDrawing: () => import('./render/mathDrawing'),
   onError: showError,

@@ -16,6 +16,8 @@ export interface MathDeps {
   readonly animation: Readonly<AnimationState>;
   /** The path editor's canvas: hovering along the curve there scrubs u while paused. */
   readonly canvas: HTMLCanvasElement;
+  /** CSS px per drawing px on that canvas (2 in lecture mode). */
+  pixelScale(): number;
   requestRender(): void;
   /** Loads the canvas drawings the view uses (src/render's math drawings, passed in by main.ts). */
   loadDrawing(): Promise<MathDrawing>;

@@ -120,8 +120,9 @@ export function createMathView(anchor: HTMLElement, deps: MathDeps, drawing: Mat
       const doc = deps.store.doc;
       const view = deps.editor.view;
       const rect = deps.canvas.getBoundingClientRect();
-      const x = (event.clientX - rect.left - view.offsetX) / view.scale;
-      const y = (event.clientY - rect.top - view.offsetY) / view.scale;
+      const k = deps.pixelScale();
+      const x = ((event.clientX - rect.left) / k - view.offsetX) / view.scale;
+      const y = ((event.clientY - rect.top) / k - view.offsetY) / view.scale;
       const model = deps.model;
       const found = nearestPlace(model.spline, model.samples, doc.settings.grain, x, y, SCRUB_RADIUS / view.scale);
       if (!found) return;

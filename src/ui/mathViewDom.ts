@@ -161,7 +161,11 @@ export function createMathDom(): MathDom {
   slider.step = '0.001';
   slider.value = '0';
   slider.setAttribute('aria-label', 'Scrub u');
-  const sliderHint = el('p', 'pl-hint', 'While paused, hover along the curve or move this slider to scrub u.');
+  const sliderHint = el(
+    'p',
+    'pl-hint',
+    'While paused, hover along the curve, or move this slider (arrow keys too) to scrub u.',
+  );
   sliderHint.id = uid('hint');
   slider.setAttribute('aria-describedby', sliderHint.id);
 

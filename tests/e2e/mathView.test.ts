@@ -254,6 +254,38 @@ describe('the math view', () => {
     });
   });
 
+  it('in lecture mode the math view stays in the strip and hovering scrubs where the pointer is', async () => {
+    await withApp(openAppWithClock({ viewport: { width: 1920, height: 1080 } }), async ({ page, errors }) => {
+      await loadPath(page, SEVEN, { kind: 'cardinal', tension: 0.5 });
+      await showMath(page);
+      await page.getByRole('button', { name: 'Lecture mode', exact: true }).click();
+      // Lecture mode fits the path to the full-screen canvas on the next frame.
+      await frame(page);
+      await frame(page);
+      // The figures that follow the car are on screen, in the strip below the canvas.
+      const canvasBox = (await page.getByLabel('Path editor').boundingBox())!;
+      for (const name of ['Segment', 'u', 'P(u)']) {
+        const box = (await page.getByLabel(name, { exact: true }).boundingBox())!;
+        expect(box.y, name).toBeGreaterThanOrEqual(canvasBox.y + canvasBox.height - 1);
+        expect(box.y + box.height, name).toBeLessThanOrEqual(1080);
+      }
+      // The canvas draws at twice the size: a world point is at 2 × its drawing position on screen.
+      const target = await page.evaluate(() => {
+        const h = window.__pathlab!;
+        const p = h.model.spline.point(2, 0.3);
+        const v = h.state.view;
+        return { x: p.x * v.scale + v.offsetX, y: p.y * v.scale + v.offsetY, px: p.x, py: p.y };
+      });
+      await page.mouse.move(canvasBox.x + 2 * target.x, canvasBox.y + 2 * target.y);
+      await frame(page);
+      expect((await output(page, 'Segment')).text).toBe('3 of 6');
+      const p = (await output(page, 'P(u)')).values;
+      expect(Math.hypot(p[0]! - target.px, p[1]! - target.py)).toBeLessThan(1.5);
+      await screenshot(page, 'math-view-lecture');
+      expect(errors).toEqual([]);
+    });
+  });
+
   it('the Heading readout states its convention: math (counter-clockwise, y up) by default, screen on request', async () => {
     await withApp(openAppWithClock(), async ({ page, errors }) => {
       // Straight down the screen.
