@@ -17,7 +17,13 @@ export function wantsServiceWorker(url: URL, mode: string, hasWorkers: boolean):
 export function startPwa(): void {
   const url = new URL(window.location.href);
   if (!wantsServiceWorker(url, import.meta.env.MODE, 'serviceWorker' in navigator)) return;
-  void import('./pwaPrompt').then((m) => {
-    m.setupPwaPrompt(document.body);
-  });
+  import('./pwaPrompt').then(
+    (m) => {
+      m.setupPwaPrompt(document.body);
+    },
+    (error: unknown) => {
+      // Offline use and the update prompt are extras: the app works without them.
+      console.warn('Pathlab: the service worker could not be set up', error);
+    },
+  );
 }

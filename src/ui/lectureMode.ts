@@ -59,6 +59,8 @@ export function setupLectureMode(deps: LectureDeps): LectureMode {
     'keydown',
     (e) => {
       if (e.ctrlKey || e.metaKey || e.altKey || isTypingTarget(e.target, true)) return;
+      // Keys inside an open dialog (Help, Recent) are the dialog's: Escape closes it, not lecture mode.
+      if (e.target instanceof Element && e.target.closest('dialog[open]')) return;
       if (e.key === 'f' || e.key === 'F') {
         e.preventDefault();
         set(!on);

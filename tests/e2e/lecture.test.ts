@@ -99,10 +99,17 @@ describe('lecture mode', () => {
       mkdirSync(SCREENSHOT_DIR, { recursive: true });
       await page.screenshot({ path: join(SCREENSHOT_DIR, 'lecture-mode-1920.png') });
 
+      // Escape in an open dialog closes the dialog only.
+      const lecturing = () => page.evaluate(() => document.documentElement.classList.contains('is-lecture'));
+      await page.keyboard.press('?');
+      const help = page.getByRole('dialog', { name: 'Help' });
+      await help.waitFor();
       await page.keyboard.press('Escape');
-      await expect
-        .poll(() => page.evaluate(() => document.documentElement.classList.contains('is-lecture')))
-        .toBe(false);
+      await help.waitFor({ state: 'hidden' });
+      expect(await lecturing()).toBe(true);
+
+      await page.keyboard.press('Escape');
+      await expect.poll(lecturing).toBe(false);
       await page.waitForTimeout(300);
       expect((await page.getByLabel('Path editor').boundingBox())!.width).toBeLessThan(1700);
       expect(errors).toEqual([]);
