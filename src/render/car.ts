@@ -21,7 +21,7 @@ export interface CarStyle {
   lower?: string;
   /** Outline, seams and handles, any CSS colour. */
   trim?: string;
-  /** 'path': the tyres touch the path point; 'centre' (the default): the car's middle is on it. */
+  /** 'path': the tyres touch the path point; 'centre', or left out: the car's middle is on it. */
   anchor?: SpriteAnchor;
 }
 

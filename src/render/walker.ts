@@ -9,7 +9,7 @@ import { createWalkerJoints, GROUND_Y, STRIDE, walkerJoints, walkerPhase } from 
 export interface WalkerStyle {
   /** Height of the figure, head to sole, px. */
   size: number;
-  /** 'path': the soles on the pose point; 'centre' (the default): the figure's middle on it. */
+  /** 'path': the soles on the pose point; 'centre', or left out: the figure's middle on it. */
   anchor?: SpriteAnchor;
 }
 

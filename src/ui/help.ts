@@ -38,7 +38,7 @@ export const CURVE_NOTES: readonly HelpNote[] = [
     name: 'B-spline (uniform cubic)',
     text: [
       ' approximates: it is pulled towards the points but does not pass through them, and it is the ' +
-        'smoothest of the four (its curvature is continuous).',
+        'smoothest of the kinds, with the natural spline (its curvature is continuous).',
     ],
   },
   {
