@@ -224,8 +224,11 @@ function resize(): void {
   const visibleNow = allVisible(state.view, points, next.width, next.height);
   size = next;
   dpr = nextDpr;
-  canvas!.width = Math.max(1, Math.round(size.width * dpr));
-  canvas!.height = Math.max(1, Math.round(size.height * dpr));
+  // Setting a canvas's size reallocates and clears it, even to the same size: only on change.
+  const width = Math.max(1, Math.round(size.width * dpr));
+  const height = Math.max(1, Math.round(size.height * dpr));
+  if (canvas!.width !== width) canvas!.width = width;
+  if (canvas!.height !== height) canvas!.height = height;
   if (wasVisible && !visibleNow) state.view = fitView(points, size.width, size.height);
   requestRender();
 }
@@ -310,8 +313,8 @@ function frame(now: number): void {
 
 // ---------------------------------------------------------------------------------------------------------
 // Start: size the canvas, then show the document.
+// The observer sees every change of the canvas's CSS size, window resizes included.
 new ResizeObserver(resize).observe(canvas);
-window.addEventListener('resize', resize);
 /** A devicePixelRatio change (browser zoom, another screen) leaves the CSS size alone: watch it apart. */
 function watchPixelRatio(): void {
   const query = window.matchMedia(`(resolution: ${window.devicePixelRatio || 1}dppx)`);

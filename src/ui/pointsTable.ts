@@ -185,7 +185,8 @@ export function createPointsTable(deps: PointsTableDeps): PointsTable {
 
   const render = (): void => {
     const n = store.doc.points.length;
-    summary.textContent = n === 0 ? 'Points' : `Points (${n.toLocaleString('en-US')})`;
+    const title = n === 0 ? 'Points' : `Points (${n.toLocaleString('en-US')})`;
+    if (summary.textContent !== title) summary.textContent = title;
     if (!element.open) return;
     const pages = Math.max(1, Math.ceil(n / POINTS_PAGE));
     page = Math.min(page, pages - 1);
@@ -206,7 +207,9 @@ export function createPointsTable(deps: PointsTableDeps): PointsTable {
     pager.hidden = n <= POINTS_PAGE;
     prev.disabled = page === 0;
     next.disabled = page >= pages - 1;
-    range.textContent = n > 0 ? `Points ${first + 1}–${first + count} of ${n.toLocaleString('en-US')}` : '';
+    // Written only when it changes: it is a live region, and a drag commits on every move.
+    const shown = n > 0 ? `Points ${first + 1}–${first + count} of ${n.toLocaleString('en-US')}` : '';
+    if (range.textContent !== shown) range.textContent = shown;
   };
 
   prev.addEventListener(
