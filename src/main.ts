@@ -205,6 +205,7 @@ const compare = setupCompare(panelRoot, {
     requestRender();
   },
   requestRender,
+  onError: showError,
 });
 
 // ---------------------------------------------------------------------------------------------------------

@@ -17,6 +17,8 @@ export interface CompareHost {
   invalidate(): void;
   /** Asks for a frame. */
   requestRender(): void;
+  /** Shows an error in the alert region. */
+  onError(error: unknown): void;
 }
 
 /** The controls of the section, for compareView to wire. */
@@ -104,23 +106,25 @@ export function setupCompare(root: HTMLElement, host: CompareHost): Compare {
         tools = module.setupCompareView(controls, host, animation, measureOnLoad);
       },
       (error: unknown) => {
+        // Nothing is drawn: the boxes go back to unchecked, and the next use tries again.
         loading = null;
-        methodsOutput.textContent = `The compare tools could not be loaded: ${String(error)}`;
+        measureOnLoad = false;
+        for (const control of toggles) control.checked = false;
+        host.onError(new Error(`The compare tools could not be loaded (${String(error)}). Try again when online.`));
       },
     );
   };
   // The first use loads the tools, which then read the controls' state and wire them.
-  for (const control of [ghosts.input, sweep.input, uniformCar.input]) {
-    control.addEventListener('change', load, { once: true });
-  }
-  methods.addEventListener(
-    'click',
-    () => {
-      measureOnLoad = true;
-      load();
-    },
-    { once: true },
-  );
+  const toggles = [ghosts.input, sweep.input, uniformCar.input];
+  const firstUse = (): void => {
+    if (tools === IDLE) load();
+  };
+  for (const control of toggles) control.addEventListener('change', firstUse);
+  methods.addEventListener('click', () => {
+    if (tools !== IDLE) return;
+    measureOnLoad = true;
+    load();
+  });
 
   return {
     element,

@@ -120,6 +120,30 @@ async function awayFromPath(page: Page, settings: Record<string, unknown>): Prom
 }
 
 describe('the Compare fieldset', () => {
+  it('a failed load of the tools says so in the alert, unchecks the box and is tried again', async () => {
+    await withApp(openApp(), async ({ page, errors }) => {
+      await loadPath(page, WAVE);
+      // The network drops the tools' chunk (its modulepreload and its import) until it comes back.
+      let offline = true;
+      await page.route(/compareView[^/]*\.js$/, (route) => (offline ? route.abort() : route.continue()));
+      const ghosts = page.getByRole('checkbox', { name: 'Ghost curves', exact: true });
+      // A click, not check(): check() clicks again when the box does not stay checked.
+      await ghosts.click();
+      await expect
+        .poll(() => page.getByRole('alert').first().textContent())
+        .toMatch(/compare tools could not be loaded/);
+      await expect.poll(() => ghosts.isChecked()).toBe(false);
+      const points = await page.evaluate(() => window.__pathlab!.store.doc.points.length);
+      expect(points).toBe(WAVE.length);
+      // Back online, the next use loads them.
+      offline = false;
+      await ghosts.check();
+      await page.getByRole('list', { name: /Ghost curves/ }).waitFor();
+      // The refused request is the only error.
+      expect(new Set(errors)).toEqual(new Set(['console: Failed to load resource: net::ERR_FAILED']));
+    });
+  });
+
   it(
     'Ghost curves and Tension sweep load on first use and draw their curves in their legend colours',
     { timeout: 120_000 },
