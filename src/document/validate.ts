@@ -1,4 +1,4 @@
-import { ENDS, SPLINE_KINDS as KINDS } from '../spline/types';
+import { ENDS, SPLINE_KINDS as KINDS, type SplineKind } from '../spline/types';
 import { ARC_METHODS } from '../spline/parameterize';
 import { LOOP_MODES as LOOPS, PROFILE_KINDS, type Profile } from '../motion/types';
 import { checkNumber, type NumberRange } from './checkNumber';
@@ -25,13 +25,20 @@ export const READ_VERSIONS = [1, 2] as const;
 type ReadVersion = (typeof READ_VERSIONS)[number];
 
 /**
- * The curve kinds of version 1, the first four of SPLINE_KINDS: a version-1 file naming a later kind was
- * never written and is refused as it always was.
+ * The curve kinds of version 1: a version-1 file naming a later kind was never written and is refused as it
+ * always was.
  */
-const V1_KINDS = KINDS.slice(0, 4);
+const V1_KINDS = ['cardinal', 'blended-parabola', 'b-spline', 'bezier'] as const satisfies readonly SplineKind[];
 
 /** The settings version 2 added; a version-1 file's keys of these names are ignored, as unknown keys were. */
-const V2_SETTINGS = ['alpha', 'kbTension', 'kbContinuity', 'kbBias'] as const;
+const V2_SETTINGS = [
+  'alpha',
+  'kbTension',
+  'kbContinuity',
+  'kbBias',
+  'spriteAnchor',
+  'headingConvention',
+] as const satisfies readonly (keyof Settings)[];
 
 /** Largest |coordinate| accepted, world px: beyond it the cubic coefficients lose all precision. */
 export const COORDINATE_LIMIT = 1e9;

@@ -105,7 +105,12 @@ describe('version 1 documents open exactly as before', () => {
     expect(errorOf({ ...v1, settings: { ...settings, kind: 'natural' } })).toMatch(/settings\.kind must be one of/);
     expect(errorOf({ ...v1, points: [[1, 2, { bias: 0.5 }]] })).toMatch(/points\[0\] must be \[x, y\]/);
     // Version 1 ignored keys it did not know; a key that later became a setting is still ignored there.
-    expect(docOf({ ...v1, settings: { ...settings, alpha: 'x', kbBias: 7 } }).settings).toMatchObject(ADDED);
+    expect(
+      docOf({
+        ...v1,
+        settings: { ...settings, alpha: 'x', kbBias: 7, spriteAnchor: 'centre', headingConvention: 'screen' },
+      }).settings,
+    ).toMatchObject(ADDED);
   });
 });
 
