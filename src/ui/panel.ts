@@ -307,8 +307,11 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
     showSelection: (index) => {
       points.showSelection(index);
     },
-    showMessage(text: string, level: MessageLevel = 'info') {
-      message.show(text, level, text ? 'app' : '');
+    showMessage(text: string, level: MessageLevel = 'info', owner = 'app') {
+      message.show(text, level, text ? owner : '');
+    },
+    get messageOwner() {
+      return message.owner;
     },
     destroy() {
       listening.abort();

@@ -50,7 +50,9 @@ export interface Panel {
   /** Opens the help sheet (gestures and shortcuts). */
   openHelp(): void;
   /** Shows a message to the user in the panel's role="alert" element; an empty text clears it. */
-  showMessage(text: string, level?: MessageLevel): void;
+  showMessage(text: string, level?: MessageLevel, owner?: string): void;
+  /** Who showed the message now visible (the `owner` given to showMessage), or '' when none is. */
+  readonly messageOwner: string;
   /** Follows the canvas's selection in the "Points" table (cheap when it did not change). */
   showSelection(index: number | null): void;
   /** Removes every listener the panel added and its store subscription. */

@@ -39,7 +39,7 @@ export interface PersistenceOptions {
   /** The editor canvas: exported as PNG, and a drop target for files. */
   canvas: HTMLCanvasElement;
   /** Where messages for the user go (the role="alert" element). */
-  panel: Pick<Panel, 'showMessage'>;
+  panel: Pick<Panel, 'showMessage' | 'messageOwner'>;
   /** The document as SVG text, for Export SVG (src/render's exportSvg, loaded on first use by main.ts). */
   exportSvg: (doc: PathDocument) => Promise<string>;
   /** Called after a document came in from storage, a file or a link (e.g. to frame it in the view). */
@@ -81,14 +81,17 @@ export interface Persistence {
  * latest edits (autosaved) rather than the link's original state again. For the same reason "Share
  * link" writes the link to the clipboard and the Share URL box, not to the address bar.
  */
+/** The owner of the autosave's warning in the alert region: only its recovery clears it. */
+const AUTOSAVE_WARNING = 'autosave';
+
 export function setupPersistence(options: PersistenceOptions): Persistence {
   const { store, canvas, panel, exportSvg } = options;
   const getStorage = options.getStorage ?? (() => window.localStorage);
   // One signal removes every listener added below.
   const listening = new AbortController();
   const signal = listening.signal;
-  const say = (text: string, level: 'error' | 'warning' | 'info'): void => {
-    panel.showMessage(text, level);
+  const say = (text: string, level: 'error' | 'warning' | 'info', owner?: string): void => {
+    panel.showMessage(text, level, owner);
     // The File section sits low in a scrolling panel: bring the message into view, without animation.
     options.root.querySelector('[role="alert"]')?.scrollIntoView({ block: 'nearest' });
   };
@@ -177,19 +180,16 @@ export function setupPersistence(options: PersistenceOptions): Persistence {
   };
 
   // --- Autosave: restore first (an unreadable save is kept aside), then save every change ------------
-  let warningShown: string | null = null;
   const setStatus = (warning: string | null): void => {
     // The warning's lead ("Autosave is off", "Autosave failed") stays visible after the alert is dismissed.
     status.textContent = warning
       ? `${warning.split(':')[0]}: use Export JSON to keep your work.`
       : 'Autosave on: your path is kept in this browser.';
     status.classList.toggle('is-warning', warning !== null);
-    if (warning) say(warning, 'warning');
+    if (warning) say(warning, 'warning', AUTOSAVE_WARNING);
     // Saving works again: the warning goes too, unless another message has replaced it.
-    else if (warningShown !== null && alertText() === warningShown) panel.showMessage('', 'info');
-    warningShown = warning;
+    else if (panel.messageOwner === AUTOSAVE_WARNING) panel.showMessage('', 'info');
   };
-  const alertText = (): string => options.root.querySelector('[role="alert"]')?.textContent ?? '';
   const restored = restoreSaved(getStorage);
   let restoredSomething = false;
   /** The stored text this tab may overwrite, because it is this tab's or is kept elsewhere. */
