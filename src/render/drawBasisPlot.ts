@@ -1,6 +1,6 @@
 import { blendingWeights } from '../spline/basisMatrix';
 import type { Ctx2D } from './context';
-import { WINDOW_COLOURS } from './mathOverlay';
+import { WINDOW_COLOURS } from './windowSlots';
 
 const AXIS = '#6b7385';
 const TEXT = '#1d2433';

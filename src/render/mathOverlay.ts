@@ -1,9 +1,7 @@
 import type { WindowPoint } from '../spline/segmentWindow';
 import type { Point } from '../spline/types';
 import type { Ctx2D } from './context';
-
-/** The four window points' colours, W₀ … W₃: the same in the canvas overlay, the plot and the tables. */
-export const WINDOW_COLOURS = ['#b42318', '#1d4ed8', '#047857', '#7c3aed'] as const;
+import { WINDOW_COLOURS } from './windowSlots';
 
 const SEGMENT = 'rgba(245, 158, 11, 0.55)';
 const COMB = 'rgba(124, 58, 237, 0.55)';

@@ -13,7 +13,8 @@ import type { Point } from '../spline/types';
 import { CONTINUITY_TEXT, factorText, fixed, matrixEntry, subscript, windowLabel } from './mathFormat';
 import { nearestPlace, type CurvePlace } from './mathScrub';
 import type { MathDeps } from './mathToggle';
-import { createMathDom, SLOT_COLOURS, writeCell, writeText } from './mathViewDom';
+import { WINDOW_SLOTS } from '../render/windowSlots';
+import { createMathDom, writeCell, writeText } from './mathViewDom';
 
 /** What the view marks on the path canvas, world px (src/render/mathOverlay draws it). */
 export interface MathMarks {
@@ -226,13 +227,13 @@ export function createMathView(anchor: HTMLElement, deps: MathDeps, drawing: Mat
         lowest = Math.min(lowest, weights[c]!);
       }
     }
-    const names = ['red', 'blue', 'green', 'purple'];
     dom.legend.replaceChildren();
     for (let c = 0; c < 4; c++) {
       const span = document.createElement('span');
-      span.style.color = SLOT_COLOURS[c]!;
+      const slot = WINDOW_SLOTS[c]!;
+      span.style.color = slot.colour;
       span.textContent = `w${subscript(c)}`;
-      dom.legend.append(span, ` (${names[c]!})${c < 3 ? ', ' : ' '}`);
+      dom.legend.append(span, ` (${slot.name})${c < 3 ? ', ' : ' '}`);
     }
     const below = [...negative].map((c) => `w${subscript(c)}`).join(' and ');
     dom.legend.append(

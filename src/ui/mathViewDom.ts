@@ -4,8 +4,7 @@ import './mathView.css';
 import { checkboxControl, el, uid } from './controls';
 import { subscript } from './mathFormat';
 
-/** The four window slots' colours, as the canvas overlay and the plot draw them (src/render/mathOverlay). */
-export const SLOT_COLOURS = ['#b42318', '#1d4ed8', '#047857', '#7c3aed'] as const;
+import { WINDOW_COLOURS } from '../render/windowSlots';
 
 /** A cell or output with its shown text and its exact value (data-value, for tests and copy-paste). */
 export interface Cell {
@@ -126,7 +125,7 @@ export function createMathDom(): MathDom {
     const tr = el('tr');
     const head = el('th', undefined, `W${subscript(slot)}`);
     head.scope = 'row';
-    head.style.setProperty('--pl-slot', SLOT_COLOURS[slot]!);
+    head.style.setProperty('--pl-slot', WINDOW_COLOURS[slot]!);
     const x = el('td');
     const y = el('td');
     tr.append(head, x, y);
