@@ -29,6 +29,7 @@ function chordInvert(_table: MeasuredTable, _segment: number, u0: number, u1: nu
 export const CHORDS_MEASURE: Measure = {
   entries: (chords) => chords,
   segmentDataSize: 0,
+  rulesPerEntry: 0,
   measureSegment: measureChords,
   partial: (table, _segment, u0, v, sub) => sub * (v - u0) * table.per,
   invert: chordInvert,

@@ -20,9 +20,15 @@ export class CumulativeTable implements ArcLength, MeasuredTable {
   /** Arc distance at each node, px; cumulative[0] = 0, cumulative[per · segmentCount] = length. */
   readonly cumulative: Float64Array;
   readonly segmentData: Float64Array;
+  /** The measure's per-entry rules (zero until chosen); a copied table clears those of the segments it re-measures. */
+  readonly entryRules: Uint8Array;
   readonly coefficients: Float64Array;
+  private readonly reused: boolean;
+  /** See fillBuckets: entries + 1 node indices, and entries / length (0 for a path of length 0). */
+  private readonly buckets: Int32Array;
+  private bucketScale = 0;
 
-  /** @param reuse a table of the same spline size and method whose entries and segment data are copied. */
+  /** @param reuse a table of the same spline size and method whose entries, segment data and rules are copied. */
   constructor(
     readonly spline: Spline,
     readonly method: ArcMethod,
@@ -40,10 +46,17 @@ export class CumulativeTable implements ArcLength, MeasuredTable {
     this.segmentData = reuse
       ? new Float64Array(reuse.segmentData)
       : new Float64Array(measure.segmentDataSize * this.segmentCount);
+    this.entryRules = reuse ? new Uint8Array(reuse.entryRules) : new Uint8Array(measure.rulesPerEntry * size);
+    this.reused = reuse !== null;
+    this.buckets = new Int32Array(size + 1);
   }
 
   /** Measures segments first … last (the others keep their entries) and, unless told not to, re-accumulates. */
   measureSegments(first: number, last: number, accumulate = true): void {
+    if (this.reused && last >= first) {
+      const rules = this.measure.rulesPerEntry * this.per;
+      this.entryRules.fill(0, rules * first, rules * (last + 1));
+    }
     for (let i = first; i <= last; i++) this.measure.measureSegment(this, i);
     if (!accumulate) return;
     // Re-accumulating all of it costs one addition per node, nothing next to the integration.
@@ -54,6 +67,25 @@ export class CumulativeTable implements ArcLength, MeasuredTable {
       cumulative[j + 1] = sum;
     }
     this.length = sum;
+    this.fillBuckets();
+  }
+
+  /**
+   * Splits [0, length] into as many equal buckets as there are entries and stores, at each bucket edge b, the
+   * node at(s) would find there (the largest j with cumulative[j] ≤ b · length / entries): the node of any
+   * distance lies between those of its bucket's two edges, so at(s) searches that short range, not the table.
+   */
+  private fillBuckets(): void {
+    const { cumulative, buckets } = this;
+    const n = this.lengths.length;
+    const step = this.length / n;
+    let j = 0;
+    for (let b = 0; b <= n; b++) {
+      const edge = b * step;
+      while (j < n - 1 && cumulative[j + 1]! <= edge) j++;
+      buckets[b] = j;
+    }
+    this.bucketScale = this.length > 0 ? n / this.length : 0;
   }
 
   at(s: number, out: ArcPoint = newArcPoint()): ArcPoint {
@@ -61,9 +93,14 @@ export class CumulativeTable implements ArcLength, MeasuredTable {
     if (n === 0) throw new RangeError('The path has no segments: it needs more control points.');
     const { cumulative, length, per } = this;
     const d = s > 0 ? (s < length ? s : length) : 0;
-    // Largest node j ∈ [0, n − 1] with cumulative[j] ≤ d (skips zero-length entries forward).
-    let lo = 0;
-    let hi = n - 1;
+    // Largest node j ∈ [0, n − 1] with cumulative[j] ≤ d (skips zero-length entries forward), between the
+    // nodes of d's bucket edges. Should rounding put d just outside its bucket, the range widens to the table.
+    const { buckets } = this;
+    const b = (d * this.bucketScale) | 0;
+    let lo = buckets[b < n ? b : n - 1]!;
+    let hi = buckets[b < n ? b + 1 : n]!;
+    if (cumulative[lo]! > d) lo = 0;
+    if (hi < n - 1 && cumulative[hi + 1]! <= d) hi = n - 1;
     while (lo < hi) {
       const mid = (lo + hi + 1) >> 1;
       if (cumulative[mid]! <= d) lo = mid;

@@ -2,11 +2,15 @@ import * as polygon from './controlPolygonLength';
 import type { Measure, MeasuredTable } from './measure';
 import * as integral from './speedIntegral';
 import * as zeros from './speedZeros';
+import * as rule from './subintervalRule';
+import * as taylor from './taylorStep';
 
 // Bound once at load: see speedIntegral.ts on why hot paths do not call through an imported name.
 const { controlPolygonLength } = polygon;
 const { speedIntegral, speedIntegrals } = integral;
 const { speedZeros } = zeros;
+const { subintervalIntegral, subintervalNodes } = rule;
+const { taylorStep } = taylor;
 
 /**
  * Table entries per segment for the exact methods. Shorter entries make the s → u inversion cheaper but the
@@ -16,6 +20,17 @@ const { speedZeros } = zeros;
 const SUBDIVISIONS = 2;
 /** Per segment, the complex zeros of P′ (Re z₁, Im z₁, Re z₂, Im z₂; see speedZeros) for speedIntegral. */
 const ZEROS = 4;
+/**
+ * Gauss rules kept per entry (see entryIntegral), each a node count from subintervalNodes chosen on first use
+ * (0: not yet; NO_RULE: none fits, integrate with speedIntegral): for the dyadic pieces of the entry down to
+ * LEVELS − 1 halvings, the whole entry first, then its two halves, its four quarters and its eight eighths. An
+ * integral takes the rule of the smallest dyadic piece that holds it: the shorter the interval, the fewer
+ * nodes its bound needs, and the integrals of an inversion are short (from the nearer end of the entry, then
+ * corrections).
+ */
+const LEVELS = 4;
+const RULES = (1 << LEVELS) - 1;
+const NO_RULE = 255;
 /** Newton stops when the arc-distance residual is below this fraction of the entry's length. */
 const NEWTON_TOLERANCE = 1e-12;
 const NEWTON_MAX_STEPS = 60;
@@ -32,10 +47,78 @@ function measureGauss(table: MeasuredTable, segment: number): void {
   speedIntegrals(c, o, table.segmentData, ZEROS * segment, 0, 1, per, tolerance, table.lengths, segment * per);
 }
 
+/**
+ * ∫ from a to b of |P′(u)| du, both in table entry `entry` = [u0, u1] of `segment` (P′ given by its
+ * coefficients, as in subintervalIntegral), within `tolerance` = the table's tolerance times the entry's
+ * length: by the stored rule of the smallest dyadic piece of the entry that holds [a, b] (see RULES); by
+ * speedIntegral where no rule fits.
+ */
+function entryIntegral(
+  table: MeasuredTable,
+  segment: number,
+  entry: number,
+  u0: number,
+  u1: number,
+  a: number,
+  b: number,
+  tolerance: number,
+  px2: number,
+  px1: number,
+  px0: number,
+  py2: number,
+  py1: number,
+  py0: number,
+): number {
+  // The piece in units of the entry, x ≤ y in [0, 1].
+  const scale = 1 / (u1 - u0);
+  const x = ((a < b ? a : b) - u0) * scale;
+  const y = ((a < b ? b : a) - u0) * scale;
+  let parts = 1 << (LEVELS - 1);
+  let i = 0;
+  for (; parts > 1; parts >>= 1) {
+    i = Math.floor(x * parts);
+    if (i > parts - 1) i = parts - 1;
+    else if (i < 0) i = 0;
+    if (y * parts <= i + 1) break;
+  }
+  if (parts === 1) i = 0;
+  const { entryRules } = table;
+  const slot = RULES * entry + parts - 1 + i;
+  let nodes = entryRules[slot]!;
+  if (nodes === 0) {
+    const from = u0 + (u1 - u0) * (i / parts);
+    const to = u0 + (u1 - u0) * ((i + 1) / parts);
+    const z = ZEROS * segment;
+    nodes = subintervalNodes(table.coefficients, 8 * segment, table.segmentData, z, from, to, tolerance) || NO_RULE;
+    entryRules[slot] = nodes;
+  }
+  if (nodes !== NO_RULE) return subintervalIntegral(px2, px1, px0, py2, py1, py0, a, b, nodes);
+  return speedIntegral(table.coefficients, 8 * segment, table.segmentData, ZEROS * segment, a, b, tolerance);
+}
+
 /** ∫ from u0 to v of |P′(u)| du by the bounded Gauss rule, within the table's tolerance relative to `sub`. */
 function gaussPartial(table: MeasuredTable, segment: number, u0: number, v: number, sub: number): number {
-  const { coefficients, segmentData } = table;
-  return speedIntegral(coefficients, 8 * segment, segmentData, ZEROS * segment, u0, v, table.tolerance * sub);
+  const c = table.coefficients;
+  const o = 8 * segment;
+  const u1 = u0 + 1 / table.per;
+  const tol = table.tolerance * sub;
+  const entry = segment * table.per + Math.round(u0 * table.per);
+  return entryIntegral(
+    table,
+    segment,
+    entry,
+    u0,
+    u1,
+    u0,
+    v,
+    tol,
+    3 * c[o]!,
+    2 * c[o + 1]!,
+    c[o + 2]!,
+    3 * c[o + 4]!,
+    2 * c[o + 5]!,
+    c[o + 6]!,
+  );
 }
 
 /** Newton on the arc distance inside the whole entry: see newtonBetween. */
@@ -44,26 +127,23 @@ function newtonInvert(table: MeasuredTable, segment: number, u0: number, u1: num
 }
 
 /** Steps start from a known end when the target is within this fraction of the span from it. */
-const NEAR_END = 0.2;
+const NEAR_END = 0.05;
 
 /**
- * The u ∈ [ua, u1] at arc distance r from u0, where ua's distance ra ≤ r is known: Chebyshev's method (the
- * second-order Taylor step, Newton's with the curvature term) safeguarded by bisection. It starts from ua or
- * u1 when r is near either, else from the cubic Hermite interpolant of u(r) on [ua, u1], whose end slopes
- * du/dr are the reciprocal speeds there (the chord where that is not monotone: Fritsch and Carlson's
- * condition, both slopes ≤ 3 in units of the chord), integrated from the nearer end. Each step integrates
- * only its own correction.
- *
- * The step δ from u solves s(u) + s′·δ + ½·s″·δ² = r, so Taylor's remainder bounds its error by
- * |s‴(ξ)|·|δ|³/6. With v = |P′|, s′ = v, s″ = P′·P″/v and s‴ = (|P″|² + P′·P‴)/v − (P′·P″)²/v³, so
- * |s‴| ≤ 2·K²/m + |P‴| where K bounds |P″| and m > 0 bounds v from below between u and u + δ. When that
- * bound is within the Newton tolerance the step is taken without measuring the result: usually one or two
- * integrals per call, none for a short step along a sweep.
+ * The u ∈ [ua, u1] at arc distance r from u0, where ua's distance ra ≤ r is known: Newton's method on the arc
+ * distance, safeguarded by bisection, whose last step is a bounded Taylor step (taylorStep) that needs no
+ * integral. It starts from ua or u1 when r is near either, else from the cubic Hermite interpolant of u(r) on
+ * [ua, u1], whose end slopes du/dr are the reciprocal speeds there (the chord where that is not monotone:
+ * Fritsch and Carlson's condition, both slopes ≤ 3 in units of the chord), integrated from the nearer end
+ * (entryIntegral). From each point whose distance is known, taylorStep solves for the rest on the Taylor
+ * polynomial of s; when its remainder bound is within the Newton tolerance the answer is taken without
+ * measuring it, usually after one integral per call, none for a short step along a sweep. Otherwise the
+ * second-order step (Newton's with the curvature term) is taken and only its own correction integrated.
  */
 function newtonBetween(
   table: MeasuredTable,
   segment: number,
-  _u0: number,
+  u0: number,
   u1: number,
   r: number,
   sub: number,
@@ -73,7 +153,7 @@ function newtonBetween(
   const { coefficients: c, segmentData } = table;
   const o = 8 * segment;
   const z = ZEROS * segment;
-  // P′(u) = (p2·u + p1)·u + p0 per coordinate; P″ = 2·p2·u + p1; P‴ = 2·p2.
+  // P′(u) = (p2·u + p1)·u + p0 per coordinate; P″ = 2·p2·u + p1.
   const px2 = 3 * c[o]!;
   const px1 = 2 * c[o + 1]!;
   const px0 = c[o + 2]!;
@@ -82,9 +162,7 @@ function newtonBetween(
   const py0 = c[o + 6]!;
   const tol = table.tolerance * sub;
   const eps = NEWTON_TOLERANCE * sub;
-  const ax2 = 2 * Math.abs(px2);
-  const ay2 = 2 * Math.abs(py2);
-  const third = Math.sqrt(ax2 * ax2 + ay2 * ay2);
+  const entry = segment * table.per + Math.round(u0 * table.per);
   const w = u1 - ua;
   const span = sub - ra;
   const t = span > 0 ? (r - ra) / span : 0;
@@ -107,13 +185,26 @@ function newtonBetween(
     const m1 = span / (w * Math.sqrt(bx * bx + by * by));
     if (m0 <= 3 && m1 <= 3) {
       const t1 = 1 - t;
-      // Hermite basis: h = t²(3 − 2t) + m0·t·(1 − t)² − m1·t²·(1 − t).
-      u = ua + w * (t * t * (3 - 2 * t) + t * t1 * (m0 * t1 - m1 * t));
+      // Quintic Hermite: also matching d²u/dr² = −(P′·P″)/|P′|⁴ at both ends, in units of the chord.
+      const va2 = ax * ax + ay * ay;
+      const vb2 = bx * bx + by * by;
+      const k0 = ((-(span * span) / w) * (ax * (2 * px2 * ua + px1) + ay * (2 * py2 * ua + py1))) / (va2 * va2);
+      const k1 = ((-(span * span) / w) * (bx * (2 * px2 * u1 + px1) + by * (2 * py2 * u1 + py1))) / (vb2 * vb2);
+      const tt = t * t;
+      const t13 = t1 * t1 * t1;
+      const h =
+        tt * t * (10 - 15 * t + 6 * tt) +
+        m0 * t * t13 * (1 + 3 * t) +
+        0.5 * k0 * tt * t13 -
+        m1 * tt * t * t1 * (4 - 3 * t) +
+        0.5 * k1 * tt * t * t1 * t1;
+      if (h > 0 && h < 1) u = ua + w * h;
+      else u = ua + w * (t * t * (3 - 2 * t) + t * t1 * (m0 * t1 - m1 * t));
     }
     f =
       u - ua <= u1 - u
-        ? ra + speedIntegral(c, o, segmentData, z, ua, u, tol)
-        : sub - speedIntegral(c, o, segmentData, z, u, u1, tol);
+        ? ra + entryIntegral(table, segment, entry, u0, u1, ua, u, tol, px2, px1, px0, py2, py1, py0)
+        : sub - entryIntegral(table, segment, entry, u0, u1, u, u1, tol, px2, px1, px0, py2, py1, py0);
   }
   let lo = ua;
   let hi = u1;
@@ -123,6 +214,8 @@ function newtonBetween(
     if (g > 0) hi = u;
     else lo = u;
     if (hi - lo <= 4 * Number.EPSILON) break;
+    const taylor = u + taylorStep(c, o, segmentData, z, u, -g, eps);
+    if (taylor >= lo && taylor <= hi) return taylor;
     const dx = (px2 * u + px1) * u + px0;
     const dy = (py2 * u + py1) * u + py0;
     const ex = 2 * px2 * u + px1;
@@ -133,17 +226,8 @@ function newtonBetween(
     const delta = disc >= 0 ? (-2 * g) / (v + Math.sqrt(disc)) : -g / v;
     // At zero speed (a cusp) the step is infinite or NaN and fails the bracket test: bisect.
     let next = u + delta;
-    if (next > lo && next < hi) {
-      const d = Math.abs(delta);
-      const kx = Math.abs(ex) + ax2 * d;
-      const ky = Math.abs(ey) + ay2 * d;
-      const k = Math.sqrt(kx * kx + ky * ky);
-      const m = v - k * d;
-      if (m > 0 && disc >= 0 && ((2 * k * k) / m + third) * d * d * d <= 6 * eps) return next;
-    } else {
-      next = 0.5 * (lo + hi);
-    }
-    f += speedIntegral(c, o, segmentData, z, u, next, tol);
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    f += entryIntegral(table, segment, entry, u0, u1, u, next, tol, px2, px1, px0, py2, py1, py0);
     u = next;
   }
   return u;
@@ -153,6 +237,7 @@ function newtonBetween(
 export const GAUSS_MEASURE: Measure = {
   entries: () => SUBDIVISIONS,
   segmentDataSize: ZEROS,
+  rulesPerEntry: RULES,
   measureSegment: measureGauss,
   partial: gaussPartial,
   invert: newtonInvert,

@@ -14,6 +14,8 @@ export interface MeasuredTable {
   readonly lengths: Float64Array;
   /** The method's values per segment (segmentDataSize · segmentCount of them). */
   readonly segmentData: Float64Array;
+  /** The method's small integers per entry (rulesPerEntry · per · segmentCount of them), starting at 0. */
+  readonly entryRules: Uint8Array;
 }
 
 /**
@@ -26,6 +28,8 @@ export interface Measure {
   readonly entries: (chords: number) => number;
   /** Values kept per segment in `segmentData`. */
   readonly segmentDataSize: number;
+  /** Values kept per entry in `entryRules`, for partial and invert; 0 in every entry of a newly measured segment. */
+  readonly rulesPerEntry: number;
   /** Writes the entries and the segment data of one segment of `table` (its coefficients are finite). */
   readonly measureSegment: (table: MeasuredTable, segment: number) => void;
   /**

@@ -79,7 +79,7 @@ function simpson(a: number, b: number, tolerance: number): number {
 /**
  * 'simpson': each entry by adaptive Simpson on |P′(u)|, split at the speed minima, within the tolerance
  * relative to the segment's control polygon (the rule's own estimate, not a proven bound). P′'s zeros are
- * kept too, for GAUSS_MEASURE's partial and invert.
+ * kept too, for GAUSS_MEASURE's partial and invert (which choose their entries' rules themselves).
  */
 function measureSimpson(table: MeasuredTable, segment: number): void {
   const { coefficients: c, per, lengths } = table;
@@ -95,6 +95,7 @@ function measureSimpson(table: MeasuredTable, segment: number): void {
 export const SIMPSON_MEASURE: Measure = {
   entries: GAUSS_MEASURE.entries,
   segmentDataSize: GAUSS_MEASURE.segmentDataSize,
+  rulesPerEntry: GAUSS_MEASURE.rulesPerEntry,
   measureSegment: measureSimpson,
   partial: GAUSS_MEASURE.partial,
   invert: GAUSS_MEASURE.invert,
