@@ -23,7 +23,7 @@ export interface CountedLength {
 }
 
 /** Table entries per segment of the exact methods (GAUSS_MEASURE.entries). */
-const ENTRIES = 2;
+const ENTRIES = 4;
 // speedIntegral.ts's constants: the same values, so the same rule and bisections.
 const SEMI_MAJOR_SQUARED_CAP = ((64 + 1 / 64) / 2) ** 2;
 const MIN_HALF_WIDTH = 1e-15;

@@ -13,22 +13,23 @@ const { subintervalIntegral, subintervalNodes } = rule;
 const { taylorStep } = taylor;
 
 /**
- * Table entries per segment for the exact methods. Shorter entries make the s → u inversion cheaper but the
- * table dearer: on the benchmark's 1,000-point paths, 2 made parameterize 15–35% faster than 4 and at(s)
- * 7–16% slower (interleaved runs in one process), both well inside their targets.
+ * Table entries per segment for the exact methods. Shorter entries make the s → u inversion cheaper (its
+ * quintic guess closer, so that one integral and one Taylor step usually suffice) but the table dearer: on the
+ * benchmark's 1,000-point paths, 4 instead of 2 made at(s) 30–40% faster and parameterize 5–15% (screen
+ * points) to 60% (random walk) slower, interleaved in one process; both stay inside their targets.
  */
-const SUBDIVISIONS = 2;
+const SUBDIVISIONS = 4;
 /** Per segment, the complex zeros of P′ (Re z₁, Im z₁, Re z₂, Im z₂; see speedZeros) for speedIntegral. */
 const ZEROS = 4;
 /**
  * Gauss rules kept per entry (see entryIntegral), each a node count from subintervalNodes chosen on first use
  * (0: not yet; NO_RULE: none fits, integrate with speedIntegral): for the dyadic pieces of the entry down to
- * LEVELS − 1 halvings, the whole entry first, then its two halves, its four quarters and its eight eighths. An
+ * LEVELS − 1 halvings: the whole entry first, then its two halves, then its four quarters. An
  * integral takes the rule of the smallest dyadic piece that holds it: the shorter the interval, the fewer
  * nodes its bound needs, and the integrals of an inversion are short (from the nearer end of the entry, then
  * corrections).
  */
-const LEVELS = 4;
+const LEVELS = 3;
 const RULES = (1 << LEVELS) - 1;
 const NO_RULE = 255;
 /** Newton stops when the arc-distance residual is below this fraction of the entry's length. */

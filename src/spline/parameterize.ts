@@ -48,7 +48,7 @@ const METHOD_LIST = ARC_METHODS.map((m) => `'${m}'`)
 
 /**
  * Builds the arc-length table of a spline: the lengths of a method-chosen number of equal-u entries per segment
- * (two for the exact methods, one per chord for 'chords'), accumulated in one Float64Array across all segments.
+ * (four for the exact methods, one per chord for 'chords'), accumulated in one Float64Array across all segments.
  * @throws RangeError for a bad option, or a spline coefficient that is not a finite number.
  */
 export function parameterize(spline: Spline, options: ParameterizeOptions = {}): ArcLength {

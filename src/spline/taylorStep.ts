@@ -79,8 +79,8 @@ export function taylorStep(
     if (!(slope > 0)) return NaN;
     d -= residual / slope;
   }
-  // The nearest zero of P′ (NaN, an absent zero, never wins the comparison). With none (P′ constant) or none
-  // within 1e154 (the squares overflow), v is analytic on the unit disc, which holds every step inside [0, 1].
+  // The nearest zero of P′ (NaN, an absent zero, never wins the comparison). With none within 1e154 (the
+  // squares overflow), v is analytic on the unit disc, which holds every step inside [0, 1].
   const e1x = u - zeros[at]!;
   const e1y = zeros[at + 1]!;
   const e2x = u - zeros[at + 2]!;
@@ -91,6 +91,8 @@ export function taylorStep(
   if (d1 < far) far = d1;
   if (d2 < far) far = d2;
   const length = Math.abs(d);
+  // Both zeros absent: P′ is constant, v₁ … v₅ are 0 and so is everything left out.
+  if (Number.isNaN(zeros[at]!) && Number.isNaN(zeros[at + 2]!)) return Math.abs(residual) <= eps ? d : NaN;
   const rho = far < Infinity ? RADIUS * Math.sqrt(far) : 1;
   if (!(length < rho)) return NaN;
   const m = Math.sqrt(q0 + rho * (Math.abs(q1) + rho * (Math.abs(q2) + rho * (Math.abs(q3) + rho * q4))));
