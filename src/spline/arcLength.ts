@@ -29,7 +29,8 @@ export interface ArcLength {
   readonly method: ArcMethod;
   /**
    * The point at arc distance s px (clamped to [0, length]; NaN counts as 0). Whatever the table's method,
-   * the exact methods invert inside a sub-interval by Newton on speedIntegral's bounded Gauss integrals;
+   * the exact methods invert inside a sub-interval by Newton on bounded Gauss integrals, ending in a Taylor step
+   * whose remainder is bounded (gaussMeasure.ts);
    * 'chords' interpolates linearly within its chord, as three.js does. Allocates nothing when `out` is given.
    * Throws a RangeError when there are no segments.
    */

@@ -15,8 +15,9 @@ const { taylorStep } = taylor;
 /**
  * Table entries per segment for the exact methods. Shorter entries make the s → u inversion cheaper (its
  * quintic guess closer, so that one integral and one Taylor step usually suffice) but the table dearer: on the
- * benchmark's 1,000-point paths, 4 instead of 2 made at(s) 30–40% faster and parameterize 5–15% (screen
- * points) to 60% (random walk) slower, interleaved in one process; both stay inside their targets.
+ * benchmark's 1,000-point paths, 4 instead of 2 made at(s) about 5% (random walk) to 27% (screen points)
+ * faster and parameterize about 15% (screen points) to 60–67% (walk) slower, interleaved in one process; both
+ * stay inside their targets.
  */
 const SUBDIVISIONS = 4;
 /** Per segment, the complex zeros of P′ (Re z₁, Im z₁, Re z₂, Im z₂; see speedZeros) for speedIntegral. */
@@ -133,10 +134,10 @@ const NEAR_END = 0.05;
 /**
  * The u ∈ [ua, u1] at arc distance r from u0, where ua's distance ra ≤ r is known: Newton's method on the arc
  * distance, safeguarded by bisection, whose last step is a bounded Taylor step (taylorStep) that needs no
- * integral. It starts from ua or u1 when r is near either, else from the cubic Hermite interpolant of u(r) on
- * [ua, u1], whose end slopes du/dr are the reciprocal speeds there (the chord where that is not monotone:
- * Fritsch and Carlson's condition, both slopes ≤ 3 in units of the chord), integrated from the nearer end
- * (entryIntegral). From each point whose distance is known, taylorStep solves for the rest on the Taylor
+ * integral. It starts from ua or u1 when r is near either, else from the quintic Hermite interpolant of u(r)
+ * on [ua, u1], whose end derivatives match du/dr = 1/|P′| and d²u/dr² = −(P′·P″)/|P′|⁴ (the cubic with the
+ * slopes alone where the quintic leaves (0, 1), the chord where the slopes fail Fritsch and Carlson's
+ * monotonicity condition, both ≤ 3 in units of the chord), integrated from the nearer end (entryIntegral). From each point whose distance is known, taylorStep solves for the rest on the Taylor
  * polynomial of s; when its remainder bound is within the Newton tolerance the answer is taken without
  * measuring it, usually after one integral per call, none for a short step along a sweep. Otherwise the
  * second-order step (Newton's with the curvature term) is taken and only its own correction integrated.
