@@ -28,7 +28,8 @@ import {
   type PathPicture,
   type StaticScene,
 } from './render';
-import { parameterize, reparameterize } from './spline';
+import { drawLoading } from './render/drawLoading';
+import { parameterize, parameterizeSteps, reparameterize } from './spline';
 import { TEST_BUILD, endFrame, installTestHook } from './testHook';
 import { createAnimationView } from './ui/animationView';
 import { setupHeadingConvention } from './ui/headingConvention';
@@ -55,10 +56,22 @@ const editorStatus = document.querySelector<HTMLElement>('#editor-status');
 
 // ---------------------------------------------------------------------------------------------------------
 // Document and the derived path: every commit, undo and redo recomputes the path in the path store, first.
-const model = createPathModel({ parameterize, reparameterize });
+const model = createPathModel({ parameterize, reparameterize, parameterizeSteps });
 const state = createEditorState();
 const baseStore = createStore(EMPTY_DOCUMENT);
-const store = createPathStore(baseStore, model, showError);
+/** What the canvas says while a large document's geometry is computed in steps (see createPathStore). */
+let loading: string | null = null;
+const store = createPathStore(baseStore, model, showError, {
+  onPending: (doc) => {
+    loading = doc ? `Loading ${doc.points.length.toLocaleString('en-US')} points…` : null;
+    canvas.setAttribute('aria-busy', String(doc !== null));
+    if (editorStatus) editorStatus.textContent = loading ?? '';
+    requestRender();
+  },
+  onEndMerge: () => {
+    endLiveRegion();
+  },
+});
 
 /** Where errors are shown: the console until the panel exists, then the panel's alert. */
 let showMessage = (text: string): void => {
@@ -75,6 +88,19 @@ let live: LiveRegion | null = null;
 /** The part of the picture the frame draws over the static layer: the live region (see onDocument). */
 let livePart: { readonly kind: 'only'; readonly live: LiveRegion } | null = null;
 let backgroundVersion = 0;
+
+/**
+ * Markers along the path beyond this many make a live region costly (the frame redraws all of them): once
+ * the drag is over they go back into the static layer, redrawn once.
+ */
+const LIVE_MARKER_BUDGET = 5000;
+function endLiveRegion(): void {
+  if (live === null || !picture.markersAlongPath || picture.markers.length / 2 <= LIVE_MARKER_BUDGET) return;
+  live = null;
+  livePart = null;
+  backgroundVersion++;
+  requestRender();
+}
 
 function onDocument(doc: PathDocument, change: Change): void {
   if (state.selected !== null && state.selected >= doc.points.length) state.selected = null;
@@ -301,6 +327,7 @@ function frame(now: number): void {
   if (animation.visible) drawSprite(ctx!, s.sprite, animation.pose, state.view.scale, s.spriteAnchor);
   setWorldTransform(ctx!, state.view, dpr);
   math.frame(ctx!, state.view.scale);
+  if (loading) drawLoading(ctx!, loading, size.width, dpr);
   animationView.show(animation, model, s);
   panel.syncSelection();
   if (TEST_BUILD) endFrame(ctx!, start);

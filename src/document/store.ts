@@ -24,6 +24,11 @@ export type Listener = (doc: PathDocument, change: Change) => void;
 export interface Store {
   /** The current document. */
   readonly doc: PathDocument;
+  /**
+   * A committed document that is not current yet because its derived geometry is still being computed
+   * (a large path, src/path's store); null or absent when there is none.
+   */
+  readonly pending?: PathDocument | null;
   readonly canUndo: boolean;
   readonly canRedo: boolean;
   /** Makes `next` the current document and notifies listeners. A commit of the same object is a no-op. */

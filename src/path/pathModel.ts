@@ -9,7 +9,7 @@ import {
   type SegmentRange,
   type Spline,
 } from '../spline';
-import { markerCoordinates, writeMarkers } from './markers';
+import { markerCoordinates, writeMarkers, writeMarkersSteps } from './markers';
 import { resample } from './resample';
 import { sameCurve, splineOptions } from './splineOptions';
 
@@ -18,6 +18,8 @@ export interface Parameterizer {
   parameterize(spline: Spline, options: { method: ArcMethod }): ArcLength;
   /** A new table for `spline` that reuses `prev` outside segments first … last (inclusive, may wrap). */
   reparameterize(prev: ArcLength, spline: Spline, first: number, last: number): ArcLength;
+  /** parameterize in steps (src/spline's `parameterizeSteps`); without it a stepped recompute measures in one step. */
+  parameterizeSteps?(spline: Spline, options: { method: ArcMethod }, perStep: number): Generator<void, ArcLength, void>;
 }
 
 /** Timings of the last recompute, measured around the real calls, ms. */
@@ -61,7 +63,27 @@ export interface PathModel {
   update(doc: PathDocument, change?: Change): void;
   /** The segments control point `index` of the current document shapes (inclusive; may wrap when closed). */
   affected(index: number): SegmentRange;
+  /**
+   * When bringing the geometry up to date with `doc` is a full recompute of a large path (see
+   * HEAVY_SEGMENTS and friends below), the same recompute cut into steps of a few milliseconds each: run
+   * it to its end and the model is as `update(doc)` leaves it; stop early and the model is unchanged (the
+   * steps write into buffers of their own until the last). Null when `update` is cheap enough to run at once.
+   */
+  updateSteps(doc: PathDocument, change?: Change): Generator<void, void, void> | null;
 }
+
+/**
+ * A full recompute beyond any of these is run in steps (updateSteps): about 20,000 segments take 20–60 ms
+ * to measure on the project's machine, 500,000 samples about 5 ms and 100,000 equal-distance markers
+ * 50–100 ms, so a path under all three recomputes in one task well under 200 ms.
+ */
+const HEAVY_SEGMENTS = 20_000;
+const HEAVY_SAMPLES = 500_000;
+const HEAVY_MARKERS = 100_000;
+/** Work per step of a stepped recompute: segments measured, segments sampled, markers placed. */
+const STEP_SEGMENTS = 2_000;
+const STEP_SAMPLES = 100_000;
+const STEP_MARKERS = 20_000;
 
 /**
  * `buffer` when it can hold `length` numbers and is not far too large, else a new one with some room to
@@ -98,22 +120,73 @@ export function createPathModel(arcs: Parameterizer): PathModel {
   }
 
   function full(next: PathDocument): void {
+    const steps = fullSteps(next, false);
+    while (!steps.next().done);
+  }
+
+  /**
+   * The full recompute, yielding between steps when `inSteps` (then into new buffers, so that the model
+   * stays as it was until the last step); it sets the new state at its end.
+   */
+  function* fullSteps(next: PathDocument, inSteps: boolean): Generator<void, void, void> {
     const s = next.settings;
-    const t0 = performance.now();
+    let t0 = performance.now();
     const sp = createSpline(next.points, splineOptions(s, next.points));
-    const t1 = performance.now();
-    const table = arcs.parameterize(sp, { method: s.arcMethod });
-    const t2 = performance.now();
-    // Written into the reused buffers only now that nothing can throw any more.
+    let interpolation = performance.now() - t0;
+    let parameterisation = 0;
+    let table: ArcLength;
+    if (inSteps && arcs.parameterizeSteps) {
+      const measuring = arcs.parameterizeSteps(sp, { method: s.arcMethod }, STEP_SEGMENTS);
+      for (;;) {
+        t0 = performance.now();
+        const r = measuring.next();
+        parameterisation += performance.now() - t0;
+        if (r.done) {
+          table = r.value;
+          break;
+        }
+        yield;
+      }
+    } else {
+      t0 = performance.now();
+      table = arcs.parameterize(sp, { method: s.arcMethod });
+      parameterisation = performance.now() - t0;
+    }
+    // Written into the buffers only now that nothing can throw any more.
     const length = sp.segmentCount > 0 ? 2 * (sp.segmentCount * s.grain + 1) : 0;
-    sampleBuffer = reuse(sampleBuffer, length);
-    samples = sampleSpline(sp, s.grain, sampleBuffer);
-    const t3 = performance.now();
-    allMarkers(s, next.points.length, sp, table);
+    const closed = isClosed(next.points.length, s);
+    const markerSize = markerCoordinates(s, sp.segmentCount, closed);
+    let nextSamples: Float64Array;
+    let nextMarkers: Float64Array;
+    if (inSteps) {
+      nextSamples = new Float64Array(length);
+      const perStep = Math.max(1, Math.floor(STEP_SAMPLES / s.grain));
+      for (let first = 0; first < sp.segmentCount; first += perStep) {
+        yield;
+        t0 = performance.now();
+        resample(sp, s.grain, first, Math.min(sp.segmentCount, first + perStep) - 1, nextSamples);
+        interpolation += performance.now() - t0;
+      }
+      nextMarkers = new Float64Array(markerSize);
+      yield* writeMarkersSteps(s, closed, sp, table, nextMarkers, STEP_MARKERS);
+      sampleBuffer = nextSamples;
+      markerBuffer = nextMarkers;
+    } else {
+      t0 = performance.now();
+      sampleBuffer = reuse(sampleBuffer, length);
+      nextSamples = sampleSpline(sp, s.grain, sampleBuffer);
+      interpolation += performance.now() - t0;
+      markerBuffer = reuse(markerBuffer, markerSize);
+      nextMarkers = markerBuffer.subarray(0, markerSize);
+      writeMarkers(s, closed, sp, table, nextMarkers);
+    }
+    samples = nextSamples;
+    markers = nextMarkers;
+    markersAlongPath = s.arcLength;
     spline = sp;
     arc = table;
-    timings.interpolationMs = t1 - t0 + (t3 - t2);
-    timings.parameterisationMs = t2 - t1;
+    timings.interpolationMs = interpolation;
+    timings.parameterisationMs = parameterisation;
     lastUpdate = 'full';
   }
 
@@ -175,34 +248,55 @@ export function createPathModel(arcs: Parameterizer): PathModel {
     update(next, change = { kind: 'all' }) {
       if (next === doc) return;
       const prev = doc;
-      if (
-        prev === null ||
-        prev.points.length !== next.points.length ||
-        !sameCurve(prev.settings, next.settings) ||
-        prev.settings.grain !== next.settings.grain ||
-        prev.settings.arcMethod !== next.settings.arcMethod
-      ) {
+      if (needsFull(next, change)) {
         full(next);
-      } else if (prev.points === next.points) {
+      } else if (prev !== null && prev.points === next.points) {
         // Only settings that do not shape the curve changed: markers at most.
         const a = prev.settings;
         const b = next.settings;
         if (a.density !== b.density || a.arcLength !== b.arcLength) allMarkers(b, next.points.length, spline, arc);
         lastUpdate = 'none';
-      } else if (
-        change.kind === 'point' &&
-        samplesFit(samples, spline, prev.settings.grain) &&
-        prev.settings.density === next.settings.density &&
-        prev.settings.arcLength === next.settings.arcLength
-      ) {
+      } else if (change.kind === 'point') {
         partial(next, change.index);
-      } else {
-        full(next);
       }
       doc = next;
       version++;
     },
+    updateSteps(next, change = { kind: 'all' }) {
+      if (next === doc || !needsFull(next, change)) return null;
+      const s = next.settings;
+      const segments = Math.max(0, next.points.length - 1);
+      if (segments <= HEAVY_SEGMENTS && segments * s.grain <= HEAVY_SAMPLES && segments * s.density <= HEAVY_MARKERS) {
+        return null;
+      }
+      return (function* () {
+        yield* fullSteps(next, true);
+        doc = next;
+        version++;
+      })();
+    },
   };
+
+  /** Whether bringing the model to `next` needs a full recompute (see update). */
+  function needsFull(next: PathDocument, change: Change): boolean {
+    const prev = doc;
+    if (
+      prev === null ||
+      prev.points.length !== next.points.length ||
+      !sameCurve(prev.settings, next.settings) ||
+      prev.settings.grain !== next.settings.grain ||
+      prev.settings.arcMethod !== next.settings.arcMethod
+    ) {
+      return true;
+    }
+    if (prev.points === next.points) return false;
+    return !(
+      change.kind === 'point' &&
+      samplesFit(samples, spline, prev.settings.grain) &&
+      prev.settings.density === next.settings.density &&
+      prev.settings.arcLength === next.settings.arcLength
+    );
+  }
 }
 
 function samplesFit(samples: Float64Array, spline: Spline, grain: number): boolean {

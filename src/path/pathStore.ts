@@ -1,15 +1,35 @@
 import type { CommitOptions, PathDocument, Store } from '../document';
 import type { PathModel } from './pathModel';
 
+/** Longest stretch of a stepped recompute run in one task, ms: well under the 200 ms a task may take. */
+const SLICE_MS = 30;
+
+/** What the path store tells the app besides errors. */
+export interface PathStoreEvents {
+  /** A large document started (`doc`) or stopped (null) waiting for its geometry. */
+  readonly onPending?: (doc: PathDocument | null) => void;
+  /** A run of merged edits ended (a drag, a slider released). */
+  readonly onEndMerge?: () => void;
+}
+
 /**
  * The document store the app edits through, and the one place the derived path is recomputed. A commit
  * first brings `model` up to date with the new document; when the math refuses it (a RangeError, say),
- * `onError` gets the error and the document stays as it was — no commit, no undo step. Undo and redo
- * restore documents that were committed before, and the model follows them as the base store notifies
- * (this store subscribes first, so every other listener sees the model already current). Everything else
- * forwards to `store`.
+ * `onError` gets the error and the document stays as it was — no commit, no undo step. A large document
+ * (see PathModel.updateSteps) is recomputed in slices of SLICE_MS across tasks, so that the page keeps
+ * drawing and answering meanwhile; the document becomes current only when its geometry is complete
+ * (`pending` holds it until then, and `events.onPending` hears when it starts and stops waiting). The last choice
+ * wins: any commit, undo or redo meanwhile abandons the pending one. Undo and redo restore documents that
+ * were committed before, and the model follows them as the base store notifies (this store subscribes
+ * first, so every other listener sees the model already current). Everything else forwards to `store`.
  */
-export function createPathStore(store: Store, model: PathModel, onError: (error: unknown) => void): Store {
+export function createPathStore(
+  store: Store,
+  model: PathModel,
+  onError: (error: unknown) => void,
+  events: PathStoreEvents = {},
+): Store {
+  const { onPending, onEndMerge } = events;
   store.subscribe((doc, change) => {
     if (model.doc === doc) return;
     try {
@@ -18,9 +38,38 @@ export function createPathStore(store: Store, model: PathModel, onError: (error:
       onError(error);
     }
   });
+  let job: { doc: PathDocument; options: CommitOptions; steps: Generator<void, void, void> } | null = null;
+
+  const abandon = (): void => {
+    if (job === null) return;
+    job = null;
+    onPending?.(null);
+  };
+  const run = (current: NonNullable<typeof job>): void => {
+    if (job !== current) return;
+    const end = performance.now() + SLICE_MS;
+    try {
+      while (!current.steps.next().done) {
+        if (performance.now() >= end) {
+          setTimeout(run, 0, current);
+          return;
+        }
+      }
+    } catch (error) {
+      abandon();
+      onError(error);
+      return;
+    }
+    abandon();
+    store.commit(current.doc, current.options);
+  };
+
   return {
     get doc() {
       return store.doc;
+    },
+    get pending() {
+      return job?.doc ?? null;
     },
     get canUndo() {
       return store.canUndo;
@@ -29,20 +78,38 @@ export function createPathStore(store: Store, model: PathModel, onError: (error:
       return store.canRedo;
     },
     commit(next: PathDocument, options: CommitOptions = {}) {
+      if (job?.doc === next) return;
+      abandon();
       if (next === store.doc) return;
+      const change = options.change ?? { kind: 'all' };
+      let steps: Generator<void, void, void> | null;
       try {
-        model.update(next, options.change ?? { kind: 'all' });
+        steps = model.updateSteps(next, change);
+        if (steps === null) model.update(next, change);
       } catch (error) {
         onError(error);
         return;
       }
-      store.commit(next, options);
+      if (steps === null) {
+        store.commit(next, options);
+        return;
+      }
+      job = { doc: next, options, steps };
+      onPending?.(next);
+      setTimeout(run, 0, job);
     },
     endMerge: () => {
       store.endMerge();
+      onEndMerge?.();
     },
-    undo: () => store.undo(),
-    redo: () => store.redo(),
+    undo: () => {
+      abandon();
+      return store.undo();
+    },
+    redo: () => {
+      abandon();
+      return store.redo();
+    },
     subscribe: (listener) => store.subscribe(listener),
   };
 }

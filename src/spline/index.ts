@@ -31,6 +31,7 @@ export {
   ARC_METHODS,
   newArcPoint,
   parameterize,
+  parameterizeSteps,
   reparameterize,
   type ArcLength,
   type ArcMethod,

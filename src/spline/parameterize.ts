@@ -52,6 +52,35 @@ const METHOD_LIST = ARC_METHODS.map((m) => `'${m}'`)
  * @throws RangeError for a bad option, or a spline coefficient that is not a finite number.
  */
 export function parameterize(spline: Spline, options: ParameterizeOptions = {}): ArcLength {
+  const table = newTable(spline, options);
+  table.measureSegments(0, spline.segmentCount - 1);
+  return table;
+}
+
+/**
+ * parameterize in steps: measures `perStep` segments (an integer ≥ 1), yields, and so on; returns the same
+ * table parameterize builds. For long paths whose table would take one long task: the caller runs the
+ * steps across tasks and may stop early (nothing is kept).
+ * @throws RangeError as parameterize, from the first step.
+ */
+export function* parameterizeSteps(
+  spline: Spline,
+  options: ParameterizeOptions,
+  perStep: number,
+): Generator<void, ArcLength, void> {
+  const table = newTable(spline, options);
+  const n = spline.segmentCount;
+  for (let first = 0; first < n; first += perStep) {
+    yield;
+    const last = Math.min(n, first + perStep) - 1;
+    table.measureSegments(first, last, last === n - 1);
+  }
+  if (n === 0) table.measureSegments(0, -1);
+  return table;
+}
+
+/** An empty table for `spline` with checked options and coefficients. */
+function newTable(spline: Spline, options: ParameterizeOptions): CumulativeTable {
   const { method = 'gauss', tolerance = DEFAULT_TOLERANCE, chords = DEFAULT_CHORDS } = options;
   // Typed callers can pass only an ArcMethod, but a JS caller may pass anything: check it as unknown.
   const requested: unknown = method;
@@ -65,9 +94,7 @@ export function parameterize(spline: Spline, options: ParameterizeOptions = {}):
     throw new RangeError(`Chords per segment must be an integer in [1, 65536], got ${chords}.`);
   }
   checkFinite(spline.coefficients, 0, spline.segmentCount - 1);
-  const table = new CumulativeTable(spline, method, MEASURES[method], tolerance, chords, null);
-  table.measureSegments(0, spline.segmentCount - 1);
-  return table;
+  return new CumulativeTable(spline, method, MEASURES[method], tolerance, chords, null);
 }
 
 /** Throws a RangeError naming the first segment in first … last with a coefficient that is not finite. */

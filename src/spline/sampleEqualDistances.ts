@@ -9,7 +9,8 @@ const point = newArcPoint();
  * exactly (k · step may round past or short of it). One sweep along the arc table: the distances only grow,
  * so the table entry is found by stepping forward, never by a search, and inside an entry each point is
  * inverted from the one before (Newton from a Hermite guess, see gaussMeasure.ts) — the same accuracy as
- * `at(s)`, at a fraction of its cost per point. Allocates nothing.
+ * `at(s)`, at a fraction of its cost per point. Allocates nothing. With `from` > 0 only k = from … count − 1
+ * are written (the rest of `out` is left as it is), so that a long run can be split across calls.
  * @throws RangeError when the path has no segments, step is negative or not finite, or out is too short.
  */
 export function sampleEqualDistances(
@@ -18,8 +19,9 @@ export function sampleEqualDistances(
   count: number,
   out: Float64Array,
   lastAtEnd = false,
+  from = 0,
 ): void {
-  if (count <= 0) return;
+  if (count <= from) return;
   if (!(step >= 0 && Number.isFinite(step))) {
     throw new RangeError(`The step between samples must be a finite number ≥ 0 px, got ${step}.`);
   }
@@ -27,7 +29,7 @@ export function sampleEqualDistances(
     throw new RangeError(`The buffer holds ${out.length} numbers; ${count} samples need ${2 * count}.`);
   }
   if (!(arc instanceof CumulativeTable)) {
-    for (let k = 0; k < count; k++) {
+    for (let k = from; k < count; k++) {
       arc.at(lastAtEnd && k === count - 1 ? arc.length : k * step, point);
       out[2 * k] = point.x;
       out[2 * k + 1] = point.y;
@@ -38,11 +40,21 @@ export function sampleEqualDistances(
   const n = lengths.length;
   if (n === 0) throw new RangeError('The path has no segments: it needs more control points.');
   let j = 0;
+  if (from > 0) {
+    // Largest node j with cumulative[j] ≤ the first distance: searched once, then stepped forward as below.
+    const d0 = Math.min(from * step, length);
+    let hi = n - 1;
+    while (j < hi) {
+      const mid = (j + hi + 1) >> 1;
+      if (cumulative[mid]! <= d0) j = mid;
+      else hi = mid - 1;
+    }
+  }
   /** The previous point's entry, u and distance into that entry (−1: none yet). */
   let lastEntry = -1;
   let lastU = 0;
   let lastR = 0;
-  for (let k = 0; k < count; k++) {
+  for (let k = from; k < count; k++) {
     const s = lastAtEnd && k === count - 1 ? length : k * step;
     const d = s > 0 ? (s < length ? s : length) : 0;
     // Largest node j ∈ [0, n − 1] with cumulative[j] ≤ d, as at(s) finds it, by stepping forward.

@@ -126,8 +126,17 @@ export function setupPersistence(options: PersistenceOptions): Persistence {
     store.endMerge();
     store.commit(doc, { undoable, change: { kind: 'all' } });
     store.endMerge();
-    if (store.doc !== doc) return false;
-    options.onLoad?.();
+    if (store.doc === doc) {
+      options.onLoad?.();
+      return true;
+    }
+    if (store.pending !== doc) return false;
+    // A large document becomes current once its geometry is computed (src/path's store): framed then,
+    // unless another document came first.
+    const stop = store.subscribe((current) => {
+      stop();
+      if (current === doc) options.onLoad?.();
+    });
     return true;
   };
 

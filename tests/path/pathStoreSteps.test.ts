@@ -1,0 +1,101 @@
+import { describe, expect, it } from 'vitest';
+import { createStore, EMPTY_DOCUMENT, type PathDocument } from '../../src/document';
+import { createPathModel, createPathStore } from '../../src/path';
+import { parameterize, parameterizeSteps, reparameterize } from '../../src/spline';
+
+const arcs = { parameterize, reparameterize, parameterizeSteps };
+
+/** A serpentine of `n` points, like a long drawn path. */
+function serpentine(n: number, grain = 2, density = 1): PathDocument {
+  const points = [];
+  for (let i = 0; i < n; i++) {
+    const row = Math.floor(i / 200);
+    const k = i % 200;
+    points.push({ x: 10 + (row % 2 === 0 ? k : 199 - k) * 6, y: 10 + row * 8 + (k % 2) * 3 });
+  }
+  return { points, settings: { ...EMPTY_DOCUMENT.settings, grain, density } };
+}
+
+function setup() {
+  const model = createPathModel(arcs);
+  const errors: unknown[] = [];
+  const pending: (PathDocument | null)[] = [];
+  const store = createPathStore(createStore(EMPTY_DOCUMENT), model, (e) => errors.push(e), {
+    onPending: (doc) => pending.push(doc),
+  });
+  return { store, model, errors, pending };
+}
+
+/** Resolves once `store.doc` is `doc` (a stepped commit landed). */
+function landed(store: ReturnType<typeof setup>['store'], doc: PathDocument): Promise<void> {
+  return new Promise((resolve) => {
+    const stop = store.subscribe((d) => {
+      if (d !== doc) return;
+      stop();
+      resolve();
+    });
+  });
+}
+
+/** How many entries differ, or −1 when the lengths do. */
+function differences(a: Float64Array, b: Float64Array): number {
+  if (a.length !== b.length) return -1;
+  let n = 0;
+  for (let i = 0; i < a.length; i++) if (a[i] !== b[i]) n++;
+  return n;
+}
+
+describe('a large document is recomputed in steps', () => {
+  it('a small document still commits at once', () => {
+    const { store, model } = setup();
+    const doc = serpentine(100);
+    store.commit(doc);
+    expect(store.doc).toBe(doc);
+    expect(store.pending ?? null).toBeNull();
+    expect(model.doc).toBe(doc);
+  });
+
+  it('25,000 points land after the steps, with the geometry a one-step recompute gives', async () => {
+    const { store, model, pending } = setup();
+    const doc = serpentine(25_000);
+    store.commit(doc);
+    // Not current yet: the old document and geometry stay until the last step.
+    expect(store.doc).toBe(EMPTY_DOCUMENT);
+    expect(store.pending).toBe(doc);
+    expect(model.doc).not.toBe(doc);
+    await landed(store, doc);
+    expect(pending).toEqual([doc, null]);
+    expect(model.doc).toBe(doc);
+    const reference = createPathModel(arcs);
+    reference.update(doc);
+    expect(model.arc.length).toBe(reference.arc.length);
+    expect(differences(model.samples, reference.samples)).toBe(0);
+    expect(differences(model.markers, reference.markers)).toBe(0);
+    expect(model.markers.length).toBe(2 * (24_999 + 1));
+  }, 60_000);
+
+  it('the last choice wins: a commit while one is pending abandons it', async () => {
+    const { store, model, pending } = setup();
+    const big = serpentine(25_000);
+    const small = serpentine(10);
+    store.commit(big);
+    store.commit(small);
+    expect(store.doc).toBe(small);
+    expect(store.pending ?? null).toBeNull();
+    expect(pending).toEqual([big, null]);
+    await new Promise((r) => setTimeout(r, 300));
+    expect(store.doc).toBe(small);
+    expect(model.doc).toBe(small);
+  });
+
+  it('undo while one is pending abandons it too', async () => {
+    const { store } = setup();
+    const small = serpentine(10);
+    store.commit(small);
+    store.commit(serpentine(25_000));
+    store.undo();
+    expect(store.doc).toBe(EMPTY_DOCUMENT);
+    await new Promise((r) => setTimeout(r, 300));
+    expect(store.doc).toBe(EMPTY_DOCUMENT);
+  });
+});
