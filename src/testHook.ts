@@ -3,6 +3,7 @@ import type { EditorState } from './editor';
 import type { AnimationState } from './motion';
 import type { PathModel } from './path';
 import { CURVE_TOLERANCE_PX, curveTolerance } from './render/curveTolerance';
+import { screenBudget } from './render/screenBudget';
 
 /**
  * `window.__pathlab`: what the browser tests (tests/e2e) and `npm run bench:browser` read and drive — the
@@ -41,8 +42,9 @@ export interface FrameLog {
   /**
    * flush: rasterise each frame before its time is taken (a 1-pixel read-back), for benchmarks. exactCurve:
    * stroke every sample of the curve (no simplification), the reference the picture tests compare with.
+   * exactDrawing: draw everything one by one, on the canvas or not (no screen budget, screenBudget.ts).
    */
-  readonly frameOptions: { flush: boolean; exactCurve: boolean };
+  readonly frameOptions: { flush: boolean; exactCurve: boolean; exactDrawing: boolean };
 }
 
 const FRAME_LOG = 5000;
@@ -55,6 +57,12 @@ const log: FrameLog = {
     },
     set exactCurve(exact: boolean) {
       curveTolerance.devicePx = exact ? 0 : CURVE_TOLERANCE_PX;
+    },
+    get exactDrawing() {
+      return !screenBudget.on;
+    },
+    set exactDrawing(exact: boolean) {
+      screenBudget.on = !exact;
     },
   },
 };

@@ -1,4 +1,5 @@
 import type { Ctx2D } from './context';
+import { screenBudget } from './screenBudget';
 
 /**
  * The scratch raster the markers are drawn into: a device-px RGBA buffer of the target's size, filled with
@@ -18,6 +19,48 @@ interface Raster {
 }
 
 let raster: Raster | null = null;
+
+/** Markers beyond this many are drawn from pre-computed discs at 1/SNAP_STEPS px positions (discsFor). */
+const SNAP_BUDGET = 5000;
+const SNAP_STEPS = 4;
+let discCache: { radius: number; half: number; alpha: Uint8Array[] } | null = null;
+
+/**
+ * The coverage of a disc of radius R device px centred at (f/SNAP_STEPS, g/SNAP_STEPS) px into its
+ * centre pixel, for each f, g, over the pixels within `half` of it (index g·SNAP_STEPS + f; row-major,
+ * side 2·half + 1): the same coverage the exact loop below computes, with the centre moved by at most
+ * 1/(2·SNAP_STEPS) px, so a marker costs a table look-up per pixel instead of a square root.
+ */
+function discsFor(R: number): { half: number; alpha: Uint8Array[] } {
+  if (discCache?.radius === R) return discCache;
+  const half = Math.ceil(R + 1);
+  const side = 2 * half + 1;
+  const alpha: Uint8Array[] = [];
+  for (let g = 0; g < SNAP_STEPS; g++) {
+    for (let f = 0; f < SNAP_STEPS; f++) {
+      const table = new Uint8Array(side * side);
+      for (let py = 0; py < side; py++) {
+        const dy = py - half + 0.5 - g / SNAP_STEPS;
+        for (let px = 0; px < side; px++) {
+          const dx = px - half + 0.5 - f / SNAP_STEPS;
+          const c = R + 0.5 - Math.sqrt(dx * dx + dy * dy);
+          table[py * side + px] = c <= 0 ? 0 : c >= 1 ? 255 : (c * 255 + 0.5) | 0;
+        }
+      }
+      alpha.push(table);
+    }
+  }
+  discCache = { radius: R, half, alpha };
+  return discCache;
+}
+
+/**
+ * Markers closer than this to the last one drawn, in device px along both axes, are left out: the coverage
+ * they would add to an edge pixel is at most NEAR·√2 ≈ 9 % of a pixel more than the drawn disc's, and
+ * only where such markers overlap, so markers packed thousands to a pixel (a long path zoomed out) cost
+ * what the path's length on screen costs rather than what their number costs.
+ */
+const NEAR = 1 / 16;
 
 function rasterFor(width: number, height: number, colour: string): Raster {
   if (raster && raster.canvas.width === width && raster.canvas.height === height && raster.colour === colour)
@@ -61,24 +104,61 @@ export function drawMarkers(
   for (let y = py0; y < py1; y++) words.fill(empty, y * W + px0, y * W + px1);
   const t = ctx.getTransform();
   const R = radius * dpr;
-  const reach = Math.ceil(R + 1);
+  const reach = R + 1;
+  const budget = screenBudget.on;
+  const discs = budget && markers.length / 2 > SNAP_BUDGET ? discsFor(R) : null;
+  const near = budget ? NEAR : 0;
   let x0 = W,
     y0 = H,
     x1 = 0,
     y1 = 0;
+  /** The last disc rasterised, device px: a marker within NEAR of it adds (almost) nothing and is skipped. */
+  let lx = -Infinity,
+    ly = -Infinity;
   for (let k = 0, n = markers.length / 2; k < n; k++) {
     if (keep && !keep(k)) continue;
     const cx = t.a * markers[2 * k]! + t.e;
     const cy = t.d * markers[2 * k + 1]! + t.f;
-    const ax = Math.max(0, Math.floor(cx) - reach),
-      bx = Math.min(W, Math.floor(cx) + reach + 1);
-    const ay = Math.max(0, Math.floor(cy) - reach),
-      by = Math.min(H, Math.floor(cy) + reach + 1);
+    if (Math.abs(cx - lx) < near && Math.abs(cy - ly) < near) continue;
+    // The pixels whose centres lie within R + 0.5 of the centre (the others get no coverage).
+    const ax = Math.max(0, Math.floor(cx - reach)),
+      bx = Math.min(W, Math.ceil(cx + R) + 1);
+    const ay = Math.max(0, Math.floor(cy - reach)),
+      by = Math.min(H, Math.ceil(cy + R) + 1);
     if (ax >= bx || ay >= by) continue;
+    lx = cx;
+    ly = cy;
     if (ax < x0) x0 = ax;
     if (ay < y0) y0 = ay;
     if (bx > x1) x1 = bx;
     if (by > y1) y1 = by;
+    if (discs !== null) {
+      // The disc centred on the nearest 1/SNAP_STEPS of a pixel, from the table.
+      const qx = Math.round(cx * SNAP_STEPS);
+      const qy = Math.round(cy * SNAP_STEPS);
+      const ix = Math.floor(qx / SNAP_STEPS);
+      const iy = Math.floor(qy / SNAP_STEPS);
+      const disc = discs.alpha[(qy - iy * SNAP_STEPS) * SNAP_STEPS + (qx - ix * SNAP_STEPS)]!;
+      const h = discs.half;
+      const side = 2 * h + 1;
+      const sx = Math.max(0, ix - h),
+        ex = Math.min(W, ix + h + 1);
+      const sy = Math.max(0, iy - h),
+        ey = Math.min(H, iy + h + 1);
+      if (sx < x0) x0 = sx;
+      if (sy < y0) y0 = sy;
+      if (ex > x1) x1 = ex;
+      if (ey > y1) y1 = ey;
+      for (let y = sy; y < ey; y++) {
+        let j = (y - iy + h) * side + (sx - ix + h);
+        let i = 4 * (y * W + sx) + 3;
+        for (let x = sx; x < ex; x++, j++, i += 4) {
+          const a = disc[j]!;
+          if (a > data[i]!) data[i] = a;
+        }
+      }
+      continue;
+    }
     for (let y = ay; y < by; y++) {
       const dy = y + 0.5 - cy;
       for (let x = ax; x < bx; x++) {

@@ -1,6 +1,8 @@
 import type { Point } from '../spline';
 import type { Ctx2D } from './context';
 import { dotStamp } from './dotStamp';
+import { drawSnappedDots } from './snappedDots';
+import { screenBudget } from './screenBudget';
 import { drawMarkers } from './drawMarkers';
 import { curveTolerance } from './curveTolerance';
 import { createPolylineSimplifier } from './polylineSimplifier';
@@ -92,12 +94,46 @@ export function drawPath(
   const edgeLive = (j: number): boolean =>
     live !== null && (j === live.index || j === (pic.closed ? (live.index - 1 + n) % n : live.index - 1));
 
+  // The part of the world on the canvas, widened by the largest thing drawn (a control point's stamp):
+  // curve runs and points wholly outside it are left out, which changes no pixel.
+  const t = ctx.getTransform();
+  const margin = 2 * THEME.selectedRadius * px;
+  const budget = screenBudget.on;
+  const left = budget ? (0 - t.e) / t.a - margin : -Infinity;
+  const right = budget ? (ctx.canvas.width - t.e) / t.a + margin : Infinity;
+  const top = budget ? (0 - t.f) / t.d - margin : -Infinity;
+  const bottom = budget ? (ctx.canvas.height - t.f) / t.d + margin : Infinity;
+  const onCanvas = (first: number, end: number): boolean => {
+    let x0 = Infinity,
+      x1 = -Infinity,
+      y0 = Infinity,
+      y1 = -Infinity;
+    for (let k = first; k <= end; k += 2) {
+      const x = samples[k]!;
+      const y = samples[k + 1]!;
+      if (x < x0) x0 = x;
+      if (x > x1) x1 = x;
+      if (y < y0) y0 = y;
+      if (y > y1) y1 = y;
+    }
+    return x1 >= left && x0 <= right && y1 >= top && y0 <= bottom;
+  };
+
   ctx.lineJoin = 'round';
   ctx.lineCap = 'round';
   if (layers.lines && pic.showPolygon && n >= 2) {
+    ctx.strokeStyle = THEME.polygon;
+    ctx.lineWidth = THEME.polygonWidth * px;
+    ctx.setLineDash([4 * px, 3 * px]);
+    const period = 7 * px;
     ctx.beginPath();
     const edges = pic.closed ? n : n - 1;
     let open = false;
+    /** Length along the current run of edges, on which the dash pattern runs on; the path's dash offset. */
+    let along = 0;
+    let offset = 0;
+    /** Whether the next visible edge starts a new subpath (a run's first, or the first after edges left out). */
+    let move = true;
     for (let j = 0; j < edges; j++) {
       if (!want(edgeLive(j))) {
         open = false;
@@ -105,15 +141,41 @@ export function drawPath(
       }
       const a = points[j]!;
       const b = points[(j + 1) % n]!;
-      if (!open) ctx.moveTo(a.x, a.y);
+      const length = Math.hypot(b.x - a.x, b.y - a.y);
+      if (!open) {
+        along = 0;
+        move = true;
+        open = true;
+      }
+      // An edge wholly beyond one side of the canvas is left out; the visible edges after it start a
+      // subpath whose dashes are offset by the length left out, so that every dash lands where it did.
+      if (
+        (a.x < left && b.x < left) ||
+        (a.x > right && b.x > right) ||
+        (a.y < top && b.y < top) ||
+        (a.y > bottom && b.y > bottom)
+      ) {
+        along += length;
+        move = true;
+        continue;
+      }
+      if (move) {
+        const o = along % period;
+        if (o !== offset) {
+          ctx.stroke();
+          ctx.beginPath();
+          ctx.lineDashOffset = o;
+          offset = o;
+        }
+        ctx.moveTo(a.x, a.y);
+        move = false;
+      }
       ctx.lineTo(b.x, b.y);
-      open = true;
+      along += length;
     }
-    ctx.strokeStyle = THEME.polygon;
-    ctx.lineWidth = THEME.polygonWidth * px;
-    ctx.setLineDash([4 * px, 3 * px]);
     ctx.stroke();
     ctx.setLineDash([]);
+    ctx.lineDashOffset = 0;
   }
   if (layers.lines && pic.showCurve && segments > 0) {
     ctx.strokeStyle = THEME.curve;
@@ -128,7 +190,7 @@ export function drawPath(
     let drawing = false;
     ctx.beginPath();
     for (let i = 0; i < segments; i++) {
-      if (!want(segLive(i))) {
+      if (!want(segLive(i)) || (budget && !onCanvas(2 * i * grain, 2 * (i + 1) * grain))) {
         if (drawing) {
           simplifier.end();
           ctx.stroke();
@@ -163,12 +225,31 @@ export function drawPath(
       drawMarkers(ctx, markers, THEME.markerRadius, THEME.marker, dpr);
     }
   }
+  if (layers.points && budget && n > DOT_BUDGET) {
+    let visible = 0;
+    for (let i = 0; i < n && visible <= DOT_BUDGET; i++) {
+      const p = points[i]!;
+      if (p.x >= left && p.x <= right && p.y >= top && p.y <= bottom) visible++;
+    }
+    if (visible > DOT_BUDGET) {
+      const keep = (i: number): boolean => want(pointLive(i));
+      drawSnappedDots(ctx, points, keep, dotStamp(THEME.pointRadius, THEME.point, THEME.pointStroke, 1.5, dpr), dpr);
+      return;
+    }
+  }
   if (layers.points && n > 0) {
     const dot = dotStamp(THEME.pointRadius, THEME.point, THEME.pointStroke, 1.5, dpr);
     const size = dot.size * px;
+    const near = NEAR_POINT * px;
+    let lx = -Infinity,
+      ly = -Infinity;
     for (let i = 0; i < n; i++) {
-      if (!want(pointLive(i))) continue;
       const p = points[i]!;
+      if (p.x < left || p.x > right || p.y < top || p.y > bottom || !want(pointLive(i))) continue;
+      // A stamp within a sixteenth of a pixel of the one just drawn would cover the same pixels.
+      if (budget && Math.abs(p.x - lx) < near && Math.abs(p.y - ly) < near) continue;
+      lx = p.x;
+      ly = p.y;
       ctx.drawImage(dot.canvas, p.x - size / 2, p.y - size / 2, size, size);
     }
   }
@@ -176,6 +257,13 @@ export function drawPath(
 
 /** Samples per stroked run of the curve. */
 const CHUNK = 128;
+/**
+ * Control points on the canvas beyond this many are stamped at screen resolution (drawSnappedDots: within an
+ * eighth of a device px of their place) rather than resampled one by one.
+ */
+const DOT_BUDGET = 2000;
+/** CSS px: a control point this close to the one drawn just before it is not stamped again. */
+const NEAR_POINT = 1 / 16;
 const simplifier = createPolylineSimplifier();
 
 /** Highlights the selected control point with a ring and a filled centre (world transform set). */

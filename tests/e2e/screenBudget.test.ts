@@ -1,0 +1,69 @@
+import { afterAll, describe, expect, it } from 'vitest';
+import pixelmatch from 'pixelmatch';
+import { PNG } from 'pngjs';
+import type { Page } from 'playwright-core';
+import { closeBrowser, withApp } from './harness';
+import { nextFrames, openEditor } from './editorHelpers';
+
+afterAll(closeBrowser);
+
+/** Redraws the static layer (a settings change), drawing everything one by one or within the screen budget. */
+async function redraw(page: Page, exactDrawing: boolean): Promise<PNG> {
+  await page.evaluate((exact) => {
+    const h = window.__pathlab!;
+    h.frameOptions.exactDrawing = exact;
+    const doc = h.store.doc;
+    h.store.commit({ ...doc, settings: { ...doc.settings } }, { change: { kind: 'settings' } });
+  }, exactDrawing);
+  await nextFrames(page);
+  return PNG.sync.read(await page.getByLabel('Path editor').screenshot());
+}
+
+describe('drawing bounded by what is on the canvas keeps the picture', () => {
+  it('a dense 6,000-point path half off the canvas, and the same path zoomed out, differ by a few anti-aliasing pixels', async () => {
+    await withApp(openEditor(), async ({ page, errors }) => {
+      await page.evaluate(() => {
+        const h = window.__pathlab!;
+        // 60 rows of 100 points 8 px apart: more points and markers on the canvas than the budgets.
+        const points = [];
+        for (let i = 0; i < 6000; i++) {
+          const row = Math.floor(i / 100);
+          const k = i % 100;
+          points.push({ x: 10 + (row % 2 === 0 ? k : 99 - k) * 8, y: 10 + row * 10 + (k % 2) * 4 });
+        }
+        h.store.commit({ points, settings: { ...h.store.doc.settings, grain: 8 } });
+        h.state.view = { scale: 1.5, offsetX: -300, offsetY: -250 };
+      });
+      const pictures: { differing: number; total: number; drawn: number }[] = [];
+      for (const view of [
+        { scale: 1.5, offsetX: -300, offsetY: -250 },
+        { scale: 0.6, offsetX: 20, offsetY: 20 },
+      ]) {
+        await page.evaluate((v) => {
+          window.__pathlab!.state.view = v;
+        }, view);
+        const exact = await redraw(page, true);
+        const budgeted = await redraw(page, false);
+        const { width, height } = exact;
+        const diff = new PNG({ width, height });
+        const differing = pixelmatch(exact.data, budgeted.data, diff.data, width, height, { threshold: 0.1 });
+        if (process.env.DEBUG_PNG) {
+          const fs = await import('node:fs');
+          fs.writeFileSync(`test-results/budget-${view.scale}-exact.png`, PNG.sync.write(exact));
+          fs.writeFileSync(`test-results/budget-${view.scale}-budget.png`, PNG.sync.write(budgeted));
+          fs.writeFileSync(`test-results/budget-${view.scale}-diff.png`, PNG.sync.write(diff));
+          console.log(`zoom ${view.scale}: ${differing} of ${width * height} pixels differ`);
+        }
+        // Something was drawn: the picture is not the empty canvas.
+        let drawn = 0;
+        for (let i = 0; i < exact.data.length; i += 4) if (exact.data[i]! < 200) drawn++;
+        pictures.push({ differing, total: width * height, drawn });
+      }
+      for (const p of pictures) {
+        expect(p.drawn).toBeGreaterThan(0.05 * p.total);
+        expect(p.differing).toBeLessThanOrEqual(0.0005 * p.total);
+      }
+      expect(errors).toEqual([]);
+    });
+  });
+});
