@@ -229,27 +229,42 @@ try {
           }
           h.frameOptions.flush = true;
           const t0 = performance.now();
-          h.store.commit({ points, settings: { ...h.store.doc.settings, grain: 16 } });
-          // Scale 1, the middle point (the one dragged) at the middle of the canvas.
+          const doc = { points, settings: { ...h.store.doc.settings, grain: 16 } };
+          h.store.commit(doc);
+          // Scale 1, the middle point (the one dragged) in the middle of the canvas.
           const mid = points[count / 2];
-          h.state.view = { scale: 1, offsetX: 0, offsetY: 300 - mid.y };
-          requestAnimationFrame(() => {
+          h.state.view = { scale: 1, offsetX: 400 - mid.x, offsetY: 300 - mid.y };
+          const firstFrame = () =>
             requestAnimationFrame(() => {
-              const firstFrame = performance.now() - t0;
-              setTimeout(() => {
-                observer.disconnect();
-                resolve({ firstFrame, longest: Math.max(0, ...tasks), samples: h.model.samples.length / 2 });
-              }, 100);
+              requestAnimationFrame(() => {
+                const ms = performance.now() - t0;
+                setTimeout(() => {
+                  observer.disconnect();
+                  resolve({ firstFrame: ms, longest: Math.max(0, ...tasks), samples: h.model.samples.length / 2 });
+                }, 100);
+              });
             });
-          });
+          // A large document is computed in steps and becomes current when done (src/path/pathStore.ts).
+          if (h.store.doc === doc) firstFrame();
+          else {
+            const stop = h.store.subscribe(() => {
+              stop();
+              firstFrame();
+            });
+          }
         }),
       n,
     );
+    // JS heap with the document loaded, after a full garbage collection (CDP).
+    const cdp = await page.context().newCDPSession(page);
+    await cdp.send('HeapProfiler.collectGarbage');
+    const { usedSize } = await cdp.send('Runtime.getHeapUsage');
+    await cdp.detach();
     const drag = await dragPhase();
     const playing = await playPhase();
     if ((await pause.count()) > 0) await pause.click();
     const redraws = await rebuildPhase(true);
-    return { n, loaded, drag, playing, redraws };
+    return { n, loaded, heapMB: usedSize / 2 ** 20, drag, playing, redraws };
   }
   const large = [];
   for (const n of LARGE) large.push(await largePhase(n));
@@ -279,7 +294,7 @@ try {
   for (const r of large) {
     console.log(
       `${r.n} points, grain 16 (${r.loaded.samples} samples), frames flushed: load to first frame ${fmt(r.loaded.firstFrame)} ms, ` +
-        `longest task ${fmt(r.loaded.longest)} ms`,
+        `longest task ${fmt(r.loaded.longest)} ms, JS heap ${fmt(r.heapMB)} MB; drag: ${r.drag.moves} moves`,
     );
     console.log(line(`${r.n}: drag frame work`, stats(r.drag.frames)));
     console.log(line(`${r.n}: drag input work`, stats(r.drag.input)));
