@@ -1,0 +1,47 @@
+import { afterAll, describe, expect, it } from 'vitest';
+import { serialize } from '../../src/document/schema';
+import { DEFAULT_SETTINGS, type PathDocument } from '../../src/document/types';
+import { closeBrowser, withApp } from './harness';
+import { openEditor } from './editorHelpers';
+import { importFile } from './persistenceHelpers';
+
+afterAll(closeBrowser);
+
+/** A serpentine of `n` points 6 px apart, 200 to a row. */
+const serpentine = (n: number): PathDocument => ({
+  points: Array.from({ length: n }, (_, i) => {
+    const row = Math.floor(i / 200);
+    const k = i % 200;
+    return { x: 10 + (row % 2 === 0 ? k : 199 - k) * 6, y: 10 + row * 8 + (k % 2) * 3 };
+  }),
+  settings: DEFAULT_SETTINGS,
+});
+
+describe('a large document loads in steps', () => {
+  it('importing 40,000 points says Loading on a busy canvas, then shows the whole path framed', async () => {
+    await withApp(openEditor(), async ({ page, errors }) => {
+      const canvas = page.getByLabel('Path editor');
+      await importFile(page, 'big.json', serialize(serpentine(40_000)));
+      // While its geometry is computed the previous document stays and the canvas is busy.
+      await page.waitForFunction(() => document.querySelector('#editor')?.getAttribute('aria-busy') === 'true');
+      expect(await page.evaluate(() => window.__pathlab!.store.doc.points.length)).toBe(0);
+      await page.waitForFunction(() => window.__pathlab!.store.doc.points.length === 40_000, undefined, {
+        timeout: 60_000,
+      });
+      expect(await canvas.getAttribute('aria-busy')).toBe('false');
+      const state = await page.evaluate(() => {
+        const h = window.__pathlab!;
+        return {
+          segments: h.model.spline.segmentCount,
+          samples: h.model.samples.length / 2,
+          scale: h.state.view.scale,
+        };
+      });
+      expect(state.segments).toBe(39_999);
+      expect(state.samples).toBe(39_999 * DEFAULT_SETTINGS.grain + 1);
+      // Framed once it landed: 200 rows of 8 px do not fit the canvas at scale 1.
+      expect(state.scale).toBeLessThan(1);
+      expect(errors).toEqual([]);
+    });
+  }, 120_000);
+});
