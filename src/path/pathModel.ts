@@ -73,9 +73,10 @@ export interface PathModel {
 }
 
 /**
- * A full recompute beyond any of these is run in steps (updateSteps): about 20,000 segments take 20–60 ms
- * to measure on the project's machine, 500,000 samples about 5 ms and 100,000 equal-distance markers
- * 50–100 ms, so a path under all three recomputes in one task well under 200 ms.
+ * A full recompute beyond any of these is run in steps (updateSteps). From the README's `npm run bench`
+ * figures (parameterize 0.3–0.7 ms per 1,000 segments, sampling about 0.15 ms per 64,000 samples, the
+ * marker sweep about 0.35 ms per 1,000 markers under load), a path under all three recomputes in one task
+ * of a few tens of ms, well under 200 ms even on a loaded machine.
  */
 const HEAVY_SEGMENTS = 20_000;
 const HEAVY_SAMPLES = 500_000;
