@@ -260,11 +260,17 @@ try {
     await cdp.send('HeapProfiler.collectGarbage');
     const { usedSize } = await cdp.send('Runtime.getHeapUsage');
     await cdp.detach();
+    // The typed arrays behind the geometry live outside the JS heap: their bytes, apart.
+    const buffersMB = await page.evaluate(() => {
+      const m = window.__pathlab.model;
+      const arrays = [m.samples, m.markers, m.spline.coefficients, m.arc.lengths, m.arc.cumulative, m.arc.segmentData];
+      return arrays.reduce((sum, a) => sum + (a ? a.buffer.byteLength : 0), 0) / 2 ** 20;
+    });
     const drag = await dragPhase();
     const playing = await playPhase();
     if ((await pause.count()) > 0) await pause.click();
     const redraws = await rebuildPhase(true);
-    return { n, loaded, heapMB: usedSize / 2 ** 20, drag, playing, redraws };
+    return { n, loaded, heapMB: usedSize / 2 ** 20, buffersMB, drag, playing, redraws };
   }
   const large = [];
   for (const n of LARGE) large.push(await largePhase(n));
@@ -294,7 +300,7 @@ try {
   for (const r of large) {
     console.log(
       `${r.n} points, grain 16 (${r.loaded.samples} samples), frames flushed: load to first frame ${fmt(r.loaded.firstFrame)} ms, ` +
-        `longest task ${fmt(r.loaded.longest)} ms, JS heap ${fmt(r.heapMB)} MB; drag: ${r.drag.moves} moves`,
+        `longest task ${fmt(r.loaded.longest)} ms, JS heap ${fmt(r.heapMB)} MB + geometry buffers ${fmt(r.buffersMB)} MB; drag: ${r.drag.moves} moves`,
     );
     console.log(line(`${r.n}: drag frame work`, stats(r.drag.frames)));
     console.log(line(`${r.n}: drag input work`, stats(r.drag.input)));
