@@ -2,8 +2,10 @@
 // Lighthouse's default mobile settings (a Moto G Power–sized screen, simulated slow 4G and a 4× slower CPU),
 // driving the system Chromium found as for the browser tests. Prints the scores and the load metrics of each
 // run and fails when the median run misses a target: performance ≥ 95, total blocking time ≤ 200 ms,
-// accessibility 100. Not part of `npm test`. `AUDIT_RUNS` sets the number of runs (default 3).
-import { mkdtempSync, rmSync } from 'node:fs';
+// accessibility 100. Not part of `npm test`. `AUDIT_RUNS` sets the number of runs (default 3). Each run's
+// report is kept as test-results/lighthouse-<run>.json, for the audits behind the scores (bootup-time,
+// mainthread-work-breakdown, long-tasks).
+import { mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import * as chromeLauncher from 'chrome-launcher';
@@ -45,6 +47,8 @@ try {
     });
     if (!result) throw new Error('Lighthouse returned no result');
     const { categories, audits } = result.lhr;
+    mkdirSync('test-results', { recursive: true });
+    writeFileSync(join('test-results', `lighthouse-${k + 1}.json`), JSON.stringify(result.lhr));
     const run = {
       performance: Math.round((categories.performance.score ?? 0) * 100),
       accessibility: Math.round((categories.accessibility.score ?? 0) * 100),

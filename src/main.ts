@@ -131,7 +131,10 @@ const editor = setupEditor(canvas, {
   model,
   state,
   keyTarget: window,
-  size: () => size,
+  size: () => {
+    measureOnce();
+    return size;
+  },
   pixelScale: () => pixelScale,
   requestRender,
   onError: showError,
@@ -214,7 +217,13 @@ const compare = setupCompare(panelRoot, {
 let size = { width: 1, height: 1 };
 let dpr = 1;
 let pixelScale = 1;
+/** Whether the canvas has been measured yet (see the start, below). */
+let measured = false;
+function measureOnce(): void {
+  if (!measured) resize();
+}
 function resize(): void {
+  measured = true;
   const rect = canvas!.getBoundingClientRect();
   const next = { width: Math.max(1, rect.width / pixelScale), height: Math.max(1, rect.height / pixelScale) };
   const nextDpr = (window.devicePixelRatio || 1) * pixelScale;
@@ -324,7 +333,6 @@ function watchPixelRatio(): void {
   );
 }
 watchPixelRatio();
-resize();
 
 // Lecture mode draws the canvas twice as large and re-frames the path in the new layout.
 setupLectureMode({
@@ -376,6 +384,9 @@ setupExportMotion({
     panel.showMessage(text, level);
   },
 });
+// Measured once the whole page is built (one layout instead of one per part added), unless a restored or
+// linked document already needed the size to be framed.
+measureOnce();
 onDocument(store.doc, { kind: 'all' });
 // Offline use: the service worker and its update prompt (not in the dev server).
 startPwa();

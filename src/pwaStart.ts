@@ -10,14 +10,28 @@ export function wantsServiceWorker(url: URL, mode: string, hasWorkers: boolean):
   return mode === 'production' || (mode === 'test' && url.searchParams.has('sw'));
 }
 
+/** Runs `work` once the page has loaded and the main thread is idle (within 2 s of the load at the latest). */
+function whenIdleAfterLoad(work: () => void): void {
+  const idle = (): void => {
+    if (typeof requestIdleCallback === 'function') requestIdleCallback(work, { timeout: 2000 });
+    else setTimeout(work, 0);
+  };
+  if (document.readyState === 'complete') idle();
+  else window.addEventListener('load', idle, { once: true });
+}
+
 /**
  * Registers the service worker, where wanted, and shows the update prompt when a new deployment is
- * waiting. The registration code (workbox-window) is loaded on first use, after the app has started.
+ * waiting. The registration code (workbox-window) is loaded after the page has loaded, when the main thread
+ * is idle: the worker only matters for the next visit, so it must not hold up this one's start (web.dev,
+ * "Service worker registration": register after the load event).
  */
 export function startPwa(): void {
   const url = new URL(window.location.href);
   if (!wantsServiceWorker(url, import.meta.env.MODE, 'serviceWorker' in navigator)) return;
-  void import('./pwaPrompt').then((m) => {
-    m.setupPwaPrompt(document.body);
+  whenIdleAfterLoad(() => {
+    void import('./pwaPrompt').then((m) => {
+      m.setupPwaPrompt(document.body);
+    });
   });
 }

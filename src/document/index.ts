@@ -25,4 +25,4 @@ export {
   type ParseResult,
 } from './schema';
 export { restoreSaved, startAutosave, AUTOSAVE_KEY, type Autosave, type StorageLike } from './autosave';
-export { decodeShareHash, encodeShareHash, shareData } from './share';
+export { shareData, withoutShareData } from './shareHash';

@@ -12,10 +12,10 @@
  * passes the limit), must be valid UTF-8, and then goes through parseDocument like any file.
  */
 import { MAX_DOCUMENT_BYTES, formatBytes, parseDocument, serialize, type ParseResult } from './schema';
+import { SHARE_PARAM, shareData } from './shareHash';
 import type { PathDocument } from './types';
 
-/** The hash parameter that carries the document. */
-export const SHARE_PARAM = 'doc';
+export { SHARE_PARAM, shareData, withoutShareData } from './shareHash';
 
 /** Longest hash data read, characters (base64 of the size limit). */
 const MAX_HASH_CHARS = Math.ceil((MAX_DOCUMENT_BYTES * 4) / 3) + 8;
@@ -145,29 +145,6 @@ export async function encodeShareHash(doc: PathDocument, options: { compress?: b
     Infinity,
   );
   return `#${SHARE_PARAM}=z${toBase64Url(packed!)}`;
-}
-
-/** The hash's `doc` parameter, or null when it has none (an ordinary URL, or a hash used for anything else). */
-export function shareData(hash: string): string | null {
-  const h = hash.startsWith('#') ? hash.slice(1) : hash;
-  for (const part of h.split('&')) {
-    const eq = part.indexOf('=');
-    if (eq > 0 && part.slice(0, eq) === SHARE_PARAM) return part.slice(eq + 1);
-  }
-  return null;
-}
-
-/**
- * The hash without its `doc` parameter ('' when nothing else is left), so that opening a link keeps
- * whatever else the hash carries: `#a=1&doc=…` → `#a=1`.
- */
-export function withoutShareData(hash: string): string {
-  const h = hash.startsWith('#') ? hash.slice(1) : hash;
-  const rest = h.split('&').filter((part) => {
-    const eq = part.indexOf('=');
-    return !(eq > 0 && part.slice(0, eq) === SHARE_PARAM) && part !== '';
-  });
-  return rest.length ? `#${rest.join('&')}` : '';
 }
 
 const failed = (why: string): ParseResult => ({ ok: false, error: `This share link cannot be opened: ${why}` });

@@ -1,13 +1,13 @@
 // The panel header: the page's title, the mascot, the "Help" button, and the toggle that folds the settings
 // away on a phone (where the panel is a sheet below the canvas; panel.css shows the toggle only there).
 import { el } from './controls';
-import { createHelpSheet } from './help';
 import { icon } from './icons';
 import { createMascot } from './mascot';
+import { onFirstUse } from './onFirstUse';
 
 export interface Header {
   readonly element: HTMLElement;
-  /** Opens the help sheet (built on first use). */
+  /** Opens the help sheet (loaded and built on first use). */
   openHelp(): void;
   /** The car plays (true) or stands (false): the mascot drives along while it plays. */
   setDriving(driving: boolean): void;
@@ -17,9 +17,10 @@ export interface Header {
 
 /**
  * Prepares `root`'s header (creating one with the title if index.html has none) and returns it.
- * The toggle collapses `body` by setting `is-collapsed` on `root`.
+ * The toggle collapses `body` by setting `is-collapsed` on `root`; `say` shows an error (the help sheet's
+ * code failing to load).
  */
-export function setupHeader(root: HTMLElement, body: HTMLElement): Header {
+export function setupHeader(root: HTMLElement, body: HTMLElement, say: (text: string) => void): Header {
   let header = root.querySelector('header');
   if (!header) {
     header = el('header');
@@ -45,12 +46,21 @@ export function setupHeader(root: HTMLElement, body: HTMLElement): Header {
   help.setAttribute('aria-haspopup', 'dialog');
   help.append(icon('help'), el('span', 'pl-button-text', 'Help'));
   let sheet: HTMLDialogElement | null = null;
+  let destroyed = false;
+  const loadHelp = onFirstUse(() => import('./help'), 'The help sheet', say);
   const openHelp = (): void => {
-    if (!sheet) {
-      sheet = createHelpSheet();
-      document.body.append(sheet);
+    if (sheet) {
+      if (!sheet.open) sheet.showModal();
+      return;
     }
-    if (!sheet.open) sheet.showModal();
+    void loadHelp().then((help) => {
+      if (!help || destroyed) return;
+      if (!sheet) {
+        sheet = help.createHelpSheet();
+        document.body.append(sheet);
+      }
+      if (!sheet.open) sheet.showModal();
+    });
   };
   help.addEventListener('click', openHelp);
 
@@ -63,6 +73,7 @@ export function setupHeader(root: HTMLElement, body: HTMLElement): Header {
       mascot.classList.toggle('is-driving', driving);
     },
     destroy() {
+      destroyed = true;
       toggle.removeEventListener('click', onToggle);
       help.removeEventListener('click', openHelp);
       sheet?.remove();

@@ -1,6 +1,7 @@
 // Help: every gesture and shortcut, per input kind, in the sheet the "Help" button (and `?`) opens; and the
 // short notes on the curves, both in the panel's "About the curves" and in the sheet. Both are data: a new
-// gesture is a row in GESTURES, a new curve kind an entry in CURVE_NOTES.
+// gesture is a row in GESTURES, a new curve kind an entry in CURVE_NOTES. Loaded on first use (the sheet
+// opened, or "About the curves" unfolded): header.ts and aboutCurves.ts import it dynamically.
 import { el } from './controls';
 
 /** A piece of help text: plain text, or a code span. */
@@ -171,11 +172,9 @@ function notes(list: readonly HelpNote[]): HTMLParagraphElement[] {
   });
 }
 
-/** A collapsed `<details>` "About the curves". */
-export function createHelp(): HTMLDetailsElement {
-  const details = el('details', 'pl-help');
-  details.append(el('summary', undefined, 'About the curves'), ...notes(CURVE_NOTES));
-  return details;
+/** The paragraphs of "About the curves" (the panel's section, aboutCurves.ts, adds them when first opened). */
+export function curveNotes(): HTMLParagraphElement[] {
+  return notes(CURVE_NOTES);
 }
 
 /** A section of the sheet: a heading and a two-column table of gestures. */

@@ -3,17 +3,17 @@
 // redo and loading a document update it too.
 import './panel.css';
 import { clearPoints, setSettings, type Settings, type Store } from '../document';
+import { createAboutCurves } from './aboutCurves';
 import { el, hint } from './controls';
 import { createFieldErrors } from './fieldErrors';
 import { setupHeader } from './header';
 import { createPointTcbGroup } from './curveFields';
-import { createHelp } from './help';
 import { icon, type IconName } from './icons';
 import { createMessage } from './message';
 import { wireNumericFields } from './numericFields';
 import type { MessageLevel, Panel, PanelActions } from './panelTypes';
 import { createPhoneViews } from './phoneViews';
-import { createPointsTable } from './pointsTable';
+import { createPointsTable } from './pointsSection';
 import { isPairKind } from './profileParams';
 import { createReadouts } from './readouts';
 import {
@@ -55,9 +55,11 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
   root.classList.add('pl-panel');
   const body = el('div', 'pl-body');
   body.id = 'pl-panel-body';
-  const header = setupHeader(root, body);
-
   const message = createMessage(signal);
+  const sayError = (text: string): void => {
+    message.show(text, 'error', 'app');
+  };
+  const header = setupHeader(root, body, sayError);
 
   // --- actions
   const play = button('play', 'Play', PLAY_TITLE, 'is-primary');
@@ -149,7 +151,14 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
   });
   const pointGroup = createPointTcbGroup(store, () => actions.selectedPoint(), errors, signal);
   const [pathGroup, ...otherGroups] = c.groups;
-  body.append(pathGroup!, pointGroup.element, points.element, ...otherGroups, readouts.element, createHelp());
+  body.append(
+    pathGroup!,
+    pointGroup.element,
+    points.element,
+    ...otherGroups,
+    readouts.element,
+    createAboutCurves(sayError, signal),
+  );
   root.append(message.element, actionBar, createPhoneViews(root, signal), body);
 
   // --- numeric settings and profile parameters: typed values on Enter or blur, sliders live

@@ -5,8 +5,6 @@
 // save) first files the current work in Recent, so closing the tab never loses it.
 import './persistence.css';
 import {
-  decodeShareHash,
-  encodeShareHash,
   overSizeLimit,
   MAX_DOCUMENT_BYTES,
   parseDocument,
@@ -14,16 +12,17 @@ import {
   serialize,
   shareData,
   startAutosave,
+  withoutShareData,
   type Autosave,
   type PathDocument,
   type Store,
 } from '../document';
 import { NO_AUTOSAVE } from '../document/autosave';
-import { withoutShareData } from '../document/share';
 import { fileVersion, type VersionStorage } from '../document/versions';
 import { canvasPng, downloadBlob } from './download';
 import { listenForFileDrops } from './fileDrops';
 import { createFileSection } from './fileSection';
+import { onFirstUse } from './onFirstUse';
 import { listenForOtherTabs } from './otherTab';
 import type { Panel } from './panelTypes';
 import { setupRecent } from './recent';
@@ -250,11 +249,21 @@ export function setupPersistence(options: PersistenceOptions): Persistence {
   );
 
   // --- Share links ----------------------------------------------------------------------------------
+  // Their encoder and decoder load when a link is opened or made.
+  const loadShare = onFirstUse(
+    () => import('../document/share'),
+    'The share link code',
+    (text) => {
+      say(text, 'error');
+    },
+  );
   const openHash = async (undoable: boolean): Promise<void> => {
     const hash = window.location.hash;
     if (shareData(hash) === null) return;
     const current = claim();
-    const result = await decodeShareHash(hash);
+    const codec = await loadShare();
+    if (!codec || !current()) return;
+    const result = await codec.decodeShareHash(hash);
     if (!result || !current()) return;
     if (!result.ok) {
       say(`${result.error} Your path is unchanged.`, 'error');
@@ -319,8 +328,11 @@ export function setupPersistence(options: PersistenceOptions): Persistence {
   });
 
   const share = async (): Promise<void> => {
+    const doc = store.doc; // the document as it was when Share was pressed
+    const codec = await loadShare();
+    if (!codec) return;
     const url = new URL(window.location.href);
-    url.hash = (await encodeShareHash(store.doc)).slice(1);
+    url.hash = (await codec.encodeShareHash(doc)).slice(1);
     const link = url.href;
     shareOut.value = link;
     shareRow.hidden = false;

@@ -123,9 +123,10 @@ export function setupPlots(root: HTMLElement, draw: PlotsDrawing): Plots {
     staticDirty = true;
     render();
   };
+  // The observer's first report, after the page's first layout and before its first paint, sizes and draws
+  // the plots: measuring here would lay the page out while it is still being built.
   const sizes = new ResizeObserver(resize);
   sizes.observe(canvas);
-  resize();
 
   return {
     element: section,

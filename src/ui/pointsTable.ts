@@ -1,25 +1,15 @@
 // The "Points" table: every control point with editable x and y fields, so coordinates can be read and typed
-// exactly. Folded away by default; built only while open, a page of rows at a time, so a 100,000-point
-// document costs nothing until the user asks and never more than one page of inputs.
-import { checkNumber, COORDINATE_LIMIT, movePoint, type Store } from '../document';
+// exactly. Folded away by default; loaded when the section (pointsSection.ts) is first unfolded and built
+// only while open, a page of rows at a time, so a 100,000-point document costs nothing until the user asks
+// and never more than one page of inputs.
+import { checkNumber, COORDINATE_LIMIT, movePoint } from '../document';
 import { el } from './controls';
-import type { MessageView } from './message';
+import type { PointsTableDeps } from './pointsSection';
 
 /** Rows per page of the table. */
 export const POINTS_PAGE = 50;
 
-export interface PointsTableDeps {
-  readonly store: Store;
-  readonly message: MessageView;
-  /** The selected point's index, or null. */
-  selected(): number | null;
-  /** Selects point `index` on the canvas (the editor's selection). */
-  select(index: number): void;
-  readonly signal: AbortSignal;
-}
-
-export interface PointsTable {
-  readonly element: HTMLDetailsElement;
+export interface PointsTableRows {
   /** Marks the selected row and turns to its page when the selection changed; cheap when nothing did. */
   showSelection(index: number | null): void;
 }
@@ -34,10 +24,16 @@ interface Row {
   readonly y: HTMLInputElement;
 }
 
-export function createPointsTable(deps: PointsTableDeps): PointsTable {
+/**
+ * Fills the section `element` (a `<details>` whose summary pointsSection.ts keeps) with the table, its
+ * empty-path hint and its pager; `selection` is the point selected so far.
+ */
+export function fillPointsTable(
+  element: HTMLDetailsElement,
+  deps: PointsTableDeps,
+  selection: number | null,
+): PointsTableRows {
   const { store, message, signal } = deps;
-  const element = el('details', 'pl-points');
-  const summary = el('summary', undefined, 'Points');
   const table = el('table', 'pl-points-table');
   table.setAttribute('aria-label', 'Points');
   const thead = el('thead');
@@ -59,11 +55,11 @@ export function createPointsTable(deps: PointsTableDeps): PointsTable {
   const range = el('span', 'pl-points-range');
   range.setAttribute('aria-live', 'polite');
   pager.append(prev, range, next);
-  element.append(summary, empty, table, pager);
+  element.append(empty, table, pager);
 
   const rows: Row[] = [];
-  let page = 0;
-  let shownSelection: number | null = null;
+  let shownSelection = selection;
+  let page = selection === null ? 0 : Math.floor(selection / POINTS_PAGE);
 
   const makeRow = (): Row => {
     const tr = el('tr');
@@ -184,9 +180,8 @@ export function createPointsTable(deps: PointsTableDeps): PointsTable {
   };
 
   const render = (): void => {
-    const n = store.doc.points.length;
-    summary.textContent = n === 0 ? 'Points' : `Points (${n.toLocaleString('en-US')})`;
     if (!element.open) return;
+    const n = store.doc.points.length;
     const pages = Math.max(1, Math.ceil(n / POINTS_PAGE));
     page = Math.min(page, pages - 1);
     const first = page * POINTS_PAGE;
@@ -231,7 +226,6 @@ export function createPointsTable(deps: PointsTableDeps): PointsTable {
   render();
 
   return {
-    element,
     showSelection(index) {
       if (index === shownSelection) return;
       shownSelection = index;
