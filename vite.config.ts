@@ -88,6 +88,9 @@ export default defineConfig({
   build: {
     target: 'es2022',
     sourcemap: true,
+    // No modulepreload polyfill in the initial JavaScript: Chrome, Edge, Firefox 115+ and Safari 17+ preload
+    // modules themselves, and a browser without it (an older Safari) still loads every module, only later.
+    modulePreload: { polyfill: false },
   },
   // `npm run dev` opens the app in the default browser (where there is one).
   server: { host: '127.0.0.1', open: true, headers: FRAME_HEADERS },

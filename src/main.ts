@@ -223,6 +223,7 @@ function measureOnce(): void {
   if (!measured) resize();
 }
 function resize(): void {
+  const first = !measured;
   measured = true;
   const rect = canvas!.getBoundingClientRect();
   const next = { width: Math.max(1, rect.width / pixelScale), height: Math.max(1, rect.height / pixelScale) };
@@ -230,8 +231,12 @@ function resize(): void {
   const points = store.doc.points;
   const wasVisible = allVisible(state.view, points, size.width, size.height);
   const visibleNow = allVisible(state.view, points, next.width, next.height);
+  const same = next.width === size.width && next.height === size.height && nextDpr === dpr;
   size = next;
   dpr = nextDpr;
+  // Setting a canvas's size clears it even to the same value, so a report of an unchanged size (the
+  // observer's first one, right after the first frame) leaves the canvas and its drawing alone.
+  if (same && !first) return;
   canvas!.width = Math.max(1, Math.round(size.width * dpr));
   canvas!.height = Math.max(1, Math.round(size.height * dpr));
   if (wasVisible && !visibleNow) state.view = fitView(points, size.width, size.height);
