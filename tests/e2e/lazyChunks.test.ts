@@ -1,0 +1,35 @@
+// Parts loaded on first use (dynamic import()): the help sheet and the "Points" table load when first asked
+// for, and one whose chunk cannot be fetched (offline before the service worker stored the app) says so in
+// the alert instead of failing silently.
+import { afterAll, describe, expect, it } from 'vitest';
+import { closeBrowser, openApp, withApp } from './harness';
+
+afterAll(closeBrowser);
+
+describe('chunks loaded on first use', () => {
+  it('a help sheet or Points table that cannot be fetched is named in the alert, and nothing opens', async () => {
+    await withApp(openApp(), async ({ page, errors }) => {
+      const requested: string[] = [];
+      await page.route(/\/assets\/(help|pointsTable)-[\w-]+\.js$/, (route) => {
+        requested.push(new URL(route.request().url()).pathname);
+        return route.abort('internetdisconnected');
+      });
+      const alert = page.getByRole('alert');
+
+      await page.getByRole('button', { name: 'Help', exact: true }).click();
+      await expect
+        .poll(() => alert.textContent())
+        .toMatch(/^The help sheet could not be loaded \(.+\)\. .*check the network connection.*try again\.$/);
+      expect(await page.getByRole('dialog', { name: 'Help' }).count()).toBe(0);
+
+      await page.getByText('Points', { exact: true }).click();
+      await expect.poll(() => alert.textContent()).toMatch(/^The Points table could not be loaded \(.+\)\./);
+      expect(await page.getByRole('table', { name: 'Points' }).count()).toBe(0);
+
+      expect(requested.some((p) => p.includes('/help-'))).toBe(true);
+      expect(requested.some((p) => p.includes('/pointsTable-'))).toBe(true);
+      // The only console errors are the refused fetches themselves.
+      for (const e of errors) expect(e).toMatch(/Failed to load resource/);
+    });
+  });
+});
