@@ -9,11 +9,11 @@ import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
 
 /**
- * Budget of the initial JavaScript, bytes of gzip (level 9). The goal is 30 kB; this is a ratchet just above
- * today's figure (53.5 kB), so the bundle cannot grow unnoticed; it is lowered as code moves into chunks
- * loaded on first use.
+ * Budget of the initial JavaScript, bytes of gzip (level 9). The goal is 30 kB; this is a ratchet at today's
+ * figure (49,982 bytes, rounded up to the next 0.5 kB), so the bundle cannot grow unnoticed; it is lowered as
+ * code moves into chunks loaded on first use.
  */
-const INITIAL_BUDGET_BYTES = 54_000;
+const INITIAL_BUDGET_BYTES = 50_000;
 
 const dir = process.argv[2] ?? 'dist';
 const FORBIDDEN = ['__pathlab', 'frameTimes', 'frameOptions', 'staticRebuilds', 'getImageData'];
