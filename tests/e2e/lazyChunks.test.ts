@@ -2,11 +2,27 @@
 // for, and one whose chunk cannot be fetched (offline before the service worker stored the app) says so in
 // the alert instead of failing silently.
 import { afterAll, describe, expect, it } from 'vitest';
+import { CURVE_NOTES } from '../../src/ui/help';
 import { closeBrowser, openApp, withApp } from './harness';
 
 afterAll(closeBrowser);
 
 describe('chunks loaded on first use', () => {
+  it('"About the curves" is there folded from the start and shows every curve note when unfolded', async () => {
+    await withApp(openApp(), async ({ page, errors }) => {
+      const about = page.locator('details.pl-help');
+      expect(await about.locator('summary').textContent()).toBe('About the curves');
+      await about.locator('summary').click();
+      const notes = about.locator('p > strong');
+      await expect.poll(() => notes.allTextContents()).toEqual(CURVE_NOTES.map((n) => n.name));
+      // Folding and unfolding again keeps one copy of the notes.
+      await about.locator('summary').click();
+      await about.locator('summary').click();
+      expect(await notes.count()).toBe(CURVE_NOTES.length);
+      expect(errors).toEqual([]);
+    });
+  });
+
   it('a help sheet or Points table that cannot be fetched is named in the alert, and nothing opens', async () => {
     await withApp(openApp(), async ({ page, errors }) => {
       const requested: string[] = [];
