@@ -157,7 +157,10 @@ const editor = setupEditor(canvas, {
   model,
   state,
   keyTarget: window,
-  size: () => size,
+  size: () => {
+    measureOnce();
+    return size;
+  },
   pixelScale: () => pixelScale,
   requestRender,
   onError: showError,
@@ -242,20 +245,28 @@ const compare = setupCompare(panelRoot, {
 let size = { width: 1, height: 1 };
 let dpr = 1;
 let pixelScale = 1;
+/** Whether the canvas has been measured yet (see the start, below). */
+let measured = false;
+function measureOnce(): void {
+  if (!measured) resize();
+}
 function resize(): void {
+  const first = !measured;
+  measured = true;
   const rect = canvas!.getBoundingClientRect();
   const next = { width: Math.max(1, rect.width / pixelScale), height: Math.max(1, rect.height / pixelScale) };
   const nextDpr = (window.devicePixelRatio || 1) * pixelScale;
   const points = store.doc.points;
   const wasVisible = allVisible(state.view, points, size.width, size.height);
   const visibleNow = allVisible(state.view, points, next.width, next.height);
+  const same = next.width === size.width && next.height === size.height && nextDpr === dpr;
   size = next;
   dpr = nextDpr;
-  // Setting a canvas's size reallocates and clears it, even to the same size: only on change.
-  const width = Math.max(1, Math.round(size.width * dpr));
-  const height = Math.max(1, Math.round(size.height * dpr));
-  if (canvas!.width !== width) canvas!.width = width;
-  if (canvas!.height !== height) canvas!.height = height;
+  // Setting a canvas's size clears it even to the same value, so a report of an unchanged size (the
+  // observer's first one, right after the first frame) leaves the canvas and its drawing alone.
+  if (same && !first) return;
+  canvas!.width = Math.max(1, Math.round(size.width * dpr));
+  canvas!.height = Math.max(1, Math.round(size.height * dpr));
   if (wasVisible && !visibleNow) state.view = fitView(points, size.width, size.height);
   requestRender();
 }
@@ -356,7 +367,6 @@ function watchPixelRatio(): void {
   );
 }
 watchPixelRatio();
-resize();
 
 // Lecture mode draws the canvas twice as large and re-frames the path in the new layout.
 setupLectureMode({
@@ -408,6 +418,9 @@ setupExportMotion({
     panel.showMessage(text, level);
   },
 });
+// Measured once the whole page is built (one layout instead of one per part added), unless a restored or
+// linked document already needed the size to be framed.
+measureOnce();
 onDocument(store.doc, { kind: 'all' });
 // Offline use: the service worker and its update prompt (not in the dev server).
 startPwa();
