@@ -1,7 +1,10 @@
 // `npm run measure:exports`: the size of every motion export of one demo path, and how long recording the
 // video takes against its length. Builds and serves the test build, loads the path through the test hook,
-// clicks each export button as a user would and prints what was downloaded (name, bytes, time).
+// clicks each export button as a user would and prints what was downloaded (name, bytes, time), with the
+// machine's load average (os.loadavg(), as `uptime` shows it) when each finished. Arguments, if any, pick
+// the exports whose button names contain them (`npm run measure:exports -- video`).
 import { statSync } from 'node:fs';
+import { loadavg } from 'node:os';
 import { chromium } from 'playwright-core';
 import { CHROMIUM_ARGS, findChromium, HOW_TO_GET_CHROMIUM } from './find-chromium.mjs';
 import { serveBuiltApp } from './serve-app.mjs';
@@ -36,7 +39,9 @@ try {
   console.log(
     `Demo path: ${POINTS.length} points, ${length.toFixed(0)} px, ${speed} px/s, one traversal ${(length / speed).toFixed(2)} s.`,
   );
+  const only = process.argv.slice(2).map((a) => a.toLowerCase());
   const save = async (button, options = {}) => {
+    if (only.length > 0 && !only.some((a) => button.toLowerCase().includes(a))) return;
     if (options.rate) await page.getByRole('combobox', { name: 'Frame rate', exact: true }).selectOption(options.rate);
     if (options.size) await page.getByRole('combobox', { name: 'Video size', exact: true }).selectOption(options.size);
     const start = performance.now();
@@ -48,8 +53,12 @@ try {
     const seconds = (performance.now() - start) / 1000;
     const what = [button, options.rate && `${options.rate} fps`, options.size].filter(Boolean).join(', ');
     const said = ((await page.getByRole('alert').textContent()) ?? '').trim();
+    const load = loadavg()
+      .map((l) => l.toFixed(2))
+      .join(', ');
     console.log(
-      `${what}: ${download.suggestedFilename()} ${(bytes / 1024).toFixed(1)} KiB in ${seconds.toFixed(1)} s. ${said}`,
+      `${what}: ${download.suggestedFilename()} ${(bytes / 1024).toFixed(1)} KiB in ${seconds.toFixed(1)} s ` +
+        `(load average ${load}). ${said}`,
     );
   };
   // The document exports of the File section, for comparison.

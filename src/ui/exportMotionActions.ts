@@ -5,7 +5,6 @@ import { createTraversal, sampleTraversal, type FrameRate } from '../motion';
 import type { PathModel } from '../path';
 import type { View } from '../view';
 import { downloadBlob } from './download';
-import { exportFileName } from './exportFileName';
 import type { VideoSize } from './exportMotion';
 import type { MessageLevel } from './panelTypes';
 
@@ -29,7 +28,7 @@ export function saveKeyframes(c: ActionContext, format: 'csv' | 'json'): void {
   const samples = sampleTraversal(c.doc.settings, c.model, c.fps);
   const text = format === 'csv' ? c.kit.keyframesCsv(samples) : c.kit.keyframesJson(samples);
   const type = format === 'csv' ? 'text/csv' : 'application/json';
-  downloadBlob(new Blob([text], { type }), exportFileName('keyframes', format));
+  downloadBlob(() => new Blob([text], { type }), { what: 'keyframes', extension: format });
   c.say(
     `Saved ${samples.t.length} keyframes at ${c.fps} fps (one traversal, ${samples.duration.toFixed(2)} s).`,
     'info',
@@ -70,14 +69,14 @@ async function cssAnimation(c: ActionContext): Promise<ReturnType<MotionExportKi
 /** Saves the animation as an SVG file animated with animateMotion (SMIL). */
 export async function saveSvgAnimation(c: ActionContext): Promise<void> {
   const svg = c.kit.exportSvgAnimation(await animationInput(c));
-  downloadBlob(new Blob([svg], { type: 'image/svg+xml' }), exportFileName('animation', 'svg'));
+  downloadBlob(() => new Blob([svg], { type: 'image/svg+xml' }), { what: 'animation', extension: 'svg' });
   c.say('Saved the SVG animation: open the SVG file in a browser.', 'info');
 }
 
 /** Saves the CSS animation as a standalone HTML page. */
 export async function saveCssAnimation(c: ActionContext): Promise<void> {
   const animation = await cssAnimation(c);
-  downloadBlob(new Blob([animation.html], { type: 'text/html' }), exportFileName('animation', 'html'));
+  downloadBlob(() => new Blob([animation.html], { type: 'text/html' }), { what: 'animation', extension: 'html' });
   c.say('Saved the CSS animation: open the HTML file in a browser.', 'info');
 }
 
@@ -140,7 +139,7 @@ export async function recordTraversal(c: ActionContext, o: RecordOptions): Promi
     onProgress: o.onProgress,
     signal: o.signal,
   });
-  downloadBlob(result.blob, exportFileName('video', result.extension));
+  downloadBlob(result.blob, { what: 'video', extension: result.extension });
   c.say(
     `Saved a ${width}×${height} video: ${traversal.count} frames at ${fps} fps (${(traversal.count / fps).toFixed(2)} s).`,
     'info',

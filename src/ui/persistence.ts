@@ -352,10 +352,18 @@ export function setupPersistence(options: PersistenceOptions): Persistence {
   );
 
   // --- Export ---------------------------------------------------------------------------------------
+  const failed = (e: unknown): void => {
+    say(e instanceof Error ? e.message : String(e), 'error');
+  };
   fileSection.exportJson.addEventListener(
     'click',
     () => {
-      downloadBlob(new Blob([serialize(store.doc, { pretty: true })], { type: 'application/json' }), 'pathlab.json');
+      try {
+        const text = serialize(store.doc, { pretty: true });
+        downloadBlob(() => new Blob([text], { type: 'application/json' }), { what: 'document', extension: 'json' });
+      } catch (e) {
+        failed(e);
+      }
     },
     { signal },
   );
@@ -364,7 +372,11 @@ export function setupPersistence(options: PersistenceOptions): Persistence {
     () => {
       exportSvg(store.doc).then(
         (svg) => {
-          downloadBlob(new Blob([svg], { type: 'image/svg+xml' }), 'pathlab.svg');
+          try {
+            downloadBlob(() => new Blob([svg], { type: 'image/svg+xml' }), { what: 'path', extension: 'svg' });
+          } catch (e) {
+            failed(e);
+          }
         },
         (e: unknown) => {
           say(`The SVG could not be made: ${e instanceof Error ? e.message : String(e)}`, 'error');
@@ -375,9 +387,10 @@ export function setupPersistence(options: PersistenceOptions): Persistence {
   );
   const savePng = async (): Promise<void> => {
     try {
-      downloadBlob(await canvasPng(canvas), 'pathlab.png');
+      const png = await canvasPng(canvas);
+      downloadBlob(png, { what: 'picture', extension: 'png' });
     } catch (e) {
-      say(e instanceof Error ? e.message : String(e), 'error');
+      failed(e);
     }
   };
   fileSection.exportPng.addEventListener('click', () => void savePng(), { signal });

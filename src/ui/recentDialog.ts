@@ -43,10 +43,17 @@ export function openRecentDialog(opener: HTMLButtonElement, options: RecentOptio
     li.append(text, buttons);
     list.append(li);
   };
-  const download = (text: string, time: number, readable: boolean): void => {
-    const stamp = new Date(time).toISOString().replace(/[:.]/g, '-');
-    const name = readable ? `pathlab-${stamp}.json` : `pathlab-unreadable-${stamp}.txt`;
-    downloadBlob(new Blob([text], { type: readable ? 'application/json' : 'text/plain' }), name);
+  /** Saves a kept text as `pathlab-<what>-<its date>`: a version as JSON, an unreadable one as it is. */
+  const download = (text: string, what: 'version' | 'autosave', time: number, readable: boolean): void => {
+    try {
+      downloadBlob(() => new Blob([text], { type: readable ? 'application/json' : 'text/plain' }), {
+        what: readable ? what : `unreadable-${what}`,
+        extension: readable ? 'json' : 'txt',
+        date: new Date(time),
+      });
+    } catch (e) {
+      options.say(e instanceof Error ? e.message : String(e), 'error');
+    }
   };
   const gone = (): void => {
     options.say('That version is no longer in storage (another tab may have replaced it).', 'error');
@@ -55,7 +62,7 @@ export function openRecentDialog(opener: HTMLButtonElement, options: RecentOptio
   if (unfiled !== null) {
     const dl = button('Download', 'Download the unreadable autosave');
     dl.addEventListener('click', () => {
-      download(unfiled, Date.now(), false);
+      download(unfiled, 'autosave', Date.now(), false);
     });
     item('Autosave now in storage', 'cannot be read', [dl]);
   }
@@ -69,7 +76,7 @@ export function openRecentDialog(opener: HTMLButtonElement, options: RecentOptio
     dl.addEventListener('click', () => {
       const text = versionText(options.getStorage, e.id);
       if (text === null) gone();
-      else download(text, e.time, e.readable);
+      else download(text, 'version', e.time, e.readable);
     });
     if (!e.readable) return [dl];
     const restore = button('Restore', `Restore the version of ${when} (${what})`);

@@ -132,7 +132,7 @@ describe('export and import', () => {
     await withApp(openWithPath(), async ({ page, errors }) => {
       const original = await docOf(page);
       const download = await downloadFrom(page, 'Export JSON');
-      expect(download.suggestedFilename()).toBe('pathlab.json');
+      expect(download.suggestedFilename()).toMatch(/^pathlab-document-\d{4}-\d{2}-\d{2}\.json$/);
       const text = await downloadText(download);
       expect(text).toBe(serialize(original, { pretty: true }));
       expect(parseDocument(text)).toEqual({ ok: true, doc: original });
@@ -210,7 +210,7 @@ describe('export and import', () => {
   it('exports an SVG of exact cubic Béziers that the browser reads, and a PNG of the canvas', async () => {
     await withApp(openWithPath(), async ({ page, context, errors }) => {
       const svgDownload = await downloadFrom(page, 'Export SVG');
-      expect(svgDownload.suggestedFilename()).toBe('pathlab.svg');
+      expect(svgDownload.suggestedFilename()).toMatch(/^pathlab-path-\d{4}-\d{2}-\d{2}\.svg$/);
       const svg = await downloadText(svgDownload);
       const check = await page.evaluate((text) => {
         const xml = new DOMParser().parseFromString(text, 'image/svg+xml');
@@ -226,7 +226,7 @@ describe('export and import', () => {
       expect(check).toEqual({ parseError: false, cs: 5, circles: 5, polygon: 1 });
 
       const png = await downloadFrom(page, 'Export PNG');
-      expect(png.suggestedFilename()).toBe('pathlab.png');
+      expect(png.suggestedFilename()).toMatch(/^pathlab-picture-\d{4}-\d{2}-\d{2}\.png$/);
       const { readFileSync } = await import('node:fs');
       const bytes = readFileSync(await png.path());
       expect([...bytes.subarray(0, 8)]).toEqual([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]);
