@@ -2,7 +2,7 @@
 // video takes against its length. Builds and serves the test build, loads the path through the test hook,
 // clicks each export button as a user would and prints what was downloaded (name, bytes, time), with the
 // machine's load average (os.loadavg(), as `uptime` shows it) when each finished. Arguments, if any, pick
-// the exports whose button names contain them (`npm run measure:exports -- video`).
+// the exports whose names contain them all (`npm run measure:exports -- video 1280x720`).
 import { statSync } from 'node:fs';
 import { loadavg } from 'node:os';
 import { chromium } from 'playwright-core';
@@ -41,7 +41,8 @@ try {
   );
   const only = process.argv.slice(2).map((a) => a.toLowerCase());
   const save = async (button, options = {}) => {
-    if (only.length > 0 && !only.some((a) => button.toLowerCase().includes(a))) return;
+    const what = [button, options.rate && `${options.rate} fps`, options.size].filter(Boolean).join(', ');
+    if (only.length > 0 && !only.every((a) => what.toLowerCase().includes(a))) return;
     if (options.rate) await page.getByRole('combobox', { name: 'Frame rate', exact: true }).selectOption(options.rate);
     if (options.size) await page.getByRole('combobox', { name: 'Video size', exact: true }).selectOption(options.size);
     const start = performance.now();
@@ -51,7 +52,6 @@ try {
     ]);
     const bytes = statSync(await download.path()).size;
     const seconds = (performance.now() - start) / 1000;
-    const what = [button, options.rate && `${options.rate} fps`, options.size].filter(Boolean).join(', ');
     const said = ((await page.getByRole('alert').textContent()) ?? '').trim();
     const load = loadavg()
       .map((l) => l.toFixed(2))

@@ -35,8 +35,55 @@ const CHOICES: readonly { codec: VideoCodec; extension: Recording['extension'] }
   { codec: 'vp9', extension: 'webm' },
 ];
 
-/** Frames encoded between two yields to the page, so that Cancel and the progress bar stay live. */
-const FRAMES_PER_YIELD = 4;
+/**
+ * The longest the loop keeps the page busy between two yields, ms: Cancel and the progress bar stay live.
+ * Waiting for the encoder (its queue is full) yields too, so on a slow machine this rarely fires.
+ */
+const YIELD_AFTER_MS = 40;
+
+/** A key frame every this many seconds: seeking stays quick without bloating the file. */
+const KEY_FRAME_INTERVAL_S = 2;
+
+/**
+ * How long to wait for a frame's packet before drawing the next, ms, and after how many such waits in a
+ * row the recording stops waiting: an encoder that holds frames back (look-ahead) would never send it in
+ * time, while a busy machine only now and then delays one.
+ */
+const PACKET_WAIT_MS = 1000;
+const VAIN_WAITS = 3;
+
+/** Lets the page handle its events (a click on Cancel) and repaint the progress bar. */
+function yieldToPage(): Promise<void> {
+  return new Promise((resolve) => setTimeout(resolve, 0));
+}
+
+/** Counts the encoder's packets and lets the recording wait for the n-th; false when it waited in vain. */
+function packetCounter(): { onPacket: () => void; until: (n: number) => Promise<boolean> } {
+  let packets = 0;
+  let arrived: (() => void) | null = null;
+  return {
+    onPacket: () => {
+      packets++;
+      arrived?.();
+    },
+    until: (n) => {
+      if (packets >= n) return Promise.resolve(true);
+      return new Promise((resolve) => {
+        const done = (ok: boolean): void => {
+          clearTimeout(timer);
+          arrived = null;
+          resolve(ok);
+        };
+        const timer = setTimeout(() => {
+          done(false);
+        }, PACKET_WAIT_MS);
+        arrived = () => {
+          if (packets >= n) done(true);
+        };
+      });
+    },
+  };
+}
 
 function aborted(): DOMException {
   return new DOMException('The recording was cancelled.', 'AbortError');
@@ -72,17 +119,32 @@ export async function recordVideo(job: RecordJob): Promise<Recording> {
     format: choice.extension === 'mp4' ? new Mp4OutputFormat({ fastStart: 'in-memory' }) : new WebMOutputFormat(),
     target: new BufferTarget(),
   });
-  const source = new CanvasSource(canvas, { codec: choice.codec, quality });
+  // latencyMode stays 'quality' (the default): in 'realtime' an encoder may drop frames, and frame k must be
+  // the instant k / fps. Mediabunny keeps the encoder's queue bounded (it waits while encodeQueueSize ≥ 4).
+  const packets = packetCounter();
+  const source = new CanvasSource(canvas, {
+    codec: choice.codec,
+    quality,
+    keyFrameInterval: KEY_FRAME_INTERVAL_S,
+    onEncodedPacket: packets.onPacket,
+  });
   output.addVideoTrack(source, { frameRate: fps });
   try {
     await output.start();
+    let lastYield = performance.now();
+    let vainWaits = 0;
     for (let k = 0; k < count; k++) {
       if (signal.aborted) throw aborted();
       job.drawFrame(k);
       await source.add(k / fps, 1 / fps);
+      // The frame shares the canvas's pixels until the encoder lets go of it; drawing the next frame before
+      // then makes the browser copy the whole canvas first, which costs more than the encoding itself
+      // (measured: 60 frames of 1280×720 took 4–5× as long). So the next frame waits for this one's packet.
+      if (vainWaits < VAIN_WAITS) vainWaits = (await packets.until(k + 1)) ? 0 : vainWaits + 1;
       job.onProgress(k + 1);
-      if (k % FRAMES_PER_YIELD === FRAMES_PER_YIELD - 1) {
-        await new Promise((resolve) => setTimeout(resolve, 0));
+      if (performance.now() - lastYield > YIELD_AFTER_MS) {
+        await yieldToPage();
+        lastYield = performance.now();
       }
     }
     if (signal.aborted) throw aborted();
