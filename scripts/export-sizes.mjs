@@ -65,6 +65,17 @@ try {
   await save('Export JSON');
   await save('Export SVG');
   await save('Export PNG');
+  // Share link is not a file: the link's length, in the Share URL box (and on the clipboard where allowed).
+  if (only.length === 0 || only.every((a) => 'share link'.includes(a))) {
+    await page.getByRole('button', { name: 'Share link', exact: true }).click();
+    const box = page.getByLabel('Share URL', { exact: true });
+    await box.waitFor();
+    const link = await box.inputValue();
+    const hash = new URL(link).hash.length;
+    console.log(
+      `Share link: ${link.length} characters (${(link.length / 1024).toFixed(1)} KiB), of which the hash ${hash}.`,
+    );
+  }
   await save('Export keyframes', { rate: '30' });
   await save('Keyframes JSON', { rate: '30' });
   await save('Export CSS animation');

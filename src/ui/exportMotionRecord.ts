@@ -138,8 +138,8 @@ export async function recordVideo(job: RecordJob): Promise<Recording> {
       job.drawFrame(k);
       await source.add(k / fps, 1 / fps);
       // The frame shares the canvas's pixels until the encoder lets go of it; drawing the next frame before
-      // then makes the browser copy the whole canvas first, which costs more than the encoding itself
-      // (measured: 60 frames of 1280×720 took 4–5× as long). So the next frame waits for this one's packet.
+      // then makes the browser copy the whole canvas first, which cost Chromium more than the encoding
+      // itself (README, "Video faster than real time"). So the next frame waits for this one's packet.
       if (vainWaits < VAIN_WAITS) vainWaits = (await packets.until(k + 1)) ? 0 : vainWaits + 1;
       job.onProgress(k + 1);
       if (performance.now() - lastYield > YIELD_AFTER_MS) {
