@@ -7,7 +7,6 @@ import { FRAME_RATES, type FrameRate } from '../motion';
 import type { PathModel } from '../path';
 import type { View } from '../view';
 import { el, selectControl } from './controls';
-import { DownloadError } from './download';
 import type { ActionContext, MotionExportKit } from './exportMotionActions';
 import type { MessageLevel } from './panelTypes';
 
@@ -165,7 +164,7 @@ export function setupExportMotion(options: ExportMotionOptions): ExportMotion {
       });
     } catch (e) {
       if (e instanceof DOMException && e.name === 'AbortError') say('Recording cancelled: no video was saved.', 'info');
-      else if (e instanceof DownloadError) say(e.message, 'error');
+      else if (e instanceof Error && e.name === 'DownloadError') say(e.message, 'error');
       else say(`The video was not recorded: ${message(e)}`, 'error');
     } finally {
       recording = null;

@@ -21,12 +21,14 @@ import {
 import { NO_AUTOSAVE } from '../document/autosave';
 import { withoutShareData } from '../document/share';
 import { fileVersion, type VersionStorage } from '../document/versions';
-import { canvasPng, downloadBlob } from './download';
+import type { ExportName } from './download';
 import { listenForFileDrops } from './fileDrops';
 import { createFileSection } from './fileSection';
 import { listenForOtherTabs } from './otherTab';
 import type { Panel } from './panelTypes';
 import { setupRecent } from './recent';
+
+type DownloadModule = typeof import('./download');
 
 /** Links longer than this may be cut by chat apps and some browsers, characters. */
 const LONG_LINK = 32_000;
@@ -351,49 +353,33 @@ export function setupPersistence(options: PersistenceOptions): Persistence {
     { signal },
   );
 
-  // --- Export ---------------------------------------------------------------------------------------
-  const failed = (e: unknown): void => {
-    say(e instanceof Error ? e.message : String(e), 'error');
-  };
-  fileSection.exportJson.addEventListener(
-    'click',
-    () => {
-      try {
-        const text = serialize(store.doc, { pretty: true });
-        downloadBlob(() => new Blob([text], { type: 'application/json' }), { what: 'document', extension: 'json' });
-      } catch (e) {
-        failed(e);
-      }
-    },
-    { signal },
-  );
-  fileSection.exportSvg.addEventListener(
-    'click',
-    () => {
-      exportSvg(store.doc).then(
-        (svg) => {
-          try {
-            downloadBlob(() => new Blob([svg], { type: 'image/svg+xml' }), { what: 'path', extension: 'svg' });
-          } catch (e) {
-            failed(e);
-          }
-        },
-        (e: unknown) => {
-          say(`The SVG could not be made: ${e instanceof Error ? e.message : String(e)}`, 'error');
-        },
-      );
-    },
-    { signal },
-  );
-  const savePng = async (): Promise<void> => {
+  // --- Export: the saving code (src/ui/download.ts) loads on the first click ------------------------
+  /** Saves what `make` gives as `pathlab-<what>-<date>.<extension>`; a failure goes to the alert. */
+  const save = async (name: ExportName, make: (d: DownloadModule) => Promise<Blob | (() => Blob)>): Promise<void> => {
     try {
-      const png = await canvasPng(canvas);
-      downloadBlob(png, { what: 'picture', extension: 'png' });
+      const d = await import('./download');
+      d.downloadBlob(await make(d), name);
     } catch (e) {
-      failed(e);
+      say(e instanceof Error ? e.message : String(e), 'error');
     }
   };
-  fileSection.exportPng.addEventListener('click', () => void savePng(), { signal });
+  const onClick = (b: HTMLButtonElement, name: ExportName, make: Parameters<typeof save>[1]): void => {
+    b.addEventListener('click', () => void save(name, make), { signal });
+  };
+  onClick(fileSection.exportJson, { what: 'document', extension: 'json' }, () => {
+    const text = serialize(store.doc, { pretty: true });
+    return Promise.resolve(() => new Blob([text], { type: 'application/json' }));
+  });
+  onClick(fileSection.exportSvg, { what: 'path', extension: 'svg' }, async () => {
+    let svg: string;
+    try {
+      svg = await exportSvg(store.doc);
+    } catch (e) {
+      throw new Error(`The SVG could not be made: ${e instanceof Error ? e.message : String(e)}`, { cause: e });
+    }
+    return () => new Blob([svg], { type: 'image/svg+xml' });
+  });
+  onClick(fileSection.exportPng, { what: 'picture', extension: 'png' }, (d) => d.canvasPng(canvas));
 
   // --- Import: the file input and dropping on the canvas ---------------------------------------------
   importInput.addEventListener(
