@@ -19,7 +19,8 @@ export class DownloadError extends Error {
   override name = 'DownloadError';
 }
 
-const detail = (e: unknown): string => (e instanceof Error ? e.message : String(e));
+/** What went wrong, as a clause: the error's message without its full stop. */
+const detail = (e: unknown): string => (e instanceof Error ? e.message : String(e)).replace(/\.$/, '');
 
 /**
  * Offers `blob` (or what `make` returns) to the user as `pathlab-<what>-<date>.<extension>` and returns that

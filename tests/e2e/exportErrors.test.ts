@@ -4,7 +4,7 @@
 import { afterAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { loadPath } from './carHelpers';
-import { closeBrowser, openApp, withApp } from './harness';
+import { closeBrowser, openApp, screenshot, withApp } from './harness';
 import { alertText, importFile } from './persistenceHelpers';
 import { openRecent } from './versionsHelpers';
 
@@ -100,6 +100,7 @@ describe('export errors', () => {
         expect(text, name).toMatch(/QuotaExceededError|quota has been exceeded/);
         expect(text, name).toMatch(/out of memory or disk space\. Your path is unchanged\.$/);
         expect(await documentState(page), name).toBe(before);
+        if (name === 'Export JSON') await screenshot(page, 'export-error-not-saved');
       }
       expect(await page.getByRole('button', { name: 'Record video', ...exact }).isEnabled()).toBe(true);
 
