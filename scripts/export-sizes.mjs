@@ -1,7 +1,10 @@
 // `npm run measure:exports`: the size of every motion export of one demo path, and how long recording the
 // video takes against its length. Builds and serves the test build, loads the path through the test hook,
-// clicks each export button as a user would and prints what was downloaded (name, bytes, time).
+// clicks each export button as a user would and prints what was downloaded (name, bytes, time), with the
+// machine's load average (os.loadavg(), as `uptime` shows it) when each finished. Arguments, if any, pick
+// the exports whose names contain them all (`npm run measure:exports -- video 1280x720`).
 import { statSync } from 'node:fs';
+import { loadavg } from 'node:os';
 import { chromium } from 'playwright-core';
 import { CHROMIUM_ARGS, findChromium, HOW_TO_GET_CHROMIUM } from './find-chromium.mjs';
 import { serveBuiltApp } from './serve-app.mjs';
@@ -36,7 +39,10 @@ try {
   console.log(
     `Demo path: ${POINTS.length} points, ${length.toFixed(0)} px, ${speed} px/s, one traversal ${(length / speed).toFixed(2)} s.`,
   );
+  const only = process.argv.slice(2).map((a) => a.toLowerCase());
   const save = async (button, options = {}) => {
+    const what = [button, options.rate && `${options.rate} fps`, options.size].filter(Boolean).join(', ');
+    if (only.length > 0 && !only.every((a) => what.toLowerCase().includes(a))) return;
     if (options.rate) await page.getByRole('combobox', { name: 'Frame rate', exact: true }).selectOption(options.rate);
     if (options.size) await page.getByRole('combobox', { name: 'Video size', exact: true }).selectOption(options.size);
     const start = performance.now();
@@ -46,16 +52,30 @@ try {
     ]);
     const bytes = statSync(await download.path()).size;
     const seconds = (performance.now() - start) / 1000;
-    const what = [button, options.rate && `${options.rate} fps`, options.size].filter(Boolean).join(', ');
     const said = ((await page.getByRole('alert').textContent()) ?? '').trim();
+    const load = loadavg()
+      .map((l) => l.toFixed(2))
+      .join(', ');
     console.log(
-      `${what}: ${download.suggestedFilename()} ${(bytes / 1024).toFixed(1)} KiB in ${seconds.toFixed(1)} s. ${said}`,
+      `${what}: ${download.suggestedFilename()} ${(bytes / 1024).toFixed(1)} KiB in ${seconds.toFixed(1)} s ` +
+        `(load average ${load}). ${said}`,
     );
   };
   // The document exports of the File section, for comparison.
   await save('Export JSON');
   await save('Export SVG');
   await save('Export PNG');
+  // Share link is not a file: the link's length, in the Share URL box (and on the clipboard where allowed).
+  if (only.length === 0 || only.every((a) => 'share link'.includes(a))) {
+    await page.getByRole('button', { name: 'Share link', exact: true }).click();
+    const box = page.getByLabel('Share URL', { exact: true });
+    await box.waitFor();
+    const link = await box.inputValue();
+    const hash = new URL(link).hash.length;
+    console.log(
+      `Share link: ${link.length} characters (${(link.length / 1024).toFixed(1)} KiB), of which the hash ${hash}.`,
+    );
+  }
   await save('Export keyframes', { rate: '30' });
   await save('Keyframes JSON', { rate: '30' });
   await save('Export CSS animation');

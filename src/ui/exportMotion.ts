@@ -164,6 +164,7 @@ export function setupExportMotion(options: ExportMotionOptions): ExportMotion {
       });
     } catch (e) {
       if (e instanceof DOMException && e.name === 'AbortError') say('Recording cancelled: no video was saved.', 'info');
+      else if (e instanceof Error && e.name === 'DownloadError') say(e.message, 'error');
       else say(`The video was not recorded: ${message(e)}`, 'error');
     } finally {
       recording = null;
