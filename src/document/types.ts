@@ -1,6 +1,6 @@
 import type { Ends, Point, SplineKind } from '../spline/types';
 import type { ArcMethod } from '../spline/parameterize';
-import type { LoopMode, Profile } from '../motion/types';
+import type { HeadingConvention, LoopMode, Profile } from '../motion/types';
 
 /** The sprites that can drive the path, in the order the panel offers them. */
 export const SPRITE_KINDS = ['car', 'walker'] as const;
@@ -28,12 +28,7 @@ export interface ControlPoint extends Point {
   readonly tcb?: PointTcb;
 }
 
-/**
- * How the Heading readout measures a direction: 'math', counter-clockwise from +x with y up, as students
- * learn angles; 'screen', clockwise from +x with y down, as the canvas draws them.
- */
-export const HEADING_CONVENTIONS = ['math', 'screen'] as const;
-export type HeadingConvention = (typeof HEADING_CONVENTIONS)[number];
+export { HEADING_CONVENTIONS, type HeadingConvention } from '../motion/types';
 
 /** Every user setting that the document saves, exports and undoes. */
 export interface Settings {

@@ -1,3 +1,5 @@
+import type { HeadingConvention } from './types';
+
 /** How the sprite is turned and mirrored this frame. */
 export interface HeadingState {
   /** Direction of travel as drawn (smoothed), rad ∈ (−π, π], atan2 convention of the tangent's coordinates. */
@@ -82,4 +84,12 @@ export function updateHeading(
   out.mirrored = mirrored;
   out.angle = mirrored ? wrapAngle(heading - Math.PI) : heading;
   return out;
+}
+
+/**
+ * A heading in degrees in `convention`, from the animation's heading (screen convention: 0 = +x, clockwise
+ * positive, y down). The math convention turns the other way: y up mirrors the angle.
+ */
+export function headingIn(convention: HeadingConvention | undefined, screenDeg: number): number {
+  return convention === 'screen' ? screenDeg : -screenDeg;
 }

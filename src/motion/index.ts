@@ -1,7 +1,15 @@
-export { LOOP_MODES, PROFILE_KINDS, type LoopMode, type Profile, type ProfileKind } from './types';
+export {
+  HEADING_CONVENTIONS,
+  LOOP_MODES,
+  PROFILE_KINDS,
+  type HeadingConvention,
+  type LoopMode,
+  type Profile,
+  type ProfileKind,
+} from './types';
 export { distanceFraction, inverseDistanceFraction, validateProfile } from './distanceFraction';
 export { createPlayback, durationFor, type ClockState, type Playback, type PlaybackOptions } from './clock';
-export { updateHeading, wrapAngle, type HeadingOptions, type HeadingState } from './heading';
+export { headingIn, updateHeading, wrapAngle, type HeadingOptions, type HeadingState } from './heading';
 // The sprite's telemetry, position and plotted series.
 export { createTelemetry, type Telemetry, type TelemetryOptions } from './telemetry';
 export { createPathPosition, pathPosition, type PathPosition, type SplineParameter } from './pathPosition';

@@ -21,6 +21,13 @@ export type Profile =
   | { kind: Extract<ProfileKind, 'sine-pieces'>; k1: number; k2: number }
   | { kind: Extract<ProfileKind, 'parabolic'>; t1: number; t2: number };
 
+/**
+ * How a heading is measured: 'math', counter-clockwise from +x with y up, as students learn angles;
+ * 'screen', clockwise from +x with y down, as the canvas draws them (and as the animation computes them).
+ */
+export const HEADING_CONVENTIONS = ['math', 'screen'] as const;
+export type HeadingConvention = (typeof HEADING_CONVENTIONS)[number];
+
 /** What happens at the end of the path. */
 export const LOOP_MODES = ['once', 'loop', 'ping-pong'] as const;
 export type LoopMode = (typeof LOOP_MODES)[number];

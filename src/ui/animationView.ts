@@ -2,7 +2,7 @@
 // each frame from the animation state (and only what changed reaches the DOM).
 import { distanceFraction, motionSeries, type AnimationState, type DrivenPath, type MotionSettings } from '../motion';
 import type { HeadingConvention } from '../document';
-import { headingIn } from './headingConvention';
+import { headingIn } from '../motion';
 import type { Panel, Readouts } from './panelTypes';
 import type { Plots } from './plots';
 

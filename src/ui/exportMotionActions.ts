@@ -26,7 +26,8 @@ export interface ActionContext {
 /** Saves one traversal's keyframes at the frame rate as CSV or JSON. */
 export function saveKeyframes(c: ActionContext, format: 'csv' | 'json'): void {
   const samples = sampleTraversal(c.doc.settings, c.model, c.fps);
-  const text = format === 'csv' ? c.kit.keyframesCsv(samples) : c.kit.keyframesJson(samples);
+  const convention = c.doc.settings.headingConvention;
+  const text = format === 'csv' ? c.kit.keyframesCsv(samples, convention) : c.kit.keyframesJson(samples, convention);
   const type = format === 'csv' ? 'text/csv' : 'application/json';
   downloadBlob(() => new Blob([text], { type }), { what: 'keyframes', extension: format });
   c.say(

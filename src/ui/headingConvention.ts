@@ -15,14 +15,6 @@ export const HEADING_STATEMENTS: Readonly<Record<HeadingConvention, string>> = {
 };
 
 /**
- * A heading in degrees in `convention`, from the animation's heading (screen convention: 0 = +x,
- * clockwise positive, y down). The math convention turns the other way: y up mirrors the angle.
- */
-export function headingIn(convention: HeadingConvention | undefined, screenDeg: number): number {
-  return convention === 'screen' ? screenDeg : -screenDeg;
-}
-
-/**
  * Adds the "Heading convention" select and the statement of the convention to the readouts fieldset,
  * tied to the Heading output by aria-describedby; commits a change through the store (one undo step).
  * @param heading the Heading readout's <output>.

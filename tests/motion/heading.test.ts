@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { updateHeading, wrapAngle, type HeadingState } from '../../src/motion/heading';
+import { headingIn, updateHeading, wrapAngle, type HeadingState } from '../../src/motion/heading';
 import { newArcPoint, parameterize } from '../../src/spline/parameterize';
 import { createSpline } from '../../src/spline/createSpline';
 import { expectClose } from '../helpers/close';
@@ -188,5 +188,13 @@ describe('updateHeading at its edges', () => {
     };
     expect(vertical(false)).toBe(false);
     expect(vertical(true)).toBe(false);
+  });
+});
+
+describe('headingIn', () => {
+  it('is the screen heading in the screen convention and its mirror in the math one (y up)', () => {
+    expect(headingIn('screen', 90)).toBe(90);
+    expect(headingIn('math', 90)).toBe(-90);
+    expect(headingIn(undefined, -30)).toBe(30);
   });
 });

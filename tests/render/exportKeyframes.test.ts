@@ -23,7 +23,7 @@ describe('keyframesCsv and keyframesJson', () => {
   );
 
   it('writes the header and one CRLF row per frame with the sampled values', () => {
-    const rows = keyframesCsv(samples).split('\r\n');
+    const rows = keyframesCsv(samples, 'screen').split('\r\n');
     expect(rows[0]).toBe('t,s,x,y,angle,mirrored,speed');
     expect(rows[rows.length - 1]).toBe('');
     expect(rows.length - 2).toBe(samples.t.length);
@@ -36,9 +36,27 @@ describe('keyframesCsv and keyframesJson', () => {
     expect(third[6]).toBeCloseTo(100, 4);
   });
 
+  it('writes the angle in the convention asked for: the math one mirrors the screen one (y up)', () => {
+    const screen = keyframesCsv(samples, 'screen').trim().split('\r\n').slice(1);
+    const math = keyframesCsv(samples, 'math').trim().split('\r\n').slice(1);
+    // The first half of the arch climbs up the screen: a negative screen angle, a positive math one.
+    const climbing = screen.findIndex((row) => Number(row.split(',')[4]) < -10);
+    expect(climbing).toBeGreaterThanOrEqual(0);
+    math.forEach((row, i) => {
+      const m = row.split(',').map(Number);
+      const sc = screen[i]!.split(',').map(Number);
+      expect(m[4]).toBeCloseTo(-sc[4]!, 6);
+      expect([m[0], m[1], m[2], m[3], m[5], m[6]]).toEqual([sc[0], sc[1], sc[2], sc[3], sc[5], sc[6]]);
+    });
+    expect(Number(math[climbing]!.split(',')[4])).toBeGreaterThan(10);
+    const file = JSON.parse(keyframesJson(samples, 'math')) as KeyframesFile;
+    expect(file.headingConvention).toBe('math');
+    expect(file.frames[climbing]!.angle).toBeCloseTo(-samples.angle[climbing]!, 6);
+  });
+
   it('JSON has the same rows as the CSV', () => {
-    const file = JSON.parse(keyframesJson(samples)) as KeyframesFile;
-    const rows = keyframesCsv(samples).trim().split('\r\n').slice(1);
+    const file = JSON.parse(keyframesJson(samples, 'screen')) as KeyframesFile;
+    const rows = keyframesCsv(samples, 'screen').trim().split('\r\n').slice(1);
     expect(file.fps).toBe(24);
     expect(file.columns).toEqual(['t', 's', 'x', 'y', 'angle', 'mirrored', 'speed']);
     expect(file.frames.length).toBe(rows.length);

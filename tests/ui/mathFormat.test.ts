@@ -1,7 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { CONTINUITIES } from '../../src/spline/jointContinuity';
 import { CONTINUITY_TEXT, factorText, fixed, matrixEntry, subscript, windowLabel } from '../../src/ui/mathFormat';
-import { headingIn } from '../../src/ui/headingConvention';
 
 describe('the math view’s number text', () => {
   it('shows non-finite values as a dash and never "-0"', () => {
@@ -41,13 +40,5 @@ describe('the math view’s number text', () => {
 
   it('starts every continuity text with its class', () => {
     expect(CONTINUITIES.map((c) => CONTINUITY_TEXT[c].slice(0, 2))).toEqual(['C²', 'C¹', 'G¹', 'C⁰', 'no']);
-  });
-});
-
-describe('headingIn', () => {
-  it('is the screen heading in the screen convention and its mirror in the math one (y up)', () => {
-    expect(headingIn('screen', 90)).toBe(90);
-    expect(headingIn('math', 90)).toBe(-90);
-    expect(headingIn(undefined, -30)).toBe(30);
   });
 });
