@@ -6,5 +6,8 @@ export default defineConfig({
   test: {
     environment: 'node',
     include: ['tests/spline/**/*.test.ts', 'tests/motion/**/*.test.ts'],
+    // Stryker's coverage instrumentation and a shared machine slow the property tests well past Vitest's
+    // 5 s default; Stryker sets its own timeout per mutant from the initial run's timings.
+    testTimeout: 60_000,
   },
 });

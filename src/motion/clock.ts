@@ -230,10 +230,9 @@ export function createPlayback(options: PlaybackOptions = {}): Playback {
   const c = createClock(options);
   /** The previous tick's timestamp, NaN until the first tick after play(). */
   let last = Number.NaN;
+  // Only play() and restart() set playing again, and both clear `last`: a finished run needs no reset here.
   const advance = (dtMs: number): void => {
-    const was = c.playing;
     clockAdvance(c, dtMs);
-    if (was && !c.playing) last = Number.NaN;
   };
   return {
     get playing() {
