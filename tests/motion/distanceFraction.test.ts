@@ -148,3 +148,86 @@ describe('inverseDistanceFraction', () => {
     expect(() => inverseDistanceFraction({ kind: 'accelerate' }, Number.NaN)).toThrow(RangeError);
   });
 });
+
+describe('profile messages and parameters', () => {
+  it('says exactly what is wrong, naming the profile and the parameter', () => {
+    expect(() => {
+      validateProfile({ kind: 'sine-pieces', k1: 0.8, k2: 0.2 });
+    }).toThrow('The sine-pieces profile needs k1 ≤ k2, got k1 = 0.8 > k2 = 0.2.');
+    expect(() => {
+      validateProfile({ kind: 'parabolic', t1: 0.2, t2: 1.5 });
+    }).toThrow('The parabolic profile needs t2 in [0, 1], got 1.5.');
+    expect(() => {
+      validateProfile({ kind: 'warp' } as unknown as Profile);
+    }).toThrow('Unknown motion profile "warp".');
+    expect(() => distanceFraction({ kind: 'uniform' }, Number.NaN)).toThrow(
+      'The time fraction u must be a number in [0, 1], got NaN.',
+    );
+    expect(() => inverseDistanceFraction({ kind: 'accelerate' }, Number.NaN)).toThrow(
+      'The distance fraction must be a number in [0, 1], got NaN.',
+    );
+  });
+
+  it('rejects a parameter that is not a number, even one that compares like 0', () => {
+    for (const bad of [null, '0.5', undefined]) {
+      expect(() => {
+        validateProfile({ kind: 'parabolic', t1: bad as unknown as number, t2: 0.5 });
+      }).toThrow(`The parabolic profile needs t1 in [0, 1], got ${String(bad)}.`);
+      expect(() => {
+        validateProfile({ kind: 'sine-pieces', k1: 0.1, k2: bad as unknown as number });
+      }).toThrow(`The sine-pieces profile needs k2 in [0, 1], got ${String(bad)}.`);
+    }
+  });
+
+  it('accepts the ends of the parameter ranges, and equal parameters', () => {
+    for (const [a, b] of [
+      [0, 0],
+      [0, 1],
+      [1, 1],
+      [0.5, 0.5],
+    ] as const) {
+      expect(() => {
+        validateProfile({ kind: 'sine-pieces', k1: a, k2: b });
+      }).not.toThrow();
+      expect(() => {
+        validateProfile({ kind: 'parabolic', t1: a, t2: b });
+      }).not.toThrow();
+    }
+  });
+
+  it('an unknown profile is refused by distanceFraction and inverseDistanceFraction alike', () => {
+    const warp = { kind: 'warp' } as unknown as Profile;
+    expect(() => distanceFraction(warp, 0.5)).toThrow('Unknown motion profile "warp".');
+    expect(() => inverseDistanceFraction(warp, 0.5)).toThrow('Unknown motion profile "warp".');
+  });
+
+  it('worked values: the closed forms at u = 1/3', () => {
+    const u = 1 / 3;
+    expectClose(distanceFraction({ kind: 'uniform' }, u), u, 1e-15);
+    expectClose(distanceFraction({ kind: 'accelerate' }, u), 1 - Math.cos(Math.PI / 6), 1e-15);
+    expectClose(distanceFraction({ kind: 'decelerate' }, u), 0.5, 1e-15);
+    expectClose(distanceFraction({ kind: 'ease-in-out' }, u), 0.25, 1e-15);
+    // parabolic t1 = 0.5, t2 = 0.5: v₀ = 2, s = v₀u²/(2·t1) = 2u² before t1, symmetric after.
+    expectClose(distanceFraction({ kind: 'parabolic', t1: 0.5, t2: 0.5 }, u), 2 * u * u, 1e-15);
+    expectClose(distanceFraction({ kind: 'parabolic', t1: 0.5, t2: 0.5 }, 1 - u), 1 - 2 * u * u, 1e-15);
+  });
+});
+
+describe('inverseDistanceFraction: the time it returns', () => {
+  it('is the time fraction that covered the distance, within 1e-9, for every profile', () => {
+    for (const p of PROFILES) {
+      for (let k = 1; k < 10; k++) {
+        const u = k / 10;
+        expectClose(inverseDistanceFraction(p, distanceFraction(p, u)), u, 1e-9, `${name(p)} at ${u}`);
+      }
+    }
+  });
+
+  it('is exact at the ends and for the uniform profile', () => {
+    for (const p of PROFILES) {
+      expect(inverseDistanceFraction(p, 0)).toBe(0);
+      expect(inverseDistanceFraction(p, 1)).toBe(1);
+    }
+    expect(inverseDistanceFraction({ kind: 'uniform' }, 0.3)).toBe(0.3);
+  });
+});

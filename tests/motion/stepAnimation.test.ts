@@ -189,3 +189,156 @@ describe('stepAnimation', () => {
     expect(a.motionVersion).toBe(v + 2);
   });
 });
+
+/** A straight line of `length` px along +x (cardinal through three collinear points: constant tangent). */
+const LINE: Point[] = [
+  { x: 0, y: 0 },
+  { x: 50, y: 0 },
+  { x: 100, y: 0 },
+];
+
+describe('stepAnimation: syncing to the settings', () => {
+  it('takes a profile whose parameters changed, and keeps one that is equal but a new object', () => {
+    const path = pathOf(WAVE);
+    const sine = { ...SETTINGS, profile: { kind: 'sine-pieces' as const, k1: 0.2, k2: 0.8 } };
+    const a = createAnimationState();
+    run(a, path, 3, 16, sine);
+    const v = a.motionVersion;
+    run(a, path, 1, 16, { ...sine, profile: { kind: 'sine-pieces', k1: 0.2, k2: 0.8 } }, 2000);
+    expect(a.motionVersion).toBe(v);
+    for (const profile of [
+      { kind: 'sine-pieces' as const, k1: 0.3, k2: 0.8 },
+      { kind: 'sine-pieces' as const, k1: 0.3, k2: 0.9 },
+    ]) {
+      run(a, path, 1, 16, { ...SETTINGS, profile }, 3000);
+      expect(a.clock.profile).toBe(profile);
+    }
+    expect(a.motionVersion).toBe(v + 2);
+    const parabolic = { ...SETTINGS, profile: { kind: 'parabolic' as const, t1: 0.1, t2: 0.6 } };
+    run(a, path, 1, 16, parabolic, 4000);
+    const w = a.motionVersion;
+    run(a, path, 1, 16, { ...SETTINGS, profile: { kind: 'parabolic', t1: 0.1, t2: 0.6 } }, 5000);
+    expect(a.motionVersion).toBe(w);
+    run(a, path, 1, 16, { ...SETTINGS, profile: { kind: 'parabolic', t1: 0.2, t2: 0.6 } }, 6000);
+    run(a, path, 1, 16, { ...SETTINGS, profile: { kind: 'parabolic', t1: 0.2, t2: 0.7 } }, 7000);
+    expect(a.motionVersion).toBe(w + 2);
+    run(a, path, 1, 16, { ...SETTINGS, profile: { kind: 'accelerate' } }, 8000);
+    run(a, path, 1, 16, { ...SETTINGS, profile: { kind: 'accelerate' } }, 9000);
+    expect(a.motionVersion).toBe(w + 3);
+  });
+
+  it('takes a new loop mode and a new parameterisation, each counted as a change', () => {
+    const path = pathOf(WAVE);
+    const a = createAnimationState();
+    run(a, path, 3);
+    const v = a.motionVersion;
+    run(a, path, 1, 16, { ...SETTINGS, loop: 'once' }, 2000);
+    expect([a.clock.loop, a.loop, a.motionVersion]).toEqual(['once', 'once', v + 1]);
+    run(a, path, 1, 16, { ...SETTINGS, loop: 'once', arcLength: false }, 3000);
+    expect([a.arcLength, a.motionVersion]).toEqual([false, v + 2]);
+  });
+
+  it('the traversal time is the path length over the target speed', () => {
+    const path = pathOf(LINE);
+    const a = createAnimationState();
+    run(a, path, 2, 16, { ...SETTINGS, speed: 50 });
+    expectClose(a.clock.duration, 2000, 1e-9);
+  });
+
+  it('switching arc length on keeps the sprite at the same distance along the path', () => {
+    const path = pathOf(WAVE);
+    const off = { ...SETTINGS, arcLength: false };
+    const a = createAnimationState();
+    const last = run(a, path, 30, 16, off);
+    const d = a.position.distance;
+    setPlaying(a, false);
+    stepAnimation(a, { now: last + 16, settings: SETTINGS, path, reducedMotion: false });
+    expectClose(a.position.distance, d, 1e-9);
+    expectClose(a.clock.timeFraction, d / path.arc.length, 1e-12);
+  });
+});
+
+describe('stepAnimation: play, pause and the readouts', () => {
+  it('pausing zeroes the measured speed; playing again shows the sprite; the same value changes nothing', () => {
+    const path = pathOf(WAVE);
+    const a = createAnimationState();
+    run(a, path, 30);
+    expect(a.measuredSpeed).toBeGreaterThan(100);
+    const lastNow = a.lastNow;
+    setPlaying(a, true);
+    expect(a.lastNow).toBe(lastNow);
+    setPlaying(a, false);
+    expect([a.measuredSpeed, a.clock.playing]).toEqual([0, false]);
+    expect(Number.isNaN(a.lastNow)).toBe(true);
+    const b = createAnimationState();
+    setPlaying(b, true);
+    expect([b.shown, b.clock.playing]).toEqual([true, true]);
+  });
+
+  it('restart while playing keeps playing, shows the sprite and starts a fresh step', () => {
+    const path = pathOf(WAVE);
+    const a = createAnimationState();
+    run(a, path, 30);
+    restartAnimation(a);
+    expect([a.clock.playing, a.shown, a.headingValid, a.clock.timeFraction]).toEqual([true, true, false, 0]);
+    expect(Number.isNaN(a.lastNow)).toBe(true);
+  });
+
+  it('is animating only while playing, visible to the user and on a drivable path', () => {
+    const path = pathOf(WAVE);
+    const a = createAnimationState();
+    run(a, path, 2);
+    expect(isAnimating(a)).toBe(true);
+    setHidden(a, true);
+    expect(isAnimating(a)).toBe(false);
+    setHidden(a, false);
+    expect(isAnimating(a)).toBe(true);
+    setPlaying(a, false);
+    expect(isAnimating(a)).toBe(false);
+  });
+
+  it('reads the heading in degrees and the plots’ time in seconds', () => {
+    const a = createAnimationState();
+    run(a, pathOf(LINE), 20, 16, { ...SETTINGS, speed: 100 });
+    expectClose(a.headingDeg, 0, 1e-9);
+    // 18 steps of 16 ms (the first frame decides autoplay, the second sets the reference) on a 1 s traversal.
+    expectClose(a.plotTime, 0.288, 1e-9);
+    const back = createAnimationState();
+    run(back, pathOf([...LINE].reverse()), 20, 16, { ...SETTINGS, speed: 100 });
+    expectClose(Math.abs(back.headingDeg), 180, 1e-9);
+    expect(back.pose.mirrored).toBe(true);
+  });
+
+  it('on the way back the heading turns round and the plots’ time runs back', () => {
+    const a = createAnimationState();
+    const pingPong = { ...SETTINGS, speed: 100, loop: 'ping-pong' as const };
+    run(a, pathOf(LINE), 90, 16, pingPong); // 88 steps: 1.408 s, 0.408 s into the way back
+    expect(a.clock.direction).toBe(-1);
+    // The turn is smoothed (time constant 50 ms): after 408 ms less than 0.1° of it remains.
+    expect(Math.abs(a.headingDeg)).toBeGreaterThan(179.9);
+    expect(a.pose.mirrored).toBe(true);
+    expectClose(a.plotTime, 1 - 0.408, 1e-9);
+    expectClose(a.position.distance, 100 - 40.8, 1e-9);
+    // Both ways count; the frame that turns counts its net move only (at most one 1.6 px step less).
+    expect(a.pose.odometer).toBeGreaterThanOrEqual(140.8 - 1.6 - 1e-9);
+    expect(a.pose.odometer).toBeLessThanOrEqual(140.8 + 1e-9);
+  });
+
+  it('a wrap to the start in loop mode is not driven: no odometer for the jump, the speed meter restarts', () => {
+    const a = createAnimationState();
+    const settings = { ...SETTINGS, speed: 100 };
+    const path = pathOf(LINE);
+    let now = 1000;
+    let wrappedAt = -1;
+    for (let k = 0; k < 90; k++, now += 16) {
+      const before = a.position.distance;
+      stepAnimation(a, { now, settings, path, reducedMotion: false });
+      if (a.position.distance < before) wrappedAt = k;
+      // From frame 30 the meter's 250 ms window is full; a reset keeps the last reading until it is again.
+      if (k >= 30) expectClose(a.measuredSpeed, 100, 2e-3, `speed at frame ${k}`);
+    }
+    expect(wrappedAt).toBeGreaterThan(0);
+    // 88 steps: 140.8 px driven, less the one step that wrapped (not counted: it is a jump).
+    expectClose(a.pose.odometer, 140.8 - 1.6, 1e-9);
+  });
+});
