@@ -342,3 +342,92 @@ describe('stepAnimation: play, pause and the readouts', () => {
     expectClose(a.pose.odometer, 140.8 - 1.6, 1e-9);
   });
 });
+
+describe('stepAnimation: edges', () => {
+  /** Two coincident points: a segment, but no length to drive. */
+  const POINT_PAIR: Point[] = [
+    { x: 40, y: 40 },
+    { x: 40, y: 40 },
+  ];
+
+  it('a path of coincident points has segments but no length: not drivable, and arc length toggles safely', () => {
+    const path = pathOf(POINT_PAIR);
+    expect(path.spline.segmentCount).toBeGreaterThan(0);
+    const a = createAnimationState();
+    run(a, path, 3);
+    expect([a.drivable, a.visible, a.clock.playing]).toEqual([false, false, false]);
+    run(a, path, 1, 16, { ...SETTINGS, arcLength: false }, 2000);
+    run(a, path, 1, 16, SETTINGS, 3000);
+    expect([a.arcLength, a.clock.timeFraction]).toEqual([true, 0]);
+  });
+
+  it('a change of speed alone leaves the time fraction exactly where it was', () => {
+    const path = pathOf(WAVE);
+    const ease = { ...SETTINGS, profile: { kind: 'ease-in-out' as const } };
+    const a = createAnimationState();
+    const last = run(a, path, 20, 16, ease);
+    setPlaying(a, false);
+    const time = a.clock.timeFraction;
+    stepAnimation(a, { now: last + 16, settings: { ...ease, speed: 321 }, path, reducedMotion: false });
+    expect(a.clock.timeFraction).toBe(time);
+  });
+
+  it('when the path goes away while playing the measured speed drops to 0', () => {
+    const a = createAnimationState();
+    const last = run(a, pathOf(WAVE), 30);
+    expect(a.measuredSpeed).toBeGreaterThan(100);
+    run(a, pathOf([], 2), 1, 16, SETTINGS, last + 16);
+    expect(a.measuredSpeed).toBe(0);
+  });
+
+  it('the first frame on a new path faces along it at once; later frames turn smoothly', () => {
+    const a = createAnimationState();
+    const last = run(a, pathOf(LINE), 10);
+    expect(a.headingValid).toBe(true);
+    run(a, pathOf([], 2), 1, 16, SETTINGS, last + 16);
+    const down = pathOf(
+      LINE.map((p) => ({ x: p.y, y: p.x })),
+      3,
+    );
+    setPlaying(a, true);
+    run(a, down, 1, 16, SETTINGS, last + 32);
+    expectClose(a.headingDeg, 90, 1e-9);
+  });
+
+  it('heads along a diagonal at its angle (atan2 of the tangent, y down)', () => {
+    const a = createAnimationState();
+    run(a, pathOf(LINE.map((p) => ({ x: p.x, y: p.x }))), 10);
+    expectClose(a.headingDeg, 45, 1e-9);
+  });
+
+  it('turns smoothly at a ping-pong end: the frame after the turn is part way round', () => {
+    const a = createAnimationState();
+    const pingPong = { ...SETTINGS, speed: 100, loop: 'ping-pong' as const };
+    const path = pathOf(LINE);
+    let now = 1000;
+    for (let k = 0; k < 80 && a.clock.direction > 0; k++, now += 16) {
+      stepAnimation(a, { now, settings: pingPong, path, reducedMotion: false });
+    }
+    expect(a.clock.direction).toBe(-1);
+    expect(Math.abs(a.headingDeg)).toBeGreaterThan(1);
+    expect(Math.abs(a.headingDeg)).toBeLessThan(179);
+  });
+
+  it('a sprite not shown (reduced motion, never played) has no drawn heading yet', () => {
+    const a = createAnimationState();
+    const path = pathOf(WAVE);
+    for (let k = 0; k < 5; k++) stepAnimation(a, { now: 1000 + 16 * k, settings: SETTINGS, path, reducedMotion: true });
+    expect([a.visible, a.headingValid, a.pose.odometer]).toEqual([false, false, 0]);
+  });
+
+  it('while the page is hidden the speed readout keeps its last measurement', () => {
+    const path = pathOf(WAVE);
+    const a = createAnimationState();
+    const last = run(a, path, 30);
+    const speed = a.measuredSpeed;
+    expect(speed).toBeGreaterThan(100);
+    setHidden(a, true);
+    run(a, path, 30, 16, SETTINGS, last + 16);
+    expect(a.measuredSpeed).toBe(speed);
+  });
+});
