@@ -144,3 +144,31 @@ describe('followAnimation', () => {
     expect(follower.clock.timeFraction).toBe(leader.clock.timeFraction);
   });
 });
+
+describe('followAnimation: the follower’s own readouts', () => {
+  it('measures its own speed while following, and reads 0 once the leader pauses', () => {
+    const path = pathOf(UNEVEN);
+    const leader = createAnimationState();
+    const follower = createAnimationState();
+    let now = 1000;
+    for (let k = 0; k < 40; k++, now += 16) frame(leader, follower, path, now);
+    expect(follower.measuredSpeed).toBeGreaterThan(0);
+    setPlaying(leader, false);
+    followAnimation(leader, follower);
+    expect([follower.clock.playing, follower.measuredSpeed]).toEqual([false, 0]);
+  });
+
+  it('after startFollowing the next frame faces along the path at once', () => {
+    const path = pathOf(UNEVEN);
+    const leader = createAnimationState();
+    const follower = createAnimationState();
+    let now = 1000;
+    for (let k = 0; k < 20; k++, now += 16) frame(leader, follower, path, now);
+    follower.heading.heading = 3; // turned well away from the path
+    startFollowing(follower);
+    frame(leader, follower, path, now);
+    expect(follower.headingValid).toBe(true);
+    const t = follower.position;
+    expectClose(follower.heading.heading, Math.atan2(t.ty, t.tx), 1e-9);
+  });
+});
