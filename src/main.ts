@@ -433,5 +433,6 @@ if (TEST_BUILD) {
     animation,
     compareAnimation: compare.animation,
     staticRebuilds: () => staticLayer.rebuilds,
+    requestRender,
   });
 }

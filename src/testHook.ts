@@ -20,6 +20,8 @@ export interface PathlabHook extends FrameLog {
   readonly compareAnimation: Readonly<AnimationState>;
   /** How many times the static layer was redrawn. */
   staticRebuilds(): number;
+  /** Asks the loop for a frame (a test that changed the animation state by hand, say). */
+  requestRender(): void;
 }
 
 declare global {

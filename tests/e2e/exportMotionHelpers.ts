@@ -45,8 +45,8 @@ export async function appDrawing(
     a.headingValid = true;
     a.shown = true;
     a.lastNow = Number.NaN;
-    // A resize asks for one frame; the paused clock then holds still.
-    window.dispatchEvent(new Event('resize'));
+    // One frame; the paused clock then holds still.
+    window.__pathlab!.requestRender();
     await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
     const canvas = document.querySelector<HTMLCanvasElement>('#editor')!;
     const ctx = canvas.getContext('2d')!;
