@@ -1,3 +1,4 @@
+import { blitScratch } from './blitScratch';
 import type { Ctx2D } from './context';
 import { screenBudget } from './screenBudget';
 
@@ -175,9 +176,5 @@ export function drawMarkers(
   if (px1 > px0 && py1 > py0) r.ctx.clearRect(px0, py0, px1 - px0, py1 - py0);
   r.dirty = x1 > x0 ? [x0, y0, x1, y1] : [0, 0, 0, 0];
   if (x1 <= x0) return;
-  r.ctx.putImageData(r.image, 0, 0, x0, y0, x1 - x0, y1 - y0);
-  ctx.save();
-  ctx.setTransform(1, 0, 0, 1, 0, 0);
-  ctx.drawImage(r.canvas, x0, y0, x1 - x0, y1 - y0, x0, y0, x1 - x0, y1 - y0);
-  ctx.restore();
+  blitScratch(ctx, r, x0, y0, x1, y1);
 }

@@ -1,4 +1,5 @@
 import type { Point } from '../spline';
+import { blitScratch } from './blitScratch';
 import type { Ctx2D } from './context';
 import type { DotStamp } from './dotStamp';
 
@@ -124,9 +125,5 @@ export function drawSnappedDots(
   const r = scratch;
   dirty = x1 > x0 ? [x0, y0, x1, y1] : [0, 0, 0, 0];
   if (x1 <= x0) return;
-  r.ctx.putImageData(r.image, 0, 0, x0, y0, x1 - x0, y1 - y0);
-  ctx.save();
-  ctx.setTransform(1, 0, 0, 1, 0, 0);
-  ctx.drawImage(r.canvas, x0, y0, x1 - x0, y1 - y0, x0, y0, x1 - x0, y1 - y0);
-  ctx.restore();
+  blitScratch(ctx, r, x0, y0, x1, y1);
 }
