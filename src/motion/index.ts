@@ -4,6 +4,7 @@ export {
   PROFILE_KINDS,
   type HeadingConvention,
   type LoopMode,
+  type ParameterisedKind,
   type Profile,
   type ProfileKind,
 } from './types';
@@ -11,7 +12,7 @@ export { distanceFraction, inverseDistanceFraction, validateProfile } from './di
 export { createPlayback, durationFor, type ClockState, type Playback, type PlaybackOptions } from './clock';
 export { headingIn, updateHeading, wrapAngle, type HeadingOptions, type HeadingState } from './heading';
 // The sprite's telemetry, position and plotted series.
-export { createTelemetry, type Telemetry, type TelemetryOptions } from './telemetry';
+export { createTelemetry, type Telemetry, type TelemetryOptions, type TelemetryState } from './telemetry';
 export { createPathPosition, pathPosition, type PathPosition, type SplineParameter } from './pathPosition';
 export { motionSeries, type MotionSeries, type MotionSeriesInput } from './motionSeries';
 export { copyAnimationState, createAnimationState, type AnimationState, type SpritePose } from './animationState';

@@ -10,7 +10,7 @@ export const PROFILE_KINDS = [
 export type ProfileKind = (typeof PROFILE_KINDS)[number];
 
 /** The profile kinds that carry two parameters (the others have none). */
-type ParameterisedKind = 'sine-pieces' | 'parabolic';
+export type ParameterisedKind = Extract<ProfileKind, 'sine-pieces' | 'parabolic'>;
 
 /**
  * A motion profile: how the fraction of distance travelled grows with the fraction of time elapsed.
