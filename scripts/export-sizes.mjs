@@ -5,9 +5,7 @@
 // the exports whose names contain them all (`npm run measure:exports -- video 1280x720`).
 import { statSync } from 'node:fs';
 import { loadavg } from 'node:os';
-import { chromium } from 'playwright-core';
-import { CHROMIUM_ARGS, findChromium, HOW_TO_GET_CHROMIUM } from './find-chromium.mjs';
-import { serveBuiltApp } from './serve-app.mjs';
+import { withAppPage } from './app-page.mjs';
 
 // The demo path: a winding road across the canvas (world px), about 1,130 px long, with default settings.
 const POINTS = [
@@ -19,16 +17,7 @@ const POINTS = [
   { x: 820, y: 390 },
 ];
 
-const executablePath = findChromium();
-if (!executablePath) {
-  console.error(HOW_TO_GET_CHROMIUM);
-  process.exit(1);
-}
-const app = await serveBuiltApp();
-const browser = await chromium.launch({ executablePath, headless: true, args: CHROMIUM_ARGS });
-try {
-  const page = await browser.newPage({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
-  await page.goto(app.url, { waitUntil: 'load' });
+await withAppPage({ viewport: { width: 1280, height: 800 }, failOnErrors: false }, async (page) => {
   await page.evaluate((points) => {
     const h = window.__pathlab;
     h.store.commit({ points, settings: h.store.doc.settings });
@@ -83,7 +72,4 @@ try {
   await save('Record video', { rate: '30', size: 'canvas' });
   await save('Record video', { rate: '30', size: '1280x720' });
   await save('Record video', { rate: '60', size: '1920x1080' });
-} finally {
-  await browser.close();
-  await app.close();
-}
+});

@@ -2,9 +2,7 @@
 // build, for its document hook). One path, on a fake clock so the pictures are the same every time; each
 // picture turns one compare tool on, scrolls the panel to the fieldset and saves docs/compare-<tool>.png.
 import { mkdirSync } from 'node:fs';
-import { chromium } from 'playwright-core';
-import { CHROMIUM_ARGS, findChromium, HOW_TO_GET_CHROMIUM } from './find-chromium.mjs';
-import { serveBuiltApp } from './serve-app.mjs';
+import { withAppPage } from './app-page.mjs';
 
 // Unevenly spaced points (short and long segments), so that equal steps of u are visibly not equal
 // distances, and turns sharp enough that the kinds and tensions part.
@@ -18,21 +16,7 @@ const POINTS = [
   { x: 860, y: 250 },
 ];
 
-const executablePath = findChromium();
-if (!executablePath) {
-  console.error(HOW_TO_GET_CHROMIUM);
-  process.exit(1);
-}
-const app = await serveBuiltApp();
-const browser = await chromium.launch({ executablePath, headless: true, args: CHROMIUM_ARGS });
-try {
-  const page = await browser.newPage({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
-  const errors = [];
-  page.on('pageerror', (e) => errors.push(e.message));
-  page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
-  await page.clock.install({ time: 1_000_000 });
-  await page.goto(app.url);
-  await page.getByLabel('Path editor').waitFor();
+await withAppPage({ viewport: { width: 1280, height: 800 }, clock: true }, async (page) => {
   await page.clock.pauseAt((await page.evaluate(() => Date.now())) + 500);
   await page.evaluate((points) => {
     const h = window.__pathlab;
@@ -80,8 +64,4 @@ try {
   await page.getByRole('button', { name: 'Compare arc-length methods', exact: true }).click();
   await show(page.getByRole('table', { name: 'Arc-length methods', exact: true }));
   await save('methods');
-  if (errors.length) throw new Error(`the page reported errors:\n${errors.join('\n')}`);
-} finally {
-  await browser.close();
-  await app.close();
-}
+});

@@ -3,9 +3,7 @@
 // picture is the same every time), pauses, opens "Show math" with the curvature comb, selects point P₃ for
 // the joint continuity, hovers along the curve to scrub u and saves docs/math-view.png.
 import { mkdirSync } from 'node:fs';
-import { chromium } from 'playwright-core';
-import { CHROMIUM_ARGS, findChromium, HOW_TO_GET_CHROMIUM } from './find-chromium.mjs';
-import { serveBuiltApp } from './serve-app.mjs';
+import { withAppPage } from './app-page.mjs';
 
 const OUT = 'docs/math-view.png';
 // Canvas CSS px.
@@ -19,22 +17,8 @@ const CLICKS = [
   [850, 400],
 ];
 
-const executablePath = findChromium();
-if (!executablePath) {
-  console.error(HOW_TO_GET_CHROMIUM);
-  process.exit(1);
-}
-const app = await serveBuiltApp();
-const browser = await chromium.launch({ executablePath, headless: true, args: CHROMIUM_ARGS });
-try {
-  const page = await browser.newPage({ viewport: { width: 1440, height: 1000 }, deviceScaleFactor: 1 });
-  const errors = [];
-  page.on('pageerror', (e) => errors.push(e.message));
-  page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
-  await page.clock.install({ time: 1_000_000 });
-  await page.goto(app.url);
+await withAppPage({ viewport: { width: 1440, height: 1000 }, clock: true }, async (page) => {
   const canvas = page.getByLabel('Path editor');
-  await canvas.waitFor();
   await page.clock.pauseAt((await page.evaluate(() => Date.now())) + 1000);
   const box = await canvas.boundingBox();
   for (const [x, y] of CLICKS) {
@@ -64,9 +48,5 @@ try {
   await page.clock.runFor(100);
   mkdirSync('docs', { recursive: true });
   await page.screenshot({ path: OUT });
-  if (errors.length) throw new Error(`the page reported errors:\n${errors.join('\n')}`);
-  console.log(`saved ${OUT}`);
-} finally {
-  await browser.close();
-  await app.close();
-}
+});
+console.log(`saved ${OUT}`);
