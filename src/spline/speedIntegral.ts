@@ -30,13 +30,33 @@ const { MAX_NODES, NODES, OFFSET, WEIGHTS } = rules;
  */
 const RHO_CAP = 64;
 /** e² of the ellipse with ρ = RHO_CAP, e = (ρ + 1/ρ)/2 its semi-major axis (see semiMajorSquared). */
-const SEMI_MAJOR_SQUARED_CAP = ((RHO_CAP + 1 / RHO_CAP) / 2) ** 2;
+export const SEMI_MAJOR_SQUARED_CAP = ((RHO_CAP + 1 / RHO_CAP) / 2) ** 2;
 /** ρ and e of the capped ellipse, as rhoOf and Math.sqrt compute them from SEMI_MAJOR_SQUARED_CAP. */
 const RHO_OF_CAP = rhoOf(SEMI_MAJOR_SQUARED_CAP);
 const SEMI_MAJOR_CAP = Math.sqrt(SEMI_MAJOR_SQUARED_CAP);
 /** Bisections stop at intervals this narrow (u is in [0, 1]): below it rounding dominates any rule. */
 const MIN_HALF_WIDTH = 1e-15;
 const BOUND_FACTOR = 64 / 15;
+
+/**
+ * The fewest nodes n ∈ [1, MAX_NODES] whose Gauss–Legendre error bound h·(64/15)·M·ρ^(−2n) / (1 − ρ^(−2))
+ * is within `tol`, or under the rounding of the sum itself (16ε·h·M, where more nodes cannot help); 0 when
+ * none is. `hm2` is (h·M)², for a half-width h and M ≥ |P′| on the Bernstein ellipse of parameter ρ > 1.
+ * Squares throughout: no square root for M.
+ */
+export function fewestGaussNodes(hm2: number, rho: number, tol: number): number {
+  const shrink = 1 / (rho * rho);
+  const lead = BOUND_FACTOR / (1 - shrink);
+  let bound2 = lead * lead * hm2;
+  const shrink2 = shrink * shrink;
+  const tol2 = tol * tol;
+  const floor2 = 16 * Number.EPSILON * Number.EPSILON * hm2;
+  for (let n = 1; n <= MAX_NODES; n++) {
+    bound2 *= shrink2;
+    if (bound2 <= tol2 || bound2 <= floor2) return n;
+  }
+  return 0;
+}
 
 /**
  * Pending intervals of speedIntegral: (a, b, tolerance) triples. Each bisection replaces an interval by its
@@ -157,22 +177,7 @@ export function speedIntegrals(
         const R = h * e; // the ellipse's semi-major axis
         const mx = d0x + (d1x + abs2x * R) * R;
         const my = d0y + (d1y + abs2y * R) * R;
-        const shrink = 1 / (rho * rho);
-        // Squares throughout (no square root for M): bound² = (h·(64/15)·M·ρ^(−2n) / (1 − ρ^(−2)))².
-        const hm2 = h * h * (mx * mx + my * my);
-        const lead = BOUND_FACTOR / (1 - shrink);
-        let bound2 = lead * lead * hm2;
-        const shrink2 = shrink * shrink;
-        const tol2 = tol * tol;
-        // Below this the bound is under the rounding of the sum itself: more nodes cannot help.
-        const floor2 = 16 * Number.EPSILON * Number.EPSILON * hm2;
-        for (let k = 1; k <= MAX_NODES; k++) {
-          bound2 *= shrink2;
-          if (bound2 <= tol2 || bound2 <= floor2) {
-            n = k;
-            break;
-          }
-        }
+        n = fewestGaussNodes(h * h * (mx * mx + my * my), rho, tol);
       }
       if (n === 0) {
         // Any rule with positive weights errs by at most (b − a)·max|P′| on [a, b] (the speed is ≥ 0): enough

@@ -15,14 +15,14 @@
 
 import * as ellipse from './bernsteinRho';
 import * as rules from './gaussLegendreRule';
+import * as integral from './speedIntegral';
 
 // Bound once at load: see speedIntegral.ts on why hot paths do not call through an imported name.
 const { rhoOf, semiMajorSquared } = ellipse;
-const { MAX_NODES, NODES, OFFSET, WEIGHTS } = rules;
+const { NODES, OFFSET, WEIGHTS } = rules;
 
-// speedIntegral.ts's constants, so that an entry's rule is the one speedIntegral would choose for it whole.
-const SEMI_MAJOR_SQUARED_CAP = ((64 + 1 / 64) / 2) ** 2;
-const BOUND_FACTOR = 64 / 15;
+// speedIntegral's cap and node count, so that an entry's rule is the one speedIntegral would choose for it whole.
+const { fewestGaussNodes, SEMI_MAJOR_SQUARED_CAP } = integral;
 
 /**
  * The fewest nodes n ∈ [1, MAX_NODES] such that the n-point Gauss–Legendre rule integrates the speed of the
@@ -62,18 +62,7 @@ export function subintervalNodes(
   const R = h * Math.sqrt(e2);
   const mx = Math.abs((p2x * c + p1x) * c + p0x) + (Math.abs(2 * p2x * c + p1x) + Math.abs(p2x) * R) * R;
   const my = Math.abs((p2y * c + p1y) * c + p0y) + (Math.abs(2 * p2y * c + p1y) + Math.abs(p2y) * R) * R;
-  const shrink = 1 / (rho * rho);
-  const hm2 = h * h * (mx * mx + my * my);
-  const lead = BOUND_FACTOR / (1 - shrink);
-  let bound2 = lead * lead * hm2;
-  const shrink2 = shrink * shrink;
-  const tol2 = tolerance * tolerance;
-  const floor2 = 16 * Number.EPSILON * Number.EPSILON * hm2;
-  for (let n = 1; n <= MAX_NODES; n++) {
-    bound2 *= shrink2;
-    if (bound2 <= tol2 || bound2 <= floor2) return n;
-  }
-  return 0;
+  return fewestGaussNodes(h * h * (mx * mx + my * my), rho, tolerance);
 }
 
 /**
