@@ -188,10 +188,11 @@ export function stepAnimation(prev: AnimationState, input: StepInput, out: Anima
   // fraction steps against the direction of travel.
   const wrapped = dir === a.lastDirection && (dir > 0 ? fraction < a.lastFraction : fraction > a.lastFraction);
   const jumped = changed || wrapped;
+  const lastDirection = a.lastDirection;
   a.lastFraction = fraction;
   a.lastDirection = dir;
   const pose = a.pose;
-  if (!jumped) pose.odometer += Math.abs(pos.distance - lastDistance);
+  if (!jumped) pose.odometer += drivenDistance(lastDistance, pos.distance, lastDirection, dir, arc.length);
 
   // Heading along the direction of travel: reversed on ping-pong's way back.
   const heading = updateHeading(
@@ -216,6 +217,18 @@ export function stepAnimation(prev: AnimationState, input: StepInput, out: Anima
   }
   a.plotTime = (plotTimeFraction(clock.profile, clock.timeFraction, dir) * clock.duration) / 1000;
   return a;
+}
+
+/**
+ * The distance driven from `from` to `to` (px along the path of length `length`) in one frame. A frame in
+ * which ping-pong turns round drives to the end it turned at and back: to the far end and back when it was
+ * going forward, to the start and back when it was coming back. One turn per frame is counted: a frame longer
+ * than a whole traversal (a path shorter than the distance driven in the clock's 100 ms clamp) counts only the
+ * legs it can tell apart.
+ */
+function drivenDistance(from: number, to: number, wasGoing: 1 | -1, going: 1 | -1, length: number): number {
+  if (wasGoing === going) return Math.abs(to - from);
+  return wasGoing > 0 ? length - from + (length - to) : from + to;
 }
 
 /** The clock stopped by itself (a 'once' run ended): as a pause. */

@@ -319,9 +319,17 @@ describe('stepAnimation: play, pause and the readouts', () => {
     expect(a.pose.mirrored).toBe(true);
     expectClose(a.plotTime, 1 - 0.408, 1e-9);
     expectClose(a.position.distance, 100 - 40.8, 1e-9);
-    // Both ways count; the frame that turns counts its net move only (at most one 1.6 px step less).
-    expect(a.pose.odometer).toBeGreaterThanOrEqual(140.8 - 1.6 - 1e-9);
-    expect(a.pose.odometer).toBeLessThanOrEqual(140.8 + 1e-9);
+    // Both ways count, the frame that turns round included: to the end and back.
+    expectClose(a.pose.odometer, 140.8, 1e-9);
+  });
+
+  it('ping-pong’s turn at the start counts both legs too: to the start and out again', () => {
+    const a = createAnimationState();
+    const pingPong = { ...SETTINGS, speed: 100, loop: 'ping-pong' as const };
+    run(a, pathOf(LINE), 153, 16, pingPong); // 151 steps: 2.416 s, turned at 1 s and at 2 s (mid-frame both)
+    expect(a.clock.direction).toBe(1);
+    expectClose(a.position.distance, 41.6, 1e-9);
+    expectClose(a.pose.odometer, 241.6, 1e-9);
   });
 
   it('a wrap to the start in loop mode is not driven: no odometer for the jump, the speed meter restarts', () => {
