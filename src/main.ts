@@ -20,9 +20,11 @@ import {
   drawKeyboardCursor,
   drawSelection,
   drawSprite,
+  loadSprite,
   pathPicture,
   plotRanges,
   setWorldTransform,
+  spriteReady,
   type LiveRegion,
   type PathLayers,
   type PathPicture,
@@ -38,6 +40,7 @@ import { setupMathToggle } from './ui/mathToggle';
 import { setupCompare } from './ui/compareSection';
 import { setupExamples } from './ui/examples';
 import { setupExportMotion } from './ui/exportMotion';
+import { loadFailure } from './ui/onFirstUse';
 import { setupPanel } from './ui/panel';
 import { setupPersistence } from './ui/persistence';
 import { setupPlots } from './ui/plots';
@@ -127,6 +130,13 @@ function onDocument(doc: PathDocument, change: Change): void {
     parameterisationMs: model.timings.parameterisationMs,
   });
   panel.setPlayable(drivable());
+  if (!spriteReady(doc.settings.sprite)) {
+    // The walker's drawing is a chunk of its own: drawn from the frame after it has loaded.
+    const kind = doc.settings.sprite;
+    loadSprite(kind).then(requestRender, (error: unknown) => {
+      showMessage(loadFailure(`The ${kind} sprite`, error));
+    });
+  }
   requestRender();
 }
 

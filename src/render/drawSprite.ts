@@ -1,9 +1,10 @@
-// The sprite the document asks for (car or walker), drawn at its pose at a constant size on screen.
+// The sprite the document asks for (car or walker), drawn at its pose at a constant size on screen. The car
+// (the default) is part of the initial JavaScript; the walker's drawing is a chunk of its own, loaded by
+// loadSprite when a document first asks for it.
 import type { SpriteAnchor, SpriteKind } from '../document';
 import { drawCar } from './car';
 import type { Ctx2D } from './context';
 import type { SpritePose } from '../motion';
-import { drawWalker } from './walker';
 
 /** Car length, nose to tail, CSS px. */
 export const CAR_SIZE = 56;
@@ -19,11 +20,45 @@ export interface SpriteStyle {
   anchor: SpriteAnchor;
 }
 
-/** Each sprite kind's drawing and its size on screen, CSS px. */
-const SPRITES: Readonly<Record<SpriteKind, { draw: DrawSprite; size: number }>> = {
+/** Each sprite kind's drawing (null until loadSprite has loaded it) and its size on screen, CSS px. */
+const SPRITES: Record<SpriteKind, { draw: DrawSprite | null; size: number }> = {
   car: { draw: drawCar, size: CAR_SIZE },
-  walker: { draw: drawWalker, size: WALKER_SIZE },
+  walker: { draw: null, size: WALKER_SIZE },
 };
+
+/** The chunks of the sprites that are not in the initial JavaScript, each imported once. */
+const LOADERS: Readonly<Record<SpriteKind, () => Promise<DrawSprite>>> = {
+  car: () => Promise.resolve(drawCar),
+  walker: async () => (await import('./walker')).drawWalker,
+};
+const loading = new Map<SpriteKind, Promise<void>>();
+
+/** Whether the `kind` sprite's drawing is loaded, so drawSprite draws it. */
+export function spriteReady(kind: SpriteKind): boolean {
+  return SPRITES[kind].draw !== null;
+}
+
+/**
+ * Loads the `kind` sprite's drawing (the walker's chunk); resolves at once for a loaded kind. A failed
+ * import rejects, and the next call tries again.
+ */
+export function loadSprite(kind: SpriteKind): Promise<void> {
+  if (spriteReady(kind)) return Promise.resolve();
+  let pending = loading.get(kind);
+  if (!pending) {
+    pending = LOADERS[kind]().then(
+      (draw) => {
+        SPRITES[kind].draw = draw;
+      },
+      (error: unknown) => {
+        loading.delete(kind);
+        throw error;
+      },
+    );
+    loading.set(kind, pending);
+  }
+  return pending;
+}
 
 /** The style handed to the sprite's drawing: one record, rewritten each frame. */
 const style: SpriteStyle = { size: 0, anchor: 'path' };
@@ -32,7 +67,7 @@ const style: SpriteStyle = { size: 0, anchor: 'path' };
  * Draws the `kind` sprite at `pose` (world px) on a context carrying the world transform of a view zoomed by
  * `scale` (screen px per world px, > 0), standing on the pose point or centred on it (`anchor`). The size is
  * divided by the zoom, so the sprite keeps its CSS px size on screen whatever the zoom. Leaves the context's
- * state as it found it.
+ * state as it found it. Draws nothing while the kind's drawing is not loaded yet (see loadSprite).
  */
 export function drawSprite(
   ctx: Ctx2D,
@@ -42,9 +77,11 @@ export function drawSprite(
   anchor: SpriteAnchor = 'path',
 ): void {
   const sprite = SPRITES[kind];
+  const draw = sprite.draw;
+  if (draw === null) return;
   style.size = sprite.size / scale;
   style.anchor = anchor;
   ctx.save();
-  sprite.draw(ctx, pose, style);
+  draw(ctx, pose, style);
   ctx.restore();
 }

@@ -3,6 +3,7 @@ export { bezierPathData, curveBox } from './bezierPathData';
 export { exportCssAnimation, type CssAnimation } from './exportCssAnimation';
 export { keyframesCsv, keyframesJson } from './exportKeyframes';
 export { exportSvgAnimation } from './exportSvgAnimation';
+export { loadSprite } from './drawSprite';
 export { SPRITE_BOX, spriteImage } from './spriteImage';
 export { createVideoFrameCanvas, type VideoFrameCanvas } from './videoFrame';
 export { pathPicture } from './pathPicture';

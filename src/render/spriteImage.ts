@@ -1,5 +1,5 @@
 import type { SpriteKind } from '../document';
-import { CAR_SIZE, WALKER_SIZE, drawSprite } from './drawSprite';
+import { CAR_SIZE, WALKER_SIZE, drawSprite, loadSprite } from './drawSprite';
 
 /** The side of the square a sprite picture fills, CSS px: room for the car or the walker turned any way. */
 export const SPRITE_BOX = Math.ceil(1.25 * Math.max(CAR_SIZE, WALKER_SIZE));
@@ -9,6 +9,7 @@ export const SPRITE_BOX = Math.ceil(1.25 * Math.max(CAR_SIZE, WALKER_SIZE));
  * `resolution` times as fine (for a sharp picture on HiDPI screens).
  */
 export async function spriteImage(kind: SpriteKind, resolution = 2): Promise<Blob> {
+  await loadSprite(kind);
   const side = SPRITE_BOX * resolution;
   const canvas = new OffscreenCanvas(side, side);
   const ctx = canvas.getContext('2d');

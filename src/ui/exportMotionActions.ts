@@ -117,6 +117,8 @@ export interface RecordOptions {
 export async function recordTraversal(c: ActionContext, o: RecordOptions): Promise<void> {
   const { doc, model, kit, fps } = c;
   const recorder = await import('./exportMotionRecord');
+  // Every frame draws the sprite: its drawing must be loaded first (the walker is a chunk of its own).
+  await kit.loadSprite(doc.settings.sprite);
   const traversal = createTraversal(doc.settings, model, fps);
   const [width, height] = videoSize(o.size, o.canvas);
   const frames = kit.createVideoFrameCanvas({

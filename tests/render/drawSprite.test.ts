@@ -2,7 +2,7 @@ import { afterAll, beforeAll, describe, expect, it, vi } from 'vitest';
 import { SPRITE_ANCHORS } from '../../src/document';
 import { carGroundOffset, drawCar } from '../../src/render/car';
 import type { Ctx2D } from '../../src/render/context';
-import { CAR_SIZE, drawSprite, WALKER_SIZE } from '../../src/render/drawSprite';
+import { CAR_SIZE, drawSprite, loadSprite, WALKER_SIZE } from '../../src/render/drawSprite';
 import { drawTranslucentSprite } from '../../src/render/drawTranslucentSprite';
 import type { SpritePose } from '../../src/motion';
 import { drawWalker, MAX_LEAN, walkerLean } from '../../src/render/walker';
@@ -36,11 +36,13 @@ function callsOf(draw: (ctx: Ctx2D) => void): Call[] {
 
 const POSE: SpritePose = { x: 120, y: 80, angle: 0.4, mirrored: true, odometer: 37 };
 
-beforeAll(() => {
+beforeAll(async () => {
   // Node has no Path2D; the car builds its outlines in them.
   vi.stubGlobal('Path2D', function Path2D() {
     return recorder([]);
   });
+  // The walker's drawing is a chunk loaded on first use (see loadSprite.test.ts for before it is).
+  await loadSprite('walker');
 });
 
 afterAll(() => {
