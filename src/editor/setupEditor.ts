@@ -1,8 +1,8 @@
 import type { Store } from '../document';
 import { fitView, zoomAbout } from '../view';
 import { createEditorContext } from './editorContext';
-import { createEditorKeys } from './editorKeys';
 import type { EditorState } from './editorState';
+import { createLazyEditorKeys } from './lazyEditorKeys';
 import { createPointerGestures } from './pointerGestures';
 
 /**
@@ -55,8 +55,12 @@ export interface Editor {
 export function setupEditor(canvas: HTMLCanvasElement, deps: EditorDeps): Editor {
   const { store, state } = deps;
   const ctx = createEditorContext(canvas, deps);
+  // One signal removes every listener below.
+  const listening = new AbortController();
+  const signal = listening.signal;
   const pointer = createPointerGestures(ctx);
-  const keys = createEditorKeys(ctx);
+  // The keys load when the canvas first gets the focus or a key is pressed (lazyEditorKeys.ts).
+  const keys = createLazyEditorKeys(ctx, signal);
 
   const onWheel = (e: WheelEvent): void => {
     e.preventDefault();
@@ -70,9 +74,6 @@ export function setupEditor(canvas: HTMLCanvasElement, deps: EditorDeps): Editor
     e.preventDefault();
   };
 
-  // One signal removes every listener below.
-  const listening = new AbortController();
-  const signal = listening.signal;
   canvas.addEventListener('pointerdown', pointer.onPointerDown, { signal });
   canvas.addEventListener('pointermove', pointer.onPointerMove, { signal });
   canvas.addEventListener('pointerup', pointer.onPointerUp, { signal });

@@ -1,4 +1,4 @@
-import { describe, expect, it } from 'vitest';
+import { describe, expect, it, onTestFinished, vi } from 'vitest';
 import { createStore, EMPTY_DOCUMENT } from '../../src/document';
 import { createEditorState } from '../../src/editor/editorState';
 import { setupEditor } from '../../src/editor/setupEditor';
@@ -63,5 +63,33 @@ describe('setupEditor', () => {
     const undo = Object.assign(new Event('keydown', { cancelable: true }), { key: 'z', ctrlKey: true });
     keys.dispatchEvent(undo);
     expect(store.doc.points).toHaveLength(1);
+  });
+
+  it('keys pressed before the keyboard chunk has loaded are handled once it has, in order', async () => {
+    const canvas = new FakeCanvas();
+    const keys = new ListenerLedger();
+    const { store } = editorOn(canvas, keys);
+    // The keys ask whether an event came from inside a dialog; Node has no DOM classes.
+    vi.stubGlobal('Element', function Element() {});
+    vi.stubGlobal('HTMLElement', function HTMLElement() {});
+    onTestFinished(() => vi.unstubAllGlobals());
+    store.commit({ ...EMPTY_DOCUMENT, points: [{ x: 1, y: 2 }] });
+    store.commit({
+      ...EMPTY_DOCUMENT,
+      points: [
+        { x: 1, y: 2 },
+        { x: 3, y: 4 },
+      ],
+    });
+    const key = (init: object) => Object.assign(new Event('keydown', { cancelable: true }), init);
+    // Undo twice, then redo once: the end state depends on the order.
+    keys.dispatchEvent(key({ key: 'z', ctrlKey: true }));
+    keys.dispatchEvent(key({ key: 'z', ctrlKey: true }));
+    keys.dispatchEvent(key({ key: 'y', ctrlKey: true }));
+    expect(store.doc.points).toHaveLength(2);
+    await vi.waitFor(() => {
+      expect(store.doc.points).toHaveLength(1);
+    });
+    expect(store.canRedo).toBe(true);
   });
 });
