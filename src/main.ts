@@ -45,6 +45,7 @@ import { setupPanel } from './ui/panel';
 import { setupPersistence } from './ui/persistence';
 import { setupPlots } from './ui/plots';
 import { startPwa } from './pwaStart';
+import { whenIdleAfterLoad } from './whenIdleAfterLoad';
 import { allVisible, fitView } from './view';
 
 // ---------------------------------------------------------------------------------------------------------
@@ -434,6 +435,8 @@ measureOnce();
 onDocument(store.doc, { kind: 'all' });
 // Offline use: the service worker and its update prompt (not in the dev server).
 startPwa();
+// The keyboard shortcuts are wanted before the first key press: their chunk loads once the page is idle.
+whenIdleAfterLoad(() => void editor.loadKeys());
 
 if (TEST_BUILD) {
   installTestHook({

@@ -42,6 +42,8 @@ export interface EditorDeps {
 export interface Editor {
   /** Frames the whole path in the canvas. */
   fit(): void;
+  /** Loads the keyboard shortcuts' chunk now rather than on the first focus or key; false if it failed. */
+  loadKeys(): Promise<boolean>;
   /** Removes every listener the editor added. */
   destroy(): void;
 }
@@ -93,6 +95,7 @@ export function setupEditor(canvas: HTMLCanvasElement, deps: EditorDeps): Editor
       state.view = fitView(store.doc.points, width, height, undefined, deps.model.samples);
       deps.requestRender();
     },
+    loadKeys: () => keys.load(),
     destroy() {
       listening.abort();
     },

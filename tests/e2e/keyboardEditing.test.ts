@@ -26,6 +26,8 @@ describe('editing from the keyboard', () => {
   it('Enter adds points at a visible cursor that the arrows move; [ and ] cycle; Delete removes; all announced', async () => {
     await withApp(openEditor(), async ({ page, errors }) => {
       await tabToCanvas(page);
+      // The keyboard shortcuts are a chunk of their own: the cursor shows once it has loaded.
+      await expect.poll(() => page.evaluate(() => window.__pathlab!.state.cursor)).not.toBeNull();
       const cursor = await page.evaluate(() => window.__pathlab!.state.cursor);
       expect(cursor).not.toBeNull();
       await expect.poll(() => status(page).textContent()).toMatch(/^Cursor at \(\d+, \d+\)\. Enter adds a point/);

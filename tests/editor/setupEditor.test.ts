@@ -72,7 +72,9 @@ describe('setupEditor', () => {
     // The keys ask whether an event came from inside a dialog; Node has no DOM classes.
     vi.stubGlobal('Element', function Element() {});
     vi.stubGlobal('HTMLElement', function HTMLElement() {});
-    onTestFinished(() => vi.unstubAllGlobals());
+    onTestFinished(() => {
+      vi.unstubAllGlobals();
+    });
     store.commit({ ...EMPTY_DOCUMENT, points: [{ x: 1, y: 2 }] });
     store.commit({
       ...EMPTY_DOCUMENT,
