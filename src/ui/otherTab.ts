@@ -2,9 +2,9 @@
 // tab of the origin, HTML § 12.2.1) tells this one, and the File section offers a choice: load the newer
 // document (this tab's work is filed in Recent first) or keep this tab's (the other's is filed in Recent).
 // Nothing happens silently: until the user chooses, the autosave still keeps the other tab's text in
-// Recent before it overwrites it (see keepForeign in autosave.ts).
+// Recent before it overwrites it (see keepForeign in autosave.ts). This module is a chunk of its own,
+// loaded by listenForOtherTabs (otherTabListener.ts) when another tab first saves.
 import { parseDocument, serialize, type PathDocument, type Store } from '../document';
-import { AUTOSAVE_KEY } from '../document/autosave';
 import { fileVersion, type VersionStorage } from '../document/versions';
 import type { FileSection } from './fileSection';
 
@@ -20,12 +20,17 @@ export interface OtherTabOptions {
   signal: AbortSignal;
 }
 
+export interface OtherTabs {
+  /** Another tab saved `text` (the autosave key's new value): offer it, or hide the offer when it is ours. */
+  saved(text: string): void;
+}
+
 function when(): string {
   return new Date().toLocaleTimeString([], { hour: '2-digit', minute: '2-digit', second: '2-digit' });
 }
 
-/** Listens for the other tabs' saves and runs the prompt in `prompt` (FileSection.otherTab). */
-export function listenForOtherTabs(prompt: FileSection['otherTab'], options: OtherTabOptions): void {
+/** Runs the prompt in `prompt` (FileSection.otherTab) for the other tabs' saves it is given. */
+export function createOtherTabs(prompt: FileSection['otherTab'], options: OtherTabOptions): OtherTabs {
   const { store, signal } = options;
   let theirs: { doc: PathDocument; text: string } | null = null;
 
@@ -34,27 +39,6 @@ export function listenForOtherTabs(prompt: FileSection['otherTab'], options: Oth
     prompt.row.hidden = true;
   };
 
-  window.addEventListener(
-    'storage',
-    (e) => {
-      if (e.key !== AUTOSAVE_KEY || e.newValue === null) return;
-      const result = parseDocument(e.newValue);
-      // Only a document can be offered; an unreadable text is still kept by the autosave before overwriting.
-      if (!result.ok) return;
-      if (serialize(result.doc) === serialize(store.doc)) {
-        hide();
-        return;
-      }
-      theirs = { doc: result.doc, text: e.newValue };
-      const n = result.doc.points.length;
-      prompt.text.textContent =
-        `Another tab saved a different version of your path at ${when()} (${n} point${n === 1 ? '' : 's'}). ` +
-        'Load it here, or keep this one? Either way the other is kept in Recent.';
-      prompt.row.hidden = false;
-      options.onNewer();
-    },
-    { signal },
-  );
   prompt.loadNewer.addEventListener(
     'click',
     () => {
@@ -76,4 +60,22 @@ export function listenForOtherTabs(prompt: FileSection['otherTab'], options: Oth
     },
     { signal },
   );
+  return {
+    saved(text) {
+      const result = parseDocument(text);
+      // Only a document can be offered; an unreadable text is still kept by the autosave before overwriting.
+      if (!result.ok) return;
+      if (serialize(result.doc) === serialize(store.doc)) {
+        hide();
+        return;
+      }
+      theirs = { doc: result.doc, text };
+      const n = result.doc.points.length;
+      prompt.text.textContent =
+        `Another tab saved a different version of your path at ${when()} (${n} point${n === 1 ? '' : 's'}). ` +
+        'Load it here, or keep this one? Either way the other is kept in Recent.';
+      prompt.row.hidden = false;
+      options.onNewer();
+    },
+  };
 }

@@ -23,7 +23,7 @@ import type { ExportName } from './download';
 import { listenForFileDrops } from './fileDrops';
 import { createFileSection } from './fileSection';
 import { onFirstUse } from './onFirstUse';
-import { listenForOtherTabs } from './otherTab';
+import { listenForOtherTabs } from './otherTabListener';
 import type { Panel } from './panelTypes';
 import { setupRecent } from './recent';
 
@@ -312,31 +312,37 @@ export function setupPersistence(options: PersistenceOptions): Persistence {
     say,
     signal,
   });
-  listenForOtherTabs(fileSection.otherTab, {
-    store,
-    getStorage,
-    onNewer: () => {
-      fileSection.otherTab.row.scrollIntoView({ block: 'nearest' });
+  listenForOtherTabs(
+    fileSection.otherTab,
+    {
+      store,
+      getStorage,
+      onNewer: () => {
+        fileSection.otherTab.row.scrollIntoView({ block: 'nearest' });
+      },
+      loadNewer: (doc) => {
+        claim();
+        const note = filed();
+        if (!load(doc, true)) return;
+        const n = doc.points.length;
+        const yours = note === '' ? ' Yours is kept in Recent.' : note;
+        say(`Loaded the other tab's version: ${n} point${n === 1 ? '' : 's'}. Undo brings back yours.${yours}`, 'info');
+      },
+      keepMine: (why) => {
+        autosave.saveSoon();
+        say(
+          why === null
+            ? "Kept your version; the other tab's is kept in Recent."
+            : `Kept your version, but the other tab's could not be kept in Recent (${why}).`,
+          why === null ? 'info' : 'warning',
+        );
+      },
+      signal,
     },
-    loadNewer: (doc) => {
-      claim();
-      const note = filed();
-      if (!load(doc, true)) return;
-      const n = doc.points.length;
-      const yours = note === '' ? ' Yours is kept in Recent.' : note;
-      say(`Loaded the other tab's version: ${n} point${n === 1 ? '' : 's'}. Undo brings back yours.${yours}`, 'info');
+    (text) => {
+      say(text, 'error');
     },
-    keepMine: (why) => {
-      autosave.saveSoon();
-      say(
-        why === null
-          ? "Kept your version; the other tab's is kept in Recent."
-          : `Kept your version, but the other tab's could not be kept in Recent (${why}).`,
-        why === null ? 'info' : 'warning',
-      );
-    },
-    signal,
-  });
+  );
 
   const share = async (): Promise<void> => {
     const doc = store.doc; // the document as it was when Share was pressed
