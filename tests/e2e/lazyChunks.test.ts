@@ -48,4 +48,23 @@ describe('chunks loaded on first use', () => {
       for (const e of errors) expect(e).toMatch(/Failed to load resource/);
     });
   });
+
+  it('the walker loads only when a document asks for it, and one that cannot be fetched is named in the alert', async () => {
+    await withApp(openApp(), async ({ page, errors }) => {
+      const requested: string[] = [];
+      await page.route(/\/assets\/walker-[\w-]+\.js$/, (route) => {
+        requested.push(new URL(route.request().url()).pathname);
+        return route.abort('internetdisconnected');
+      });
+      await page.getByRole('button', { name: 'Figure-eight', exact: false }).waitFor();
+      expect(requested).toEqual([]);
+      // The figure-eight example drives the walker.
+      await page.getByRole('combobox', { name: 'Example', exact: true }).selectOption('figure-eight');
+      await expect
+        .poll(() => page.getByRole('alert').textContent())
+        .toMatch(/^The walker sprite could not be loaded \(.+\)\. .*check the network connection.*try again\.$/);
+      expect(requested.length).toBeGreaterThan(0);
+      for (const e of errors) expect(e).toMatch(/Failed to load resource/);
+    });
+  });
 });
