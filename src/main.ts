@@ -20,9 +20,11 @@ import {
   drawKeyboardCursor,
   drawSelection,
   drawSprite,
+  loadSprite,
   pathPicture,
   plotRanges,
   setWorldTransform,
+  spriteReady,
   type LiveRegion,
   type PathLayers,
   type PathPicture,
@@ -38,10 +40,12 @@ import { setupMathToggle } from './ui/mathToggle';
 import { setupCompare } from './ui/compareSection';
 import { setupExamples } from './ui/examples';
 import { setupExportMotion } from './ui/exportMotion';
+import { loadFailure } from './ui/onFirstUse';
 import { setupPanel } from './ui/panel';
 import { setupPersistence } from './ui/persistence';
 import { setupPlots } from './ui/plots';
 import { startPwa } from './pwaStart';
+import { whenIdleAfterLoad } from './whenIdleAfterLoad';
 import { allVisible, fitView } from './view';
 
 // ---------------------------------------------------------------------------------------------------------
@@ -127,6 +131,13 @@ function onDocument(doc: PathDocument, change: Change): void {
     parameterisationMs: model.timings.parameterisationMs,
   });
   panel.setPlayable(drivable());
+  if (!spriteReady(doc.settings.sprite)) {
+    // The walker's drawing is a chunk of its own: drawn from the frame after it has loaded.
+    const kind = doc.settings.sprite;
+    loadSprite(kind).then(requestRender, (error: unknown) => {
+      showMessage(loadFailure(`The ${kind} sprite`, error));
+    });
+  }
   requestRender();
 }
 
@@ -424,6 +435,8 @@ measureOnce();
 onDocument(store.doc, { kind: 'all' });
 // Offline use: the service worker and its update prompt (not in the dev server).
 startPwa();
+// The keyboard shortcuts are wanted before the first key press: their chunk loads once the page is idle.
+whenIdleAfterLoad(() => void editor.loadKeys());
 
 if (TEST_BUILD) {
   installTestHook({
