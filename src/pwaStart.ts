@@ -1,3 +1,5 @@
+import { whenIdleAfterLoad } from './ui/whenIdleAfterLoad';
+
 /**
  * Whether this page registers the service worker, by the build's mode: the product build (`production`)
  * does; the dev server (`development`) never does (it serves modules, not the precached build); the test
@@ -8,16 +10,6 @@
 export function wantsServiceWorker(url: URL, mode: string, hasWorkers: boolean): boolean {
   if (!hasWorkers) return false;
   return mode === 'production' || (mode === 'test' && url.searchParams.has('sw'));
-}
-
-/** Runs `work` once the page has loaded and the main thread is idle (within 2 s of the load at the latest). */
-function whenIdleAfterLoad(work: () => void): void {
-  const idle = (): void => {
-    if (typeof requestIdleCallback === 'function') requestIdleCallback(work, { timeout: 2000 });
-    else setTimeout(work, 0);
-  };
-  if (document.readyState === 'complete') idle();
-  else window.addEventListener('load', idle, { once: true });
 }
 
 /**

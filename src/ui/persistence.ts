@@ -26,6 +26,7 @@ import { onFirstUse } from './onFirstUse';
 import { listenForOtherTabs } from './otherTab';
 import type { Panel } from './panelTypes';
 import { setupRecent } from './recent';
+import { whenIdleAfterLoad } from './whenIdleAfterLoad';
 
 type DownloadModule = typeof import('./download');
 
@@ -268,6 +269,14 @@ export function setupPersistence(options: PersistenceOptions): Persistence {
       say(text, 'error');
     },
   );
+  // The decoder is also fetched ahead, once the page is idle after loading: a chunk fetched just after a
+  // long link was set is not run until the browser has finished with that URL (Chromium holds the fetched
+  // script until its browser process, busy with the navigation, answers: seconds for a 1 MB link), so a
+  // link opened later must find its decoder already loaded. Failing here is silent: opening a link loads
+  // the decoder again, and says so if it cannot.
+  whenIdleAfterLoad(() => {
+    void import('../document/share').catch(() => undefined);
+  });
   const openHash = async (undoable: boolean): Promise<void> => {
     const hash = window.location.hash;
     if (shareData(hash) === null) return;
