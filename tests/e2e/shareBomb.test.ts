@@ -1,9 +1,11 @@
-// A 1 GB deflate bomb in a share link is refused cheaply: under 50 MB of extra memory (V8's heap plus
-// ArrayBuffer backing stores, sampled over the DevTools protocol while the link is read); the time to the
-// refusal and the longest main-thread task (the Long Tasks API) are measured and logged.
+// A 1 GB deflate bomb in a share link is refused cheaply: under 50 MB of extra memory (the page's renderer
+// process's peak resident memory, the kernel's high-water mark, over what it held before the link was
+// set); the time from the app hearing of the link to the refusal and the longest main-thread task (the
+// Long Tasks API) are measured and logged.
+import { readFileSync, writeFileSync } from 'node:fs';
 import { deflateRawSync, constants } from 'node:zlib';
 import { afterAll, describe, expect, it } from 'vitest';
-import { closeBrowser, openApp, withApp } from './harness';
+import { closeBrowser, launchBrowser, openApp, withApp } from './harness';
 import { alertText } from './persistenceHelpers';
 
 afterAll(closeBrowser);
@@ -21,6 +23,35 @@ function zeroBomb(megabytes: number): Buffer {
 }
 
 const toBase64Url = (b: Buffer): string => b.toString('base64url');
+
+/** A field of /proc/<pid>/status in bytes (the kernel gives kB). */
+function statusBytes(pid: number, field: 'VmRSS' | 'VmHWM'): number {
+  const line = readFileSync(`/proc/${pid}/status`, 'utf8')
+    .split('\n')
+    .find((l) => l.startsWith(`${field}:`));
+  if (!line) throw new Error(`/proc/${pid}/status has no ${field}`);
+  return Number(/(\d+)\s*kB/.exec(line)![1]) * 1024;
+}
+
+/**
+ * The peak memory of the browser's renderer processes from now on: the kernel's resident high-water mark
+ * (VmHWM), reset by writing 5 to clear_refs (Linux, proc(5)), so no peak between two samples is missed.
+ * Resolves to a function giving the extra bytes at the peak since the reset, summed over the renderers.
+ */
+async function peakFromNow(): Promise<() => number> {
+  const cdp = await (await launchBrowser()).newBrowserCDPSession();
+  const { processInfo } = (await cdp.send('SystemInfo.getProcessInfo')) as {
+    processInfo: { type: string; id: number }[];
+  };
+  await cdp.detach();
+  const renderers = processInfo.filter((p) => p.type === 'renderer').map((p) => p.id);
+  expect(renderers.length).toBeGreaterThan(0);
+  const base = renderers.map((pid) => {
+    writeFileSync(`/proc/${pid}/clear_refs`, '5');
+    return statusBytes(pid, 'VmRSS');
+  });
+  return () => renderers.reduce((sum, pid, i) => sum + statusBytes(pid, 'VmHWM') - base[i]!, 0);
+}
 
 interface Figures {
   ms: number;
@@ -43,34 +74,29 @@ describe('a decompression bomb in a share link', () => {
       };
       await withApp(openApp({ initScript: listenFirst }), async ({ page, errors }) => {
         await page.getByLabel('Path editor').waitFor();
-        const cdp = await page.context().newCDPSession(page);
-        await cdp.send('HeapProfiler.collectGarbage');
-        const heap = async (): Promise<number> => {
-          const h = await cdp.send('Runtime.getHeapUsage');
-          return h.usedSize + h.backingStorageSize;
-        };
-        const base = await heap();
-        // Long tasks from here on, and the time from setting the hash to the refusal in the alert.
-        await page.evaluate(() => {
-          const w = window as unknown as { __tasks: { start: number; duration: number }[] };
+        // The app fetches the link decoder ahead, once idle after loading, without being asked.
+        await page.waitForFunction(() =>
+          performance.getEntriesByType('resource').some((r) => /\/assets\/share-[\w-]+\.js$/.test(r.name)),
+        );
+        await page.evaluate((h) => {
+          const w = window as unknown as { __bomb: string; __tasks: { start: number; duration: number }[] };
+          w.__bomb = h;
+          // Long tasks from here on.
           w.__tasks = [];
           new PerformanceObserver((list) => {
             for (const e of list.getEntries()) w.__tasks.push({ start: e.startTime, duration: e.duration });
           }).observe({ type: 'longtask' });
-        });
-        let peak = base;
-        const run = { sampling: true };
-        const sampler = (async () => {
-          while (run.sampling) {
-            peak = Math.max(peak, await heap());
-            await new Promise((r) => setTimeout(r, 5));
-          }
-        })();
-        const figures = await page.evaluate(async (h) => {
+        }, hash);
+        const extraBytes = await peakFromNow();
+        const figures = await page.evaluate(async () => {
+          const w = window as unknown as {
+            __bomb: string;
+            __hashAt: number;
+            __tasks: { start: number; duration: number }[];
+          };
           const alert = document.querySelector('[role="alert"]')!;
           // From the moment the app hears of the link (the init script's listener, added before the app's,
           // runs first) to the refusal in the alert.
-          const heard = window as unknown as { __hashAt: number };
           const refused = new Promise<number>((resolve) => {
             const seen = new MutationObserver(() => {
               if (alert.textContent.includes('share link')) {
@@ -82,19 +108,16 @@ describe('a decompression bomb in a share link', () => {
           });
           // The browser's own work on a 1.4 MB URL happens here, in the setter, before the app sees anything.
           const set = performance.now();
-          window.location.hash = h;
+          window.location.hash = w.__bomb;
           const setMs = performance.now() - set;
+          w.__bomb = '';
           const end = await refused;
           // Long-task entries arrive after their task: give them a moment.
           await new Promise((r) => setTimeout(r, 300));
-          const tasks = (window as unknown as { __tasks: { start: number; duration: number }[] }).__tasks
-            .filter((t) => t.start + t.duration > heard.__hashAt)
-            .map((t) => t.duration);
-          return { ms: end - heard.__hashAt, setMs, longest: Math.max(0, ...tasks), tasks } satisfies Figures;
-        }, hash);
-        run.sampling = false;
-        await sampler;
-        const extraMB = (peak - base) / MB;
+          const tasks = w.__tasks.filter((t) => t.start + t.duration > w.__hashAt).map((t) => t.duration);
+          return { ms: end - w.__hashAt, setMs, longest: Math.max(0, ...tasks), tasks } satisfies Figures;
+        });
+        const extraMB = extraBytes() / MB;
         console.log(
           `1 GB bomb: the browser took ${figures.setMs.toFixed(0)} ms to take the ${(hash.length / MB).toFixed(2)} MB URL; ` +
             `then refused in ${figures.ms.toFixed(0)} ms, longest task ${figures.longest.toFixed(0)} ms ` +
