@@ -1,7 +1,8 @@
 // A 1 GB deflate bomb in a share link is refused cheaply: under 50 MB of extra memory (the page's renderer
 // process's peak resident memory, the kernel's high-water mark, over what it held before the link was
-// set); the time from the app hearing of the link to the refusal and the longest main-thread task (the
-// Long Tasks API) are measured and logged.
+// set, less the same for a hash of the same length that carries no document: the browser's own work on a
+// 1.4 MB URL); the time from the app hearing of the link to the refusal and the longest main-thread task
+// (the Long Tasks API) are measured and logged.
 import { readFileSync, writeFileSync } from 'node:fs';
 import { deflateRawSync, constants } from 'node:zlib';
 import { afterAll, describe, expect, it } from 'vitest';
@@ -54,82 +55,118 @@ async function peakFromNow(): Promise<() => number> {
 }
 
 interface Figures {
+  /** From the app hearing of the link (hashchange) to the refusal in the alert, ms. */
   ms: number;
+  /** The browser's `location.hash` setter, before the app hears of anything, ms. */
   setMs: number;
-  longest: number;
+  /** Long tasks (> 50 ms) ending after the hashchange, ms each. */
   tasks: number[];
+  /** Extra bytes at the renderer's peak. */
+  extra: number;
 }
+
+/**
+ * Opens the app, sets `hash` and measures until the refusal appears in the alert, or, with `forMs`, for
+ * that long after the hashchange (a hash the app ignores).
+ */
+async function measure(
+  hash: string,
+  forMs?: number,
+): Promise<Figures & { alert: string; points: number; errors: string[] }> {
+  const listenFirst = (): void => {
+    window.addEventListener('hashchange', () => {
+      (window as unknown as { __hashAt: number }).__hashAt = performance.now();
+    });
+  };
+  return withApp(openApp({ initScript: listenFirst }), async ({ page, errors }) => {
+    await page.getByLabel('Path editor').waitFor();
+    // The app fetches the link decoder ahead, once idle after loading, without being asked.
+    await page.waitForFunction(() =>
+      performance.getEntriesByType('resource').some((r) => /\/assets\/share-[\w-]+\.js$/.test(r.name)),
+    );
+    await page.evaluate((h) => {
+      const w = window as unknown as { __link: string; __tasks: { start: number; duration: number }[] };
+      w.__link = h;
+      // Long tasks from here on.
+      w.__tasks = [];
+      new PerformanceObserver((list) => {
+        for (const e of list.getEntries()) w.__tasks.push({ start: e.startTime, duration: e.duration });
+      }).observe({ type: 'longtask' });
+    }, hash);
+    const extraBytes = await peakFromNow();
+    const figures = await page.evaluate(async (waitMs) => {
+      const w = window as unknown as {
+        __link: string;
+        __hashAt: number;
+        __tasks: { start: number; duration: number }[];
+      };
+      const alert = document.querySelector('[role="alert"]')!;
+      // From the moment the app hears of the link (the init script's listener, added before the app's,
+      // runs first) to the refusal in the alert.
+      const refused = new Promise<number>((resolve) => {
+        const seen = new MutationObserver(() => {
+          if (alert.textContent.includes('share link')) {
+            seen.disconnect();
+            resolve(performance.now());
+          }
+        });
+        seen.observe(alert, { childList: true, characterData: true, subtree: true });
+      });
+      // The browser's own work on a 1.4 MB URL happens here, in the setter, before the app sees anything.
+      const set = performance.now();
+      window.location.hash = w.__link;
+      const setMs = performance.now() - set;
+      w.__link = '';
+      const end =
+        waitMs === null
+          ? await refused
+          : await new Promise<number>((resolve) => {
+              setTimeout(() => {
+                resolve(performance.now());
+              }, waitMs);
+            });
+      // Long-task entries arrive after their task: give them a moment.
+      await new Promise((r) => setTimeout(r, 300));
+      const tasks = w.__tasks.filter((t) => t.start + t.duration > w.__hashAt).map((t) => t.duration);
+      return { ms: end - w.__hashAt, setMs, tasks };
+    }, forMs ?? null);
+    return {
+      ...figures,
+      extra: extraBytes(),
+      alert: await alertText(page),
+      points: await page.evaluate(() => window.__pathlab!.store.doc.points.length),
+      errors,
+    };
+  });
+}
+
+const logged = (what: string, f: Figures): string =>
+  `${what}: the browser took ${f.setMs.toFixed(0)} ms to take the URL; ${f.ms.toFixed(0)} ms from the hashchange to ` +
+  `the end, longest task ${Math.max(0, ...f.tasks).toFixed(0)} ms (${f.tasks.length} over 50 ms), ` +
+  `renderer's peak ${(f.extra / MB).toFixed(1)} MB over its start`;
 
 describe('a decompression bomb in a share link', () => {
   it(
     'a 1 GB bomb is refused with under 50 MB extra memory; its time and longest task are measured',
-    { timeout: 120_000 },
+    { timeout: 240_000 },
     async () => {
-      const hash = `#doc=z${toBase64Url(zeroBomb(1024))}`;
-      expect(hash.length).toBeLessThan(2 * MB); // a URL Chromium accepts
-      const listenFirst = (): void => {
-        window.addEventListener('hashchange', () => {
-          (window as unknown as { __hashAt: number }).__hashAt = performance.now();
-        });
-      };
-      await withApp(openApp({ initScript: listenFirst }), async ({ page, errors }) => {
-        await page.getByLabel('Path editor').waitFor();
-        // The app fetches the link decoder ahead, once idle after loading, without being asked.
-        await page.waitForFunction(() =>
-          performance.getEntriesByType('resource').some((r) => /\/assets\/share-[\w-]+\.js$/.test(r.name)),
-        );
-        await page.evaluate((h) => {
-          const w = window as unknown as { __bomb: string; __tasks: { start: number; duration: number }[] };
-          w.__bomb = h;
-          // Long tasks from here on.
-          w.__tasks = [];
-          new PerformanceObserver((list) => {
-            for (const e of list.getEntries()) w.__tasks.push({ start: e.startTime, duration: e.duration });
-          }).observe({ type: 'longtask' });
-        }, hash);
-        const extraBytes = await peakFromNow();
-        const figures = await page.evaluate(async () => {
-          const w = window as unknown as {
-            __bomb: string;
-            __hashAt: number;
-            __tasks: { start: number; duration: number }[];
-          };
-          const alert = document.querySelector('[role="alert"]')!;
-          // From the moment the app hears of the link (the init script's listener, added before the app's,
-          // runs first) to the refusal in the alert.
-          const refused = new Promise<number>((resolve) => {
-            const seen = new MutationObserver(() => {
-              if (alert.textContent.includes('share link')) {
-                seen.disconnect();
-                resolve(performance.now());
-              }
-            });
-            seen.observe(alert, { childList: true, characterData: true, subtree: true });
-          });
-          // The browser's own work on a 1.4 MB URL happens here, in the setter, before the app sees anything.
-          const set = performance.now();
-          window.location.hash = w.__bomb;
-          const setMs = performance.now() - set;
-          w.__bomb = '';
-          const end = await refused;
-          // Long-task entries arrive after their task: give them a moment.
-          await new Promise((r) => setTimeout(r, 300));
-          const tasks = w.__tasks.filter((t) => t.start + t.duration > w.__hashAt).map((t) => t.duration);
-          return { ms: end - w.__hashAt, setMs, longest: Math.max(0, ...tasks), tasks } satisfies Figures;
-        });
-        const extraMB = extraBytes() / MB;
-        console.log(
-          `1 GB bomb: the browser took ${figures.setMs.toFixed(0)} ms to take the ${(hash.length / MB).toFixed(2)} MB URL; ` +
-            `then refused in ${figures.ms.toFixed(0)} ms, longest task ${figures.longest.toFixed(0)} ms ` +
-            `(${figures.tasks.length} over 50 ms), extra memory at peak ${extraMB.toFixed(1)} MB`,
-        );
-        expect(await alertText(page)).toMatch(/This share link cannot be opened: its document is larger than 10\.0 MB/);
-        // Memory does not depend on how busy the machine is: it shows the bomb was not inflated. The times
-        // do (tests never assert on wall-clock time, STYLE.md): they are logged, and the README reports them.
-        expect(extraMB).toBeLessThan(50);
-        expect(await page.evaluate(() => window.__pathlab!.store.doc.points.length)).toBe(0);
-        expect(errors).toEqual([]);
-      });
+      const data = `z${toBase64Url(zeroBomb(1024))}`;
+      expect(data.length).toBeLessThan(2 * MB); // a URL Chromium accepts
+      const bomb = await measure(`#doc=${data}`);
+      // The same length of hash without a document, watched as long: what the browser itself spends.
+      const plain = await measure(`#not=${data}`, bomb.ms);
+      const extraMB = (bomb.extra - plain.extra) / MB;
+      console.log(
+        `${logged(`1 GB bomb (${(data.length / MB).toFixed(2)} MB of URL)`, bomb)}\n${logged('the same URL without a document', plain)}\n` +
+          `extra memory at peak for refusing the bomb: ${extraMB.toFixed(1)} MB`,
+      );
+      expect(bomb.alert).toMatch(/This share link cannot be opened: its document is larger than 10\.0 MB/);
+      expect(plain.alert).not.toMatch(/share link/);
+      // Memory does not depend on how busy the machine is: it shows the bomb was not inflated. The times
+      // do (tests never assert on wall-clock time, STYLE.md): they are logged, and the README reports them.
+      expect(extraMB).toBeLessThan(50);
+      expect(bomb.points).toBe(0);
+      expect([...bomb.errors, ...plain.errors]).toEqual([]);
     },
   );
 });
