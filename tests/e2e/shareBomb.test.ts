@@ -84,6 +84,14 @@ async function measure(
     await page.waitForFunction(() =>
       performance.getEntriesByType('resource').some((r) => /\/assets\/share-[\w-]+\.js$/.test(r.name)),
     );
+    // Its response is in the timeline before the chunk has run: let the page go idle once more, as it is
+    // when a user opens a link some time after the page loaded.
+    await page.evaluate(
+      () =>
+        new Promise((resolve) => {
+          requestIdleCallback(resolve, { timeout: 2000 });
+        }),
+    );
     await page.evaluate((h) => {
       const w = window as unknown as { __link: string; __tasks: { start: number; duration: number }[] };
       w.__link = h;
