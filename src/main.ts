@@ -29,6 +29,7 @@ import {
   type StaticScene,
 } from './render';
 import { drawLoading } from './render/drawLoading';
+import { markerViewport } from './render/markerViewport';
 import { parameterize, parameterizeSteps, reparameterize } from './spline';
 import { TEST_BUILD, endFrame, installTestHook } from './testHook';
 import { createAnimationView } from './ui/animationView';
@@ -69,6 +70,9 @@ const store = createPathStore(baseStore, model, showError, {
     requestRender();
   },
   onEndMerge: () => {
+    // The path store has brought the markers a drag deferred up to date.
+    picture = pathPicture(store.doc, model);
+    requestRender();
     endLiveRegion();
   },
 });
@@ -312,6 +316,9 @@ function frame(now: number): void {
   stepInput.settings = s;
   compare.step(animation, stepInput);
   stepAnimation(animation, stepInput);
+
+  // Markers deferred by a drag are kept current where the canvas shows them.
+  if (model.setViewport(markerViewport(state.view, size.width, size.height))) picture = pathPicture(doc, model);
 
   // Draw: everything below only reads.
   scene.version = backgroundVersion;

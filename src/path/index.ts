@@ -3,3 +3,4 @@
 export { createPathModel, type Parameterizer, type PathModel, type PathTimings } from './pathModel';
 export { createPathStore, type PathStoreEvents } from './pathStore';
 export { splineOptions } from './splineOptions';
+export type { WorldRect } from './visibleMarkers';

@@ -3,6 +3,7 @@ import {
   affectedSegments,
   isClosed,
   createSpline,
+  sampleEqualDistances,
   sampleSpline,
   type ArcLength,
   type ArcMethod,
@@ -10,6 +11,7 @@ import {
   type Spline,
 } from '../spline';
 import { markerCoordinates, writeMarkers, writeMarkersSteps } from './markers';
+import { markerRuns, markVisibleSegments, type WorldRect } from './visibleMarkers';
 import { resample } from './resample';
 import { sameCurve, splineOptions } from './splineOptions';
 
@@ -51,6 +53,13 @@ export interface PathModel {
   readonly markers: Float64Array;
   /** true: `markers` are spread along the whole path (arc length on), so a moved point may move all of them. */
   readonly markersAlongPath: boolean;
+  /**
+   * Null when every marker is current. During a drag of a long path (see `update`'s `deferMarkers`) only
+   * the markers that can lie on the segments meeting the viewport are brought up to date on each move:
+   * then the [from, to) pairs of marker indices that are current, ascending (the others hold older
+   * positions and must not be drawn). A view that changes with the geometry: read it, do not keep it.
+   */
+  readonly markerRuns: Int32Array | null;
   readonly arc: ArcLength;
   readonly version: number;
   readonly timings: PathTimings;
@@ -58,9 +67,19 @@ export interface PathModel {
   readonly lastUpdate: 'none' | 'partial' | 'full';
   /**
    * Brings the geometry up to date with `doc`. A `point` change recomputes only the segments that point
-   * affects. On an error (e.g. a RangeError from the math) it throws and keeps the previous state.
+   * affects. On an error (e.g. a RangeError from the math) it throws and keeps the previous state. With
+   * `deferMarkers` (one move of a drag), a `point` change on a path of more than DEFER_MARKERS markers
+   * along the path rewrites only the markers in the viewport (see `markerRuns`); `completeMarkers` or any
+   * later update without it brings the rest up to date.
    */
-  update(doc: PathDocument, change?: Change): void;
+  update(doc: PathDocument, change?: Change, deferMarkers?: boolean): void;
+  /**
+   * The part of the world the markers must be current in while they are deferred, world px (null: all of
+   * it). Returns true when that rewrote markers (`markerRuns` changed).
+   */
+  setViewport(rect: WorldRect | null): boolean;
+  /** Brings every deferred marker up to date, as a full recompute writes them; false when none was deferred. */
+  completeMarkers(): boolean;
   /** The segments control point `index` of the current document shapes (inclusive; may wrap when closed). */
   affected(index: number): SegmentRange;
   /**
@@ -85,6 +104,11 @@ const HEAVY_MARKERS = 100_000;
 const STEP_SEGMENTS = 2_000;
 const STEP_SAMPLES = 100_000;
 const STEP_MARKERS = 20_000;
+/**
+ * Markers along the path beyond this many are deferred during a drag (update's `deferMarkers`): all of them
+ * move with each move (the spacing is the length over their count), at about 0.4 µs each.
+ */
+const DEFER_MARKERS = 5000;
 
 /**
  * `buffer` when it can hold `length` numbers and is not far too large, else a new one with some room to
@@ -106,6 +130,12 @@ export function createPathModel(arcs: Parameterizer): PathModel {
   let markers = markerBuffer;
   let arc = arcs.parameterize(spline, { method: DEFAULT_SETTINGS.arcMethod });
   let markersAlongPath = DEFAULT_SETTINGS.arcLength;
+  /** While markers are deferred: the viewport, each segment's meeting it (valid when `flagsValid`), the runs. */
+  let viewport: WorldRect | null = null;
+  let flags = new Uint8Array(0);
+  let flagsValid = false;
+  let runs = new Int32Array(0);
+  let markerRunsView: Int32Array | null = null;
   let version = 0;
   let lastUpdate: PathModel['lastUpdate'] = 'none';
   const timings: PathTimings = { interpolationMs: 0, parameterisationMs: 0 };
@@ -118,6 +148,42 @@ export function createPathModel(arcs: Parameterizer): PathModel {
     markers = markerBuffer.subarray(0, size);
     writeMarkers(s, closed, sp, table, markers);
     markersAlongPath = s.arcLength;
+    markerRunsView = null;
+  }
+
+  /**
+   * Rewrites the markers of `sp` (arc length on) that can lie in the viewport, after segments first … last
+   * changed shape (their flags are refreshed; all flags when they are not valid), and records their runs.
+   */
+  function viewportMarkers(
+    s: Settings,
+    closed: boolean,
+    sp: Spline,
+    table: ArcLength,
+    first: number,
+    last: number,
+  ): void {
+    const count = sp.segmentCount;
+    if (viewport === null) {
+      if (flags.length !== count) flags = new Uint8Array(count);
+      flags.fill(1);
+      flagsValid = false;
+    } else if (!flagsValid || flags.length !== count) {
+      if (flags.length !== count) flags = new Uint8Array(count);
+      markVisibleSegments(sp, viewport, flags);
+      flagsValid = true;
+    } else if (last >= first) {
+      markVisibleSegments(sp, viewport, flags, first, last);
+    }
+    if (runs.length < count + 3) runs = new Int32Array(count + 3);
+    const total = markers.length / 2;
+    const step = table.length / (s.density * count);
+    const pairs = markerRuns(flags, table, step, total, closed, runs);
+    for (let p = 0; p < pairs; p++) {
+      const to = runs[2 * p + 1]!;
+      sampleEqualDistances(table, step, to, markers, !closed && to === total, runs[2 * p]);
+    }
+    markerRunsView = runs.subarray(0, 2 * pairs);
   }
 
   function full(next: PathDocument): void {
@@ -184,6 +250,8 @@ export function createPathModel(arcs: Parameterizer): PathModel {
     samples = nextSamples;
     markers = nextMarkers;
     markersAlongPath = s.arcLength;
+    markerRunsView = null;
+    flagsValid = false;
     spline = sp;
     arc = table;
     timings.interpolationMs = interpolation;
@@ -192,7 +260,7 @@ export function createPathModel(arcs: Parameterizer): PathModel {
   }
 
   /** One point moved: new coefficients, then resample and re-measure only the affected segments. */
-  function partial(next: PathDocument, index: number): void {
+  function partial(next: PathDocument, index: number, deferMarkers: boolean): void {
     const s = next.settings;
     const t0 = performance.now();
     const sp = createSpline(next.points, splineOptions(s, next.points));
@@ -203,9 +271,12 @@ export function createPathModel(arcs: Parameterizer): PathModel {
     // Written in place only now that nothing can throw any more.
     resample(sp, s.grain, range.first, range.last, samples);
     const t3 = performance.now();
-    if (range.last >= range.first) {
-      const closed = isClosed(next.points.length, s);
+    const closed = isClosed(next.points.length, s);
+    if (deferMarkers && s.arcLength && markers.length / 2 > DEFER_MARKERS) {
+      viewportMarkers(s, closed, sp, table, range.first, range.last);
+    } else if (range.last >= range.first || markerRunsView !== null) {
       writeMarkers(s, closed, sp, table, markers, range.first, range.last);
+      markerRunsView = null;
     }
     spline = sp;
     arc = table;
@@ -230,6 +301,9 @@ export function createPathModel(arcs: Parameterizer): PathModel {
     get markersAlongPath() {
       return markersAlongPath;
     },
+    get markerRuns() {
+      return markerRunsView;
+    },
     get arc() {
       return arc;
     },
@@ -246,7 +320,7 @@ export function createPathModel(arcs: Parameterizer): PathModel {
       if (doc === null || index < 0 || index >= doc.points.length) return { first: 0, last: -1 };
       return affectedSegments(doc.points.length, splineOptions(doc.settings, doc.points), index);
     },
-    update(next, change = { kind: 'all' }) {
+    update(next, change = { kind: 'all' }, deferMarkers = false) {
       if (next === doc) return;
       const prev = doc;
       if (needsFull(next, change)) {
@@ -255,13 +329,38 @@ export function createPathModel(arcs: Parameterizer): PathModel {
         // Only settings that do not shape the curve changed: markers at most.
         const a = prev.settings;
         const b = next.settings;
-        if (a.density !== b.density || a.arcLength !== b.arcLength) allMarkers(b, next.points.length, spline, arc);
+        if (a.density !== b.density || a.arcLength !== b.arcLength || markerRunsView !== null) {
+          allMarkers(b, next.points.length, spline, arc);
+        }
         lastUpdate = 'none';
       } else if (change.kind === 'point') {
-        partial(next, change.index);
+        partial(next, change.index, deferMarkers);
       }
       doc = next;
       version++;
+    },
+    setViewport(rect) {
+      if (
+        rect === viewport ||
+        (rect !== null &&
+          viewport !== null &&
+          rect.left === viewport.left &&
+          rect.top === viewport.top &&
+          rect.right === viewport.right &&
+          rect.bottom === viewport.bottom)
+      ) {
+        return false;
+      }
+      viewport = rect;
+      flagsValid = false;
+      if (markerRunsView === null || doc === null) return false;
+      viewportMarkers(doc.settings, isClosed(doc.points.length, doc.settings), spline, arc, 0, -1);
+      return true;
+    },
+    completeMarkers() {
+      if (markerRunsView === null || doc === null) return false;
+      allMarkers(doc.settings, doc.points.length, spline, arc);
+      return true;
     },
     updateSteps(next, change = { kind: 'all' }) {
       if (next === doc || !needsFull(next, change)) return null;

@@ -8,7 +8,7 @@ const SLICE_MS = 30;
 export interface PathStoreEvents {
   /** A large document started (`doc`) or stopped (null) waiting for its geometry. */
   readonly onPending?: (doc: PathDocument | null) => void;
-  /** A run of merged edits ended (a drag, a slider released). */
+  /** A run of merged edits ended (a drag, a slider released); every marker is current again by then. */
   readonly onEndMerge?: () => void;
 }
 
@@ -85,7 +85,8 @@ export function createPathStore(
       let steps: Generator<void, void, void> | null;
       try {
         steps = model.updateSteps(next, change);
-        if (steps === null) model.update(next, change);
+        // A merged run of point moves (a drag) may defer the markers off screen until it ends.
+        if (steps === null) model.update(next, change, options.merge !== undefined);
       } catch (error) {
         onError(error);
         return;
@@ -100,6 +101,7 @@ export function createPathStore(
     },
     endMerge: () => {
       store.endMerge();
+      model.completeMarkers();
       onEndMerge?.();
     },
     undo: () => {

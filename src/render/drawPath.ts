@@ -4,6 +4,7 @@ import { dotStamp } from './dotStamp';
 import { drawSnappedDots } from './snappedDots';
 import { screenBudget } from './screenBudget';
 import { drawMarkers } from './drawMarkers';
+import { createMarkerRunFilter } from './markerRunFilter';
 import { curveTolerance } from './curveTolerance';
 import { createPolylineSimplifier } from './polylineSimplifier';
 import { THEME } from './theme';
@@ -24,6 +25,8 @@ export interface PathPicture {
   readonly density: number;
   /** Whether the markers belong to the whole path (any moving point moves them all) rather than to segments. */
   readonly markersAlongPath: boolean;
+  /** When only some markers along the path are current (a drag, PathModel.markerRuns): their [from, to) index pairs. */
+  readonly markerRuns?: Int32Array | null;
   readonly showPolygon: boolean;
   readonly showCurve: boolean;
   readonly showMarkers: boolean;
@@ -222,7 +225,8 @@ export function drawPath(
     if (!pic.markersAlongPath) {
       drawMarkers(ctx, markers, THEME.markerRadius, THEME.marker, dpr, (k) => want(segLive(Math.floor(k / density))));
     } else if (want(live !== null)) {
-      drawMarkers(ctx, markers, THEME.markerRadius, THEME.marker, dpr);
+      const runs = pic.markerRuns ? runFilter.reset(pic.markerRuns) : undefined;
+      drawMarkers(ctx, markers, THEME.markerRadius, THEME.marker, dpr, runs);
     }
   }
   if (layers.points && budget && n > DOT_BUDGET) {
@@ -265,6 +269,7 @@ const DOT_BUDGET = 2000;
 /** CSS px: a control point this close to the one drawn just before it is not stamped again. */
 const NEAR_POINT = 1 / 16;
 const simplifier = createPolylineSimplifier();
+const runFilter = createMarkerRunFilter();
 
 /** Highlights the selected control point with a ring and a filled centre (world transform set). */
 export function drawSelection(ctx: Ctx2D, p: Point, scale: number): void {

@@ -14,6 +14,7 @@ export function pathPicture(doc: PathDocument, model: PathModel): PathPicture {
     markers: model.markers,
     density: s.density,
     markersAlongPath: model.markersAlongPath,
+    markerRuns: model.markerRuns,
     showPolygon: s.showPolygon,
     showCurve: s.showCurve,
     showMarkers: s.showMarkers,

@@ -1,0 +1,230 @@
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import { movePoint, setSettings } from '../../src/document/edits';
+import { EMPTY_DOCUMENT, type PathDocument, type Settings } from '../../src/document/types';
+import { createPathModel, type PathModel } from '../../src/path/pathModel';
+import { markerRuns, segmentMeets, type WorldRect } from '../../src/path/visibleMarkers';
+import { createSpline, parameterize, reparameterize } from '../../src/spline';
+import { expectClose } from '../helpers/close';
+
+const arcs = { parameterize, reparameterize };
+
+/** A serpentine of `n` points, 40 to a row, 12 px apart (n = 1,500 at density 4: 5,996 markers, beyond the deferral budget). */
+function serpentine(n: number, settings: Partial<Settings> = {}): PathDocument {
+  const points = [];
+  for (let i = 0; i < n; i++) {
+    const row = Math.floor(i / 40);
+    const k = i % 40;
+    const col = row % 2 === 0 ? k : 39 - k;
+    points.push({ x: col * 12, y: row * 15 + (k % 2) * 4 });
+  }
+  return { points, settings: { ...EMPTY_DOCUMENT.settings, ...settings } };
+}
+
+/** The markers a fresh model computes for `doc` in one full recompute. */
+function fullMarkers(doc: PathDocument): Float64Array {
+  const fresh = createPathModel(arcs);
+  fresh.update(doc);
+  return fresh.markers.slice();
+}
+
+const inRect = (x: number, y: number, r: WorldRect): boolean =>
+  x >= r.left && x <= r.right && y >= r.top && y <= r.bottom;
+
+/** Drags point `index` by (dx, dy) per move, `moves` times, as the path store does (deferMarkers). */
+function drag(model: PathModel, doc: PathDocument, index: number, moves: number, dx: number, dy: number): PathDocument {
+  let d = doc;
+  for (let m = 1; m <= moves; m++) {
+    const p = doc.points[index]!;
+    const edit = movePoint(d, index, { x: p.x + m * dx, y: p.y + m * dy });
+    model.update(edit.doc, edit.change, true);
+    d = edit.doc;
+  }
+  return d;
+}
+
+/** Every marker of the fresh full recompute that lies in `rect` is current in `model` (inside its runs, within 1e-9 of the length). */
+function expectViewportCurrent(model: PathModel, doc: PathDocument, rect: WorldRect): void {
+  const expected = fullMarkers(doc);
+  const runs = model.markerRuns;
+  expect(runs, 'markers deferred').not.toBeNull();
+  const current = new Uint8Array(expected.length / 2);
+  for (let p = 0; p < runs!.length; p += 2) current.fill(1, runs![p], runs![p + 1]);
+  const tol = 1e-9 * model.arc.length;
+  let seen = 0;
+  for (let k = 0; k < current.length; k++) {
+    const x = expected[2 * k]!;
+    const y = expected[2 * k + 1]!;
+    if (current[k] === 1) {
+      expect(Math.abs(model.markers[2 * k]! - x), `marker ${k}.x`).toBeLessThanOrEqual(tol);
+      expect(Math.abs(model.markers[2 * k + 1]! - y), `marker ${k}.y`).toBeLessThanOrEqual(tol);
+    } else if (inRect(x, y, rect)) {
+      expect.fail(`marker ${k} at (${x}, ${y}) lies in the viewport but is not current`);
+    }
+    if (inRect(x, y, rect)) seen++;
+  }
+  expect(seen, 'markers in the viewport').toBeGreaterThan(0);
+}
+
+describe('markers deferred during a drag', () => {
+  it('with nothing deferred, a viewport or completing the markers changes nothing', () => {
+    const model = createPathModel(arcs);
+    expect(model.setViewport({ left: 0, top: 0, right: 10, bottom: 10 })).toBe(false);
+    expect(model.completeMarkers()).toBe(false);
+    model.update(serpentine(3));
+    expect(model.setViewport({ left: 0, top: 0, right: 20, bottom: 10 })).toBe(false);
+    expect(model.markerRuns).toBeNull();
+  });
+
+  it('a path of few markers is not deferred: every move rewrites them all', () => {
+    const model = createPathModel(arcs);
+    const doc = serpentine(200);
+    model.update(doc);
+    model.setViewport({ left: 0, top: 0, right: 50, bottom: 50 });
+    const moved = drag(model, doc, 100, 3, 2, -1);
+    expect(model.markerRuns).toBeNull();
+    expect(model.markers).toEqual(fullMarkers(moved));
+  });
+
+  it('every marker in the viewport is current after each move, and completing them equals a full recompute', () => {
+    for (const closed of [false, true]) {
+      const model = createPathModel(arcs);
+      const doc = serpentine(1500, { closed });
+      model.update(doc);
+      const rect = { left: 100, top: 200, right: 300, bottom: 330 };
+      model.setViewport(rect);
+      let d = doc;
+      for (let round = 0; round < 3; round++) {
+        d = drag(model, d, 700, 1, 3 + round, 5 - round);
+        expectViewportCurrent(model, d, rect);
+      }
+      expect(model.markerRuns!.length, 'only some runs').toBeGreaterThan(0);
+      expect(model.completeMarkers()).toBe(true);
+      expect(model.markerRuns).toBeNull();
+      const expected = fullMarkers(d);
+      const tol = 1e-9 * model.arc.length;
+      expect(model.markers.length).toBe(expected.length);
+      for (let i = 0; i < expected.length; i++) {
+        expect(Math.abs(model.markers[i]! - expected[i]!), `closed ${closed}, coordinate ${i}`).toBeLessThanOrEqual(
+          tol,
+        );
+      }
+    }
+  });
+
+  it('a point dragged out of the viewport, the viewport moved or a closed path’s start in view keep the visible markers current', () => {
+    const model = createPathModel(arcs);
+    const doc = serpentine(1500, { closed: true });
+    model.update(doc);
+    // Around the start (and end) of the closed path, then elsewhere.
+    const start = { left: -20, top: -20, right: 30, bottom: 30 };
+    model.setViewport(start);
+    const d = drag(model, doc, 1499, 4, -6, 9);
+    expectViewportCurrent(model, d, start);
+    const elsewhere = { left: 200, top: 600, right: 400, bottom: 800 };
+    expect(model.setViewport(elsewhere)).toBe(true);
+    expectViewportCurrent(model, d, elsewhere);
+    expect(model.setViewport({ ...elsewhere })).toBe(false);
+  });
+
+  it('without a viewport every marker stays current', () => {
+    const model = createPathModel(arcs);
+    const doc = serpentine(1500);
+    model.update(doc);
+    const d = drag(model, doc, 10, 2, 4, 4);
+    const runs = model.markerRuns;
+    expect(runs).not.toBeNull();
+    expect([...runs!]).toEqual([0, model.markers.length / 2]);
+    const expected = fullMarkers(d);
+    for (let i = 0; i < expected.length; i++) expectClose(model.markers[i]!, expected[i]!, 1e-9, `coordinate ${i}`);
+  });
+
+  it('any later update without deferral brings every marker up to date', () => {
+    for (const next of ['settings', 'move'] as const) {
+      const model = createPathModel(arcs);
+      const doc = serpentine(1500);
+      model.update(doc);
+      model.setViewport({ left: 0, top: 0, right: 60, bottom: 60 });
+      let d = drag(model, doc, 30, 2, 5, 0);
+      expect(model.markerRuns).not.toBeNull();
+      if (next === 'settings') {
+        const edit = setSettings(d, { showPolygon: !d.settings.showPolygon });
+        model.update(edit.doc, edit.change);
+        d = edit.doc;
+      } else {
+        const edit = movePoint(d, 31, { x: 1, y: 2 });
+        model.update(edit.doc, edit.change);
+        d = edit.doc;
+      }
+      expect(model.markerRuns, next).toBeNull();
+      expect(model.markers, next).toEqual(fullMarkers(d));
+    }
+  });
+});
+
+describe('segmentMeets (exact bounding box of a cubic segment)', () => {
+  it('a rectangle away from the segment misses it; one around any of its points meets it', () => {
+    fc.assert(
+      fc.property(
+        fc.array(
+          fc.record({
+            x: fc.double({ min: -100, max: 100, noNaN: true }),
+            y: fc.double({ min: -100, max: 100, noNaN: true }),
+          }),
+          {
+            minLength: 4,
+            maxLength: 4,
+          },
+        ),
+        fc.double({ min: 0, max: 1, noNaN: true }),
+        (points, u) => {
+          const spline = createSpline(points, { kind: 'cardinal', tension: -1 });
+          for (let i = 0; i < spline.segmentCount; i++) {
+            const p = spline.point(i, u);
+            const tiny = 1e-9 * (1 + Math.abs(p.x) + Math.abs(p.y));
+            const around = { left: p.x - tiny, right: p.x + tiny, top: p.y - tiny, bottom: p.y + tiny };
+            expect(segmentMeets(spline.coefficients, i, around)).toBe(true);
+            // Just beyond the segment's largest x (sampled, then refined by ternary search): missed, so the box
+            // is exact (to 1e-9), not merely bounding.
+            let best = 0;
+            for (let k = 1; k <= 1000; k++) if (spline.point(i, k / 1000).x > spline.point(i, best / 1000).x) best = k;
+            let lo = Math.max(0, best - 1) / 1000;
+            let hi = Math.min(1000, best + 1) / 1000;
+            for (let it = 0; it < 200; it++) {
+              const a = lo + (hi - lo) / 3;
+              const b = hi - (hi - lo) / 3;
+              if (spline.point(i, a).x < spline.point(i, b).x) lo = a;
+              else hi = b;
+            }
+            const maxX = Math.max(spline.point(i, lo).x, spline.point(i, best / 1000).x);
+            const beyond = { left: maxX + 1e-9 * (1 + Math.abs(maxX)), right: maxX + 10, top: -1e9, bottom: 1e9 };
+            expect(segmentMeets(spline.coefficients, i, beyond)).toBe(false);
+          }
+        },
+      ),
+      { numRuns: 200, seed: 15 },
+    );
+  });
+});
+
+describe('markerRuns', () => {
+  it('no flagged segment gives no run; all flagged gives every marker', () => {
+    const spline = createSpline(
+      [
+        { x: 0, y: 0 },
+        { x: 100, y: 0 },
+        { x: 100, y: 100 },
+      ],
+      { kind: 'cardinal' },
+    );
+    const table = parameterize(spline);
+    const runs = new Int32Array(8);
+    expect(markerRuns(new Uint8Array(2), table, table.length / 8, 9, false, runs)).toBe(0);
+    expect(markerRuns(new Uint8Array([1, 1]), table, table.length / 8, 9, false, runs)).toBe(1);
+    expect([...runs.subarray(0, 2)]).toEqual([0, 9]);
+    // A closed path's last segment ends at marker 0.
+    expect(markerRuns(new Uint8Array([0, 1]), table, table.length / 8, 8, true, runs)).toBe(2);
+    expect(runs[0]).toBe(0);
+    expect(runs[1]).toBe(1);
+  });
+});
