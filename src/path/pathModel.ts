@@ -5,6 +5,7 @@ import {
   createSpline,
   sampleEqualDistances,
   sampleSpline,
+  updateSpline,
   type ArcLength,
   type ArcMethod,
   type SegmentRange,
@@ -263,8 +264,9 @@ export function createPathModel(arcs: Parameterizer): PathModel {
   function partial(next: PathDocument, index: number, deferMarkers: boolean): void {
     const s = next.settings;
     const t0 = performance.now();
-    const sp = createSpline(next.points, splineOptions(s, next.points));
-    const range = affectedSegments(next.points.length, splineOptions(s, next.points), index);
+    const options = splineOptions(s, next.points);
+    const range = affectedSegments(next.points.length, options, index);
+    const sp = updateSpline(spline, next.points, options, range.first, range.last);
     const t1 = performance.now();
     const table = range.last < range.first ? arc : arcs.reparameterize(arc, sp, range.first, range.last);
     const t2 = performance.now();

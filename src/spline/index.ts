@@ -21,6 +21,7 @@ export {
   type BasisRow,
 } from './bases';
 export { createSpline, splineFromCoefficients } from './createSpline';
+export { updateSpline } from './updateSpline';
 export { sampleSpline } from './sampleSpline';
 export { sampleEqualDistances } from './sampleEqualDistances';
 export { segmentCountFor } from './segmentCountFor';
