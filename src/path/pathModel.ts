@@ -81,6 +81,14 @@ export interface PathModel {
   setViewport(rect: WorldRect | null): boolean;
   /** Brings every deferred marker up to date, as a full recompute writes them; false when none was deferred. */
   completeMarkers(): boolean;
+  /**
+   * completeMarkers cut into steps of a few milliseconds, for a path whose full recompute runs in steps
+   * (updateSteps), written as that recompute writes them into a buffer of their own until the last step
+   * (so the model stays as it is meanwhile). It returns true when it brought the markers up to date, false
+   * when the model moved on to another document meanwhile (it then stops at its next step, without effect).
+   * Null when nothing is deferred or completeMarkers is cheap enough to run at once.
+   */
+  completeMarkersSteps(): Generator<void, boolean, void> | null;
   /** The segments control point `index` of the current document shapes (inclusive; may wrap when closed). */
   affected(index: number): SegmentRange;
   /**
@@ -359,6 +367,27 @@ export function createPathModel(arcs: Parameterizer): PathModel {
       viewportMarkers(doc.settings, isClosed(doc.points.length, doc.settings), spline, arc, 0, -1);
       return true;
     },
+    completeMarkersSteps() {
+      const d = doc;
+      if (markerRunsView === null || d === null || !heavy(d)) return null;
+      const s = d.settings;
+      const sp = spline;
+      const table = arc;
+      const size = markers.length;
+      return (function* () {
+        const next = new Float64Array(size);
+        const writing = writeMarkersSteps(s, isClosed(d.points.length, s), sp, table, next, STEP_MARKERS);
+        while (!writing.next().done) {
+          if (doc !== d) return false;
+          yield;
+        }
+        if (doc !== d) return false;
+        markerBuffer = next;
+        markers = next;
+        markerRunsView = null;
+        return true;
+      })();
+    },
     completeMarkers() {
       if (markerRunsView === null || doc === null) return false;
       allMarkers(doc.settings, doc.points.length, spline, arc);
@@ -366,11 +395,7 @@ export function createPathModel(arcs: Parameterizer): PathModel {
     },
     updateSteps(next, change = { kind: 'all' }) {
       if (next === doc || !needsFull(next, change)) return null;
-      const s = next.settings;
-      const segments = Math.max(0, next.points.length - 1);
-      if (segments <= HEAVY_SEGMENTS && segments * s.grain <= HEAVY_SAMPLES && segments * s.density <= HEAVY_MARKERS) {
-        return null;
-      }
+      if (!heavy(next)) return null;
       return (function* () {
         yield* fullSteps(next, true);
         doc = next;
@@ -378,6 +403,13 @@ export function createPathModel(arcs: Parameterizer): PathModel {
       })();
     },
   };
+
+  /** Whether a full recompute of `next` is run in steps (HEAVY_SEGMENTS and friends). */
+  function heavy(next: PathDocument): boolean {
+    const s = next.settings;
+    const segments = Math.max(0, next.points.length - 1);
+    return segments > HEAVY_SEGMENTS || segments * s.grain > HEAVY_SAMPLES || segments * s.density > HEAVY_MARKERS;
+  }
 
   /** Whether bringing the model to `next` needs a full recompute (see update). */
   function needsFull(next: PathDocument, change: Change): boolean {

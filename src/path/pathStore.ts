@@ -39,6 +39,30 @@ export function createPathStore(
     }
   });
   let job: { doc: PathDocument; options: CommitOptions; steps: Generator<void, void, void> } | null = null;
+  /**
+   * The markers a drag deferred, completed in slices after it ended. An edit meanwhile that moves the model
+   * to another document ends it without effect (the model then completes or defers them itself).
+   */
+  let markerJob: { steps: Generator<void, boolean, void> } | null = null;
+  const runMarkers = (current: NonNullable<typeof markerJob>): void => {
+    if (markerJob !== current) return;
+    const end = performance.now() + SLICE_MS;
+    let r: IteratorResult<void, boolean>;
+    try {
+      while (!(r = current.steps.next()).done) {
+        if (performance.now() >= end) {
+          setTimeout(runMarkers, 0, current);
+          return;
+        }
+      }
+    } catch (error) {
+      markerJob = null;
+      onError(error);
+      return;
+    }
+    markerJob = null;
+    if (r.value) onEndMerge?.();
+  };
 
   const abandon = (): void => {
     if (job === null) return;
@@ -101,6 +125,12 @@ export function createPathStore(
     },
     endMerge: () => {
       store.endMerge();
+      const steps = model.completeMarkersSteps();
+      if (steps !== null) {
+        markerJob = { steps };
+        setTimeout(runMarkers, 0, markerJob);
+        return;
+      }
       model.completeMarkers();
       onEndMerge?.();
     },

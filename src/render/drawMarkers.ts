@@ -24,7 +24,7 @@ let raster: Raster | null = null;
 /** Markers beyond this many are drawn from pre-computed discs at 1/SNAP_STEPS px positions (discsFor). */
 const SNAP_BUDGET = 5000;
 const SNAP_STEPS = 4;
-let discCache: { radius: number; half: number; alpha: Uint8Array[] } | null = null;
+let discCache: { radius: number; half: number; alpha: Uint8Array[]; spans: Uint8Array[] } | null = null;
 
 /**
  * The coverage of a disc of radius R device px centred at (f/SNAP_STEPS, g/SNAP_STEPS) px into its
@@ -32,11 +32,13 @@ let discCache: { radius: number; half: number; alpha: Uint8Array[] } | null = nu
  * side 2·half + 1): the same coverage the exact loop below computes, with the centre moved by at most
  * 1/(2·SNAP_STEPS) px, so a marker costs a table look-up per pixel instead of a square root.
  */
-function discsFor(R: number): { half: number; alpha: Uint8Array[] } {
+function discsFor(R: number): { half: number; alpha: Uint8Array[]; spans: Uint8Array[] } {
   if (discCache?.radius === R) return discCache;
   const half = Math.ceil(R + 1);
   const side = 2 * half + 1;
   const alpha: Uint8Array[] = [];
+  /** Per variant and row, the first and one past the last column with coverage (the rest adds nothing). */
+  const spans: Uint8Array[] = [];
   for (let g = 0; g < SNAP_STEPS; g++) {
     for (let f = 0; f < SNAP_STEPS; f++) {
       const table = new Uint8Array(side * side);
@@ -49,9 +51,19 @@ function discsFor(R: number): { half: number; alpha: Uint8Array[] } {
         }
       }
       alpha.push(table);
+      const span = new Uint8Array(2 * side);
+      for (let py = 0; py < side; py++) {
+        let a = 0;
+        let b = side;
+        while (a < side && table[py * side + a] === 0) a++;
+        while (b > a && table[py * side + b - 1] === 0) b--;
+        span[2 * py] = a;
+        span[2 * py + 1] = b;
+      }
+      spans.push(span);
     }
   }
-  discCache = { radius: R, half, alpha };
+  discCache = { radius: R, half, alpha, spans };
   return discCache;
 }
 
@@ -139,7 +151,9 @@ export function drawMarkers(
       const qy = Math.round(cy * SNAP_STEPS);
       const ix = Math.floor(qx / SNAP_STEPS);
       const iy = Math.floor(qy / SNAP_STEPS);
-      const disc = discs.alpha[(qy - iy * SNAP_STEPS) * SNAP_STEPS + (qx - ix * SNAP_STEPS)]!;
+      const variant = (qy - iy * SNAP_STEPS) * SNAP_STEPS + (qx - ix * SNAP_STEPS);
+      const disc = discs.alpha[variant]!;
+      const span = discs.spans[variant]!;
       const h = discs.half;
       const side = 2 * h + 1;
       const sx = Math.max(0, ix - h),
@@ -151,9 +165,12 @@ export function drawMarkers(
       if (ex > x1) x1 = ex;
       if (ey > y1) y1 = ey;
       for (let y = sy; y < ey; y++) {
-        let j = (y - iy + h) * side + (sx - ix + h);
-        let i = 4 * (y * W + sx) + 3;
-        for (let x = sx; x < ex; x++, j++, i += 4) {
+        const py = y - iy + h;
+        const from = Math.max(sx, ix - h + span[2 * py]!);
+        const to = Math.min(ex, ix - h + span[2 * py + 1]!);
+        let j = py * side + (from - ix + h);
+        let i = 4 * (y * W + from) + 3;
+        for (let x = from; x < to; x++, j++, i += 4) {
           const a = disc[j]!;
           if (a > data[i]!) data[i] = a;
         }

@@ -228,3 +228,61 @@ describe('markerRuns', () => {
     expect(runs[1]).toBe(1);
   });
 });
+
+describe('completing deferred markers in steps', () => {
+  /** 25,000 points: a full recompute of it runs in steps (over 20,000 segments). */
+  const big = (): PathDocument => {
+    const points = [];
+    for (let i = 0; i < 25_000; i++) points.push({ x: (i % 200) * 6, y: Math.floor(i / 200) * 8 + (i % 2) * 3 });
+    return { points, settings: { ...EMPTY_DOCUMENT.settings, grain: 2, density: 1 } };
+  };
+
+  it('a small path has no steps; a large one, run to the end, equals the stepped full recompute exactly', () => {
+    const small = createPathModel(arcs);
+    small.update(serpentine(1500));
+    small.setViewport({ left: 0, top: 0, right: 50, bottom: 50 });
+    drag(small, serpentine(1500), 5, 1, 1, 1);
+    expect(small.completeMarkersSteps()).toBeNull();
+
+    const model = createPathModel(arcs);
+    const doc = big();
+    model.update(doc);
+    model.setViewport({ left: 0, top: 0, right: 300, bottom: 300 });
+    const d = drag(model, doc, 100, 3, 2, 2);
+    const before = model.markers;
+    const steps = model.completeMarkersSteps()!;
+    let r = steps.next();
+    let yields = 0;
+    while (!r.done) {
+      // The model is as it was until the last step.
+      expect(model.markers).toBe(before);
+      expect(model.markerRuns).not.toBeNull();
+      yields++;
+      r = steps.next();
+    }
+    expect(r.value).toBe(true);
+    expect(yields).toBeGreaterThan(1);
+    expect(model.markerRuns).toBeNull();
+    const fresh = createPathModel(arcs);
+    const job = fresh.updateSteps(d)!;
+    while (!job.next().done);
+    expect(model.markers).toEqual(fresh.markers);
+  });
+
+  it('ends without effect when the model moves on to another document', () => {
+    const model = createPathModel(arcs);
+    const doc = big();
+    model.update(doc);
+    model.setViewport({ left: 0, top: 0, right: 300, bottom: 300 });
+    const d = drag(model, doc, 100, 2, 2, 2);
+    const steps = model.completeMarkersSteps()!;
+    steps.next();
+    const edit = movePoint(d, 100, { x: 0, y: 0 });
+    model.update(edit.doc, edit.change, true);
+    const runs = model.markerRuns;
+    let r = steps.next();
+    while (!r.done) r = steps.next();
+    expect(r.value).toBe(false);
+    expect(model.markerRuns).toBe(runs);
+  });
+});
