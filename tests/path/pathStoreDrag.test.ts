@@ -1,0 +1,77 @@
+import { describe, expect, it } from 'vitest';
+import { createStore, EMPTY_DOCUMENT, movePoint, type PathDocument } from '../../src/document';
+import { createPathModel, createPathStore } from '../../src/path';
+import { parameterize, parameterizeSteps, reparameterize } from '../../src/spline';
+
+const arcs = { parameterize, reparameterize, parameterizeSteps };
+
+/** A serpentine of `n` points, 200 to a row. */
+function serpentine(n: number): PathDocument {
+  const points = [];
+  for (let i = 0; i < n; i++) {
+    const row = Math.floor(i / 200);
+    const k = i % 200;
+    points.push({ x: 10 + (row % 2 === 0 ? k : 199 - k) * 6, y: 10 + row * 8 + (k % 2) * 3 });
+  }
+  return { points, settings: { ...EMPTY_DOCUMENT.settings, grain: 2, density: 1 } };
+}
+
+describe('the path store during a drag', () => {
+  it('merged point moves defer the markers; the end of the drag completes them and then tells the app', async () => {
+    for (const n of [6000, 25_000]) {
+      const model = createPathModel(arcs);
+      const ended: boolean[] = [];
+      const store = createPathStore(
+        createStore(EMPTY_DOCUMENT),
+        model,
+        (e) => {
+          throw e;
+        },
+        { onEndMerge: () => ended.push(model.markerRuns === null) },
+      );
+      const doc = serpentine(n);
+      if (n > 20_000) {
+        // A stepped load: wait for it to land.
+        const landed = new Promise<void>((resolve) => {
+          const stop = store.subscribe(() => {
+            stop();
+            resolve();
+          });
+        });
+        store.commit(doc);
+        await landed;
+      } else {
+        store.commit(doc);
+      }
+      model.setViewport({ left: 0, top: 0, right: 200, bottom: 200 });
+      let d = store.doc;
+      for (let m = 1; m <= 3; m++) {
+        const edit = movePoint(d, 50, { x: 300 + m, y: 10 + m });
+        store.commit(edit.doc, { change: edit.change, merge: 'drag' });
+        d = edit.doc;
+      }
+      expect(model.markerRuns, `${n}: deferred`).not.toBeNull();
+      store.endMerge();
+      if (n > 20_000) {
+        // Completed in slices across tasks: not yet.
+        expect(ended).toEqual([]);
+        await new Promise<void>((resolve) => {
+          const wait = (): void => {
+            if (ended.length > 0) resolve();
+            else setTimeout(wait, 5);
+          };
+          wait();
+        });
+      }
+      expect(ended, `${n}: told once, with every marker current`).toEqual([true]);
+      const fresh = createPathModel(arcs);
+      const steps = fresh.updateSteps(d);
+      if (steps) while (!steps.next().done);
+      else fresh.update(d);
+      const tol = 1e-9 * fresh.arc.length;
+      for (let i = 0; i < fresh.markers.length; i++) {
+        expect(Math.abs(model.markers[i]! - fresh.markers[i]!), `${n}: coordinate ${i}`).toBeLessThanOrEqual(tol);
+      }
+    }
+  }, 60_000);
+});
