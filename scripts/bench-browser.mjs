@@ -184,10 +184,62 @@ try {
     await setFlush(false);
     return times;
   }
+  // A slider moved continuously (sprite paused, frames flushed): each animation frame a callback sets the
+  // range input labelled `${label} slider` to the next value of a triangle wave (one slider step a frame,
+  // between `low` and `high`) and dispatches an input event, whose handling commits it (a full recompute);
+  // the app's frame then redraws the static layer. "input" is the dispatch (the commit and its recompute),
+  // "frame" the app's rAF callback, and "input + frame" the main-thread work of one frame: frame k draws
+  // the value set in frame k − 1 and runs in the same frame as the dispatch of value k.
+  async function sliderPhase(label, low, high, step) {
+    await setFlush(true);
+    await reset();
+    const result = await page.evaluate(
+      ({ label, low, high, step, ms }) =>
+        new Promise((resolve) => {
+          const h = window.__pathlab;
+          const slider = document.querySelector(`input[type="range"][aria-label="${label} slider"]`);
+          if (!(slider instanceof HTMLInputElement)) throw new Error(`no ${label} slider`);
+          const start = Number(slider.value);
+          const input = [];
+          const frames0 = h.frameTimes.length;
+          let value = start;
+          let dir = 1;
+          const t0 = performance.now();
+          const tick = () => {
+            if (performance.now() - t0 >= ms) {
+              const frames = h.frameTimes.slice(frames0);
+              slider.value = String(start);
+              slider.dispatchEvent(new Event('input', { bubbles: true }));
+              slider.dispatchEvent(new Event('change', { bubbles: true }));
+              resolve({ input, frames, samples: h.model.samples.length / 2 });
+              return;
+            }
+            requestAnimationFrame(tick);
+            if (value + dir * step > high + 1e-9 || value + dir * step < low - 1e-9) dir = -dir;
+            value = Math.round((value + dir * step) / step) * step;
+            slider.value = String(value);
+            const a = performance.now();
+            slider.dispatchEvent(new Event('input', { bubbles: true }));
+            input.push(performance.now() - a);
+          };
+          requestAnimationFrame(tick);
+        }),
+      { label, low, high, step, ms: PHASE_MS },
+    );
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    await setFlush(false);
+    const { input, frames } = result;
+    const both = [];
+    for (let j = 0; j < frames.length && j + 1 < input.length; j++) both.push(input[j + 1] + frames[j]);
+    return { input, frames, both };
+  }
+
   const pausedAtStart = (await pause.count()) > 0;
   if (pausedAtStart) await pause.click();
   const rebuild = await rebuildPhase(false);
   const rebuildFlushed = await rebuildPhase(true);
+  const tensionSlider = await sliderPhase('Tension', 0.1, 1.5, 0.05);
+  const grainSlider = await sliderPhase('Grain', 48, 80, 1);
   if (pausedAtStart) await play.click();
 
   const drag = await dragPhase();
@@ -297,6 +349,15 @@ try {
   console.log(`static layer full redraw (settings change, undo, load; sprite paused, ${REBUILDS} times):`);
   console.log(line('redraw frame work', stats(rebuild)));
   console.log(line('redraw frame work, flushed', stats(rebuildFlushed)));
+  for (const [name, r] of [
+    ['tension', tensionSlider],
+    ['grain', grainSlider],
+  ]) {
+    console.log(`${name} slider moved every frame for ${PHASE_MS} ms (sprite paused, frames flushed):`);
+    console.log(line(`${name}  input + frame`, stats(r.both)));
+    console.log(line(`${name}  input (recompute)`, stats(r.input)));
+    console.log(line(`${name}  frame work`, stats(r.frames)));
+  }
   for (const r of large) {
     console.log(
       `${r.n} points, grain 16 (${r.loaded.samples} samples), frames flushed: load to first frame ${fmt(r.loaded.firstFrame)} ms, ` +

@@ -22,7 +22,7 @@ interface Raster {
 let raster: Raster | null = null;
 
 /** Markers beyond this many are drawn from pre-computed discs at 1/SNAP_STEPS px positions (discsFor). */
-const SNAP_BUDGET = 5000;
+const SNAP_BUDGET = 1000;
 const SNAP_STEPS = 4;
 let discCache: { radius: number; half: number; alpha: Uint8Array[] } | null = null;
 

@@ -6,6 +6,7 @@ import { screenBudget } from './screenBudget';
 import { drawMarkers } from './drawMarkers';
 import { curveTolerance } from './curveTolerance';
 import { createPolylineSimplifier } from './polylineSimplifier';
+import { createStrokeRaster } from './strokeRaster';
 import { THEME } from './theme';
 
 /** What the static picture of a path shows: plain data, world px. */
@@ -183,29 +184,30 @@ export function drawPath(
     // Samples within a tenth of a device pixel of the line drawn past them are left out: the stroke then
     // covers the same pixels as every sample would, up to a few anti-aliasing levels (tests/e2e/curvePicture).
     const tolerance = curveTolerance.devicePx / (scale * dpr);
-    // Stroked in runs of about CHUNK samples: a software rasteriser strokes one huge self-overlapping path
-    // far more slowly than many short ones, and round caps hide the seams.
-    const perRun = Math.max(1, Math.floor(CHUNK / grain));
+    // Beyond RASTER_SAMPLES samples (the static layer of a long path) the curve is stroked in software, in one
+    // composite (strokeRaster.ts); else by the context, in runs of about CHUNK samples: a software rasteriser
+    // strokes one huge self-overlapping path far more slowly than many short ones, and round caps hide the seams.
+    const raster = budget && part.kind !== 'only' && samples.length / 2 > RASTER_SAMPLES;
+    const sink = raster ? curveRaster : ctx;
+    if (raster) curveRaster.begin(ctx, THEME.curve, THEME.curveWidth * dpr);
+    const perRun = raster ? Infinity : Math.max(1, Math.floor(CHUNK / grain));
     let run = 0;
     let drawing = false;
-    ctx.beginPath();
+    const endRun = (): void => {
+      simplifier.end();
+      if (!raster) ctx.stroke();
+    };
     for (let i = 0; i < segments; i++) {
       if (!want(segLive(i)) || (budget && !onCanvas(2 * i * grain, 2 * (i + 1) * grain))) {
-        if (drawing) {
-          simplifier.end();
-          ctx.stroke();
-        }
+        if (drawing) endRun();
         drawing = false;
         continue;
       }
       if (!drawing || run >= perRun) {
-        if (drawing) {
-          simplifier.end();
-          ctx.stroke();
-        }
-        ctx.beginPath();
+        if (drawing) endRun();
+        if (!raster) ctx.beginPath();
         const o = 2 * i * grain;
-        simplifier.begin(ctx, samples[o]!, samples[o + 1]!, tolerance);
+        simplifier.begin(sink, samples[o]!, samples[o + 1]!, tolerance);
         drawing = true;
         run = 0;
       }
@@ -213,10 +215,8 @@ export function drawPath(
       for (let k = 2 * i * grain + 2; k <= end; k += 2) simplifier.point(samples[k]!, samples[k + 1]!);
       run++;
     }
-    if (drawing) {
-      simplifier.end();
-      ctx.stroke();
-    }
+    if (drawing) endRun();
+    if (raster) curveRaster.end();
   }
   if (layers.markers && pic.showMarkers && markers.length > 0 && density > 0) {
     if (!pic.markersAlongPath) {
@@ -257,11 +257,14 @@ export function drawPath(
 
 /** Samples per stroked run of the curve. */
 const CHUNK = 128;
+/** A curve of more samples than this is stroked in software (strokeRaster.ts) in the static layer. */
+const RASTER_SAMPLES = 2000;
+const curveRaster = createStrokeRaster();
 /**
  * Control points on the canvas beyond this many are stamped at screen resolution (drawSnappedDots: within an
  * eighth of a device px of their place) rather than resampled one by one.
  */
-const DOT_BUDGET = 2000;
+const DOT_BUDGET = 200;
 /** CSS px: a control point this close to the one drawn just before it is not stamped again. */
 const NEAR_POINT = 1 / 16;
 const simplifier = createPolylineSimplifier();

@@ -1,7 +1,7 @@
-import type { Ctx2D } from './context';
+import type { PathSink } from './strokeRaster';
 
 /**
- * Streams a polyline into a 2D context's path, leaving out the vertices that lie within `tolerance` of the
+ * Streams a polyline into a 2D context's path (or any PathSink), leaving out the vertices that lie within `tolerance` of the
  * segment drawn past them: the sleeve-fitting method of Zhao and Saalfeld ("Linear-time sleeve-fitting
  * polyline simplification algorithms", AutoCarto 13, 1997), one pass and no allocation. From the last
  * vertex drawn (the anchor), each later point P at distance d allows the directions within asin(tol/d) of
@@ -16,7 +16,7 @@ export interface PolylineSimplifier {
    * Starts a subpath at (x, y) (moveTo) with the given tolerance, in the context's drawing units; at 0 every
    * vertex is drawn.
    */
-  begin(ctx: Ctx2D, x: number, y: number, tolerance: number): void;
+  begin(ctx: PathSink, x: number, y: number, tolerance: number): void;
   /** The next vertex of the polyline. */
   point(x: number, y: number): void;
   /** Draws the pending segment to the last vertex (lineTo); begin starts the next subpath. */
@@ -25,7 +25,7 @@ export interface PolylineSimplifier {
 
 /** A simplifier with its own state; one can serve every subpath of a drawing, one after the other. */
 export function createPolylineSimplifier(): PolylineSimplifier {
-  let target: Ctx2D | null = null;
+  let target: PathSink | null = null;
   let tol = 0;
   let tol2 = 0;
   let ax = 0;
