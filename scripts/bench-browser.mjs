@@ -188,8 +188,8 @@ try {
   // range input labelled `${label} slider` to the next value of a triangle wave (one slider step a frame,
   // between `low` and `high`) and dispatches an input event, whose handling commits it (a full recompute);
   // the app's frame then redraws the static layer. "input" is the dispatch (the commit and its recompute),
-  // "frame" the app's rAF callback, and "input + frame" the main-thread work of one frame: frame k draws
-  // the value set in frame k − 1 and runs in the same frame as the dispatch of value k.
+  // "frame" the app's rAF callback, and "input + frame" the main-thread work of one frame: the app's frame
+  // draws the value set one frame before, then the callback dispatches the next value.
   async function sliderPhase(label, low, high, step) {
     await setFlush(true);
     await reset();
@@ -214,13 +214,15 @@ try {
               resolve({ input, frames, samples: h.model.samples.length / 2 });
               return;
             }
-            requestAnimationFrame(tick);
             if (value + dir * step > high + 1e-9 || value + dir * step < low - 1e-9) dir = -dir;
             value = Math.round((value + dir * step) / step) * step;
             slider.value = String(value);
             const a = performance.now();
             slider.dispatchEvent(new Event('input', { bubbles: true }));
             input.push(performance.now() - a);
+            // Requested after the app's frame (which the input requested), so that every frame runs the
+            // app's frame, drawing the last value, and then this callback, setting the next.
+            requestAnimationFrame(tick);
           };
           requestAnimationFrame(tick);
         }),
@@ -230,7 +232,7 @@ try {
     await setFlush(false);
     const { input, frames } = result;
     const both = [];
-    for (let j = 0; j < frames.length && j + 1 < input.length; j++) both.push(input[j + 1] + frames[j]);
+    for (let j = 0; j < frames.length && j + 1 < input.length; j++) both.push(frames[j] + input[j + 1]);
     return { input, frames, both };
   }
 

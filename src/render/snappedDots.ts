@@ -10,6 +10,8 @@ interface Variants {
   readonly key: string;
   /** STEPS × STEPS stamps' RGBA bytes (straight alpha), the dot's centre at (half + fx/STEPS, half + fy/STEPS), index fy·STEPS + fx. */
   readonly stamps: Uint8ClampedArray[];
+  /** The same stamps' pixels as 32-bit words (one per pixel, the platform's byte order), for whole-pixel copies. */
+  readonly words: Uint32Array[];
   /** Half the stamp's side, device px, a whole number (the side is 2·half + 1). */
   readonly half: number;
   readonly source: OffscreenCanvas;
@@ -34,12 +36,17 @@ function variantsFor(dot: DotStamp, dpr: number): Variants {
       stamps.push(ctx.getImageData(0, 0, side, side).data);
     }
   }
-  variants = { key, source: dot.canvas, stamps, half };
+  variants = { key, source: dot.canvas, stamps, words: stamps.map((b) => new Uint32Array(b.buffer)), half };
   return variants;
 }
 
 /** The scratch raster the dots are composited into, the target's size, and the part last written. */
-let scratch: { canvas: OffscreenCanvas; ctx: OffscreenCanvasRenderingContext2D; image: ImageData } | null = null;
+let scratch: {
+  canvas: OffscreenCanvas;
+  ctx: OffscreenCanvasRenderingContext2D;
+  image: ImageData;
+  words: Uint32Array;
+} | null = null;
 let dirty: [number, number, number, number] = [0, 0, 0, 0];
 
 /**
@@ -58,7 +65,7 @@ export function drawSnappedDots(
   dot: DotStamp,
   dpr: number,
 ): void {
-  const { stamps, half } = variantsFor(dot, dpr);
+  const { stamps, words, half } = variantsFor(dot, dpr);
   const side = 2 * half + 1;
   const t = ctx.getTransform();
   const W = ctx.canvas.width;
@@ -67,12 +74,14 @@ export function drawSnappedDots(
     const canvas = new OffscreenCanvas(W, H);
     const c = canvas.getContext('2d');
     if (!c) throw new Error('Pathlab: this browser gives no offscreen 2D canvas context');
-    scratch = { canvas, ctx: c, image: new ImageData(W, H) };
+    const image = new ImageData(W, H);
+    scratch = { canvas, ctx: c, image, words: new Uint32Array(image.data.buffer) };
     dirty = [0, 0, 0, 0];
   }
   const data = scratch.image.data;
+  const out = scratch.words;
   const [dx0, dy0, dx1, dy1] = dirty;
-  for (let y = dy0; y < dy1; y++) data.fill(0, 4 * (y * W + dx0), 4 * (y * W + dx1));
+  for (let y = dy0; y < dy1; y++) out.fill(0, y * W + dx0, y * W + dx1);
   let x0 = W,
     y0 = H,
     x1 = 0,
@@ -89,7 +98,9 @@ export function drawSnappedDots(
     if (ix + side <= 0 || iy + side <= 0 || ix >= W || iy >= H || !keep(i)) continue;
     lastX = qx;
     lastY = qy;
-    const stamp = stamps[(qy - (iy + half) * STEPS) * STEPS + (qx - (ix + half) * STEPS)]!;
+    const variant = (qy - (iy + half) * STEPS) * STEPS + (qx - (ix + half) * STEPS);
+    const stamp = stamps[variant]!;
+    const stampWords = words[variant]!;
     const ax = Math.max(0, ix),
       bx = Math.min(W, ix + side);
     const ay = Math.max(0, iy),
@@ -106,10 +117,7 @@ export function drawSnappedDots(
         if (sa === 0) continue;
         const da = data[d + 3]!;
         if (sa === 255 || da === 0) {
-          data[d] = stamp[s]!;
-          data[d + 1] = stamp[s + 1]!;
-          data[d + 2] = stamp[s + 2]!;
-          data[d + 3] = sa;
+          out[d >> 2] = stampWords[s >> 2]!;
           continue;
         }
         // Source-over in straight alpha: a = sa + da·(1 − sa), c = (cs·sa + cd·da·(1 − sa)) / a.
