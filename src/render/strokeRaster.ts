@@ -30,7 +30,8 @@ export interface StrokeRaster extends PathSink {
  * the edge's last pixel, as drawMarkers' discs, within 5 % of the exact area coverage at any angle — and
  * overlapping capsules take the larger coverage, which is the coverage of the union: the stroke drawn once,
  * however often the path crosses itself. Stroking a long polyline this way costs a few operations per pixel
- * it covers, where a software-rendering browser's stroker took 10–30 ms for 10,000 vertices.
+ * it covers, where a software-rendering browser's stroker took 11–18 ms for the 10,000 vertices of a
+ * 1,000-point path (headless Chromium, software rendering).
  */
 export function createStrokeRaster(): StrokeRaster {
   let canvas: OffscreenCanvas | null = null;
