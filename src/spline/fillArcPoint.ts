@@ -28,20 +28,36 @@ export function fillArcPoint(
   out.y = ((ay * u + by) * u + cy) * u + c[o + 7]!;
   const tx = (3 * ax * u + 2 * bx) * u + cx;
   const ty = (3 * ay * u + 2 * by) * u + cy;
-  const scale = Math.abs(3 * ax) + Math.abs(2 * bx) + Math.abs(cx) + Math.abs(3 * ay) + Math.abs(2 * by) + Math.abs(cy);
-  if (Math.abs(tx) + Math.abs(ty) > ZERO_TANGENT * scale) {
-    out.tx = tx;
-    out.ty = ty;
-    out.angle = Math.atan2(ty, tx);
-  } else {
-    out.tx = 0;
-    out.ty = 0;
-    out.angle = limitAngle(c, segmentCount, segment, u);
-  }
   out.segment = segment;
   out.u = u;
   out.distance = distance;
+  // The rare branch is a function of its own so that this one stays small enough for V8 to inline it into
+  // at(s): a call that is not inlined passes every number as a heap-allocated box.
+  if (Math.abs(tx) + Math.abs(ty) > ZERO_TANGENT * tangentScale(c, o)) {
+    out.tx = tx;
+    out.ty = ty;
+    out.angle = Math.atan2(ty, tx);
+  } else fillLimit(out, c, segmentCount, segment, u);
   return out;
+}
+
+/** |3a| + |2b| + |c| over both coordinates: the scale of P′ on [0, 1] for the segment at offset o. */
+function tangentScale(c: Float64Array, o: number): number {
+  return (
+    Math.abs(3 * c[o]!) +
+    Math.abs(2 * c[o + 1]!) +
+    Math.abs(c[o + 2]!) +
+    Math.abs(3 * c[o + 4]!) +
+    Math.abs(2 * c[o + 5]!) +
+    Math.abs(c[o + 6]!)
+  );
+}
+
+/** Where the tangent is zero to rounding: no tangent, and the limit direction of travel. */
+function fillLimit(out: ArcPoint, c: Float64Array, segmentCount: number, segment: number, u: number): void {
+  out.tx = 0;
+  out.ty = 0;
+  out.angle = limitAngle(c, segmentCount, segment, u);
 }
 
 /**
@@ -72,7 +88,7 @@ function segmentLimit(c: Float64Array, segment: number, u: number): number {
   const ay = c[o + 4]!;
   const by = c[o + 5]!;
   const cy = c[o + 6]!;
-  const scale = Math.abs(3 * ax) + Math.abs(2 * bx) + Math.abs(cx) + Math.abs(3 * ay) + Math.abs(2 * by) + Math.abs(cy);
+  const scale = tangentScale(c, o);
   if (!(scale > 0)) return NaN;
   const tiny = ZERO_TANGENT * scale;
   const tx = (3 * ax * u + 2 * bx) * u + cx;

@@ -50,31 +50,18 @@ function measureGauss(table: MeasuredTable, segment: number): void {
 }
 
 /**
- * ∫ from a to b of |P′(u)| du, both in table entry `entry` = [u0, u1] of `segment` (P′ given by its
- * coefficients, as in subintervalIntegral), within `tolerance` = the table's tolerance times the entry's
- * length: by the stored rule of the smallest dyadic piece of the entry that holds [a, b] (see RULES); by
- * speedIntegral where no rule fits.
+ * ∫ from a to b of |P′(u)| du, both in table entry `entry` (its index in the table), within the table's
+ * tolerance times the entry's length: by the stored rule of the smallest dyadic piece of the entry that holds
+ * [a, b] (see RULES); by speedIntegral where no rule fits. Small enough for V8 to inline into its callers (a
+ * call that is not inlined passes every number as a heap-allocated box): the rule is chosen in pieceRule.
  */
-function entryIntegral(
-  table: MeasuredTable,
-  segment: number,
-  entry: number,
-  u0: number,
-  u1: number,
-  a: number,
-  b: number,
-  tolerance: number,
-  px2: number,
-  px1: number,
-  px0: number,
-  py2: number,
-  py1: number,
-  py0: number,
-): number {
+function entryIntegral(table: MeasuredTable, entry: number, a: number, b: number): number {
+  const { per } = table;
+  const segment = (entry / per) | 0;
+  const k = entry - segment * per;
   // The piece in units of the entry, x ≤ y in [0, 1].
-  const scale = 1 / (u1 - u0);
-  const x = ((a < b ? a : b) - u0) * scale;
-  const y = ((a < b ? b : a) - u0) * scale;
+  const x = (a < b ? a : b) * per - k;
+  const y = (a < b ? b : a) * per - k;
   let parts = 1 << (LEVELS - 1);
   let i = 0;
   for (; parts > 1; parts >>= 1) {
@@ -84,48 +71,64 @@ function entryIntegral(
     if (y * parts <= i + 1) break;
   }
   if (parts === 1) i = 0;
-  const { entryRules } = table;
   const slot = RULES * entry + parts - 1 + i;
-  let nodes = entryRules[slot]!;
-  if (nodes === 0) {
-    const from = u0 + (u1 - u0) * (i / parts);
-    const to = u0 + (u1 - u0) * ((i + 1) / parts);
-    const z = ZEROS * segment;
-    nodes = subintervalNodes(table.coefficients, 8 * segment, table.segmentData, z, from, to, tolerance) || NO_RULE;
-    entryRules[slot] = nodes;
+  let nodes = table.entryRules[slot]!;
+  if (nodes === 0) nodes = pieceRule(table, entry, slot, parts, i);
+  const c = table.coefficients;
+  const o = 8 * segment;
+  if (nodes !== NO_RULE) {
+    return subintervalIntegral(
+      3 * c[o]!,
+      2 * c[o + 1]!,
+      c[o + 2]!,
+      3 * c[o + 4]!,
+      2 * c[o + 5]!,
+      c[o + 6]!,
+      a,
+      b,
+      nodes,
+    );
   }
-  if (nodes !== NO_RULE) return subintervalIntegral(px2, px1, px0, py2, py1, py0, a, b, nodes);
-  return speedIntegral(table.coefficients, 8 * segment, table.segmentData, ZEROS * segment, a, b, tolerance);
+  const tolerance = table.tolerance * table.lengths[entry]!;
+  return speedIntegral(c, o, table.segmentData, ZEROS * segment, a, b, tolerance);
+}
+
+/** Chooses and stores the rule of piece i of `parts` of the entry (see RULES): its node count, or NO_RULE. */
+function pieceRule(table: MeasuredTable, entry: number, slot: number, parts: number, i: number): number {
+  const { per } = table;
+  const segment = (entry / per) | 0;
+  const k = entry - segment * per;
+  const from = (k + i / parts) / per;
+  const to = (k + (i + 1) / parts) / per;
+  const tolerance = table.tolerance * table.lengths[entry]!;
+  const z = ZEROS * segment;
+  const nodes = subintervalNodes(table.coefficients, 8 * segment, table.segmentData, z, from, to, tolerance) || NO_RULE;
+  table.entryRules[slot] = nodes;
+  return nodes;
 }
 
 /** ∫ from u0 to v of |P′(u)| du by the bounded Gauss rule, within the table's tolerance relative to `sub`. */
-function gaussPartial(table: MeasuredTable, segment: number, u0: number, v: number, sub: number): number {
-  const c = table.coefficients;
-  const o = 8 * segment;
-  const u1 = u0 + 1 / table.per;
-  const tol = table.tolerance * sub;
-  const entry = segment * table.per + Math.round(u0 * table.per);
-  return entryIntegral(
-    table,
-    segment,
-    entry,
-    u0,
-    u1,
-    u0,
-    v,
-    tol,
-    3 * c[o]!,
-    2 * c[o + 1]!,
-    c[o + 2]!,
-    3 * c[o + 4]!,
-    2 * c[o + 5]!,
-    c[o + 6]!,
-  );
+function gaussPartial(table: MeasuredTable, segment: number, u0: number, v: number): number {
+  return entryIntegral(table, segment * table.per + Math.round(u0 * table.per), u0, v);
 }
 
 /** Newton on the arc distance inside the whole entry: see newtonBetween. */
-function newtonInvert(table: MeasuredTable, segment: number, u0: number, u1: number, r: number, sub: number): number {
-  return newtonBetween(table, segment, u0, u1, r, sub, u0, 0);
+function newtonInvert(table: MeasuredTable, segment: number, u0: number, _u1: number, r: number): number {
+  return entryNewton(table, segment * table.per + Math.round(u0 * table.per), r, u0, 0);
+}
+
+/** Newton on the arc distance from a known point of the entry: see entryNewton. */
+function newtonBetween(
+  table: MeasuredTable,
+  segment: number,
+  u0: number,
+  _u1: number,
+  r: number,
+  _sub: number,
+  ua: number,
+  ra: number,
+): number {
+  return entryNewton(table, segment * table.per + Math.round(u0 * table.per), r, ua, ra);
 }
 
 /** Steps start from a known end when the target is within this fraction of the span from it. */
@@ -142,17 +145,11 @@ const NEAR_END = 0.05;
  * measuring it, usually after one integral per call, none for a short step along a sweep. Otherwise the
  * second-order step (Newton's with the curvature term) is taken and only its own correction integrated.
  */
-function newtonBetween(
-  table: MeasuredTable,
-  segment: number,
-  u0: number,
-  u1: number,
-  r: number,
-  sub: number,
-  ua: number,
-  ra: number,
-): number {
-  const { coefficients: c, segmentData } = table;
+function entryNewton(table: MeasuredTable, entry: number, r: number, ua: number, ra: number): number {
+  const { coefficients: c, segmentData, per } = table;
+  const segment = (entry / per) | 0;
+  const u1 = (entry - segment * per + 1) / per;
+  const sub = table.lengths[entry]!;
   const o = 8 * segment;
   const z = ZEROS * segment;
   // P′(u) = (p2·u + p1)·u + p0 per coordinate; P″ = 2·p2·u + p1.
@@ -162,9 +159,7 @@ function newtonBetween(
   const py2 = 3 * c[o + 4]!;
   const py1 = 2 * c[o + 5]!;
   const py0 = c[o + 6]!;
-  const tol = table.tolerance * sub;
   const eps = NEWTON_TOLERANCE * sub;
-  const entry = segment * table.per + Math.round(u0 * table.per);
   const w = u1 - ua;
   const span = sub - ra;
   const t = span > 0 ? (r - ra) / span : 0;
@@ -203,10 +198,7 @@ function newtonBetween(
       if (h > 0 && h < 1) u = ua + w * h;
       else u = ua + w * (t * t * (3 - 2 * t) + t * t1 * (m0 * t1 - m1 * t));
     }
-    f =
-      u - ua <= u1 - u
-        ? ra + entryIntegral(table, segment, entry, u0, u1, ua, u, tol, px2, px1, px0, py2, py1, py0)
-        : sub - entryIntegral(table, segment, entry, u0, u1, u, u1, tol, px2, px1, px0, py2, py1, py0);
+    f = u - ua <= u1 - u ? ra + entryIntegral(table, entry, ua, u) : sub - entryIntegral(table, entry, u, u1);
   }
   let lo = ua;
   let hi = u1;
@@ -229,7 +221,7 @@ function newtonBetween(
     // At zero speed (a cusp) the step is infinite or NaN and fails the bracket test: bisect.
     let next = u + delta;
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    f += entryIntegral(table, segment, entry, u0, u1, u, next, tol, px2, px1, px0, py2, py1, py0);
+    f += entryIntegral(table, entry, u, next);
     u = next;
   }
   return u;
