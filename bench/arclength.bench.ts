@@ -10,7 +10,15 @@ import {
 } from '../src/spline';
 import { randomWalk } from '../tests/helpers/cubicSpline';
 import { seededRandom } from '../tests/helpers/random';
-import { compareWithThree, formatComparison, medianMs, referenceLength } from './compare-three';
+import {
+  checksum,
+  compareWithThree,
+  formatComparison,
+  keep,
+  medianMs,
+  randomFractions,
+  referenceLength,
+} from './compare-three';
 
 // Measures parameterize on 1,000 control points (target: median ≤ 1 ms), at(s) (median ≤ 1 µs), simpson
 // against gauss, and the three.js CatmullRomCurve3 comparison. The figures below are printed once, before the
@@ -61,6 +69,7 @@ console.log(
     simpsonVersusGauss(WALK, 'random walk'),
     threeDefaultError(WALK.slice(0, 50)),
     threeDefaultError(WALK),
+    `(sum of the timed points' x, kept so that no call is optimised away: ${checksum.toExponential(6)})`,
   ].join('\n'),
 );
 
@@ -70,7 +79,9 @@ describe('arc length, 1,000 control points (cardinal)', () => {
   const arc = parameterize(screen);
   const out = newArcPoint();
   const CALLS = 1000;
-  let phase = 0;
+  // Seeded random fractions read from an array, as in the comparison above: no per-call arithmetic timed. The
+  // x coordinates are summed into the checksum, which outlives the benches, so that no call is optimised away.
+  const fractions = randomFractions(CALLS, 20261216);
 
   bench('parameterize gauss (default), screen points', () => {
     parameterize(screen, { method: 'gauss' });
@@ -88,10 +99,10 @@ describe('arc length, 1,000 control points (cardinal)', () => {
     reparameterize(arc, screen, 500, 503);
   });
   bench(`at(s) × ${CALLS} (divide the time by ${CALLS} for one call)`, () => {
-    for (let k = 0; k < CALLS; k++) {
-      phase = (phase + 0.6180339887498949) % 1;
-      arc.at(phase * arc.length, out);
-    }
+    const { length } = arc;
+    let x = 0;
+    for (let k = 0; k < CALLS; k++) x += arc.at(fractions[k]! * length, out).x;
+    keep(x);
   });
   // The markers of 1,000 points at density 4: 3,997 points at equal arc length, by one sweep and by at(s).
   const MARKERS = 4 * screen.segmentCount + 1;
@@ -108,9 +119,8 @@ describe('arc length, 1,000 control points (cardinal)', () => {
     }
   });
   bench(`atParameter(f) × ${CALLS}`, () => {
-    for (let k = 0; k < CALLS; k++) {
-      phase = (phase + 0.6180339887498949) % 1;
-      arc.atParameter(phase, out);
-    }
+    let x = 0;
+    for (let k = 0; k < CALLS; k++) x += arc.atParameter(fractions[k]!, out).x;
+    keep(x);
   });
 });

@@ -1,5 +1,6 @@
 import { CatmullRomCurve3, Vector3 } from 'three';
 import { createSpline, parameterize, newArcPoint, type ArcMethod, type Point, type Spline } from '../src/spline';
+import { seededRandom } from '../tests/helpers/random';
 import { compositeGauss, speedOf } from '../tests/helpers/reference';
 
 /**
@@ -34,6 +35,41 @@ export interface ThreeComparison {
 function median(values: number[]): number {
   const sorted = [...values].sort((a, b) => a - b);
   return sorted[sorted.length >> 1]!;
+}
+
+/** Calls per timed run of at(s) and getPointAt, and the seeded random fractions of the length they look up. */
+const AT_CALLS = 20_000;
+const AT_FRACTIONS = randomFractions(AT_CALLS, 20261216);
+
+/** `count` seeded random numbers in [0, 1): the arc-length fractions every point-at-distance bench looks up. */
+export function randomFractions(count: number, seed: number): Float64Array {
+  const random = seededRandom(seed);
+  return Float64Array.from({ length: count }, () => random());
+}
+
+/** What the timed loops sum, kept so that their calls are not optimised away; `npm run bench` prints it. */
+export let checksum = 0;
+
+/** Adds a timed loop's sum to the checksum. */
+export function keep(sum: number): void {
+  checksum += sum;
+}
+
+/**
+ * Median wall time of each of `fns` over `runs` runs, ms, after `warmup` runs of each: the runs alternate
+ * between them, so that a change of the machine's speed during the measurement reaches all of them alike.
+ */
+export function alternatingMedians(fns: readonly (() => void)[], runs = 41, warmup = 10): number[] {
+  for (let k = 0; k < warmup; k++) for (const fn of fns) fn();
+  const times = fns.map((): number[] => []);
+  for (let k = 0; k < runs; k++) {
+    fns.forEach((fn, i) => {
+      const t0 = performance.now();
+      fn();
+      times[i]!.push(performance.now() - t0);
+    });
+  }
+  return times.map(median);
 }
 
 /** Median wall time of fn over `runs` runs after `warmup` runs, ms. */
@@ -97,34 +133,26 @@ export function compareWithThree(points: readonly Point[], method: ArcMethod = '
 
   const arc = parameterize(spline, { method });
   const out = newArcPoint();
-  const calls = 20_000;
-  let phase = 0;
-  const oursAtUs =
-    (1000 *
-      medianMs(
-        () => {
-          for (let k = 0; k < calls; k++) {
-            phase = (phase + 0.6180339887498949) % 1;
-            arc.at(phase * arc.length, out);
-          }
-        },
-        21,
-        3,
-      )) /
-    calls;
-  const threeAtUs =
-    (1000 *
-      medianMs(
-        () => {
-          for (let k = 0; k < calls; k++) {
-            phase = (phase + 0.6180339887498949) % 1;
-            curve.getPointAt(phase, v);
-          }
-        },
-        21,
-        3,
-      )) /
-    calls;
+  const { length } = arc;
+  // Both look up the same seeded random fractions of the length (three's getPointAt takes the fraction u),
+  // read from an array so that no per-call arithmetic (a floating-point modulo, a boxed counter) is timed,
+  // and sum one coordinate so that the calls cannot be optimised away; the runs alternate between the two.
+  const [oursAtUs, threeAtUs] = alternatingMedians(
+    [
+      () => {
+        let sum = 0;
+        for (let k = 0; k < AT_CALLS; k++) sum += arc.at(AT_FRACTIONS[k]! * length, out).x;
+        checksum += sum;
+      },
+      () => {
+        let sum = 0;
+        for (let k = 0; k < AT_CALLS; k++) sum += curve.getPointAt(AT_FRACTIONS[k]!, v).x;
+        checksum += sum;
+      },
+    ],
+    21,
+    3,
+  ).map((ms) => (1000 * ms) / AT_CALLS) as [number, number];
 
   return {
     points: points.length,
