@@ -8,12 +8,10 @@ import { openApp, prepare, type AppPage, type OpenOptions } from './harness';
 
 /** Opens the app on a fake clock that only moves when the test runs it (clock.runFor). */
 export async function openAppWithClock(options: OpenOptions = {}): Promise<AppPage> {
-  return prepare(await openApp(options), async (page) => {
-    // The clock is installed into every new document of the page: reload so the app starts on it.
-    await page.clock.install({ time: 1_000_000 });
-    await page.reload({ waitUntil: 'load' });
+  return prepare(await openApp({ ...options, clockTime: 1_000_000 }), async (page) => {
     await page.getByLabel('Path editor').waitFor();
-    await page.clock.pauseAt(1_000_000 + 5_000);
+    // Paused a moment after the page's own time, however long the load took on a busy machine.
+    await page.clock.pauseAt((await page.evaluate(() => Date.now())) + 5000);
   });
 }
 

@@ -18,9 +18,7 @@ type XY = { x: number; y: number };
  * time however long the load took (a fixed pause time can already be past on a busy machine).
  */
 async function openAppWithClock(): Promise<AppPage> {
-  return prepare(await openApp(), async (page) => {
-    await page.clock.install({ time: 1_000_000 });
-    await page.reload({ waitUntil: 'load' });
+  return prepare(await openApp({ clockTime: 1_000_000 }), async (page) => {
     await page.getByLabel('Path editor').waitFor();
     await page.clock.pauseAt((await page.evaluate(() => Date.now())) + 500);
   });

@@ -42,6 +42,11 @@ export interface OpenOptions {
   /** Runs in the page before any of the app's scripts (e.g. to stub storage). */
   initScript?: () => void;
   reducedMotion?: 'reduce' | 'no-preference';
+  /**
+   * Installs Playwright's fake clock at this time (ms since the epoch) before the page loads, so that the app
+   * starts on it (one load, where installing it afterwards needs a reload).
+   */
+  clockTime?: number;
 }
 
 /** Opens the app in a fresh browser context (fresh storage) and waits for it to load. */
@@ -62,7 +67,7 @@ export async function openApp(options: OpenOptions = {}): Promise<AppPage> {
  */
 export async function openAppIn(
   contextOptions: BrowserContextOptions,
-  options: Pick<OpenOptions, 'path' | 'initScript'> = {},
+  options: Pick<OpenOptions, 'path' | 'initScript' | 'clockTime'> = {},
 ): Promise<AppPage> {
   const b = await launchBrowser();
   const context = await b.newContext(contextOptions);
@@ -74,6 +79,7 @@ export async function openAppIn(
     });
     page.on('pageerror', (err) => errors.push(`pageerror: ${err.message}`));
     if (options.initScript) await page.addInitScript(options.initScript);
+    if (options.clockTime !== undefined) await page.clock.install({ time: options.clockTime });
     await page.goto(new URL(options.path ?? '', inject('baseURL')).href, { waitUntil: 'load' });
     return { page, context, errors };
   } catch (error) {

@@ -48,9 +48,7 @@ async function showMath(page: Page): Promise<void> {
  * loaded (however long the load took on a busy machine).
  */
 async function openAppWithClock(options: OpenOptions = {}): Promise<AppPage> {
-  return prepare(await openApp(options), async (page) => {
-    await page.clock.install({ time: 1_000_000 });
-    await page.reload({ waitUntil: 'load' });
+  return prepare(await openApp({ ...options, clockTime: 1_000_000 }), async (page) => {
     await page.getByLabel('Path editor').waitFor();
     await page.clock.pauseAt((await page.evaluate(() => Date.now())) + 1000);
   });
