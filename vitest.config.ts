@@ -1,3 +1,4 @@
+import { availableParallelism } from 'node:os';
 import { defineConfig } from 'vitest/config';
 
 export default defineConfig({
@@ -7,6 +8,10 @@ export default defineConfig({
         test: {
           name: 'unit',
           environment: 'node',
+          // Every core: Vitest's default leaves one free (one worker on a 2-core machine, every unit file one
+          // after the other), but the unit files are pure computation and nothing else runs beside them (the
+          // browser files run afterwards, one at a time).
+          maxWorkers: availableParallelism(),
           include: ['tests/**/*.test.ts'],
           exclude: ['tests/e2e/**'],
           benchmark: { include: ['bench/**/*.bench.ts'] },
