@@ -19,6 +19,8 @@ export const AUTOSAVE_KEY = 'pathlab.document';
 
 /** Quiet time after the last change before saving, ms. */
 export const AUTOSAVE_DELAY_MS = 200;
+/** How long a run of merged commits that has not ended must rest before it is saved anyway, ms. */
+export const MERGED_REST_MS = 2000;
 
 export type Restored =
   /** Nothing saved yet. */
@@ -111,7 +113,8 @@ export const NO_AUTOSAVE: Autosave = {
 };
 
 /**
- * Saves `store`'s document `delayMs` after the last change (a trailing debounce). Each save first reads
+ * Saves `store`'s document `delayMs` after the last change (a trailing debounce); a run of merged commits
+ * once it has ended or rested (see `save` below). Each save first reads
  * what is stored: a text this tab did not write goes to `keepForeign` before it is overwritten.
  */
 export function startAutosave(store: Store, options: AutosaveOptions): Autosave {
@@ -127,7 +130,7 @@ export function startAutosave(store: Store, options: AutosaveOptions): Autosave 
     options.onStatus(next);
   };
 
-  const save = (): void => {
+  const write = (): void => {
     timer = undefined;
     const text = serialize(store.doc);
     if (text === lastSaved) return;
@@ -155,7 +158,17 @@ export function startAutosave(store: Store, options: AutosaveOptions): Autosave 
     }
   };
 
+  // A run of merged commits (a drag, a slider held) is saved once it ends, or once it has rested for
+  // MERGED_REST_MS, not between its moves: serialising a large document takes a while, and a drag of one
+  // whose moves come slower than the delay would pay it on every move. Leaving the page still writes it
+  // (flush).
+  let changedAt = 0;
+  const save = (): void => {
+    if (store.merging && Date.now() - changedAt < MERGED_REST_MS) timer = setTimeout(save, delay);
+    else write();
+  };
   const schedule = (): void => {
+    changedAt = Date.now();
     if (timer !== undefined) clearTimeout(timer);
     timer = setTimeout(save, delay);
   };
@@ -165,7 +178,7 @@ export function startAutosave(store: Store, options: AutosaveOptions): Autosave 
     flush() {
       if (timer === undefined) return;
       clearTimeout(timer);
-      save();
+      write();
     },
     saveSoon() {
       lastSaved = undefined;

@@ -31,6 +31,11 @@ export interface Store {
   readonly pending?: PathDocument | null;
   readonly canUndo: boolean;
   readonly canRedo: boolean;
+  /**
+   * True while a run of merged commits is open (a drag, a slider held): the next commit with the same key
+   * joins the last undo step. `endMerge()`, an undo, a redo or another commit closes it.
+   */
+  readonly merging: boolean;
   /** Makes `next` the current document and notifies listeners. A commit of the same object is a no-op. */
   commit(next: PathDocument, options?: CommitOptions): void;
   /** Ends the current merge run, so the next commit starts a new undo step. */
@@ -67,6 +72,9 @@ export function createStore(initial: PathDocument, limit = HISTORY_LIMIT): Store
     },
     get canRedo() {
       return future.length > 0;
+    },
+    get merging() {
+      return mergeKey !== undefined;
     },
     commit(next, options = {}) {
       if (next === doc) return;

@@ -101,6 +101,9 @@ export function createPathStore(
     get canRedo() {
       return store.canRedo;
     },
+    get merging() {
+      return store.merging;
+    },
     commit(next: PathDocument, options: CommitOptions = {}) {
       if (job?.doc === next) return;
       abandon();

@@ -2,6 +2,7 @@ import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 import {
   AUTOSAVE_DELAY_MS,
   AUTOSAVE_KEY,
+  MERGED_REST_MS,
   restoreSaved,
   startAutosave,
   storageWarning,
@@ -123,6 +124,42 @@ describe('startAutosave', () => {
     store.commit({ ...store.doc }); // a new object with the same content
     vi.advanceTimersByTime(AUTOSAVE_DELAY_MS);
     expect(s.writes).toBe(3);
+  });
+
+  it('a run of merged commits (a drag) is saved once, after it ends; leaving the page mid-run still saves it', () => {
+    const s = new FakeStorage();
+    const store = createStore(EMPTY_DOCUMENT);
+    const autosave = startAutosave(store, { getStorage: () => s, onStatus: () => undefined });
+    for (let i = 1; i <= 5; i++) {
+      store.commit(withPoints(store.doc, i), { merge: 'drag' });
+      vi.advanceTimersByTime(3 * AUTOSAVE_DELAY_MS); // a slow move: longer than the delay
+    }
+    expect(s.writes).toBe(0);
+    expect(autosave.pending).toBe(true);
+    store.endMerge();
+    vi.advanceTimersByTime(AUTOSAVE_DELAY_MS);
+    expect(s.writes).toBe(1);
+    expect(autosave.pending).toBe(false);
+    expect(parseDocument(s.getItem(AUTOSAVE_KEY)!)).toEqual({ ok: true, doc: store.doc });
+    store.commit(withPoints(store.doc, 7), { merge: 'drag' });
+    vi.advanceTimersByTime(3 * AUTOSAVE_DELAY_MS);
+    expect(s.writes).toBe(1);
+    autosave.flush(); // the page is hidden or left mid-drag
+    expect(s.writes).toBe(2);
+    expect(parseDocument(s.getItem(AUTOSAVE_KEY)!)).toEqual({ ok: true, doc: store.doc });
+  });
+
+  it('a run of merged commits that rests without ending (a slider left focused) is saved after its rest', () => {
+    const s = new FakeStorage();
+    const store = createStore(EMPTY_DOCUMENT);
+    startAutosave(store, { getStorage: () => s, onStatus: () => undefined });
+    store.commit(withPoints(store.doc, 3), { merge: 'slider:tension' });
+    vi.advanceTimersByTime(MERGED_REST_MS - 1);
+    expect(s.writes).toBe(0);
+    vi.advanceTimersByTime(AUTOSAVE_DELAY_MS);
+    expect(s.writes).toBe(1);
+    expect(store.merging).toBe(true);
+    expect(parseDocument(s.getItem(AUTOSAVE_KEY)!)).toEqual({ ok: true, doc: store.doc });
   });
 
   it('flush saves a pending change at once; dispose drops it', () => {

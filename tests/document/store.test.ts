@@ -54,6 +54,31 @@ describe('document store', () => {
     expect(store.doc).toBe(EMPTY_DOCUMENT);
   });
 
+  it('merging is true from a merged commit until endMerge, an undo, a redo or an unmerged commit', () => {
+    const store = createStore(EMPTY_DOCUMENT);
+    const open = (): boolean => {
+      store.commit(withPoints(store.doc, store.doc.points.length + 1), { merge: 'drag' });
+      return store.merging;
+    };
+    expect(store.merging).toBe(false);
+    expect(open()).toBe(true);
+    store.endMerge();
+    expect(store.merging).toBe(false);
+    expect(open()).toBe(true);
+    store.undo();
+    expect(store.merging).toBe(false);
+    open();
+    store.undo();
+    store.redo();
+    expect(store.merging).toBe(false);
+    open();
+    store.commit(withPoints(store.doc, 1));
+    expect(store.merging).toBe(false);
+    open();
+    store.commit(withPoints(store.doc, 2), { undoable: false });
+    expect(store.merging).toBe(false);
+  });
+
   it('a non-undoable commit replaces the document without an undo step', () => {
     const store = createStore(EMPTY_DOCUMENT);
     const loaded = withPoints(EMPTY_DOCUMENT, 4);
