@@ -8,6 +8,10 @@ export default {
   vitest: { configFile: 'vitest.mutation.config.ts' },
   mutate: ['src/spline/**/*.ts', 'src/motion/**/*.ts', '!src/**/index.ts', '!src/**/types.ts'],
   coverageAnalysis: 'perTest',
+  // A mutant of code that runs when a module loads (a constant table) is "static": every test file would have
+  // to reload for it, and with the shared module graph of vitest.mutation.config.ts it would not be seen. Such
+  // mutants are reported as ignored, not tested; the README gives their count.
+  ignoreStatic: true,
   // Two cores: one test process per core.
   concurrency: 2,
   // Reuses the results of mutants whose code and tests did not change since the last run.
