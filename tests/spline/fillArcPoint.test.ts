@@ -9,6 +9,14 @@ const coefficients = (...segments: number[][]): Float64Array => Float64Array.fro
 /** A segment that is the single point (x, y). */
 const still = (x: number, y: number): number[] => [0, 0, 0, x, 0, 0, 0, y];
 
+describe('newArcPoint', () => {
+  it('is a zeroed point at the start of segment 0, a new record each call', () => {
+    const a = newArcPoint();
+    expect(a).toEqual({ x: 0, y: 0, angle: 0, segment: 0, u: 0, distance: 0, tx: 0, ty: 0 });
+    expect(newArcPoint()).not.toBe(a);
+  });
+});
+
 describe('fillArcPoint', () => {
   it('writes position, exact tangent, its angle, and the given segment, u and distance', () => {
     // x = u³ + 2u² + 3u + 4, y = −u² + 5: at u = 0.5, x = 6.125, y = 4.75, P′ = (5.75, −1).
