@@ -68,6 +68,7 @@ describe('telemetry state: the samples it keeps', () => {
     telemetryRecord(m, 500, 0, 50);
     expect(times(m)).toEqual([0, 500]);
     expectClose(telemetrySpeed(m), 100);
+    expect(telemetryReady(m)).toBe(true);
   });
 
   it('a full ring drops the oldest sample and keeps measuring', () => {
