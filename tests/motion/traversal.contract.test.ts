@@ -2,6 +2,7 @@ import { describe, expect, it } from 'vitest';
 import {
   createTraversal,
   sampleTraversal,
+  traversalDuration,
   traversalFrameCount,
   type DrivenPath,
   type MotionSettings,
@@ -48,6 +49,12 @@ describe('traversal: its messages', () => {
     tr.frame(0);
     tr.frame(1);
     expect(() => tr.frame(1)).toThrow(new RangeError('Frames are stepped in order: expected frame 2, got 1.'));
+  });
+});
+
+describe('traversal: its duration', () => {
+  it('is 0 for a length that is not a positive number', () => {
+    for (const length of [0, -10, Number.NaN]) expect(traversalDuration(ONCE, length)).toBe(0);
   });
 });
 

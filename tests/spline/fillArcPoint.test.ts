@@ -74,6 +74,21 @@ describe('fillArcPoint', () => {
     expectClose(flat.angle, Math.PI / 2);
   });
 
+  it('the scale that decides a zero tangent counts every derivative coefficient of both coordinates', () => {
+    // x = u² − u: at u = ½ + 1e-9 the tangent is 2e-9 along x, under 1e-9 of the scale 2 + 1 = 3: zero.
+    const x = fillArcPoint(newArcPoint(), coefficients([0, 1, -1, 0, 0, 0, 0, 0]), 1, 0, 0.5 + 1e-9, 0);
+    expect([x.tx, x.ty]).toEqual([0, 0]);
+    const y = fillArcPoint(newArcPoint(), coefficients([0, 0, 0, 0, 0, 1, -1, 0]), 1, 0, 0.5 + 1e-9, 0);
+    expect([y.tx, y.ty]).toEqual([0, 0]);
+    expectClose(y.angle, Math.PI / 2);
+  });
+
+  it('at a stop, a P″ within 1e-9 of the scale is zero too and the direction is that of a', () => {
+    // P′(0) = 0, P″(0) = (1e-9, 0), a = (0, 30): the scale is 90 + 1e-9, so P″ counts as zero.
+    const p = fillArcPoint(newArcPoint(), coefficients([0, 5e-10, 0, 0, 30, 0, 0, 0]), 1, 0, 0, 0);
+    expectClose(p.angle, Math.PI / 2);
+  });
+
   it('a segment that is a point takes the nearer neighbour’s end direction: before for u < ½, after from ½', () => {
     // Segment 0 ends heading +x, segment 2 starts heading +y.
     const c = coefficients([0, 0, 10, 0, 0, 0, 0, 0], still(10, 0), [0, 0, 0, 10, 0, 0, 10, 0]);
@@ -91,9 +106,10 @@ describe('fillArcPoint', () => {
     const c = coefficients(still(0, 0), still(0, 0), [0, 0, 0, 0, 0, 0, -5, 0], [0, 0, 5, 0, 0, 0, 0, -5]);
     expectClose(fillArcPoint(newArcPoint(), c, 4, 0, 0, 0).angle, -Math.PI / 2);
     expectClose(fillArcPoint(newArcPoint(), c, 4, 1, 0.2, 0).angle, -Math.PI / 2);
-    // The last segment a point: its nearer (after) side is missing, the one before ends heading +x.
-    const end = coefficients([0, 0, 5, 0, 0, 0, 0, 0], still(5, 0));
-    expectClose(fillArcPoint(newArcPoint(), end, 2, 1, 0.9, 5).angle, 0);
+    // The last segment a point: its nearer (after) side is missing, the one before ends heading +y.
+    const end = coefficients([0, 0, 0, 0, 0, 0, 5, 0], still(0, 5));
+    expectClose(fillArcPoint(newArcPoint(), end, 2, 1, 0.9, 5).angle, Math.PI / 2);
+    expectClose(fillArcPoint(newArcPoint(), end, 2, 1, 0.5, 5).angle, Math.PI / 2);
   });
 
   it('a path that is all points has angle 0', () => {
