@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { createSpline, splineFromCoefficients, type Point } from '../../src/spline';
+import { createSpline, segmentCountFor, splineFromCoefficients, type Point } from '../../src/spline';
 
 // The UI shows these messages as they are, so their wording is part of the contract: each names what is wrong
 // and what to use instead.
@@ -26,6 +26,14 @@ describe('createSpline: the messages of bad input', () => {
       new RangeError(
         'Point 0 has a non-finite coordinate (x = -Infinity, y = 4); every coordinate must be a finite number.',
       ),
+    );
+  });
+});
+
+describe('segmentCountFor: the message of a bad count', () => {
+  it('quotes the count it refuses', () => {
+    expect(() => segmentCountFor(2.5, { kind: 'cardinal' })).toThrow(
+      new RangeError('Point count must be a non-negative integer; got 2.5.'),
     );
   });
 });
