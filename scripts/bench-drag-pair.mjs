@@ -5,32 +5,13 @@
 // (frames flushed by a 1-pixel read-back) and lifts it; prints, per build, the pointer-move handling
 // (window capture to window bubble of each pointermove) and the frame work during the moves (rAF start to
 // end of drawing, __pathlab.frameTimes): median, p95 and min.
-import { chromium } from 'playwright-core';
-import { build, preview } from 'vite';
-import { mkdtempSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import { join } from 'node:path';
-import { CHROMIUM_ARGS, findChromium } from './find-chromium.mjs';
+import { openPairPages } from './pair-pages.mjs';
 const [rootA, rootB] = process.argv.slice(2, 4);
 const N = Number(process.argv[4] ?? 10000),
   ROUNDS = Number(process.argv[5] ?? 8),
   MOVES = Number(process.argv[6] ?? 10);
-const browser = await chromium.launch({ executablePath: findChromium(), headless: true, args: CHROMIUM_ARGS });
-const pages = [],
-  servers = [];
-for (const root of [rootA, rootB]) {
-  const outDir = mkdtempSync(join(tmpdir(), 'prof-'));
-  await build({ root, mode: 'test', logLevel: 'warn', build: { outDir, emptyOutDir: true } });
-  const server = await preview({
-    root,
-    logLevel: 'warn',
-    build: { outDir },
-    preview: { host: '127.0.0.1', port: 0, open: false },
-  });
-  servers.push(server);
-  const page = await browser.newPage({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
-  await page.goto(server.resolvedUrls.local[0]);
-  await page.getByLabel('Path editor').waitFor();
+const { pages, close } = await openPairPages([rootA, rootB]);
+for (const page of pages) {
   await page.evaluate(
     (n) =>
       new Promise((resolve) => {
@@ -64,7 +45,6 @@ for (const root of [rootA, rootB]) {
   );
   const pause = page.getByRole('button', { name: 'Pause', exact: true });
   if ((await pause.count()) > 0) await pause.click();
-  pages.push(page);
 }
 const settle = (page) =>
   page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => setTimeout(r, 300)))));
@@ -123,5 +103,4 @@ for (const [name, key] of [
       `B n=${b.length} median ${q(b, 0.5)} p95 ${q(b, 0.95)} min ${q(b, 0)} ms`,
   );
 }
-await browser.close();
-for (const s of servers) s.httpServer.close();
+await close();

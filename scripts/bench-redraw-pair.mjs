@@ -4,32 +4,13 @@
 // bench's serpentine (1,000 points, grain 64 by default) through the test hook, pauses the sprite, flushes
 // each frame (1-pixel read-back), then times `reps` redraws of three kinds: a settings commit that changes
 // nothing (the static layer alone), a tension change and a grain change (full recompute and redraw).
-import { chromium } from 'playwright-core';
-import { build, preview } from 'vite';
-import { mkdtempSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import { join } from 'node:path';
-import { CHROMIUM_ARGS, findChromium } from './find-chromium.mjs';
+import { openPairPages } from './pair-pages.mjs';
 const [rootA, rootB] = process.argv.slice(2, 4);
 const N = Number(process.argv[4] ?? 1000),
   GRAIN = Number(process.argv[5] ?? 64),
   REPS = Number(process.argv[6] ?? 30);
-const browser = await chromium.launch({ executablePath: findChromium(), headless: true, args: CHROMIUM_ARGS });
-const pages = [],
-  servers = [];
-for (const root of [rootA, rootB]) {
-  const outDir = mkdtempSync(join(tmpdir(), 'prof-'));
-  await build({ root, mode: 'test', logLevel: 'warn', build: { outDir, emptyOutDir: true } });
-  const server = await preview({
-    root,
-    logLevel: 'warn',
-    build: { outDir },
-    preview: { host: '127.0.0.1', port: 0, open: false },
-  });
-  servers.push(server);
-  const page = await browser.newPage({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
-  await page.goto(server.resolvedUrls.local[0]);
-  await page.getByLabel('Path editor').waitFor();
+const { pages, close } = await openPairPages([rootA, rootB]);
+for (const page of pages) {
   await page.evaluate(
     ({ n, grain }) => {
       const h = window.__pathlab;
@@ -48,7 +29,6 @@ for (const root of [rootA, rootB]) {
     },
     { n: N, grain: GRAIN },
   );
-  pages.push(page);
 }
 const redraw = (page, kind) =>
   page.evaluate(
@@ -77,5 +57,4 @@ for (const kind of ['redraw', 'tension', 'grain']) {
     `${kind} (flushed, ${N} pts, grain ${GRAIN}): A median ${q(t[0], 0.5)} p95 ${q(t[0], 0.95)} | B median ${q(t[1], 0.5)} p95 ${q(t[1], 0.95)}`,
   );
 }
-await browser.close();
-for (const s of servers) s.httpServer.close();
+await close();
