@@ -58,6 +58,9 @@ export interface PathLayers {
   readonly lines: boolean;
   readonly markers: boolean;
   readonly points: boolean;
+  /** Of the lines, whether to draw the polygon and the curve (each, when omitted: as `lines` says). */
+  readonly polygon?: boolean;
+  readonly curve?: boolean;
 }
 
 /** Every layer. */
@@ -108,6 +111,16 @@ export function drawPath(
   const top = budget ? (0 - t.f) / t.d - margin : -Infinity;
   const bottom = budget ? (ctx.canvas.height - t.f) / t.d + margin : Infinity;
   const onCanvas = (first: number, end: number): boolean => {
+    // Most runs have an end on the canvas: then no need to look at the samples between.
+    const fx = samples[first]!,
+      fy = samples[first + 1]!,
+      ex = samples[end]!,
+      ey = samples[end + 1]!;
+    if (
+      (fx >= left && fx <= right && fy >= top && fy <= bottom) ||
+      (ex >= left && ex <= right && ey >= top && ey <= bottom)
+    )
+      return true;
     let x0 = Infinity,
       x1 = -Infinity,
       y0 = Infinity,
@@ -125,7 +138,7 @@ export function drawPath(
 
   ctx.lineJoin = 'round';
   ctx.lineCap = 'round';
-  if (layers.lines && pic.showPolygon && n >= 2) {
+  if (layers.lines && layers.polygon !== false && pic.showPolygon && n >= 2) {
     ctx.strokeStyle = THEME.polygon;
     ctx.lineWidth = THEME.polygonWidth * px;
     ctx.setLineDash([4 * px, 3 * px]);
@@ -181,7 +194,7 @@ export function drawPath(
     ctx.setLineDash([]);
     ctx.lineDashOffset = 0;
   }
-  if (layers.lines && pic.showCurve && segments > 0) {
+  if (layers.lines && layers.curve !== false && pic.showCurve && segments > 0) {
     ctx.strokeStyle = THEME.curve;
     ctx.lineWidth = THEME.curveWidth * px;
     // Samples within a tenth of a device pixel of the line drawn past them are left out: the stroke then
@@ -214,8 +227,7 @@ export function drawPath(
         drawing = true;
         run = 0;
       }
-      const end = 2 * (i + 1) * grain;
-      for (let k = 2 * i * grain + 2; k <= end; k += 2) simplifier.point(samples[k]!, samples[k + 1]!);
+      simplifier.run(samples, 2 * i * grain + 2, 2 * (i + 1) * grain);
       run++;
     }
     if (drawing) endRun();
@@ -268,7 +280,7 @@ const curveRaster = createStrokeRaster();
  * Control points on the canvas beyond this many are stamped at screen resolution (drawSnappedDots: within an
  * eighth of a device px of their place) rather than resampled one by one.
  */
-const DOT_BUDGET = 200;
+export const DOT_BUDGET = 200;
 /** CSS px: a control point this close to the one drawn just before it is not stamped again. */
 const NEAR_POINT = 1 / 16;
 const simplifier = createPolylineSimplifier();

@@ -19,6 +19,8 @@ export interface PolylineSimplifier {
   begin(ctx: PathSink, x: number, y: number, tolerance: number): void;
   /** The next vertex of the polyline. */
   point(x: number, y: number): void;
+  /** The next vertices: samples[from], samples[from + 1] … to the pair at `end` (x/y interleaved; both even, included). */
+  run(samples: Float64Array, from: number, end: number): void;
   /** Draws the pending segment to the last vertex (lineTo); begin starts the next subpath. */
   end(): void;
 }
@@ -35,75 +37,104 @@ export function createPolylineSimplifier(): PolylineSimplifier {
   let ly = 0;
   let pending = false;
   let cone = false;
-  /** The cone's bounds as unit vectors, counter-clockwise from r to l. */
+  /**
+   * The cone's bounds, counter-clockwise from r to l, as direction vectors of any positive length: they are
+   * only used in the signs of cross products, which scaling leaves alone.
+   */
   let rx = 0;
   let ry = 0;
   let cx = 0;
   let cy = 0;
   let farthest2 = 0;
 
-  function restart(): void {
-    target?.lineTo(lx, ly);
-    ax = lx;
-    ay = ly;
-    pending = false;
-    cone = false;
-    farthest2 = 0;
-  }
-
-  function point(x: number, y: number): void {
+  /**
+   * Takes the vertices samples[from], samples[from + 1] … up to the pair at `end` (x/y interleaved, `from`
+   * and `end` even, both included). The whole pass is this one loop over the array with the state in
+   * locals: no call per vertex (a call boxes its two numbers in V8 when it is not inlined), one square root
+   * per vertex beyond the tolerance and none per vertex within it, no division.
+   */
+  function run(samples: Float64Array, from: number, end: number): void {
+    const sink = target;
     if (!(tol > 0)) {
-      target?.lineTo(x, y);
+      for (let k = from; k <= end; k += 2) sink?.lineTo(samples[k]!, samples[k + 1]!);
       return;
     }
-    const dx = x - ax;
-    const dy = y - ay;
-    const d2 = dx * dx + dy * dy;
-    if (d2 < farthest2) {
-      restart();
-      point(x, y);
-      return;
-    }
-    if (d2 > tol2) {
-      const d = Math.sqrt(d2);
-      const ux = dx / d;
-      const uy = dy / d;
-      if (cone && (rx * uy - ry * ux < 0 || ux * cy - uy * cx < 0)) {
-        restart();
-        point(x, y);
-        return;
+    const t = tol;
+    const t2 = tol2;
+    let pax = ax,
+      pay = ay,
+      plx = lx,
+      ply = ly,
+      pend = pending,
+      hasCone = cone,
+      prx = rx,
+      pry = ry,
+      pcx = cx,
+      pcy = cy,
+      far2 = farthest2;
+    for (let k = from; k <= end; k += 2) {
+      const x = samples[k]!;
+      const y = samples[k + 1]!;
+      let dx = x - pax;
+      let dy = y - pay;
+      let d2 = dx * dx + dy * dy;
+      // The path turning back, or leaving the cone: the straight run ends at the last vertex, which becomes
+      // the anchor, and this vertex is taken again from there (where it is the first after the anchor, so
+      // neither test can end the run again).
+      if (d2 < far2 || (hasCone && d2 > t2 && (prx * dy - pry * dx < 0 || dx * pcy - dy * pcx < 0))) {
+        sink?.lineTo(plx, ply);
+        pax = plx;
+        pay = ply;
+        hasCone = false;
+        far2 = 0;
+        dx = x - pax;
+        dy = y - pay;
+        d2 = dx * dx + dy * dy;
       }
-      // sin and cos of asin(tol/d); the cosine from d² − tol², which keeps its digits when d is near tol.
-      const s = tol / d;
-      const c = Math.sqrt(d2 - tol2) / d;
-      // u turned by +asin(tol/d) (the left bound) and by −asin(tol/d) (the right one).
-      const qlx = ux * c - uy * s;
-      const qly = ux * s + uy * c;
-      const qrx = ux * c + uy * s;
-      const qry = uy * c - ux * s;
-      if (!cone) {
-        cx = qlx;
-        cy = qly;
-        rx = qrx;
-        ry = qry;
-        cone = true;
-      } else {
-        if (rx * qry - ry * qrx > 0) {
-          rx = qrx;
-          ry = qry;
+      if (d2 > t2) {
+        // The direction turned by ±asin(tol/d), times d²: (dx·c ∓ dy·tol, ±dx·tol + dy·c), c = √(d² − tol²)
+        // (which keeps its digits when d is near tol).
+        const c = Math.sqrt(d2 - t2);
+        const qlx = dx * c - dy * t;
+        const qly = dx * t + dy * c;
+        const qrx = dx * c + dy * t;
+        const qry = dy * c - dx * t;
+        if (!hasCone) {
+          pcx = qlx;
+          pcy = qly;
+          prx = qrx;
+          pry = qry;
+          hasCone = true;
+        } else {
+          if (prx * qry - pry * qrx > 0) {
+            prx = qrx;
+            pry = qry;
+          }
+          if (qlx * pcy - qly * pcx > 0) {
+            pcx = qlx;
+            pcy = qly;
+          }
         }
-        if (qlx * cy - qly * cx > 0) {
-          cx = qlx;
-          cy = qly;
-        }
+        far2 = d2;
       }
-      farthest2 = d2;
+      plx = x;
+      ply = y;
+      pend = true;
     }
-    lx = x;
-    ly = y;
-    pending = true;
+    ax = pax;
+    ay = pay;
+    lx = plx;
+    ly = ply;
+    pending = pend;
+    cone = hasCone;
+    rx = prx;
+    ry = pry;
+    cx = pcx;
+    cy = pcy;
+    farthest2 = far2;
   }
 
+  const one = new Float64Array(2);
   return {
     begin(ctx, x, y, tolerance) {
       target = ctx;
@@ -116,7 +147,12 @@ export function createPolylineSimplifier(): PolylineSimplifier {
       cone = false;
       farthest2 = 0;
     },
-    point,
+    point(x, y) {
+      one[0] = x;
+      one[1] = y;
+      run(one, 0, 0);
+    },
+    run,
     end() {
       if (pending) target?.lineTo(lx, ly);
       pending = false;

@@ -124,3 +124,41 @@ describe('polyline simplifier', () => {
     );
   });
 });
+
+describe('polyline simplifier, a run of samples', () => {
+  it('draws what the same vertices given one by one draw, however the runs are split', () => {
+    const pointArb = fc.tuple(
+      fc.double({ min: -50, max: 50, noNaN: true }),
+      fc.double({ min: -50, max: 50, noNaN: true }),
+    );
+    fc.assert(
+      fc.property(
+        fc.array(pointArb, { minLength: 2, maxLength: 80 }),
+        fc.constantFrom(0, 0.1, 0.25, 1),
+        fc.nat(),
+        (raw, tol, cut) => {
+          const flat = new Float64Array(2 * raw.length);
+          let x = 0;
+          let y = 0;
+          raw.forEach(([dx, dy], k) => {
+            x += dx / 10;
+            y += dy / 10;
+            flat[2 * k] = x;
+            flat[2 * k + 1] = y;
+          });
+          const points = Array.from({ length: raw.length }, (_, k) => [flat[2 * k]!, flat[2 * k + 1]!]);
+          const { ctx, drawn } = recorder();
+          const s = createPolylineSimplifier();
+          s.begin(ctx, flat[0]!, flat[1]!, tol);
+          // Two runs, the second from any vertex after the first (the first run is empty when it is vertex 1).
+          const split = 1 + (cut % (raw.length - 1));
+          s.run(flat, 2, 2 * split - 2);
+          s.run(flat, 2 * split, flat.length - 2);
+          s.end();
+          expect(drawn).toEqual(simplify(points, tol));
+        },
+      ),
+      { seed: 7, numRuns: 300 },
+    );
+  });
+});
