@@ -1,7 +1,16 @@
 import type { View } from '../view';
 import { setScreenTransform, setWorldTransform, type Ctx2D } from './context';
 import { drawGrid } from './drawGrid';
-import { drawHint, drawPath, type LiveRegion, type PathLayers, type PathPicture } from './drawPath';
+import {
+  DOT_BUDGET,
+  drawHint,
+  drawPath,
+  type LiveRegion,
+  type PathLayers,
+  type PathPart,
+  type PathPicture,
+} from './drawPath';
+import { screenBudget } from './screenBudget';
 import { THEME } from './theme';
 
 /** Everything the static layer shows. */
@@ -42,20 +51,112 @@ export interface StaticLayer {
   readonly rebuilds: number;
 }
 
-const LINES: PathLayers = { lines: true, markers: false, points: false };
+/** The base: background, grid, hint, underlay and polygon. */
+const BASE: PathLayers = { lines: true, curve: false, markers: false, points: false };
+const CURVE: PathLayers = { lines: true, polygon: false, markers: false, points: false };
+const CURVE_AND_MARKERS: PathLayers = { lines: true, polygon: false, markers: true, points: false };
 const POINTS: PathLayers = { lines: false, markers: false, points: true };
+
+/** What one cached part of the layer was drawn for; `drawn` false: nothing yet. */
+interface PartKey {
+  drawn: boolean;
+  points: StaticScene['picture']['points'] | null;
+  closed: boolean;
+  showPolygon: boolean;
+  view: View | null;
+  width: number;
+  height: number;
+  dpr: number;
+  live: LiveRegion | null;
+  hint: string;
+  /** The scene's version, for a part that must follow every change (the base under an underlay). */
+  version: number;
+}
+
+function emptyKey(): PartKey {
+  return {
+    drawn: false,
+    points: null,
+    closed: false,
+    showPolygon: false,
+    view: null,
+    width: 0,
+    height: 0,
+    dpr: 0,
+    live: null,
+    hint: '',
+    version: 0,
+  };
+}
+
+/** Whether `key` holds what `scene` would draw into the part (the version counting only if `followVersion`). */
+function sameKey(key: PartKey, scene: StaticScene, followVersion: boolean): boolean {
+  const pic = scene.picture;
+  return (
+    key.drawn &&
+    key.points === pic.points &&
+    key.closed === pic.closed &&
+    key.showPolygon === pic.showPolygon &&
+    key.view === scene.view &&
+    key.width === scene.width &&
+    key.height === scene.height &&
+    key.dpr === scene.dpr &&
+    key.live === scene.live &&
+    key.hint === scene.hint &&
+    (!followVersion || key.version === scene.version)
+  );
+}
+
+function setKey(key: PartKey, scene: StaticScene): void {
+  const pic = scene.picture;
+  key.drawn = true;
+  key.points = pic.points;
+  key.closed = pic.closed;
+  key.showPolygon = pic.showPolygon;
+  key.view = scene.view;
+  key.width = scene.width;
+  key.height = scene.height;
+  key.dpr = scene.dpr;
+  key.live = scene.live;
+  key.hint = scene.hint;
+  key.version = scene.version;
+}
+
+function context(canvas: OffscreenCanvas): OffscreenCanvasRenderingContext2D {
+  const ctx = canvas.getContext('2d');
+  if (!ctx) throw new Error('Pathlab: this browser gives no offscreen 2D canvas context');
+  return ctx;
+}
+
+function sizeTo(canvas: OffscreenCanvas, w: number, h: number): void {
+  if (canvas.width !== w || canvas.height !== h) {
+    canvas.width = w;
+    canvas.height = h;
+  }
+}
 
 /**
  * The cached background: grid, polygon, curve, markers and points, drawn to an offscreen canvas and
- * redrawn only when its version, the view, the size or the live region change.
+ * redrawn only when its version, the view, the size or the live region change. Of it, the base
+ * (background, grid, underlay, polygon) and, on paths of more than DOT_BUDGET points, the control points
+ * are kept on canvases of their own and redrawn only when what they show changes (the points, the view,
+ * the size, the live region; the base also whenever an underlay is drawn, which settings change): a
+ * tension or grain change, which moves neither, redraws only the curve and the markers between them. The
+ * parts are put together as the whole layer was drawn: the base copied, then curve and markers drawn on
+ * it, then the points canvas (points stamped onto a transparent canvas and composited once give the same
+ * pixels as stamped onto the layer, up to rounding; small paths still stamp theirs onto the layer).
  */
 export function createStaticLayer(): StaticLayer {
   const canvas = new OffscreenCanvas(1, 1);
-  const ctx = canvas.getContext('2d');
-  if (!ctx) throw new Error('Pathlab: this browser gives no offscreen 2D canvas context');
+  const ctx = context(canvas);
+  const baseCanvas = new OffscreenCanvas(1, 1);
+  const baseCtx = context(baseCanvas);
   const pointsCanvas = new OffscreenCanvas(1, 1);
-  const pointsCtx = pointsCanvas.getContext('2d');
-  if (!pointsCtx) throw new Error('Pathlab: this browser gives no offscreen 2D canvas context');
+  const pointsCtx = context(pointsCanvas);
+  const baseKey = emptyKey();
+  const pointsKey = emptyKey();
+  /** The device-px rectangle of pointsCanvas that holds points: x0, y0, x1, y1 (exclusive). */
+  const pointsRect = [0, 0, 0, 0];
   /** What the layer was last drawn for (copied, so the caller may reuse one scene record). */
   const last = {
     drawn: false,
@@ -68,6 +169,33 @@ export function createStaticLayer(): StaticLayer {
   };
   let rebuilds = 0;
   let split = false;
+
+  /** Draws the control points onto pointsCanvas (cleared), and notes the part they cover. */
+  function drawPoints(scene: StaticScene, part: PathPart, w: number, h: number): void {
+    sizeTo(pointsCanvas, w, h);
+    pointsCtx.setTransform(1, 0, 0, 1, 0, 0);
+    pointsCtx.clearRect(0, 0, w, h);
+    setWorldTransform(pointsCtx, scene.view, scene.dpr);
+    drawPath(pointsCtx, scene.picture, scene.view.scale, scene.dpr, part, POINTS);
+    // The points' bounding box on the canvas, widened by a stamp's size and a pixel for its resampling.
+    let x0 = Infinity,
+      y0 = Infinity,
+      x1 = -Infinity,
+      y1 = -Infinity;
+    for (const p of scene.picture.points) {
+      if (p.x < x0) x0 = p.x;
+      if (p.x > x1) x1 = p.x;
+      if (p.y < y0) y0 = p.y;
+      if (p.y > y1) y1 = p.y;
+    }
+    const t = pointsCtx.getTransform();
+    const reach = (THEME.selectedRadius + THEME.pointRadius) * scene.dpr + 2;
+    pointsRect[0] = Math.max(0, Math.floor(t.a * x0 + t.e - reach));
+    pointsRect[1] = Math.max(0, Math.floor(t.d * y0 + t.f - reach));
+    pointsRect[2] = Math.min(w, Math.ceil(t.a * x1 + t.e + reach));
+    pointsRect[3] = Math.min(h, Math.ceil(t.d * y1 + t.f + reach));
+    setKey(pointsKey, scene);
+  }
 
   return {
     get rebuilds() {
@@ -90,31 +218,39 @@ export function createStaticLayer(): StaticLayer {
       }
       const w = Math.max(1, Math.round(scene.width * scene.dpr));
       const h = Math.max(1, Math.round(scene.height * scene.dpr));
-      if (canvas.width !== w || canvas.height !== h) {
-        canvas.width = w;
-        canvas.height = h;
-      }
-      ctx.setTransform(1, 0, 0, 1, 0, 0);
-      ctx.fillStyle = THEME.background;
-      ctx.fillRect(0, 0, w, h);
-      setScreenTransform(ctx, scene.dpr);
-      drawGrid(ctx, scene.view, scene.width, scene.height);
-      if (scene.picture.points.length === 0) drawHint(ctx, scene.hint, scene.width, scene.height);
-      setWorldTransform(ctx, scene.view, scene.dpr);
-      scene.underlay?.(ctx, scene.view.scale);
+      sizeTo(canvas, w, h);
       const pic = scene.picture;
       const part = scene.live ? ({ kind: 'except', live: scene.live } as const) : ({ kind: 'all' } as const);
+      if (!sameKey(baseKey, scene, scene.underlay != null)) {
+        sizeTo(baseCanvas, w, h);
+        baseCtx.setTransform(1, 0, 0, 1, 0, 0);
+        baseCtx.fillStyle = THEME.background;
+        baseCtx.fillRect(0, 0, w, h);
+        setScreenTransform(baseCtx, scene.dpr);
+        drawGrid(baseCtx, scene.view, scene.width, scene.height);
+        if (pic.points.length === 0) drawHint(baseCtx, scene.hint, scene.width, scene.height);
+        setWorldTransform(baseCtx, scene.view, scene.dpr);
+        scene.underlay?.(baseCtx, scene.view.scale);
+        drawPath(baseCtx, pic, scene.view.scale, scene.dpr, part, BASE);
+        setKey(baseKey, scene);
+      }
+      ctx.setTransform(1, 0, 0, 1, 0, 0);
+      ctx.globalCompositeOperation = 'copy';
+      ctx.drawImage(baseCanvas, 0, 0);
+      ctx.globalCompositeOperation = 'source-over';
+      setWorldTransform(ctx, scene.view, scene.dpr);
       split = scene.live !== null && pic.markersAlongPath && pic.showMarkers && pic.markers.length > 0;
-      drawPath(ctx, pic, scene.view.scale, scene.dpr, part, split ? LINES : undefined);
-      if (split) {
-        if (pointsCanvas.width !== w || pointsCanvas.height !== h) {
-          pointsCanvas.width = w;
-          pointsCanvas.height = h;
+      drawPath(ctx, pic, scene.view.scale, scene.dpr, part, split ? CURVE : CURVE_AND_MARKERS);
+      const cachePoints = split || (screenBudget.on && pic.points.length > DOT_BUDGET);
+      if (cachePoints) {
+        if (!sameKey(pointsKey, scene, false)) drawPoints(scene, part, w, h);
+        if (!split) {
+          const [x0, y0, x1, y1] = pointsRect as [number, number, number, number];
+          ctx.setTransform(1, 0, 0, 1, 0, 0);
+          if (x1 > x0 && y1 > y0) ctx.drawImage(pointsCanvas, x0, y0, x1 - x0, y1 - y0, x0, y0, x1 - x0, y1 - y0);
         }
-        pointsCtx.setTransform(1, 0, 0, 1, 0, 0);
-        pointsCtx.clearRect(0, 0, w, h);
-        setWorldTransform(pointsCtx, scene.view, scene.dpr);
-        drawPath(pointsCtx, pic, scene.view.scale, scene.dpr, part, POINTS);
+      } else {
+        drawPath(ctx, pic, scene.view.scale, scene.dpr, part, POINTS);
       }
       last.drawn = true;
       last.version = scene.version;
