@@ -163,8 +163,9 @@ try {
     return collect();
   }
 
-  // Full redraws of the static layer (what a setting change, an undo or a load costs): commit the same
-  // document as a settings change, which rebuilds the layer without recomputing the geometry, and take
+  // Full redraws of the static layer (what an undo, a load, a pan or a zoom costs): commit the same
+  // document as a settings change with a copy of the view, which rebuilds the layer (all of it: base and
+  // points are cached for the view) without recomputing the geometry, and take
   // the next frame's work. Sprite paused, so the frame is the rebuild alone.
   async function rebuildPhase(flush) {
     await setFlush(flush);
@@ -175,6 +176,8 @@ try {
       await page.evaluate(() => {
         const h = window.__pathlab;
         const doc = h.store.doc;
+        // A copy of the view (same values): the layer keeps nothing it cached for the view either.
+        h.state.view = { ...h.state.view };
         h.store.commit({ ...doc, settings: { ...doc.settings } }, { change: { kind: 'settings' } });
       });
       await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));

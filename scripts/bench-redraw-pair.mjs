@@ -2,8 +2,10 @@
 // static layer in two builds of the app, measured in one headless Chromium, alternating between the two pages
 // so that both see the same machine load. Builds each checkout's test build into a temp dir, loads the
 // bench's serpentine (1,000 points, grain 64 by default) through the test hook, pauses the sprite, flushes
-// each frame (1-pixel read-back), then times `reps` redraws of three kinds: a settings commit that changes
-// nothing (the static layer alone), a tension change and a grain change (full recompute and redraw).
+// each frame (1-pixel read-back), then times `reps` redraws of four kinds: a full redraw of the static layer
+// (`redraw`: a settings commit that changes nothing, with a copy of the view so that every cached part is
+// redrawn), the same commit without the copy (`settings`: what the layer keeps for the points and the view
+// stays), a tension change and a grain change (full recompute and redraw of what they change).
 import { openPairPages } from './pair-pages.mjs';
 const [rootA, rootB] = process.argv.slice(2, 4);
 const N = Number(process.argv[4] ?? 1000),
@@ -41,12 +43,17 @@ const redraw = (page, kind) =>
           h.store.commit({ ...doc, settings: { ...doc.settings, tension: doc.settings.tension === 0.5 ? 0.55 : 0.5 } });
         else if (kind === 'grain')
           h.store.commit({ ...doc, settings: { ...doc.settings, grain: doc.settings.grain === 64 ? 63 : 64 } });
-        else h.store.commit({ ...doc, settings: { ...doc.settings } }, { change: { kind: 'settings' } });
+        else {
+          // A full redraw: a copy of the view (same values), so that no part of the layer cached for the
+          // view (base, points) is kept either, as after a load, an undo of an edit, a pan or a zoom.
+          if (kind === 'redraw') h.state.view = { ...h.state.view };
+          h.store.commit({ ...doc, settings: { ...doc.settings } }, { change: { kind: 'settings' } });
+        }
         requestAnimationFrame(() => requestAnimationFrame(() => resolve(Math.max(...h.frameTimes))));
       }),
     kind,
   );
-for (const kind of ['redraw', 'tension', 'grain']) {
+for (const kind of ['redraw', 'settings', 'tension', 'grain']) {
   const t = [[], []];
   for (let r = 0; r < REPS; r++) for (let i = 0; i < 2; i++) t[i].push(await redraw(pages[i], kind));
   const q = (v, p) => {

@@ -10,15 +10,16 @@ import { CHROMIUM_ARGS, findChromium } from './find-chromium.mjs';
 
 /**
  * Builds and serves each of `roots`, and opens a 1280 × 800 page on each once its editor is there. Returns
- * the pages (in the order of `roots`) and `close()`, which closes the browser and the servers.
+ * the pages (in the order of `roots`) and `close()`, which closes the browser and the servers. `minify: false`
+ * keeps the functions' names (for CPU profiles).
  */
-export async function openPairPages(roots) {
+export async function openPairPages(roots, { minify = true } = {}) {
   const browser = await chromium.launch({ executablePath: findChromium(), headless: true, args: CHROMIUM_ARGS });
   const pages = [];
   const servers = [];
   for (const root of roots) {
     const outDir = mkdtempSync(join(tmpdir(), 'prof-'));
-    await build({ root, mode: 'test', logLevel: 'warn', build: { outDir, emptyOutDir: true } });
+    await build({ root, mode: 'test', logLevel: 'warn', build: { outDir, emptyOutDir: true, minify } });
     const server = await preview({
       root,
       logLevel: 'warn',
