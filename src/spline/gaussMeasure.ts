@@ -10,7 +10,9 @@ const { controlPolygonLength } = polygon;
 const { speedIntegral, speedIntegrals } = integral;
 const { speedZeros } = zeros;
 const { subintervalIntegral, subintervalNodes } = rule;
-const { taylorStep } = taylor;
+const { taylorStepIo } = taylor;
+/** The numbers passed to and from entryNewton and taylorStepIo, which V8 does not inline: see taylorStepIo. */
+const io = new Float64Array(3);
 
 /**
  * Table entries per segment for the exact methods. Shorter entries make the s → u inversion cheaper (its
@@ -22,6 +24,11 @@ const { taylorStep } = taylor;
 const SUBDIVISIONS = 4;
 /** Per segment, the complex zeros of P′ (Re z₁, Im z₁, Re z₂, Im z₂; see speedZeros) for speedIntegral. */
 const ZEROS = 4;
+/**
+ * Values kept per segment: the zeros, then the speed |P′| at the SUBDIVISIONS + 1 entry nodes u = k / per, the
+ * end slopes of each entry's first guess in entryNewton (a square root each, otherwise taken on every call).
+ */
+const DATA = ZEROS + SUBDIVISIONS + 1;
 /**
  * Gauss rules kept per entry (see entryIntegral), each a node count from subintervalNodes chosen on first use
  * (0: not yet; NO_RULE: none fits, integrate with speedIntegral): for the dyadic pieces of the entry down to
@@ -44,9 +51,29 @@ const NEWTON_MAX_STEPS = 60;
 function measureGauss(table: MeasuredTable, segment: number): void {
   const { coefficients: c, per } = table;
   const o = 8 * segment;
-  speedZeros(c, o, table.segmentData, ZEROS * segment);
+  speedZeros(c, o, table.segmentData, DATA * segment);
+  nodeSpeeds(table, segment);
   const tolerance = table.tolerance * controlPolygonLength(c, o);
-  speedIntegrals(c, o, table.segmentData, ZEROS * segment, 0, 1, per, tolerance, table.lengths, segment * per);
+  speedIntegrals(c, o, table.segmentData, DATA * segment, 0, 1, per, tolerance, table.lengths, segment * per);
+}
+
+/** Stores the speed at the segment's entry nodes (see DATA), for any table that inverts with entryNewton. */
+export function nodeSpeeds(table: MeasuredTable, segment: number): void {
+  const { coefficients: c, per, segmentData } = table;
+  const o = 8 * segment;
+  const px2 = 3 * c[o]!;
+  const px1 = 2 * c[o + 1]!;
+  const px0 = c[o + 2]!;
+  const py2 = 3 * c[o + 4]!;
+  const py1 = 2 * c[o + 5]!;
+  const py0 = c[o + 6]!;
+  const at = DATA * segment + ZEROS;
+  for (let k = 0; k <= per; k++) {
+    const u = k / per;
+    const dx = (px2 * u + px1) * u + px0;
+    const dy = (py2 * u + py1) * u + py0;
+    segmentData[at + k] = Math.sqrt(dx * dx + dy * dy);
+  }
 }
 
 /**
@@ -90,7 +117,7 @@ function entryIntegral(table: MeasuredTable, entry: number, a: number, b: number
     );
   }
   const tolerance = table.tolerance * table.lengths[entry]!;
-  return speedIntegral(c, o, table.segmentData, ZEROS * segment, a, b, tolerance);
+  return speedIntegral(c, o, table.segmentData, DATA * segment, a, b, tolerance);
 }
 
 /** Chooses and stores the rule of piece i of `parts` of the entry (see RULES): its node count, or NO_RULE. */
@@ -101,7 +128,7 @@ function pieceRule(table: MeasuredTable, entry: number, slot: number, parts: num
   const from = (k + i / parts) / per;
   const to = (k + (i + 1) / parts) / per;
   const tolerance = table.tolerance * table.lengths[entry]!;
-  const z = ZEROS * segment;
+  const z = DATA * segment;
   const nodes = subintervalNodes(table.coefficients, 8 * segment, table.segmentData, z, from, to, tolerance) || NO_RULE;
   table.entryRules[slot] = nodes;
   return nodes;
@@ -114,7 +141,11 @@ function gaussPartial(table: MeasuredTable, segment: number, u0: number, v: numb
 
 /** Newton on the arc distance inside the whole entry: see newtonBetween. */
 function newtonInvert(table: MeasuredTable, segment: number, u0: number, _u1: number, r: number): number {
-  return entryNewton(table, segment * table.per + Math.round(u0 * table.per), r, u0, 0);
+  io[0] = r;
+  io[1] = u0;
+  io[2] = 0;
+  entryNewton(table, segment * table.per + Math.round(u0 * table.per));
+  return io[0];
 }
 
 /** Newton on the arc distance from a known point of the entry: see entryNewton. */
@@ -128,7 +159,11 @@ function newtonBetween(
   ua: number,
   ra: number,
 ): number {
-  return entryNewton(table, segment * table.per + Math.round(u0 * table.per), r, ua, ra);
+  io[0] = r;
+  io[1] = ua;
+  io[2] = ra;
+  entryNewton(table, segment * table.per + Math.round(u0 * table.per));
+  return io[0];
 }
 
 /** Steps start from a known end when the target is within this fraction of the span from it. */
@@ -144,14 +179,19 @@ const NEAR_END = 0.05;
  * polynomial of s; when its remainder bound is within the Newton tolerance the answer is taken without
  * measuring it, usually after one integral per call, none for a short step along a sweep. Otherwise the
  * second-order step (Newton's with the curvature term) is taken and only its own correction integrated.
+ * Reads r, ua and ra from io[0], io[1] and io[2] and writes the u found to io[0] (see taylorStepIo on why).
  */
-function entryNewton(table: MeasuredTable, entry: number, r: number, ua: number, ra: number): number {
+function entryNewton(table: MeasuredTable, entry: number): void {
+  const r = io[0]!;
+  const ua = io[1]!;
+  const ra = io[2]!;
   const { coefficients: c, segmentData, per } = table;
   const segment = (entry / per) | 0;
-  const u1 = (entry - segment * per + 1) / per;
+  const k = entry - segment * per;
+  const u1 = (k + 1) / per;
   const sub = table.lengths[entry]!;
   const o = 8 * segment;
-  const z = ZEROS * segment;
+  const z = DATA * segment;
   // P′(u) = (p2·u + p1)·u + p0 per coordinate; P″ = 2·p2·u + p1.
   const px2 = 3 * c[o]!;
   const px1 = 2 * c[o + 1]!;
@@ -177,14 +217,15 @@ function entryNewton(table: MeasuredTable, entry: number, r: number, ua: number,
     const ay = (py2 * ua + py1) * ua + py0;
     const bx = (px2 * u1 + px1) * u1 + px0;
     const by = (py2 * u1 + py1) * u1 + py0;
-    // Slopes of h(t) = (u − ua)/w at t = 0 and 1: span / (w · speed).
-    const m0 = span / (w * Math.sqrt(ax * ax + ay * ay));
-    const m1 = span / (w * Math.sqrt(bx * bx + by * by));
+    // Slopes of h(t) = (u − ua)/w at t = 0 and 1: span / (w · speed), the speeds at the nodes stored.
+    const va2 = ax * ax + ay * ay;
+    const vb2 = bx * bx + by * by;
+    const speeds = z + ZEROS + k;
+    const m0 = span / (w * (ua === k / per ? segmentData[speeds]! : Math.sqrt(va2)));
+    const m1 = span / (w * segmentData[speeds + 1]!);
     if (m0 <= 3 && m1 <= 3) {
       const t1 = 1 - t;
       // Quintic Hermite: also matching d²u/dr² = −(P′·P″)/|P′|⁴ at both ends, in units of the chord.
-      const va2 = ax * ax + ay * ay;
-      const vb2 = bx * bx + by * by;
       const k0 = ((-(span * span) / w) * (ax * (2 * px2 * ua + px1) + ay * (2 * py2 * ua + py1))) / (va2 * va2);
       const k1 = ((-(span * span) / w) * (bx * (2 * px2 * u1 + px1) + by * (2 * py2 * u1 + py1))) / (vb2 * vb2);
       const tt = t * t;
@@ -208,8 +249,15 @@ function entryNewton(table: MeasuredTable, entry: number, r: number, ua: number,
     if (g > 0) hi = u;
     else lo = u;
     if (hi - lo <= 4 * Number.EPSILON) break;
-    const taylor = u + taylorStep(c, o, segmentData, z, u, -g, eps);
-    if (taylor >= lo && taylor <= hi) return taylor;
+    io[0] = u;
+    io[1] = -g;
+    io[2] = eps;
+    taylorStepIo(c, o, segmentData, z, io);
+    const taylor = u + io[0];
+    if (taylor >= lo && taylor <= hi) {
+      io[0] = taylor;
+      return;
+    }
     const dx = (px2 * u + px1) * u + px0;
     const dy = (py2 * u + py1) * u + py0;
     const ex = 2 * px2 * u + px1;
@@ -224,13 +272,13 @@ function entryNewton(table: MeasuredTable, entry: number, r: number, ua: number,
     f += entryIntegral(table, entry, u, next);
     u = next;
   }
-  return u;
+  io[0] = u;
 }
 
 /** The 'gauss' method; its partial and invert serve every exact method. */
 export const GAUSS_MEASURE: Measure = {
   entries: () => SUBDIVISIONS,
-  segmentDataSize: ZEROS,
+  segmentDataSize: DATA,
   rulesPerEntry: RULES,
   measureSegment: measureGauss,
   partial: gaussPartial,

@@ -1,5 +1,5 @@
 import * as polygon from './controlPolygonLength';
-import { GAUSS_MEASURE } from './gaussMeasure';
+import { GAUSS_MEASURE, nodeSpeeds } from './gaussMeasure';
 import * as integrate from './integrate';
 import type { Integrand } from './integrate';
 import type { Measure, MeasuredTable } from './measure';
@@ -78,13 +78,15 @@ function simpson(a: number, b: number, tolerance: number): number {
 
 /**
  * 'simpson': each entry by adaptive Simpson on |P′(u)|, split at the speed minima, within the tolerance
- * relative to the segment's control polygon (the rule's own estimate, not a proven bound). P′'s zeros are
- * kept too, for GAUSS_MEASURE's partial and invert (which choose their entries' rules themselves).
+ * relative to the segment's control polygon (the rule's own estimate, not a proven bound). P′'s zeros and the
+ * speeds at the entry nodes are kept too, for GAUSS_MEASURE's partial and invert (which choose their entries'
+ * rules themselves).
  */
 function measureSimpson(table: MeasuredTable, segment: number): void {
   const { coefficients: c, per, lengths } = table;
   const o = 8 * segment;
   speedZeros(c, o, table.segmentData, GAUSS_MEASURE.segmentDataSize * segment);
+  nodeSpeeds(table, segment);
   findKinks(c, o);
   const tolerance = (table.tolerance * controlPolygonLength(c, o)) / per;
   const base = segment * per;

@@ -35,6 +35,31 @@ export function taylorStep(
   g: number,
   eps: number,
 ): number {
+  io[0] = u;
+  io[1] = g;
+  io[2] = eps;
+  taylorStepIo(coefficients, offset, zeros, at, io);
+  return io[0];
+}
+
+/** taylorStep's arguments and result, passed through taylorStepIo. */
+const io = new Float64Array(3);
+
+/**
+ * taylorStep with its numbers passed in a Float64Array: u, g and eps read from io[0], io[1] and io[2], the δ
+ * (or NaN) written to io[0]. For a caller in a hot loop: V8 does not inline a function this large, and a number
+ * passed to or returned from a call that is not inlined is boxed on the heap, an allocation each.
+ */
+export function taylorStepIo(
+  coefficients: Float64Array,
+  offset: number,
+  zeros: Float64Array,
+  at: number,
+  io: Float64Array,
+): void {
+  const u = io[0]!;
+  const g = io[1]!;
+  const eps = io[2]!;
   const co = coefficients;
   const p2x = 3 * co[offset]!;
   const p1x = 2 * co[offset + 1]!;
@@ -46,7 +71,10 @@ export function taylorStep(
   const bx = 2 * p2x * u + p1x;
   const by = 2 * p2y * u + p1y;
   const q0 = ax * ax + ay * ay;
-  if (!(q0 > 0)) return NaN;
+  if (!(q0 > 0)) {
+    io[0] = NaN;
+    return;
+  }
   const q1 = 2 * (ax * bx + ay * by);
   const q2 = bx * bx + by * by + 2 * (ax * p2x + ay * p2y);
   const q3 = 2 * (bx * p2x + by * p2y);
@@ -76,7 +104,10 @@ export function taylorStep(
     residual = d * (v0 + s2 * d + dd * (s3 + s4 * d + dd * (s5 + s6 * d))) - g;
     if (Math.abs(residual) <= 0.25 * eps || step === POLISH) break;
     const slope = v0 + v1 * d + dd * (v2 + v3 * d + dd * (v4 + v5 * d));
-    if (!(slope > 0)) return NaN;
+    if (!(slope > 0)) {
+      io[0] = NaN;
+      return;
+    }
     d -= residual / slope;
   }
   // The nearest zero of P′ (NaN, an absent zero, never wins the comparison). With none within 1e154 (the
@@ -92,13 +123,19 @@ export function taylorStep(
   if (d2 < far) far = d2;
   const length = Math.abs(d);
   // Both zeros absent: P′ is constant, v₁ … v₅ are 0 and so is everything left out.
-  if (Number.isNaN(zeros[at]!) && Number.isNaN(zeros[at + 2]!)) return Math.abs(residual) <= eps ? d : NaN;
+  if (Number.isNaN(zeros[at]!) && Number.isNaN(zeros[at + 2]!)) {
+    io[0] = Math.abs(residual) <= eps ? d : NaN;
+    return;
+  }
   const rho = far < Infinity ? RADIUS * Math.sqrt(far) : 1;
-  if (!(length < rho)) return NaN;
+  if (!(length < rho)) {
+    io[0] = NaN;
+    return;
+  }
   const m = Math.sqrt(q0 + rho * (Math.abs(q1) + rho * (Math.abs(q2) + rho * (Math.abs(q3) + rho * q4))));
   // The bound M·|δ|·q⁶ / (7(1 − q)) with q = |δ|/ρ, multiplied out: M·|δ|⁷ ≤ room · 7·ρ⁵·(ρ − |δ|).
   const l2 = length * length;
   const r2 = rho * rho;
   const room = eps - Math.abs(residual);
-  return m * length * l2 * l2 * l2 <= room * (TERMS + 1) * r2 * r2 * rho * (rho - length) ? d : NaN;
+  io[0] = m * length * l2 * l2 * l2 <= room * (TERMS + 1) * r2 * r2 * rho * (rho - length) ? d : NaN;
 }
