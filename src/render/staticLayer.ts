@@ -69,6 +69,9 @@ interface PartKey {
   dpr: number;
   live: LiveRegion | null;
   hint: string;
+  /** The underlay drawn (the base holds it), and whether drawing was bounded by the canvas (screenBudget). */
+  underlay: StaticScene['underlay'] | null;
+  budget: boolean;
   /** The scene's version, for a part that must follow every change (the base under an underlay). */
   version: number;
 }
@@ -85,6 +88,8 @@ function emptyKey(): PartKey {
     dpr: 0,
     live: null,
     hint: '',
+    underlay: null,
+    budget: false,
     version: 0,
   };
 }
@@ -103,6 +108,8 @@ function sameKey(key: PartKey, scene: StaticScene, followVersion: boolean): bool
     key.dpr === scene.dpr &&
     key.live === scene.live &&
     key.hint === scene.hint &&
+    key.underlay === (scene.underlay ?? null) &&
+    key.budget === screenBudget.on &&
     (!followVersion || key.version === scene.version)
   );
 }
@@ -119,6 +126,8 @@ function setKey(key: PartKey, scene: StaticScene): void {
   key.dpr = scene.dpr;
   key.live = scene.live;
   key.hint = scene.hint;
+  key.underlay = scene.underlay ?? null;
+  key.budget = screenBudget.on;
   key.version = scene.version;
 }
 
