@@ -19,8 +19,11 @@ import { sameCurve, splineOptions } from './splineOptions';
 /** The arc-length functions the model calls (src/spline's `parameterize` and `reparameterize`). */
 export interface Parameterizer {
   parameterize(spline: Spline, options: { method: ArcMethod }): ArcLength;
-  /** A new table for `spline` that reuses `prev` outside segments first … last (inclusive, may wrap). */
-  reparameterize(prev: ArcLength, spline: Spline, first: number, last: number): ArcLength;
+  /**
+   * A new table for `spline` that reuses `prev` outside segments first … last (inclusive, may wrap); with
+   * `consume`, built in `prev`'s arrays (prev is not read again).
+   */
+  reparameterize(prev: ArcLength, spline: Spline, first: number, last: number, consume?: boolean): ArcLength;
   /** parameterize in steps (src/spline's `parameterizeSteps`); without it a stepped recompute measures in one step. */
   parameterizeSteps?(spline: Spline, options: { method: ArcMethod }, perStep: number): Generator<void, ArcLength, void>;
 }
@@ -274,9 +277,11 @@ export function createPathModel(arcs: Parameterizer): PathModel {
     const t0 = performance.now();
     const options = splineOptions(s, next.points);
     const range = affectedSegments(next.points.length, options, index);
-    const sp = updateSpline(spline, next.points, options, range.first, range.last);
+    // The previous spline and table are rewritten in place (the model is their only reader): a move of one
+    // point of a long path then costs what its few segments cost, not copies of every segment's numbers.
+    const sp = updateSpline(spline, next.points, options, range.first, range.last, true);
     const t1 = performance.now();
-    const table = range.last < range.first ? arc : arcs.reparameterize(arc, sp, range.first, range.last);
+    const table = range.last < range.first ? arc : arcs.reparameterize(arc, sp, range.first, range.last, true);
     const t2 = performance.now();
     // Written in place only now that nothing can throw any more.
     resample(sp, s.grain, range.first, range.last, samples);

@@ -27,8 +27,16 @@ export class CumulativeTable implements ArcLength, MeasuredTable {
   /** See fillBuckets: entries + 1 node indices, and entries / length (0 for a path of length 0). */
   private readonly buckets: Int32Array;
   private bucketScale = 0;
+  /** Whether the buckets are to be refilled (after an accumulation) before the next search. */
+  private bucketsStale = true;
+  /** cumulative[0 … prefix] hold the distances of the entries as they are (0: none yet). */
+  private prefix = 0;
 
-  /** @param reuse a table of the same spline size and method whose entries, segment data and rules are copied. */
+  /**
+   * @param reuse a table of the same spline size and method whose entries, segment data and rules are copied.
+   * @param share take over `reuse`'s arrays instead of copying them (no allocation in proportion to the
+   * path): `reuse` must not be read after that, since measuring this table rewrites them.
+   */
   constructor(
     readonly spline: Spline,
     readonly method: ArcMethod,
@@ -36,38 +44,55 @@ export class CumulativeTable implements ArcLength, MeasuredTable {
     readonly tolerance: number,
     readonly chords: number,
     reuse: CumulativeTable | null,
+    share = false,
   ) {
     this.segmentCount = spline.segmentCount;
     this.coefficients = spline.coefficients;
     this.per = measure.entries(chords);
     const size = this.per * this.segmentCount;
+    this.reused = reuse !== null;
+    if (reuse && share) {
+      this.lengths = reuse.lengths;
+      this.cumulative = reuse.cumulative;
+      this.segmentData = reuse.segmentData;
+      this.entryRules = reuse.entryRules;
+      this.buckets = reuse.buckets;
+      this.length = reuse.length;
+      this.prefix = size;
+      return;
+    }
     this.lengths = reuse ? new Float64Array(reuse.lengths) : new Float64Array(size);
     this.cumulative = new Float64Array(size + 1);
     this.segmentData = reuse
       ? new Float64Array(reuse.segmentData)
       : new Float64Array(measure.segmentDataSize * this.segmentCount);
     this.entryRules = reuse ? new Uint8Array(reuse.entryRules) : new Uint8Array(measure.rulesPerEntry * size);
-    this.reused = reuse !== null;
     this.buckets = new Int32Array(size + 1);
   }
 
-  /** Measures segments first … last (the others keep their entries) and, unless told not to, re-accumulates. */
+  /**
+   * Measures segments first … last (the others keep their entries) and, unless told not to, re-accumulates:
+   * from the first node whose distance can have changed (the sums are those of a full accumulation, added in
+   * the same order).
+   */
   measureSegments(first: number, last: number, accumulate = true): void {
     if (this.reused && last >= first) {
       const rules = this.measure.rulesPerEntry * this.per;
       this.entryRules.fill(0, rules * first, rules * (last + 1));
     }
     for (let i = first; i <= last; i++) this.measure.measureSegment(this, i);
+    if (last >= first) this.prefix = Math.min(this.prefix, this.per * first);
     if (!accumulate) return;
-    // Re-accumulating all of it costs one addition per node, nothing next to the integration.
     const { lengths, cumulative } = this;
-    let sum = 0;
-    for (let j = 0; j < lengths.length; j++) {
+    const from = Math.min(this.prefix, lengths.length);
+    let sum = cumulative[from]!;
+    for (let j = from; j < lengths.length; j++) {
       sum += lengths[j]!;
       cumulative[j + 1] = sum;
     }
     this.length = sum;
-    this.fillBuckets();
+    this.prefix = lengths.length;
+    this.bucketsStale = true;
   }
 
   /**
@@ -86,11 +111,13 @@ export class CumulativeTable implements ArcLength, MeasuredTable {
       buckets[b] = j;
     }
     this.bucketScale = this.length > 0 ? n / this.length : 0;
+    this.bucketsStale = false;
   }
 
   at(s: number, out: ArcPoint = newArcPoint()): ArcPoint {
     const n = this.lengths.length;
     if (n === 0) throw new RangeError('The path has no segments: it needs more control points.');
+    if (this.bucketsStale) this.fillBuckets();
     const { cumulative, length, per } = this;
     const d = s > 0 ? (s < length ? s : length) : 0;
     // Largest node j ∈ [0, n − 1] with cumulative[j] ≤ d (skips zero-length entries forward), between the

@@ -113,15 +113,24 @@ function checkFinite(coefficients: Float64Array, first: number, last: number): v
  * other segment's lengths from `previous` with its method and tolerance; the result equals a full parameterize.
  * The run is s mod segmentCount for s = first … last: 0 ≤ first < segmentCount, last − first < segmentCount
  * (a closed curve's run may wrap), empty when last < first. When the segment count differs, or `previous`
- * was not made by parameterize, it parameterizes in full.
+ * was not made by parameterize, it parameterizes in full. With `consume`, the new table takes over the
+ * arrays of `previous` (whose distances it re-accumulates only from the first changed segment on) instead of
+ * copying them, so that a change costs what the changed segments cost, not what the path's size costs; the
+ * caller must not read `previous` after that. A throw leaves `previous` as it was.
  * @throws RangeError for a run outside those bounds, or a changed segment's coefficient that is not finite.
  */
-export function reparameterize(previous: ArcLength, spline: Spline, first: number, last: number): ArcLength {
+export function reparameterize(
+  previous: ArcLength,
+  spline: Spline,
+  first: number,
+  last: number,
+  consume = false,
+): ArcLength {
   if (!(previous instanceof CumulativeTable)) return parameterize(spline);
   const { method, tolerance, chords } = previous;
   const n = spline.segmentCount;
   if (previous.segmentCount !== n) return parameterize(spline, { method, tolerance, chords });
-  const table = new CumulativeTable(spline, method, previous.measure, tolerance, chords, previous);
+  const table = new CumulativeTable(spline, method, previous.measure, tolerance, chords, previous, consume);
   if (last < first) {
     table.measureSegments(0, -1);
     return table;

@@ -12,6 +12,9 @@ import type { Point, Spline, SplineOptions, Tcb } from './types';
  * windows read, and the other coefficients are copied. Each segment's coefficients come from the same
  * arithmetic on the same window, so the result equals createSpline's number for number. Natural splines
  * (every segment depends on every point), Bézier paths and runs over a quarter of the path are built anew.
+ * With `inPlace`, the changed coefficients are written into `previous.coefficients` (which the result
+ * shares; `previous` then describes the new curve too) rather than into a copy, unless one of them is not
+ * finite: then a copy, so that the error the arc-length table throws for it leaves `previous` as it was.
  * @throws the errors of createSpline for the points the changed windows read.
  */
 export function updateSpline(
@@ -20,6 +23,7 @@ export function updateSpline(
   options: SplineOptions,
   first: number,
   last: number,
+  inPlace = false,
 ): Spline {
   const resolved = resolveOptions(options);
   const n = points.length;
@@ -63,7 +67,9 @@ export function updateSpline(
     base = a;
   }
   const part = createSpline(window, windowOptions).coefficients;
-  const coefficients = previous.coefficients.slice();
+  let finite = true;
+  for (let k = 0; k < part.length && finite; k++) finite = Number.isFinite(part[k]!);
+  const coefficients = inPlace && finite ? previous.coefficients : previous.coefficients.slice();
   for (let r = first; r <= last; r++) {
     const i = r % count;
     const j = closed ? r - first : i - base;

@@ -180,8 +180,15 @@ describe('reparameterize', () => {
           const after = createSpline(edited, options);
           const range = affectedSegments(points.length, options, index);
           const incremental = reparameterize(parameterize(before, { method }), after, range.first, range.last);
-          same(incremental, parameterize(after, { method }));
+          const full = parameterize(after, { method });
+          same(incremental, full);
           expect(incremental.method).toBe(method);
+          // Built in the previous table's arrays: the same table, twice in a row (a drag's moves).
+          const previous = parameterize(before, { method });
+          const once = reparameterize(previous, after, range.first, range.last, true);
+          same(once, full);
+          const back = reparameterize(once, before, range.first, range.last, true);
+          same(back, parameterize(before, { method }));
         },
       ),
       { seed: 77, numRuns: 150 },

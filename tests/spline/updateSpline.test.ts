@@ -50,6 +50,46 @@ describe('updateSpline (one moved point, its segments only)', () => {
     );
   });
 
+  it("in place: the same numbers, written into the previous curve's array; a coefficient that is not finite leaves that array alone", () => {
+    fc.assert(
+      fc.property(
+        splineOptions(),
+        fc.array(point, { minLength: 8, maxLength: 60 }),
+        fc.nat(),
+        point,
+        (options, points, pick, to) => {
+          const index = pick % points.length;
+          const moved = points.slice();
+          moved[index] = to;
+          const range = affectedSegments(points.length, options, index);
+          const previous = createSpline(points, options);
+          const copied = updateSpline(previous, moved, options, range.first, range.last);
+          const next = updateSpline(previous, moved, options, range.first, range.last, true);
+          // Number for number (!==, as above: 0 and −0 may differ from a rebuild's).
+          expect(next.coefficients.length).toBe(copied.coefficients.length);
+          for (let i = 0; i < copied.coefficients.length; i++) {
+            if (next.coefficients[i] !== copied.coefficients[i])
+              expect.fail(`coefficient ${i}: ${next.coefficients[i]} ≠ ${copied.coefficients[i]}`);
+          }
+        },
+      ),
+      { numRuns: 300, seed: 17 },
+    );
+    const points: Point[] = Array.from({ length: 30 }, (_, i) => ({ x: 10 * i, y: (i % 3) * 7 }));
+    const previous = createSpline(points, { kind: 'cardinal' });
+    const range = affectedSegments(30, { kind: 'cardinal' }, 15);
+    const near = points.map((p, i) => (i === 15 ? { x: 200, y: 40 } : p));
+    expect(updateSpline(previous, near, { kind: 'cardinal' }, range.first, range.last, true).coefficients).toBe(
+      previous.coefficients,
+    );
+    const before = [...previous.coefficients];
+    const huge = points.map((p, i) => (i === 15 ? { x: 1.7e308, y: -1.7e308 } : p));
+    const far = updateSpline(previous, huge, { kind: 'cardinal' }, range.first, range.last, true);
+    expect(far.coefficients).not.toBe(previous.coefficients);
+    expect(far.coefficients.some((c) => !Number.isFinite(c))).toBe(true);
+    expect([...previous.coefficients]).toEqual(before);
+  });
+
   it('a non-finite coordinate in a changed window throws as createSpline does', () => {
     const points: Point[] = Array.from({ length: 30 }, (_, i) => ({ x: 10 * i, y: (i % 3) * 7 }));
     const previous = createSpline(points, { kind: 'cardinal' });
