@@ -92,10 +92,15 @@ function rasterFor(width: number, height: number, colour: string): Raster {
   return raster;
 }
 
+/** The one run [0, count) that stands for every marker (rewritten per call). */
+const EVERY = new Int32Array(2);
+
 /**
  * Draws round markers of `radius` CSS px in `colour` ('#rrggbb') at the world points `markers` (x/y
- * interleaved), the ones `keep(k)` accepts (marker index k; all when omitted), with the context's current
- * world transform (scale and offset, no rotation). The discs are rasterised in software into a reused
+ * interleaved), the ones `keep` accepts (all when omitted): a test of the marker index k, or runs ([from, to)
+ * index pairs, ascending and disjoint, as PathModel.markerRuns) whose markers alone are visited, so that
+ * the few current markers of a long path during a drag cost their own count, not the path's — with the
+ * context's current world transform (scale and offset, no rotation). The discs are rasterised in software into a reused
  * buffer (coverage-antialiased at their exact sub-pixel position; overlapping discs take the larger
  * coverage) and composited in one drawImage: thousands of markers cost about a millisecond and a half,
  * where as many stamped or filled dots cost 10–20 ms in a software-rendering browser.
@@ -106,7 +111,7 @@ export function drawMarkers(
   radius: number,
   colour: string,
   dpr: number,
-  keep?: (k: number) => boolean,
+  keep?: ((k: number) => boolean) | Int32Array,
 ): void {
   const W = ctx.canvas.width;
   const H = ctx.canvas.height;
@@ -128,65 +133,75 @@ export function drawMarkers(
   /** The last disc rasterised, device px: a marker within NEAR of it adds (almost) nothing and is skipped. */
   let lx = -Infinity,
     ly = -Infinity;
-  for (let k = 0, n = markers.length / 2; k < n; k++) {
-    if (keep && !keep(k)) continue;
-    const cx = t.a * markers[2 * k]! + t.e;
-    const cy = t.d * markers[2 * k + 1]! + t.f;
-    if (Math.abs(cx - lx) < near && Math.abs(cy - ly) < near) continue;
-    // The pixels whose centres lie within R + 0.5 of the centre (the others get no coverage).
-    const ax = Math.max(0, Math.floor(cx - reach)),
-      bx = Math.min(W, Math.ceil(cx + R) + 1);
-    const ay = Math.max(0, Math.floor(cy - reach)),
-      by = Math.min(H, Math.ceil(cy + R) + 1);
-    if (ax >= bx || ay >= by) continue;
-    lx = cx;
-    ly = cy;
-    if (ax < x0) x0 = ax;
-    if (ay < y0) y0 = ay;
-    if (bx > x1) x1 = bx;
-    if (by > y1) y1 = by;
-    if (discs !== null) {
-      // The disc centred on the nearest 1/SNAP_STEPS of a pixel, from the table.
-      const qx = Math.round(cx * SNAP_STEPS);
-      const qy = Math.round(cy * SNAP_STEPS);
-      const ix = Math.floor(qx / SNAP_STEPS);
-      const iy = Math.floor(qy / SNAP_STEPS);
-      const variant = (qy - iy * SNAP_STEPS) * SNAP_STEPS + (qx - ix * SNAP_STEPS);
-      const disc = discs.alpha[variant]!;
-      const span = discs.spans[variant]!;
-      const h = discs.half;
-      const side = 2 * h + 1;
-      const sx = Math.max(0, ix - h),
-        ex = Math.min(W, ix + h + 1);
-      const sy = Math.max(0, iy - h),
-        ey = Math.min(H, iy + h + 1);
-      if (sx < x0) x0 = sx;
-      if (sy < y0) y0 = sy;
-      if (ex > x1) x1 = ex;
-      if (ey > y1) y1 = ey;
-      for (let y = sy; y < ey; y++) {
-        const py = y - iy + h;
-        const from = Math.max(sx, ix - h + span[2 * py]!);
-        const to = Math.min(ex, ix - h + span[2 * py + 1]!);
-        let j = py * side + (from - ix + h);
-        let i = 4 * (y * W + from) + 3;
-        for (let x = from; x < to; x++, j++, i += 4) {
-          const a = disc[j]!;
+  const count = markers.length / 2;
+  const test = typeof keep === 'function' ? keep : null;
+  let runs = keep instanceof Int32Array ? keep : null;
+  if (runs === null) {
+    EVERY[1] = count;
+    runs = EVERY;
+  }
+  for (let p = 0; p + 1 < runs.length; p += 2) {
+    const to = Math.min(count, runs[p + 1]!);
+    for (let k = Math.max(0, runs[p]!); k < to; k++) {
+      if (test && !test(k)) continue;
+      const cx = t.a * markers[2 * k]! + t.e;
+      const cy = t.d * markers[2 * k + 1]! + t.f;
+      if (Math.abs(cx - lx) < near && Math.abs(cy - ly) < near) continue;
+      // The pixels whose centres lie within R + 0.5 of the centre (the others get no coverage).
+      const ax = Math.max(0, Math.floor(cx - reach)),
+        bx = Math.min(W, Math.ceil(cx + R) + 1);
+      const ay = Math.max(0, Math.floor(cy - reach)),
+        by = Math.min(H, Math.ceil(cy + R) + 1);
+      if (ax >= bx || ay >= by) continue;
+      lx = cx;
+      ly = cy;
+      if (ax < x0) x0 = ax;
+      if (ay < y0) y0 = ay;
+      if (bx > x1) x1 = bx;
+      if (by > y1) y1 = by;
+      if (discs !== null) {
+        // The disc centred on the nearest 1/SNAP_STEPS of a pixel, from the table.
+        const qx = Math.round(cx * SNAP_STEPS);
+        const qy = Math.round(cy * SNAP_STEPS);
+        const ix = Math.floor(qx / SNAP_STEPS);
+        const iy = Math.floor(qy / SNAP_STEPS);
+        const variant = (qy - iy * SNAP_STEPS) * SNAP_STEPS + (qx - ix * SNAP_STEPS);
+        const disc = discs.alpha[variant]!;
+        const span = discs.spans[variant]!;
+        const h = discs.half;
+        const side = 2 * h + 1;
+        const sx = Math.max(0, ix - h),
+          ex = Math.min(W, ix + h + 1);
+        const sy = Math.max(0, iy - h),
+          ey = Math.min(H, iy + h + 1);
+        if (sx < x0) x0 = sx;
+        if (sy < y0) y0 = sy;
+        if (ex > x1) x1 = ex;
+        if (ey > y1) y1 = ey;
+        for (let y = sy; y < ey; y++) {
+          const py = y - iy + h;
+          const from = Math.max(sx, ix - h + span[2 * py]!);
+          const to = Math.min(ex, ix - h + span[2 * py + 1]!);
+          let j = py * side + (from - ix + h);
+          let i = 4 * (y * W + from) + 3;
+          for (let x = from; x < to; x++, j++, i += 4) {
+            const a = disc[j]!;
+            if (a > data[i]!) data[i] = a;
+          }
+        }
+        continue;
+      }
+      for (let y = ay; y < by; y++) {
+        const dy = y + 0.5 - cy;
+        for (let x = ax; x < bx; x++) {
+          const dx = x + 0.5 - cx;
+          // Coverage of the pixel by the disc, linear over the last pixel of its edge.
+          const c = R + 0.5 - Math.sqrt(dx * dx + dy * dy);
+          if (c <= 0) continue;
+          const a = c >= 1 ? 255 : (c * 255 + 0.5) | 0;
+          const i = 4 * (y * W + x) + 3;
           if (a > data[i]!) data[i] = a;
         }
-      }
-      continue;
-    }
-    for (let y = ay; y < by; y++) {
-      const dy = y + 0.5 - cy;
-      for (let x = ax; x < bx; x++) {
-        const dx = x + 0.5 - cx;
-        // Coverage of the pixel by the disc, linear over the last pixel of its edge.
-        const c = R + 0.5 - Math.sqrt(dx * dx + dy * dy);
-        if (c <= 0) continue;
-        const a = c >= 1 ? 255 : (c * 255 + 0.5) | 0;
-        const i = 4 * (y * W + x) + 3;
-        if (a > data[i]!) data[i] = a;
       }
     }
   }

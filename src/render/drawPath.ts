@@ -4,7 +4,6 @@ import { dotStamp } from './dotStamp';
 import { drawSnappedDots } from './snappedDots';
 import { screenBudget } from './screenBudget';
 import { drawMarkers } from './drawMarkers';
-import { createMarkerRunFilter } from './markerRunFilter';
 import { curveTolerance } from './curveTolerance';
 import { createPolylineSimplifier } from './polylineSimplifier';
 import { createStrokeRaster } from './strokeRaster';
@@ -61,6 +60,8 @@ export interface PathLayers {
   /** Of the lines, whether to draw the polygon and the curve (each, when omitted: as `lines` says). */
   readonly polygon?: boolean;
   readonly curve?: boolean;
+  /** Whether the context is transparent wherever a control point can land (drawSnappedDots' ontoClear). */
+  readonly pointsOntoClear?: boolean;
 }
 
 /** Every layer. */
@@ -237,8 +238,7 @@ export function drawPath(
     if (!pic.markersAlongPath) {
       drawMarkers(ctx, markers, THEME.markerRadius, THEME.marker, dpr, (k) => want(segLive(Math.floor(k / density))));
     } else if (want(live !== null)) {
-      const runs = pic.markerRuns ? runFilter.reset(pic.markerRuns) : undefined;
-      drawMarkers(ctx, markers, THEME.markerRadius, THEME.marker, dpr, runs);
+      drawMarkers(ctx, markers, THEME.markerRadius, THEME.marker, dpr, pic.markerRuns ?? undefined);
     }
   }
   if (layers.points && budget && n > DOT_BUDGET) {
@@ -249,7 +249,8 @@ export function drawPath(
     }
     if (visible > DOT_BUDGET) {
       const keep = (i: number): boolean => want(pointLive(i));
-      drawSnappedDots(ctx, points, keep, dotStamp(THEME.pointRadius, THEME.point, THEME.pointStroke, 1.5, dpr), dpr);
+      const dot = dotStamp(THEME.pointRadius, THEME.point, THEME.pointStroke, 1.5, dpr);
+      drawSnappedDots(ctx, points, keep, dot, dpr, layers.pointsOntoClear === true);
       return;
     }
   }
@@ -284,7 +285,6 @@ export const DOT_BUDGET = 200;
 /** CSS px: a control point this close to the one drawn just before it is not stamped again. */
 const NEAR_POINT = 1 / 16;
 const simplifier = createPolylineSimplifier();
-const runFilter = createMarkerRunFilter();
 
 /** Highlights the selected control point with a ring and a filled centre (world transform set). */
 export function drawSelection(ctx: Ctx2D, p: Point, scale: number): void {

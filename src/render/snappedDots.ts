@@ -48,6 +48,8 @@ let scratch: {
   words: Uint32Array;
 } | null = null;
 let dirty: [number, number, number, number] = [0, 0, 0, 0];
+/** Per cell of side × side device px, whether a dot of the current call wrote into it (see drawSnappedDots). */
+let cells = new Uint8Array(0);
 
 /**
  * Draws the control points `points[i]` that `keep(i)` accepts as the stamp `dot` at screen resolution, for
@@ -56,7 +58,9 @@ let dirty: [number, number, number, number] = [0, 0, 0, 0];
  * 1/(2·STEPS) of a device px of its place) composited source-over, in order, into a scratch raster in
  * software, which is then drawn in one drawImage (source-over is associative, so the result is that of
  * drawing the dots one by one). A dot at the very place of the one before it is skipped. The context
- * carries the world transform (scale and offset, no rotation); it is left as it was.
+ * carries the world transform (scale and offset, no rotation); it is left as it was. With `ontoClear` (the
+ * context transparent wherever a dot can land), the raster is put on it instead (putImageData: the same
+ * pixels as drawing it over transparent ones, without the composite).
  */
 export function drawSnappedDots(
   ctx: Ctx2D,
@@ -64,6 +68,7 @@ export function drawSnappedDots(
   keep: (i: number) => boolean,
   dot: DotStamp,
   dpr: number,
+  ontoClear = false,
 ): void {
   const { stamps, words, half } = variantsFor(dot, dpr);
   const side = 2 * half + 1;
@@ -88,6 +93,12 @@ export function drawSnappedDots(
     y1 = 0;
   let lastX = NaN,
     lastY = NaN;
+  // A dot none of whose cells an earlier dot wrote into lands on transparent pixels only: its rows are copied
+  // (the same words as the source-over below gives over transparent pixels).
+  const columns = Math.ceil(W / side);
+  const rows = Math.ceil(H / side);
+  if (cells.length < columns * rows) cells = new Uint8Array(columns * rows);
+  else cells.fill(0, 0, columns * rows);
   for (let i = 0; i < points.length; i++) {
     const p = points[i]!;
     const qx = Math.round((t.a * p.x + t.e) * STEPS);
@@ -109,6 +120,24 @@ export function drawSnappedDots(
     if (ay < y0) y0 = ay;
     if (bx > x1) x1 = bx;
     if (by > y1) y1 = by;
+    const c0 = Math.floor(ax / side),
+      c1 = Math.floor((bx - 1) / side);
+    const r0 = Math.floor(ay / side),
+      r1 = Math.floor((by - 1) / side);
+    let written = 0;
+    for (let r = r0; r <= r1; r++) {
+      for (let c = c0; c <= c1; c++) {
+        written |= cells[r * columns + c]!;
+        cells[r * columns + c] = 1;
+      }
+    }
+    if (written === 0) {
+      for (let y = ay; y < by; y++) {
+        const s = (y - iy) * side - ix;
+        out.set(stampWords.subarray(s + ax, s + bx), y * W + ax);
+      }
+      continue;
+    }
     for (let y = ay; y < by; y++) {
       let s = 4 * ((y - iy) * side + (ax - ix));
       let d = 4 * (y * W + ax);
@@ -133,5 +162,6 @@ export function drawSnappedDots(
   const r = scratch;
   dirty = x1 > x0 ? [x0, y0, x1, y1] : [0, 0, 0, 0];
   if (x1 <= x0) return;
-  blitScratch(ctx, r, x0, y0, x1, y1);
+  if (ontoClear) ctx.putImageData(r.image, 0, 0, x0, y0, x1 - x0, y1 - y0);
+  else blitScratch(ctx, r, x0, y0, x1, y1);
 }

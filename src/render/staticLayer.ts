@@ -55,6 +55,8 @@ export interface StaticLayer {
 const BASE: PathLayers = { lines: true, curve: false, markers: false, points: false };
 const CURVE: PathLayers = { lines: true, polygon: false, markers: false, points: false };
 const CURVE_AND_MARKERS: PathLayers = { lines: true, polygon: false, markers: true, points: false };
+/** The control points, onto the points canvas (cleared where they were before: see drawPoints). */
+const POINTS_ALONE: PathLayers = { lines: false, markers: false, points: true, pointsOntoClear: true };
 const POINTS: PathLayers = { lines: false, markers: false, points: true };
 
 /** What one cached part of the layer was drawn for; `drawn` false: nothing yet. */
@@ -179,13 +181,20 @@ export function createStaticLayer(): StaticLayer {
   let rebuilds = 0;
   let split = false;
 
-  /** Draws the control points onto pointsCanvas (cleared), and notes the part they cover. */
+  /**
+   * Draws the control points onto pointsCanvas, and notes the part they cover: only that part is ever
+   * copied from it, so only the part the last points covered needs clearing (a resize clears it all).
+   */
   function drawPoints(scene: StaticScene, part: PathPart, w: number, h: number): void {
-    sizeTo(pointsCanvas, w, h);
+    if (pointsCanvas.width !== w || pointsCanvas.height !== h) {
+      sizeTo(pointsCanvas, w, h);
+      pointsRect.fill(0);
+    }
     pointsCtx.setTransform(1, 0, 0, 1, 0, 0);
-    pointsCtx.clearRect(0, 0, w, h);
+    const [cx0, cy0, cx1, cy1] = pointsRect as [number, number, number, number];
+    if (cx1 > cx0 && cy1 > cy0) pointsCtx.clearRect(cx0, cy0, cx1 - cx0, cy1 - cy0);
     setWorldTransform(pointsCtx, scene.view, scene.dpr);
-    drawPath(pointsCtx, scene.picture, scene.view.scale, scene.dpr, part, POINTS);
+    drawPath(pointsCtx, scene.picture, scene.view.scale, scene.dpr, part, POINTS_ALONE);
     // The points' bounding box on the canvas, widened by a stamp's size and a pixel for its resampling.
     let x0 = Infinity,
       y0 = Infinity,
@@ -277,8 +286,9 @@ export function createStaticLayer(): StaticLayer {
     },
     blitPoints(target) {
       if (!split) return;
+      const [x0, y0, x1, y1] = pointsRect as [number, number, number, number];
       target.setTransform(1, 0, 0, 1, 0, 0);
-      target.drawImage(pointsCanvas, 0, 0);
+      if (x1 > x0 && y1 > y0) target.drawImage(pointsCanvas, x0, y0, x1 - x0, y1 - y0, x0, y0, x1 - x0, y1 - y0);
     },
   };
 }
