@@ -15,14 +15,11 @@ import { createPathModel, createPathStore } from './path';
 import {
   createStaticLayer,
   drawPath,
-  drawPlotsMarker,
-  drawPlotsStatic,
   drawKeyboardCursor,
   drawSelection,
   drawSprite,
   loadSprite,
   pathPicture,
-  plotRanges,
   setWorldTransform,
   spriteReady,
   type LiveRegion,
@@ -135,8 +132,9 @@ function onDocument(doc: PathDocument, change: Change): void {
     parameterisationMs: model.timings.parameterisationMs,
   });
   panel.setPlayable(drivable());
-  if (!spriteReady(doc.settings.sprite)) {
-    // The walker's drawing is a chunk of its own: drawn from the frame after it has loaded.
+  if (drivable() && !spriteReady(doc.settings.sprite)) {
+    // Each sprite's drawing is a chunk of its own, loaded when a path first needs it (an empty page draws
+    // no sprite): drawn from the frame after it has loaded.
     const kind = doc.settings.sprite;
     loadSprite(kind).then(requestRender, (error: unknown) => {
       showMessage(loadFailure(`The ${kind} sprite`, error));
@@ -221,7 +219,13 @@ showMessage = (text) => {
 };
 baseStore.subscribe(onDocument);
 // The ui pieces get their drawings from here: ui and render are peers.
-const plots = setupPlots(panelRoot, { drawPlotsStatic, drawPlotsMarker, plotRanges });
+const plots = setupPlots(
+  panelRoot,
+  () => import('./render/drawPlots'),
+  (text) => {
+    panel.showMessage(text, 'error');
+  },
+);
 const animationView = createAnimationView(panel, plots);
 // The heading convention beside the readouts, and "Show math" under them (the math view loads on first use).
 const readoutsBox = panelRoot.querySelector<HTMLElement>('.pl-readouts');

@@ -1,8 +1,7 @@
-// The sprite the document asks for (car or walker), drawn at its pose at a constant size on screen. The car
-// (the default) is part of the initial JavaScript; the walker's drawing is a chunk of its own, loaded by
-// loadSprite when a document first asks for it.
+// The sprite the document asks for (car or walker), drawn at its pose at a constant size on screen. Each
+// sprite's drawing is a chunk of its own, loaded by loadSprite when a document first asks for it (an empty
+// page draws no sprite, so none is in the initial JavaScript).
 import type { SpriteAnchor, SpriteKind } from '../document';
-import { drawCar } from './car';
 import type { Ctx2D } from './context';
 import type { SpritePose } from '../motion';
 
@@ -22,13 +21,13 @@ export interface SpriteStyle {
 
 /** Each sprite kind's drawing (null until loadSprite has loaded it) and its size on screen, CSS px. */
 const SPRITES: Record<SpriteKind, { draw: DrawSprite | null; size: number }> = {
-  car: { draw: drawCar, size: CAR_SIZE },
+  car: { draw: null, size: CAR_SIZE },
   walker: { draw: null, size: WALKER_SIZE },
 };
 
-/** The chunks of the sprites that are not in the initial JavaScript, each imported once. */
+/** The sprites' chunks, each imported once. */
 const LOADERS: Readonly<Record<SpriteKind, () => Promise<DrawSprite>>> = {
-  car: () => Promise.resolve(drawCar),
+  car: async () => (await import('./car')).drawCar,
   walker: async () => (await import('./walker')).drawWalker,
 };
 const loading = new Map<SpriteKind, Promise<void>>();
@@ -39,7 +38,7 @@ export function spriteReady(kind: SpriteKind): boolean {
 }
 
 /**
- * Loads the `kind` sprite's drawing (the walker's chunk); resolves at once for a loaded kind. A failed
+ * Loads the `kind` sprite's drawing (its chunk); resolves at once for a loaded kind. A failed
  * import rejects, and the next call tries again.
  */
 export function loadSprite(kind: SpriteKind): Promise<void> {

@@ -4,5 +4,5 @@ export { drawPath, drawSelection, type LiveRegion, type PathLayers, type PathPic
 export { createStaticLayer, type StaticScene } from './staticLayer';
 export { drawSprite, loadSprite, spriteReady } from './drawSprite';
 export { drawKeyboardCursor } from './drawKeyboardCursor';
-export { drawPlotsMarker, drawPlotsStatic, plotRanges } from './drawPlots';
+// The motion plots' drawing (./drawPlots) is a chunk of its own, imported by main.ts on first use.
 export { pathPicture } from './pathPicture';

@@ -7,7 +7,9 @@ import { FRAME_RATES, type FrameRate } from '../motion';
 import type { PathModel } from '../path';
 import type { View } from '../view';
 import { el, selectControl } from './controls';
-import type { ActionContext, MotionExportKit } from './exportMotionActions';
+import type { MotionExportKit } from './exportMotionActions';
+import type { MotionAction, MotionExportControls } from './exportMotionHandlers';
+import { onFirstUse } from './onFirstUse';
 import type { MessageLevel } from './panelTypes';
 
 /** The video sizes offered: the editor canvas as it is (device px), or a fixed HD size. */
@@ -48,8 +50,6 @@ function button(label: string): HTMLButtonElement {
   return b;
 }
 
-const message = (e: unknown): string => (e instanceof Error ? e.message : String(e));
-
 /** Builds the motion exports' controls in the File section and wires them. */
 export function setupExportMotion(options: ExportMotionOptions): ExportMotion {
   const { store, model, say } = options;
@@ -79,110 +79,62 @@ export function setupExportMotion(options: ExportMotionOptions): ExportMotion {
   root.append(rate.row, size.row, buttons, progressRow);
   options.section.append(root);
 
-  const fps = (): FrameRate => Number(rate.value()) as FrameRate;
-  /** The document and path to export, or null (with a message) when there is nothing to move along. */
+  /** The document to export, or null (with a message) when there is nothing to move along. */
   const drivable = (what: string): PathDocument | null => {
     if (model.spline.segmentCount > 0 && model.arc.length > 0) return store.doc;
     say(`There is nothing to ${what}: draw a path of at least two points first.`, 'error');
     return null;
   };
-  const run = (task: () => Promise<void>) => () => {
-    task().catch((e: unknown) => {
-      say(message(e), 'error');
-    });
+  const controls: MotionExportControls = {
+    model,
+    load: options.load,
+    canvas: options.canvas,
+    say,
+    fps: () => Number(rate.value()) as FrameRate,
+    size: () => size.value(),
+    record,
+    progress,
+    progressRow,
+    recording: null,
   };
-
-  type Actions = typeof import('./exportMotionActions');
-  /** Loads the actions and the kit, and gives the context to act in; null when there is no path. */
-  const prepare = async (what: string): Promise<[Actions, ActionContext] | null> => {
-    const doc = drivable(what);
-    if (!doc) return null;
-    const [actions, kit] = await Promise.all([import('./exportMotionActions'), options.load()]);
-    return [actions, { doc, model, fps: fps(), kit, say }];
+  // What the buttons do is a chunk of its own, loaded on the first click (with the files' writers).
+  const handlers = onFirstUse(
+    () => import('./exportMotionHandlers'),
+    'The motion exports',
+    (text) => {
+      say(text, 'error');
+    },
+  );
+  const onClick = (b: HTMLButtonElement, which: MotionAction, what: string): void => {
+    b.addEventListener(
+      'click',
+      () => {
+        // A second click while a recording runs does nothing (the button is disabled then, too).
+        if (which === 'record' && controls.recording) return;
+        const doc = drivable(what);
+        if (!doc) return;
+        void handlers().then((h) => h?.runMotionAction(which, doc, controls));
+      },
+      { signal },
+    );
   };
-  const action = (what: string, act: (a: Actions, c: ActionContext) => unknown) =>
-    run(async () => {
-      const ready = await prepare(what);
-      if (ready) await act(...ready);
-    });
-  keyframes.addEventListener(
-    'click',
-    action('export', (a, c) => {
-      a.saveKeyframes(c, 'csv');
-    }),
-    { signal },
-  );
-  keyframesJson.addEventListener(
-    'click',
-    action('export', (a, c) => {
-      a.saveKeyframes(c, 'json');
-    }),
-    { signal },
-  );
-  css.addEventListener(
-    'click',
-    action('export', (a, c) => a.saveCssAnimation(c)),
-    { signal },
-  );
-  svg.addEventListener(
-    'click',
-    action('export', (a, c) => a.saveSvgAnimation(c)),
-    { signal },
-  );
-  copyCss.addEventListener(
-    'click',
-    action('copy', (a, c) => a.copyCssAnimation(c)),
-    { signal },
-  );
-
-  // --- Video: one recording at a time, with a progress bar and Cancel while it runs ------------------
-  let recording: AbortController | null = null;
-  const setRecording = (on: boolean): void => {
-    record.disabled = on;
-    progressRow.hidden = !on;
-    if (on) progress.value = 0;
-  };
-  const recordVideo = async (): Promise<void> => {
-    if (recording) return;
-    const job = new AbortController();
-    recording = job;
-    setRecording(true);
-    try {
-      const ready = await prepare('record');
-      if (!ready) return;
-      const [actions, context] = ready;
-      await actions.recordTraversal(context, {
-        size: size.value(),
-        canvas: options.canvas(),
-        onStart: (count) => {
-          progress.max = count;
-        },
-        onProgress: (done) => {
-          progress.value = done;
-        },
-        signal: job.signal,
-      });
-    } catch (e) {
-      if (e instanceof DOMException && e.name === 'AbortError') say('Recording cancelled: no video was saved.', 'info');
-      else if (e instanceof Error && e.name === 'DownloadError') say(e.message, 'error');
-      else say(`The video was not recorded: ${message(e)}`, 'error');
-    } finally {
-      recording = null;
-      setRecording(false);
-    }
-  };
-  record.addEventListener('click', () => void recordVideo(), { signal });
+  onClick(keyframes, 'keyframes', 'export');
+  onClick(keyframesJson, 'keyframesJson', 'export');
+  onClick(css, 'css', 'export');
+  onClick(svg, 'svg', 'export');
+  onClick(copyCss, 'copyCss', 'copy');
+  onClick(record, 'record', 'record');
   cancel.addEventListener(
     'click',
     () => {
-      recording?.abort();
+      controls.recording?.abort();
     },
     { signal },
   );
 
   return {
     destroy() {
-      recording?.abort();
+      controls.recording?.abort();
       listening.abort();
     },
   };

@@ -5,8 +5,6 @@
 // save) first files the current work in Recent, so closing the tab never loses it.
 import './persistence.css';
 import {
-  overSizeLimit,
-  MAX_DOCUMENT_BYTES,
   parseDocument,
   restoreSaved,
   serialize,
@@ -20,6 +18,7 @@ import {
 import { NO_AUTOSAVE } from '../document/autosave';
 import { fileVersion, type VersionStorage } from '../document/versions';
 import type { ExportName } from './download';
+import type { FileActionContext } from './fileActions';
 import { listenForFileDrops } from './fileDrops';
 import { createFileSection } from './fileSection';
 import { onFirstUse } from './onFirstUse';
@@ -29,9 +28,6 @@ import { setupRecent } from './recent';
 import { whenIdleAfterLoad } from '../whenIdleAfterLoad';
 
 type DownloadModule = typeof import('./download');
-
-/** Links longer than this may be cut by chat apps and some browsers, characters. */
-const LONG_LINK = 32_000;
 
 export interface PersistenceOptions {
   /** The panel root (#panel): the File section is appended to its body (`.pl-body`), else to it. */
@@ -57,7 +53,7 @@ export interface Persistence {
   /** Resolves once a share link in the URL (if any) has been handled. */
   ready: Promise<void>;
   /** Opens JSON text as the document (an undoable commit); false, with a message, when it is invalid. */
-  importText(text: string, source: string): boolean;
+  importText(text: string, source: string): Promise<boolean>;
   /**
    * Files the current document in Recent (nothing when it has no points). Call it before replacing the
    * document by anything the user did not type (an example, say). Returns null when it is kept, else a
@@ -145,49 +141,23 @@ export function setupPersistence(options: PersistenceOptions): Persistence {
     return true;
   };
 
-  const importText = (text: string, source: string): boolean => {
-    claim();
-    const result = parseDocument(text);
-    if (!result.ok) {
-      say(`${source} was not opened: ${result.error} Your path is unchanged.`, 'error');
-      return false;
-    }
-    const note = filed();
-    if (!load(result.doc, true)) return false;
-    const n = result.doc.points.length;
-    say(`Opened ${source}: ${n} point${n === 1 ? '' : 's'}. Undo brings back the previous path.${note}`, 'info');
-    return true;
+  // Import (a file chosen or dropped) and Share link: their code loads on first use.
+  const loadActions = onFirstUse(
+    () => import('./fileActions'),
+    'The file import and share code',
+    (text) => {
+      say(text, 'error');
+    },
+  );
+  const actionContext = (): FileActionContext => ({ store, say, claim, filed, load, shareOut, shareRow, loadShare });
+  const importText = async (text: string, source: string): Promise<boolean> => {
+    const actions = await loadActions();
+    return actions ? actions.importText(text, source, actionContext()) : false;
   };
-
-  const importFile = async (file: File): Promise<void> => {
+  const importFile = (file: File): void => {
+    // The newest arrival wins from the moment it is chosen, not from when the code to read it has loaded.
     const current = claim();
-    const source = `“${file.name}”`;
-    if (file.size > MAX_DOCUMENT_BYTES) {
-      say(`${source} was not opened: the file is ${overSizeLimit(file.size)}. Your path is unchanged.`, 'error');
-      return;
-    }
-    let bytes: ArrayBuffer;
-    try {
-      bytes = await file.arrayBuffer();
-    } catch (e) {
-      if (!current()) return;
-      say(
-        `${source} could not be read (${e instanceof Error ? e.message : String(e)}). Your path is unchanged.`,
-        'error',
-      );
-      return;
-    }
-    if (!current()) return;
-    let text: string;
-    try {
-      // Strict: invalid bytes are refused, not replaced by U+FFFD (which would also inflate the size).
-      text = new TextDecoder('utf-8', { fatal: true }).decode(bytes);
-    } catch {
-      const size = file.size.toLocaleString('en-US');
-      say(`${source} was not opened: it is not UTF-8 text (${size} bytes). Your path is unchanged.`, 'error');
-      return;
-    }
-    importText(text, source);
+    void loadActions().then((actions) => actions?.importFile(file, current, actionContext()));
   };
 
   // --- Autosave: restore first (an unreadable save is kept aside), then save every change ------------
@@ -355,30 +325,8 @@ export function setupPersistence(options: PersistenceOptions): Persistence {
 
   const share = async (): Promise<void> => {
     const doc = store.doc; // the document as it was when Share was pressed
-    const codec = await loadShare();
-    if (!codec) return;
-    const url = new URL(window.location.href);
-    url.hash = (await codec.encodeShareHash(doc)).slice(1);
-    const link = url.href;
-    shareOut.value = link;
-    shareRow.hidden = false;
-    let copied = false;
-    try {
-      await navigator.clipboard.writeText(link);
-      copied = true;
-    } catch {
-      // Clipboard denied (permissions, insecure context): the Share URL box still has the link.
-    }
-    const long =
-      link.length > LONG_LINK
-        ? ` It is ${link.length.toLocaleString('en')} characters long; some apps cut links that long, so for a big path Export JSON is safer.`
-        : '';
-    say(
-      copied
-        ? `Share link copied to the clipboard.${long}`
-        : `Copy the share link from the Share URL box (this page may not use the clipboard).${long}`,
-      long ? 'warning' : 'info',
-    );
+    const actions = await loadActions();
+    await actions?.share(doc, actionContext());
   };
   fileSection.shareButton.addEventListener('click', () => void share(), { signal });
   shareOut.addEventListener(
@@ -423,12 +371,14 @@ export function setupPersistence(options: PersistenceOptions): Persistence {
     () => {
       const file = importInput.files?.[0];
       importInput.value = ''; // choosing the same file again fires change again
-      if (file) void importFile(file);
+      if (file) importFile(file);
     },
     { signal },
   );
   listenForFileDrops(canvas, {
-    onFile: (f) => void importFile(f),
+    onFile: (f) => {
+      importFile(f);
+    },
     onMissed: () => {
       say('Drop the file on the canvas to open it.', 'info');
     },

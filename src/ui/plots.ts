@@ -3,6 +3,7 @@
 // the marker, and only when the marker moved.
 import './plots.css';
 import type { MotionSeries } from '../motion';
+import { onFirstUse } from './onFirstUse';
 
 /** Top of each plot's value axis: distance in px, speed in px/s. */
 export interface PlotRange {
@@ -59,10 +60,12 @@ export interface Plots {
 }
 
 /**
- * Appends the "Motion plots" section to the panel (inside its body when there is one), drawn with
- * `draw`.
+ * Appends the "Motion plots" section to the panel (inside its body when there is one), drawn with what
+ * `load` gives. The section is below the fold at start (and folded away on a phone), so the drawing is
+ * loaded the first time the plots come on screen or have a motion to show; a load that fails is reported
+ * through `say` and tried again on the next of those.
  */
-export function setupPlots(root: HTMLElement, draw: PlotsDrawing): Plots {
+export function setupPlots(root: HTMLElement, load: () => Promise<PlotsDrawing>, say: (text: string) => void): Plots {
   const section = document.createElement('section');
   section.className = 'pl-plots';
   const title = document.createElement('h2');
@@ -91,9 +94,22 @@ export function setupPlots(root: HTMLElement, draw: PlotsDrawing): Plots {
   let time = 0;
   let staticDirty = true;
   let frameDirty = true;
+  /** The drawing, once loaded. */
+  let draw: PlotsDrawing | null = null;
+  const loadDrawing = onFirstUse(load, 'The motion plots', say);
+  const needDrawing = (): void => {
+    if (draw) return;
+    void loadDrawing().then((loaded) => {
+      if (!loaded || draw) return;
+      draw = loaded;
+      if (series) range = draw.plotRanges(series, second);
+      staticDirty = true;
+      render();
+    });
+  };
 
   const render = (): void => {
-    if (!ctx || !layerCtx || width <= 0 || height <= 0) return;
+    if (!draw || !ctx || !layerCtx || width <= 0 || height <= 0) return;
     if (staticDirty) {
       layerCtx.setTransform(dpr, 0, 0, dpr, 0, 0);
       draw.drawPlotsStatic(layerCtx, width, height, series, second);
@@ -127,18 +143,25 @@ export function setupPlots(root: HTMLElement, draw: PlotsDrawing): Plots {
   // the plots: measuring here would lay the page out while it is still being built.
   const sizes = new ResizeObserver(resize);
   sizes.observe(canvas);
+  const seen = new IntersectionObserver((entries) => {
+    if (!entries.some((e) => e.isIntersecting)) return;
+    seen.disconnect();
+    needDrawing();
+  });
+  seen.observe(canvas);
 
   return {
     element: section,
     setSeries(next) {
       series = next && next.distance.length >= 2 && next.duration > 0 ? next : null;
-      if (series) range = draw.plotRanges(series, second);
+      if (series && draw) range = draw.plotRanges(series, second);
+      if (series) needDrawing();
       staticDirty = true;
       render();
     },
     setSecond(next, label) {
       second = next && next.distance.length >= 2 && next.duration > 0 ? next : null;
-      if (series) range = draw.plotRanges(series, second);
+      if (series && draw) range = draw.plotRanges(series, second);
       note.textContent = second && label ? `${NOTE} ${label}` : NOTE;
       staticDirty = true;
       render();
@@ -156,6 +179,7 @@ export function setupPlots(root: HTMLElement, draw: PlotsDrawing): Plots {
     },
     destroy() {
       sizes.disconnect();
+      seen.disconnect();
     },
   };
 }

@@ -41,8 +41,8 @@ beforeAll(async () => {
   vi.stubGlobal('Path2D', function Path2D() {
     return recorder([]);
   });
-  // The walker's drawing is a chunk loaded on first use (see loadSprite.test.ts for before it is).
-  await loadSprite('walker');
+  // The sprites' drawings are chunks loaded on first use (see loadSprite.test.ts for before they are).
+  await Promise.all([loadSprite('car'), loadSprite('walker')]);
 });
 
 afterAll(() => {

@@ -20,17 +20,26 @@ function countingContext(): { ctx: Ctx2D; calls: () => number } {
 
 const POSE = { x: 10, y: 20, angle: 0, mirrored: false, odometer: 0 };
 
-// One file, one module instance: these run in order, before and after the walker's chunk is loaded.
+// One file, one module instance: these run in order, before and after the sprites' chunks are loaded.
 describe('loadSprite', () => {
-  it('has the car at once and the walker only once loaded', () => {
-    expect(spriteReady('car')).toBe(true);
+  it('has neither sprite before it is loaded', () => {
+    expect(spriteReady('car')).toBe(false);
     expect(spriteReady('walker')).toBe(false);
   });
 
   it('draws nothing for a sprite not loaded yet', () => {
     const { ctx, calls } = countingContext();
     drawSprite(ctx, 'walker', POSE, 1);
+    drawSprite(ctx, 'car', POSE, 1);
     expect(calls()).toBe(0);
+  });
+
+  it('has the car once its chunk is loaded, and the walker still not', async () => {
+    const first = loadSprite('car');
+    expect(loadSprite('car')).toBe(first);
+    await first;
+    expect(spriteReady('car')).toBe(true);
+    expect(spriteReady('walker')).toBe(false);
   });
 
   it('draws the walker once its chunk is loaded, and loading it again is the same promise', async () => {
