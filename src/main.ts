@@ -446,8 +446,9 @@ measureOnce();
 onDocument(store.doc, { kind: 'all' });
 // Offline use: the service worker and its update prompt (not in the dev server).
 startPwa();
-// The keyboard shortcuts are wanted before the first key press: their chunk loads once the page is idle.
-whenIdleAfterLoad(() => void editor.loadKeys());
+// The pointer gestures and keyboard shortcuts are wanted before the first press: their chunks load once the
+// page is idle.
+whenIdleAfterLoad(() => void editor.loadInput());
 
 if (TEST_BUILD) {
   installTestHook({

@@ -56,6 +56,18 @@ export function createPointerGestures(ctx: EditorContext): PointerGestures {
     longPress = undefined;
   };
 
+  /**
+   * Captures pointer `id` to the canvas. A press handed over after the gestures' chunk loaded may come when
+   * its pointer is already up (the release is handed over next): there is nothing to capture then.
+   */
+  const capture = (id: number): void => {
+    try {
+      canvas.setPointerCapture(id);
+    } catch {
+      // NotFoundError: no active pointer with this id.
+    }
+  };
+
   const midpoint = (a: ScreenPoint, b: ScreenPoint): ScreenPoint => screen((a.x + b.x) / 2, (a.y + b.y) / 2);
 
   /** Two fingers down: whatever the first one was doing ends (a drag keeps what it did) and a pinch starts. */
@@ -80,7 +92,7 @@ export function createPointerGestures(ctx: EditorContext): PointerGestures {
     if (e.pointerType === 'touch') {
       touches.set(e.pointerId, at);
       if (touches.size === 2 && gesture.kind !== 'pinch' && gesture.kind !== 'pan') {
-        canvas.setPointerCapture(e.pointerId);
+        capture(e.pointerId);
         startPinch();
         return;
       }
@@ -88,7 +100,7 @@ export function createPointerGestures(ctx: EditorContext): PointerGestures {
     if (gesture.kind !== 'none') return;
     if (e.button === 1) {
       e.preventDefault();
-      canvas.setPointerCapture(e.pointerId);
+      capture(e.pointerId);
       gesture = { kind: 'pan', id: e.pointerId, last: at };
       ctx.setCursor('grabbing');
       return;
@@ -100,7 +112,7 @@ export function createPointerGestures(ctx: EditorContext): PointerGestures {
     ctx.focusFromPointer = false;
     const doc = store.doc;
     const index = hitPoint(doc.points, state.view, at, hitRadius(e.pointerType));
-    canvas.setPointerCapture(e.pointerId);
+    capture(e.pointerId);
     if (index >= 0) {
       const p = doc.points[index]!;
       const w = toWorld(state.view, at);

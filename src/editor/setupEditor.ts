@@ -3,7 +3,7 @@ import { fitView, zoomAbout } from '../view';
 import { createEditorContext } from './editorContext';
 import type { EditorState } from './editorState';
 import { createLazyEditorKeys } from './lazyEditorKeys';
-import { createPointerGestures } from './pointerGestures';
+import { createLazyPointerGestures } from './lazyPointerGestures';
 
 /**
  * What the editor reads of the derived path: the curve's polyline for hit testing. The guarded commit
@@ -42,8 +42,11 @@ export interface EditorDeps {
 export interface Editor {
   /** Frames the whole path in the canvas. */
   fit(): void;
-  /** Loads the keyboard shortcuts' chunk now rather than on the first focus or key; false if it failed. */
-  loadKeys(): Promise<boolean>;
+  /**
+   * Loads the pointer gestures' and the keyboard shortcuts' chunks now rather than on the first pointer or
+   * key; false if either failed.
+   */
+  loadInput(): Promise<boolean>;
   /** Removes every listener the editor added. */
   destroy(): void;
 }
@@ -60,8 +63,10 @@ export function setupEditor(canvas: HTMLCanvasElement, deps: EditorDeps): Editor
   // One signal removes every listener below.
   const listening = new AbortController();
   const signal = listening.signal;
-  const pointer = createPointerGestures(ctx);
-  // The keys load when the canvas first gets the focus or a key is pressed (lazyEditorKeys.ts).
+  // The pointer gestures load when a pointer first comes over the canvas (lazyPointerGestures.ts), the keys
+  // when the canvas first gets the focus or a key is pressed (lazyEditorKeys.ts); both at the first idle
+  // moment after the page has loaded at the latest (loadInput, called by main.ts).
+  const pointer = createLazyPointerGestures(ctx, signal);
   const keys = createLazyEditorKeys(ctx, signal);
 
   const onWheel = (e: WheelEvent): void => {
@@ -76,6 +81,7 @@ export function setupEditor(canvas: HTMLCanvasElement, deps: EditorDeps): Editor
     e.preventDefault();
   };
 
+  canvas.addEventListener('pointerover', pointer.onPointerOver, { signal });
   canvas.addEventListener('pointerdown', pointer.onPointerDown, { signal });
   canvas.addEventListener('pointermove', pointer.onPointerMove, { signal });
   canvas.addEventListener('pointerup', pointer.onPointerUp, { signal });
@@ -95,7 +101,10 @@ export function setupEditor(canvas: HTMLCanvasElement, deps: EditorDeps): Editor
       state.view = fitView(store.doc.points, width, height, undefined, deps.model.samples);
       deps.requestRender();
     },
-    loadKeys: () => keys.load(),
+    loadInput: async () => {
+      const [p, k] = await Promise.all([pointer.load(), keys.load()]);
+      return p && k;
+    },
     destroy() {
       listening.abort();
     },

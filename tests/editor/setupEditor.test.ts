@@ -31,7 +31,17 @@ describe('setupEditor', () => {
     const keys = new ListenerLedger();
     editorOn(canvas, keys);
     expect(canvas.added.sort()).toEqual(
-      ['blur', 'contextmenu', 'focus', 'pointercancel', 'pointerdown', 'pointermove', 'pointerup', 'wheel'].sort(),
+      [
+        'blur',
+        'contextmenu',
+        'focus',
+        'pointercancel',
+        'pointerdown',
+        'pointermove',
+        'pointerover',
+        'pointerup',
+        'wheel',
+      ].sort(),
     );
     expect(keys.added.sort()).toEqual(['blur', 'keydown', 'keyup']);
     expect(canvas.style.cursor).toBe('crosshair');
@@ -93,5 +103,46 @@ describe('setupEditor', () => {
       expect(store.doc.points).toHaveLength(1);
     });
     expect(store.canRedo).toBe(true);
+  });
+
+  it('a click made before the pointer chunk has loaded adds its point once it has, though its pointer is up', async () => {
+    // What the gestures touch on a press: the canvas's box, focus and pointer capture. The pointer is up
+    // by the time the press is handed over, so capturing it throws as a browser does (NotFoundError).
+    class PressCanvas extends FakeCanvas {
+      captures = 0;
+      getBoundingClientRect() {
+        return { left: 10, top: 20, width: 800, height: 600 };
+      }
+      focus() {}
+      setPointerCapture() {
+        this.captures++;
+        throw new Error('NotFoundError: no active pointer with this id');
+      }
+      hasPointerCapture() {
+        return false;
+      }
+      releasePointerCapture() {}
+    }
+    const canvas = new PressCanvas();
+    const { store } = editorOn(canvas, new ListenerLedger());
+    const pointer = (type: string, init: object) =>
+      Object.assign(new Event(type, { cancelable: true }), {
+        pointerId: 1,
+        pointerType: 'mouse',
+        button: 0,
+        altKey: false,
+        ...init,
+      });
+    // A hover move with nothing pressed has nothing to continue; then a click at (110, 220) on the page.
+    canvas.dispatchEvent(pointer('pointermove', { clientX: 50, clientY: 50 }));
+    canvas.dispatchEvent(pointer('pointerdown', { clientX: 110, clientY: 220 }));
+    canvas.dispatchEvent(pointer('pointerup', { clientX: 110, clientY: 220 }));
+    expect(store.doc.points).toHaveLength(0);
+    await vi.waitFor(() => {
+      expect(store.doc.points).toHaveLength(1);
+    });
+    expect(canvas.captures).toBe(1);
+    // The default view maps canvas px to world px one to one.
+    expect(store.doc.points[0]).toEqual({ x: 100, y: 200 });
   });
 });
