@@ -1,6 +1,6 @@
 // The unit tests Stryker runs against each mutant (stryker.config.mjs): only those of the pure math in
 // src/spline and src/motion, in Node, so that a mutant costs one run of these files and nothing else.
-import { relative } from 'node:path';
+import { relative, resolve } from 'node:path';
 import { defineConfig } from 'vitest/config';
 import { BaseSequencer, type TestSpecification } from 'vitest/node';
 
@@ -24,7 +24,21 @@ class QuickFirstSequencer extends BaseSequencer {
   }
 }
 
+/**
+ * MUTATION_RUNS_CAP=n caps every property test at n runs (tests/helpers/cappedFastCheck.ts): a weaker suite,
+ * whose score is a lower bound of the full suite's. Unset, the tests run as written.
+ */
+const runsCap = Number(process.env.MUTATION_RUNS_CAP);
+
 export default defineConfig({
+  resolve:
+    runsCap > 0
+      ? {
+          alias: [
+            { find: /^fast-check$/, replacement: resolve(import.meta.dirname, 'tests/helpers/cappedFastCheck.ts') },
+          ],
+        }
+      : {},
   test: {
     environment: 'node',
     include: ['tests/spline/**/*.test.ts', 'tests/motion/**/*.test.ts'],
