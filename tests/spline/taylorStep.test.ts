@@ -59,6 +59,7 @@ describe('taylorStep', () => {
   });
 
   it('whenever it gives a step, the arc length covered is g within eps (zeros at any distance)', () => {
+    let ran = 0;
     let taken = 0;
     fc.assert(
       fc.property(
@@ -70,6 +71,7 @@ describe('taylorStep', () => {
         fc.constantFrom(1e-6, 1e-9, 1e-12),
         (A, z1, z2, u, step, relative) => {
           fc.pre(abs(A) > 1 && u + step >= 0 && u + step <= 1 && step !== 0);
+          ran++;
           const c = segmentWithZeros(A, z1, z2);
           const g = reference(c, u, u + step, [z1.re, z2.re]);
           const eps = relative * Math.abs(g);
@@ -82,7 +84,8 @@ describe('taylorStep', () => {
       ),
       { seed: 5101, numRuns: 400 },
     );
-    // The property is not vacuous: most of these steps are short enough to be taken.
-    expect(taken).toBeGreaterThan(100);
+    // The property is not vacuous: more than a quarter of the runs take a step (a fraction of the runs made,
+    // so that a run with fewer runs, MUTATION_RUNS_CAP, holds too).
+    expect(taken).toBeGreaterThan(ran / 4);
   });
 });
