@@ -42,8 +42,8 @@ export function curvatureComb(spline: Spline, teeth: number, scale: number, out?
       const dx = (3 * c[o]! * u + 2 * c[o + 1]!) * u + c[o + 2]!;
       const dy = (3 * c[o + 4]! * u + 2 * c[o + 5]!) * u + c[o + 6]!;
       const speed = Math.hypot(dx, dy);
-      const k2 = curvature(spline, s, u);
-      const len = speed > 0 ? -scale * k2 : 0;
+      // Where the curve stops (speed 0) the tip below is P itself and len is not read.
+      const len = -scale * curvature(spline, s, u);
       buffer[w++] = x;
       buffer[w++] = y;
       buffer[w++] = speed > 0 ? x + (len * -dy) / speed : x;

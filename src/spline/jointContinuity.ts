@@ -3,8 +3,8 @@ import type { Ends, Spline, SplineKind } from './types';
 
 /**
  * How smoothly two segments meet, from the one-sided derivatives at the joint: 'C2' (P′ and P″ agree),
- * 'C1' (P′ agrees), 'G1' (P′ has the same direction, not the same length), 'C0' (the curve only meets),
- * 'none' (it does not meet).
+ * 'C1' (P′ agrees), 'G1' (P′ has the same direction, the sine of the angle within 1e-7, not the same
+ * length), 'C0' (the curve only meets), 'none' (it does not meet).
  */
 export const CONTINUITIES = ['C2', 'C1', 'G1', 'C0', 'none'] as const;
 export type Continuity = (typeof CONTINUITIES)[number];
@@ -44,14 +44,11 @@ export function jointContinuity(spline: Spline, joint: Joint): Continuity {
   };
   if (!same(lx, ly, rx, ry)) return 'none';
   if (same(l1x, l1y, r1x, r1y)) return same(l2x, l2y, r2x, r2y) ? 'C2' : 'C1';
-  const lLen = Math.hypot(l1x, l1y);
-  const rLen = Math.hypot(r1x, r1y);
-  if (lLen > 0 && rLen > 0) {
-    const cross = (l1x * r1y - l1y * r1x) / (lLen * rLen);
-    const dot = l1x * r1x + l1y * r1y;
-    if (Math.abs(cross) <= 1e-7 && dot > 0) return 'G1';
-  }
-  return 'C0';
+  // Same direction: |sin| of the angle between P′ₗ and P′ᵣ within 1e-7, and not opposite (dot > 0). Where either
+  // derivative is zero the sine is 0/0 = NaN, which fails the comparison: a zero vector has no direction.
+  const cross = (l1x * r1y - l1y * r1x) / (Math.hypot(l1x, l1y) * Math.hypot(r1x, r1y));
+  const dot = l1x * r1x + l1y * r1y;
+  return Math.abs(cross) <= 1e-7 && dot > 0 ? 'G1' : 'C0';
 }
 
 /** What jointAtPoint reads: the kind, the closed flag and whether an open windowed curve has phantoms. */
