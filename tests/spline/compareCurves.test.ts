@@ -68,3 +68,23 @@ describe('compare curves', () => {
     }
   });
 });
+
+describe('compare curves with points the options cannot make a curve of', () => {
+  const three: Point[] = [
+    { x: 0, y: 0 },
+    { x: 50, y: 40 },
+    { x: 100, y: 0 },
+  ];
+
+  it('give an empty polyline for a non-finite coordinate, a tension out of range or a bad grain', () => {
+    const bad: Point[] = [three[0]!, { x: Number.NaN, y: 40 }, three[2]!];
+    expect(Array.from(sampleCurve(bad, { kind: 'cardinal' }, 8))).toEqual([]);
+    expect(Array.from(sampleCurve(three, { kind: 'cardinal', tension: Number.POSITIVE_INFINITY }, 8))).toEqual([]);
+    expect(Array.from(sampleCurve(three, { kind: 'cardinal' }, 0))).toEqual([]);
+  });
+
+  it('still throw a TypeError (a missing point is a bug, not a curve to leave out)', () => {
+    const holey = [three[0]!, undefined, three[2]!] as unknown as Point[];
+    expect(() => sampleCurve(holey, { kind: 'cardinal' }, 8)).toThrow(TypeError);
+  });
+});
