@@ -56,3 +56,50 @@ describe('integrate', () => {
     expectClose(rule(Math.exp, 1, 0, 1e-12), 1 - Math.E, 1e-12);
   });
 });
+
+describe('adaptiveSimpson’s bisection', () => {
+  /** The integral and how many times the integrand was called. */
+  function counted(f: (x: number) => number, a: number, b: number, tolerance: number): [number, number] {
+    let calls = 0;
+    const value = adaptiveSimpson(
+      (x) => {
+        calls++;
+        return f(x);
+      },
+      a,
+      b,
+      tolerance,
+    );
+    return [value, calls];
+  }
+
+  it('bisects twice before accepting, even when the first estimates agree: 3 + 2·(1 + 2 + 4) = 17 calls', () => {
+    expect(counted(() => 0, 0, 1, 0)).toEqual([0, 17]);
+    expect(counted(() => 2, -1, 3, 1)).toEqual([8, 17]);
+  });
+
+  it('is exact to rounding on quartics and quintics at the first accepted level (Richardson: S + (S − S₀)/15)', () => {
+    // Plain composite Simpson on 8 intervals is off by ∫f⁗/180·h⁴ ≈ 3.3e-5 for x⁴; the extrapolated
+    // estimate is Boole's rule, exact up to degree 5.
+    const [quartic, quarticCalls] = counted((x) => x ** 4, 0, 1, 1);
+    expectClose(quartic, 1 / 5, 1e-15);
+    expect(quarticCalls).toBe(17);
+    const [quintic] = counted((x) => x ** 5 - 2 * x ** 3, -1, 2, 1);
+    expectClose(quintic, 64 / 6 - 1 / 6 - (2 * (16 - 1)) / 4, 1e-14);
+  });
+
+  it('stops bisecting a jump at depth 40: 3 + 2·(1 + 2 + 4 + 2·38) = 169 calls, within 2⁻⁴⁰ of the integral', () => {
+    // With tolerance 0 only the interval holding the jump keeps failing; each level splits it in two.
+    const c = Math.SQRT1_2;
+    const [value, calls] = counted((x) => (x < c ? 0 : 1), 0, 1, 0);
+    expect(calls).toBe(169);
+    expect(Math.abs(value - (1 - c))).toBeLessThanOrEqual(2 ** -40);
+  });
+
+  it('stops at rounding with tolerance 0 on a smooth integrand, accurate to rounding', () => {
+    const [value, calls] = counted(Math.exp, 0, 1, 0);
+    expectClose(value, Math.E - 1, 1e-15);
+    // Far from the 2⁴⁰ intervals of the depth cap: the rounding test stops it.
+    expect(calls).toBeLessThan(20_000);
+  });
+});
