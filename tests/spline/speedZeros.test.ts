@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
+import { speedZeros } from '../../src/spline/speedZeros';
 import { expectClose } from '../helpers/close';
 import {
   abs,
@@ -78,5 +79,82 @@ describe('speedZeros', () => {
     expect(Array.from(zerosOf(Float64Array.from([0, 0, 3, 1, 0, 0, 4, 2]))).every(Number.isNaN)).toBe(true);
     expect(Array.from(zerosOf(Float64Array.from([0, 0, 0, 5, 0, 0, 0, 5]))).every(Number.isNaN)).toBe(true);
     expect(Array.from(zerosOf(Float64Array.from([1, 0, 0, 0, 2, 0, 0, 0])))).toEqual([0, 0, 0, 0]);
+  });
+});
+
+describe('speedZeros of a segment inside others', () => {
+  it('finds the planted zeros of the segment at the offset, writes only its four slots, in any quadrant of B² − 4AC', () => {
+    fc.assert(
+      fc.property(
+        complexArb(-400, 400),
+        gridComplexArb(3),
+        gridComplexArb(3),
+        fc.integer({ min: 0, max: 2 }),
+        fc.integer({ min: 0, max: 3 }),
+        (A, z1, z2, segment, at) => {
+          fc.pre(abs(A) > 1e-2 && abs(sub(z1, z2)) > 1e-2);
+          const all = new Float64Array(24);
+          for (let s = 0; s < 3; s++)
+            all.set(segmentWithZeros({ re: 5, im: -2 }, { re: 9, im: 9 }, { re: -8, im: 7 }), 8 * s);
+          all.set(segmentWithZeros(A, z1, z2), 8 * segment);
+          const out = new Float64Array(8).fill(-1);
+          speedZeros(all, 8 * segment, out, at);
+          const found = [
+            { re: out[at]!, im: out[at + 1]! },
+            { re: out[at + 2]!, im: out[at + 3]! },
+          ];
+          const err = (p: Complex, q: Complex): number => Math.max(abs(sub(p, z1)), abs(sub(q, z2)));
+          const scale = (1 + abs(z1) + abs(z2)) * (1 + 1 / abs(sub(z1, z2)));
+          expect(Math.min(err(found[0]!, found[1]!), err(found[1]!, found[0]!))).toBeLessThanOrEqual(1e-11 * scale);
+          for (let k = 0; k < 8; k++) if (k < at || k > at + 3) expect(out[k], `slot ${k}`).toBe(-1);
+        },
+      ),
+      { seed: 4107, numRuns: 300 },
+    );
+  });
+
+  it('finds each zero with its sign when B² − 4AC is real (either sign) or purely imaginary (either sign)', () => {
+    // D = A²(z₁ − z₂)²; with A = 1 it is real positive (two real zeros), real negative (a conjugate pair) or ±i
+    // (z₁ − z₂ = e^{±iπ/4}); the other A turn it by arg A² (−3 and 2i: real again, 1.5 − i: off the axes).
+    const h = Math.SQRT1_2;
+    const cases: [Complex, Complex][] = [
+      [
+        { re: 0.75, im: 0 },
+        { re: 0.25, im: 0 },
+      ],
+      [
+        { re: 0.5, im: 0.3 },
+        { re: 0.5, im: -0.3 },
+      ],
+      [
+        { re: 0.2 + h, im: 0.1 + h },
+        { re: 0.2, im: 0.1 },
+      ],
+      [
+        { re: 0.2 + h, im: 0.1 - h },
+        { re: 0.2, im: 0.1 },
+      ],
+      [
+        { re: 0.2, im: 0.1 },
+        { re: 0.2 + h, im: 0.1 + h },
+      ],
+    ];
+    for (const [z1, z2] of cases) {
+      for (const A of [
+        { re: 1, im: 0 },
+        { re: -3, im: 0 },
+        { re: 0, im: 2 },
+        { re: 1.5, im: -1 },
+      ]) {
+        const z = zerosOf(segmentWithZeros(A, z1, z2));
+        const found = [
+          { re: z[0]!, im: z[1]! },
+          { re: z[2]!, im: z[3]! },
+        ];
+        const err = (p: Complex, q: Complex): number => Math.max(abs(sub(p, z1)), abs(sub(q, z2)));
+        const what = `A ${A.re}${A.im >= 0 ? '+' : ''}${A.im}i, zeros ${JSON.stringify([z1, z2])}: ${Array.from(z).join(', ')}`;
+        expect(Math.min(err(found[0]!, found[1]!), err(found[1]!, found[0]!)), what).toBeLessThanOrEqual(1e-14);
+      }
+    }
   });
 });
