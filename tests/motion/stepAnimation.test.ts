@@ -326,7 +326,7 @@ describe('stepAnimation: play, pause and the readouts', () => {
   it('ping-pong’s turn at the start counts both legs too: to the start and out again', () => {
     const a = createAnimationState();
     const pingPong = { ...SETTINGS, speed: 100, loop: 'ping-pong' as const };
-    run(a, pathOf(LINE), 153, 16, pingPong); // 151 steps: 2.416 s, turned at 1 s and at 2 s (mid-frame both)
+    run(a, pathOf(LINE), 153, 16, pingPong); // 151 steps: 2.416 s, turned at 1 s (mid-frame) and at 2 s (on a frame)
     expect(a.clock.direction).toBe(1);
     expectClose(a.position.distance, 41.6, 1e-9);
     expectClose(a.pose.odometer, 241.6, 1e-9);
@@ -437,5 +437,34 @@ describe('stepAnimation: edges', () => {
     setHidden(a, true);
     run(a, path, 30, 16, SETTINGS, last + 16);
     expect(a.measuredSpeed).toBe(speed);
+  });
+});
+
+describe('stepAnimation: frames at the turns and frames without time', () => {
+  it('counts both legs of a turn at the start that falls inside a frame', () => {
+    // 15 ms frames: the turns at 1 s and 2 s both fall mid-frame (16 ms frames put the 2 s turn on a frame).
+    const a = createAnimationState();
+    const pingPong = { ...SETTINGS, speed: 100, loop: 'ping-pong' as const };
+    run(a, pathOf(LINE), 140, 15, pingPong); // 138 steps: 2.07 s, 70 ms forward again after the turn at 2 s
+    expect(a.clock.direction).toBe(1);
+    expectClose(a.position.distance, 7, 1e-9);
+    expectClose(a.pose.odometer, 207, 1e-9);
+  });
+
+  it('a repeated frame time changes nothing, going out or coming back: the speed meter keeps its samples', () => {
+    const pingPong = { ...SETTINGS, speed: 100, loop: 'ping-pong' as const };
+    const path = pathOf(LINE);
+    for (const frames of [40, 100]) {
+      const a = createAnimationState();
+      const last = run(a, path, frames, 16, pingPong);
+      const b = createAnimationState();
+      copyAnimationState(a, b);
+      stepAnimation(a, { now: last, settings: pingPong, path, reducedMotion: false });
+      for (const s of [a, b]) stepAnimation(s, { now: last + 16, settings: pingPong, path, reducedMotion: false });
+      const what = `${frames} frames, direction ${a.clock.direction}`;
+      expect(a.clock.direction, what).toBe(frames === 40 ? 1 : -1);
+      expect(a.telemetry, what).toEqual(b.telemetry);
+      expect([a.measuredSpeed, a.pose.odometer], what).toEqual([b.measuredSpeed, b.pose.odometer]);
+    }
   });
 });
