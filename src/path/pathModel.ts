@@ -38,8 +38,9 @@ export interface PathTimings {
 
 /**
  * The geometry derived from the document: the spline, its sampled polyline, its arc-length table and the
- * markers. `version` grows with every recompute, so caches (the static layer, the animation) know when to
- * rebuild. Only src/path's store calls `update`; everything else reads.
+ * markers. `version` grows with every recompute (not with a change of settings that derive nothing), so
+ * caches (the animation, its plots, the math view) know when to rebuild. Only src/path's store calls
+ * `update`; everything else reads.
  */
 export interface PathModel {
   readonly doc: PathDocument | null;
@@ -338,6 +339,9 @@ export function createPathModel(arcs: Parameterizer): PathModel {
     update(next, change = { kind: 'all' }, deferMarkers = false) {
       if (next === doc) return;
       const prev = doc;
+      // Whether anything derived was recomputed: a change of display settings alone leaves the version, so
+      // that what follows the geometry (the motion and its plots, the math view) is not redone for it.
+      let recomputed = true;
       if (needsFull(next, change)) {
         full(next);
       } else if (prev !== null && prev.points === next.points) {
@@ -346,13 +350,15 @@ export function createPathModel(arcs: Parameterizer): PathModel {
         const b = next.settings;
         if (a.density !== b.density || a.arcLength !== b.arcLength || markerRunsView !== null) {
           allMarkers(b, next.points.length, spline, arc);
+        } else {
+          recomputed = false;
         }
         lastUpdate = 'none';
       } else if (change.kind === 'point') {
         partial(next, change.index, deferMarkers);
       }
       doc = next;
-      version++;
+      if (recomputed) version++;
     },
     setViewport(rect) {
       if (

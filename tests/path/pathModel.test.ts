@@ -229,6 +229,28 @@ describe('the path model (recompute pipeline)', () => {
     expect(model.samples).toBe(samples);
     expect(model.lastUpdate).toBe('none');
   });
+
+  it('the version grows with what is recomputed, not with a setting that derives nothing', () => {
+    const model = createPathModel(arcs);
+    const doc = docOf([
+      { x: 0, y: 0 },
+      { x: 50, y: 50 },
+      { x: 90, y: 0 },
+    ]);
+    model.update(doc);
+    const version = model.version;
+    const plain = setSettings(doc, { showPolygon: false, speed: 400 });
+    model.update(plain.doc, plain.change);
+    expect(model.doc).toBe(plain.doc);
+    expect(model.version).toBe(version);
+    // The markers are recomputed for a new density: a new version.
+    const denser = setSettings(plain.doc, { density: plain.doc.settings.density + 1 });
+    model.update(denser.doc, denser.change);
+    expect(model.version).toBe(version + 1);
+    const moved = setSettings(denser.doc, { tension: 0.2 });
+    model.update(moved.doc, moved.change);
+    expect(model.version).toBe(version + 2);
+  });
 });
 
 describe('the path model buffers', () => {
