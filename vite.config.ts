@@ -91,6 +91,14 @@ export default defineConfig({
     // No modulepreload polyfill in the initial JavaScript: Chrome, Edge, Firefox 115+ and Safari 17+ preload
     // modules themselves, and a browser without it (an older Safari) still loads every module, only later.
     modulePreload: { polyfill: false },
+    rolldownOptions: {
+      // Our own modules run nothing when imported (main.ts, the entry, does the wiring; no src module is
+      // imported for its side effects alone), so a module none of whose exports are used is left out. Without
+      // this a folder's index.ts, by re-exporting, would pull into the initial JavaScript every module it
+      // names, even one only a chunk loaded on first use needs. Style sheets and packages keep their side
+      // effects.
+      treeshake: { moduleSideEffects: (id: string) => !/\/src\/.*\.ts$/.test(id) },
+    },
   },
   // `npm run dev` opens the app in the default browser (where there is one).
   server: { host: '127.0.0.1', open: true, headers: FRAME_HEADERS },

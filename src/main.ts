@@ -134,9 +134,13 @@ function onDocument(doc: PathDocument, change: Change): void {
   panel.setPlayable(drivable());
   if (drivable() && !spriteReady(doc.settings.sprite)) {
     // Each sprite's drawing is a chunk of its own, loaded when a path first needs it (an empty page draws
-    // no sprite): drawn from the frame after it has loaded.
+    // no sprite): drawn from the frame after it has loaded. A sprite not shown yet (before the first Play)
+    // needs no frame: an idle page stays still.
     const kind = doc.settings.sprite;
-    loadSprite(kind).then(requestRender, (error: unknown) => {
+    const drawn = (): void => {
+      if (animation.visible || compare.animation.visible) requestRender();
+    };
+    loadSprite(kind).then(drawn, (error: unknown) => {
       showMessage(loadFailure(`The ${kind} sprite`, error));
     });
   }

@@ -7,6 +7,8 @@ export {
   type ParameterisedKind,
   type Profile,
   type ProfileKind,
+  FRAME_RATES,
+  type FrameRate,
 } from './types';
 export { distanceFraction, inverseDistanceFraction, validateProfile } from './distanceFraction';
 export { createPlayback, durationFor, type ClockState, type Playback, type PlaybackOptions } from './clock';
@@ -29,12 +31,10 @@ export {
 export { plotTimeFraction } from './plotTimeFraction';
 export { followAnimation, startFollowing } from './followAnimation';
 export {
-  FRAME_RATES,
   createTraversal,
   sampleTraversal,
   traversalDuration,
   traversalFrameCount,
-  type FrameRate,
   type Traversal,
   type TraversalSamples,
 } from './traversal';

@@ -7,9 +7,8 @@ import { distanceFraction } from './distanceFraction';
 import { rate } from './motionSeries';
 import { stepAnimation, type DrivenPath, type MotionSettings, type StepInput } from './stepAnimation';
 
-/** The frame rates an export offers, frames per second. */
-export const FRAME_RATES = [24, 30, 60] as const;
-export type FrameRate = (typeof FRAME_RATES)[number];
+// The frame rates are in ./types, with the other lists the panel offers (the panel needs no traversal).
+export { FRAME_RATES, type FrameRate } from './types';
 
 /**
  * Time of one traversal, s: start to end for 'once' and 'loop', there and back for 'ping-pong'.

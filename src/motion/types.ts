@@ -31,3 +31,7 @@ export type HeadingConvention = (typeof HEADING_CONVENTIONS)[number];
 /** What happens at the end of the path. */
 export const LOOP_MODES = ['once', 'loop', 'ping-pong'] as const;
 export type LoopMode = (typeof LOOP_MODES)[number];
+
+/** The frame rates an export offers, frames per second. */
+export const FRAME_RATES = [24, 30, 60] as const;
+export type FrameRate = (typeof FRAME_RATES)[number];

@@ -3,7 +3,7 @@
 // files and encodes the video is loaded on first use; this module only builds the controls.
 import './exportMotion.css';
 import type { PathDocument, Store } from '../document';
-import { FRAME_RATES, type FrameRate } from '../motion';
+import { FRAME_RATES, type FrameRate } from '../motion/types';
 import type { PathModel } from '../path';
 import type { View } from '../view';
 import { el, selectControl } from './controls';
