@@ -13,7 +13,8 @@ export { checkNumber, requirement, type NumberRange, type NumberSpec } from './c
 export type { Change, CommitOptions, Listener, Store } from './store';
 export { createStore, HISTORY_LIMIT } from './store';
 export type { Edit, PointTcbPatch } from './edits';
-export { addPoint, clearPoints, deletePoint, insertPoint, movePoint, setPointTcb, setSettings } from './edits';
+export { clearPoints, setPointTcb, setSettings } from './edits';
+export { addPoint, deletePoint, insertPoint, movePoint } from './pointEdits';
 export {
   COORDINATE_LIMIT,
   formatBytes,

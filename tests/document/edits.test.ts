@@ -1,6 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { addPoint, clearPoints, deletePoint, insertPoint, movePoint, setSettings } from '../../src/document/edits';
+import { clearPoints, setSettings } from '../../src/document/edits';
+import { addPoint, deletePoint, insertPoint, movePoint } from '../../src/document/pointEdits';
 import { EMPTY_DOCUMENT, LIMITS, type PathDocument } from '../../src/document/types';
 
 const withPoints = (...xy: [number, number][]): PathDocument => ({

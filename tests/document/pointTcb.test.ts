@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { deletePoint, insertPoint, movePoint, setPointTcb, setSettings } from '../../src/document/edits';
+import { setPointTcb, setSettings } from '../../src/document/edits';
+import { deletePoint, insertPoint, movePoint } from '../../src/document/pointEdits';
 import { createStore } from '../../src/document/store';
 import { EMPTY_DOCUMENT, type PathDocument } from '../../src/document/types';
 

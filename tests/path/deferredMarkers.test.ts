@@ -1,6 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { movePoint, setSettings } from '../../src/document/edits';
+import { setSettings } from '../../src/document/edits';
+import { movePoint } from '../../src/document/pointEdits';
 import { EMPTY_DOCUMENT, type PathDocument, type Settings } from '../../src/document/types';
 import { createPathModel, type PathModel } from '../../src/path/pathModel';
 import { markerRuns, segmentMeets, type WorldRect } from '../../src/path/visibleMarkers';
