@@ -40,428 +40,438 @@ import { setupExamples } from './ui/examples';
 import { setupExportMotion } from './ui/exportMotion';
 import { loadFailure } from './ui/onFirstUse';
 import { setupPanel } from './ui/panel';
-import { setupPersistence } from './ui/persistence';
+import type { Restored } from './document/restoreSaved';
+import { restoreAutosave, setupPersistence } from './ui/persistence';
 import { setupPlots } from './ui/plots';
 import { startPwa } from './pwaStart';
 import { whenIdleAfterLoad } from './whenIdleAfterLoad';
 import { allVisible, fitView } from './view';
 
-// ---------------------------------------------------------------------------------------------------------
-// DOM
-const canvas = document.querySelector<HTMLCanvasElement>('#editor');
-if (!canvas) throw new Error('Pathlab: the #editor canvas is missing from index.html');
-const ctx = canvas.getContext('2d');
-if (!ctx) throw new Error('Pathlab: this browser gives no 2D canvas context');
-const panelRoot = document.querySelector<HTMLElement>('#panel');
-if (!panelRoot) throw new Error('Pathlab: the #panel element is missing from index.html');
-const editorStatus = document.querySelector<HTMLElement>('#editor-status');
+// The autosaved document is read before anything is built, so that the first frame shows it; its reader
+// (the validator) is a chunk fetched only when something is saved. (An async start, not a top-level await:
+// Rolldown turns its chunk optimisations off for a module graph with top-level await.)
+void restoreAutosave().then(start);
 
-// ---------------------------------------------------------------------------------------------------------
-// Document and the derived path: every commit, undo and redo recomputes the path in the path store, first.
-const model = createPathModel({ parameterize, reparameterize, parameterizeSteps });
-const state = createEditorState();
-const baseStore = createStore(EMPTY_DOCUMENT);
-/** What the canvas says while a large document's geometry is computed in steps (see createPathStore). */
-let loading: string | null = null;
-const store = createPathStore(baseStore, model, showError, {
-  onPending: (doc) => {
-    loading = doc ? `Loading ${doc.points.length.toLocaleString('en-US')} points…` : null;
-    canvas.setAttribute('aria-busy', String(doc !== null));
-    if (editorStatus) editorStatus.textContent = loading ?? '';
+/** Builds the app around the autosaved document `restored` and starts the animation loop. */
+function start(restored: Restored): void {
+  // ---------------------------------------------------------------------------------------------------------
+  // DOM
+  const canvas = document.querySelector<HTMLCanvasElement>('#editor');
+  if (!canvas) throw new Error('Pathlab: the #editor canvas is missing from index.html');
+  const ctx = canvas.getContext('2d');
+  if (!ctx) throw new Error('Pathlab: this browser gives no 2D canvas context');
+  const panelRoot = document.querySelector<HTMLElement>('#panel');
+  if (!panelRoot) throw new Error('Pathlab: the #panel element is missing from index.html');
+  const editorStatus = document.querySelector<HTMLElement>('#editor-status');
+
+  // ---------------------------------------------------------------------------------------------------------
+  // Document and the derived path: every commit, undo and redo recomputes the path in the path store, first.
+  const model = createPathModel({ parameterize, reparameterize, parameterizeSteps });
+  const state = createEditorState();
+  const baseStore = createStore(EMPTY_DOCUMENT);
+  /** What the canvas says while a large document's geometry is computed in steps (see createPathStore). */
+  let loading: string | null = null;
+  const store = createPathStore(baseStore, model, showError, {
+    onPending: (doc) => {
+      loading = doc ? `Loading ${doc.points.length.toLocaleString('en-US')} points…` : null;
+      canvas.setAttribute('aria-busy', String(doc !== null));
+      if (editorStatus) editorStatus.textContent = loading ?? '';
+      requestRender();
+    },
+    onEndMerge: () => {
+      // The path store has brought the markers a drag deferred up to date.
+      picture = pathPicture(store.doc, model);
+      requestRender();
+      endLiveRegion();
+    },
+  });
+
+  /** Where errors are shown: the console until the panel exists, then the panel's alert. */
+  let showMessage = (text: string): void => {
+    console.warn(`Pathlab: ${text}`);
+  };
+  function showError(error: unknown): void {
+    showMessage(error instanceof Error ? error.message : String(error));
+  }
+
+  /** What the static layer shows; rebuilt when the document changes, read by every frame. */
+  let picture: PathPicture = pathPicture(store.doc, model);
+  /** The region the frame draws over the static layer (see onDocument), and the static layer's version. */
+  let live: LiveRegion | null = null;
+  /** The part of the picture the frame draws over the static layer: the live region (see onDocument). */
+  let livePart: { readonly kind: 'only'; readonly live: LiveRegion } | null = null;
+  let backgroundVersion = 0;
+
+  /**
+   * Markers along the path beyond this many make a live region costly (the frame redraws all of them): once
+   * the drag is over they go back into the static layer, redrawn once.
+   */
+  const LIVE_MARKER_BUDGET = 5000;
+  function endLiveRegion(): void {
+    if (live === null || !picture.markersAlongPath || picture.markers.length / 2 <= LIVE_MARKER_BUDGET) return;
+    live = null;
+    livePart = null;
+    backgroundVersion++;
     requestRender();
-  },
-  onEndMerge: () => {
-    // The path store has brought the markers a drag deferred up to date.
-    picture = pathPicture(store.doc, model);
-    requestRender();
-    endLiveRegion();
-  },
-});
+  }
 
-/** Where errors are shown: the console until the panel exists, then the panel's alert. */
-let showMessage = (text: string): void => {
-  console.warn(`Pathlab: ${text}`);
-};
-function showError(error: unknown): void {
-  showMessage(error instanceof Error ? error.message : String(error));
-}
-
-/** What the static layer shows; rebuilt when the document changes, read by every frame. */
-let picture: PathPicture = pathPicture(store.doc, model);
-/** The region the frame draws over the static layer (see onDocument), and the static layer's version. */
-let live: LiveRegion | null = null;
-/** The part of the picture the frame draws over the static layer: the live region (see onDocument). */
-let livePart: { readonly kind: 'only'; readonly live: LiveRegion } | null = null;
-let backgroundVersion = 0;
-
-/**
- * Markers along the path beyond this many make a live region costly (the frame redraws all of them): once
- * the drag is over they go back into the static layer, redrawn once.
- */
-const LIVE_MARKER_BUDGET = 5000;
-function endLiveRegion(): void {
-  if (live === null || !picture.markersAlongPath || picture.markers.length / 2 <= LIVE_MARKER_BUDGET) return;
-  live = null;
-  livePart = null;
-  backgroundVersion++;
-  requestRender();
-}
-
-function onDocument(doc: PathDocument, change: Change): void {
-  if (state.selected !== null && state.selected >= doc.points.length) state.selected = null;
-  picture = pathPicture(doc, model);
-  // One point moving (a drag, a nudge): the static layer keeps everything else and the frame redraws the
-  // few segments around it. Any other change rebuilds the static layer, and so does every change while
-  // compare curves (which one point changes along their whole length) are drawn in it.
-  if (change.kind === 'point' && !compare.underlay) {
-    if (live?.index !== change.index) {
-      const range = model.affected(change.index);
-      live = { index: change.index, first: range.first, last: range.last };
-      livePart = { kind: 'only', live };
+  function onDocument(doc: PathDocument, change: Change): void {
+    if (state.selected !== null && state.selected >= doc.points.length) state.selected = null;
+    picture = pathPicture(doc, model);
+    // One point moving (a drag, a nudge): the static layer keeps everything else and the frame redraws the
+    // few segments around it. Any other change rebuilds the static layer, and so does every change while
+    // compare curves (which one point changes along their whole length) are drawn in it.
+    if (change.kind === 'point' && !compare.underlay) {
+      if (live?.index !== change.index) {
+        const range = model.affected(change.index);
+        live = { index: change.index, first: range.first, last: range.last };
+        livePart = { kind: 'only', live };
+        backgroundVersion++;
+      }
+    } else {
+      live = null;
+      livePart = null;
       backgroundVersion++;
     }
-  } else {
-    live = null;
-    livePart = null;
-    backgroundVersion++;
-  }
-  panel.setReadouts({
-    pathLength: model.arc.length,
-    samples: model.samples.length / 2,
-    interpolationMs: model.timings.interpolationMs,
-    parameterisationMs: model.timings.parameterisationMs,
-  });
-  panel.setPlayable(drivable());
-  if (drivable() && !spriteReady(doc.settings.sprite)) {
-    // Each sprite's drawing is a chunk of its own, loaded when a path first needs it (an empty page draws
-    // no sprite): drawn from the frame after it has loaded. A sprite not shown yet (before the first Play)
-    // needs no frame: an idle page stays still.
-    const kind = doc.settings.sprite;
-    const drawn = (): void => {
-      if (animation.visible || compare.animation.visible) requestRender();
-    };
-    loadSprite(kind).then(drawn, (error: unknown) => {
-      showMessage(loadFailure(`The ${kind} sprite`, error));
+    panel.setReadouts({
+      pathLength: model.arc.length,
+      samples: model.samples.length / 2,
+      interpolationMs: model.timings.interpolationMs,
+      parameterisationMs: model.timings.parameterisationMs,
     });
-  }
-  requestRender();
-}
-
-// ---------------------------------------------------------------------------------------------------------
-// The animation: one state, stepped once per frame; the commands below change it between frames.
-const animation = createAnimationState();
-// A page never starts playing by itself, whether it opens empty or restores saved work: a reload looks like
-// a first visit, and an idle page stays still (WCAG 2.2.2) until the user presses Play.
-animation.started = true;
-// A page can load hidden (a background tab): the clock stands still until it is shown.
-setHidden(animation, document.hidden);
-const reducedMotion = window.matchMedia('(prefers-reduced-motion: reduce)').matches;
-const stepInput: { -readonly [K in keyof StepInput]: StepInput[K] } = {
-  now: 0,
-  settings: store.doc.settings,
-  path: model,
-  reducedMotion,
-};
-document.addEventListener('visibilitychange', () => {
-  setHidden(animation, document.hidden);
-  if (!document.hidden) requestRender();
-});
-
-// ---------------------------------------------------------------------------------------------------------
-// Panel and editor
-const editor = setupEditor(canvas, {
-  store,
-  model,
-  state,
-  keyTarget: window,
-  size: () => {
-    measureOnce();
-    return size;
-  },
-  pixelScale: () => pixelScale,
-  requestRender,
-  onError: showError,
-  announce: (text) => {
-    if (editorStatus && editorStatus.textContent !== text) editorStatus.textContent = text;
-  },
-  togglePlay: () => {
-    togglePlay();
-  },
-  showHelp: () => {
-    panel.openHelp();
-  },
-});
-/** Play or pause; Play does nothing without a path to drive on (the panel's button is disabled then). */
-function togglePlay(): void {
-  const playing = animation.clock.playing;
-  if (!playing && !drivable()) return;
-  setPlaying(animation, !playing);
-  panel.setPlaying(animation.clock.playing);
-  requestRender();
-}
-function drivable(): boolean {
-  return model.spline.segmentCount > 0 && model.arc.length > 0;
-}
-const panel = setupPanel(panelRoot, store, {
-  togglePlay,
-  restart: () => {
-    restartAnimation(animation);
-    requestRender();
-  },
-  fit: () => {
-    editor.fit();
-  },
-  selectedPoint: () => state.selected,
-  selectPoint: (index) => {
-    if (state.selected === index) return;
-    state.selected = index;
-    requestRender();
-  },
-});
-showMessage = (text) => {
-  panel.showMessage(text, 'error');
-};
-baseStore.subscribe(onDocument);
-// The ui pieces get their drawings from here: ui and render are peers.
-const plots = setupPlots(
-  panelRoot,
-  () => import('./render/drawPlots'),
-  (text) => {
-    panel.showMessage(text, 'error');
-  },
-);
-const animationView = createAnimationView(panel, plots);
-// The heading convention beside the readouts, and "Show math" under them (the math view loads on first use).
-const readoutsBox = panelRoot.querySelector<HTMLElement>('.pl-readouts');
-const headingOutput = readoutsBox?.querySelector<HTMLElement>('output[id^="pl-heading-"]');
-if (readoutsBox && headingOutput) setupHeadingConvention(readoutsBox, headingOutput, store);
-const math = setupMathToggle(readoutsBox ?? panelRoot, {
-  store,
-  model,
-  editor: state,
-  animation,
-  canvas,
-  pixelScale: () => pixelScale,
-  requestRender,
-  loadDrawing: () => import('./render/mathDrawing'),
-  onError: showError,
-});
-const compare = setupCompare(panelRoot, {
-  store,
-  model,
-  plots,
-  invalidate: () => {
-    live = null;
-    livePart = null;
-    backgroundVersion++;
-    requestRender();
-  },
-  requestRender,
-  onError: showError,
-});
-
-// ---------------------------------------------------------------------------------------------------------
-// Canvas size: HiDPI and resizes. The view is kept, so points stay where they are on screen; only when a
-// resize would push points that were visible out of the canvas is the path framed again.
-// `size` is in drawing px: CSS px divided by pixelScale (2 in lecture mode, where everything draws twice as
-// large); `dpr` is device px per drawing px.
-let size = { width: 1, height: 1 };
-let dpr = 1;
-let pixelScale = 1;
-/** Whether the canvas has been measured yet (see the start, below). */
-let measured = false;
-function measureOnce(): void {
-  if (!measured) resize();
-}
-function resize(): void {
-  const first = !measured;
-  measured = true;
-  const rect = canvas!.getBoundingClientRect();
-  const next = { width: Math.max(1, rect.width / pixelScale), height: Math.max(1, rect.height / pixelScale) };
-  const nextDpr = (window.devicePixelRatio || 1) * pixelScale;
-  const points = store.doc.points;
-  const wasVisible = allVisible(state.view, points, size.width, size.height);
-  const visibleNow = allVisible(state.view, points, next.width, next.height);
-  const same = next.width === size.width && next.height === size.height && nextDpr === dpr;
-  size = next;
-  dpr = nextDpr;
-  // Setting a canvas's size clears it even to the same value, so a report of an unchanged size (the
-  // observer's first one, right after the first frame) leaves the canvas and its drawing alone.
-  if (same && !first) return;
-  canvas!.width = Math.max(1, Math.round(size.width * dpr));
-  canvas!.height = Math.max(1, Math.round(size.height * dpr));
-  if (wasVisible && !visibleNow) state.view = fitView(points, size.width, size.height);
-  requestRender();
-}
-
-// ---------------------------------------------------------------------------------------------------------
-// The one requestAnimationFrame loop: step the animation, then draw. The static layer (grid, polygon,
-// curve, markers, points) is cached and redrawn only when the path, a setting, the view or the size
-// changed; each frame blits it and draws the dynamic things on top: the live region, the selection and the
-// sprite.
-const staticLayer = createStaticLayer();
-const LIVE_UNDER: PathLayers = { lines: true, markers: true, points: false };
-const LIVE_POINTS: PathLayers = { lines: false, markers: false, points: true };
-/** The static layer's scene, one record rewritten each frame. */
-const scene: { -readonly [K in keyof StaticScene]: StaticScene[K] } = {
-  version: 0,
-  picture,
-  view: state.view,
-  width: 1,
-  height: 1,
-  dpr: 1,
-  hint: 'Click to add points',
-  live: null,
-  underlay: null,
-};
-
-let frameRequested = false;
-
-function requestRender(): void {
-  if (frameRequested) return;
-  frameRequested = true;
-  requestAnimationFrame(frame);
-}
-
-function frame(now: number): void {
-  frameRequested = false;
-  const start = TEST_BUILD ? performance.now() : 0;
-  if ((window.devicePixelRatio || 1) * pixelScale !== dpr) resize();
-  const doc = store.doc;
-  const s = doc.settings;
-
-  // Update: one pure step of the animation state.
-  stepInput.now = now;
-  stepInput.settings = s;
-  compare.step(animation, stepInput);
-  stepAnimation(animation, stepInput);
-
-  // Markers deferred by a drag are kept current where the canvas shows them.
-  if (model.setViewport(markerViewport(state.view, size.width, size.height))) picture = pathPicture(doc, model);
-
-  // Draw: everything below only reads.
-  scene.version = backgroundVersion;
-  scene.picture = picture;
-  scene.view = state.view;
-  scene.width = size.width;
-  scene.height = size.height;
-  scene.dpr = dpr;
-  scene.live = live;
-  scene.underlay = compare.underlay;
-  staticLayer.update(scene);
-  staticLayer.blit(ctx!);
-  setWorldTransform(ctx!, state.view, dpr);
-  if (livePart) {
-    // Split layer (markers along the whole path, which all move): live lines, all markers, then the points
-    // layer and the live points over them.
-    drawPath(ctx!, picture, state.view.scale, dpr, livePart, staticLayer.split ? LIVE_UNDER : undefined);
-    if (staticLayer.split) {
-      staticLayer.blitPoints(ctx!);
-      setWorldTransform(ctx!, state.view, dpr);
-      drawPath(ctx!, picture, state.view.scale, dpr, livePart, LIVE_POINTS);
+    panel.setPlayable(drivable());
+    if (drivable() && !spriteReady(doc.settings.sprite)) {
+      // Each sprite's drawing is a chunk of its own, loaded when a path first needs it (an empty page draws
+      // no sprite): drawn from the frame after it has loaded. A sprite not shown yet (before the first Play)
+      // needs no frame: an idle page stays still.
+      const kind = doc.settings.sprite;
+      const drawn = (): void => {
+        if (animation.visible || compare.animation.visible) requestRender();
+      };
+      loadSprite(kind).then(drawn, (error: unknown) => {
+        showMessage(loadFailure(`The ${kind} sprite`, error));
+      });
     }
+    requestRender();
   }
-  const selected = state.selected === null ? undefined : doc.points[state.selected];
-  if (selected) drawSelection(ctx!, selected, state.view.scale);
-  if (state.cursor) drawKeyboardCursor(ctx!, state.cursor, state.view.scale);
-  panel.showSelection(state.selected);
-  compare.drawCar(ctx!, s.sprite, state.view.scale, s.spriteAnchor);
-  if (animation.visible) drawSprite(ctx!, s.sprite, animation.pose, state.view.scale, s.spriteAnchor);
-  setWorldTransform(ctx!, state.view, dpr);
-  math.frame(ctx!, state.view.scale);
-  if (loading) drawLoading(ctx!, loading, size.width, dpr);
-  animationView.show(animation, model, s);
-  panel.syncSelection();
-  if (TEST_BUILD) endFrame(ctx!, start);
-  if (isAnimating(animation)) requestRender();
-}
 
-// ---------------------------------------------------------------------------------------------------------
-// Start: size the canvas, then show the document.
-// The observer sees every change of the canvas's CSS size, window resizes included.
-new ResizeObserver(resize).observe(canvas);
-/** A devicePixelRatio change (browser zoom, another screen) leaves the CSS size alone: watch it apart. */
-function watchPixelRatio(): void {
-  const query = window.matchMedia(`(resolution: ${window.devicePixelRatio || 1}dppx)`);
-  query.addEventListener(
-    'change',
-    () => {
-      resize();
-      watchPixelRatio();
-    },
-    { once: true },
-  );
-}
-watchPixelRatio();
+  // ---------------------------------------------------------------------------------------------------------
+  // The animation: one state, stepped once per frame; the commands below change it between frames.
+  const animation = createAnimationState();
+  // A page never starts playing by itself, whether it opens empty or restores saved work: a reload looks like
+  // a first visit, and an idle page stays still (WCAG 2.2.2) until the user presses Play.
+  animation.started = true;
+  // A page can load hidden (a background tab): the clock stands still until it is shown.
+  setHidden(animation, document.hidden);
+  const reducedMotion = window.matchMedia('(prefers-reduced-motion: reduce)').matches;
+  const stepInput: { -readonly [K in keyof StepInput]: StepInput[K] } = {
+    now: 0,
+    settings: store.doc.settings,
+    path: model,
+    reducedMotion,
+  };
+  document.addEventListener('visibilitychange', () => {
+    setHidden(animation, document.hidden);
+    if (!document.hidden) requestRender();
+  });
 
-// Lecture mode draws the canvas twice as large and re-frames the path in the new layout.
-setupLectureMode({
-  root: document.documentElement,
-  button: panel.lectureButton,
-  onChange: (on) => {
-    pixelScale = on ? LECTURE_SCALE : 1;
-    plots.setScale(on ? LECTURE_PLOT_SCALE : 1);
-    // The layout changes with the class: measure once it has.
-    requestAnimationFrame(() => {
-      resize();
-      editor.fit();
-    });
-  },
-  signal: new AbortController().signal,
-});
-
-// Persistence: restores the autosaved document (or opens a share link), then autosaves.
-const persistence = setupPersistence({
-  root: panelRoot,
-  store,
-  canvas,
-  panel,
-  // Loaded on first use: the initial bundle stays small.
-  exportSvg: async (doc) => (await import('./render/exportSvg')).exportSvg(doc),
-  onLoad: () => {
-    editor.fit();
-  },
-});
-setupExamples(panelRoot, canvas.parentElement ?? document.body, {
-  store,
-  // The work in hand goes to Recent before an example replaces it.
-  beforeLoad: () => {
-    const why = persistence.fileCurrentWork();
-    if (why) panel.showMessage(why, 'warning');
-  },
-  onLoad: () => {
-    editor.fit();
-  },
-});
-// Video, keyframes and CSS animation exports, in the File section; their code loads on first use.
-setupExportMotion({
-  section: persistence.section,
-  store,
-  model,
-  canvas: () => ({ view: state.view, width: size.width, height: size.height, dpr }),
-  load: () => import('./render/motionExports'),
-  say: (text, level) => {
-    panel.showMessage(text, level);
-  },
-});
-// Measured once the whole page is built (one layout instead of one per part added), unless a restored or
-// linked document already needed the size to be framed.
-measureOnce();
-onDocument(store.doc, { kind: 'all' });
-// Offline use: the service worker and its update prompt (not in the dev server).
-startPwa();
-// The pointer gestures and keyboard shortcuts are wanted before the first press: their chunks load once the
-// page is idle.
-whenIdleAfterLoad(() => void editor.loadInput());
-
-if (TEST_BUILD) {
-  installTestHook({
+  // ---------------------------------------------------------------------------------------------------------
+  // Panel and editor
+  const editor = setupEditor(canvas, {
     store,
     model,
     state,
-    animation,
-    compareAnimation: compare.animation,
-    staticRebuilds: () => staticLayer.rebuilds,
+    keyTarget: window,
+    size: () => {
+      measureOnce();
+      return size;
+    },
+    pixelScale: () => pixelScale,
     requestRender,
+    onError: showError,
+    announce: (text) => {
+      if (editorStatus && editorStatus.textContent !== text) editorStatus.textContent = text;
+    },
+    togglePlay: () => {
+      togglePlay();
+    },
+    showHelp: () => {
+      panel.openHelp();
+    },
   });
+  /** Play or pause; Play does nothing without a path to drive on (the panel's button is disabled then). */
+  function togglePlay(): void {
+    const playing = animation.clock.playing;
+    if (!playing && !drivable()) return;
+    setPlaying(animation, !playing);
+    panel.setPlaying(animation.clock.playing);
+    requestRender();
+  }
+  function drivable(): boolean {
+    return model.spline.segmentCount > 0 && model.arc.length > 0;
+  }
+  const panel = setupPanel(panelRoot, store, {
+    togglePlay,
+    restart: () => {
+      restartAnimation(animation);
+      requestRender();
+    },
+    fit: () => {
+      editor.fit();
+    },
+    selectedPoint: () => state.selected,
+    selectPoint: (index) => {
+      if (state.selected === index) return;
+      state.selected = index;
+      requestRender();
+    },
+  });
+  showMessage = (text) => {
+    panel.showMessage(text, 'error');
+  };
+  baseStore.subscribe(onDocument);
+  // The ui pieces get their drawings from here: ui and render are peers.
+  const plots = setupPlots(
+    panelRoot,
+    () => import('./render/drawPlots'),
+    (text) => {
+      panel.showMessage(text, 'error');
+    },
+  );
+  const animationView = createAnimationView(panel, plots);
+  // The heading convention beside the readouts, and "Show math" under them (the math view loads on first use).
+  const readoutsBox = panelRoot.querySelector<HTMLElement>('.pl-readouts');
+  const headingOutput = readoutsBox?.querySelector<HTMLElement>('output[id^="pl-heading-"]');
+  if (readoutsBox && headingOutput) setupHeadingConvention(readoutsBox, headingOutput, store);
+  const math = setupMathToggle(readoutsBox ?? panelRoot, {
+    store,
+    model,
+    editor: state,
+    animation,
+    canvas,
+    pixelScale: () => pixelScale,
+    requestRender,
+    loadDrawing: () => import('./render/mathDrawing'),
+    onError: showError,
+  });
+  const compare = setupCompare(panelRoot, {
+    store,
+    model,
+    plots,
+    invalidate: () => {
+      live = null;
+      livePart = null;
+      backgroundVersion++;
+      requestRender();
+    },
+    requestRender,
+    onError: showError,
+  });
+
+  // ---------------------------------------------------------------------------------------------------------
+  // Canvas size: HiDPI and resizes. The view is kept, so points stay where they are on screen; only when a
+  // resize would push points that were visible out of the canvas is the path framed again.
+  // `size` is in drawing px: CSS px divided by pixelScale (2 in lecture mode, where everything draws twice as
+  // large); `dpr` is device px per drawing px.
+  let size = { width: 1, height: 1 };
+  let dpr = 1;
+  let pixelScale = 1;
+  /** Whether the canvas has been measured yet (see the start, below). */
+  let measured = false;
+  function measureOnce(): void {
+    if (!measured) resize();
+  }
+  function resize(): void {
+    const first = !measured;
+    measured = true;
+    const rect = canvas!.getBoundingClientRect();
+    const next = { width: Math.max(1, rect.width / pixelScale), height: Math.max(1, rect.height / pixelScale) };
+    const nextDpr = (window.devicePixelRatio || 1) * pixelScale;
+    const points = store.doc.points;
+    const wasVisible = allVisible(state.view, points, size.width, size.height);
+    const visibleNow = allVisible(state.view, points, next.width, next.height);
+    const same = next.width === size.width && next.height === size.height && nextDpr === dpr;
+    size = next;
+    dpr = nextDpr;
+    // Setting a canvas's size clears it even to the same value, so a report of an unchanged size (the
+    // observer's first one, right after the first frame) leaves the canvas and its drawing alone.
+    if (same && !first) return;
+    canvas!.width = Math.max(1, Math.round(size.width * dpr));
+    canvas!.height = Math.max(1, Math.round(size.height * dpr));
+    if (wasVisible && !visibleNow) state.view = fitView(points, size.width, size.height);
+    requestRender();
+  }
+
+  // ---------------------------------------------------------------------------------------------------------
+  // The one requestAnimationFrame loop: step the animation, then draw. The static layer (grid, polygon,
+  // curve, markers, points) is cached and redrawn only when the path, a setting, the view or the size
+  // changed; each frame blits it and draws the dynamic things on top: the live region, the selection and the
+  // sprite.
+  const staticLayer = createStaticLayer();
+  const LIVE_UNDER: PathLayers = { lines: true, markers: true, points: false };
+  const LIVE_POINTS: PathLayers = { lines: false, markers: false, points: true };
+  /** The static layer's scene, one record rewritten each frame. */
+  const scene: { -readonly [K in keyof StaticScene]: StaticScene[K] } = {
+    version: 0,
+    picture,
+    view: state.view,
+    width: 1,
+    height: 1,
+    dpr: 1,
+    hint: 'Click to add points',
+    live: null,
+    underlay: null,
+  };
+
+  let frameRequested = false;
+
+  function requestRender(): void {
+    if (frameRequested) return;
+    frameRequested = true;
+    requestAnimationFrame(frame);
+  }
+
+  function frame(now: number): void {
+    frameRequested = false;
+    const start = TEST_BUILD ? performance.now() : 0;
+    if ((window.devicePixelRatio || 1) * pixelScale !== dpr) resize();
+    const doc = store.doc;
+    const s = doc.settings;
+
+    // Update: one pure step of the animation state.
+    stepInput.now = now;
+    stepInput.settings = s;
+    compare.step(animation, stepInput);
+    stepAnimation(animation, stepInput);
+
+    // Markers deferred by a drag are kept current where the canvas shows them.
+    if (model.setViewport(markerViewport(state.view, size.width, size.height))) picture = pathPicture(doc, model);
+
+    // Draw: everything below only reads.
+    scene.version = backgroundVersion;
+    scene.picture = picture;
+    scene.view = state.view;
+    scene.width = size.width;
+    scene.height = size.height;
+    scene.dpr = dpr;
+    scene.live = live;
+    scene.underlay = compare.underlay;
+    staticLayer.update(scene);
+    staticLayer.blit(ctx!);
+    setWorldTransform(ctx!, state.view, dpr);
+    if (livePart) {
+      // Split layer (markers along the whole path, which all move): live lines, all markers, then the points
+      // layer and the live points over them.
+      drawPath(ctx!, picture, state.view.scale, dpr, livePart, staticLayer.split ? LIVE_UNDER : undefined);
+      if (staticLayer.split) {
+        staticLayer.blitPoints(ctx!);
+        setWorldTransform(ctx!, state.view, dpr);
+        drawPath(ctx!, picture, state.view.scale, dpr, livePart, LIVE_POINTS);
+      }
+    }
+    const selected = state.selected === null ? undefined : doc.points[state.selected];
+    if (selected) drawSelection(ctx!, selected, state.view.scale);
+    if (state.cursor) drawKeyboardCursor(ctx!, state.cursor, state.view.scale);
+    panel.showSelection(state.selected);
+    compare.drawCar(ctx!, s.sprite, state.view.scale, s.spriteAnchor);
+    if (animation.visible) drawSprite(ctx!, s.sprite, animation.pose, state.view.scale, s.spriteAnchor);
+    setWorldTransform(ctx!, state.view, dpr);
+    math.frame(ctx!, state.view.scale);
+    if (loading) drawLoading(ctx!, loading, size.width, dpr);
+    animationView.show(animation, model, s);
+    panel.syncSelection();
+    if (TEST_BUILD) endFrame(ctx!, start);
+    if (isAnimating(animation)) requestRender();
+  }
+
+  // ---------------------------------------------------------------------------------------------------------
+  // Start: size the canvas, then show the document.
+  // The observer sees every change of the canvas's CSS size, window resizes included.
+  new ResizeObserver(resize).observe(canvas);
+  /** A devicePixelRatio change (browser zoom, another screen) leaves the CSS size alone: watch it apart. */
+  function watchPixelRatio(): void {
+    const query = window.matchMedia(`(resolution: ${window.devicePixelRatio || 1}dppx)`);
+    query.addEventListener(
+      'change',
+      () => {
+        resize();
+        watchPixelRatio();
+      },
+      { once: true },
+    );
+  }
+  watchPixelRatio();
+
+  // Lecture mode draws the canvas twice as large and re-frames the path in the new layout.
+  setupLectureMode({
+    root: document.documentElement,
+    button: panel.lectureButton,
+    onChange: (on) => {
+      pixelScale = on ? LECTURE_SCALE : 1;
+      plots.setScale(on ? LECTURE_PLOT_SCALE : 1);
+      // The layout changes with the class: measure once it has.
+      requestAnimationFrame(() => {
+        resize();
+        editor.fit();
+      });
+    },
+    signal: new AbortController().signal,
+  });
+
+  // Persistence: restores the autosaved document (or opens a share link), then autosaves.
+  const persistence = setupPersistence({
+    root: panelRoot,
+    store,
+    canvas,
+    panel,
+    restored,
+    // Loaded on first use: the initial bundle stays small.
+    exportSvg: async (doc) => (await import('./render/exportSvg')).exportSvg(doc),
+    onLoad: () => {
+      editor.fit();
+    },
+  });
+  setupExamples(panelRoot, canvas.parentElement ?? document.body, {
+    store,
+    // The work in hand goes to Recent before an example replaces it.
+    beforeLoad: () => {
+      const why = persistence.fileCurrentWork();
+      if (why) panel.showMessage(why, 'warning');
+    },
+    onLoad: () => {
+      editor.fit();
+    },
+  });
+  // Video, keyframes and CSS animation exports, in the File section; their code loads on first use.
+  setupExportMotion({
+    section: persistence.section,
+    store,
+    model,
+    canvas: () => ({ view: state.view, width: size.width, height: size.height, dpr }),
+    load: () => import('./render/motionExports'),
+    say: (text, level) => {
+      panel.showMessage(text, level);
+    },
+  });
+  // Measured once the whole page is built (one layout instead of one per part added), unless a restored or
+  // linked document already needed the size to be framed.
+  measureOnce();
+  onDocument(store.doc, { kind: 'all' });
+  // Offline use: the service worker and its update prompt (not in the dev server).
+  startPwa();
+  // The pointer gestures and keyboard shortcuts are wanted before the first press: their chunks load once the
+  // page is idle.
+  whenIdleAfterLoad(() => void editor.loadInput());
+
+  if (TEST_BUILD) {
+    installTestHook({
+      store,
+      model,
+      state,
+      animation,
+      compareAnimation: compare.animation,
+      staticRebuilds: () => staticLayer.rebuilds,
+      requestRender,
+    });
+  }
 }

@@ -4,9 +4,8 @@
  * throws a SecurityError where storage is blocked), so all of this runs in unit tests with a fake.
  * Failures never throw into the app: they become one warning text for the UI, and the app keeps working.
  */
-import { parseDocument, serialize } from './schema';
+import { serialize } from './serialize';
 import type { Store } from './store';
-import type { PathDocument } from './types';
 
 /** The part of the Web Storage API that autosave uses. */
 export interface StorageLike {
@@ -22,13 +21,12 @@ export const AUTOSAVE_DELAY_MS = 200;
 /** How long a run of merged commits that has not ended must rest before it is saved anyway, ms. */
 export const MERGED_REST_MS = 2000;
 
-export type Restored =
+/** What is stored under the autosave key, unread. */
+export type Saved =
   /** Nothing saved yet. */
   | { kind: 'none' }
-  /** `text` is the stored text it was read from. */
-  | { kind: 'restored'; doc: PathDocument; text: string }
-  /** Something is saved but it is not a valid document; `message` is for the user, `text` is what is saved. */
-  | { kind: 'corrupt'; message: string; text: string }
+  /** The stored text, to be read by restoreSaved.ts. */
+  | { kind: 'text'; text: string }
   /** Storage cannot be read at all; `message` is for the user. */
   | { kind: 'unavailable'; message: string };
 
@@ -55,22 +53,18 @@ export function storageWarning(e: unknown): string {
   return `Autosave is off: this browser does not let Pathlab use storage here (${errorName(e)}). ${KEEP_WORK}`;
 }
 
-/** Reads the autosaved document. Never throws. */
-export function restoreSaved(getStorage: () => StorageLike, key = AUTOSAVE_KEY): Restored {
+/**
+ * The stored text of the autosaved document, not yet read (restoreSaved.ts reads it: the validator is not
+ * needed when nothing is saved). Never throws.
+ */
+export function readSaved(getStorage: () => StorageLike, key = AUTOSAVE_KEY): Saved {
   let text: string | null;
   try {
     text = getStorage().getItem(key);
   } catch (e) {
     return { kind: 'unavailable', message: storageWarning(e) };
   }
-  if (text === null) return { kind: 'none' };
-  const result = parseDocument(text);
-  if (result.ok) return { kind: 'restored', doc: result.doc, text };
-  return {
-    kind: 'corrupt',
-    message: `The autosaved document could not be restored, so Pathlab starts with an empty path. ${result.error}`,
-    text,
-  };
+  return text === null ? { kind: 'none' } : { kind: 'text', text };
 }
 
 export interface AutosaveOptions {

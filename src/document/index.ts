@@ -15,15 +15,9 @@ export { createStore, HISTORY_LIMIT } from './store';
 export type { Edit, PointTcbPatch } from './edits';
 export { clearPoints, setPointTcb, setSettings } from './edits';
 export { addPoint, deletePoint, insertPoint, movePoint } from './pointEdits';
-export {
-  COORDINATE_LIMIT,
-  formatBytes,
-  overSizeLimit,
-  parseDocument,
-  serialize,
-  validateDocument,
-  MAX_DOCUMENT_BYTES,
-  type ParseResult,
-} from './schema';
-export { restoreSaved, startAutosave, AUTOSAVE_KEY, type Autosave, type StorageLike } from './autosave';
+export { formatBytes, overSizeLimit, serialize, MAX_DOCUMENT_BYTES } from './serialize';
+// The reader (parseDocument in ./schema, with ./validate, and ./restoreSaved) is not exported here: it is a
+// chunk of its own, which the modules that read documents import directly.
+export type { ParseResult } from './validate';
+export { readSaved, startAutosave, AUTOSAVE_KEY, type Autosave, type Saved, type StorageLike } from './autosave';
 export { shareData, withoutShareData } from './shareHash';

@@ -13,12 +13,7 @@ import {
   HEADING_CONVENTIONS,
   type Settings,
 } from './types';
-
-/** The value of the `format` key of every Pathlab document. */
-export const FORMAT = 'pathlab';
-
-/** The schema version this build writes. */
-export const VERSION = 2;
+import { FORMAT, VERSION } from './serialize';
 
 /** The schema versions this build reads: version 1 files are migrated on reading (see schema.ts). */
 export const READ_VERSIONS = [1, 2] as const;

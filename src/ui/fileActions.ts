@@ -2,7 +2,8 @@
 // it, or make a share link and put it on the clipboard and in the Share URL box. Loaded on first use by
 // src/ui/persistence.ts, which builds the controls and keeps the rules every arrival follows (claim, file
 // the current work in Recent, load).
-import { MAX_DOCUMENT_BYTES, overSizeLimit, parseDocument, type PathDocument, type Store } from '../document';
+import { MAX_DOCUMENT_BYTES, overSizeLimit, type PathDocument, type Store } from '../document';
+import { parseDocument } from '../document/schema';
 import type { MessageLevel } from './panelTypes';
 
 /** Links longer than this may be cut by chat apps and some browsers, characters. */

@@ -4,7 +4,8 @@
 // Nothing happens silently: until the user chooses, the autosave still keeps the other tab's text in
 // Recent before it overwrites it (see keepForeign in autosave.ts). This module is a chunk of its own,
 // loaded by listenForOtherTabs (otherTabListener.ts) when another tab first saves.
-import { parseDocument, serialize, type PathDocument, type Store } from '../document';
+import { serialize, type PathDocument, type Store } from '../document';
+import { parseDocument } from '../document/schema';
 import { fileVersion, type VersionStorage } from '../document/versions';
 import type { FileSection } from './fileSection';
 

@@ -5,8 +5,7 @@
 // save) first files the current work in Recent, so closing the tab never loses it.
 import './persistence.css';
 import {
-  parseDocument,
-  restoreSaved,
+  readSaved,
   serialize,
   shareData,
   startAutosave,
@@ -16,18 +15,63 @@ import {
   type Store,
 } from '../document';
 import { NO_AUTOSAVE } from '../document/autosave';
+import type { Restored } from '../document/restoreSaved';
 import { fileVersion, type VersionStorage } from '../document/versions';
 import type { ExportName } from './download';
 import type { FileActionContext } from './fileActions';
 import { listenForFileDrops } from './fileDrops';
 import { createFileSection } from './fileSection';
-import { onFirstUse } from './onFirstUse';
+import { loadFailure, onFirstUse } from './onFirstUse';
 import { listenForOtherTabs } from './otherTabListener';
 import type { Panel } from './panelTypes';
 import { setupRecent } from './recent';
 import { whenIdleAfterLoad } from '../whenIdleAfterLoad';
 
 type DownloadModule = typeof import('./download');
+
+/** The autosaved document's reader (parseDocument and its validator): a chunk of its own. */
+type Reader = typeof import('../document/restoreSaved');
+let reader: Reader | null = null;
+const loadReader = async (): Promise<Reader> => (reader ??= await import('../document/restoreSaved'));
+
+const localStorageOf = (): VersionStorage => window.localStorage;
+
+/**
+ * Reads the autosaved document; main.ts builds the page once it has, so the first frame shows the restored
+ * path. The reader is fetched only when something is saved. When it cannot be fetched, the
+ * result is `unavailable`: autosave stays off, so the save it could not read is never overwritten.
+ */
+export async function restoreAutosave(getStorage: () => VersionStorage = localStorageOf): Promise<Restored> {
+  const saved = readSaved(getStorage);
+  if (saved.kind !== 'text') return saved;
+  try {
+    return (await loadReader()).restoreText(saved.text);
+  } catch (error) {
+    return {
+      kind: 'unavailable',
+      message: `Autosave is off: ${loadFailure('the reader of your autosaved path', error)} Until then your saved path is not overwritten; use Export JSON to keep new work.`,
+    };
+  }
+}
+
+/**
+ * The control points of a stored text, for its entry in Recent: as parseDocument reads them once the
+ * reader has loaded; before that (the first moments after the page loaded), the length of its `points`
+ * array, or null when it is not JSON with one.
+ */
+function pointsOf(text: string): number | null {
+  if (reader) {
+    const r = reader.restoreText(text);
+    return r.kind === 'restored' ? r.doc.points.length : null;
+  }
+  try {
+    const value: unknown = JSON.parse(text);
+    const points = typeof value === 'object' && value !== null ? (value as { points?: unknown }).points : undefined;
+    return Array.isArray(points) ? points.length : null;
+  } catch {
+    return null;
+  }
+}
 
 export interface PersistenceOptions {
   /** The panel root (#panel): the File section is appended to its body (`.pl-body`), else to it. */
@@ -44,6 +88,8 @@ export interface PersistenceOptions {
   onLoad?: () => void;
   /** The storage to autosave to; default `window.localStorage` (read lazily: reading it can throw). */
   getStorage?: () => VersionStorage;
+  /** The autosaved document, as restoreAutosave read it from the same storage. */
+  restored: Restored;
 }
 
 export interface Persistence {
@@ -84,7 +130,7 @@ const AUTOSAVE_WARNING = 'autosave';
 
 export function setupPersistence(options: PersistenceOptions): Persistence {
   const { store, canvas, panel, exportSvg } = options;
-  const getStorage = options.getStorage ?? (() => window.localStorage);
+  const getStorage = options.getStorage ?? localStorageOf;
   // One signal removes every listener added below.
   const listening = new AbortController();
   const signal = listening.signal;
@@ -171,7 +217,7 @@ export function setupPersistence(options: PersistenceOptions): Persistence {
     // Saving works again: the warning goes too, unless another message has replaced it.
     else if (panel.messageOwner === AUTOSAVE_WARNING) panel.showMessage('', 'info');
   };
-  const restored = restoreSaved(getStorage);
+  const { restored } = options;
   let restoredSomething = false;
   /** The stored text this tab may overwrite, because it is this tab's or is kept elsewhere. */
   let savedText: string | null = null;
@@ -207,8 +253,7 @@ export function setupPersistence(options: PersistenceOptions): Persistence {
           onStatus: setStatus,
           savedText,
           keepForeign: (text) => {
-            const r = parseDocument(text);
-            const kept = fileVersion(getStorage, text, { points: r.ok ? r.doc.points.length : null });
+            const kept = fileVersion(getStorage, text, { points: pointsOf(text) });
             return kept.ok
               ? null
               : `Autosave paused: another tab's save could not be kept in Recent (${kept.message}), so it was not overwritten. Use Export JSON to keep your work.`;
@@ -246,6 +291,8 @@ export function setupPersistence(options: PersistenceOptions): Persistence {
   // the decoder again, and says so if it cannot.
   whenIdleAfterLoad(() => {
     void import('../document/share').catch(() => undefined);
+    // Another tab's save is counted by the reader (pointsOf): fetched ahead too, silently.
+    void loadReader().catch(() => undefined);
   });
   const openHash = async (undoable: boolean): Promise<void> => {
     const hash = window.location.hash;

@@ -2,7 +2,8 @@
 // exactly. Folded away by default; loaded when the section (pointsSection.ts) is first unfolded and built
 // only while open, a page of rows at a time, so a 100,000-point document costs nothing until the user asks
 // and never more than one page of inputs.
-import { checkNumber, COORDINATE_LIMIT, movePoint } from '../document';
+import { checkNumber, movePoint } from '../document';
+import { COORDINATE_LIMIT } from '../document/validate';
 import { el } from './controls';
 import type { PointsTableDeps } from './pointsSection';
 

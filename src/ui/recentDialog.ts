@@ -2,7 +2,7 @@
 // point count; "Restore" makes one the document in one undoable step, "Download" saves its text as a
 // file. A modal <dialog>: focus moves into it, Escape closes it, and focus goes back to the Recent button.
 import './recent.css';
-import { parseDocument } from '../document';
+import { parseDocument } from '../document/schema';
 import { listVersions, versionText, type VersionEntry } from '../document/versions';
 import { el } from './controls';
 import { downloadBlob } from './download';

@@ -3,11 +3,11 @@ import {
   AUTOSAVE_DELAY_MS,
   AUTOSAVE_KEY,
   MERGED_REST_MS,
-  restoreSaved,
   startAutosave,
   storageWarning,
   type StorageLike,
 } from '../../src/document/autosave';
+import { restoreSaved } from '../../src/document/restoreSaved';
 import { parseDocument, serialize } from '../../src/document/schema';
 import { createStore } from '../../src/document/store';
 import { DEFAULT_SETTINGS, EMPTY_DOCUMENT, type PathDocument } from '../../src/document/types';

@@ -1,6 +1,6 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { restoreSaved } from '../../src/document/autosave';
+import { restoreSaved } from '../../src/document/restoreSaved';
 import { parseDocument, serialize, VERSION } from '../../src/document/schema';
 import { decodeShareHash } from '../../src/document/share';
 import { DEFAULT_SETTINGS, type PathDocument } from '../../src/document/types';

@@ -2,8 +2,11 @@
 // for, and one whose chunk cannot be fetched (offline before the service worker stored the app) says so in
 // the alert instead of failing silently.
 import { afterAll, describe, expect, it } from 'vitest';
+import { serialize } from '../../src/document/schema';
+import { EMPTY_DOCUMENT } from '../../src/document/types';
 import { CURVE_NOTES } from '../../src/ui/help';
 import { closeBrowser, openApp, withApp } from './harness';
+import { AUTOSAVE_KEY, alertText, savedText } from './persistenceHelpers';
 
 afterAll(closeBrowser);
 
@@ -64,6 +67,40 @@ describe('chunks loaded on first use', () => {
         .poll(() => page.getByRole('alert').textContent())
         .toMatch(/^The walker sprite could not be loaded \(.+\)\. .*check the network connection.*try again\.$/);
       expect(requested.length).toBeGreaterThan(0);
+      for (const e of errors) expect(e).toMatch(/Failed to load resource/);
+    });
+  });
+
+  it('a saved path whose reader cannot be fetched turns autosave off, and the save is never overwritten', async () => {
+    await withApp(openApp(), async ({ page, errors }) => {
+      const saved = serialize({
+        ...EMPTY_DOCUMENT,
+        points: [
+          { x: 100, y: 100 },
+          { x: 300, y: 200 },
+        ],
+      });
+      await page.evaluate(
+        ([key, text]) => {
+          window.localStorage.setItem(key!, text!);
+        },
+        [AUTOSAVE_KEY, saved],
+      );
+      const requested: string[] = [];
+      await page.route(/\/assets\/(restoreSaved|schema|validate)-[\w-]+\.js$/, (route) => {
+        requested.push(new URL(route.request().url()).pathname);
+        return route.abort('internetdisconnected');
+      });
+      await page.reload({ waitUntil: 'load' });
+      await expect
+        .poll(() => alertText(page))
+        .toMatch(/^Autosave is off: the reader of your autosaved path could not be loaded \(.+\)\. .*not overwritten/);
+      expect(requested.length).toBeGreaterThan(0);
+      // The page works (a click adds a point), and the save stays as it was well past the autosave delay.
+      await page.locator('#editor').click({ position: { x: 200, y: 200 } });
+      await expect.poll(() => page.evaluate(() => window.__pathlab!.store.doc.points.length)).toBe(1);
+      await page.waitForTimeout(1000);
+      expect(await savedText(page)).toBe(saved);
       for (const e of errors) expect(e).toMatch(/Failed to load resource/);
     });
   });
