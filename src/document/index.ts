@@ -13,16 +13,11 @@ export { checkNumber, requirement, type NumberRange, type NumberSpec } from './c
 export type { Change, CommitOptions, Listener, Store } from './store';
 export { createStore, HISTORY_LIMIT } from './store';
 export type { Edit, PointTcbPatch } from './edits';
-export { addPoint, clearPoints, deletePoint, insertPoint, movePoint, setPointTcb, setSettings } from './edits';
-export {
-  COORDINATE_LIMIT,
-  formatBytes,
-  overSizeLimit,
-  parseDocument,
-  serialize,
-  validateDocument,
-  MAX_DOCUMENT_BYTES,
-  type ParseResult,
-} from './schema';
-export { restoreSaved, startAutosave, AUTOSAVE_KEY, type Autosave, type StorageLike } from './autosave';
+export { clearPoints, setPointTcb, setSettings } from './edits';
+export { addPoint, deletePoint, insertPoint, movePoint } from './pointEdits';
+export { formatBytes, overSizeLimit, serialize, MAX_DOCUMENT_BYTES } from './serialize';
+// The reader (parseDocument in ./schema, with ./validate, and ./restoreSaved) is not exported here: it is a
+// chunk of its own, which the modules that read documents import directly.
+export type { ParseResult } from './validate';
+export { readSaved, startAutosave, AUTOSAVE_KEY, type Autosave, type Saved, type StorageLike } from './autosave';
 export { shareData, withoutShareData } from './shareHash';
