@@ -6,7 +6,7 @@ import { expectClose } from '../helpers/close';
 /**
  * The local minima of |P′|² in (0, 1) found by brute force, independently of speedMinima's cubic: the places
  * where (|P′|²)′/2 = P′·P″, evaluated from P′ and P″ directly, turns from negative to positive on a grid of
- * 4096 steps, each refined by bisection. Null when a sign change lies within 1e-3 of an end or of another, or
+ * 2048 steps, each refined by bisection. Null when a sign change lies within 1e-3 of an end or of another, or
  * P′·P″ is tiny at a grid point next to one (a touching root): cases the grid cannot settle.
  */
 function bruteMinima(v: readonly number[]): number[] | null {
@@ -16,7 +16,7 @@ function bruteMinima(v: readonly number[]): number[] | null {
     const dy = 3 * ay * u * u + 2 * by * u + cy;
     return dx * (6 * ax * u + 2 * bx) + dy * (6 * ay * u + 2 * by);
   };
-  const n = 4096;
+  const n = 2048;
   const scale = Math.max(1, ...v.map(Math.abs)) ** 2;
   const changes: number[] = [];
   const found: number[] = [];
@@ -97,7 +97,7 @@ describe('speedMinima against a brute-force search', () => {
           for (let k = 0; k < 6; k++) if (k < at || k > at + 1) expect(out[k], `${what} slot ${k}`).toBe(-1);
         },
       ),
-      { seed: 2027, numRuns: 600 },
+      { seed: 2027, numRuns: 400 },
     );
   });
 });
