@@ -157,4 +157,12 @@ describe('speedZeros of a segment inside others', () => {
       }
     }
   });
+
+  it('finds a double zero, where B² − 4AC is exactly 0 (√D = 0 must not become 0/0)', () => {
+    // P′ = 3(u − ½)²: A = 3, B = −3, C = ¾, so D = 9 − 9 = 0 exactly.
+    // (+ 0 reads −0 as 0: the sign of a zero imaginary part does not matter.)
+    expect(Array.from(zerosOf(Float64Array.from([1, -1.5, 0.75, 0, 0, 0, 0, 0])), (v) => v + 0)).toEqual([
+      0.5, 0, 0.5, 0,
+    ]);
+  });
 });
