@@ -62,4 +62,15 @@ describe('sampleEqualDistances from > 0: the first point written has no previous
       }
     });
   }
+
+  it('a step below 1 px: the starting node is found at from · step, not beyond it', () => {
+    const step = 0.25;
+    const out = new Float64Array(2 * 200);
+    sampleEqualDistances(table, step, 200, out, false, 160);
+    for (let k = 160; k < 200; k += 13) {
+      const p = table.at(k * step, newArcPoint());
+      expect(out[2 * k]).toBeCloseTo(p.x, 9);
+      expect(out[2 * k + 1]).toBeCloseTo(p.y, 9);
+    }
+  });
 });
