@@ -77,6 +77,12 @@ describe('compareArcMethods: timing (performance.now replaced by a clock the tes
     expect(compareArcMethods(line, { grain: 2, timeBudgetMs: 0, maxRuns: 50 }).rows[0]!.ms).toBe(5);
   });
 
+  it('stops as soon as the budget has passed, a reading exactly at the budget included', () => {
+    // Readings 0, 1, 3, 6, 10, 15, …: with a 10 ms budget the fourth run ends at 10 ms, which is the budget.
+    fakeClock((k) => (k * (k + 1)) / 2);
+    expect(compareArcMethods(line, { grain: 2, timeBudgetMs: 10 }).rows[0]!.ms).toBe(10 / 4);
+  });
+
   it('by default 20 ms and 50 runs', () => {
     // A clock that moves 1 ms once and then stands still: the budget never passes, so the run cap ends it.
     fakeClock((k) => (k === 0 ? 0 : 1));
