@@ -2,6 +2,7 @@
 // of the initial JavaScript. The chunk is imported at the first idle moment after the page has loaded, or
 // earlier when a pointer comes over the canvas; events that arrive before it is ready are kept, in order, and
 // handed to it once it is, so no press, drag or click is lost.
+import { createDeferredPart } from './deferredPart';
 import type { EditorContext } from './editorContext';
 import type { PointerGestures } from './pointerGestures';
 
@@ -23,68 +24,32 @@ type Call = (gestures: PointerGestures) => void;
  * tries again.
  */
 export function createLazyPointerGestures(ctx: EditorContext, signal: AbortSignal): LazyPointerGestures {
-  let gestures: PointerGestures | null = null;
-  let pending: Promise<boolean> | null = null;
-  let kept: Call[] = [];
-
-  const load = (): Promise<boolean> => {
-    pending ??= import('./pointerGestures').then(
-      (m) => {
-        gestures = m.createPointerGestures(ctx);
-        const calls = kept;
-        kept = [];
-        // A destroyed editor's kept events are dropped with it.
-        if (signal.aborted) return true;
-        for (const call of calls) {
-          // One failing event must not lose the ones after it (as with listeners, each runs on its own).
-          try {
-            call(gestures);
-          } catch (error) {
-            ctx.deps.onError(error);
-          }
-        }
-        return true;
-      },
-      (error: unknown) => {
-        pending = null;
-        kept = [];
-        const detail = error instanceof Error ? error.message : String(error);
-        ctx.deps.onError(
-          new Error(
-            `Editing with the pointer could not be loaded (${detail}). Pathlab fetches this part on first use: ` +
-              'check the network connection, or reload the page, and try again.',
-          ),
-        );
-        return false;
-      },
-    );
-    return pending;
-  };
+  const part = createDeferredPart(
+    ctx,
+    signal,
+    async () => (await import('./pointerGestures')).createPointerGestures(ctx),
+    'Editing with the pointer',
+  );
   /** Runs `call` now when the gestures are ready, else once they are (`start`: a press, which loads them). */
   const run = (call: Call, start: boolean): void => {
-    if (gestures) {
-      call(gestures);
-      return;
-    }
     // Moves and releases before any kept press have nothing to continue: only the hover cursor, which
     // the next move sets anyway.
-    if (!start && kept.length === 0) {
-      void load();
+    if (part.ready === null && !start && part.waiting === 0) {
+      void part.load();
       return;
     }
-    kept.push(call);
-    void load();
+    part.run(call);
   };
 
   return {
-    load,
+    load: part.load,
     onPointerOver: () => {
-      if (!gestures) void load();
+      if (part.ready === null) void part.load();
     },
     onPointerDown: (e) => {
       // The default action cannot wait for the import: a middle-button press would start the browser's
       // autoscroll, which the gestures prevent (a middle drag pans).
-      if (!gestures && e.button === 1) e.preventDefault();
+      if (part.ready === null && e.button === 1) e.preventDefault();
       run((g) => {
         g.onPointerDown(e);
       }, true);
