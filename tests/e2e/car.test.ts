@@ -1,5 +1,5 @@
 import { afterAll, describe, expect, it } from 'vitest';
-import { closeBrowser, openApp, withApp } from './harness';
+import { closeBrowser, openApp, reloadApp, withApp } from './harness';
 import { U_TURN, WAVE, loadPath, openAppWithClock, readout, readoutText, run, setPlaying, sprite } from './carHelpers';
 import { waitForSave } from './persistenceHelpers';
 
@@ -233,7 +233,7 @@ describe('the car drives along the path', () => {
       await expect(page.getByRole('button', { name: 'Play', exact: true }).count()).resolves.toBe(1);
       expect(await readout(page, 'Distance')).toBe(0);
       await waitForSave(page);
-      await page.reload({ waitUntil: 'load' });
+      await reloadApp(page);
       await page.waitForFunction(() => window.__pathlab!.store.doc.points.length === 5);
       await page.waitForTimeout(400);
       await expect(page.getByRole('button', { name: 'Play', exact: true }).count()).resolves.toBe(1);
@@ -249,7 +249,7 @@ describe('the car drives along the path', () => {
     await withApp(openApp({ reducedMotion: 'reduce' }), async ({ page, errors }) => {
       await loadPath(page, WAVE);
       await waitForSave(page);
-      await page.reload({ waitUntil: 'load' });
+      await reloadApp(page);
       await page.getByLabel('Path editor').waitFor();
       await page.waitForFunction(() => window.__pathlab!.store.doc.points.length === 5);
       await page.waitForTimeout(400);

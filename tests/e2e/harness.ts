@@ -81,11 +81,27 @@ export async function openAppIn(
     if (options.initScript) await page.addInitScript(options.initScript);
     if (options.clockTime !== undefined) await page.clock.install({ time: options.clockTime });
     await page.goto(new URL(options.path ?? '', inject('baseURL')).href, { waitUntil: 'load' });
+    await appStarted(page);
     return { page, context, errors };
   } catch (error) {
     await context.close();
     throw error;
   }
+}
+
+/**
+ * Waits until the app has started (its test hook is installed). The load event can come first: with
+ * something autosaved, the start waits for the chunk that reads it.
+ */
+export async function appStarted(page: Page): Promise<void> {
+  await page.waitForFunction(() => window.__pathlab !== undefined);
+}
+
+/** Reloads the page and waits until the app has started again (see appStarted). */
+export async function reloadApp(page: Page): ReturnType<Page['reload']> {
+  const response = await page.reload({ waitUntil: 'load' });
+  await appStarted(page);
+  return response;
 }
 
 /**

@@ -5,7 +5,7 @@ import { afterAll, describe, expect, it } from 'vitest';
 import { serialize } from '../../src/document/schema';
 import { EMPTY_DOCUMENT } from '../../src/document/types';
 import { CURVE_NOTES } from '../../src/ui/help';
-import { closeBrowser, openApp, withApp } from './harness';
+import { closeBrowser, openApp, reloadApp, withApp } from './harness';
 import { AUTOSAVE_KEY, alertText, savedText } from './persistenceHelpers';
 
 afterAll(closeBrowser);
@@ -91,7 +91,7 @@ describe('chunks loaded on first use', () => {
         requested.push(new URL(route.request().url()).pathname);
         return route.abort('internetdisconnected');
       });
-      await page.reload({ waitUntil: 'load' });
+      await reloadApp(page);
       await expect
         .poll(() => alertText(page))
         .toMatch(/^Autosave is off: the reader of your autosaved path could not be loaded \(.+\)\. .*not overwritten/);

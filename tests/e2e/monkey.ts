@@ -6,7 +6,7 @@ import type { Page } from 'playwright-core';
 import { parseDocument } from '../../src/document/schema';
 import type { PathDocument } from '../../src/document/types';
 import { canvasOrigin, docJSON, nextFrames } from './editorHelpers';
-import { openApp, screenshot, withApp } from './harness';
+import { openApp, reloadApp, screenshot, withApp } from './harness';
 import { cspViolations, recordCspViolations, waitForSave } from './persistenceHelpers';
 import { seededRandom } from '../helpers/random';
 import { ENDS, SPLINE_KINDS } from '../../src/spline/types';
@@ -246,7 +246,7 @@ export async function runMonkey(count: number, seed: number, label: string): Pro
     const onScreen = JSON.parse(await docJSON(page)) as PathDocument;
     const saved = parseDocument(await waitForSave(page));
     expect(saved).toEqual({ ok: true, doc: onScreen });
-    await page.reload({ waitUntil: 'load' });
+    await reloadApp(page);
     await nextFrames(page);
     expect(JSON.parse(await docJSON(page))).toEqual(onScreen);
     await screenshot(page, `${label}-reloaded`);

@@ -8,7 +8,7 @@ import { afterAll, describe, expect, inject, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { serveFolder } from '../../scripts/serve-app.mjs';
 import { clickCanvas, docJSON, nextFrames } from './editorHelpers';
-import { closeBrowser, openApp, prepare, screenshot, withApp, type AppPage } from './harness';
+import { appStarted, closeBrowser, openApp, prepare, reloadApp, screenshot, withApp, type AppPage } from './harness';
 import { cspViolations, recordCspViolations, waitForSave } from './persistenceHelpers';
 
 afterAll(closeBrowser);
@@ -55,7 +55,7 @@ describe('offline', () => {
       const before = await docJSON(page);
       expect((JSON.parse(before) as { points: unknown[] }).points).toHaveLength(CLICKS.length);
       await context.setOffline(true);
-      const response = await page.reload({ waitUntil: 'load' });
+      const response = await reloadApp(page);
       expect(response?.fromServiceWorker()).toBe(true);
       expect(await controllingWorker(page)).toMatch(/\/sw\.js$/);
       await nextFrames(page);
@@ -83,7 +83,7 @@ describe('offline', () => {
     const server = await serveFolder(dir);
     try {
       await withApp(openWithWorker(server.url), async ({ page, errors }) => {
-        await page.reload({ waitUntil: 'load' });
+        await reloadApp(page);
         const first = await controllingWorker(page);
         const before = await docJSON(page);
         const prompt = page.getByRole('status').filter({ hasText: 'A new version is available' });
@@ -100,6 +100,7 @@ describe('offline', () => {
         const reloaded = page.waitForEvent('load');
         await page.getByRole('button', { name: 'Reload', exact: true }).click();
         await reloaded;
+        await appStarted(page);
         await nextFrames(page);
         expect(await waiting()).toBe(false);
         expect(await prompt.count()).toBe(0);

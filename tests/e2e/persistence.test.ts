@@ -2,7 +2,16 @@ import { afterAll, describe, expect, it } from 'vitest';
 import { parseDocument, serialize } from '../../src/document/schema';
 import type { PathDocument } from '../../src/document/types';
 import { clickCanvas, docJSON, nextFrames } from './editorHelpers';
-import { closeBrowser, openApp, prepare, screenshot, withApp, type AppPage, type OpenOptions } from './harness';
+import {
+  closeBrowser,
+  openApp,
+  prepare,
+  reloadApp,
+  screenshot,
+  withApp,
+  type AppPage,
+  type OpenOptions,
+} from './harness';
 import {
   alertText,
   cspViolations,
@@ -47,7 +56,7 @@ describe('autosave', () => {
       expect((JSON.parse(before) as PathDocument).points).toHaveLength(5);
       const saved = await waitForSave(page);
       expect(parseDocument(saved)).toEqual({ ok: true, doc: JSON.parse(before) as PathDocument });
-      await page.reload({ waitUntil: 'load' });
+      await reloadApp(page);
       await nextFrames(page);
       expect(await docJSON(page)).toBe(before);
       expect(await page.getByRole('combobox', { name: 'Curve', exact: true }).inputValue()).toBe('b-spline');
@@ -270,7 +279,7 @@ describe('share links', () => {
       expect(await alertText(other.page)).toMatch(/Opened a shared path: 5 points/);
       // Its autosave now holds the shared document, so a reload keeps it.
       await waitForSave(other.page);
-      await other.page.reload({ waitUntil: 'load' });
+      await reloadApp(other.page);
       await nextFrames(other.page);
       expect(await docOf(other.page)).toEqual(original);
       expect(await cspViolations(other.page)).toEqual([]);

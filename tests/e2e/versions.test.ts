@@ -6,7 +6,7 @@ import { serialize } from '../../src/document/schema';
 import { encodeShareHash } from '../../src/document/share';
 import { DEFAULT_SETTINGS, type PathDocument } from '../../src/document/types';
 import { AUTOSAVE_KEY } from '../../src/document/autosave';
-import { closeBrowser, screenshot } from './harness';
+import { closeBrowser, reloadApp, screenshot } from './harness';
 import { alertText, importFile, waitForSave } from './persistenceHelpers';
 import {
   addPoints,
@@ -53,7 +53,7 @@ describe('versions', () => {
             await page.waitForTimeout(500);
             if ((await page.evaluate((key) => localStorage.getItem(key), AUTOSAVE_KEY)) === text) break;
           }
-          await page.reload({ waitUntil: 'load' });
+          await reloadApp(page);
           await page.getByLabel('Path editor').waitFor();
           await expect
             .poll(() => alertText(page), { message: what })
