@@ -100,8 +100,8 @@ const EVERY = new Int32Array(2);
  * interleaved), the ones `keep` accepts (all when omitted): a test of the marker index k, or runs ([from, to)
  * index pairs, ascending and disjoint, as PathModel.markerRuns) whose markers alone are visited, so that
  * the few current markers of a long path during a drag cost their own count, not the path's — with the
- * context's current world transform (scale and offset, no rotation). The discs are rasterised in software into a reused
- * buffer (coverage-antialiased at their exact sub-pixel position; overlapping discs take the larger
+ * context's current world transform (scale and offset, no rotation). The discs are rasterised in software
+ * into a reused buffer (coverage-antialiased at their exact sub-pixel position; overlapping discs take the larger
  * coverage) and composited in one drawImage: thousands of markers cost about a millisecond and a half,
  * where as many stamped or filled dots cost 10–20 ms in a software-rendering browser.
  */

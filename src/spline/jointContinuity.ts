@@ -44,8 +44,8 @@ export function jointContinuity(spline: Spline, joint: Joint): Continuity {
   };
   if (!same(lx, ly, rx, ry)) return 'none';
   if (same(l1x, l1y, r1x, r1y)) return same(l2x, l2y, r2x, r2y) ? 'C2' : 'C1';
-  // Same direction: |sin| of the angle between P′ₗ and P′ᵣ within 1e-7, and not opposite (dot > 0). Where either
-  // derivative is zero the sine is 0/0 = NaN, which fails the comparison: a zero vector has no direction.
+  // Same direction: |sin| of the angle between P′ₗ and P′ᵣ within 1e-7, and not opposite (dot > 0). Where
+  // either derivative is zero the sine is 0/0 = NaN, which fails the comparison: a zero vector has no direction.
   const cross = (l1x * r1y - l1y * r1x) / (Math.hypot(l1x, l1y) * Math.hypot(r1x, r1y));
   const dot = l1x * r1x + l1y * r1y;
   return Math.abs(cross) <= 1e-7 && dot > 0 ? 'G1' : 'C0';
