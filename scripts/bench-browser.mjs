@@ -20,7 +20,12 @@ const POINTS = 1000;
 const GRAIN = 64;
 const PHASE_MS = 2000;
 const WARMUP_MOVES = 10;
-const REBUILDS = 8;
+/**
+ * Full redraws measured per phase, after WARMUP_REBUILDS that are not: the first redraws after a load run code
+ * the JIT has not optimised yet (their slowest is printed apart, as the drag's warm-up moves are).
+ */
+const REBUILDS = 30;
+const WARMUP_REBUILDS = 3;
 /** Larger documents measured after the 1,000-point ones (BENCH_LARGE=10000,100000 to choose). */
 const LARGE = (process.env.BENCH_LARGE ?? '10000,100000').split(',').filter(Boolean).map(Number);
 
@@ -170,7 +175,8 @@ try {
   async function rebuildPhase(flush) {
     await setFlush(flush);
     const times = [];
-    for (let k = 0; k < REBUILDS; k++) {
+    const warm = [];
+    for (let k = 0; k < WARMUP_REBUILDS + REBUILDS; k++) {
       await reset();
       const before = await page.evaluate(() => window.__pathlab.staticRebuilds());
       await page.evaluate(() => {
@@ -182,9 +188,10 @@ try {
       });
       await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
       const after = await collect();
-      if (after.rebuilds > before) times.push(Math.max(...after.frames));
+      if (after.rebuilds > before) (k < WARMUP_REBUILDS ? warm : times).push(Math.max(...after.frames));
     }
     await setFlush(false);
+    times.warmMax = Math.max(0, ...warm);
     return times;
   }
   // A slider moved continuously (sprite paused, frames flushed): each animation frame a callback sets the
@@ -351,7 +358,10 @@ try {
   console.log('with the math view open ("Show math"):');
   console.log(line('play  frame work, math', stats(playingMath.frames)));
   console.log(line('play  frame work, math, flushed', stats(playingMathFlushed.frames)));
-  console.log(`static layer full redraw (settings change, undo, load; sprite paused, ${REBUILDS} times):`);
+  console.log(
+    `static layer full redraw (settings change, undo, load; sprite paused, ${REBUILDS} times after ${WARMUP_REBUILDS} ` +
+      `warm-up redraws, whose slowest took ${fmt(rebuild.warmMax)} ms, flushed ${fmt(rebuildFlushed.warmMax)} ms):`,
+  );
   console.log(line('redraw frame work', stats(rebuild)));
   console.log(line('redraw frame work, flushed', stats(rebuildFlushed)));
   for (const [name, r] of [
