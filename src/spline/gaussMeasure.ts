@@ -82,25 +82,14 @@ export function nodeSpeeds(table: MeasuredTable, segment: number): void {
  * [a, b] (see RULES); by speedIntegral where no rule fits. Small enough for V8 to inline into its callers (a
  * call that is not inlined passes every number as a heap-allocated box): the rule is chosen in pieceRule.
  */
-function entryIntegral(table: MeasuredTable, entry: number, a: number, b: number): number {
+export function entryIntegral(table: MeasuredTable, entry: number, a: number, b: number): number {
   const { per } = table;
   const segment = (entry / per) | 0;
   const k = entry - segment * per;
   // The piece in units of the entry, x ≤ y in [0, 1].
-  const x = (a < b ? a : b) * per - k;
-  const y = (a < b ? b : a) * per - k;
-  let parts = 1 << (LEVELS - 1);
-  let i = 0;
-  for (; parts > 1; parts >>= 1) {
-    i = Math.floor(x * parts);
-    if (i > parts - 1) i = parts - 1;
-    else if (i < 0) i = 0;
-    if (y * parts <= i + 1) break;
-  }
-  if (parts === 1) i = 0;
-  const slot = RULES * entry + parts - 1 + i;
+  const slot = RULES * entry + dyadicPiece((a < b ? a : b) * per - k, (a < b ? b : a) * per - k);
   let nodes = table.entryRules[slot]!;
-  if (nodes === 0) nodes = pieceRule(table, entry, slot, parts, i);
+  if (nodes === 0) nodes = pieceRule(table, entry, slot);
   const c = table.coefficients;
   const o = 8 * segment;
   if (nodes !== NO_RULE) {
@@ -120,11 +109,30 @@ function entryIntegral(table: MeasuredTable, entry: number, a: number, b: number
   return speedIntegral(c, o, table.segmentData, DATA * segment, a, b, tolerance);
 }
 
-/** Chooses and stores the rule of piece i of `parts` of the entry (see RULES): its node count, or NO_RULE. */
-function pieceRule(table: MeasuredTable, entry: number, slot: number, parts: number, i: number): number {
+/**
+ * The smallest dyadic piece of an entry (see RULES) that holds [x, y], both in units of the entry (0 ≤ x ≤ y ≤
+ * 1, up to rounding), looking down to LEVELS − 1 halvings: its index among the entry's rules, parts − 1 + i for
+ * piece i of `parts` (0 the whole entry, 1 and 2 its halves, 3 to 6 its quarters).
+ */
+export function dyadicPiece(x: number, y: number): number {
+  for (let parts = 1 << (LEVELS - 1); parts > 1; parts >>= 1) {
+    let i = Math.floor(x * parts);
+    if (i > parts - 1) i = parts - 1;
+    else if (i < 0) i = 0;
+    if (y * parts <= i + 1) return parts - 1 + i;
+  }
+  return 0;
+}
+
+/** Chooses and stores the rule of the entry's dyadic piece at `slot` (see RULES): its node count, or NO_RULE. */
+function pieceRule(table: MeasuredTable, entry: number, slot: number): number {
   const { per } = table;
   const segment = (entry / per) | 0;
   const k = entry - segment * per;
+  const piece = slot - RULES * entry;
+  let parts = 1;
+  while (2 * parts - 1 <= piece) parts *= 2;
+  const i = piece - (parts - 1);
   const from = (k + i / parts) / per;
   const to = (k + (i + 1) / parts) / per;
   const tolerance = table.tolerance * table.lengths[entry]!;
@@ -170,12 +178,64 @@ function newtonBetween(
 const NEAR_END = 0.05;
 
 /**
+ * Newton's first guess at the u ∈ [ua, u1] of table entry `entry` (its index in the table, [u0, u1] in its
+ * segment) at arc distance r from u0, where ua's distance ra ≤ r is known: ua or u1 when r is within NEAR_END
+ * of the span [ra, length] from either; else the quintic Hermite interpolant of u(r) on [ua, u1], whose end
+ * derivatives match du/dr = 1/|P′| and d²u/dr² = −(P′·P″)/|P′|⁴; the cubic with the slopes alone where the
+ * quintic leaves (0, 1); the chord where the slopes fail Fritsch and Carlson's monotonicity condition (both
+ * ≤ 3 in units of the chord; SIAM J. Numer. Anal. 17(2), 1980).
+ */
+export function newtonStart(table: MeasuredTable, entry: number, r: number, ua: number, ra: number): number {
+  const { coefficients: c, segmentData, per } = table;
+  const segment = (entry / per) | 0;
+  const k = entry - segment * per;
+  const u1 = (k + 1) / per;
+  const sub = table.lengths[entry]!;
+  const span = sub - ra;
+  const t = span > 0 ? (r - ra) / span : 0;
+  if (t <= NEAR_END) return ua;
+  if (t >= 1 - NEAR_END) return u1;
+  const o = 8 * segment;
+  // P′(u) = (p2·u + p1)·u + p0 per coordinate; P″ = 2·p2·u + p1.
+  const px2 = 3 * c[o]!;
+  const px1 = 2 * c[o + 1]!;
+  const px0 = c[o + 2]!;
+  const py2 = 3 * c[o + 4]!;
+  const py1 = 2 * c[o + 5]!;
+  const py0 = c[o + 6]!;
+  const w = u1 - ua;
+  const ax = (px2 * ua + px1) * ua + px0;
+  const ay = (py2 * ua + py1) * ua + py0;
+  const bx = (px2 * u1 + px1) * u1 + px0;
+  const by = (py2 * u1 + py1) * u1 + py0;
+  // Slopes of h(t) = (u − ua)/w at t = 0 and 1: span / (w · speed), the speeds at the nodes stored.
+  const va2 = ax * ax + ay * ay;
+  const vb2 = bx * bx + by * by;
+  const speeds = DATA * segment + ZEROS + k;
+  const m0 = span / (w * (ua === k / per ? segmentData[speeds]! : Math.sqrt(va2)));
+  const m1 = span / (w * segmentData[speeds + 1]!);
+  if (!(m0 <= 3 && m1 <= 3)) return ua + w * t;
+  const t1 = 1 - t;
+  // Quintic Hermite: also matching d²u/dr² = −(P′·P″)/|P′|⁴ at both ends, in units of the chord.
+  const k0 = ((-(span * span) / w) * (ax * (2 * px2 * ua + px1) + ay * (2 * py2 * ua + py1))) / (va2 * va2);
+  const k1 = ((-(span * span) / w) * (bx * (2 * px2 * u1 + px1) + by * (2 * py2 * u1 + py1))) / (vb2 * vb2);
+  const tt = t * t;
+  const t13 = t1 * t1 * t1;
+  const h =
+    tt * t * (10 - 15 * t + 6 * tt) +
+    m0 * t * t13 * (1 + 3 * t) +
+    0.5 * k0 * tt * t13 -
+    m1 * tt * t * t1 * (4 - 3 * t) +
+    0.5 * k1 * tt * t * t1 * t1;
+  if (h > 0 && h < 1) return ua + w * h;
+  return ua + w * (t * t * (3 - 2 * t) + t * t1 * (m0 * t1 - m1 * t));
+}
+
+/**
  * The u ∈ [ua, u1] at arc distance r from u0, where ua's distance ra ≤ r is known: Newton's method on the arc
  * distance, safeguarded by bisection, whose last step is a bounded Taylor step (taylorStep) that needs no
- * integral. It starts from ua or u1 when r is near either, else from the quintic Hermite interpolant of u(r)
- * on [ua, u1], whose end derivatives match du/dr = 1/|P′| and d²u/dr² = −(P′·P″)/|P′|⁴ (the cubic with the
- * slopes alone where the quintic leaves (0, 1), the chord where the slopes fail Fritsch and Carlson's
- * monotonicity condition, both ≤ 3 in units of the chord), integrated from the nearer end (entryIntegral). From each point whose distance is known, taylorStep solves for the rest on the Taylor
+ * integral. It starts from newtonStart's guess, whose distance is integrated from the nearer end of
+ * [ua, u1] (entryIntegral). From each point whose distance is known, taylorStep solves for the rest on the Taylor
  * polynomial of s; when its remainder bound is within the Newton tolerance the answer is taken without
  * measuring it, usually after one integral per call, none for a short step along a sweep. Otherwise the
  * second-order step (Newton's with the curvature term) is taken and only its own correction integrated.
@@ -200,47 +260,12 @@ function entryNewton(table: MeasuredTable, entry: number): void {
   const py1 = 2 * c[o + 5]!;
   const py0 = c[o + 6]!;
   const eps = NEWTON_TOLERANCE * sub;
-  const w = u1 - ua;
-  const span = sub - ra;
-  const t = span > 0 ? (r - ra) / span : 0;
-  let u: number;
+  let u = newtonStart(table, entry, r, ua, ra);
+  // Its distance, integrated from the nearer end of [ua, u1].
   let f: number;
-  if (t <= NEAR_END) {
-    u = ua;
-    f = ra;
-  } else if (t >= 1 - NEAR_END) {
-    u = u1;
-    f = sub;
-  } else {
-    u = ua + w * t;
-    const ax = (px2 * ua + px1) * ua + px0;
-    const ay = (py2 * ua + py1) * ua + py0;
-    const bx = (px2 * u1 + px1) * u1 + px0;
-    const by = (py2 * u1 + py1) * u1 + py0;
-    // Slopes of h(t) = (u − ua)/w at t = 0 and 1: span / (w · speed), the speeds at the nodes stored.
-    const va2 = ax * ax + ay * ay;
-    const vb2 = bx * bx + by * by;
-    const speeds = z + ZEROS + k;
-    const m0 = span / (w * (ua === k / per ? segmentData[speeds]! : Math.sqrt(va2)));
-    const m1 = span / (w * segmentData[speeds + 1]!);
-    if (m0 <= 3 && m1 <= 3) {
-      const t1 = 1 - t;
-      // Quintic Hermite: also matching d²u/dr² = −(P′·P″)/|P′|⁴ at both ends, in units of the chord.
-      const k0 = ((-(span * span) / w) * (ax * (2 * px2 * ua + px1) + ay * (2 * py2 * ua + py1))) / (va2 * va2);
-      const k1 = ((-(span * span) / w) * (bx * (2 * px2 * u1 + px1) + by * (2 * py2 * u1 + py1))) / (vb2 * vb2);
-      const tt = t * t;
-      const t13 = t1 * t1 * t1;
-      const h =
-        tt * t * (10 - 15 * t + 6 * tt) +
-        m0 * t * t13 * (1 + 3 * t) +
-        0.5 * k0 * tt * t13 -
-        m1 * tt * t * t1 * (4 - 3 * t) +
-        0.5 * k1 * tt * t * t1 * t1;
-      if (h > 0 && h < 1) u = ua + w * h;
-      else u = ua + w * (t * t * (3 - 2 * t) + t * t1 * (m0 * t1 - m1 * t));
-    }
-    f = u - ua <= u1 - u ? ra + entryIntegral(table, entry, ua, u) : sub - entryIntegral(table, entry, u, u1);
-  }
+  if (u === ua) f = ra;
+  else if (u === u1) f = sub;
+  else f = u - ua <= u1 - u ? ra + entryIntegral(table, entry, ua, u) : sub - entryIntegral(table, entry, u, u1);
   let lo = ua;
   let hi = u1;
   for (let step = 0; step < NEWTON_MAX_STEPS; step++) {
