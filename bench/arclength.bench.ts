@@ -8,6 +8,7 @@ import {
   sampleEqualDistances,
   type Point,
 } from '../src/spline';
+import { inversionIntegralCount } from '../src/spline/gaussMeasure';
 import { randomWalk } from '../tests/helpers/cubicSpline';
 import { seededRandom } from '../tests/helpers/random';
 import {
@@ -47,6 +48,17 @@ function simpsonVersusGauss(points: readonly Point[], label: string): string {
 }
 
 /** three.js's default getSpacedPoints table (200 chords for the whole curve): its length error. */
+/** Mean integrals per at(s) call over the comparison's random fractions: the inversion's cost (gaussMeasure.ts). */
+function integralsPerCall(points: readonly Point[], label: string): string {
+  const arc = parameterize(createSpline(points, { kind: 'cardinal' }));
+  const out = newArcPoint();
+  const fractions = randomFractions(20_000, 20261216);
+  const before = inversionIntegralCount();
+  for (const f of fractions) arc.at(f * arc.length, out);
+  const perCall = (inversionIntegralCount() - before) / fractions.length;
+  return `at(s) on ${label}: ${perCall.toFixed(3)} integrals per call (mean; the rest Taylor steps)`;
+}
+
 function threeDefaultError(points: readonly Point[]): string {
   const spline = createSpline(points, { kind: 'cardinal' });
   const reference = referenceLength(spline, 256);
@@ -65,6 +77,8 @@ console.log(
   [
     formatComparison(compareWithThree(SCREEN), 'seeded screen points'),
     formatComparison(compareWithThree(WALK), 'seeded random walk'),
+    integralsPerCall(SCREEN, 'screen points'),
+    integralsPerCall(WALK, 'random walk'),
     simpsonVersusGauss(SCREEN, 'screen points'),
     simpsonVersusGauss(WALK, 'random walk'),
     threeDefaultError(WALK.slice(0, 50)),

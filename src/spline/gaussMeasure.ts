@@ -174,6 +174,18 @@ function newtonBetween(
   return io[0];
 }
 
+/**
+ * Integrals taken by the inversions (entryNewton) since the module loaded: the cost figure of an at(s) call,
+ * one integral per call when the first guess and the Taylor step do their work, none for a short step along
+ * a sweep. `npm run bench` prints it per call; the tests hold the inversions to it.
+ */
+let inversionIntegrals = 0;
+
+/** The number of integrals the inversions have taken so far (see inversionIntegrals). */
+export function inversionIntegralCount(): number {
+  return inversionIntegrals;
+}
+
 /** Steps start from a known end when the target is within this fraction of the span from it. */
 const NEAR_END = 0.05;
 
@@ -265,7 +277,10 @@ function entryNewton(table: MeasuredTable, entry: number): void {
   let f: number;
   if (u === ua) f = ra;
   else if (u === u1) f = sub;
-  else f = u - ua <= u1 - u ? ra + entryIntegral(table, entry, ua, u) : sub - entryIntegral(table, entry, u, u1);
+  else {
+    f = u - ua <= u1 - u ? ra + entryIntegral(table, entry, ua, u) : sub - entryIntegral(table, entry, u, u1);
+    inversionIntegrals++;
+  }
   let lo = ua;
   let hi = u1;
   for (let step = 0; step < NEWTON_MAX_STEPS; step++) {
@@ -295,6 +310,7 @@ function entryNewton(table: MeasuredTable, entry: number): void {
     let next = u + delta;
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
     f += entryIntegral(table, entry, u, next);
+    inversionIntegrals++;
     u = next;
   }
   io[0] = u;

@@ -1,11 +1,19 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { parameterize } from '../../src/spline';
-import { dyadicPiece, entryIntegral, newtonStart, nodeSpeeds } from '../../src/spline/gaussMeasure';
+import { createSpline, newArcPoint, parameterize } from '../../src/spline';
+import {
+  GAUSS_MEASURE,
+  dyadicPiece,
+  entryIntegral,
+  inversionIntegralCount,
+  newtonStart,
+  nodeSpeeds,
+} from '../../src/spline/gaussMeasure';
 import type { MeasuredTable } from '../../src/spline/measure';
 import { subintervalNodes } from '../../src/spline/subintervalRule';
-import { handSpline, seededRandom } from '../helpers/cubicSpline';
-import { compositeGauss } from '../helpers/reference';
+import { handSpline, randomWalk, seededRandom } from '../helpers/cubicSpline';
+import { complexArb, segmentWithZeros, speed, zerosOf } from '../helpers/complexSegment';
+import { compositeGauss, legendreRule } from '../helpers/reference';
 
 /** Entries per segment, and the per-segment layout of segmentData: 4 zeros of P′, then the entry nodes' speeds. */
 const PER = 4;
@@ -267,5 +275,104 @@ describe('newtonStart', () => {
       expect(fine).toBeLessThan(coarse / 300);
       expect(fine).toBeLessThan(1e-9);
     }
+  });
+});
+
+describe('the inversion (invert, invertFrom)', () => {
+  /**
+   * ∫ₐᵇ |P′| by 20-point Gauss on panels graded geometrically towards the real parts of P′'s zeros (as in
+   * speedIntegral.test.ts), so that a near-cusp is met by panels no wider than its distance.
+   */
+  function graded(c: Float64Array, a: number, b: number): number {
+    const { nodes, weights } = legendreRule(20);
+    const zeros = zerosOf(c);
+    const cuts = new Set<number>([a, b]);
+    for (const re of [zeros[0]!, zeros[2]!]) {
+      const r = Math.min(b, Math.max(a, re));
+      cuts.add(r);
+      for (let k = 1; k <= 60; k++) {
+        if (r - 2 ** -k > a) cuts.add(r - 2 ** -k);
+        if (r + 2 ** -k < b) cuts.add(r + 2 ** -k);
+      }
+    }
+    const sorted = [...cuts].sort((p, q) => p - q);
+    let sum = 0;
+    for (let j = 0; j + 1 < sorted.length; j++) {
+      const mid = (sorted[j]! + sorted[j + 1]!) / 2;
+      const half = (sorted[j + 1]! - sorted[j]!) / 2;
+      let s = 0;
+      for (let k = 0; k < nodes.length; k++) s += weights[k]! * speed(c, mid + half * nodes[k]!);
+      sum += half * s;
+    }
+    return sum;
+  }
+
+  const zero = (lo: number, hi: number) =>
+    fc.record({
+      re: fc.double({ min: lo, max: hi, noNaN: true }),
+      im: fc.double({ min: -1e-3, max: 1e-3, noNaN: true }),
+    });
+
+  it('finds the u at distance r within 1e-10 of the segment length, cusps and near-cusps included', () => {
+    fc.assert(
+      fc.property(
+        complexArb(-300, 300),
+        zero(0, 1),
+        zero(-0.5, 1.5),
+        fc.array(fc.double({ min: 0, max: 1, noNaN: true }), { minLength: 4, maxLength: 4 }),
+        (A, z1, z2, fractions) => {
+          const c = segmentWithZeros(A, z1, z2);
+          const table = parameterize(handSpline([...c])) as unknown as MeasuredTable;
+          const total = graded(c, 0, 1);
+          fc.pre(total > 1e-6);
+          for (let entry = 0; entry < PER; entry++) {
+            const u0 = entry / PER;
+            const u1 = (entry + 1) / PER;
+            const sub = table.lengths[entry]!;
+            if (!(sub > 0)) continue;
+            const r = fractions[entry]! * sub;
+            const u = GAUSS_MEASURE.invert(table, 0, u0, u1, r, sub);
+            expect(u).toBeGreaterThanOrEqual(u0);
+            expect(u).toBeLessThanOrEqual(u1);
+            expect(Math.abs(graded(c, u0, u) - r)).toBeLessThanOrEqual(1e-10 * total);
+            // From a point part of the way there, whose distance is known: the same u.
+            const ua = u0 + 0.5 * (u - u0);
+            const ra = GAUSS_MEASURE.partial(table, 0, u0, ua, sub);
+            const from = GAUSS_MEASURE.invertFrom(table, 0, u0, u1, r, sub, ua, ra);
+            expect(Math.abs(graded(c, u0, from) - r)).toBeLessThanOrEqual(1e-10 * total);
+          }
+        },
+      ),
+      { numRuns: 200, seed: 231223 },
+    );
+  });
+});
+
+describe('the cost of an inversion', () => {
+  /** Mean integrals per at(s) call over 20,000 seeded random distances on a cardinal spline through `points`. */
+  function integralsPerCall(points: { x: number; y: number }[]): number {
+    const arc = parameterize(createSpline(points, { kind: 'cardinal' }));
+    const out = newArcPoint();
+    const random = seededRandom(9);
+    const before = inversionIntegralCount();
+    for (let k = 0; k < 20_000; k++) arc.at(random() * arc.length, out);
+    return (inversionIntegralCount() - before) / 20_000;
+  }
+
+  it('takes about one integral per at(s) call: 0.93 on a drawn walk, 1.10 on wild screen points', () => {
+    // The benchmark's two paths (bench/arclength.bench.ts); the figures are what the inversion takes today.
+    const random = seededRandom(20260213);
+    const screen = Array.from({ length: 1000 }, () => ({ x: random() * 1920, y: random() * 1080 }));
+    expect(integralsPerCall(randomWalk(1000, 7))).toBeLessThanOrEqual(0.94);
+    expect(integralsPerCall(screen)).toBeLessThanOrEqual(1.11);
+  });
+
+  it('takes no integral where the target is within 5% of a known end', () => {
+    const table = tableOf([40, -90, 120, 0, -60, 30, 80, 0]);
+    const sub = table.lengths[2]!;
+    const before = inversionIntegralCount();
+    GAUSS_MEASURE.invert(table, 0, 0.5, 0.75, 0.01 * sub, sub);
+    GAUSS_MEASURE.invert(table, 0, 0.5, 0.75, 0.99 * sub, sub);
+    expect(inversionIntegralCount() - before).toBe(0);
   });
 });
