@@ -12,8 +12,9 @@ import {
 import type { MeasuredTable } from '../../src/spline/measure';
 import { subintervalNodes } from '../../src/spline/subintervalRule';
 import { handSpline, randomWalk, seededRandom } from '../helpers/cubicSpline';
-import { complexArb, segmentWithZeros, speed, zerosOf } from '../helpers/complexSegment';
-import { compositeGauss, legendreRule } from '../helpers/reference';
+import { complexArb, segmentWithZeros, zerosOf } from '../helpers/complexSegment';
+import { gradedSpeedIntegral } from '../helpers/gradedIntegral';
+import { compositeGauss } from '../helpers/reference';
 
 /** Entries per segment, and the per-segment layout of segmentData: 4 zeros of P′, then the entry nodes' speeds. */
 const PER = 4;
@@ -279,32 +280,10 @@ describe('newtonStart', () => {
 });
 
 describe('the inversion (invert, invertFrom)', () => {
-  /**
-   * ∫ₐᵇ |P′| by 20-point Gauss on panels graded geometrically towards the real parts of P′'s zeros (as in
-   * speedIntegral.test.ts), so that a near-cusp is met by panels no wider than its distance.
-   */
+  /** ∫ₐᵇ |P′| by the graded reference, towards the real parts of P′'s zeros. */
   function graded(c: Float64Array, a: number, b: number): number {
-    const { nodes, weights } = legendreRule(20);
     const zeros = zerosOf(c);
-    const cuts = new Set<number>([a, b]);
-    for (const re of [zeros[0]!, zeros[2]!]) {
-      const r = Math.min(b, Math.max(a, re));
-      cuts.add(r);
-      for (let k = 1; k <= 60; k++) {
-        if (r - 2 ** -k > a) cuts.add(r - 2 ** -k);
-        if (r + 2 ** -k < b) cuts.add(r + 2 ** -k);
-      }
-    }
-    const sorted = [...cuts].sort((p, q) => p - q);
-    let sum = 0;
-    for (let j = 0; j + 1 < sorted.length; j++) {
-      const mid = (sorted[j]! + sorted[j + 1]!) / 2;
-      const half = (sorted[j + 1]! - sorted[j]!) / 2;
-      let s = 0;
-      for (let k = 0; k < nodes.length; k++) s += weights[k]! * speed(c, mid + half * nodes[k]!);
-      sum += half * s;
-    }
-    return sum;
+    return gradedSpeedIntegral(c, a, b, [zeros[0]!, zeros[2]!]);
   }
 
   const zero = (lo: number, hi: number) =>
