@@ -10,7 +10,7 @@ import {
   nodeSpeeds,
 } from '../../src/spline/gaussMeasure';
 import type { MeasuredTable } from '../../src/spline/measure';
-import { subintervalNodes } from '../../src/spline/subintervalRule';
+import { subintervalIntegral, subintervalNodes } from '../../src/spline/subintervalRule';
 import { handSpline, randomWalk, seededRandom } from '../helpers/cubicSpline';
 import { complexArb, segmentWithZeros, zerosOf } from '../helpers/complexSegment';
 import { gradedSpeedIntegral } from '../helpers/gradedIntegral';
@@ -185,6 +185,10 @@ describe('the rule of an entry piece', () => {
       const nodes = subintervalNodes(table.coefficients, 0, table.segmentData, 0, from, to, tolerance) || 255;
       expect(nodes).toBeGreaterThan(0);
       expect(table.entryRules[slot]).toBe(nodes);
+      // The integral is that rule's Gauss sum over [a, b] itself.
+      const k = table.coefficients;
+      const gauss = subintervalIntegral(3 * k[0]!, 2 * k[1]!, k[2]!, 3 * k[4]!, 2 * k[5]!, k[6]!, a, b, nodes);
+      expect(entryIntegral(table, entry, a, b)).toBe(gauss);
     }
   });
 });
@@ -240,6 +244,28 @@ describe('newtonStart', () => {
     const sub = table.lengths[1]!;
     for (const t of [0.2, 0.5, 0.8]) {
       expect(newtonStart(table, 1, t * sub, 0.25, 0)).toBeCloseTo(0.25 + t / PER, 15);
+    }
+  });
+
+  it('takes the cubic Hermite interpolant with the same end slopes where the quintic leaves (0, 1)', () => {
+    // Found by a search over integer cubics: at t = 0.3 of entry 1 the quintic is 1.30 in the first, −0.054
+    // in the second, so outside the entry; both slopes are ≤ 3.
+    for (const c of [
+      [96, 84, -73, 33, 6, 62, -27, -1],
+      [-76, -52, 94, 60, 83, 7, -64, -87],
+    ]) {
+      const table = tableOf(c);
+      const sub = table.lengths[1]!;
+      const t = 0.3;
+      const w = 1 / PER;
+      const m0 = sub / (w * speedAt(c, 0.25));
+      const m1 = sub / (w * speedAt(c, 0.5));
+      expect(Math.max(m0, m1)).toBeLessThanOrEqual(3);
+      const cubic = t * t * (3 - 2 * t) + t * (1 - t) * (m0 * (1 - t) - m1 * t);
+      const guess = newtonStart(table, 1, t * sub, 0.25, 0);
+      expect(guess).toBeCloseTo(0.25 + w * cubic, 12);
+      expect(guess).toBeGreaterThan(0.25);
+      expect(guess).toBeLessThan(0.5);
     }
   });
 
@@ -299,8 +325,10 @@ describe('the inversion (invert, invertFrom)', () => {
         zero(0, 1),
         zero(-0.5, 1.5),
         fc.array(fc.double({ min: 0, max: 1, noNaN: true }), { minLength: 4, maxLength: 4 }),
-        (A, z1, z2, fractions) => {
-          const c = segmentWithZeros(A, z1, z2);
+        // Lengths of a pixel or less too, where a tolerance taken the wrong way round would be loose.
+        fc.constantFrom(1, 1e-3),
+        (A, z1, z2, fractions, scale) => {
+          const c = segmentWithZeros({ re: scale * A.re, im: scale * A.im }, z1, z2);
           const table = parameterize(handSpline([...c])) as unknown as MeasuredTable;
           const total = graded(c, 0, 1);
           fc.pre(total > 1e-6);
@@ -344,6 +372,28 @@ describe('the cost of an inversion', () => {
     const screen = Array.from({ length: 1000 }, () => ({ x: random() * 1920, y: random() * 1080 }));
     expect(integralsPerCall(randomWalk(1000, 7))).toBeLessThanOrEqual(0.94);
     expect(integralsPerCall(screen)).toBeLessThanOrEqual(1.11);
+  });
+
+  it('takes 1.62 integrals per inversion on segments with a cusp or a near-cusp', () => {
+    // Where the speed nearly vanishes the Taylor step's bound fails more often and the second-order step
+    // does the work: 100 seeded segments with a zero of P′ within 1e-3 of [0, 1], 9 targets per entry.
+    const random = seededRandom(31);
+    let inversions = 0;
+    const before = inversionIntegralCount();
+    for (let n = 0; n < 100; n++) {
+      const A = { re: (random() - 0.5) * 600, im: (random() - 0.5) * 600 };
+      const z1 = { re: random(), im: (random() - 0.5) * 2e-3 };
+      const z2 = { re: random() * 2 - 0.5, im: (random() - 0.5) * 2e-3 };
+      const table = tableOf([...segmentWithZeros(A, z1, z2)]);
+      for (let entry = 0; entry < PER; entry++) {
+        const sub = table.lengths[entry]!;
+        for (let k = 1; k < 10; k++) {
+          GAUSS_MEASURE.invert(table, 0, entry / PER, (entry + 1) / PER, (k / 10) * sub, sub);
+          inversions++;
+        }
+      }
+    }
+    expect((inversionIntegralCount() - before) / inversions).toBeLessThanOrEqual(1.63);
   });
 
   it('takes no integral where the target is within 5% of a known end', () => {
