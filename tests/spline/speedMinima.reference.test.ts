@@ -131,5 +131,28 @@ describe('speedMinima at the edges of its case analysis', () => {
   it('reports none where the speed only falls, or falls to zero exactly at u = 1', () => {
     expect(minimaOf([0, -0.5, 2, 0, 0, 0, 0, 0])).toEqual([]); // x′ = 2 − u
     expect(minimaOf([0, 1, -2, 0, 0, 0, 0, 0])).toEqual([]); // x′ = 2u − 2
+    // P′ = (1 − u)·(3u + 1, 2): d|P′|²/du = −4(1 − u)(9u² + 1) < 0 on [0, 1), yet P′·P″ has a local maximum
+    // inside (0, 1), where it is still negative.
+    expect(minimaOf([-1, 1, 1, 0, 0, -1, 2, 0])).toEqual([]);
+  });
+
+  it('splits at a root of g′ exactly at u = 0 (|B|² + 2A·C = 0, so q = −(g2 ± √disc) must not cancel to 0)', () => {
+    // x′ = 3u² − 1.5u − 0.375 = 3(u − (1 − √3)/4)(u − (1 + √3)/4): the speed rises to a maximum at u = ¼
+    // (x″ = 0) and falls to rest at (1 + √3)/4, where the line reverses. g′ has its roots at 0 and ½.
+    const found = minimaOf([1, -0.75, -0.375, 0, 0, 0, 0, 0]);
+    expect(found).toHaveLength(1);
+    expectClose(found[0]!, (1 + Math.sqrt(3)) / 4, 1e-12);
+  });
+
+  it('converges where Newton starts off the root: x′ = 3(u² + 2u − 1) reverses at √2 − 1', () => {
+    const found = minimaOf([1, 3, -3, 0, 0, 0, 0, 0]);
+    expect(found).toHaveLength(1);
+    expectClose(found[0]!, Math.SQRT2 - 1, 1e-12);
+  });
+
+  it('finds a pause off the middle: x′ = (3u − 1)² (g = 6(3u − 1)³, a triple root: to 1e-4)', () => {
+    const found = minimaOf([3, -3, 1, 0, 0, 0, 0, 0]);
+    expect(found).toHaveLength(1);
+    expectClose(found[0]!, 1 / 3, 1e-4);
   });
 });

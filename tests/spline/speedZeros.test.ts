@@ -158,6 +158,43 @@ describe('speedZeros of a segment inside others', () => {
     }
   });
 
+  it('keeps every digit of a near and a far zero when √D lies exactly on an axis and B leans along the other', () => {
+    // P′ = u² + B u + C (A = 1) with B nearly ∓i (resp. 1) and C tiny, built so that Im D = 2·Re B·Im B − 4·Im C
+    // is exactly 0: √D = ±i·s (D < 0) or ±s (D > 0), its other part exactly 0. The sign of √D must follow B's
+    // part along that axis, or q = −(B + √D)/2 cancels and the far zero C/q loses digits. References by the
+    // quadratic formula with the cancelling difference written out: 1 − s = (1 − s²)/(1 + s).
+    const e = 2 ** -40;
+    const rel = (p: Complex, q: Complex): number => abs(sub(p, q)) / abs(q);
+    for (const c of [1e-8, 3e-7, 1e-10]) {
+      // B = e − i, C = c − i·e/2: D = e² − 1 − 4c < 0, s = √−D.
+      const s1 = Math.sqrt(1 + 4 * c - e * e);
+      // B = 1 − i·e, C = c − i·e/2: D = 1 − e² − 4c > 0, s = √D.
+      const s2 = Math.sqrt(1 - 4 * c - e * e);
+      const cases: [number[], Complex, Complex][] = [
+        [
+          [1 / 3, e / 2, c, 0, 0, -0.5, -e / 2, 0],
+          { re: -e / 2, im: (1 + s1) / 2 },
+          { re: -e / 2, im: (e * e - 4 * c) / (1 + s1) / 2 },
+        ],
+        [
+          [1 / 3, 0.5, c, 0, 0, -e / 2, -e / 2, 0],
+          { re: -(1 + s2) / 2, im: e / 2 },
+          { re: -(e * e + 4 * c) / (1 + s2) / 2, im: e / 2 },
+        ],
+      ];
+      for (const [values, z1, z2] of cases) {
+        const z = zerosOf(Float64Array.from(values));
+        const found = [
+          { re: z[0]!, im: z[1]! },
+          { re: z[2]!, im: z[3]! },
+        ];
+        const err = (p: Complex, q: Complex): number => Math.max(rel(p, z1), rel(q, z2));
+        const what = `[${values.join(', ')}]: ${Array.from(z).join(', ')}`;
+        expect(Math.min(err(found[0]!, found[1]!), err(found[1]!, found[0]!)), what).toBeLessThanOrEqual(1e-14);
+      }
+    }
+  });
+
   it('finds a double zero, where B² − 4AC is exactly 0 (√D = 0 must not become 0/0)', () => {
     // P′ = 3(u − ½)²: A = 3, B = −3, C = ¾, so D = 9 − 9 = 0 exactly.
     // (+ 0 reads −0 as 0: the sign of a zero imaginary part does not matter.)
