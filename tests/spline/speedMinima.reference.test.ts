@@ -150,6 +150,14 @@ describe('speedMinima at the edges of its case analysis', () => {
     expectClose(found[0]!, Math.SQRT2 - 1, 1e-12);
   });
 
+  it('bisects where Newton meets a zero slope: P′ = (3(u − ½)² − 3/8, 1.5u) has its minimum at ½ − 2^(−4/3)', () => {
+    // P′·P″ = 18(u − ½)³ + 9/8: g′ has a double root at ½ (no split), where the search starts, so the first
+    // Newton step divides by 0 and leaves the bracket.
+    const found = minimaOf([1, -1.5, 0.375, 0, 0, 0.75, 0, 0]);
+    expect(found).toHaveLength(1);
+    expectClose(found[0]!, 0.5 - 2 ** (-4 / 3), 1e-12);
+  });
+
   it('finds a pause off the middle: x′ = (3u − 1)² (g = 6(3u − 1)³, a triple root: to 1e-4)', () => {
     const found = minimaOf([3, -3, 1, 0, 0, 0, 0, 0]);
     expect(found).toHaveLength(1);
