@@ -393,7 +393,10 @@ describe('the cost of an inversion', () => {
         }
       }
     }
-    expect((inversionIntegralCount() - before) / inversions).toBeLessThanOrEqual(1.63);
+    const perInversion = (inversionIntegralCount() - before) / inversions;
+    expect(perInversion).toBeLessThanOrEqual(1.63);
+    // Every target here is past 5% of its entry, so each inversion measures its first guess: at least one.
+    expect(perInversion).toBeGreaterThanOrEqual(1);
   });
 
   it('takes no integral where the target is within 5% of a known end', () => {
