@@ -1,5 +1,6 @@
 import fc from 'fast-check';
 import { speedZeros } from '../../src/spline/speedZeros';
+import { legendreRule } from './reference';
 
 // One cubic segment's derivative as a complex quadratic, for the tests of speedZeros, bernsteinRho and
 // speedIntegral: plain complex arithmetic, written apart from the code under test.
@@ -48,3 +49,32 @@ export const gridComplexArb = (range: number): fc.Arbitrary<Complex> => {
   const part = fc.integer({ min: -range * 1e6, max: range * 1e6 }).map((k) => k / 1e6);
   return fc.record({ re: part, im: part });
 };
+
+const RULE = legendreRule(20);
+
+/**
+ * ∫ₐᵇ speed du by 20-point Gauss on panels graded towards the real parts of the zeros of P′ (where the speed
+ * has its kinks): an arc-length reference for a segment of segmentWithZeros.
+ */
+export function arcReference(c: Float64Array, a: number, b: number, zeros: readonly number[]): number {
+  if (a > b) return -arcReference(c, b, a, zeros);
+  const cuts = new Set<number>([a, b]);
+  for (const re of zeros) {
+    const r = Math.min(b, Math.max(a, re));
+    cuts.add(r);
+    for (let k = 1; k <= 60; k++) {
+      if (r - 2 ** -k > a) cuts.add(r - 2 ** -k);
+      if (r + 2 ** -k < b) cuts.add(r + 2 ** -k);
+    }
+  }
+  const sorted = [...cuts].sort((p, q) => p - q);
+  let sum = 0;
+  for (let j = 0; j + 1 < sorted.length; j++) {
+    const mid = (sorted[j]! + sorted[j + 1]!) / 2;
+    const half = (sorted[j + 1]! - sorted[j]!) / 2;
+    let s = 0;
+    for (let k = 0; k < RULE.nodes.length; k++) s += RULE.weights[k]! * speed(c, mid + half * RULE.nodes[k]!);
+    sum += half * s;
+  }
+  return sum;
+}
