@@ -1,0 +1,65 @@
+import { describe, expect, it } from 'vitest';
+import { CumulativeTable } from '../../src/spline/cumulativeTable';
+import { parameterize, reparameterize } from '../../src/spline/parameterize';
+import { polylineSpline } from '../helpers/cubicSpline';
+import { expectClose } from '../helpers/close';
+
+// The table's cost, as its documentation states it: at(s) searches only the short range of node indices its
+// bucket index gives (not the whole table), and a table that takes over another's arrays re-accumulates the
+// distances only from the first changed segment on. Counted through a Proxy on the table's cumulative array.
+
+function table(points: readonly { x: number; y: number }[]): CumulativeTable {
+  const arc = parameterize(polylineSpline(points), { method: 'gauss' });
+  if (!(arc instanceof CumulativeTable)) throw new Error('parameterize builds a CumulativeTable');
+  return arc;
+}
+
+/** Counts the reads and writes of table.cumulative's entries from now on. */
+function count(arc: CumulativeTable): { reads: number; writes: number[] } {
+  const counter = { reads: 0, writes: [] as number[] };
+  const cumulative = new Proxy(arc.cumulative, {
+    get(target, key) {
+      if (typeof key === 'string' && /^\d+$/.test(key)) counter.reads++;
+      return Reflect.get(target, key) as unknown;
+    },
+    set(target, key, value) {
+      if (typeof key === 'string' && /^\d+$/.test(key)) counter.writes.push(Number(key));
+      return Reflect.set(target, key, value);
+    },
+  });
+  Object.defineProperty(arc, 'cumulative', { value: cumulative });
+  return counter;
+}
+
+/** 1,000 straight segments of 10 px along x: 4,000 table entries of 2.5 px, one per bucket. */
+const long = Array.from({ length: 1001 }, (_, i) => ({ x: 10 * i, y: 0 }));
+
+describe('CumulativeTable: the work of at(s) and of a table built in place', () => {
+  it('at(s) on 4,000 equal entries reads 4 node distances, not a binary search of the table', () => {
+    const arc = table(long);
+    arc.at(0); // fills the bucket index
+    const counter = count(arc);
+    const distances = [0, 2.5, 1234.5, 5000, 7777.7, 9997.5, 9999, 10_000];
+    for (const s of distances) expectClose(arc.at(s).x, s, 1e-9);
+    // Per call: the two guards of the bucket's range (its first node, the node after its last), one step of
+    // the search within the range of 2 nodes, and the entry's start. A search of the whole table takes 12.
+    expect(counter.reads).toBeLessThanOrEqual(4 * distances.length);
+  });
+
+  it('a table taking over the arrays of the previous one re-accumulates from the first changed segment only', () => {
+    const points = long.slice(0, 101);
+    const previous = table(points);
+    const counter = count(previous);
+    const moved = polylineSpline(points.map((p, i) => (i === 60 ? { x: p.x, y: 30 } : p)));
+    // Point 60 moved: segments 59 and 60 changed, entries 236 … 239 and 240 … 243 of 4 per segment.
+    const next = reparameterize(previous, moved, 59, 60, true);
+    if (!(next instanceof CumulativeTable)) throw new Error('reparameterize builds a CumulativeTable');
+    expect(next.cumulative).toBe(previous.cumulative);
+    expect(next.lengths).toBe(previous.lengths);
+    // cumulative[237] … cumulative[400] rewritten, the 236 nodes before the changed segments kept.
+    expect(counter.writes).toEqual(Array.from({ length: 400 - 236 }, (_, i) => 237 + i));
+    const full = parameterize(moved, { method: 'gauss' });
+    expect(next.length).toBe(full.length);
+    for (const s of [0, 590, 600, 650, full.length]) expect(next.at(s)).toEqual(full.at(s));
+  });
+});
