@@ -133,11 +133,12 @@ describe('taylorStep: tolerances and zeros it cannot vouch for', () => {
     const c = Float64Array.from([0, 20, -20, 0, 0, 0, -2, 0]);
     const z = { re: 0.5, im: 0.05 };
     for (const zeros of [Float64Array.from([NaN, NaN, z.re, z.im]), Float64Array.from([z.re, z.im, NaN, NaN])]) {
-      // From u = 0.3 the zero is 0.206 away: a step of 0.01 in u is given within eps, one of 0.25 is NaN.
+      // From u = 0.3 the zero is 0.206 away, the circle's radius 0.155: a step of 0.01 in u is given within
+      // eps, one of 0.17 (inside the zero's distance, where the Taylor series still converges) is NaN.
       const short = arcReference(c, 0.3, 0.31, [z.re]);
       const delta = taylorStep(c, 0, zeros, 0, 0.3, short, 1e-6 * short);
       expect(Math.abs(arcReference(c, 0.3, 0.3 + delta, [z.re]) - short)).toBeLessThanOrEqual(1e-6 * short);
-      const long = arcReference(c, 0.3, 0.55, [z.re]);
+      const long = arcReference(c, 0.3, 0.47, [z.re]);
       expect(taylorStep(c, 0, zeros, 0, 0.3, long, 1e-3 * long)).toBeNaN();
     }
   });
