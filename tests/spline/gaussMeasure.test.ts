@@ -12,8 +12,7 @@ import {
 import type { MeasuredTable } from '../../src/spline/measure';
 import { subintervalIntegral, subintervalNodes } from '../../src/spline/subintervalRule';
 import { handSpline, randomWalk, seededRandom } from '../helpers/cubicSpline';
-import { complexArb, segmentWithZeros, zerosOf } from '../helpers/complexSegment';
-import { gradedSpeedIntegral } from '../helpers/gradedIntegral';
+import { arcReference, complexArb, segmentWithZeros, zerosOf } from '../helpers/complexSegment';
 import { compositeGauss } from '../helpers/reference';
 
 /** Entries per segment, and the per-segment layout of segmentData: 4 zeros of P′, then the entry nodes' speeds. */
@@ -309,7 +308,7 @@ describe('the inversion (invert, invertFrom)', () => {
   /** ∫ₐᵇ |P′| by the graded reference, towards the real parts of P′'s zeros. */
   function graded(c: Float64Array, a: number, b: number): number {
     const zeros = zerosOf(c);
-    return gradedSpeedIntegral(c, a, b, [zeros[0]!, zeros[2]!]);
+    return arcReference(c, a, b, [zeros[0]!, zeros[2]!]);
   }
 
   const zero = (lo: number, hi: number) =>
