@@ -4,40 +4,8 @@ import { speedIntegral, speedIntegrals } from '../../src/spline/speedIntegral';
 import { splineFromCoefficients } from '../../src/spline/createSpline';
 import { parameterize } from '../../src/spline/parameterize';
 import { expectClose } from '../helpers/close';
-import { abs, complexArb, segmentWithZeros, speed, zerosOf } from '../helpers/complexSegment';
-import { legendreRule } from '../helpers/reference';
+import { abs, arcReference as reference, complexArb, segmentWithZeros, zerosOf } from '../helpers/complexSegment';
 import { ARC_METHODS } from '../../src/spline/parameterize';
-
-/**
- * High-precision ∫ₐᵇ speed, independent of the code under test: 20-point Gauss on panels graded
- * geometrically (ratio 2, down to 2⁻⁶⁰) towards the point of [a, b] nearest the real part of each zero,
- * so a near-cusp at distance d is met by panels no wider than about d.
- */
-function reference(c: Float64Array, a: number, b: number, zeros: readonly number[]): number {
-  const { nodes, weights } = legendreRule(20);
-  const cuts = new Set<number>([a, b]);
-  for (const re of zeros) {
-    const r = Math.min(b, Math.max(a, re));
-    cuts.add(r);
-    for (let k = 1; k <= 60; k++) {
-      const step = 2 ** -k;
-      if (r - step > a) cuts.add(r - step);
-      if (r + step < b) cuts.add(r + step);
-    }
-  }
-  const sorted = [...cuts].sort((p, q) => p - q);
-  let sum = 0;
-  for (let j = 0; j + 1 < sorted.length; j++) {
-    const lo = sorted[j]!;
-    const hi = sorted[j + 1]!;
-    const mid = (lo + hi) / 2;
-    const half = (hi - lo) / 2;
-    let s = 0;
-    for (let k = 0; k < nodes.length; k++) s += weights[k]! * speed(c, mid + half * nodes[k]!);
-    sum += half * s;
-  }
-  return sum;
-}
 
 describe('speedIntegral', () => {
   it('meets its tolerance on segments with a zero planted at any distance from [0, 1], down to a true cusp', () => {

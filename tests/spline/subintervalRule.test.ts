@@ -1,33 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { subintervalIntegral, subintervalNodes } from '../../src/spline/subintervalRule';
-import { abs, complexArb, segmentWithZeros, speed, zerosOf } from '../helpers/complexSegment';
-import { legendreRule } from '../helpers/reference';
-
-const RULE = legendreRule(20);
-
-/** ∫ₐᵇ speed by 20-point Gauss on panels graded towards the real parts of the zeros (see speedIntegral.test). */
-function reference(c: Float64Array, a: number, b: number, zeros: readonly number[]): number {
-  const cuts = new Set<number>([a, b]);
-  for (const re of zeros) {
-    const r = Math.min(b, Math.max(a, re));
-    cuts.add(r);
-    for (let k = 1; k <= 60; k++) {
-      if (r - 2 ** -k > a) cuts.add(r - 2 ** -k);
-      if (r + 2 ** -k < b) cuts.add(r + 2 ** -k);
-    }
-  }
-  const sorted = [...cuts].sort((p, q) => p - q);
-  let sum = 0;
-  for (let j = 0; j + 1 < sorted.length; j++) {
-    const mid = (sorted[j]! + sorted[j + 1]!) / 2;
-    const half = (sorted[j + 1]! - sorted[j]!) / 2;
-    let s = 0;
-    for (let k = 0; k < RULE.nodes.length; k++) s += RULE.weights[k]! * speed(c, mid + half * RULE.nodes[k]!);
-    sum += half * s;
-  }
-  return sum;
-}
+import { abs, arcReference as reference, complexArb, segmentWithZeros, zerosOf } from '../helpers/complexSegment';
 
 /** subintervalIntegral with P′ taken from the segment's coefficients. */
 function integral(c: Float64Array, a: number, b: number, nodes: number): number {
