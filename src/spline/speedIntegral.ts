@@ -40,7 +40,7 @@ const BOUND_FACTOR = 64 / 15;
 
 /**
  * The fewest nodes n ∈ [1, MAX_NODES] whose Gauss–Legendre error bound h·(64/15)·M·ρ^(−2n) / (1 − ρ^(−2))
- * is within `tol`, or under the rounding of the sum itself (16ε·h·M, where more nodes cannot help); 0 when
+ * is within `tol`, or under the rounding of the sum itself (4ε·h·M, where more nodes cannot help); 0 when
  * none is. `hm2` is (h·M)², for a half-width h and M ≥ |P′| on the Bernstein ellipse of parameter ρ > 1.
  * Squares throughout: no square root for M.
  */

@@ -20,7 +20,7 @@ const POLISH = 3;
 
 /**
  * The δ with s(u + δ) − s(u) = g on the segment at `offset`, to within `eps` px of arc length by the bound
- * above (with ρ = D/2), starting from the second-order step; NaN when the bound cannot vouch for eps (δ too
+ * above (with ρ = RADIUS · D), starting from the second-order step; NaN when the bound cannot vouch for eps (δ too
  * long for the distance to the nearest zero of P′, or the speed at u zero).
  * @param zeros the segment's zeros from speedZeros, at zeros[at … at + 3].
  * @param g arc distance to cover from u, px (negative: backwards).
