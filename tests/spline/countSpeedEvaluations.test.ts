@@ -17,11 +17,13 @@ import { derivativeOf, errorBounds, planPieces, planValue } from '../helpers/gau
 /** Table entries per segment of the exact methods. */
 const ENTRIES = 4;
 
-/** Two segments with a zero near [0, 1] and one without, in one spline. */
+/** Segments with a zero near [0, 1], one with both zeros far, in one spline. */
 const NEAR = [
   segmentWithZeros({ re: 60, im: 20 }, { re: 0.4, im: 0.05 }, { re: 3, im: 1 }),
   segmentWithZeros({ re: -90, im: 40 }, { re: 0.62, im: 0.003 }, { re: -0.5, im: 0.2 }),
   segmentWithZeros({ re: 45, im: 45 }, { re: 2, im: -1.5 }, { re: 0.85, im: 0.08 }),
+  // Both zeros far: the capped ellipse (ρ = 64) on short intervals, the zeros' own on longer ones.
+  segmentWithZeros({ re: 50, im: -30 }, { re: 4, im: 3 }, { re: -3, im: 2.5 }),
 ];
 
 function joined(segments: readonly Float64Array[]): Float64Array {

@@ -14,6 +14,8 @@ const SEGMENTS = [
   segmentWithZeros({ re: 30, im: -70 }, { re: 0.3, im: 0.4 }, { re: 0.8, im: -0.1 }),
   // The near zero in the second slot of the zeros array.
   segmentWithZeros({ re: 45, im: 45 }, { re: 2, im: -1.5 }, { re: 0.85, im: 0.08 }),
+  // Both zeros far: the capped ellipse (ρ = 64) on short intervals, the zeros' own on longer ones.
+  segmentWithZeros({ re: 50, im: -30 }, { re: 4, im: 3 }, { re: -3, im: 2.5 }),
 ];
 const ENTRIES = [
   [0, 0.25],
