@@ -1,8 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import { fewestGaussNodes, speedIntegral, speedIntegrals } from '../../src/spline/speedIntegral';
 import { expectClose } from '../helpers/close';
-import { segmentWithZeros, zerosOf } from '../helpers/complexSegment';
-import { derivativeOf, errorBounds, gaussSum, planPieces, planValue } from '../helpers/gaussBound';
+import { segmentWithZeros, speed, zerosOf } from '../helpers/complexSegment';
+import { derivativeOf, discBound, errorBounds, gaussSum, planPieces, planValue } from '../helpers/gaussBound';
 
 // The node counts and bisections the proven bound prescribes, pinned against tests/helpers/gaussBound.ts (an
 // independent working of the same bound) and against hand-worked values: the property tests of
@@ -142,6 +142,61 @@ describe('speedIntegral follows the bound exactly', () => {
         }
       }
     }
+  });
+});
+
+describe('speedIntegral at a zero of P′ inside the interval (no rule: one node or a bisection)', () => {
+  it('takes one node exactly when 2h·M on the disc of radius h is within the tolerance', () => {
+    // A real zero at 0.3 (ρ = 1 on any interval holding it) and a complex one: P′, P″ and p₂ are non-zero in
+    // both coordinates at the interval's centre, which is off the zero.
+    const c = segmentWithZeros({ re: 70, im: -40 }, { re: 0.3, im: 0 }, { re: 0.7, im: 0.2 });
+    const zeros = zerosOf(c);
+    const d = derivativeOf(c);
+    for (const h of [1e-3, 1e-5]) {
+      const [a, b] = [0.3 - 0.6 * h, 0.3 + 1.4 * h];
+      const threshold = 2 * h * discBound(d, (a + b) / 2, h);
+      const midpoint = 2 * h * speed(c, (a + b) / 2);
+      expectClose(
+        speedIntegral(c, 0, zeros, 0, a, b, threshold * (1 + 1e-9)),
+        midpoint,
+        SAME_RULE,
+        `one node, h = ${h}`,
+      );
+      const pieces = planPieces(d, zeros, 0, a, b, threshold * (1 - 1e-9));
+      expect(pieces.length).toBeGreaterThan(1);
+      const bisected = speedIntegral(c, 0, zeros, 0, a, b, threshold * (1 - 1e-9));
+      expectClose(bisected, planValue(d, pieces), SAME_RULE, `bisected, h = ${h}`);
+      expect(Math.abs(bisected - midpoint)).toBeGreaterThan(1e-9 * midpoint);
+    }
+  });
+});
+
+describe('speedIntegrals’ parts', () => {
+  it('ends the last part at b itself, not at a + parts·width (which rounding can move)', () => {
+    const c = SEGMENTS[0]!;
+    const zeros = zerosOf(c);
+    const [a, b, parts] = [0.2, 0.9, 3];
+    const width = (b - a) / parts;
+    expect(a + parts * width).not.toBe(b);
+    const out = new Float64Array(parts);
+    speedIntegrals(c, 0, zeros, 0, a, b, parts, 1e-6, out, 0);
+    // The same computation as a one-part call on the last piece: equal to the last bit.
+    expect(out[parts - 1]).toBe(speedIntegral(c, 0, zeros, 0, a + (parts - 1) * width, b, 1e-6 / parts));
+  });
+
+  it('fills exactly its parts with NaN for a coefficient that is not finite', () => {
+    const bad = Float64Array.from([1, NaN, 0, 0, 0, 1, 0, 0]);
+    const out = new Float64Array(5).fill(-1);
+    speedIntegrals(bad, 0, zerosOf(bad), 0, 0, 1, 3, 1e-10, out, 1);
+    expect(Array.from(out)).toEqual([-1, NaN, NaN, NaN, -1]);
+  });
+
+  it('counts a derivative whose coefficients sum past the double range as not finite (NaN, no endless bisection)', () => {
+    // Each coefficient of P′ is 0.35e308, finite; their sum overflows. Integrating would meet no bound (M is
+    // infinite), so the check of the sum returns NaN at once.
+    const huge = 0.35e308;
+    const c = Float64Array.from([huge / 3, huge / 2, huge, 0, huge / 3, huge / 2, huge, 0]);
+    expect(speedIntegral(c, 0, new Float64Array([NaN, NaN, NaN, NaN]), 0, 0, 1, 1e-10)).toBeNaN();
   });
 });
 
