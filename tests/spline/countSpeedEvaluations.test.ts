@@ -17,7 +17,7 @@ import { derivativeOf, errorBounds, planPieces, planValue } from '../helpers/gau
 /** Table entries per segment of the exact methods. */
 const ENTRIES = 4;
 
-/** Segments with a zero near [0, 1], one with both zeros far, in one spline. */
+/** Two segments with a zero near [0, 1] and one without, in one spline. */
 const NEAR = [
   segmentWithZeros({ re: 60, im: 20 }, { re: 0.4, im: 0.05 }, { re: 3, im: 1 }),
   segmentWithZeros({ re: -90, im: 40 }, { re: 0.62, im: 0.003 }, { re: -0.5, im: 0.2 }),
@@ -63,23 +63,27 @@ describe('countGaussEvaluations on segments with a near zero', () => {
   });
 
   it('counts n or n + 1 nodes on an entry at either side of its n-point bound', () => {
-    // The first segment's first entry [0, ¼] has a rule; the tolerance is set so that its share tolerance ·
-    // polygon / 4 sits just above or just below the n-point bound there.
-    const c = NEAR[0]!;
-    const spline = splineFromCoefficients(c);
-    const bounds = errorBounds(derivativeOf(c), zerosOf(c), 0, 0, 0.25);
-    const scale = ENTRIES / controlPolygonLength(c, 0);
-    for (const n of [2, 4, 7]) {
-      for (const side of [1 + 1e-9, 1 - 1e-9]) {
-        const tolerance = bounds[n - 1]! * side * scale;
-        const want = gaussReference([c], tolerance);
-        expect(countGaussEvaluations(spline, tolerance).evaluations, `n = ${n}, side ${side}`).toBe(want.evaluations);
+    // The first entry [0, ¼] has a rule (for the far segment, on the capped ellipse, ρ = 64); the tolerance is
+    // set so that its share tolerance · polygon / 4 sits just above or just below the n-point bound there.
+    for (const [c, counts] of [
+      [NEAR[0]!, [2, 4, 7]],
+      [NEAR[3]!, [1, 2, 3]],
+    ] as const) {
+      const spline = splineFromCoefficients(c);
+      const bounds = errorBounds(derivativeOf(c), zerosOf(c), 0, 0, 0.25);
+      const scale = ENTRIES / controlPolygonLength(c, 0);
+      for (const n of counts) {
+        for (const side of [1 + 1e-9, 1 - 1e-9]) {
+          const tolerance = bounds[n - 1]! * side * scale;
+          const want = gaussReference([c], tolerance);
+          expect(countGaussEvaluations(spline, tolerance).evaluations, `n = ${n}, side ${side}`).toBe(want.evaluations);
+        }
+        // Not vacuous: the two sides differ by the one node.
+        expect(
+          countGaussEvaluations(spline, bounds[n - 1]! * (1 - 1e-9) * scale).evaluations -
+            countGaussEvaluations(spline, bounds[n - 1]! * (1 + 1e-9) * scale).evaluations,
+        ).toBe(1);
       }
-      // Not vacuous: the two sides differ by the one node.
-      expect(
-        countGaussEvaluations(spline, bounds[n - 1]! * (1 - 1e-9) * scale).evaluations -
-          countGaussEvaluations(spline, bounds[n - 1]! * (1 + 1e-9) * scale).evaluations,
-      ).toBe(1);
     }
   });
 
