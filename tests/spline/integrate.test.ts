@@ -88,6 +88,23 @@ describe('adaptiveSimpson’s bisection', () => {
     expectClose(quintic, 64 / 6 - 1 / 6 - (2 * (16 - 1)) / 4, 1e-14);
   });
 
+  it('accepts an interval whose estimates differ by exactly 15·tol ("at most", not "less than")', () => {
+    // x⁴ on [0, 12]: every number below is exact in doubles. At depth 2 the intervals are 3 wide, and for a
+    // quartic the halves differ from the whole by (15/16)·w⁵/120 = 243/128 on each (f⁗ = 24 everywhere); the
+    // tolerance there is tol/4. With 15·tol/4 = 243/128 exactly, all four are accepted at once.
+    const atBound = (4 * (243 / 128)) / 15;
+    expect(15 * (atBound / 4)).toBe(243 / 128);
+    const [value, calls] = counted((x) => x ** 4, 0, 12, atBound);
+    expect(calls).toBe(17);
+    expectClose(value, 12 ** 5 / 5, 1e-15);
+    // Not vacuous: a hair below the bound, all four are bisected once more.
+    expect(counted((x) => x ** 4, 0, 12, atBound * (1 - 1e-15))[1]).toBe(17 + 4 * 2 * 2);
+  });
+
+  it('integrates an empty interval to 0 without calling the integrand', () => {
+    expect(counted(() => 1, 0.3, 0.3, 1e-10)).toEqual([0, 0]);
+  });
+
   it('stops bisecting a jump at depth 40: 3 + 2·(1 + 2 + 4 + 2·38) = 169 calls, within 2⁻⁴⁰ of the integral', () => {
     // With tolerance 0 only the interval holding the jump keeps failing; each level splits it in two.
     const c = Math.SQRT1_2;
