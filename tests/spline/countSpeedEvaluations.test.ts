@@ -90,7 +90,7 @@ describe('countGaussEvaluations on segments with a near zero', () => {
   it('a true cusp bisects down to single nodes: the count is the plan’s', () => {
     const cusp = Float64Array.from([0, 4, -4, 1, 8, -12, 6, -1]); // (t², t³), t = 2u − 1
     const spline = splineFromCoefficients(cusp);
-    for (const tolerance of [1e-4, 1e-10]) {
+    for (const tolerance of [1e-4, 1e-10, 0]) {
       expect(countGaussEvaluations(spline, tolerance).evaluations).toBe(gaussReference([cusp], tolerance).evaluations);
     }
   });
