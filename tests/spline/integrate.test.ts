@@ -101,6 +101,18 @@ describe('adaptiveSimpson’s bisection', () => {
     expect(counted((x) => x ** 4, 0, 12, atBound * (1 - 1e-15))[1]).toBe(17 + 4 * 2 * 2);
   });
 
+  it('accepts an interval whose estimates differ by exactly 4ε·|whole| at tolerance 0 (rounding, "at most")', () => {
+    // f = 1 on [0, 12] except at 0.75, a quarter point of the depth-2 interval [0, 3] only, where it is
+    // 1 + δ: there the halves sum to 3 + 4·¼·δ against the whole 3, so err = δ. Every number is exact in
+    // doubles, and δ = 3·2⁻⁵⁰ makes err = 4ε·3 = 4ε·|whole| exactly. Elsewhere err = 0.
+    const bumped = (delta: number) => (x: number) => (x === 0.75 ? 1 + delta : 1);
+    const [value, calls] = counted(bumped(3 * 2 ** -50), 0, 12, 0);
+    expect(calls).toBe(17);
+    expectClose(value, 12, 1e-15);
+    // Not vacuous: a bump one step larger is bisected further.
+    expect(counted(bumped(4 * 2 ** -50), 0, 12, 0)[1]).toBeGreaterThan(17);
+  });
+
   it('integrates an empty interval to 0 without calling the integrand', () => {
     expect(counted(() => 1, 0.3, 0.3, 1e-10)).toEqual([0, 0]);
   });
