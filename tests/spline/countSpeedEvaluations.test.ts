@@ -6,7 +6,7 @@ import { adaptiveSimpson } from '../../src/spline/integrate';
 import { speedMinima } from '../../src/spline/speedMinima';
 import { expectClose } from '../helpers/close';
 import { segmentWithZeros, speed, zerosOf } from '../helpers/complexSegment';
-import { derivativeOf, errorBounds, planPieces, planValue } from '../helpers/gaussBound';
+import { derivativeOf, discBound, errorBounds, planPieces, planValue } from '../helpers/gaussBound';
 
 // The evaluation counts on segments with a zero of P′ near [0, 1] (where the Gauss rule needs many nodes and
 // bisects) and with speed minima at the edge of "sharp", worked out independently: the Gauss count from the
@@ -85,6 +85,23 @@ describe('countGaussEvaluations on segments with a near zero', () => {
         ).toBe(1);
       }
     }
+  });
+
+  it('counts one node or a bisection on an entry holding a zero, at either side of 2h·M there', () => {
+    // A real zero at 0.3 inside the entry [¼, ½] (no rule: ρ = 1); the tolerance is set so that the entry's
+    // share sits just above or just below 2h·M on the disc of radius h = ⅛ about its centre.
+    const c = segmentWithZeros({ re: 70, im: -40 }, { re: 0.3, im: 0 }, { re: 0.7, im: 0.2 });
+    const spline = splineFromCoefficients(c);
+    const threshold = 2 * 0.125 * discBound(derivativeOf(c), 0.375, 0.125);
+    const scale = ENTRIES / controlPolygonLength(c, 0);
+    const counts = [1 + 1e-9, 1 - 1e-9].map((side) => {
+      const tolerance = threshold * side * scale;
+      const got = countGaussEvaluations(spline, tolerance).evaluations;
+      expect(got, `side ${side}`).toBe(gaussReference([c], tolerance).evaluations);
+      return got;
+    });
+    // Not vacuous: one node above, a bisection below.
+    expect(counts[1]).toBeGreaterThan(counts[0]!);
   });
 
   it('a true cusp bisects down to single nodes: the count is the plan’s', () => {
