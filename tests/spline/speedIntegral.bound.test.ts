@@ -16,7 +16,7 @@ const SEGMENTS = [
   segmentWithZeros({ re: 30, im: -70 }, { re: 0.3, im: 0.4 }, { re: 0.8, im: -0.1 }),
 ];
 
-/** Within 4 ulps-ish of the reference sum: the same nodes to rounding, never another node count. */
+/** Relative agreement of two sums by the same rule (rounding apart); another node count differs by more. */
 const SAME_RULE = 4e-15;
 
 describe('fewestGaussNodes, worked by hand', () => {
@@ -46,7 +46,7 @@ describe('fewestGaussNodes, worked by hand', () => {
       expect(fewestGaussNodes(hm2, 8, 0)).toBe(9);
       expect(fewestGaussNodes(hm2, 8, 1e-300)).toBe(9);
     }
-    // A tolerance looser than the floor still decides: 1e-10·h·M needs n = 6 (bound 6.5e-11 at n = 6).
+    // A tolerance looser than the floor still decides: 1e-10·h·M needs n = 6 (bound 6.3e-11 at n = 6).
     expect(fewestGaussNodes(1e20, 8, 1e-10 * 1e10)).toBe(6);
     // M = 0 (a point): one node, even at tolerance 0.
     expect(fewestGaussNodes(0, 8, 0)).toBe(1);
