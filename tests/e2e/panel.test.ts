@@ -23,6 +23,9 @@ async function drawPath(page: Page): Promise<void> {
   ] as const) {
     await page.mouse.click(c.x + x, c.y + y);
   }
+  // The clicks reach the editor once its pointer code has loaded; the readouts follow on the next frame.
+  await page.waitForFunction(() => window.__pathlab!.store.doc.points.length === 5);
+  await expect.poll(() => pathLength(page)).toBeGreaterThan(0);
 }
 
 async function pathLength(page: Page): Promise<number> {
