@@ -17,6 +17,8 @@ const POINTS = [
 async function drawPath(page: Page): Promise<{ x: number; y: number }> {
   const c = (await page.getByLabel('Path editor').boundingBox())!;
   for (const [x, y] of POINTS) await page.mouse.click(c.x + x, c.y + y);
+  // The clicks reach the editor once its pointer code has loaded.
+  await page.waitForFunction((n) => window.__pathlab!.store.doc.points.length === n, POINTS.length);
   return c;
 }
 
