@@ -15,6 +15,7 @@
 import { chromium } from 'playwright-core';
 import { CHROMIUM_ARGS, findChromium, HOW_TO_GET_CHROMIUM } from './find-chromium.mjs';
 import { serveBuiltApp } from './serve-app.mjs';
+import { LARGE_SPACING, serpentine } from './serpentine.mjs';
 
 const POINTS = 1000;
 const GRAIN = 64;
@@ -65,22 +66,15 @@ try {
 
   // A serpentine of 1,000 points, 22 px apart, that fills the canvas at scale 1.
   const target = await page.evaluate(
-    ({ n, grain }) => {
+    ({ points, grain }) => {
       const h = window.__pathlab;
-      const perRow = 40;
-      const points = [];
-      for (let i = 0; i < n; i++) {
-        const row = Math.floor(i / perRow);
-        const k = i % perRow;
-        const col = row % 2 === 0 ? k : perRow - 1 - k;
-        points.push({ x: 30 + col * 22, y: 25 + row * 30 + (k % 2) * 8 });
-      }
+      const n = points.length;
       h.store.commit({ points, settings: { ...h.store.doc.settings, grain } });
       const p = points[n / 2];
       const v = h.state.view;
       return { x: p.x * v.scale + v.offsetX, y: p.y * v.scale + v.offsetY, samples: h.model.samples.length / 2 };
     },
-    { n: POINTS, grain: GRAIN },
+    { points: serpentine(POINTS), grain: GRAIN },
   );
   const box = await page.getByLabel('Path editor').boundingBox();
   /** Where point 500 is now, page px. */
@@ -275,7 +269,7 @@ try {
   // (PerformanceObserver 'longtask', tasks over 50 ms; 0 when there was none).
   async function largePhase(n) {
     const loaded = await page.evaluate(
-      (count) =>
+      (points) =>
         new Promise((resolve) => {
           const h = window.__pathlab;
           const tasks = [];
@@ -283,14 +277,7 @@ try {
             for (const e of list.getEntries()) tasks.push(e.duration);
           });
           observer.observe({ type: 'longtask' });
-          const perRow = 200;
-          const points = [];
-          for (let i = 0; i < count; i++) {
-            const row = Math.floor(i / perRow);
-            const k = i % perRow;
-            const col = row % 2 === 0 ? k : perRow - 1 - k;
-            points.push({ x: 10 + col * 6, y: 10 + row * 8 + (k % 2) * 3 });
-          }
+          const count = points.length;
           h.frameOptions.flush = true;
           const t0 = performance.now();
           const doc = { points, settings: { ...h.store.doc.settings, grain: 16 } };
@@ -317,7 +304,7 @@ try {
             });
           }
         }),
-      n,
+      serpentine(n, LARGE_SPACING),
     );
     // JS heap with the document loaded, after a full garbage collection (CDP).
     const cdp = await page.context().newCDPSession(page);

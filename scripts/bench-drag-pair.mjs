@@ -6,6 +6,7 @@
 // (window capture to window bubble of each pointermove) and the frame work during the moves (rAF start to
 // end of drawing, __pathlab.frameTimes): median, p95 and min.
 import { openPairPages } from './pair-pages.mjs';
+import { LARGE_SPACING, serpentine } from './serpentine.mjs';
 const [rootA, rootB] = process.argv.slice(2, 4);
 const N = Number(process.argv[4] ?? 10000),
   ROUNDS = Number(process.argv[5] ?? 8),
@@ -13,15 +14,10 @@ const N = Number(process.argv[4] ?? 10000),
 const { pages, close } = await openPairPages([rootA, rootB]);
 for (const page of pages) {
   await page.evaluate(
-    (n) =>
+    (points) =>
       new Promise((resolve) => {
         const h = window.__pathlab;
-        const points = [];
-        for (let i = 0; i < n; i++) {
-          const row = Math.floor(i / 200);
-          const k = i % 200;
-          points.push({ x: 10 + (row % 2 === 0 ? k : 199 - k) * 6, y: 10 + row * 8 + (k % 2) * 3 });
-        }
+        const n = points.length;
         const doc = { points, settings: { ...h.store.doc.settings, grain: 16 } };
         h.store.commit(doc);
         const mid = points[n / 2];
@@ -41,7 +37,7 @@ for (const page of pages) {
           });
         }
       }),
-    N,
+    serpentine(N, LARGE_SPACING),
   );
   const pause = page.getByRole('button', { name: 'Pause', exact: true });
   if ((await pause.count()) > 0) await pause.click();

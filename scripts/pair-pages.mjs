@@ -7,6 +7,7 @@ import { mkdtempSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { CHROMIUM_ARGS, findChromium } from './find-chromium.mjs';
+import { serpentine } from './serpentine.mjs';
 
 /**
  * Builds and serves each of `roots`, and opens a 1280 × 800 page on each once its editor is there. Returns
@@ -39,4 +40,49 @@ export async function openPairPages(roots, { minify = true } = {}) {
       for (const s of servers) s.httpServer.close();
     },
   };
+}
+
+/**
+ * Loads the 1,000-point serpentine (`n` points) at `grain` into a page, pauses the sprite and flushes every
+ * frame (a 1-pixel read-back after drawing), as the redraw benchmarks measure.
+ */
+export async function loadSerpentine(page, n, grain) {
+  await page.evaluate(
+    ({ points, grain }) => {
+      const h = window.__pathlab;
+      h.store.commit({ points, settings: { ...h.store.doc.settings, grain } });
+      h.frameOptions.flush = true;
+      const pause = [...document.querySelectorAll('button')].find((b) => b.textContent?.trim() === 'Pause');
+      pause?.click();
+    },
+    { points: serpentine(n), grain },
+  );
+}
+
+/**
+ * One redraw of `kind` in a page, resolved with the longest frame work after it, ms: `redraw` (a settings
+ * commit that changes nothing, with a copy of the view: the static layer alone, all of it), `settings` (the
+ * same, the view kept), `tension` or `grain` (a full recompute and redraw).
+ */
+export function redrawOnce(page, kind) {
+  return page.evaluate(
+    (kind) =>
+      new Promise((resolve) => {
+        const h = window.__pathlab;
+        const doc = h.store.doc;
+        h.frameTimes.length = 0;
+        if (kind === 'tension')
+          h.store.commit({ ...doc, settings: { ...doc.settings, tension: doc.settings.tension === 0.5 ? 0.55 : 0.5 } });
+        else if (kind === 'grain')
+          h.store.commit({ ...doc, settings: { ...doc.settings, grain: doc.settings.grain === 64 ? 63 : 64 } });
+        else {
+          // A full redraw: a copy of the view (same values), so that no part of the layer cached for the
+          // view (base, points) is kept either, as after a load, an undo of an edit, a pan or a zoom.
+          if (kind === 'redraw') h.state.view = { ...h.state.view };
+          h.store.commit({ ...doc, settings: { ...doc.settings } }, { change: { kind: 'settings' } });
+        }
+        requestAnimationFrame(() => requestAnimationFrame(() => resolve(Math.max(...h.frameTimes))));
+      }),
+    kind,
+  );
 }
