@@ -1,7 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import { createSpline } from '../../src/spline/createSpline';
-import { parameterize, reparameterize, type ArcLength } from '../../src/spline/parameterize';
+import { parameterize, reparameterize } from '../../src/spline/parameterize';
 import { randomWalk } from '../helpers/cubicSpline';
+import { foreignArc } from '../helpers/foreignArc';
 
 const points = randomWalk(8, 5);
 const a = createSpline(points, { kind: 'catmull-rom' });
@@ -19,14 +20,7 @@ describe('reparameterize: an empty range, and a previous table it did not make',
 
   it('a previous ArcLength that is not parameterize’s: the new spline parameterized in full', () => {
     const table = parameterize(a);
-    const foreign: ArcLength = {
-      length: table.length,
-      segmentCount: table.segmentCount,
-      method: table.method,
-      at: (s, out) => table.at(s, out),
-      atParameter: (f, out) => table.atParameter(f, out),
-      distanceAt: (segment, u) => table.distanceAt(segment, u),
-    };
+    const foreign = foreignArc(table);
     expect(reparameterize(foreign, b, 0, 1).length).toBe(parameterize(b).length);
   });
 });

@@ -1,21 +1,15 @@
 import { describe, expect, it } from 'vitest';
 import { createSpline } from '../../src/spline/createSpline';
 import { CumulativeTable } from '../../src/spline/cumulativeTable';
-import { newArcPoint, parameterize, type ArcLength } from '../../src/spline/parameterize';
+import { newArcPoint, parameterize } from '../../src/spline/parameterize';
 import { sampleEqualDistances } from '../../src/spline/sampleEqualDistances';
 import { randomWalk } from '../helpers/cubicSpline';
+import { foreignArc } from '../helpers/foreignArc';
 
 const table = parameterize(createSpline(randomWalk(8, 11), { kind: 'catmull-rom' }));
 
 /** The same arc behind an object that is not a CumulativeTable: sampleEqualDistances' general path. */
-const wrapped: ArcLength = {
-  length: table.length,
-  segmentCount: table.segmentCount,
-  method: table.method,
-  at: (s, out) => table.at(s, out),
-  atParameter: (f, out) => table.atParameter(f, out),
-  distanceAt: (segment, u) => table.distanceAt(segment, u),
-};
+const wrapped = foreignArc(table);
 
 describe('sampleEqualDistances: the buffer past the samples, and lastAtEnd, on both paths', () => {
   for (const [name, arc] of [
