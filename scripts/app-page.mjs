@@ -28,6 +28,8 @@ export async function withAppPage({ viewport, clock = false, failOnErrors = true
     if (clock) await page.clock.install({ time: 1_000_000 });
     await page.goto(app.url, { waitUntil: 'load' });
     await page.getByLabel('Path editor').waitFor();
+    // The test hook is installed once the whole app has started (after its first frame).
+    await page.waitForFunction(() => window.__pathlab !== undefined);
     await work(page);
     if (failOnErrors && errors.length) throw new Error(`the page reported errors:\n${errors.join('\n')}`);
   } finally {

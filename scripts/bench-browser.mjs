@@ -63,6 +63,8 @@ try {
   page.on('pageerror', (e) => errors.push(e.message));
   await page.goto(app.url);
   await page.getByLabel('Path editor').waitFor();
+  // The test hook is installed once the whole app has started (after its first frame).
+  await page.waitForFunction(() => window.__pathlab !== undefined);
 
   // A serpentine of 1,000 points, 22 px apart, that fills the canvas at scale 1.
   const target = await page.evaluate(

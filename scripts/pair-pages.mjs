@@ -31,6 +31,8 @@ export async function openPairPages(roots, { minify = true } = {}) {
     const page = await browser.newPage({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
     await page.goto(server.resolvedUrls.local[0]);
     await page.getByLabel('Path editor').waitFor();
+    // The test hook is installed once the whole app has started (after its first frame).
+    await page.waitForFunction(() => window.__pathlab !== undefined);
     pages.push(page);
   }
   return {

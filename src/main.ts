@@ -2,22 +2,13 @@
 import './style.css';
 import { createStore, EMPTY_DOCUMENT, type Change, type PathDocument } from './document';
 import { createEditorState, setupEditor } from './editor';
-import {
-  createAnimationState,
-  isAnimating,
-  restartAnimation,
-  setHidden,
-  setPlaying,
-  stepAnimation,
-  type StepInput,
-} from './motion';
+import type { AnimationState, StepInput } from './motion';
 import { createPathModel, createPathStore } from './path';
 import {
   createStaticLayer,
   drawPath,
   drawKeyboardCursor,
   drawSelection,
-  drawSprite,
   loadSprite,
   pathPicture,
   setWorldTransform,
@@ -31,18 +22,17 @@ import { drawLoading } from './render/drawLoading';
 import { markerViewport } from './render/markerViewport';
 import { parameterize, parameterizeSteps, reparameterize } from './spline';
 import { TEST_BUILD, endFrame, installTestHook } from './testHook';
-import { createAnimationView } from './ui/animationView';
-import { setupHeadingConvention } from './ui/headingConvention';
+import type { AnimationView } from './ui/animationView';
+import type { Compare } from './ui/compareSection';
 import { LECTURE_PLOT_SCALE, LECTURE_SCALE, setupLectureMode } from './ui/lectureMode';
-import { setupMathToggle } from './ui/mathToggle';
-import { setupCompare } from './ui/compareSection';
+import type { MathToggle } from './ui/mathToggle';
 import { setupExamples } from './ui/examples';
-import { setupExportMotion } from './ui/exportMotion';
 import { loadFailure } from './ui/onFirstUse';
 import { setupPanel } from './ui/panel';
+import type { Persistence } from './ui/persistence';
+import type { Plots } from './ui/plots';
 import type { Restored } from './document/restoreSaved';
-import { restoreAutosave, setupPersistence } from './ui/persistence';
-import { setupPlots } from './ui/plots';
+import { openDocument, restoreAutosave } from './ui/restoreAutosave';
 import { startPwa } from './pwaStart';
 import { whenIdleAfterLoad } from './whenIdleAfterLoad';
 import { allVisible, fitView } from './view';
@@ -51,6 +41,17 @@ import { allVisible, fitView } from './view';
 // (the validator) is a chunk fetched only when something is saved. (An async start, not a top-level await:
 // Rolldown turns its chunk optimisations off for a module graph with top-level await.)
 void restoreAutosave().then(start);
+
+/** The parts built once the first frame is drawn (src/afterFirstFrame.ts): the playback and the lower panel. */
+interface Later {
+  readonly parts: typeof import('./afterFirstFrame');
+  readonly animation: AnimationState;
+  readonly plots: Plots;
+  readonly animationView: AnimationView;
+  readonly math: MathToggle;
+  readonly compare: Compare;
+  readonly persistence: Persistence;
+}
 
 /** Builds the app around the autosaved document `restored` and starts the animation loop. */
 function start(restored: Restored): void {
@@ -121,7 +122,7 @@ function start(restored: Restored): void {
     // One point moving (a drag, a nudge): the static layer keeps everything else and the frame redraws the
     // few segments around it. Any other change rebuilds the static layer, and so does every change while
     // compare curves (which one point changes along their whole length) are drawn in it.
-    if (change.kind === 'point' && !compare.underlay) {
+    if (change.kind === 'point' && !later?.compare.underlay) {
       if (live?.index !== change.index) {
         const range = model.affected(change.index);
         live = { index: change.index, first: range.first, last: range.last };
@@ -146,7 +147,7 @@ function start(restored: Restored): void {
       // needs no frame: an idle page stays still.
       const kind = doc.settings.sprite;
       const drawn = (): void => {
-        if (animation.visible || compare.animation.visible) requestRender();
+        if (later && (later.animation.visible || later.compare.animation.visible)) requestRender();
       };
       loadSprite(kind).then(drawn, (error: unknown) => {
         showMessage(loadFailure(`The ${kind} sprite`, error));
@@ -156,13 +157,13 @@ function start(restored: Restored): void {
   }
 
   // ---------------------------------------------------------------------------------------------------------
-  // The animation: one state, stepped once per frame; the commands below change it between frames.
-  const animation = createAnimationState();
-  // A page never starts playing by itself, whether it opens empty or restores saved work: a reload looks like
-  // a first visit, and an idle page stays still (WCAG 2.2.2) until the user presses Play.
-  animation.started = true;
-  // A page can load hidden (a background tab): the clock stands still until it is shown.
-  setHidden(animation, document.hidden);
+  // The animation: one state (made once the first frame is drawn, in startLater), stepped once per frame;
+  // the commands below change it between frames.
+  /** The parts built after the first frame; null until then (and for good when their chunk fails to load). */
+  let later: Later | null = null;
+  /** Resolves once `later` is built, or to null when its chunk could not be loaded; null before the first frame. */
+  let laterReady: Promise<Later | null> | null = null;
+  let laterFailed = false;
   const reducedMotion = window.matchMedia('(prefers-reduced-motion: reduce)').matches;
   const stepInput: { -readonly [K in keyof StepInput]: StepInput[K] } = {
     now: 0,
@@ -171,7 +172,7 @@ function start(restored: Restored): void {
     reducedMotion,
   };
   document.addEventListener('visibilitychange', () => {
-    setHidden(animation, document.hidden);
+    if (later) later.parts.setHidden(later.animation, document.hidden);
     if (!document.hidden) requestRender();
   });
 
@@ -199,11 +200,21 @@ function start(restored: Restored): void {
       panel.openHelp();
     },
   });
-  /** Play or pause; Play does nothing without a path to drive on (the panel's button is disabled then). */
+  /**
+   * Play or pause; Play does nothing without a path to drive on (the panel's button is disabled then). A press
+   * before the playback has loaded (the first moments after the first frame) takes effect once it has.
+   */
   function togglePlay(): void {
+    if (!later) {
+      void laterReady?.then((ready) => {
+        if (ready) togglePlay();
+      });
+      return;
+    }
+    const { animation, parts } = later;
     const playing = animation.clock.playing;
     if (!playing && !drivable()) return;
-    setPlaying(animation, !playing);
+    parts.setPlaying(animation, !playing);
     panel.setPlaying(animation.clock.playing);
     requestRender();
   }
@@ -213,7 +224,9 @@ function start(restored: Restored): void {
   const panel = setupPanel(panelRoot, store, {
     togglePlay,
     restart: () => {
-      restartAnimation(animation);
+      // Before the playback has loaded, the sprite is at the start already.
+      if (!later) return;
+      later.parts.restartAnimation(later.animation);
       requestRender();
     },
     fit: () => {
@@ -230,43 +243,6 @@ function start(restored: Restored): void {
     panel.showMessage(text, 'error');
   };
   baseStore.subscribe(onDocument);
-  // The ui pieces get their drawings from here: ui and render are peers.
-  const plots = setupPlots(
-    panelRoot,
-    () => import('./render/drawPlots'),
-    (text) => {
-      panel.showMessage(text, 'error');
-    },
-  );
-  const animationView = createAnimationView(panel, plots);
-  // The heading convention beside the readouts, and "Show math" under them (the math view loads on first use).
-  const readoutsBox = panelRoot.querySelector<HTMLElement>('.pl-readouts');
-  const headingOutput = readoutsBox?.querySelector<HTMLElement>('output[id^="pl-heading-"]');
-  if (readoutsBox && headingOutput) setupHeadingConvention(readoutsBox, headingOutput, store);
-  const math = setupMathToggle(readoutsBox ?? panelRoot, {
-    store,
-    model,
-    editor: state,
-    animation,
-    canvas,
-    pixelScale: () => pixelScale,
-    requestRender,
-    loadDrawing: () => import('./render/mathDrawing'),
-    onError: showError,
-  });
-  const compare = setupCompare(panelRoot, {
-    store,
-    model,
-    plots,
-    invalidate: () => {
-      live = null;
-      livePart = null;
-      backgroundVersion++;
-      requestRender();
-    },
-    requestRender,
-    onError: showError,
-  });
 
   // ---------------------------------------------------------------------------------------------------------
   // Canvas size: HiDPI and resizes. The view is kept, so points stay where they are on screen; only when a
@@ -339,10 +315,12 @@ function start(restored: Restored): void {
     const s = doc.settings;
 
     // Update: one pure step of the animation state.
-    stepInput.now = now;
-    stepInput.settings = s;
-    compare.step(animation, stepInput);
-    stepAnimation(animation, stepInput);
+    if (later) {
+      stepInput.now = now;
+      stepInput.settings = s;
+      later.compare.step(later.animation, stepInput);
+      later.parts.stepAnimation(later.animation, stepInput);
+    }
 
     // Markers deferred by a drag are kept current where the canvas shows them.
     if (model.setViewport(markerViewport(state.view, size.width, size.height))) picture = pathPicture(doc, model);
@@ -355,7 +333,7 @@ function start(restored: Restored): void {
     scene.height = size.height;
     scene.dpr = dpr;
     scene.live = live;
-    scene.underlay = compare.underlay;
+    scene.underlay = later?.compare.underlay ?? null;
     staticLayer.update(scene);
     staticLayer.blit(ctx!);
     setWorldTransform(ctx!, state.view, dpr);
@@ -373,15 +351,20 @@ function start(restored: Restored): void {
     if (selected) drawSelection(ctx!, selected, state.view.scale);
     if (state.cursor) drawKeyboardCursor(ctx!, state.cursor, state.view.scale);
     panel.showSelection(state.selected);
-    compare.drawCar(ctx!, s.sprite, state.view.scale, s.spriteAnchor);
-    if (animation.visible) drawSprite(ctx!, s.sprite, animation.pose, state.view.scale, s.spriteAnchor);
-    setWorldTransform(ctx!, state.view, dpr);
-    math.frame(ctx!, state.view.scale);
+    if (later) {
+      const { animation, parts } = later;
+      later.compare.drawCar(ctx!, s.sprite, state.view.scale, s.spriteAnchor);
+      if (animation.visible) parts.drawSprite(ctx!, s.sprite, animation.pose, state.view.scale, s.spriteAnchor);
+      setWorldTransform(ctx!, state.view, dpr);
+      later.math.frame(ctx!, state.view.scale);
+    }
     if (loading) drawLoading(ctx!, loading, size.width, dpr);
-    animationView.show(animation, model, s);
+    if (later) later.animationView.show(later.animation, model, s);
     panel.syncSelection();
     if (TEST_BUILD) endFrame(ctx!, start);
-    if (isAnimating(animation)) requestRender();
+    // The rest of the page loads once this first frame is drawn.
+    laterReady ??= loadLater();
+    if (later?.parts.isAnimating(later.animation)) requestRender();
   }
 
   // ---------------------------------------------------------------------------------------------------------
@@ -403,12 +386,12 @@ function start(restored: Restored): void {
   watchPixelRatio();
 
   // Lecture mode draws the canvas twice as large and re-frames the path in the new layout.
-  setupLectureMode({
+  const lecture = setupLectureMode({
     root: document.documentElement,
     button: panel.lectureButton,
     onChange: (on) => {
       pixelScale = on ? LECTURE_SCALE : 1;
-      plots.setScale(on ? LECTURE_PLOT_SCALE : 1);
+      later?.plots.setScale(on ? LECTURE_PLOT_SCALE : 1);
       // The layout changes with the class: measure once it has.
       requestAnimationFrame(() => {
         resize();
@@ -418,39 +401,22 @@ function start(restored: Restored): void {
     signal: new AbortController().signal,
   });
 
-  // Persistence: restores the autosaved document (or opens a share link), then autosaves.
-  const persistence = setupPersistence({
-    root: panelRoot,
-    store,
-    canvas,
-    panel,
-    restored,
-    // Loaded on first use: the initial bundle stays small.
-    exportSvg: async (doc) => (await import('./render/exportSvg')).exportSvg(doc),
-    onLoad: () => {
-      editor.fit();
-    },
-  });
+  // The autosaved document: opened before the first frame, so that the frame shows it.
+  const onLoad = (): void => {
+    editor.fit();
+  };
+  const restoredOpened = restored.kind === 'restored' && openDocument(store, restored.doc, false, onLoad);
   setupExamples(panelRoot, canvas.parentElement ?? document.body, {
     store,
     // The work in hand goes to Recent before an example replaces it.
     beforeLoad: () => {
-      const why = persistence.fileCurrentWork();
+      const why = later?.persistence.fileCurrentWork();
       if (why) panel.showMessage(why, 'warning');
     },
+    // Until Recent has loaded (just after the first frame) a choice waits for it, so that it can be kept.
+    ready: () => (later || laterFailed || !laterReady ? null : laterReady),
     onLoad: () => {
       editor.fit();
-    },
-  });
-  // Video, keyframes and CSS animation exports, in the File section; their code loads on first use.
-  setupExportMotion({
-    section: persistence.section,
-    store,
-    model,
-    canvas: () => ({ view: state.view, width: size.width, height: size.height, dpr }),
-    load: () => import('./render/motionExports'),
-    say: (text, level) => {
-      panel.showMessage(text, level);
     },
   });
   // Measured once the whole page is built (one layout instead of one per part added), unless a restored or
@@ -463,15 +429,105 @@ function start(restored: Restored): void {
   // page is idle.
   whenIdleAfterLoad(() => void editor.loadInput());
 
-  if (TEST_BUILD) {
-    installTestHook({
+  // ---------------------------------------------------------------------------------------------------------
+  // After the first frame: the playback, the lower panel (readouts' live values, plots, "Show math", Compare,
+  // File) and autosave, from one chunk (src/afterFirstFrame.ts).
+  /** The document once the autosaved one was opened: a change before autosave starts is saved at its start. */
+  const openedDoc = store.doc;
+  async function loadLater(): Promise<Later | null> {
+    try {
+      later = startLater(await import('./afterFirstFrame'));
+    } catch (error) {
+      laterFailed = true;
+      panel.showMessage(loadFailure('The playback, autosave and the lower panel', error), 'error');
+      return null;
+    }
+    requestRender();
+    return later;
+  }
+
+  /** Builds the parts of `parts`, in the panel's order, and returns them. */
+  function startLater(parts: Later['parts']): Later {
+    const animation = parts.createAnimationState();
+    // A page never starts playing by itself, whether it opens empty or restores saved work: a reload looks
+    // like a first visit, and an idle page stays still (WCAG 2.2.2) until the user presses Play.
+    animation.started = true;
+    // A page can load hidden (a background tab): the clock stands still until it is shown.
+    parts.setHidden(animation, document.hidden);
+    // The ui pieces get their drawings from here: ui and render are peers.
+    const plots = parts.setupPlots(
+      panelRoot!,
+      () => import('./render/drawPlots'),
+      (text) => {
+        panel.showMessage(text, 'error');
+      },
+    );
+    if (lecture.on) plots.setScale(LECTURE_PLOT_SCALE);
+    const animationView = parts.createAnimationView(panel, plots);
+    // The heading convention beside the readouts, and "Show math" under them (the math view loads on first
+    // use).
+    const readoutsBox = panelRoot!.querySelector<HTMLElement>('.pl-readouts');
+    const headingOutput = readoutsBox?.querySelector<HTMLElement>('output[id^="pl-heading-"]');
+    if (readoutsBox && headingOutput) parts.setupHeadingConvention(readoutsBox, headingOutput, store);
+    const math = parts.setupMathToggle(readoutsBox ?? panelRoot!, {
       store,
       model,
-      state,
+      editor: state,
       animation,
-      compareAnimation: compare.animation,
-      staticRebuilds: () => staticLayer.rebuilds,
+      canvas: canvas!,
+      pixelScale: () => pixelScale,
       requestRender,
+      loadDrawing: () => import('./render/mathDrawing'),
+      onError: showError,
     });
+    const compare = parts.setupCompare(panelRoot!, {
+      store,
+      model,
+      plots,
+      invalidate: () => {
+        live = null;
+        livePart = null;
+        backgroundVersion++;
+        requestRender();
+      },
+      requestRender,
+      onError: showError,
+    });
+    // Autosave, Recent, import, export and share links (a link in the URL opens now).
+    const persistence = parts.setupPersistence({
+      root: panelRoot!,
+      store,
+      canvas: canvas!,
+      panel,
+      restored,
+      restoredOpened,
+      // Loaded on first use: the initial bundle stays small.
+      exportSvg: async (doc) => (await import('./render/exportSvg')).exportSvg(doc),
+      onLoad,
+    });
+    if (store.doc !== openedDoc) persistence.autosave.saveSoon();
+    // Video, keyframes and CSS animation exports, in the File section; their code loads on first use.
+    parts.setupExportMotion({
+      section: persistence.section,
+      store,
+      model,
+      canvas: () => ({ view: state.view, width: size.width, height: size.height, dpr }),
+      load: () => import('./render/motionExports'),
+      say: (text, level) => {
+        panel.showMessage(text, level);
+      },
+    });
+    if (TEST_BUILD) {
+      installTestHook({
+        store,
+        model,
+        state,
+        animation,
+        compareAnimation: compare.animation,
+        staticRebuilds: () => staticLayer.rebuilds,
+        requestRender,
+      });
+    }
+    return { parts, animation, plots, animationView, math, compare, persistence };
   }
 }

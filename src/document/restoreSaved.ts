@@ -1,6 +1,6 @@
 // Reading the autosaved document back: its stored text (autosave.ts) through parseDocument. A module of
 // its own because the validator behind parseDocument is a chunk loaded only when something is saved.
-import { AUTOSAVE_KEY, readSaved, type StorageLike } from './autosave';
+import { AUTOSAVE_KEY, readSaved, type StorageLike } from './savedText';
 import { parseDocument } from './schema';
 import type { PathDocument } from './types';
 

@@ -12,6 +12,11 @@ export interface ExamplesDeps {
   readonly beforeLoad?: (current: PathDocument, example: Example) => void;
   /** Called after the example became the document (e.g. to frame it in the view). */
   readonly onLoad?: (example: Example) => void;
+  /**
+   * Null when a choice can be loaded at once, else what it waits for first (what `beforeLoad` needs, while
+   * it is still loading).
+   */
+  readonly ready?: () => Promise<unknown> | null;
 }
 
 /**
@@ -69,6 +74,13 @@ export function setupExamples(panelRoot: HTMLElement, stage: HTMLElement, deps: 
   else panelRoot.append(row);
 
   const load = (example: Example): void => {
+    const wait = deps.ready?.();
+    if (wait) {
+      void wait.then(() => {
+        load(example);
+      });
+      return;
+    }
     if (!loadExample(example, deps)) return;
     select.value = example.id;
     about.textContent = example.description;

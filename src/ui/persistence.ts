@@ -1,11 +1,10 @@
-// Keeping the user's work: autosave and restore, Import (file input and drop on the canvas), Export JSON /
+// Keeping the user's work: autosave (the save is read and opened by restoreAutosave.ts), Import (file input and drop on the canvas), Export JSON /
 // SVG / PNG, share links, and Recent (the versions kept). Every document that comes in goes through
 // parseDocument first; a bad one only produces a message, and the current document stays exactly as it
 // was. Whatever replaces the current document (an import, a link, an example, a restore, another tab's
 // save) first files the current work in Recent, so closing the tab never loses it.
 import './persistence.css';
 import {
-  readSaved,
   serialize,
   shareData,
   startAutosave,
@@ -21,38 +20,14 @@ import type { ExportName } from './download';
 import type { FileActionContext } from './fileActions';
 import { listenForFileDrops } from './fileDrops';
 import { createFileSection } from './fileSection';
-import { loadFailure, onFirstUse } from './onFirstUse';
+import { onFirstUse } from './onFirstUse';
 import { listenForOtherTabs } from './otherTabListener';
 import type { Panel } from './panelTypes';
 import { setupRecent } from './recent';
 import { whenIdleAfterLoad } from '../whenIdleAfterLoad';
+import { loadedReader, loadReader, localStorageOf, openDocument } from './restoreAutosave';
 
 type DownloadModule = typeof import('./download');
-
-/** The autosaved document's reader (parseDocument and its validator): a chunk of its own. */
-type Reader = typeof import('../document/restoreSaved');
-let reader: Reader | null = null;
-const loadReader = async (): Promise<Reader> => (reader ??= await import('../document/restoreSaved'));
-
-const localStorageOf = (): VersionStorage => window.localStorage;
-
-/**
- * Reads the autosaved document; main.ts builds the page once it has, so the first frame shows the restored
- * path. The reader is fetched only when something is saved. When it cannot be fetched, the
- * result is `unavailable`: autosave stays off, so the save it could not read is never overwritten.
- */
-export async function restoreAutosave(getStorage: () => VersionStorage = localStorageOf): Promise<Restored> {
-  const saved = readSaved(getStorage);
-  if (saved.kind !== 'text') return saved;
-  try {
-    return (await loadReader()).restoreText(saved.text);
-  } catch (error) {
-    return {
-      kind: 'unavailable',
-      message: `Autosave is off: ${loadFailure('the reader of your autosaved path', error)} Until then your saved path is not overwritten; use Export JSON to keep new work.`,
-    };
-  }
-}
 
 /**
  * The control points of a stored text, for its entry in Recent: as parseDocument reads them once the
@@ -60,6 +35,7 @@ export async function restoreAutosave(getStorage: () => VersionStorage = localSt
  * array, or null when it is not JSON with one.
  */
 function pointsOf(text: string): number | null {
+  const reader = loadedReader();
   if (reader) {
     const r = reader.restoreText(text);
     return r.kind === 'restored' ? r.doc.points.length : null;
@@ -90,6 +66,8 @@ export interface PersistenceOptions {
   getStorage?: () => VersionStorage;
   /** The autosaved document, as restoreAutosave read it from the same storage. */
   restored: Restored;
+  /** Whether the store took the restored document (main.ts opens it before the first frame: openDocument). */
+  restoredOpened: boolean;
 }
 
 export interface Persistence {
@@ -115,19 +93,20 @@ export interface Persistence {
   destroy(): void;
 }
 
+/** The owner of the autosave's warning in the alert region: only its recovery clears it. */
+const AUTOSAVE_WARNING = 'autosave';
+
 /**
  * Builds the File section (buttons "Export JSON", "Export SVG", "Export PNG", "Share link", the file
- * input "Import", a read-only "Share URL" box and an autosave status line), restores the autosaved
- * document, starts autosaving, and opens a share link in the URL (which takes precedence).
+ * input "Import", a read-only "Share URL" box and an autosave status line), says what became of the
+ * autosaved document (opened, unreadable and kept aside, or unreadable storage), starts autosaving, and
+ * opens a share link in the URL (which takes precedence).
  *
  * Share links: opening one loads it as an undoable step over whatever was restored, so Undo brings back
  * the user's own work; then the hash is removed from the address bar, so a reload shows the user's
  * latest edits (autosaved) rather than the link's original state again. For the same reason "Share
  * link" writes the link to the clipboard and the Share URL box, not to the address bar.
  */
-/** The owner of the autosave's warning in the alert region: only its recovery clears it. */
-const AUTOSAVE_WARNING = 'autosave';
-
 export function setupPersistence(options: PersistenceOptions): Persistence {
   const { store, canvas, panel, exportSvg } = options;
   const getStorage = options.getStorage ?? localStorageOf;
@@ -168,24 +147,8 @@ export function setupPersistence(options: PersistenceOptions): Persistence {
   };
 
   // --- Loading --------------------------------------------------------------------------------------
-  /** Commits `doc` as the document; true when the store took it (the editor may refuse a document). */
-  const load = (doc: PathDocument, undoable: boolean): boolean => {
-    store.endMerge();
-    store.commit(doc, { undoable, change: { kind: 'all' } });
-    store.endMerge();
-    if (store.doc === doc) {
-      options.onLoad?.();
-      return true;
-    }
-    if (store.pending !== doc) return false;
-    // A large document becomes current once its geometry is computed (src/path's store): framed then,
-    // unless another document came first.
-    const stop = store.subscribe((current) => {
-      stop();
-      if (current === doc) options.onLoad?.();
-    });
-    return true;
-  };
+  /** Commits `doc` as the document; true when the store took it (see openDocument). */
+  const load = (doc: PathDocument, undoable: boolean): boolean => openDocument(store, doc, undoable, options.onLoad);
 
   // Import (a file chosen or dropped) and Share link: their code loads on first use.
   const loadActions = onFirstUse(
@@ -226,7 +189,7 @@ export function setupPersistence(options: PersistenceOptions): Persistence {
   /** An unreadable save that could not be filed in Recent: still offered for download. */
   let unfiled: string | null = null;
   if (restored.kind === 'restored') {
-    restoredSomething = load(restored.doc, false);
+    restoredSomething = options.restoredOpened;
     savedText = restored.text;
   } else if (restored.kind === 'corrupt') {
     const kept = fileVersion(getStorage, restored.text, { points: null });

@@ -1,14 +1,78 @@
 // Parts loaded on first use (dynamic import()): the help sheet and the "Points" table load when first asked
 // for, and one whose chunk cannot be fetched (offline before the service worker stored the app) says so in
-// the alert instead of failing silently.
-import { afterAll, describe, expect, it } from 'vitest';
+// the alert instead of failing silently. The playback and the lower panel load once the first frame is
+// drawn: what is pressed or typed before they have loaded takes effect, and nothing is lost.
+import type { Page } from 'playwright-core';
+import { afterAll, describe, expect, inject, it } from 'vitest';
+import { EXAMPLES } from '../../src/document/examples';
 import { serialize } from '../../src/document/schema';
 import { EMPTY_DOCUMENT } from '../../src/document/types';
+import { VERSIONS_KEY } from '../../src/document/versions';
 import { CURVE_NOTES } from '../../src/ui/help';
-import { closeBrowser, openApp, reloadApp, withApp } from './harness';
-import { AUTOSAVE_KEY, alertText, savedText } from './persistenceHelpers';
+import { appStarted, closeBrowser, launchBrowser, openApp, reloadApp, withApp, type AppPage } from './harness';
+import { AUTOSAVE_KEY, alertText, savedText, waitForSave } from './persistenceHelpers';
 
 afterAll(closeBrowser);
+
+/** The autosaved document the held-back pages start from: three points, tension 0.5. */
+const SAVED = serialize({
+  ...EMPTY_DOCUMENT,
+  points: [
+    { x: 200, y: 300 },
+    { x: 450, y: 150 },
+    { x: 700, y: 350 },
+  ],
+});
+
+/**
+ * Opens the app on the autosaved SAVED with the chunk built after the first frame (afterFirstFrame-*.js)
+ * held back, or refused when `refuse`; resolves once the page has asked for it (its first frame is drawn).
+ * `release` lets it through.
+ */
+async function openHeld(refuse = false): Promise<{ app: AppPage; release: () => void }> {
+  const browser = await launchBrowser();
+  const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
+  const page = await context.newPage();
+  const errors: string[] = [];
+  page.on('console', (msg) => {
+    if (msg.type() === 'error') errors.push(`console: ${msg.text()}`);
+  });
+  page.on('pageerror', (err) => errors.push(`pageerror: ${err.message}`));
+  let release = (): void => undefined;
+  const released = new Promise<void>((resolve) => {
+    release = resolve;
+  });
+  let asked = (): void => undefined;
+  const askedFor = new Promise<void>((resolve) => {
+    asked = resolve;
+  });
+  await page.route(/\/assets\/afterFirstFrame-[\w-]+\.js$/, async (route) => {
+    asked();
+    if (refuse) return route.abort('internetdisconnected');
+    await released;
+    return route.continue();
+  });
+  await page.addInitScript(
+    ([key, text]) => {
+      localStorage.setItem(key!, text!);
+    },
+    [AUTOSAVE_KEY, SAVED],
+  );
+  await page.goto(inject('baseURL'), { waitUntil: 'domcontentloaded' });
+  await askedFor;
+  return { app: { page, context, errors }, release };
+}
+
+/** The canvas pixels of the curve's teal (green well over red): the drawn path. */
+function curvePixels(page: Page): Promise<number> {
+  return page.evaluate(() => {
+    const canvas = document.querySelector<HTMLCanvasElement>('#editor')!;
+    const data = canvas.getContext('2d')!.getImageData(0, 0, canvas.width, canvas.height).data;
+    let n = 0;
+    for (let i = 0; i < data.length; i += 4) if (data[i + 1]! > data[i]! + 60) n++;
+    return n;
+  });
+}
 
 describe('chunks loaded on first use', () => {
   it('"About the curves" is there folded from the start and shows every curve note when unfolded', async () => {
@@ -101,6 +165,79 @@ describe('chunks loaded on first use', () => {
       await expect.poll(() => page.evaluate(() => window.__pathlab!.store.doc.points.length)).toBe(1);
       await page.waitForTimeout(1000);
       expect(await savedText(page)).toBe(saved);
+      for (const e of errors) expect(e).toMatch(/Failed to load resource/);
+    });
+  });
+
+  it('before the playback and the lower panel have loaded, the restored path is drawn and Play plays once they have', async () => {
+    const { app, release } = await openHeld();
+    await withApp(Promise.resolve(app), async ({ page, errors }) => {
+      // The first frame is drawn: the restored path is on the canvas, the upper panel is built.
+      expect(await curvePixels(page)).toBeGreaterThan(200);
+      expect(await page.getByRole('group', { name: 'Path', exact: true }).count()).toBe(1);
+      expect(await page.getByRole('heading', { name: 'Motion plots' }).count()).toBe(0);
+      expect(await page.getByRole('button', { name: 'Export JSON' }).count()).toBe(0);
+      const play = page.getByRole('button', { name: 'Play', exact: true });
+      await play.click();
+      release();
+      await appStarted(page);
+      await expect.poll(() => page.evaluate(() => window.__pathlab!.animation.clock.playing)).toBe(true);
+      expect(await page.getByRole('button', { name: 'Pause', exact: true }).count()).toBe(1);
+      await page.getByRole('heading', { name: 'Motion plots' }).waitFor();
+      await page.getByRole('button', { name: 'Export JSON' }).waitFor();
+      expect(errors).toEqual([]);
+    });
+  });
+
+  it('an edit made before autosave has loaded is saved once it has', async () => {
+    const { app, release } = await openHeld();
+    await withApp(Promise.resolve(app), async ({ page, errors }) => {
+      const tension = page.getByRole('spinbutton', { name: 'Tension', exact: true });
+      await tension.fill('0.8');
+      await tension.press('Enter');
+      // Nothing can save it yet.
+      await page.waitForTimeout(400);
+      expect(await savedText(page)).toBe(SAVED);
+      release();
+      await appStarted(page);
+      const saved = JSON.parse(await waitForSave(page)) as { settings: { tension: number } };
+      expect(saved.settings.tension).toBe(0.8);
+      expect(errors).toEqual([]);
+    });
+  });
+
+  it('an example chosen before Recent has loaded waits for it, so that the work in hand is kept there', async () => {
+    const { app, release } = await openHeld();
+    await withApp(Promise.resolve(app), async ({ page, errors }) => {
+      await page.getByRole('combobox', { name: 'Example', exact: true }).selectOption('tension');
+      await page.waitForTimeout(200);
+      expect(await page.evaluate((key) => localStorage.getItem(key), VERSIONS_KEY)).toBeNull();
+      release();
+      await appStarted(page);
+      const tension = EXAMPLES.find((e) => e.id === 'tension')!;
+      await expect
+        .poll(() => page.evaluate(() => window.__pathlab!.store.doc.points.length))
+        .toBe(tension.doc.points.length);
+      const index = JSON.parse((await page.evaluate((key) => localStorage.getItem(key), VERSIONS_KEY)) ?? '[]') as {
+        points: number | null;
+      }[];
+      expect(index.map((e) => e.points)).toEqual([3]);
+      expect(errors).toEqual([]);
+    });
+  });
+
+  it('when the playback and the lower panel cannot be fetched, the alert says so and the path stays drawn', async () => {
+    const { app } = await openHeld(true);
+    await withApp(Promise.resolve(app), async ({ page, errors }) => {
+      await expect
+        .poll(() => alertText(page))
+        .toMatch(
+          /^The playback, autosave and the lower panel could not be loaded \(.+\)\. .*check the network connection/,
+        );
+      expect(await curvePixels(page)).toBeGreaterThan(200);
+      // Nothing writes over the save this page never got to keep.
+      await page.waitForTimeout(400);
+      expect(await savedText(page)).toBe(SAVED);
       for (const e of errors) expect(e).toMatch(/Failed to load resource/);
     });
   });

@@ -5,7 +5,7 @@ import type { BrowserContext, Locator, Page } from 'playwright-core';
 import { inject } from 'vitest';
 import type {} from '../../src/testHook';
 import { clickCanvas } from './editorHelpers';
-import { launchBrowser } from './harness';
+import { appStarted, launchBrowser } from './harness';
 import { AUTOSAVE_KEY, downloadText } from './persistenceHelpers';
 
 export interface Session {
@@ -33,7 +33,7 @@ export async function startSession(): Promise<Session> {
       page.on('pageerror', (err) => errors.push(`pageerror: ${err.message}`));
       if (init) await page.addInitScript(init);
       await page.goto(new URL(path, inject('baseURL')).href, { waitUntil: 'load' });
-      await page.getByLabel('Path editor').waitFor();
+      await appStarted(page);
       return page;
     },
     close: () => context.close(),

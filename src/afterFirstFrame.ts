@@ -1,0 +1,14 @@
+// What the page needs only once its first frame is drawn, in one chunk that main.ts imports right after
+// that frame: the playback (the animation state and its step: the sprite is not shown before the first Play),
+// the sprite's drawing, the live readouts and the motion plots, "Show math", the compare section, and the
+// File section with autosave, share links and Recent. The first frame needs none of it: the panel's lower
+// sections are below the fold, and the restored document is opened before (src/ui/restoreAutosave.ts).
+export { createAnimationState, isAnimating, restartAnimation, setHidden, setPlaying, stepAnimation } from './motion';
+export { drawSprite } from './render';
+export { createAnimationView } from './ui/animationView';
+export { setupCompare } from './ui/compareSection';
+export { setupExportMotion } from './ui/exportMotion';
+export { setupHeadingConvention } from './ui/headingConvention';
+export { setupMathToggle } from './ui/mathToggle';
+export { setupPersistence } from './ui/persistence';
+export { setupPlots } from './ui/plots';
