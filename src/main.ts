@@ -362,8 +362,13 @@ function start(restored: Restored): void {
     if (later) later.animationView.show(later.animation, model, s);
     panel.syncSelection();
     if (TEST_BUILD) endFrame(ctx!, start);
-    // The rest of the page loads once this first frame is drawn.
-    laterReady ??= loadLater();
+    // The rest of the page loads once this first frame is drawn and the page has loaded, when the main thread
+    // is idle: fetched during the first frame, it would count towards the first paint's network work.
+    laterReady ??= new Promise((resolve) => {
+      whenIdleAfterLoad(() => {
+        resolve(loadLater());
+      });
+    });
     if (later?.parts.isAnimating(later.animation)) requestRender();
   }
 

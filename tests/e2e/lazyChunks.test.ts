@@ -1,7 +1,7 @@
 // Parts loaded on first use (dynamic import()): the help sheet and the "Points" table load when first asked
 // for, and one whose chunk cannot be fetched (offline before the service worker stored the app) says so in
-// the alert instead of failing silently. The playback and the lower panel load once the first frame is
-// drawn: what is pressed or typed before they have loaded takes effect, and nothing is lost.
+// the alert instead of failing silently. The playback and the lower panel load after the first frame, when
+// the page is idle: what is pressed or typed before they have loaded takes effect, and nothing is lost.
 import type { Page } from 'playwright-core';
 import { afterAll, describe, expect, inject, it } from 'vitest';
 import { EXAMPLES } from '../../src/document/examples';
