@@ -1,9 +1,10 @@
 // What the page needs only once its first frame is drawn, in one chunk that main.ts imports after that
 // frame, once the page has loaded and the main thread is idle: the playback (the animation state and its
 // step: the sprite is not shown before the first Play), the sprite's drawing, the live readouts and the
-// motion plots, "Show math", the compare section, and the File section with autosave, share links and
-// Recent. The first frame needs none of it: the panel's lower sections are below the fold, and the restored
-// document is opened before (src/ui/restoreAutosave.ts).
+// motion plots, "Show math", the compare section, the File section with autosave, share links and Recent,
+// and the "Selected point" group. The first frame needs none of it: the panel's lower sections are below the
+// fold, the "Selected point" group is hidden until a point is selected, and the restored document is opened
+// before (src/ui/restoreAutosave.ts).
 export { createAnimationState, isAnimating, restartAnimation, setHidden, setPlaying, stepAnimation } from './motion';
 export { drawSprite } from './render';
 export { createAnimationView } from './ui/animationView';
@@ -13,3 +14,4 @@ export { setupHeadingConvention } from './ui/headingConvention';
 export { setupMathToggle } from './ui/mathToggle';
 export { setupPersistence } from './ui/persistence';
 export { setupPlots } from './ui/plots';
+export { createPointTcbGroup } from './ui/pointTcbGroup';

@@ -468,6 +468,7 @@ function start(restored: Restored): void {
       },
     );
     if (lecture.on) plots.setScale(LECTURE_PLOT_SCALE);
+    panel.addPointGroup(parts.createPointTcbGroup);
     const animationView = parts.createAnimationView(panel, plots);
     // The heading convention beside the readouts, and "Show math" under them (the math view loads on first
     // use).

@@ -7,12 +7,12 @@ import { createAboutCurves } from './aboutCurves';
 import { el, hint } from './controls';
 import { createFieldErrors } from './fieldErrors';
 import { setupHeader } from './header';
-import { createPointTcbGroup } from './curveFields';
 import { icon, type IconName } from './icons';
 import { createMessage } from './message';
 import { wireNumericFields } from './numericFields';
 import type { MessageLevel, Panel, PanelActions } from './panelTypes';
 import { createPhoneViews } from './phoneViews';
+import type { createPointTcbGroup, PointTcbGroup } from './pointTcbGroup';
 import { createPointsTable } from './pointsSection';
 import { isPairKind } from './profileParams';
 import { createReadouts } from './readouts';
@@ -149,16 +149,10 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
     },
     signal,
   });
-  const pointGroup = createPointTcbGroup(store, () => actions.selectedPoint(), errors, signal);
+  /** The "Selected point" group, after the Path section once added (addPointGroup). */
+  let pointGroup: PointTcbGroup | null = null;
   const [pathGroup, ...otherGroups] = c.groups;
-  body.append(
-    pathGroup!,
-    pointGroup.element,
-    points.element,
-    ...otherGroups,
-    readouts.element,
-    createAboutCurves(sayError, signal),
-  );
+  body.append(pathGroup!, points.element, ...otherGroups, readouts.element, createAboutCurves(sayError, signal));
   root.append(message.element, actionBar, createPhoneViews(root, signal), body);
 
   // --- numeric settings and profile parameters: typed values on Enter or blur, sliders live
@@ -278,7 +272,7 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
     }
     setDisabled(undo, !store.canUndo);
     setDisabled(redo, !store.canRedo);
-    pointGroup.sync(force);
+    pointGroup?.sync(force);
   };
   const unsubscribe = store.subscribe((_doc, change) => {
     // An edit went through: a refused value's message is old news.
@@ -295,7 +289,13 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
       readouts.update(values);
     },
     syncSelection() {
-      pointGroup.sync();
+      pointGroup?.sync();
+    },
+    addPointGroup(create: typeof createPointTcbGroup) {
+      if (pointGroup) return;
+      pointGroup = create(store, () => actions.selectedPoint(), errors, signal);
+      pathGroup!.after(pointGroup.element);
+      pointGroup.sync(true);
     },
     setPlaying(next) {
       if (next === playing) return;

@@ -1,4 +1,5 @@
 /** The contract between the control panel (src/ui/panel.ts) and the wiring in src/main.ts. */
+import type { createPointTcbGroup } from './pointTcbGroup';
 
 /** What the panel asks the app to do beyond editing the document (which it does through the store). */
 export interface PanelActions {
@@ -43,6 +44,11 @@ export interface Panel {
   setReadouts(values: Partial<Readouts>): void;
   /** Shows the selected point's overrides after the selection changed (cheap when nothing did). */
   syncSelection(): void;
+  /**
+   * Adds the "Selected point" group after the Path section, made by `create` (src/ui/pointTcbGroup.ts, built
+   * after the first frame: it is hidden until a point is selected); once.
+   */
+  addPointGroup(create: typeof createPointTcbGroup): void;
   /** Shows "Pause" while playing, "Play" while paused. */
   setPlaying(playing: boolean): void;
   /** Whether there is a path to drive on: without one, Play is disabled and a hint says why. */
