@@ -6,6 +6,7 @@ import type { AnimationState, StepInput } from './motion';
 import { createPathModel, createPathStore } from './path';
 import {
   createStaticLayer,
+  DOT_BUDGET,
   drawPath,
   drawKeyboardCursor,
   drawSelection,
@@ -17,6 +18,7 @@ import {
   type PathLayers,
   type PathPicture,
   type StaticScene,
+  useSnappedDots,
 } from './render';
 import { drawLoading } from './render/drawLoading';
 import { markerViewport } from './render/markerViewport';
@@ -40,7 +42,20 @@ import { allVisible, fitView } from './view';
 // The autosaved document is read before anything is built, so that the first frame shows it; its reader
 // (the validator) is a chunk fetched only when something is saved. (An async start, not a top-level await:
 // Rolldown turns its chunk optimisations off for a module graph with top-level await.)
-void restoreAutosave().then(start);
+// A restored path of more than DOT_BUDGET points gets its control points' stamping first (otherwise a chunk
+// loaded after the first frame), so that its first frame costs what later ones do.
+void restoreAutosave().then(async (restored) => {
+  if (restored.kind === 'restored' && restored.doc.points.length > DOT_BUDGET) {
+    // Failing, the first frames stamp every point one by one: the same picture, slower.
+    await import('./render/snappedDots').then(
+      (m) => {
+        useSnappedDots(m.drawSnappedDots);
+      },
+      () => undefined,
+    );
+  }
+  start(restored);
+});
 
 /** The parts built once the first frame is drawn (src/afterFirstFrame.ts): the playback and the lower panel. */
 interface Later {
@@ -453,6 +468,7 @@ function start(restored: Restored): void {
 
   /** Builds the parts of `parts`, in the panel's order, and returns them. */
   function startLater(parts: Later['parts']): Later {
+    useSnappedDots(parts.drawSnappedDots);
     const animation = parts.createAnimationState();
     // A page never starts playing by itself, whether it opens empty or restores saved work: a reload looks
     // like a first visit, and an idle page stays still (WCAG 2.2.2) until the user presses Play.

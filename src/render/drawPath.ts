@@ -1,7 +1,7 @@
 import type { Point } from '../spline';
 import type { Ctx2D } from './context';
 import { dotStamp } from './dotStamp';
-import { drawSnappedDots } from './snappedDots';
+import type { drawSnappedDots } from './snappedDots';
 import { screenBudget } from './screenBudget';
 import { drawMarkers } from './drawMarkers';
 import { curveTolerance } from './curveTolerance';
@@ -241,7 +241,7 @@ export function drawPath(
       drawMarkers(ctx, markers, THEME.markerRadius, THEME.marker, dpr, pic.markerRuns ?? undefined);
     }
   }
-  if (layers.points && budget && n > DOT_BUDGET) {
+  if (layers.points && budget && snappedDots && n > DOT_BUDGET) {
     let visible = 0;
     for (let i = 0; i < n && visible <= DOT_BUDGET; i++) {
       const p = points[i]!;
@@ -250,7 +250,7 @@ export function drawPath(
     if (visible > DOT_BUDGET) {
       const keep = (i: number): boolean => want(pointLive(i));
       const dot = dotStamp(THEME.pointRadius, THEME.point, THEME.pointStroke, 1.5, dpr);
-      drawSnappedDots(ctx, points, keep, dot, dpr, layers.pointsOntoClear === true);
+      snappedDots(ctx, points, keep, dot, dpr, layers.pointsOntoClear === true);
       return;
     }
   }
@@ -282,6 +282,16 @@ const curveRaster = createStrokeRaster();
  * eighth of a device px of their place) rather than resampled one by one.
  */
 export const DOT_BUDGET = 200;
+/**
+ * The stamping at screen resolution (snappedDots.ts), a chunk of its own installed by useSnappedDots: until
+ * it is, every control point is stamped one by one, the picture the budget is measured against.
+ */
+let snappedDots: typeof drawSnappedDots | null = null;
+
+/** Installs the stamping at screen resolution for paths of more than DOT_BUDGET points on the canvas. */
+export function useSnappedDots(draw: typeof drawSnappedDots): void {
+  snappedDots = draw;
+}
 /** CSS px: a control point this close to the one drawn just before it is not stamped again. */
 const NEAR_POINT = 1 / 16;
 const simplifier = createPolylineSimplifier();

@@ -1,6 +1,14 @@
 // What main.ts uses from render: state -> pixels on a 2D context.
 export { setWorldTransform } from './context';
-export { drawPath, drawSelection, type LiveRegion, type PathLayers, type PathPicture } from './drawPath';
+export {
+  DOT_BUDGET,
+  drawPath,
+  drawSelection,
+  useSnappedDots,
+  type LiveRegion,
+  type PathLayers,
+  type PathPicture,
+} from './drawPath';
 export { createStaticLayer, type StaticScene } from './staticLayer';
 export { drawSprite, loadSprite, spriteReady } from './drawSprite';
 export { drawKeyboardCursor } from './drawKeyboardCursor';

@@ -24,12 +24,22 @@ const SAVED = serialize({
   ],
 });
 
+interface HeldOptions {
+  /** Refuse the chunk instead of holding it. */
+  refuse?: boolean;
+  /** The autosaved text the page starts from; default SAVED. */
+  saved?: string;
+  /** The chunk held back; default the one built after the first frame. */
+  chunk?: string;
+}
+
 /**
- * Opens the app on the autosaved SAVED with the chunk built after the first frame (afterFirstFrame-*.js)
- * held back, or refused when `refuse`; resolves once the page has asked for it (its first frame is drawn).
- * `release` lets it through.
+ * Opens the app on an autosaved text with one chunk (by default the one built after the first frame,
+ * afterFirstFrame-*.js) held back, or refused when `refuse`; resolves once the page has asked for it (for
+ * that chunk: once its first frame is drawn). `release` lets it through.
  */
-async function openHeld(refuse = false): Promise<{ app: AppPage; release: () => void }> {
+async function openHeld(options: HeldOptions = {}): Promise<{ app: AppPage; release: () => void }> {
+  const { refuse = false, saved = SAVED, chunk = 'afterFirstFrame' } = options;
   const browser = await launchBrowser();
   const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
   const page = await context.newPage();
@@ -46,7 +56,7 @@ async function openHeld(refuse = false): Promise<{ app: AppPage; release: () => 
   const askedFor = new Promise<void>((resolve) => {
     asked = resolve;
   });
-  await page.route(/\/assets\/afterFirstFrame-[\w-]+\.js$/, async (route) => {
+  await page.route(new RegExp(`/assets/${chunk}-[\\w-]+\\.js$`), async (route) => {
     asked();
     if (refuse) return route.abort('internetdisconnected');
     await released;
@@ -56,7 +66,7 @@ async function openHeld(refuse = false): Promise<{ app: AppPage; release: () => 
     ([key, text]) => {
       localStorage.setItem(key!, text!);
     },
-    [AUTOSAVE_KEY, SAVED],
+    [AUTOSAVE_KEY, saved],
   );
   await page.goto(inject('baseURL'), { waitUntil: 'domcontentloaded' });
   await askedFor;
@@ -227,7 +237,7 @@ describe('chunks loaded on first use', () => {
   });
 
   it('when the playback and the lower panel cannot be fetched, the alert says so and the path stays drawn', async () => {
-    const { app } = await openHeld(true);
+    const { app } = await openHeld({ refuse: true });
     await withApp(Promise.resolve(app), async ({ page, errors }) => {
       await expect
         .poll(() => alertText(page))
@@ -239,6 +249,29 @@ describe('chunks loaded on first use', () => {
       await page.waitForTimeout(400);
       expect(await savedText(page)).toBe(SAVED);
       for (const e of errors) expect(e).toMatch(/Failed to load resource/);
+    });
+  });
+
+  it("a restored path of more than 200 points waits for its control points' stamping; a short one does not", async () => {
+    const many = serialize({
+      ...EMPTY_DOCUMENT,
+      points: Array.from({ length: 300 }, (_, k) => ({ x: 40 + (k % 30) * 25, y: 60 + Math.floor(k / 30) * 50 })),
+    });
+    const long = await openHeld({ saved: many, chunk: 'snappedDots' });
+    await withApp(Promise.resolve(long.app), async ({ page, errors }) => {
+      await page.waitForTimeout(500);
+      expect(await curvePixels(page)).toBe(0);
+      long.release();
+      await appStarted(page);
+      expect(await curvePixels(page)).toBeGreaterThan(200);
+      expect(errors).toEqual([]);
+    });
+    // A short path's first frame does not wait (the stamping comes with the parts built after it).
+    const short = await openHeld({ chunk: 'snappedDots' });
+    await withApp(Promise.resolve(short.app), async ({ page }) => {
+      await expect.poll(() => curvePixels(page)).toBeGreaterThan(200);
+      short.release();
+      await appStarted(page);
     });
   });
 });
