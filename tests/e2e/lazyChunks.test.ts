@@ -6,6 +6,7 @@ import type { Page } from 'playwright-core';
 import { afterAll, describe, expect, inject, it } from 'vitest';
 import { EXAMPLES } from '../../src/document/examples';
 import { serialize } from '../../src/document/schema';
+import { encodeShareHash } from '../../src/document/share';
 import { EMPTY_DOCUMENT } from '../../src/document/types';
 import { VERSIONS_KEY } from '../../src/document/versions';
 import { CURVE_NOTES } from '../../src/ui/help';
@@ -27,10 +28,12 @@ const SAVED = serialize({
 interface HeldOptions {
   /** Refuse the chunk instead of holding it. */
   refuse?: boolean;
-  /** The autosaved text the page starts from; default SAVED. */
-  saved?: string;
+  /** The autosaved text the page starts from (null: nothing saved); default SAVED. */
+  saved?: string | null;
   /** The chunk held back; default the one built after the first frame. */
   chunk?: string;
+  /** What follows the app's URL, e.g. a share link's '#doc=…'. */
+  path?: string;
 }
 
 /**
@@ -39,7 +42,7 @@ interface HeldOptions {
  * that chunk: once its first frame is drawn). `release` lets it through.
  */
 async function openHeld(options: HeldOptions = {}): Promise<{ app: AppPage; release: () => void }> {
-  const { refuse = false, saved = SAVED, chunk = 'afterFirstFrame' } = options;
+  const { refuse = false, saved = SAVED, chunk = 'afterFirstFrame', path = '' } = options;
   const browser = await launchBrowser();
   const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
   const page = await context.newPage();
@@ -62,13 +65,15 @@ async function openHeld(options: HeldOptions = {}): Promise<{ app: AppPage; rele
     await released;
     return route.continue();
   });
-  await page.addInitScript(
-    ([key, text]) => {
-      localStorage.setItem(key!, text!);
-    },
-    [AUTOSAVE_KEY, saved],
-  );
-  await page.goto(inject('baseURL'), { waitUntil: 'domcontentloaded' });
+  if (saved !== null) {
+    await page.addInitScript(
+      ([key, text]) => {
+        localStorage.setItem(key!, text!);
+      },
+      [AUTOSAVE_KEY, saved],
+    );
+  }
+  await page.goto(new URL(path, inject('baseURL')).href, { waitUntil: 'domcontentloaded' });
   await askedFor;
   return { app: { page, context, errors }, release };
 }
@@ -272,6 +277,117 @@ describe('chunks loaded on first use', () => {
       await expect.poll(() => curvePixels(page)).toBeGreaterThan(200);
       short.release();
       await appStarted(page);
+    });
+  });
+});
+
+/** A document of `n` points along a line, as another tab, a file or a link would bring it. */
+const line = (n: number, y = 500) =>
+  serialize({ ...EMPTY_DOCUMENT, points: Array.from({ length: n }, (_, k) => ({ x: 100 + 60 * k, y })) });
+
+/** A second page of the same origin (the app's icon, so no app runs in it): another tab's storage. */
+async function otherTab(app: AppPage): Promise<Page> {
+  const other = await app.context.newPage();
+  await other.goto(new URL('favicon.svg', inject('baseURL')).href);
+  return other;
+}
+
+describe('what happens before the parts built after the first frame have loaded', () => {
+  it('a file dropped on the canvas does not navigate away, and opens once the File section has loaded', async () => {
+    const { app, release } = await openHeld();
+    await withApp(Promise.resolve(app), async ({ page, errors }) => {
+      const prevented = await page.evaluate((text) => {
+        const canvas = document.querySelector<HTMLCanvasElement>('#editor')!;
+        const dt = new DataTransfer();
+        dt.items.add(new File([text], 'dropped.json', { type: 'application/json' }));
+        const r = canvas.getBoundingClientRect();
+        const at = { clientX: r.left + 50, clientY: r.top + 50, bubbles: true, cancelable: true, dataTransfer: dt };
+        const over = new DragEvent('dragover', at);
+        canvas.dispatchEvent(over);
+        const drop = new DragEvent('drop', at);
+        canvas.dispatchEvent(drop);
+        // Not prevented, the browser opens the dropped file in place of the page.
+        return [over.defaultPrevented, drop.defaultPrevented];
+      }, line(5));
+      expect(prevented).toEqual([true, true]);
+      release();
+      await appStarted(page);
+      await expect.poll(() => page.evaluate(() => window.__pathlab!.store.doc.points.length)).toBe(5);
+      expect(errors).toEqual([]);
+    });
+  });
+
+  it("an edit made before autosave has loaded is saved over the restored save without filing it as another tab's", async () => {
+    const { app, release } = await openHeld();
+    await withApp(Promise.resolve(app), async ({ page, errors }) => {
+      const tension = page.getByRole('spinbutton', { name: 'Tension', exact: true });
+      await tension.fill('0.8');
+      await tension.press('Enter');
+      release();
+      await appStarted(page);
+      await waitForSave(page);
+      // As for an edit after autosave has loaded: the restored save is this tab's own, overwritten as it is.
+      expect(await page.evaluate((key) => localStorage.getItem(key), VERSIONS_KEY)).toBeNull();
+      expect(errors).toEqual([]);
+    });
+  });
+
+  it("another tab's save made before the File section has loaded is offered once it has", async () => {
+    const { app, release } = await openHeld();
+    await withApp(Promise.resolve(app), async ({ page, errors }) => {
+      const other = await otherTab(app);
+      await other.evaluate(
+        ([key, text]) => {
+          localStorage.setItem(key!, text!);
+        },
+        [AUTOSAVE_KEY, line(4)],
+      );
+      release();
+      await appStarted(page);
+      const prompt = page.getByRole('group', { name: 'Another tab saved' });
+      await expect.poll(() => prompt.isVisible(), { timeout: 5000 }).toBe(true);
+      expect(await prompt.textContent()).toMatch(/Another tab saved a different version .*\(4 points\)/);
+      expect(errors).toEqual([]);
+    });
+  });
+
+  it('an edit made before autosave has loaded is saved when the page is left before it has', async () => {
+    const { app } = await openHeld();
+    await withApp(Promise.resolve(app), async ({ page }) => {
+      const tension = page.getByRole('spinbutton', { name: 'Tension', exact: true });
+      await tension.fill('0.8');
+      await tension.press('Enter');
+      const other = await otherTab(app);
+      // Leaving the page (closing the tab, following a link) fires pagehide.
+      await page.goto('about:blank');
+      const saved = await other.evaluate((key) => localStorage.getItem(key), AUTOSAVE_KEY);
+      expect((JSON.parse(saved ?? '{}') as { settings?: { tension?: number } }).settings?.tension).toBe(0.8);
+    });
+  });
+
+  it('a share link opened over points added before it loaded is one undo step', async () => {
+    const link = await encodeShareHash({
+      ...EMPTY_DOCUMENT,
+      points: [
+        { x: 100, y: 100 },
+        { x: 300, y: 150 },
+        { x: 500, y: 100 },
+      ],
+    });
+    const { app, release } = await openHeld({ saved: null, path: link });
+    await withApp(Promise.resolve(app), async ({ page, errors }) => {
+      // The first frame shows the empty page: the user starts drawing.
+      const canvas = page.locator('#editor');
+      await canvas.click({ position: { x: 200, y: 400 } });
+      await canvas.click({ position: { x: 400, y: 450 } });
+      await expect.poll(() => page.getByRole('button', { name: 'Undo', exact: true }).isEnabled()).toBe(true);
+      release();
+      await appStarted(page);
+      await expect.poll(() => page.evaluate(() => window.__pathlab!.store.doc.points.length)).toBe(3);
+      expect(await alertText(page)).toMatch(/Undo brings back your previous path/);
+      await page.getByRole('button', { name: 'Undo', exact: true }).click();
+      expect(await page.evaluate(() => window.__pathlab!.store.doc.points.length)).toBe(2);
+      expect(errors).toEqual([]);
     });
   });
 });
