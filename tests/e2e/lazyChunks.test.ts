@@ -8,7 +8,7 @@ import { EXAMPLES } from '../../src/document/examples';
 import { serialize } from '../../src/document/schema';
 import { encodeShareHash } from '../../src/document/share';
 import { EMPTY_DOCUMENT } from '../../src/document/types';
-import { VERSIONS_KEY } from '../../src/document/versions';
+import { VERSIONS_BUDGET_CHARS, VERSIONS_KEY } from '../../src/document/versions';
 import { CURVE_NOTES } from '../../src/ui/help';
 import { appStarted, closeBrowser, launchBrowser, openApp, reloadApp, withApp, type AppPage } from './harness';
 import { AUTOSAVE_KEY, alertText, savedText, waitForSave } from './persistenceHelpers';
@@ -328,6 +328,42 @@ describe('what happens before the parts built after the first frame have loaded'
       await waitForSave(page);
       // As for an edit after autosave has loaded: the restored save is this tab's own, overwritten as it is.
       expect(await page.evaluate((key) => localStorage.getItem(key), VERSIONS_KEY)).toBeNull();
+      expect(errors).toEqual([]);
+    });
+  });
+
+  it('an edit made before autosave has loaded is saved over a restored save too long for Recent', async () => {
+    // 100,000 points, more than the 3,000,000 characters Recent keeps of one text.
+    const big = serialize({
+      ...EMPTY_DOCUMENT,
+      points: Array.from({ length: 100_000 }, (_, k) => ({
+        x: 100 + (k % 1000) * 0.123456789012,
+        y: 100 + Math.floor(k / 1000) * 3.123456789012,
+      })),
+    });
+    expect(big.length).toBeGreaterThan(VERSIONS_BUDGET_CHARS);
+    const { app, release } = await openHeld({ saved: big });
+    await withApp(Promise.resolve(app), async ({ page, errors }) => {
+      // Its geometry computed, the restored path is the document.
+      await expect.poll(() => page.locator('#editor').getAttribute('aria-busy'), { timeout: 20_000 }).toBe('false');
+      const tension = page.getByRole('spinbutton', { name: 'Tension', exact: true });
+      await tension.fill('0.8');
+      await tension.press('Enter');
+      // The edit's geometry is computed in steps too: it is the document once the canvas is no longer busy.
+      await page.waitForTimeout(500);
+      await expect.poll(() => page.locator('#editor').getAttribute('aria-busy'), { timeout: 20_000 }).toBe('false');
+      release();
+      await appStarted(page);
+      await expect
+        .poll(
+          async () => {
+            const text = await savedText(page);
+            return text === null ? null : (JSON.parse(text) as { settings: { tension: number } }).settings.tension;
+          },
+          { timeout: 10_000 },
+        )
+        .toBe(0.8);
+      expect(await alertText(page)).not.toMatch(/Autosave paused/);
       expect(errors).toEqual([]);
     });
   });
