@@ -527,7 +527,7 @@ function start(restored: Restored): void {
       exportSvg: async (doc) => (await import('./render/exportSvg')).exportSvg(doc),
       onLoad,
     });
-    if (store.doc !== openedDoc) persistence.autosave.saveSoon();
+    if (store.doc !== openedDoc) persistence.autosave.changed();
     // Video, keyframes and CSS animation exports, in the File section; their code loads on first use.
     parts.setupExportMotion({
       section: persistence.section,

@@ -40,6 +40,11 @@ export interface Autosave {
   flush(): void;
   /** Schedules a save of the current document even though it did not change (e.g. to reclaim the storage). */
   saveSoon(): void;
+  /**
+   * Schedules a save as a change of the document does: for a change made before autosave started. Unlike
+   * saveSoon, the text this tab restored (`savedText`) is still overwritten as its own, not kept as a foreign one.
+   */
+  changed(): void;
   /** True while a change waits for its save. */
   readonly pending: boolean;
   /** Stops listening and drops a pending save. */
@@ -50,6 +55,7 @@ export interface Autosave {
 export const NO_AUTOSAVE: Autosave = {
   flush: () => undefined,
   saveSoon: () => undefined,
+  changed: () => undefined,
   pending: false,
   dispose: () => undefined,
 };
@@ -126,6 +132,7 @@ export function startAutosave(store: Store, options: AutosaveOptions): Autosave 
       lastSaved = undefined;
       schedule();
     },
+    changed: schedule,
     get pending() {
       return timer !== undefined;
     },

@@ -269,6 +269,25 @@ describe('another writer', () => {
     expect(parseDocument(s.getItem(AUTOSAVE_KEY)!)).toEqual({ ok: true, doc: store.doc });
   });
 
+  it('changed saves a change made before autosave started over the restored text, as its own', () => {
+    const s = new FakeStorage();
+    const restored = serialize(withPoints(EMPTY_DOCUMENT, 2));
+    s.data.set(AUTOSAVE_KEY, restored);
+    const store = createStore(withPoints(EMPTY_DOCUMENT, 2));
+    store.commit(withPoints(EMPTY_DOCUMENT, 3));
+    const kept: string[] = [];
+    const autosave = startAutosave(store, {
+      getStorage: () => s,
+      onStatus: () => undefined,
+      savedText: restored,
+      keepForeign: (t) => (kept.push(t), null),
+    });
+    autosave.changed();
+    vi.advanceTimersByTime(AUTOSAVE_DELAY_MS);
+    expect(kept).toEqual([]);
+    expect(parseDocument(s.getItem(AUTOSAVE_KEY)!)).toEqual({ ok: true, doc: store.doc });
+  });
+
   it('a save whose storage cannot be read writes nothing', () => {
     const s = new FakeStorage();
     s.data.set(AUTOSAVE_KEY, 'earlier work');
