@@ -281,7 +281,8 @@ export function setupPersistence(options: PersistenceOptions): Persistence {
       'info',
     );
   };
-  const ready = openHash(restoredSomething);
+  // Undoable over restored work, and over edits made before this section was built (after the first frame).
+  const ready = openHash(restoredSomething || store.canUndo);
   window.addEventListener('hashchange', () => void openHash(true), { signal });
 
   // --- Recent, and another tab's saves -------------------------------------------------------------
