@@ -8,29 +8,33 @@ import type { OtherTabOptions, OtherTabs } from './otherTab';
 /**
  * Listens for the other tabs' saves (the `storage` event of the autosave key) and runs the prompt in
  * `prompt`; `say` gets the sentence when the prompt's code could not be loaded (the next save tries again).
+ * Returns what handles one such save, for one made before this listener was added.
  */
 export function listenForOtherTabs(
   prompt: FileSection['otherTab'],
   options: OtherTabOptions,
   say: (text: string) => void,
-): void {
+): (text: string) => void {
   let tabs: Promise<OtherTabs> | null = null;
+  const saved = (text: string): void => {
+    tabs ??= import('./otherTab').then((m) => m.createOtherTabs(prompt, options));
+    tabs.then(
+      (t) => {
+        if (!options.signal.aborted) t.saved(text);
+      },
+      (error: unknown) => {
+        tabs = null;
+        say(loadFailure("The other tab's version", error));
+      },
+    );
+  };
   window.addEventListener(
     'storage',
     (e) => {
       if (e.key !== AUTOSAVE_KEY || e.newValue === null) return;
-      const text = e.newValue;
-      tabs ??= import('./otherTab').then((m) => m.createOtherTabs(prompt, options));
-      tabs.then(
-        (t) => {
-          if (!options.signal.aborted) t.saved(text);
-        },
-        (error: unknown) => {
-          tabs = null;
-          say(loadFailure("The other tab's version", error));
-        },
-      );
+      saved(e.newValue);
     },
     { signal: options.signal },
   );
+  return saved;
 }

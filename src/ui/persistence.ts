@@ -14,6 +14,7 @@ import {
   type Store,
 } from '../document';
 import { NO_AUTOSAVE } from '../document/autosave';
+import { AUTOSAVE_KEY } from '../document/savedText';
 import type { Restored } from '../document/restoreSaved';
 import { fileVersion, type VersionStorage } from '../document/versions';
 import type { ExportName } from './download';
@@ -302,7 +303,7 @@ export function setupPersistence(options: PersistenceOptions): Persistence {
     say,
     signal,
   });
-  listenForOtherTabs(
+  const otherTabSaved = listenForOtherTabs(
     fileSection.otherTab,
     {
       store,
@@ -333,6 +334,18 @@ export function setupPersistence(options: PersistenceOptions): Persistence {
       say(text, 'error');
     },
   );
+  // A save another tab made after this tab read its own (main.ts builds this section after the first frame)
+  // fired its storage event before anyone listened: offered as if it came now.
+  if (off === null) {
+    const read = restored.kind === 'restored' || restored.kind === 'corrupt' ? restored.text : null;
+    let now: string | null = null;
+    try {
+      now = getStorage().getItem(AUTOSAVE_KEY);
+    } catch {
+      // Unreadable now: the next save says so.
+    }
+    if (now !== null && now !== read) otherTabSaved(now);
+  }
 
   const share = async (): Promise<void> => {
     const doc = store.doc; // the document as it was when Share was pressed
