@@ -439,6 +439,18 @@ function start(restored: Restored): void {
       editor.fit();
     },
   });
+  // A file dropped before the File section is built must not make the browser open it in place of the page
+  // (and of work not saved yet): one dropped on the canvas is kept, and opened once that section is built.
+  /** Aborted once startLater has built what these stand-ins wait for. */
+  const beforeLater = new AbortController();
+  let droppedEarly: File | null = null;
+  const holdDrop = (e: DragEvent): void => {
+    if (!e.dataTransfer?.types.includes('Files')) return;
+    e.preventDefault();
+    if (e.type === 'drop' && e.target === canvas) droppedEarly = e.dataTransfer.files[0] ?? null;
+  };
+  window.addEventListener('dragover', holdDrop, { signal: beforeLater.signal });
+  window.addEventListener('drop', holdDrop, { signal: beforeLater.signal });
   // Measured once the whole page is built (one layout instead of one per part added), unless a restored or
   // linked document already needed the size to be framed.
   measureOnce();
@@ -528,6 +540,8 @@ function start(restored: Restored): void {
       onLoad,
     });
     if (store.doc !== openedDoc) persistence.autosave.changed();
+    beforeLater.abort();
+    if (droppedEarly) persistence.importFile(droppedEarly);
     // Video, keyframes and CSS animation exports, in the File section; their code loads on first use.
     parts.setupExportMotion({
       section: persistence.section,

@@ -79,6 +79,8 @@ export interface Persistence {
   ready: Promise<void>;
   /** Opens JSON text as the document (an undoable commit); false, with a message, when it is invalid. */
   importText(text: string, source: string): Promise<boolean>;
+  /** Opens a file as Import does (e.g. one dropped on the canvas before the File section was built). */
+  importFile(file: File): void;
   /**
    * Files the current document in Recent (nothing when it has no points). Call it before replacing the
    * document by anything the user did not type (an example, say). Returns null when it is kept, else a
@@ -414,6 +416,7 @@ export function setupPersistence(options: PersistenceOptions): Persistence {
     section: fileSection.section,
     ready,
     importText,
+    importFile,
     fileCurrentWork,
     claim,
     destroy() {
