@@ -1,6 +1,7 @@
 // Wiring: builds the pieces and owns the one animation loop. The only file that queries the DOM.
 import './style.css';
 import { createStore, EMPTY_DOCUMENT, type Change, type PathDocument } from './document';
+import { AUTOSAVE_KEY } from './document/savedText';
 import { createEditorState, setupEditor } from './editor';
 import type { AnimationState, StepInput } from './motion';
 import { createPathModel, createPathStore } from './path';
@@ -466,6 +467,34 @@ function start(restored: Restored): void {
   // File) and autosave, from one chunk (src/afterFirstFrame.ts).
   /** The document once the autosaved one was opened: a change before autosave starts is saved at its start. */
   const openedDoc = store.doc;
+  // Leaving the page before autosave has started: a change made so far is written as autosave would write
+  // it, but only over the save this page read (or none), never over another tab's or an unreadable one. The
+  // writer (a chunk, also in the after-first-frame one) is fetched on the first change.
+  let serializeEarly: typeof import('./document/serialize').serialize | null = null;
+  const stopEarly = baseStore.subscribe(() => {
+    stopEarly();
+    import('./document/serialize').then(
+      (m) => {
+        serializeEarly = m.serialize;
+      },
+      () => undefined,
+    );
+  });
+  window.addEventListener(
+    'pagehide',
+    () => {
+      if (later || store.doc === openedDoc || !serializeEarly) return;
+      if (restored.kind !== 'restored' && restored.kind !== 'none') return;
+      try {
+        const storage = window.localStorage;
+        if (storage.getItem(AUTOSAVE_KEY) !== (restored.kind === 'restored' ? restored.text : null)) return;
+        storage.setItem(AUTOSAVE_KEY, serializeEarly(store.doc));
+      } catch {
+        // Storage refused: the page is going away, with nobody left to tell.
+      }
+    },
+    { signal: beforeLater.signal },
+  );
   async function loadLater(): Promise<Later | null> {
     try {
       later = startLater(await import('./afterFirstFrame'));
