@@ -401,6 +401,29 @@ describe('what happens before the parts built after the first frame have loaded'
     });
   });
 
+  it("an edit written on leaving the page, which then comes back (back/forward cache), is not kept as another tab's", async () => {
+    const { app, release } = await openHeld();
+    await withApp(Promise.resolve(app), async ({ page, errors }) => {
+      const tension = page.getByRole('spinbutton', { name: 'Tension', exact: true });
+      await tension.fill('0.8');
+      await tension.press('Enter');
+      await page.waitForTimeout(300);
+      // Left for the back/forward cache, and shown again: the page is the same, its stand-ins have written.
+      await page.evaluate(() => window.dispatchEvent(new PageTransitionEvent('pagehide', { persisted: true })));
+      expect((JSON.parse((await savedText(page))!) as { settings: { tension: number } }).settings.tension).toBe(0.8);
+      release();
+      await appStarted(page);
+      const tension2 = page.getByRole('spinbutton', { name: 'Tension', exact: true });
+      await tension2.fill('0.6');
+      await tension2.press('Enter');
+      const saved = JSON.parse(await waitForSave(page)) as { settings: { tension: number } };
+      expect(saved.settings.tension).toBe(0.6);
+      expect(await page.evaluate((key) => localStorage.getItem(key), VERSIONS_KEY)).toBeNull();
+      expect(await page.getByRole('group', { name: 'Another tab saved' }).isVisible()).toBe(false);
+      expect(errors).toEqual([]);
+    });
+  });
+
   it('a share link opened over points added before it loaded is one undo step', async () => {
     const link = await encodeShareHash({
       ...EMPTY_DOCUMENT,
