@@ -471,6 +471,8 @@ function start(restored: Restored): void {
   // it, but only over the save this page read (or none), never over another tab's or an unreadable one. The
   // writer (a chunk, also in the after-first-frame one) is fetched on the first change.
   let serializeEarly: typeof import('./document/serialize').serialize | null = null;
+  /** What the page wrote on leaving before autosave started, if anything. */
+  let writtenEarly: string | null = null;
   const stopEarly = baseStore.subscribe(() => {
     stopEarly();
     import('./document/serialize').then(
@@ -487,8 +489,12 @@ function start(restored: Restored): void {
       if (restored.kind !== 'restored' && restored.kind !== 'none') return;
       try {
         const storage = window.localStorage;
-        if (storage.getItem(AUTOSAVE_KEY) !== (restored.kind === 'restored' ? restored.text : null)) return;
-        storage.setItem(AUTOSAVE_KEY, serializeEarly(store.doc));
+        const mine = writtenEarly ?? (restored.kind === 'restored' ? restored.text : null);
+        if (storage.getItem(AUTOSAVE_KEY) !== mine) return;
+        const text = serializeEarly(store.doc);
+        storage.setItem(AUTOSAVE_KEY, text);
+        // A page left for the back/forward cache comes back: autosave then starts from this text, its own.
+        writtenEarly = text;
       } catch {
         // Storage refused: the page is going away, with nobody left to tell.
       }
@@ -564,6 +570,7 @@ function start(restored: Restored): void {
       panel,
       restored,
       restoredOpened,
+      writtenBefore: writtenEarly,
       // Loaded on first use: the initial bundle stays small.
       exportSvg: async (doc) => (await import('./render/exportSvg')).exportSvg(doc),
       onLoad,

@@ -69,6 +69,11 @@ export interface PersistenceOptions {
   restored: Restored;
   /** Whether the store took the restored document (main.ts opens it before the first frame: openDocument). */
   restoredOpened: boolean;
+  /**
+   * What main.ts wrote under the autosave key in place of the restored text (on leaving the page before this
+   * section was built, the page then shown again from the back/forward cache): this tab's own, as that was.
+   */
+  writtenBefore?: string | null;
 }
 
 export interface Persistence {
@@ -193,7 +198,7 @@ export function setupPersistence(options: PersistenceOptions): Persistence {
   let unfiled: string | null = null;
   if (restored.kind === 'restored') {
     restoredSomething = options.restoredOpened;
-    savedText = restored.text;
+    savedText = options.writtenBefore ?? restored.text;
   } else if (restored.kind === 'corrupt') {
     const kept = fileVersion(getStorage, restored.text, { points: null });
     if (kept.ok) {
@@ -205,7 +210,9 @@ export function setupPersistence(options: PersistenceOptions): Persistence {
         `Autosave is off: the autosaved document cannot be read and could not be kept aside (${kept.message}), ` +
         'so Pathlab does not overwrite it. Open Recent to download it; use Export JSON to keep your work.';
     }
-  } else if (restored.kind === 'unavailable') {
+  } else if (restored.kind === 'none') {
+    savedText = options.writtenBefore ?? null;
+  } else {
     // Storage that cannot be read is never written: a save could overwrite work this tab never saw.
     off = restored.message;
   }
@@ -339,14 +346,13 @@ export function setupPersistence(options: PersistenceOptions): Persistence {
   // A save another tab made after this tab read its own (main.ts builds this section after the first frame)
   // fired its storage event before anyone listened: offered as if it came now.
   if (off === null) {
-    const read = restored.kind === 'restored' || restored.kind === 'corrupt' ? restored.text : null;
     let now: string | null = null;
     try {
       now = getStorage().getItem(AUTOSAVE_KEY);
     } catch {
       // Unreadable now: the next save says so.
     }
-    if (now !== null && now !== read) otherTabSaved(now);
+    if (now !== null && now !== savedText) otherTabSaved(now);
   }
 
   const share = async (): Promise<void> => {
