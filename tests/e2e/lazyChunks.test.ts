@@ -281,9 +281,11 @@ describe('chunks loaded on first use', () => {
   });
 });
 
+/** `n` points along a line. */
+const linePoints = (n: number, y = 500) => Array.from({ length: n }, (_, k) => ({ x: 100 + 60 * k, y }));
+
 /** A document of `n` points along a line, as another tab, a file or a link would bring it. */
-const line = (n: number, y = 500) =>
-  serialize({ ...EMPTY_DOCUMENT, points: Array.from({ length: n }, (_, k) => ({ x: 100 + 60 * k, y })) });
+const line = (n: number, y = 500) => serialize({ ...EMPTY_DOCUMENT, points: linePoints(n, y) });
 
 /** A second page of the same origin (the app's icon, so no app runs in it): another tab's storage. */
 async function otherTab(app: AppPage): Promise<Page> {
@@ -446,6 +448,23 @@ describe('what happens before the parts built after the first frame have loaded'
       expect(await alertText(page)).toMatch(/Undo brings back your previous path/);
       await page.getByRole('button', { name: 'Undo', exact: true }).click();
       expect(await page.evaluate(() => window.__pathlab!.store.doc.points.length)).toBe(2);
+      expect(errors).toEqual([]);
+    });
+  });
+  it('an example chosen before a share link in the URL has opened wins over the link, as the newer choice', async () => {
+    const link = await encodeShareHash({ ...EMPTY_DOCUMENT, points: linePoints(3) });
+    const { app, release } = await openHeld({ saved: null, path: link });
+    await withApp(Promise.resolve(app), async ({ page, errors }) => {
+      await page.getByRole('combobox', { name: 'Example', exact: true }).selectOption('tension');
+      release();
+      await appStarted(page);
+      const tension = EXAMPLES.find((e) => e.id === 'tension')!;
+      await expect
+        .poll(() => page.evaluate(() => window.__pathlab!.store.doc.points.length))
+        .toBe(tension.doc.points.length);
+      // The link, decoded after the choice, does not replace it.
+      await page.waitForTimeout(1000);
+      expect(await page.evaluate(() => window.__pathlab!.store.doc.points.length)).toBe(tension.doc.points.length);
       expect(errors).toEqual([]);
     });
   });
