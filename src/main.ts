@@ -429,8 +429,10 @@ function start(restored: Restored): void {
   const restoredOpened = restored.kind === 'restored' && openDocument(store, restored.doc, false, onLoad);
   setupExamples(panelRoot, canvas.parentElement ?? document.body, {
     store,
-    // The work in hand goes to Recent before an example replaces it.
+    // The work in hand goes to Recent before an example replaces it. The example is the newest arrival: an
+    // import or a link still being read (the URL's, opened once the File section is built) is dropped.
     beforeLoad: () => {
+      later?.persistence.claim();
       const why = later?.persistence.fileCurrentWork();
       if (why) panel.showMessage(why, 'warning');
     },
