@@ -489,6 +489,8 @@ function start(restored: Restored): void {
     () => {
       if (later || store.doc === openedDoc || !serializeEarly) return;
       if (restored.kind !== 'restored' && restored.kind !== 'none') return;
+      // A restored path computed in steps is current only after openedDoc was taken: unchanged still.
+      if (restored.kind === 'restored' && store.doc === restored.doc && writtenEarly === null) return;
       try {
         const storage = window.localStorage;
         const mine = writtenEarly ?? (restored.kind === 'restored' ? restored.text : null);
