@@ -1,6 +1,7 @@
 // Wiring: builds the pieces and owns the one animation loop. The only file that queries the DOM.
 import './style.css';
 import { createStore, EMPTY_DOCUMENT, type Change, type PathDocument } from './document';
+import { AUTOSAVE_KEY } from './document/savedText';
 import { createEditorState, setupEditor } from './editor';
 import type { AnimationState, StepInput } from './motion';
 import { createPathModel, createPathStore } from './path';
@@ -428,8 +429,10 @@ function start(restored: Restored): void {
   const restoredOpened = restored.kind === 'restored' && openDocument(store, restored.doc, false, onLoad);
   setupExamples(panelRoot, canvas.parentElement ?? document.body, {
     store,
-    // The work in hand goes to Recent before an example replaces it.
+    // The work in hand goes to Recent before an example replaces it. The example is the newest arrival: an
+    // import or a link still being read (the URL's, opened once the File section is built) is dropped.
     beforeLoad: () => {
+      later?.persistence.claim();
       const why = later?.persistence.fileCurrentWork();
       if (why) panel.showMessage(why, 'warning');
     },
@@ -439,6 +442,18 @@ function start(restored: Restored): void {
       editor.fit();
     },
   });
+  // A file dropped before the File section is built must not make the browser open it in place of the page
+  // (and of work not saved yet): one dropped on the canvas is kept, and opened once that section is built.
+  /** Aborted once startLater has built what these stand-ins wait for. */
+  const beforeLater = new AbortController();
+  let droppedEarly: File | null = null;
+  const holdDrop = (e: DragEvent): void => {
+    if (!e.dataTransfer?.types.includes('Files')) return;
+    e.preventDefault();
+    if (e.type === 'drop' && e.target === canvas) droppedEarly = e.dataTransfer.files[0] ?? null;
+  };
+  window.addEventListener('dragover', holdDrop, { signal: beforeLater.signal });
+  window.addEventListener('drop', holdDrop, { signal: beforeLater.signal });
   // Measured once the whole page is built (one layout instead of one per part added), unless a restored or
   // linked document already needed the size to be framed.
   measureOnce();
@@ -454,6 +469,42 @@ function start(restored: Restored): void {
   // File) and autosave, from one chunk (src/afterFirstFrame.ts).
   /** The document once the autosaved one was opened: a change before autosave starts is saved at its start. */
   const openedDoc = store.doc;
+  // Leaving the page before autosave has started: a change made so far is written as autosave would write
+  // it, but only over the save this page read (or none), never over another tab's or an unreadable one. The
+  // writer (a chunk, also in the after-first-frame one) is fetched on the first change.
+  let serializeEarly: typeof import('./document/serialize').serialize | null = null;
+  /** What the page wrote on leaving before autosave started, if anything. */
+  let writtenEarly: string | null = null;
+  const stopEarly = baseStore.subscribe(() => {
+    stopEarly();
+    import('./document/serialize').then(
+      (m) => {
+        serializeEarly = m.serialize;
+      },
+      () => undefined,
+    );
+  });
+  window.addEventListener(
+    'pagehide',
+    () => {
+      if (later || store.doc === openedDoc || !serializeEarly) return;
+      if (restored.kind !== 'restored' && restored.kind !== 'none') return;
+      // A restored path computed in steps is current only after openedDoc was taken: unchanged still.
+      if (restored.kind === 'restored' && store.doc === restored.doc && writtenEarly === null) return;
+      try {
+        const storage = window.localStorage;
+        const mine = writtenEarly ?? (restored.kind === 'restored' ? restored.text : null);
+        if (storage.getItem(AUTOSAVE_KEY) !== mine) return;
+        const text = serializeEarly(store.doc);
+        storage.setItem(AUTOSAVE_KEY, text);
+        // A page left for the back/forward cache comes back: autosave then starts from this text, its own.
+        writtenEarly = text;
+      } catch {
+        // Storage refused: the page is going away, with nobody left to tell.
+      }
+    },
+    { signal: beforeLater.signal },
+  );
   async function loadLater(): Promise<Later | null> {
     try {
       later = startLater(await import('./afterFirstFrame'));
@@ -523,11 +574,14 @@ function start(restored: Restored): void {
       panel,
       restored,
       restoredOpened,
+      writtenBefore: writtenEarly,
       // Loaded on first use: the initial bundle stays small.
       exportSvg: async (doc) => (await import('./render/exportSvg')).exportSvg(doc),
       onLoad,
     });
-    if (store.doc !== openedDoc) persistence.autosave.saveSoon();
+    if (store.doc !== openedDoc) persistence.autosave.changed();
+    beforeLater.abort();
+    if (droppedEarly) persistence.importFile(droppedEarly);
     // Video, keyframes and CSS animation exports, in the File section; their code loads on first use.
     parts.setupExportMotion({
       section: persistence.section,

@@ -14,6 +14,7 @@ import {
   type Store,
 } from '../document';
 import { NO_AUTOSAVE } from '../document/autosave';
+import { AUTOSAVE_KEY } from '../document/savedText';
 import type { Restored } from '../document/restoreSaved';
 import { fileVersion, type VersionStorage } from '../document/versions';
 import type { ExportName } from './download';
@@ -68,6 +69,11 @@ export interface PersistenceOptions {
   restored: Restored;
   /** Whether the store took the restored document (main.ts opens it before the first frame: openDocument). */
   restoredOpened: boolean;
+  /**
+   * What main.ts wrote under the autosave key in place of the restored text (on leaving the page before this
+   * section was built, the page then shown again from the back/forward cache): this tab's own, as that was.
+   */
+  writtenBefore?: string | null;
 }
 
 export interface Persistence {
@@ -78,6 +84,8 @@ export interface Persistence {
   ready: Promise<void>;
   /** Opens JSON text as the document (an undoable commit); false, with a message, when it is invalid. */
   importText(text: string, source: string): Promise<boolean>;
+  /** Opens a file as Import does (e.g. one dropped on the canvas before the File section was built). */
+  importFile(file: File): void;
   /**
    * Files the current document in Recent (nothing when it has no points). Call it before replacing the
    * document by anything the user did not type (an example, say). Returns null when it is kept, else a
@@ -190,7 +198,7 @@ export function setupPersistence(options: PersistenceOptions): Persistence {
   let unfiled: string | null = null;
   if (restored.kind === 'restored') {
     restoredSomething = options.restoredOpened;
-    savedText = restored.text;
+    savedText = options.writtenBefore ?? restored.text;
   } else if (restored.kind === 'corrupt') {
     const kept = fileVersion(getStorage, restored.text, { points: null });
     if (kept.ok) {
@@ -202,7 +210,9 @@ export function setupPersistence(options: PersistenceOptions): Persistence {
         `Autosave is off: the autosaved document cannot be read and could not be kept aside (${kept.message}), ` +
         'so Pathlab does not overwrite it. Open Recent to download it; use Export JSON to keep your work.';
     }
-  } else if (restored.kind === 'unavailable') {
+  } else if (restored.kind === 'none') {
+    savedText = options.writtenBefore ?? null;
+  } else {
     // Storage that cannot be read is never written: a save could overwrite work this tab never saw.
     off = restored.message;
   }
@@ -281,7 +291,8 @@ export function setupPersistence(options: PersistenceOptions): Persistence {
       'info',
     );
   };
-  const ready = openHash(restoredSomething);
+  // Undoable over restored work, and over edits made before this section was built (after the first frame).
+  const ready = openHash(restoredSomething || store.canUndo);
   window.addEventListener('hashchange', () => void openHash(true), { signal });
 
   // --- Recent, and another tab's saves -------------------------------------------------------------
@@ -301,7 +312,7 @@ export function setupPersistence(options: PersistenceOptions): Persistence {
     say,
     signal,
   });
-  listenForOtherTabs(
+  const otherTabSaved = listenForOtherTabs(
     fileSection.otherTab,
     {
       store,
@@ -332,6 +343,17 @@ export function setupPersistence(options: PersistenceOptions): Persistence {
       say(text, 'error');
     },
   );
+  // A save another tab made after this tab read its own (main.ts builds this section after the first frame)
+  // fired its storage event before anyone listened: offered as if it came now.
+  if (off === null) {
+    let now: string | null = null;
+    try {
+      now = getStorage().getItem(AUTOSAVE_KEY);
+    } catch {
+      // Unreadable now: the next save says so.
+    }
+    if (now !== null && now !== savedText) otherTabSaved(now);
+  }
 
   const share = async (): Promise<void> => {
     const doc = store.doc; // the document as it was when Share was pressed
@@ -400,6 +422,7 @@ export function setupPersistence(options: PersistenceOptions): Persistence {
     section: fileSection.section,
     ready,
     importText,
+    importFile,
     fileCurrentWork,
     claim,
     destroy() {
