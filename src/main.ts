@@ -454,8 +454,8 @@ function start(restored: Restored): void {
   };
   window.addEventListener('dragover', holdDrop, { signal: beforeLater.signal });
   window.addEventListener('drop', holdDrop, { signal: beforeLater.signal });
-  // Measured once the whole page is built (one layout instead of one per part added), unless a restored or
-  // linked document already needed the size to be framed.
+  // Measured once the first frame's part of the page is built (one layout instead of one per part added),
+  // unless a restored or linked document already needed the size to be framed.
   measureOnce();
   onDocument(store.doc, { kind: 'all' });
   // Offline use: the service worker and its update prompt (not in the dev server).
