@@ -205,7 +205,6 @@ export function drawMarkers(
       }
     }
   }
-  if (px1 > px0 && py1 > py0) r.ctx.clearRect(px0, py0, px1 - px0, py1 - py0);
   r.dirty = x1 > x0 ? [x0, y0, x1, y1] : [0, 0, 0, 0];
   if (x1 <= x0) return;
   blitScratch(ctx, r, x0, y0, x1, y1);

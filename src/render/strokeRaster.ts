@@ -119,7 +119,6 @@ export function createStrokeRaster(): StrokeRaster {
       H = h;
       const [x0, y0, x1, y1] = last;
       for (let y = y0; y < y1; y++) words!.fill(empty, y * W + x0, y * W + x1);
-      if (x1 > x0 && y1 > y0) rctx!.clearRect(x0, y0, x1 - x0, y1 - y0);
       const t = ctx.getTransform();
       a = t.a;
       e = t.e;
