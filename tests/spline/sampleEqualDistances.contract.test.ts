@@ -1,23 +1,12 @@
 import { describe, expect, it } from 'vitest';
-import { parameterize, type ArcLength } from '../../src/spline/parameterize';
+import { parameterize } from '../../src/spline/parameterize';
 import { sampleEqualDistances } from '../../src/spline/sampleEqualDistances';
 import { handSpline } from '../helpers/cubicSpline';
 import { expectClose } from '../helpers/close';
+import { foreignArc } from '../helpers/foreignArc';
 
 /** 0 → 10 px along x, a segment that stays at (10, 0), then up to (10, 20). */
 const withStop = parameterize(handSpline([0, 0, 10, 0, 0, 0, 0, 0, 0, 0, 0, 10, 0, 0, 0, 0, 0, 0, 0, 10, 0, 0, 20, 0]));
-
-/** The same table behind an interface that is not parameterize's: the sampler falls back to at(s). */
-function wrapped(arc: ArcLength): ArcLength {
-  return {
-    length: arc.length,
-    segmentCount: arc.segmentCount,
-    method: arc.method,
-    at: (s, out) => arc.at(s, out),
-    atParameter: (f, out) => arc.atParameter(f, out),
-    distanceAt: (segment, u) => arc.distanceAt(segment, u),
-  };
-}
 
 describe('sampleEqualDistances: its messages', () => {
   it('names a bad step, a short buffer and a path without segments', () => {
@@ -45,7 +34,7 @@ describe('sampleEqualDistances: its messages', () => {
 describe('sampleEqualDistances: across a stop and at the end', () => {
   for (const [name, arc] of [
     ['the arc table', withStop],
-    ['another ArcLength', wrapped(withStop)],
+    ['another ArcLength', foreignArc(withStop)],
   ] as const) {
     it(`${name}: samples at 0, 5, 10, 15, 20, 25, 30 px and the end with lastAtEnd`, () => {
       const out = new Float64Array(16);

@@ -1,10 +1,11 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { createSpline } from '../../src/spline/createSpline';
-import { newArcPoint, parameterize, type ArcLength } from '../../src/spline/parameterize';
+import { newArcPoint, parameterize } from '../../src/spline/parameterize';
 import { sampleEqualDistances } from '../../src/spline/sampleEqualDistances';
 import { ENDS, SPLINE_KINDS, type SplineOptions } from '../../src/spline/types';
 import { expectClose } from '../helpers/close';
+import { foreignArc } from '../helpers/foreignArc';
 
 const pointArb = fc.record({ x: fc.integer({ min: -500, max: 500 }), y: fc.integer({ min: -500, max: 500 }) });
 /** Point sets with deliberate duplicates (cusps, zero-length stretches). */
@@ -17,18 +18,6 @@ const optionsArb: fc.Arbitrary<SplineOptions> = fc.record({
   closed: fc.boolean(),
   ends: fc.constantFrom(...ENDS),
 });
-
-/** A table that is not parameterize's: the sampler falls back to at(s). */
-function wrapped(arc: ArcLength): ArcLength {
-  return {
-    length: arc.length,
-    segmentCount: arc.segmentCount,
-    method: arc.method,
-    at: (s, out) => arc.at(s, out),
-    atParameter: (f, out) => arc.atParameter(f, out),
-    distanceAt: (segment, u) => arc.distanceAt(segment, u),
-  };
-}
 
 describe('sampleEqualDistances', () => {
   const line = parameterize(
@@ -96,7 +85,7 @@ describe('sampleEqualDistances', () => {
           const swept = new Float64Array(2 * count);
           const fallback = new Float64Array(2 * count);
           sampleEqualDistances(arc, step, count, swept, lastAtEnd);
-          sampleEqualDistances(wrapped(arc), step, count, fallback, lastAtEnd);
+          sampleEqualDistances(foreignArc(arc), step, count, fallback, lastAtEnd);
           const p = newArcPoint();
           const tol = 1e-9 * Math.max(1, arc.length);
           for (let k = 0; k < count; k++) {
