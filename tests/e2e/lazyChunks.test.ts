@@ -78,6 +78,18 @@ async function openHeld(options: HeldOptions = {}): Promise<{ app: AppPage; rele
   return { app: { page, context, errors }, release };
 }
 
+/** Types `value` into the "Tension" field and commits it (Enter). */
+async function typeTension(page: Page, value: string): Promise<void> {
+  const tension = page.getByRole('spinbutton', { name: 'Tension', exact: true });
+  await tension.fill(value);
+  await tension.press('Enter');
+}
+
+/** The tension of a stored document's text; undefined when the text has none (or is null). */
+function tensionOf(text: string | null): number | undefined {
+  return (JSON.parse(text ?? '{}') as { settings?: { tension?: number } }).settings?.tension;
+}
+
 /** The canvas pixels of the curve's teal (green well over red): the drawn path. */
 function curvePixels(page: Page): Promise<number> {
   return page.evaluate(() => {
@@ -207,16 +219,13 @@ describe('chunks loaded on first use', () => {
   it('an edit made before autosave has loaded is saved once it has', async () => {
     const { app, release } = await openHeld();
     await withApp(Promise.resolve(app), async ({ page, errors }) => {
-      const tension = page.getByRole('spinbutton', { name: 'Tension', exact: true });
-      await tension.fill('0.8');
-      await tension.press('Enter');
+      await typeTension(page, '0.8');
       // Nothing can save it yet.
       await page.waitForTimeout(400);
       expect(await savedText(page)).toBe(SAVED);
       release();
       await appStarted(page);
-      const saved = JSON.parse(await waitForSave(page)) as { settings: { tension: number } };
-      expect(saved.settings.tension).toBe(0.8);
+      expect(tensionOf(await waitForSave(page))).toBe(0.8);
       expect(errors).toEqual([]);
     });
   });
@@ -322,9 +331,7 @@ describe('what happens before the parts built after the first frame have loaded'
   it("an edit made before autosave has loaded is saved over the restored save without filing it as another tab's", async () => {
     const { app, release } = await openHeld();
     await withApp(Promise.resolve(app), async ({ page, errors }) => {
-      const tension = page.getByRole('spinbutton', { name: 'Tension', exact: true });
-      await tension.fill('0.8');
-      await tension.press('Enter');
+      await typeTension(page, '0.8');
       release();
       await appStarted(page);
       await waitForSave(page);
@@ -348,23 +355,13 @@ describe('what happens before the parts built after the first frame have loaded'
     await withApp(Promise.resolve(app), async ({ page, errors }) => {
       // Its geometry computed, the restored path is the document.
       await expect.poll(() => page.locator('#editor').getAttribute('aria-busy'), { timeout: 20_000 }).toBe('false');
-      const tension = page.getByRole('spinbutton', { name: 'Tension', exact: true });
-      await tension.fill('0.8');
-      await tension.press('Enter');
+      await typeTension(page, '0.8');
       // The edit's geometry is computed in steps too: it is the document once the canvas is no longer busy.
       await page.waitForTimeout(500);
       await expect.poll(() => page.locator('#editor').getAttribute('aria-busy'), { timeout: 20_000 }).toBe('false');
       release();
       await appStarted(page);
-      await expect
-        .poll(
-          async () => {
-            const text = await savedText(page);
-            return text === null ? null : (JSON.parse(text) as { settings: { tension: number } }).settings.tension;
-          },
-          { timeout: 10_000 },
-        )
-        .toBe(0.8);
+      await expect.poll(async () => tensionOf(await savedText(page)), { timeout: 10_000 }).toBe(0.8);
       expect(await alertText(page)).not.toMatch(/Autosave paused/);
       expect(errors).toEqual([]);
     });
@@ -392,34 +389,27 @@ describe('what happens before the parts built after the first frame have loaded'
   it('an edit made before autosave has loaded is saved when the page is left before it has', async () => {
     const { app } = await openHeld();
     await withApp(Promise.resolve(app), async ({ page }) => {
-      const tension = page.getByRole('spinbutton', { name: 'Tension', exact: true });
-      await tension.fill('0.8');
-      await tension.press('Enter');
+      await typeTension(page, '0.8');
       const other = await otherTab(app);
       // Leaving the page (closing the tab, following a link) fires pagehide.
       await page.goto('about:blank');
       const saved = await other.evaluate((key) => localStorage.getItem(key), AUTOSAVE_KEY);
-      expect((JSON.parse(saved ?? '{}') as { settings?: { tension?: number } }).settings?.tension).toBe(0.8);
+      expect(tensionOf(saved)).toBe(0.8);
     });
   });
 
   it("an edit written on leaving the page, which then comes back (back/forward cache), is not kept as another tab's", async () => {
     const { app, release } = await openHeld();
     await withApp(Promise.resolve(app), async ({ page, errors }) => {
-      const tension = page.getByRole('spinbutton', { name: 'Tension', exact: true });
-      await tension.fill('0.8');
-      await tension.press('Enter');
+      await typeTension(page, '0.8');
       await page.waitForTimeout(300);
       // Left for the back/forward cache, and shown again: the page is the same, its stand-ins have written.
       await page.evaluate(() => window.dispatchEvent(new PageTransitionEvent('pagehide', { persisted: true })));
-      expect((JSON.parse((await savedText(page))!) as { settings: { tension: number } }).settings.tension).toBe(0.8);
+      expect(tensionOf(await savedText(page))).toBe(0.8);
       release();
       await appStarted(page);
-      const tension2 = page.getByRole('spinbutton', { name: 'Tension', exact: true });
-      await tension2.fill('0.6');
-      await tension2.press('Enter');
-      const saved = JSON.parse(await waitForSave(page)) as { settings: { tension: number } };
-      expect(saved.settings.tension).toBe(0.6);
+      await typeTension(page, '0.6');
+      expect(tensionOf(await waitForSave(page))).toBe(0.6);
       expect(await page.evaluate((key) => localStorage.getItem(key), VERSIONS_KEY)).toBeNull();
       expect(await page.getByRole('group', { name: 'Another tab saved' }).isVisible()).toBe(false);
       expect(errors).toEqual([]);
