@@ -12,6 +12,7 @@ import { VERSIONS_BUDGET_CHARS, VERSIONS_KEY } from '../../src/document/versions
 import { CURVE_NOTES } from '../../src/ui/help';
 import { appStarted, closeBrowser, launchBrowser, openApp, reloadApp, withApp, type AppPage } from './harness';
 import { AUTOSAVE_KEY, alertText, savedText, waitForSave } from './persistenceHelpers';
+import { pointCount } from './versionsHelpers';
 
 afterAll(closeBrowser);
 
@@ -189,7 +190,7 @@ describe('chunks loaded on first use', () => {
       expect(requested.length).toBeGreaterThan(0);
       // The page works (a click adds a point), and the save stays as it was well past the autosave delay.
       await page.locator('#editor').click({ position: { x: 200, y: 200 } });
-      await expect.poll(() => page.evaluate(() => window.__pathlab!.store.doc.points.length)).toBe(1);
+      await expect.poll(() => pointCount(page)).toBe(1);
       await page.waitForTimeout(1000);
       expect(await savedText(page)).toBe(saved);
       for (const e of errors) expect(e).toMatch(/Failed to load resource/);
@@ -239,9 +240,7 @@ describe('chunks loaded on first use', () => {
       release();
       await appStarted(page);
       const tension = EXAMPLES.find((e) => e.id === 'tension')!;
-      await expect
-        .poll(() => page.evaluate(() => window.__pathlab!.store.doc.points.length))
-        .toBe(tension.doc.points.length);
+      await expect.poll(() => pointCount(page)).toBe(tension.doc.points.length);
       const index = JSON.parse((await page.evaluate((key) => localStorage.getItem(key), VERSIONS_KEY)) ?? '[]') as {
         points: number | null;
       }[];
@@ -323,7 +322,7 @@ describe('what happens before the parts built after the first frame have loaded'
       expect(prevented).toEqual([true, true]);
       release();
       await appStarted(page);
-      await expect.poll(() => page.evaluate(() => window.__pathlab!.store.doc.points.length)).toBe(5);
+      await expect.poll(() => pointCount(page)).toBe(5);
       expect(errors).toEqual([]);
     });
   });
@@ -434,7 +433,7 @@ describe('what happens before the parts built after the first frame have loaded'
       await expect.poll(() => page.getByRole('button', { name: 'Undo', exact: true }).isEnabled()).toBe(true);
       release();
       await appStarted(page);
-      await expect.poll(() => page.evaluate(() => window.__pathlab!.store.doc.points.length)).toBe(3);
+      await expect.poll(() => pointCount(page)).toBe(3);
       expect(await alertText(page)).toMatch(/Undo brings back your previous path/);
       await page.getByRole('button', { name: 'Undo', exact: true }).click();
       expect(await page.evaluate(() => window.__pathlab!.store.doc.points.length)).toBe(2);
@@ -449,9 +448,7 @@ describe('what happens before the parts built after the first frame have loaded'
       release();
       await appStarted(page);
       const tension = EXAMPLES.find((e) => e.id === 'tension')!;
-      await expect
-        .poll(() => page.evaluate(() => window.__pathlab!.store.doc.points.length))
-        .toBe(tension.doc.points.length);
+      await expect.poll(() => pointCount(page)).toBe(tension.doc.points.length);
       // The link, decoded after the choice, does not replace it.
       await page.waitForTimeout(1000);
       expect(await page.evaluate(() => window.__pathlab!.store.doc.points.length)).toBe(tension.doc.points.length);
