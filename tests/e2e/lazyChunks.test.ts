@@ -436,7 +436,7 @@ describe('what happens before the parts built after the first frame have loaded'
       await expect.poll(() => pointCount(page)).toBe(3);
       expect(await alertText(page)).toMatch(/Undo brings back your previous path/);
       await page.getByRole('button', { name: 'Undo', exact: true }).click();
-      expect(await page.evaluate(() => window.__pathlab!.store.doc.points.length)).toBe(2);
+      expect(await pointCount(page)).toBe(2);
       expect(errors).toEqual([]);
     });
   });
@@ -451,7 +451,7 @@ describe('what happens before the parts built after the first frame have loaded'
       await expect.poll(() => pointCount(page)).toBe(tension.doc.points.length);
       // The link, decoded after the choice, does not replace it.
       await page.waitForTimeout(1000);
-      expect(await page.evaluate(() => window.__pathlab!.store.doc.points.length)).toBe(tension.doc.points.length);
+      expect(await pointCount(page)).toBe(tension.doc.points.length);
       expect(errors).toEqual([]);
     });
   });
