@@ -3,42 +3,20 @@ import { CumulativeTable } from '../../src/spline/cumulativeTable';
 import { parameterize, reparameterize } from '../../src/spline/parameterize';
 import { polylineSpline } from '../helpers/cubicSpline';
 import { expectClose } from '../helpers/close';
+import { countCumulative, gaussTable } from '../helpers/tableWork';
 
 // The table's cost, as its documentation states it: at(s) searches only the short range of node indices its
 // bucket index gives (not the whole table), and a table that takes over another's arrays re-accumulates the
 // distances only from the first changed segment on. Counted through a Proxy on the table's cumulative array.
-
-function table(points: readonly { x: number; y: number }[]): CumulativeTable {
-  const arc = parameterize(polylineSpline(points), { method: 'gauss' });
-  if (!(arc instanceof CumulativeTable)) throw new Error('parameterize builds a CumulativeTable');
-  return arc;
-}
-
-/** Counts the reads and writes of table.cumulative's entries from now on. */
-function count(arc: CumulativeTable): { reads: number; writes: number[] } {
-  const counter = { reads: 0, writes: [] as number[] };
-  const cumulative = new Proxy(arc.cumulative, {
-    get(target, key) {
-      if (typeof key === 'string' && /^\d+$/.test(key)) counter.reads++;
-      return Reflect.get(target, key) as unknown;
-    },
-    set(target, key, value) {
-      if (typeof key === 'string' && /^\d+$/.test(key)) counter.writes.push(Number(key));
-      return Reflect.set(target, key, value);
-    },
-  });
-  Object.defineProperty(arc, 'cumulative', { value: cumulative });
-  return counter;
-}
 
 /** 1,000 straight segments of 10 px along x: 4,000 table entries of 2.5 px, one per bucket. */
 const long = Array.from({ length: 1001 }, (_, i) => ({ x: 10 * i, y: 0 }));
 
 describe('CumulativeTable: the work of at(s) and of a table built in place', () => {
   it('at(s) on 4,000 equal entries reads 4 node distances, not a binary search of the table', () => {
-    const arc = table(long);
+    const arc = gaussTable(long);
     arc.at(0); // fills the bucket index
-    const counter = count(arc);
+    const counter = countCumulative(arc);
     // Node distances (k · 2.5 px, where a distance sits on the first node of its bucket) and others.
     const distances = [0, 2.5, 1235, 5000, 7777.5, 9997.5, 1234.5, 7777.7, 9999, 10_000];
     for (const s of distances) expectClose(arc.at(s).x, s, 1e-9);
@@ -50,8 +28,8 @@ describe('CumulativeTable: the work of at(s) and of a table built in place', () 
 
   it('a table taking over the arrays of the previous one re-accumulates from the first changed segment only', () => {
     const points = long.slice(0, 101);
-    const previous = table(points);
-    const counter = count(previous);
+    const previous = gaussTable(points);
+    const counter = countCumulative(previous);
     const moved = polylineSpline(points.map((p, i) => (i === 60 ? { x: p.x, y: 30 } : p)));
     // Point 60 moved: segments 59 and 60 changed, entries 236 … 239 and 240 … 243 of 4 per segment.
     const next = reparameterize(previous, moved, 59, 60, true);
@@ -67,7 +45,7 @@ describe('CumulativeTable: the work of at(s) and of a table built in place', () 
 
   it('a table built from the previous one without consume leaves the previous one as it was', () => {
     const points = long.slice(0, 101);
-    const previous = table(points);
+    const previous = gaussTable(points);
     const before = parameterize(polylineSpline(points), { method: 'gauss' });
     const moved = polylineSpline(points.map((p, i) => (i === 60 ? { x: p.x, y: 30 } : p)));
     const next = reparameterize(previous, moved, 59, 60);
@@ -79,8 +57,8 @@ describe('CumulativeTable: the work of at(s) and of a table built in place', () 
   });
 
   it('in place, an empty run of changed segments rewrites no distance', () => {
-    const previous = table(long.slice(0, 101));
-    const counter = count(previous);
+    const previous = gaussTable(long.slice(0, 101));
+    const counter = countCumulative(previous);
     const length = previous.length;
     const next = reparameterize(previous, previous.spline, 0, -1, true);
     expect(counter.writes).toEqual([]);
@@ -91,8 +69,8 @@ describe('CumulativeTable: the work of at(s) and of a table built in place', () 
     // A closed polyline of 100 segments; point 0 (= point 100) moved: segments 99 and 0 changed, the run 99 … 100.
     const points = Array.from({ length: 101 }, (_, i) => ({ x: 100 * Math.cos(i / 16), y: 100 * Math.sin(i / 16) }));
     points[100] = { ...points[0]! };
-    const previous = table(points);
-    const counter = count(previous);
+    const previous = gaussTable(points);
+    const counter = countCumulative(previous);
     const movedPoints = points.map((p, i) => (i === 0 || i === 100 ? { x: p.x + 40, y: p.y } : p));
     const moved = polylineSpline(movedPoints);
     const next = reparameterize(previous, moved, 99, 100, true);

@@ -1,34 +1,14 @@
 import { describe, expect, it } from 'vitest';
 import { CumulativeTable } from '../../src/spline/cumulativeTable';
 import type { Measure } from '../../src/spline/measure';
-import { parameterize } from '../../src/spline/parameterize';
 import { sampleEqualDistances } from '../../src/spline/sampleEqualDistances';
-import { polylineSpline } from '../helpers/cubicSpline';
 import { expectClose } from '../helpers/close';
+import { countCumulative, gaussTable } from '../helpers/tableWork';
 
 // The sweep's cost, as its documentation states it: the table entry of each distance is found by stepping
 // forward from the previous one (after one search when `from` > 0), and inside an entry each point is inverted
 // from the one before. Counted on the table itself: reads of `cumulative`, and calls of the measure's invert
 // and invertFrom.
-
-function table(points: readonly { x: number; y: number }[]): CumulativeTable {
-  const arc = parameterize(polylineSpline(points), { method: 'gauss' });
-  if (!(arc instanceof CumulativeTable)) throw new Error('parameterize builds a CumulativeTable');
-  return arc;
-}
-
-/** Counts the reads of table.cumulative's entries from now on. */
-function countReads(arc: CumulativeTable): { reads: number } {
-  const counter = { reads: 0 };
-  const cumulative = new Proxy(arc.cumulative, {
-    get(target, key) {
-      if (typeof key === 'string' && /^\d+$/.test(key)) counter.reads++;
-      return Reflect.get(target, key) as unknown;
-    },
-  });
-  Object.defineProperty(arc, 'cumulative', { value: cumulative });
-  return counter;
-}
 
 /** Counts the calls of the table's invert and invertFrom from now on (the results are the measure's own). */
 function countInversions(arc: CumulativeTable): { invert: number; invertFrom: number } {
@@ -54,9 +34,9 @@ const long = Array.from({ length: 1001 }, (_, i) => ({ x: 10 * i, y: 0 }));
 
 describe('sampleEqualDistances: the work of one sweep', () => {
   it('from > 0 near the end of a long table: the first entry is found by a search, not a walk from node 0', () => {
-    const arc = table(long);
+    const arc = gaussTable(long);
     expect(arc.lengths.length).toBe(4000);
-    const reads = countReads(arc);
+    const reads = countCumulative(arc);
     const out = new Float64Array(2 * 1000);
     // Samples 997 … 999 at 9,970, 9,980 and 9,990 px.
     sampleEqualDistances(arc, 10, 1000, out, false, 997);
@@ -71,8 +51,8 @@ describe('sampleEqualDistances: the work of one sweep', () => {
   });
 
   it('from = 0: no search at all, only the entries the samples pass', () => {
-    const arc = table(long);
-    const reads = countReads(arc);
+    const arc = gaussTable(long);
+    const reads = countCumulative(arc);
     const out = new Float64Array(4);
     // Samples at 0 and 1 px, both in entry 0: each reads node 1 (to see it is past) and node 0.
     sampleEqualDistances(arc, 1, 2, out);
@@ -83,7 +63,7 @@ describe('sampleEqualDistances: the work of one sweep', () => {
 
   it('inverts the first point of each entry afresh and every later one from the point before it', () => {
     // One straight segment of 100 px: the exact methods' 4 entries of 25 px.
-    const arc = table([
+    const arc = gaussTable([
       { x: 0, y: 0 },
       { x: 100, y: 0 },
     ]);
