@@ -5,6 +5,7 @@ import { AUTOSAVE_KEY } from './document/savedText';
 import { createEditorState, setupEditor } from './editor';
 import type { AnimationState, StepInput } from './motion';
 import { createPathModel, createPathStore } from './path';
+import type { ModelParts } from './path/modelParts';
 import {
   createStaticLayer,
   DOT_BUDGET,
@@ -23,7 +24,7 @@ import {
 } from './render';
 import { drawLoading } from './render/drawLoading';
 import { markerViewport } from './render/markerViewport';
-import { parameterize, parameterizeSteps, reparameterize } from './spline';
+import { parameterize } from './spline';
 import { TEST_BUILD, endFrame, installTestHook } from './testHook';
 import type { AnimationView } from './ui/animationView';
 import type { Compare } from './ui/compareSection';
@@ -43,19 +44,30 @@ import { allVisible, fitView } from './view';
 // The autosaved document is read before anything is built, so that the first frame shows it; its reader
 // (the validator) is a chunk fetched only when something is saved. (An async start, not a top-level await:
 // Rolldown turns its chunk optimisations off for a module graph with top-level await.)
-// A restored path of more than DOT_BUDGET points gets its control points' stamping first (otherwise a chunk
-// loaded after the first frame), so that its first frame costs what later ones do.
+// A restored path of more than DOT_BUDGET points gets its control points' stamping and the path model's
+// parts for a moved point and a large path first (otherwise in the chunk loaded after the first frame), so
+// that it is opened in steps and its first frame costs what later ones do.
 void restoreAutosave().then(async (restored) => {
+  let modelParts: ModelParts | null = null;
   if (restored.kind === 'restored' && restored.doc.points.length > DOT_BUDGET) {
-    // Failing, the first frames stamp every point one by one: the same picture, slower.
-    await import('./render/snappedDots').then(
-      (m) => {
-        useSnappedDots(m.drawSnappedDots);
-      },
-      () => undefined,
-    );
+    // Failing, the path is opened in one task and the first frames stamp every point one by one: the same
+    // picture, slower.
+    await Promise.all([
+      import('./render/snappedDots').then(
+        (m) => {
+          useSnappedDots(m.drawSnappedDots);
+        },
+        () => undefined,
+      ),
+      import('./path/modelParts').then(
+        (m) => {
+          modelParts = m.MODEL_PARTS;
+        },
+        () => undefined,
+      ),
+    ]);
   }
-  start(restored);
+  start(restored, modelParts);
 });
 
 /** The parts built once the first frame is drawn (src/afterFirstFrame.ts): the playback and the lower panel. */
@@ -69,8 +81,11 @@ interface Later {
   readonly persistence: Persistence;
 }
 
-/** Builds the app around the autosaved document `restored` and starts the animation loop. */
-function start(restored: Restored): void {
+/**
+ * Builds the app around the autosaved document `restored` and starts the animation loop; `modelParts`: the
+ * path model's parts when they are loaded already.
+ */
+function start(restored: Restored, modelParts: ModelParts | null): void {
   // ---------------------------------------------------------------------------------------------------------
   // DOM
   const canvas = document.querySelector<HTMLCanvasElement>('#editor');
@@ -83,7 +98,7 @@ function start(restored: Restored): void {
 
   // ---------------------------------------------------------------------------------------------------------
   // Document and the derived path: every commit, undo and redo recomputes the path in the path store, first.
-  const model = createPathModel({ parameterize, reparameterize, parameterizeSteps });
+  const model = createPathModel({ parameterize }, modelParts);
   const state = createEditorState();
   const baseStore = createStore(EMPTY_DOCUMENT);
   /** What the canvas says while a large document's geometry is computed in steps (see createPathStore). */
@@ -137,8 +152,9 @@ function start(restored: Restored): void {
     picture = pathPicture(doc, model);
     // One point moving (a drag, a nudge): the static layer keeps everything else and the frame redraws the
     // few segments around it. Any other change rebuilds the static layer, and so does every change while
-    // compare curves (which one point changes along their whole length) are drawn in it.
-    if (change.kind === 'point' && !later?.compare.underlay) {
+    // compare curves (which one point changes along their whole length) are drawn in it, and a point moved
+    // before the model has its parts for it (a full recompute, no affected segments known).
+    if (change.kind === 'point' && model.lastUpdate === 'partial' && !later?.compare.underlay) {
       if (live?.index !== change.index) {
         const range = model.affected(change.index);
         live = { index: change.index, first: range.first, last: range.last };
@@ -519,6 +535,7 @@ function start(restored: Restored): void {
 
   /** Builds the parts of `parts`, in the panel's order, and returns them. */
   function startLater(parts: Later['parts']): Later {
+    model.useParts(parts.MODEL_PARTS);
     useSnappedDots(parts.drawSnappedDots);
     const animation = parts.createAnimationState();
     // A page never starts playing by itself, whether it opens empty or restores saved work: a reload looks

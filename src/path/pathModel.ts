@@ -1,31 +1,22 @@
 import { DEFAULT_SETTINGS, type Change, type PathDocument, type Settings } from '../document';
 import {
-  affectedSegments,
   isClosed,
   createSpline,
   sampleEqualDistances,
   sampleSpline,
-  updateSpline,
   type ArcLength,
   type ArcMethod,
   type SegmentRange,
   type Spline,
 } from '../spline';
-import { markerCoordinates, writeMarkers, writeMarkersSteps } from './markers';
-import { markerRuns, markVisibleSegments, type WorldRect } from './visibleMarkers';
-import { resample } from './resample';
+import { markerCoordinates, writeMarkers } from './markers';
+import type { ModelParts } from './modelParts';
+import type { WorldRect } from './visibleMarkers';
 import { sameCurve, splineOptions } from './splineOptions';
 
-/** The arc-length functions the model calls (src/spline's `parameterize` and `reparameterize`). */
+/** The arc-length function every recompute calls (src/spline's `parameterize`). */
 export interface Parameterizer {
   parameterize(spline: Spline, options: { method: ArcMethod }): ArcLength;
-  /**
-   * A new table for `spline` that reuses `prev` outside segments first … last (inclusive, may wrap); with
-   * `consume`, built in `prev`'s arrays (prev is not read again).
-   */
-  reparameterize(prev: ArcLength, spline: Spline, first: number, last: number, consume?: boolean): ArcLength;
-  /** parameterize in steps (src/spline's `parameterizeSteps`); without it a stepped recompute measures in one step. */
-  parameterizeSteps?(spline: Spline, options: { method: ArcMethod }, perStep: number): Generator<void, ArcLength, void>;
 }
 
 /** Timings of the last recompute, measured around the real calls, ms. */
@@ -93,7 +84,10 @@ export interface PathModel {
    * Null when nothing is deferred or completeMarkers is cheap enough to run at once.
    */
   completeMarkersSteps(): Generator<void, boolean, void> | null;
-  /** The segments control point `index` of the current document shapes (inclusive; may wrap when closed). */
+  /**
+   * The segments control point `index` of the current document shapes (inclusive; may wrap when closed).
+   * None ({ first: 0, last: -1 }) until `useParts`: every change is then a full recompute.
+   */
   affected(index: number): SegmentRange;
   /**
    * When bringing the geometry up to date with `doc` is a full recompute of a large path (see
@@ -102,6 +96,11 @@ export interface PathModel {
    * steps write into buffers of their own until the last). Null when `update` is cheap enough to run at once.
    */
   updateSteps(doc: PathDocument, change?: Change): Generator<void, void, void> | null;
+  /**
+   * Installs what a moved point and a large path need (src/path/modelParts.ts). Until then every change is a
+   * full recompute in one task: the same geometry, at a full recompute's cost, and nothing is run in steps.
+   */
+  useParts(parts: ModelParts): void;
 }
 
 /**
@@ -132,8 +131,11 @@ function reuse(buffer: Float64Array, length: number): Float64Array {
   return new Float64Array(Math.ceil(length * 1.25));
 }
 
-/** Creates the recompute pipeline; it starts with an empty path. */
-export function createPathModel(arcs: Parameterizer): PathModel {
+/**
+ * Creates the recompute pipeline; it starts with an empty path. `parts`: what a moved point and a large path
+ * need (MODEL_PARTS in modelParts.ts), now or later through `useParts`.
+ */
+export function createPathModel(arcs: Parameterizer, parts: ModelParts | null = null): PathModel {
   let doc: PathDocument | null = null;
   let spline = createSpline([], { kind: 'cardinal' });
   /** The buffers behind `samples` and `markers`, grown when a path needs more and otherwise reused. */
@@ -169,6 +171,7 @@ export function createPathModel(arcs: Parameterizer): PathModel {
    * changed shape (their flags are refreshed; all flags when they are not valid), and records their runs.
    */
   function viewportMarkers(
+    p: ModelParts,
     s: Settings,
     closed: boolean,
     sp: Spline,
@@ -183,15 +186,15 @@ export function createPathModel(arcs: Parameterizer): PathModel {
       flagsValid = false;
     } else if (!flagsValid || flags.length !== count) {
       if (flags.length !== count) flags = new Uint8Array(count);
-      markVisibleSegments(sp, viewport, flags);
+      p.markVisibleSegments(sp, viewport, flags);
       flagsValid = true;
     } else if (last >= first) {
-      markVisibleSegments(sp, viewport, flags, first, last);
+      p.markVisibleSegments(sp, viewport, flags, first, last);
     }
     if (runs.length < count + 3) runs = new Int32Array(count + 3);
     const total = markers.length / 2;
     const step = table.length / (s.density * count);
-    const pairs = markerRuns(flags, table, step, total, closed, runs);
+    const pairs = p.markerRuns(flags, table, step, total, closed, runs);
     for (let p = 0; p < pairs; p++) {
       const to = runs[2 * p + 1]!;
       sampleEqualDistances(table, step, to, markers, !closed && to === total, runs[2 * p]);
@@ -200,23 +203,23 @@ export function createPathModel(arcs: Parameterizer): PathModel {
   }
 
   function full(next: PathDocument): void {
-    const steps = fullSteps(next, false);
+    const steps = fullSteps(next, null);
     while (!steps.next().done);
   }
 
   /**
-   * The full recompute, yielding between steps when `inSteps` (then into new buffers, so that the model
-   * stays as it was until the last step); it sets the new state at its end.
+   * The full recompute, yielding between steps when given the `steps` parts (then into new buffers, so that
+   * the model stays as it was until the last step); it sets the new state at its end.
    */
-  function* fullSteps(next: PathDocument, inSteps: boolean): Generator<void, void, void> {
+  function* fullSteps(next: PathDocument, steps: ModelParts | null): Generator<void, void, void> {
     const s = next.settings;
     let t0 = performance.now();
     const sp = createSpline(next.points, splineOptions(s, next.points));
     let interpolation = performance.now() - t0;
     let parameterisation = 0;
     let table: ArcLength;
-    if (inSteps && arcs.parameterizeSteps) {
-      const measuring = arcs.parameterizeSteps(sp, { method: s.arcMethod }, STEP_SEGMENTS);
+    if (steps) {
+      const measuring = steps.parameterizeSteps(sp, { method: s.arcMethod }, STEP_SEGMENTS);
       for (;;) {
         t0 = performance.now();
         const r = measuring.next();
@@ -238,17 +241,17 @@ export function createPathModel(arcs: Parameterizer): PathModel {
     const markerSize = markerCoordinates(s, sp.segmentCount, closed);
     let nextSamples: Float64Array;
     let nextMarkers: Float64Array;
-    if (inSteps) {
+    if (steps) {
       nextSamples = new Float64Array(length);
       const perStep = Math.max(1, Math.floor(STEP_SAMPLES / s.grain));
       for (let first = 0; first < sp.segmentCount; first += perStep) {
         yield;
         t0 = performance.now();
-        resample(sp, s.grain, first, Math.min(sp.segmentCount, first + perStep) - 1, nextSamples);
+        steps.resample(sp, s.grain, first, Math.min(sp.segmentCount, first + perStep) - 1, nextSamples);
         interpolation += performance.now() - t0;
       }
       nextMarkers = new Float64Array(markerSize);
-      yield* writeMarkersSteps(s, closed, sp, table, nextMarkers, STEP_MARKERS);
+      yield* steps.writeMarkersSteps(s, closed, sp, table, nextMarkers, STEP_MARKERS);
       sampleBuffer = nextSamples;
       markerBuffer = nextMarkers;
     } else {
@@ -273,23 +276,23 @@ export function createPathModel(arcs: Parameterizer): PathModel {
   }
 
   /** One point moved: new coefficients, then resample and re-measure only the affected segments. */
-  function partial(next: PathDocument, index: number, deferMarkers: boolean): void {
+  function partial(p: ModelParts, next: PathDocument, index: number, deferMarkers: boolean): void {
     const s = next.settings;
     const t0 = performance.now();
     const options = splineOptions(s, next.points);
-    const range = affectedSegments(next.points.length, options, index);
+    const range = p.affectedSegments(next.points.length, options, index);
     // The previous spline and table are rewritten in place (the model is their only reader): a move of one
     // point of a long path then costs what its few segments cost, not copies of every segment's numbers.
-    const sp = updateSpline(spline, next.points, options, range.first, range.last, true);
+    const sp = p.updateSpline(spline, next.points, options, range.first, range.last, true);
     const t1 = performance.now();
-    const table = range.last < range.first ? arc : arcs.reparameterize(arc, sp, range.first, range.last, true);
+    const table = range.last < range.first ? arc : p.reparameterize(arc, sp, range.first, range.last, true);
     const t2 = performance.now();
     // Written in place only now that nothing can throw any more.
-    resample(sp, s.grain, range.first, range.last, samples);
+    p.resample(sp, s.grain, range.first, range.last, samples);
     const t3 = performance.now();
     const closed = isClosed(next.points.length, s);
     if (deferMarkers && s.arcLength && markers.length / 2 > DEFER_MARKERS) {
-      viewportMarkers(s, closed, sp, table, range.first, range.last);
+      viewportMarkers(p, s, closed, sp, table, range.first, range.last);
     } else if (range.last >= range.first || markerRunsView !== null) {
       writeMarkers(s, closed, sp, table, markers, range.first, range.last);
       markerRunsView = null;
@@ -333,8 +336,8 @@ export function createPathModel(arcs: Parameterizer): PathModel {
       return lastUpdate;
     },
     affected(index) {
-      if (doc === null || index < 0 || index >= doc.points.length) return { first: 0, last: -1 };
-      return affectedSegments(doc.points.length, splineOptions(doc.settings, doc.points), index);
+      if (parts === null || doc === null || index < 0 || index >= doc.points.length) return { first: 0, last: -1 };
+      return parts.affectedSegments(doc.points.length, splineOptions(doc.settings, doc.points), index);
     },
     update(next, change = { kind: 'all' }, deferMarkers = false) {
       if (next === doc) return;
@@ -354,8 +357,8 @@ export function createPathModel(arcs: Parameterizer): PathModel {
           recomputed = false;
         }
         lastUpdate = 'none';
-      } else if (change.kind === 'point') {
-        partial(next, change.index, deferMarkers);
+      } else if (change.kind === 'point' && parts !== null) {
+        partial(parts, next, change.index, deferMarkers);
       }
       doc = next;
       if (recomputed) version++;
@@ -374,20 +377,21 @@ export function createPathModel(arcs: Parameterizer): PathModel {
       }
       viewport = rect;
       flagsValid = false;
-      if (markerRunsView === null || doc === null) return false;
-      viewportMarkers(doc.settings, isClosed(doc.points.length, doc.settings), spline, arc, 0, -1);
+      if (markerRunsView === null || doc === null || parts === null) return false;
+      viewportMarkers(parts, doc.settings, isClosed(doc.points.length, doc.settings), spline, arc, 0, -1);
       return true;
     },
     completeMarkersSteps() {
       const d = doc;
-      if (markerRunsView === null || d === null || !heavy(d)) return null;
+      const p = parts;
+      if (markerRunsView === null || d === null || p === null || !heavy(d)) return null;
       const s = d.settings;
       const sp = spline;
       const table = arc;
       const size = markers.length;
       return (function* () {
         const next = new Float64Array(size);
-        const writing = writeMarkersSteps(s, isClosed(d.points.length, s), sp, table, next, STEP_MARKERS);
+        const writing = p.writeMarkersSteps(s, isClosed(d.points.length, s), sp, table, next, STEP_MARKERS);
         while (!writing.next().done) {
           if (doc !== d) return false;
           yield;
@@ -405,13 +409,17 @@ export function createPathModel(arcs: Parameterizer): PathModel {
       return true;
     },
     updateSteps(next, change = { kind: 'all' }) {
-      if (next === doc || !needsFull(next, change)) return null;
+      const p = parts;
+      if (p === null || next === doc || !needsFull(next, change)) return null;
       if (!heavy(next)) return null;
       return (function* () {
-        yield* fullSteps(next, true);
+        yield* fullSteps(next, p);
         doc = next;
         version++;
       })();
+    },
+    useParts(p) {
+      parts = p;
     },
   };
 
@@ -436,6 +444,7 @@ export function createPathModel(arcs: Parameterizer): PathModel {
     }
     if (prev.points === next.points) return false;
     return !(
+      parts !== null &&
       change.kind === 'point' &&
       samplesFit(samples, spline, prev.settings.grain) &&
       prev.settings.density === next.settings.density &&

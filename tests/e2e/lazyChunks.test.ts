@@ -12,6 +12,7 @@ import { VERSIONS_BUDGET_CHARS, VERSIONS_KEY } from '../../src/document/versions
 import { CURVE_NOTES } from '../../src/ui/help';
 import { appStarted, closeBrowser, launchBrowser, openApp, reloadApp, withApp, type AppPage } from './harness';
 import { AUTOSAVE_KEY, alertText, savedText, waitForSave } from './persistenceHelpers';
+import { FIVE, canvasOrigin, clickCanvas, docPoints, nextFrames } from './editorHelpers';
 import { pointCount } from './versionsHelpers';
 
 afterAll(closeBrowser);
@@ -89,6 +90,11 @@ async function typeTension(page: Page, value: string): Promise<void> {
 /** The tension of a stored document's text; undefined when the text has none (or is null). */
 function tensionOf(text: string | null): number | undefined {
   return (JSON.parse(text ?? '{}') as { settings?: { tension?: number } }).settings?.tension;
+}
+
+/** The canvas's picture, as a data URL. */
+function canvasPixels(page: Page): Promise<string> {
+  return page.evaluate(() => document.querySelector<HTMLCanvasElement>('#editor')!.toDataURL());
 }
 
 /** The canvas pixels of the curve's teal (green well over red): the drawn path. */
@@ -262,6 +268,32 @@ describe('chunks loaded on first use', () => {
       await page.waitForTimeout(400);
       expect(await savedText(page)).toBe(SAVED);
       for (const e of errors) expect(e).toMatch(/Failed to load resource/);
+    });
+  });
+
+  it('a point dragged before the path model has its parts for it is drawn as a full redraw draws it', async () => {
+    const { app, release } = await openHeld({ saved: null });
+    await withApp(Promise.resolve(app), async ({ page, errors }) => {
+      for (const p of FIVE) await clickCanvas(page, p);
+      const o = await canvasOrigin(page);
+      await page.mouse.move(o.x + 420, o.y + 460);
+      await page.mouse.down();
+      for (let k = 1; k <= 10; k++) await page.mouse.move(o.x + 420 + 8 * k, o.y + 460 - 20 * k);
+      await page.mouse.up();
+      await nextFrames(page);
+      const dragged = await canvasPixels(page);
+      release();
+      await appStarted(page);
+      expect((await docPoints(page))[2]).toEqual({ x: 500, y: 260 });
+      // Off and on again: two full redraws of the static layer, with the model's parts loaded.
+      const polygon = page.getByRole('checkbox', { name: 'Show control polygon' });
+      await polygon.click();
+      await nextFrames(page);
+      expect(await canvasPixels(page)).not.toBe(dragged);
+      await polygon.click();
+      await nextFrames(page);
+      expect(await canvasPixels(page)).toBe(dragged);
+      expect(errors).toEqual([]);
     });
   });
 

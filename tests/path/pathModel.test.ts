@@ -4,11 +4,12 @@ import { setSettings } from '../../src/document/edits';
 import { movePoint } from '../../src/document/pointEdits';
 import { EMPTY_DOCUMENT, type PathDocument, type Settings } from '../../src/document/types';
 import { createPathModel } from '../../src/path/pathModel';
-import { parameterize, reparameterize } from '../../src/spline';
+import { parameterize } from '../../src/spline';
 import { expectClose } from '../helpers/close';
 import { SPLINE_KINDS } from '../../src/spline/types';
+import { MODEL_PARTS } from '../../src/path/modelParts';
 
-const arcs = { parameterize, reparameterize };
+const arcs = { parameterize };
 
 const docOf = (points: { x: number; y: number }[], settings: Partial<Settings> = {}): PathDocument => ({
   points,
@@ -22,7 +23,7 @@ function expectArraysClose(a: Float64Array, b: Float64Array, tol: number, what: 
 
 describe('the path model (recompute pipeline)', () => {
   it('an empty document has no samples, no markers and length 0', () => {
-    const model = createPathModel(arcs);
+    const model = createPathModel(arcs, MODEL_PARTS);
     model.update(EMPTY_DOCUMENT);
     expect(model.samples.length).toBe(0);
     expect(model.markers.length).toBe(0);
@@ -30,7 +31,7 @@ describe('the path model (recompute pipeline)', () => {
   });
 
   it('one point: no segment, nothing drawn but the point', () => {
-    const model = createPathModel(arcs);
+    const model = createPathModel(arcs, MODEL_PARTS);
     model.update(docOf([{ x: 1, y: 2 }]));
     expect(model.spline.segmentCount).toBe(0);
     expect(model.samples.length).toBe(0);
@@ -38,7 +39,7 @@ describe('the path model (recompute pipeline)', () => {
 
   it('density 0 gives no markers, with arc length on or off', () => {
     for (const arcLength of [true, false]) {
-      const model = createPathModel(arcs);
+      const model = createPathModel(arcs, MODEL_PARTS);
       model.update(
         docOf(
           [
@@ -54,7 +55,7 @@ describe('the path model (recompute pipeline)', () => {
   });
 
   it('samples grain per segment; density × segments markers, plus the end of an open path with arc length on', () => {
-    const model = createPathModel(arcs);
+    const model = createPathModel(arcs, MODEL_PARTS);
     const doc = docOf(
       [
         { x: 0, y: 0 },
@@ -85,7 +86,7 @@ describe('the path model (recompute pipeline)', () => {
   ];
 
   it('arc length on: markers at equal spacing along the whole curve, a long segment and a short one alike', () => {
-    const model = createPathModel(arcs);
+    const model = createPathModel(arcs, MODEL_PARTS);
     model.update(docOf(LONG_SHORT, { density: 4, arcLength: true, tension: 0 }));
     const m = model.markers;
     // M = 4 · 2 = 8 steps of 100/8 = 12.5 px, both ends included.
@@ -97,7 +98,7 @@ describe('the path model (recompute pipeline)', () => {
   });
 
   it('arc length on: the arc distances of the markers on a curved path are k·L/M (via distanceAt)', () => {
-    const model = createPathModel(arcs);
+    const model = createPathModel(arcs, MODEL_PARTS);
     const points = [
       { x: 0, y: 0 },
       { x: 30, y: 40 },
@@ -124,7 +125,7 @@ describe('the path model (recompute pipeline)', () => {
   });
 
   it('arc length on, closed path: M markers, the closing point not doubled', () => {
-    const model = createPathModel(arcs);
+    const model = createPathModel(arcs, MODEL_PARTS);
     const square = [
       { x: 0, y: 0 },
       { x: 100, y: 0 },
@@ -147,7 +148,7 @@ describe('the path model (recompute pipeline)', () => {
   });
 
   it('arc length off: markers sit at equal steps of u in each segment, bunching on the short one', () => {
-    const model = createPathModel(arcs);
+    const model = createPathModel(arcs, MODEL_PARTS);
     const doc = docOf(LONG_SHORT, { density: 4, arcLength: false, tension: 0 });
     model.update(doc);
     expect(model.markers.length).toBe(2 * 8);
@@ -180,11 +181,11 @@ describe('the path model (recompute pipeline)', () => {
           const doc = docOf(points, { kind, closed, grain: 5, density: 2, arcLength });
           const index = k % points.length;
           const moved = movePoint(doc, index, to);
-          const inc = createPathModel(arcs);
+          const inc = createPathModel(arcs, MODEL_PARTS);
           inc.update(doc);
           inc.update(moved.doc, moved.change);
           if (moved.doc !== doc) expect(inc.lastUpdate).toBe('partial');
-          const ref = createPathModel(arcs);
+          const ref = createPathModel(arcs, MODEL_PARTS);
           ref.update(moved.doc);
           expectArraysClose(inc.samples, ref.samples, 1e-9, 'samples');
           expectClose(inc.arc.length, ref.arc.length, 1e-9, 'length');
@@ -196,8 +197,39 @@ describe('the path model (recompute pipeline)', () => {
     );
   });
 
+  it('before its parts, a moved point is a full recompute with the same geometry; after useParts, partial', () => {
+    const points = Array.from({ length: 30 }, (_, i) => ({ x: 40 * i, y: 100 * Math.sin(i) }));
+    const doc = docOf(points, { grain: 7, density: 3 });
+    const moved = movePoint(doc, 12, { x: 470, y: -80 });
+    const early = createPathModel(arcs);
+    early.update(doc);
+    expect(early.affected(12)).toEqual({ first: 0, last: -1 });
+    early.update(moved.doc, moved.change);
+    expect(early.lastUpdate).toBe('full');
+    const ref = createPathModel(arcs, MODEL_PARTS);
+    ref.update(doc);
+    ref.update(moved.doc, moved.change);
+    expect(ref.lastUpdate).toBe('partial');
+    expectArraysClose(early.samples, ref.samples, 1e-9, 'samples');
+    expectClose(early.arc.length, ref.arc.length, 1e-9, 'length');
+    expectArraysClose(early.markers, ref.markers, 1e-6, 'markers');
+
+    early.useParts(MODEL_PARTS);
+    expect(early.affected(12)).toEqual(ref.affected(12));
+    const back = movePoint(moved.doc, 12, points[12]!);
+    early.update(back.doc, back.change);
+    expect(early.lastUpdate).toBe('partial');
+  });
+
+  it('before its parts, a large path is recomputed in one task, not in steps', () => {
+    const points = Array.from({ length: 20_002 }, (_, i) => ({ x: i, y: i % 2 }));
+    const doc = docOf(points, { grain: 2, density: 1 });
+    expect(createPathModel(arcs).updateSteps(doc)).toBeNull();
+    expect(createPathModel(arcs, MODEL_PARTS).updateSteps(doc)).not.toBeNull();
+  });
+
   it('a rejected document leaves the model as it was', () => {
-    const model = createPathModel(arcs);
+    const model = createPathModel(arcs, MODEL_PARTS);
     const good = docOf([
       { x: 0, y: 0 },
       { x: 50, y: 50 },
@@ -217,7 +249,7 @@ describe('the path model (recompute pipeline)', () => {
   });
 
   it('a setting that does not shape the curve keeps the geometry', () => {
-    const model = createPathModel(arcs);
+    const model = createPathModel(arcs, MODEL_PARTS);
     const doc = docOf([
       { x: 0, y: 0 },
       { x: 50, y: 50 },
@@ -232,7 +264,7 @@ describe('the path model (recompute pipeline)', () => {
   });
 
   it('the version grows with what is recomputed, not with a setting that derives nothing', () => {
-    const model = createPathModel(arcs);
+    const model = createPathModel(arcs, MODEL_PARTS);
     const doc = docOf([
       { x: 0, y: 0 },
       { x: 50, y: 50 },
@@ -256,7 +288,7 @@ describe('the path model (recompute pipeline)', () => {
 
 describe('the path model buffers', () => {
   it('samples and markers of a recompute of the same size land in the buffers already there', () => {
-    const model = createPathModel(arcs);
+    const model = createPathModel(arcs, MODEL_PARTS);
     const points = [
       { x: 0, y: 0 },
       { x: 100, y: 50 },
@@ -271,7 +303,7 @@ describe('the path model buffers', () => {
     expect(model.samples.buffer).toBe(samples);
     expect(model.markers.buffer).toBe(markers);
     // And they hold the new curve, not the old one: equal to a fresh model's.
-    const fresh = createPathModel(arcs);
+    const fresh = createPathModel(arcs, MODEL_PARTS);
     fresh.update(docOf(points, { grain: 32, tension: 0.2 }));
     expectArraysClose(model.samples, fresh.samples, 0, 'samples');
     expectArraysClose(model.markers, fresh.markers, 0, 'markers');

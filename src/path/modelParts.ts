@@ -1,0 +1,35 @@
+// What the path model needs only for a moved point (its few segments recomputed in place) and for a large
+// path (recomputed in steps, markers deferred to the viewport during a drag): a chunk loaded after the first
+// frame (src/afterFirstFrame.ts), or before it for a restored path of more than DOT_BUDGET points (main.ts).
+// Until the model has them, every change is a full recompute in one task: the same geometry.
+import { affectedSegments, parameterizeSteps, reparameterize, updateSpline } from '../spline';
+import { writeMarkersSteps } from './markers';
+import { resample } from './resample';
+import { markerRuns, markVisibleSegments } from './visibleMarkers';
+
+/** The functions of MODEL_PARTS, as the path model calls them. */
+export interface ModelParts {
+  readonly affectedSegments: typeof affectedSegments;
+  readonly updateSpline: typeof updateSpline;
+  /**
+   * A new table for a spline that reuses the previous one outside segments first … last (inclusive, may
+   * wrap); with `consume`, built in the previous table's arrays.
+   */
+  readonly reparameterize: typeof reparameterize;
+  readonly parameterizeSteps: typeof parameterizeSteps;
+  readonly resample: typeof resample;
+  readonly writeMarkersSteps: typeof writeMarkersSteps;
+  readonly markerRuns: typeof markerRuns;
+  readonly markVisibleSegments: typeof markVisibleSegments;
+}
+
+export const MODEL_PARTS: ModelParts = {
+  affectedSegments,
+  updateSpline,
+  reparameterize,
+  parameterizeSteps,
+  resample,
+  writeMarkersSteps,
+  markerRuns,
+  markVisibleSegments,
+};
