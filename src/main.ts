@@ -24,7 +24,8 @@ import {
 } from './render';
 import { drawLoading } from './render/drawLoading';
 import { markerViewport } from './render/markerViewport';
-import { parameterize } from './spline';
+import { GAUSS_MEASURE } from './spline/gaussMeasure';
+import { parameterizeWith, type ArcMethod, type Measures } from './spline/arcMethods';
 import { TEST_BUILD, endFrame, installTestHook } from './testHook';
 import type { AnimationView } from './ui/animationView';
 import type { Compare } from './ui/compareSection';
@@ -45,20 +46,24 @@ import { allVisible, fitView } from './view';
 // (the validator) is a chunk fetched only when something is saved. (An async start, not a top-level await:
 // Rolldown turns its chunk optimisations off for a module graph with top-level await.)
 // A restored path of more than DOT_BUDGET points gets its control points' stamping and the path model's
-// parts for a moved point and a large path first (otherwise in the chunk loaded after the first frame), so
-// that it is opened in steps and its first frame costs what later ones do.
+// parts first (otherwise in the chunk loaded after the first frame), so that it is opened in steps and its
+// first frame costs what later ones do; so does one measured with an arc-length method the first stage
+// leaves out.
 void restoreAutosave().then(async (restored) => {
   let modelParts: ModelParts | null = null;
-  if (restored.kind === 'restored' && restored.doc.points.length > DOT_BUDGET) {
-    // Failing, the path is opened in one task and the first frames stamp every point one by one: the same
-    // picture, slower.
+  const doc = restored.kind === 'restored' ? restored.doc : null;
+  const large = doc !== null && doc.points.length > DOT_BUDGET;
+  if (large || (doc !== null && !firstStageMeasures(doc.settings.arcMethod))) {
+    // Failing, a large path is opened in one task and its first frames stamp every point one by one: the
+    // same picture, slower; a path of another method is refused, with the message why, and its save kept.
     await Promise.all([
-      import('./render/snappedDots').then(
-        (m) => {
-          useSnappedDots(m.drawSnappedDots);
-        },
-        () => undefined,
-      ),
+      large &&
+        import('./render/snappedDots').then(
+          (m) => {
+            useSnappedDots(m.drawSnappedDots);
+          },
+          () => undefined,
+        ),
       import('./path/modelParts').then(
         (m) => {
           modelParts = m.MODEL_PARTS;
@@ -69,6 +74,15 @@ void restoreAutosave().then(async (restored) => {
   }
   start(restored, modelParts);
 });
+
+/**
+ * The arc-length methods the path model measures before it has its parts (src/path/modelParts.ts, whose
+ * parameterize has every method): the default one.
+ */
+const FIRST_STAGE_MEASURES: Measures = { gauss: GAUSS_MEASURE };
+function firstStageMeasures(method: ArcMethod): boolean {
+  return FIRST_STAGE_MEASURES[method] !== undefined;
+}
 
 /** The parts built once the first frame is drawn (src/afterFirstFrame.ts): the playback and the lower panel. */
 interface Later {
@@ -98,7 +112,10 @@ function start(restored: Restored, modelParts: ModelParts | null): void {
 
   // ---------------------------------------------------------------------------------------------------------
   // Document and the derived path: every commit, undo and redo recomputes the path in the path store, first.
-  const model = createPathModel({ parameterize }, modelParts);
+  const model = createPathModel(
+    { parameterize: (spline, options) => parameterizeWith(FIRST_STAGE_MEASURES, spline, options) },
+    modelParts,
+  );
   const state = createEditorState();
   const baseStore = createStore(EMPTY_DOCUMENT);
   /** What the canvas says while a large document's geometry is computed in steps (see createPathStore). */
@@ -270,6 +287,10 @@ function start(restored: Restored, modelParts: ModelParts | null): void {
       state.selected = index;
       requestRender();
     },
+    // An arc-length method chosen before its code has loaded (the first moments after the first frame) is
+    // committed once it has.
+    settingsReady: (patch) =>
+      later || laterFailed || patch.arcMethod === undefined || firstStageMeasures(patch.arcMethod) ? null : laterReady,
   });
   showMessage = (text) => {
     panel.showMessage(text, 'error');

@@ -1,5 +1,5 @@
 import type { Ends, Point, SplineKind } from '../spline/types';
-import type { ArcMethod } from '../spline/parameterize';
+import type { ArcMethod } from '../spline/arcMethods';
 import type { HeadingConvention, LoopMode, Profile } from '../motion/types';
 
 /** The sprites that can drive the path, in the order the panel offers them. */

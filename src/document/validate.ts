@@ -1,5 +1,5 @@
 import { ENDS, SPLINE_KINDS as KINDS, type SplineKind } from '../spline/types';
-import { ARC_METHODS } from '../spline/parameterize';
+import { ARC_METHODS } from '../spline/arcMethods';
 import { LOOP_MODES as LOOPS, PROFILE_KINDS, type Profile } from '../motion/types';
 import { checkNumber, type NumberRange } from './checkNumber';
 import {

@@ -1,14 +1,17 @@
-// What the path model needs only for a moved point (its few segments recomputed in place) and for a large
-// path (recomputed in steps, markers deferred to the viewport during a drag): a chunk loaded after the first
-// frame (src/afterFirstFrame.ts), or before it for a restored path of more than DOT_BUDGET points (main.ts).
-// Until the model has them, every change is a full recompute in one task: the same geometry.
-import { affectedSegments, parameterizeSteps, reparameterize, updateSpline } from '../spline';
+// What the path model needs only for a moved point (its few segments recomputed in place), for a large path
+// (recomputed in steps, markers deferred to the viewport during a drag) and for the arc-length methods other
+// than the default: a chunk loaded after the first frame (src/afterFirstFrame.ts), or before it for a
+// restored path that needs it (main.ts). Until the model has them, every change is a full recompute in one
+// task, with the methods the model was made with.
+import { affectedSegments, parameterize, parameterizeSteps, reparameterize, updateSpline } from '../spline';
 import { writeMarkersSteps } from './markers';
 import { resample } from './resample';
 import { markerRuns, markVisibleSegments } from './visibleMarkers';
 
 /** The functions of MODEL_PARTS, as the path model calls them. */
 export interface ModelParts {
+  /** Every arc-length method's parameterize. */
+  readonly parameterize: typeof parameterize;
   readonly affectedSegments: typeof affectedSegments;
   readonly updateSpline: typeof updateSpline;
   /**
@@ -24,6 +27,7 @@ export interface ModelParts {
 }
 
 export const MODEL_PARTS: ModelParts = {
+  parameterize,
   affectedSegments,
   updateSpline,
   reparameterize,

@@ -14,7 +14,10 @@ import type { ModelParts } from './modelParts';
 import type { WorldRect } from './visibleMarkers';
 import { sameCurve, splineOptions } from './splineOptions';
 
-/** The arc-length function every recompute calls (src/spline's `parameterize`). */
+/**
+ * The arc-length function the model calls until it has its parts (src/spline's `parameterize`, or
+ * `parameterizeWith` some of the methods).
+ */
 export interface Parameterizer {
   parameterize(spline: Spline, options: { method: ArcMethod }): ArcLength;
 }
@@ -97,8 +100,9 @@ export interface PathModel {
    */
   updateSteps(doc: PathDocument, change?: Change): Generator<void, void, void> | null;
   /**
-   * Installs what a moved point and a large path need (src/path/modelParts.ts). Until then every change is a
-   * full recompute in one task: the same geometry, at a full recompute's cost, and nothing is run in steps.
+   * Installs what a moved point, a large path and every arc-length method need (src/path/modelParts.ts).
+   * Until then every change is a full recompute in one task (the same geometry, at a full recompute's cost;
+   * nothing is run in steps) measured with the model's own `parameterize`.
    */
   useParts(parts: ModelParts): void;
 }
@@ -232,7 +236,7 @@ export function createPathModel(arcs: Parameterizer, parts: ModelParts | null = 
       }
     } else {
       t0 = performance.now();
-      table = arcs.parameterize(sp, { method: s.arcMethod });
+      table = (parts ?? arcs).parameterize(sp, { method: s.arcMethod });
       parameterisation = performance.now() - t0;
     }
     // Written into the buffers only now that nothing can throw any more.

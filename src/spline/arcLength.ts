@@ -1,4 +1,4 @@
-import type { ArcMethod } from './parameterize';
+import type { ArcMethod } from './arcMethods';
 
 /** A point on the path found by arc distance or by spline parameter. Reused when passed as `out`. */
 export interface ArcPoint {

@@ -1,7 +1,7 @@
 import * as fill from './fillArcPoint';
 import type { Measure, MeasuredTable } from './measure';
 import { newArcPoint, type ArcLength, type ArcPoint } from './arcLength';
-import type { ArcMethod } from './parameterize';
+import type { ArcMethod } from './arcMethods';
 import type { Spline } from './types';
 
 // Bound once at load: see speedIntegral.ts on why hot paths do not call through an imported name.

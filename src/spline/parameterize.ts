@@ -1,4 +1,5 @@
 import type { ArcLength } from './arcLength';
+import { checkFinite, newTable, parameterizeWith, type ArcMethod, type ParameterizeOptions } from './arcMethods';
 import { CHORDS_MEASURE } from './chordsMeasure';
 import { CumulativeTable } from './cumulativeTable';
 import { GAUSS_MEASURE } from './gaussMeasure';
@@ -7,29 +8,7 @@ import { SIMPSON_MEASURE } from './simpsonMeasure';
 import type { Spline } from './types';
 
 export { newArcPoint, type ArcLength, type ArcPoint } from './arcLength';
-
-/** How the arc-length table is integrated. */
-export const ARC_METHODS = ['simpson', 'gauss', 'chords'] as const;
-export type ArcMethod = (typeof ARC_METHODS)[number];
-
-export interface ParameterizeOptions {
-  /**
-   * 'gauss' (default): adaptive Gauss–Legendre on |P′(u)| whose order and bisections are chosen from a proven
-   * error bound (speedIntegral.ts). 'simpson': adaptive Simpson on |P′(u)|, split at the speed minima.
-   * 'chords': summed chord lengths of a sampled polyline, as three.js does (approximate; kept for comparison).
-   * The default is gauss because it is the faster at equal accuracy: `npm run bench` prints both, and the
-   * README records the figures.
-   */
-  method?: ArcMethod;
-  /**
-   * Relative tolerance of each segment's length, in (0, 1e-3]; default 1e-10. Exact methods only. It is
-   * taken relative to the segment's Bézier control polygon, which is at least its length; for 'gauss' it is
-   * a proven bound on the error (up to rounding), for 'simpson' the rule's own estimate.
-   */
-  tolerance?: number;
-  /** Chords per segment for 'chords', an integer in [1, 65536]; default 64. */
-  chords?: number;
-}
+export { ARC_METHODS, parameterizeWith, type ArcMethod, type Measures, type ParameterizeOptions } from './arcMethods';
 
 /** Each method's measure: every entry of ARC_METHODS has one, and nothing else does. */
 export const MEASURES: { readonly [M in ArcMethod]: Measure } = {
@@ -38,23 +17,13 @@ export const MEASURES: { readonly [M in ArcMethod]: Measure } = {
   chords: CHORDS_MEASURE,
 };
 
-const DEFAULT_TOLERANCE = 1e-10;
-const DEFAULT_CHORDS = 64;
-
-/** "'simpson', 'gauss' or 'chords'": the methods as a message lists them. */
-const METHOD_LIST = ARC_METHODS.map((m) => `'${m}'`)
-  .join(', ')
-  .replace(/, ([^,]*)$/, ' or $1');
-
 /**
  * Builds the arc-length table of a spline: the lengths of a method-chosen number of equal-u entries per segment
  * (four for the exact methods, one per chord for 'chords'), accumulated in one Float64Array across all segments.
  * @throws RangeError for a bad option, or a spline coefficient that is not a finite number.
  */
 export function parameterize(spline: Spline, options: ParameterizeOptions = {}): ArcLength {
-  const table = newTable(spline, options);
-  table.measureSegments(0, spline.segmentCount - 1);
-  return table;
+  return parameterizeWith(MEASURES, spline, options);
 }
 
 /**
@@ -68,7 +37,7 @@ export function* parameterizeSteps(
   options: ParameterizeOptions,
   perStep: number,
 ): Generator<void, ArcLength, void> {
-  const table = newTable(spline, options);
+  const table = newTable(spline, options, MEASURES);
   const n = spline.segmentCount;
   for (let first = 0; first < n; first += perStep) {
     yield;
@@ -77,35 +46,6 @@ export function* parameterizeSteps(
   }
   if (n === 0) table.measureSegments(0, -1);
   return table;
-}
-
-/** An empty table for `spline` with checked options and coefficients. */
-function newTable(spline: Spline, options: ParameterizeOptions): CumulativeTable {
-  const { method = 'gauss', tolerance = DEFAULT_TOLERANCE, chords = DEFAULT_CHORDS } = options;
-  // Typed callers can pass only an ArcMethod, but a JS caller may pass anything: check it as unknown.
-  const requested: unknown = method;
-  if (!(ARC_METHODS as readonly unknown[]).includes(requested)) {
-    throw new RangeError(`Arc-length method must be ${METHOD_LIST}, not ${String(requested)}.`);
-  }
-  if (!(tolerance > 0 && tolerance <= 1e-3)) {
-    throw new RangeError(`Arc-length tolerance must be a number in (0, 1e-3], got ${tolerance}.`);
-  }
-  if (!(Number.isInteger(chords) && chords >= 1 && chords <= 65536)) {
-    throw new RangeError(`Chords per segment must be an integer in [1, 65536], got ${chords}.`);
-  }
-  checkFinite(spline.coefficients, 0, spline.segmentCount - 1);
-  return new CumulativeTable(spline, method, MEASURES[method], tolerance, chords, null);
-}
-
-/** Throws a RangeError naming the first segment in first … last with a coefficient that is not finite. */
-function checkFinite(coefficients: Float64Array, first: number, last: number): void {
-  for (let i = first; i <= last; i++) {
-    for (let k = 8 * i; k < 8 * i + 8; k++) {
-      if (!Number.isFinite(coefficients[k]!)) {
-        throw new RangeError(`Segment ${i} has a coefficient that is not a finite number (${coefficients[k]}).`);
-      }
-    }
-  }
 }
 
 /**

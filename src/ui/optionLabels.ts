@@ -3,7 +3,7 @@
 // without a label a type error.
 import type { SpriteAnchor, SpriteKind } from '../document';
 import type { LoopMode, ProfileKind } from '../motion/types';
-import type { ArcMethod } from '../spline/parameterize';
+import type { ArcMethod } from '../spline/arcMethods';
 import type { Ends, SplineKind } from '../spline/types';
 
 export const SPLINE_KIND_LABELS: Readonly<Record<SplineKind, string>> = {

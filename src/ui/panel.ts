@@ -108,7 +108,23 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
 
   // Declared here, assigned below: commits re-render when the store refuses an edit.
   let render: (force: boolean) => void = () => undefined;
+  /** Each setting's latest choice, by number: a choice that waited commits only if none came after it. */
+  const choices = new Map<string, number>();
+  let choiceCount = 0;
   const commitSettings = (patch: Partial<Settings>, merge?: string): void => {
+    const choice = ++choiceCount;
+    const keys = Object.keys(patch);
+    for (const key of keys) choices.set(key, choice);
+    const wait = actions.settingsReady?.(patch) ?? null;
+    if (wait) {
+      void wait.then(() => {
+        if (keys.every((key) => choices.get(key) === choice)) commitNow(patch, merge);
+      });
+      return;
+    }
+    commitNow(patch, merge);
+  };
+  const commitNow = (patch: Partial<Settings>, merge?: string): void => {
     let edit;
     try {
       edit = setSettings(store.doc, patch);

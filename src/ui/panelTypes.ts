@@ -1,4 +1,5 @@
 /** The contract between the control panel (src/ui/panel.ts) and the wiring in src/main.ts. */
+import type { Settings } from '../document';
 import type { createPointTcbGroup } from './pointTcbGroup';
 
 /** What the panel asks the app to do beyond editing the document (which it does through the store). */
@@ -13,6 +14,11 @@ export interface PanelActions {
   selectedPoint(): number | null;
   /** Selects control point `index` on the canvas. */
   selectPoint(index: number): void;
+  /**
+   * Null when the settings of `patch` can be committed at once, else what they wait for first (the code of
+   * an arc-length method loaded after the first frame). Absent: always at once.
+   */
+  settingsReady?(patch: Partial<Settings>): Promise<unknown> | null;
 }
 
 /** Live figures shown in the panel's <output> readouts. Omitted fields keep their last value. */

@@ -2,7 +2,7 @@
 // the selects built from the one list of each kind (SPLINE_KINDS, ENDS, ...).
 import { LIMITS, SPRITE_ANCHORS, SPRITE_KINDS, type NumberSpec, type SpriteAnchor, type SpriteKind } from '../document';
 import { LOOP_MODES, PROFILE_KINDS, type LoopMode, type ProfileKind } from '../motion/types';
-import { ARC_METHODS, type ArcMethod } from '../spline/parameterize';
+import { ARC_METHODS, type ArcMethod } from '../spline/arcMethods';
 import { ENDS, SPLINE_KINDS, type Ends, type SplineKind } from '../spline/types';
 import {
   checkboxControl,

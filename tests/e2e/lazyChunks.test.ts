@@ -7,7 +7,7 @@ import { afterAll, describe, expect, inject, it } from 'vitest';
 import { EXAMPLES } from '../../src/document/examples';
 import { serialize } from '../../src/document/schema';
 import { encodeShareHash } from '../../src/document/share';
-import { EMPTY_DOCUMENT } from '../../src/document/types';
+import { EMPTY_DOCUMENT, type PathDocument } from '../../src/document/types';
 import { VERSIONS_BUDGET_CHARS, VERSIONS_KEY } from '../../src/document/versions';
 import { CURVE_NOTES } from '../../src/ui/help';
 import { appStarted, closeBrowser, launchBrowser, openApp, reloadApp, withApp, type AppPage } from './harness';
@@ -18,14 +18,15 @@ import { pointCount } from './versionsHelpers';
 afterAll(closeBrowser);
 
 /** The autosaved document the held-back pages start from: three points, tension 0.5. */
-const SAVED = serialize({
+const SAVED_DOC: PathDocument = {
   ...EMPTY_DOCUMENT,
   points: [
     { x: 200, y: 300 },
     { x: 450, y: 150 },
     { x: 700, y: 350 },
   ],
-});
+};
+const SAVED = serialize(SAVED_DOC);
 
 interface HeldOptions {
   /** Refuse the chunk instead of holding it. */
@@ -294,6 +295,56 @@ describe('chunks loaded on first use', () => {
       await nextFrames(page);
       expect(await canvasPixels(page)).toBe(dragged);
       expect(errors).toEqual([]);
+    });
+  });
+
+  it('an arc-length method chosen before its code has loaded is measured once it has; a later choice wins', async () => {
+    const { app, release } = await openHeld();
+    await withApp(Promise.resolve(app), async ({ page, errors }) => {
+      const method = page.getByLabel('Arc-length method', { exact: true });
+      await method.selectOption('simpson');
+      await method.selectOption('chords');
+      release();
+      await appStarted(page);
+      await expect.poll(() => page.evaluate(() => window.__pathlab!.model.arc.method)).toBe('chords');
+      expect(await page.evaluate(() => window.__pathlab!.store.doc.settings.arcMethod)).toBe('chords');
+      expect(await method.inputValue()).toBe('chords');
+      expect(await alertText(page)).toBe('');
+      expect(errors).toEqual([]);
+    });
+    // Chosen, then the default chosen again: the default, at once, stays.
+    const again = await openHeld();
+    await withApp(Promise.resolve(again.app), async ({ page, errors }) => {
+      const method = page.getByLabel('Arc-length method', { exact: true });
+      await method.selectOption('simpson');
+      await method.selectOption('gauss');
+      again.release();
+      await appStarted(page);
+      await page.waitForTimeout(200);
+      expect(await page.evaluate(() => window.__pathlab!.store.doc.settings.arcMethod)).toBe('gauss');
+      expect(await method.inputValue()).toBe('gauss');
+      expect(errors).toEqual([]);
+    });
+  });
+
+  it("a restored path measured with another arc-length method waits for the model's parts", async () => {
+    const simpson = serialize({ ...SAVED_DOC, settings: { ...SAVED_DOC.settings, arcMethod: 'simpson' } });
+    const { app, release } = await openHeld({ saved: simpson, chunk: 'modelParts' });
+    await withApp(Promise.resolve(app), async ({ page, errors }) => {
+      await page.waitForTimeout(400);
+      expect(await curvePixels(page)).toBe(0);
+      release();
+      await appStarted(page);
+      expect(await curvePixels(page)).toBeGreaterThan(200);
+      expect(await page.evaluate(() => window.__pathlab!.model.arc.method)).toBe('simpson');
+      expect(errors).toEqual([]);
+    });
+    // Refused (offline before the service worker stored the app): the alert says so, and the save is kept.
+    const refused = await openHeld({ saved: simpson, chunk: 'modelParts', refuse: true });
+    await withApp(Promise.resolve(refused.app), async ({ page }) => {
+      await expect.poll(() => alertText(page)).toMatch(/could not be loaded/);
+      await page.waitForTimeout(400);
+      expect(await savedText(page)).toBe(simpson);
     });
   });
 

@@ -8,6 +8,8 @@ import { parameterize } from '../../src/spline';
 import { expectClose } from '../helpers/close';
 import { SPLINE_KINDS } from '../../src/spline/types';
 import { MODEL_PARTS } from '../../src/path/modelParts';
+import { parameterizeWith } from '../../src/spline/arcMethods';
+import { GAUSS_MEASURE } from '../../src/spline/gaussMeasure';
 
 const arcs = { parameterize };
 
@@ -219,6 +221,22 @@ describe('the path model (recompute pipeline)', () => {
     const back = movePoint(moved.doc, 12, points[12]!);
     early.update(back.doc, back.change);
     expect(early.lastUpdate).toBe('partial');
+  });
+
+  it('before its parts, the model measures with its own parameterize; after useParts, with every method', () => {
+    const gaussOnly = createPathModel({
+      parameterize: (spline, options) => parameterizeWith({ gauss: GAUSS_MEASURE }, spline, options),
+    });
+    const doc = docOf(LONG_SHORT);
+    gaussOnly.update(doc);
+    const simpson = setSettings(doc, { arcMethod: 'simpson' });
+    expect(() => {
+      gaussOnly.update(simpson.doc, simpson.change);
+    }).toThrow(new RangeError("The 'simpson' arc-length method is not loaded."));
+    expect(gaussOnly.doc).toBe(doc);
+    gaussOnly.useParts(MODEL_PARTS);
+    gaussOnly.update(simpson.doc, simpson.change);
+    expect(gaussOnly.arc.method).toBe('simpson');
   });
 
   it('before its parts, a large path is recomputed in one task, not in steps', () => {
