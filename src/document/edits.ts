@@ -1,51 +1,11 @@
 import { checkNumber } from './checkNumber';
 import type { Change } from './store';
-import { LIMITS, type PathDocument, type PointTcb, type Settings } from './types';
+import { LIMITS, type PathDocument, type Settings } from './types';
 
 /** The result of an edit: the new document and a hint for the store about what changed. */
 export interface Edit {
   readonly doc: PathDocument;
   readonly change: Change;
-}
-
-/** Throws a RangeError, saying what could not be done, unless `index` names a point of `doc`. */
-export function checkIndex(doc: PathDocument, index: number, what: string): void {
-  if (!Number.isInteger(index) || index < 0 || index >= doc.points.length) {
-    throw new RangeError(`Cannot ${what} point ${String(index)}: the path has ${doc.points.length} points.`);
-  }
-}
-
-/** A change to a point's Kochanek–Bartels overrides: a number sets one, null clears it, undefined keeps it. */
-export type PointTcbPatch = { readonly [K in keyof PointTcb]?: number | null };
-
-const TCB_LABELS = { tension: 'Point tension', continuity: 'Point continuity', bias: 'Point bias' } as const;
-
-/**
- * Sets or clears Kochanek–Bartels overrides of point `index` (each ∈ [−1, 1]; null clears one, and a point
- * left with none has no `tcb`). Nothing changing returns the same document (no undo step).
- * @throws RangeError for a bad index or a value out of range, naming the field.
- */
-export function setPointTcb(doc: PathDocument, index: number, patch: PointTcbPatch): Edit {
-  checkIndex(doc, index, 'change');
-  const old = doc.points[index]!;
-  const next: { tension?: number; continuity?: number; bias?: number } = {};
-  for (const key of Object.keys(TCB_LABELS) as (keyof PointTcb)[]) {
-    const value = patch[key];
-    if (value === null) continue; // cleared
-    if (value === undefined) {
-      const kept = old.tcb?.[key];
-      if (kept !== undefined) next[key] = kept;
-      continue;
-    }
-    const wrong = checkNumber(value, { label: TCB_LABELS[key], ...LIMITS.pointTcb });
-    if (wrong !== undefined) throw new RangeError(wrong);
-    next[key] = value + 0;
-  }
-  const same = (['tension', 'continuity', 'bias'] as const).every((k) => old.tcb?.[k] === next[k]);
-  if (same) return { doc, change: { kind: 'point', index } };
-  const points = doc.points.slice();
-  points[index] = Object.keys(next).length === 0 ? { x: old.x, y: old.y } : { x: old.x, y: old.y, tcb: next };
-  return { doc: { ...doc, points }, change: { kind: 'point', index } };
 }
 
 /** Removes every point; the settings stay. An empty path returns the same document. */

@@ -12,9 +12,9 @@ export { DEFAULT_SETTINGS, EMPTY_DOCUMENT, HEADING_CONVENTIONS, LIMITS, SPRITE_A
 export { checkNumber, requirement, type NumberRange, type NumberSpec } from './checkNumber';
 export type { Change, CommitOptions, Listener, Store } from './store';
 export { createStore, HISTORY_LIMIT } from './store';
-export type { Edit, PointTcbPatch } from './edits';
-export { clearPoints, setPointTcb, setSettings } from './edits';
-export { addPoint, deletePoint, insertPoint, movePoint } from './pointEdits';
+export type { Edit } from './edits';
+export { clearPoints, setSettings } from './edits';
+export { addPoint, deletePoint, insertPoint, movePoint, setPointTcb, type PointTcbPatch } from './pointEdits';
 export { formatBytes, overSizeLimit, serialize, MAX_DOCUMENT_BYTES } from './serialize';
 // The reader (parseDocument in ./schema, with ./validate, and ./restoreSaved) is not exported here: it is a
 // chunk of its own, which the modules that read documents import directly.

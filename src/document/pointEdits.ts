@@ -1,9 +1,51 @@
 // The edits of the points themselves: add, move, insert and delete, made by the pointer gestures, the
-// keyboard and the Points table (all chunks loaded on first use), apart from the edits the panel makes
-// (edits.ts), so that the initial JavaScript carries none of them.
+// keyboard and the Points table, and a point's Kochanek–Bartels overrides, made by the "Selected point"
+// group (all loaded after the first frame or on first use), apart from the edits the panel makes (edits.ts),
+// so that the initial JavaScript carries none of them.
 import type { Point } from '../spline/types';
-import { checkIndex, type Edit } from './edits';
-import { LIMITS, type PathDocument } from './types';
+import { checkNumber } from './checkNumber';
+import type { Edit } from './edits';
+import { LIMITS, type PathDocument, type PointTcb } from './types';
+
+/** Throws a RangeError, saying what could not be done, unless `index` names a point of `doc`. */
+export function checkIndex(doc: PathDocument, index: number, what: string): void {
+  if (!Number.isInteger(index) || index < 0 || index >= doc.points.length) {
+    throw new RangeError(`Cannot ${what} point ${String(index)}: the path has ${doc.points.length} points.`);
+  }
+}
+
+/** A change to a point's Kochanek–Bartels overrides: a number sets one, null clears it, undefined keeps it. */
+export type PointTcbPatch = { readonly [K in keyof PointTcb]?: number | null };
+
+const TCB_LABELS = { tension: 'Point tension', continuity: 'Point continuity', bias: 'Point bias' } as const;
+
+/**
+ * Sets or clears Kochanek–Bartels overrides of point `index` (each ∈ [−1, 1]; null clears one, and a point
+ * left with none has no `tcb`). Nothing changing returns the same document (no undo step).
+ * @throws RangeError for a bad index or a value out of range, naming the field.
+ */
+export function setPointTcb(doc: PathDocument, index: number, patch: PointTcbPatch): Edit {
+  checkIndex(doc, index, 'change');
+  const old = doc.points[index]!;
+  const next: { tension?: number; continuity?: number; bias?: number } = {};
+  for (const key of Object.keys(TCB_LABELS) as (keyof PointTcb)[]) {
+    const value = patch[key];
+    if (value === null) continue; // cleared
+    if (value === undefined) {
+      const kept = old.tcb?.[key];
+      if (kept !== undefined) next[key] = kept;
+      continue;
+    }
+    const wrong = checkNumber(value, { label: TCB_LABELS[key], ...LIMITS.pointTcb });
+    if (wrong !== undefined) throw new RangeError(wrong);
+    next[key] = value + 0;
+  }
+  const same = (['tension', 'continuity', 'bias'] as const).every((k) => old.tcb?.[k] === next[k]);
+  if (same) return { doc, change: { kind: 'point', index } };
+  const points = doc.points.slice();
+  points[index] = Object.keys(next).length === 0 ? { x: old.x, y: old.y } : { x: old.x, y: old.y, tcb: next };
+  return { doc: { ...doc, points }, change: { kind: 'point', index } };
+}
 
 function checkPoint(p: Point): void {
   if (!Number.isFinite(p.x) || !Number.isFinite(p.y)) {

@@ -4,7 +4,7 @@
 // restored path that needs it (main.ts). Until the model has them, every change is a full recompute in one
 // task, with the methods the model was made with.
 import { affectedSegments, parameterize, parameterizeSteps, reparameterize, updateSpline } from '../spline';
-import { writeMarkersSteps } from './markers';
+import { writeMarkersSteps } from './markerSteps';
 import { resample } from './resample';
 import { markerRuns, markVisibleSegments } from './visibleMarkers';
 

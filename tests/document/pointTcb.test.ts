@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { setPointTcb, setSettings } from '../../src/document/edits';
+import { setSettings } from '../../src/document/edits';
+import { setPointTcb } from '../../src/document/pointEdits';
 import { deletePoint, insertPoint, movePoint } from '../../src/document/pointEdits';
 import { createStore } from '../../src/document/store';
 import { EMPTY_DOCUMENT, type PathDocument } from '../../src/document/types';
