@@ -1,6 +1,6 @@
 // Wiring: builds the pieces and owns the one animation loop. The only file that queries the DOM.
 import './style.css';
-import { createStore, EMPTY_DOCUMENT, type Change, type PathDocument } from './document';
+import { createStore, EMPTY_DOCUMENT, type Change, type PathDocument, type Settings } from './document';
 import { AUTOSAVE_KEY } from './document/savedText';
 import { createEditorState, setupEditor } from './editor';
 import type { AnimationState, StepInput } from './motion';
@@ -25,7 +25,9 @@ import {
 import { drawLoading } from './render/drawLoading';
 import { markerViewport } from './render/markerViewport';
 import { GAUSS_MEASURE } from './spline/gaussMeasure';
-import { parameterizeWith, type ArcMethod, type Measures } from './spline/arcMethods';
+import { parameterizeWith, type Measures } from './spline/arcMethods';
+import { createSplineWith } from './spline/createSplineWith';
+import type { SplineKind } from './spline/types';
 import { TEST_BUILD, endFrame, installTestHook } from './testHook';
 import type { AnimationView } from './ui/animationView';
 import type { Compare } from './ui/compareSection';
@@ -47,15 +49,16 @@ import { allVisible, fitView } from './view';
 // Rolldown turns its chunk optimisations off for a module graph with top-level await.)
 // A restored path of more than DOT_BUDGET points gets its control points' stamping and the path model's
 // parts first (otherwise in the chunk loaded after the first frame), so that it is opened in steps and its
-// first frame costs what later ones do; so does one measured with an arc-length method the first stage
+// first frame costs what later ones do; so does one of a curve kind or arc-length method the first stage
 // leaves out.
 void restoreAutosave().then(async (restored) => {
   let modelParts: ModelParts | null = null;
   const doc = restored.kind === 'restored' ? restored.doc : null;
   const large = doc !== null && doc.points.length > DOT_BUDGET;
-  if (large || (doc !== null && !firstStageMeasures(doc.settings.arcMethod))) {
+  if (large || (doc !== null && !inFirstStage(doc.settings))) {
     // Failing, a large path is opened in one task and its first frames stamp every point one by one: the
-    // same picture, slower; a path of another method is refused, with the message why, and its save kept.
+    // same picture, slower; a path of another kind or method is refused, with the message why, and its save
+    // kept.
     await Promise.all([
       large &&
         import('./render/snappedDots').then(
@@ -77,11 +80,17 @@ void restoreAutosave().then(async (restored) => {
 
 /**
  * The arc-length methods the path model measures before it has its parts (src/path/modelParts.ts, whose
- * parameterize has every method): the default one.
+ * createSpline and parameterize have every kind and method): the default one; and the curve kinds it builds
+ * then: those without code of their own (src/spline/createSplineWith.ts).
  */
 const FIRST_STAGE_MEASURES: Measures = { gauss: GAUSS_MEASURE };
-function firstStageMeasures(method: ArcMethod): boolean {
-  return FIRST_STAGE_MEASURES[method] !== undefined;
+const FIRST_STAGE_KINDS: ReadonlySet<SplineKind> = new Set(['cardinal', 'blended-parabola', 'b-spline', 'bezier']);
+/** Whether settings `s` (all of them, or a patch) are drawn and measured before the path model's parts. */
+function inFirstStage(s: Partial<Settings>): boolean {
+  return (
+    (s.arcMethod === undefined || FIRST_STAGE_MEASURES[s.arcMethod] !== undefined) &&
+    (s.kind === undefined || FIRST_STAGE_KINDS.has(s.kind))
+  );
 }
 
 /** The parts built once the first frame is drawn (src/afterFirstFrame.ts): the playback and the lower panel. */
@@ -113,7 +122,10 @@ function start(restored: Restored, modelParts: ModelParts | null): void {
   // ---------------------------------------------------------------------------------------------------------
   // Document and the derived path: every commit, undo and redo recomputes the path in the path store, first.
   const model = createPathModel(
-    { parameterize: (spline, options) => parameterizeWith(FIRST_STAGE_MEASURES, spline, options) },
+    {
+      createSpline: (points, options) => createSplineWith({}, points, options),
+      parameterize: (spline, options) => parameterizeWith(FIRST_STAGE_MEASURES, spline, options),
+    },
     modelParts,
   );
   const state = createEditorState();
@@ -287,10 +299,9 @@ function start(restored: Restored, modelParts: ModelParts | null): void {
       state.selected = index;
       requestRender();
     },
-    // An arc-length method chosen before its code has loaded (the first moments after the first frame) is
-    // committed once it has.
-    settingsReady: (patch) =>
-      later || laterFailed || patch.arcMethod === undefined || firstStageMeasures(patch.arcMethod) ? null : laterReady,
+    // A curve kind or arc-length method chosen before its code has loaded (the first moments after the first
+    // frame) is committed once it has.
+    settingsReady: (patch) => (later || laterFailed || inFirstStage(patch) ? null : laterReady),
   });
   showMessage = (text) => {
     panel.showMessage(text, 'error');

@@ -1,13 +1,14 @@
 import { DEFAULT_SETTINGS, type Change, type PathDocument, type Settings } from '../document';
 import {
   isClosed,
-  createSpline,
   sampleEqualDistances,
   sampleSpline,
   type ArcLength,
   type ArcMethod,
+  type Point,
   type SegmentRange,
   type Spline,
+  type SplineOptions,
 } from '../spline';
 import { markerCoordinates, writeMarkers } from './markers';
 import type { ModelParts } from './modelParts';
@@ -15,10 +16,11 @@ import type { WorldRect } from './visibleMarkers';
 import { sameCurve, splineOptions } from './splineOptions';
 
 /**
- * The arc-length function the model calls until it has its parts (src/spline's `parameterize`, or
- * `parameterizeWith` some of the methods).
+ * The curve and arc-length functions the model calls until it has its parts: src/spline's `createSpline` and
+ * `parameterize`, or `createSplineWith` and `parameterizeWith` some of the kinds and methods.
  */
-export interface Parameterizer {
+export interface PathMath {
+  createSpline(points: readonly Point[], options: SplineOptions): Spline;
   parameterize(spline: Spline, options: { method: ArcMethod }): ArcLength;
 }
 
@@ -100,9 +102,9 @@ export interface PathModel {
    */
   updateSteps(doc: PathDocument, change?: Change): Generator<void, void, void> | null;
   /**
-   * Installs what a moved point, a large path and every arc-length method need (src/path/modelParts.ts).
-   * Until then every change is a full recompute in one task (the same geometry, at a full recompute's cost;
-   * nothing is run in steps) measured with the model's own `parameterize`.
+   * Installs what a moved point, a large path, every curve kind and every arc-length method need
+   * (src/path/modelParts.ts). Until then every change is a full recompute in one task (the same geometry,
+   * at a full recompute's cost; nothing is run in steps) with the model's own PathMath.
    */
   useParts(parts: ModelParts): void;
 }
@@ -136,18 +138,18 @@ function reuse(buffer: Float64Array, length: number): Float64Array {
 }
 
 /**
- * Creates the recompute pipeline; it starts with an empty path. `parts`: what a moved point and a large path
- * need (MODEL_PARTS in modelParts.ts), now or later through `useParts`.
+ * Creates the recompute pipeline; it starts with an empty path. `parts`: what a moved point, a large path and
+ * the kinds and methods `math` lacks need (MODEL_PARTS in modelParts.ts), now or later through `useParts`.
  */
-export function createPathModel(arcs: Parameterizer, parts: ModelParts | null = null): PathModel {
+export function createPathModel(math: PathMath, parts: ModelParts | null = null): PathModel {
   let doc: PathDocument | null = null;
-  let spline = createSpline([], { kind: 'cardinal' });
+  let spline = math.createSpline([], { kind: 'cardinal' });
   /** The buffers behind `samples` and `markers`, grown when a path needs more and otherwise reused. */
   let sampleBuffer: Float64Array = new Float64Array(0);
   let markerBuffer: Float64Array = new Float64Array(0);
   let samples = sampleBuffer;
   let markers = markerBuffer;
-  let arc = arcs.parameterize(spline, { method: DEFAULT_SETTINGS.arcMethod });
+  let arc = math.parameterize(spline, { method: DEFAULT_SETTINGS.arcMethod });
   let markersAlongPath = DEFAULT_SETTINGS.arcLength;
   /** While markers are deferred: the viewport, each segment's meeting it (valid when `flagsValid`), the runs. */
   let viewport: WorldRect | null = null;
@@ -218,7 +220,7 @@ export function createPathModel(arcs: Parameterizer, parts: ModelParts | null = 
   function* fullSteps(next: PathDocument, steps: ModelParts | null): Generator<void, void, void> {
     const s = next.settings;
     let t0 = performance.now();
-    const sp = createSpline(next.points, splineOptions(s, next.points));
+    const sp = (parts ?? math).createSpline(next.points, splineOptions(s, next.points));
     let interpolation = performance.now() - t0;
     let parameterisation = 0;
     let table: ArcLength;
@@ -236,7 +238,7 @@ export function createPathModel(arcs: Parameterizer, parts: ModelParts | null = 
       }
     } else {
       t0 = performance.now();
-      table = (parts ?? arcs).parameterize(sp, { method: s.arcMethod });
+      table = (parts ?? math).parameterize(sp, { method: s.arcMethod });
       parameterisation = performance.now() - t0;
     }
     // Written into the buffers only now that nothing can throw any more.

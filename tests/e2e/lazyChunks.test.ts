@@ -298,15 +298,17 @@ describe('chunks loaded on first use', () => {
     });
   });
 
-  it('an arc-length method chosen before its code has loaded is measured once it has; a later choice wins', async () => {
+  it('a curve kind or arc-length method chosen before its code has loaded is used once it has; a later choice wins', async () => {
     const { app, release } = await openHeld();
     await withApp(Promise.resolve(app), async ({ page, errors }) => {
       const method = page.getByLabel('Arc-length method', { exact: true });
       await method.selectOption('simpson');
       await method.selectOption('chords');
+      await page.getByLabel('Curve', { exact: true }).selectOption('natural');
       release();
       await appStarted(page);
       await expect.poll(() => page.evaluate(() => window.__pathlab!.model.arc.method)).toBe('chords');
+      await expect.poll(() => page.evaluate(() => window.__pathlab!.model.doc?.settings.kind)).toBe('natural');
       expect(await page.evaluate(() => window.__pathlab!.store.doc.settings.arcMethod)).toBe('chords');
       expect(await method.inputValue()).toBe('chords');
       expect(await alertText(page)).toBe('');
@@ -327,7 +329,7 @@ describe('chunks loaded on first use', () => {
     });
   });
 
-  it("a restored path measured with another arc-length method waits for the model's parts", async () => {
+  it("a restored path of another curve kind or arc-length method waits for the model's parts", async () => {
     const simpson = serialize({ ...SAVED_DOC, settings: { ...SAVED_DOC.settings, arcMethod: 'simpson' } });
     const { app, release } = await openHeld({ saved: simpson, chunk: 'modelParts' });
     await withApp(Promise.resolve(app), async ({ page, errors }) => {
@@ -337,6 +339,17 @@ describe('chunks loaded on first use', () => {
       await appStarted(page);
       expect(await curvePixels(page)).toBeGreaterThan(200);
       expect(await page.evaluate(() => window.__pathlab!.model.arc.method)).toBe('simpson');
+      expect(errors).toEqual([]);
+    });
+    const kb = serialize({ ...SAVED_DOC, settings: { ...SAVED_DOC.settings, kind: 'kochanek-bartels' } });
+    const held = await openHeld({ saved: kb, chunk: 'createSpline' });
+    await withApp(Promise.resolve(held.app), async ({ page, errors }) => {
+      await page.waitForTimeout(400);
+      expect(await curvePixels(page)).toBe(0);
+      held.release();
+      await appStarted(page);
+      expect(await curvePixels(page)).toBeGreaterThan(200);
+      expect(await page.evaluate(() => window.__pathlab!.model.doc?.settings.kind)).toBe('kochanek-bartels');
       expect(errors).toEqual([]);
     });
     // Refused (offline before the service worker stored the app): the alert says so, and the save is kept.

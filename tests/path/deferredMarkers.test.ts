@@ -9,7 +9,7 @@ import { createSpline, parameterize } from '../../src/spline';
 import { expectClose } from '../helpers/close';
 import { MODEL_PARTS } from '../../src/path/modelParts';
 
-const arcs = { parameterize };
+const math = { createSpline, parameterize };
 
 /** A serpentine of `n` points, 40 to a row, 12 px apart (n = 1,500 at density 4: 5,996 markers, beyond the deferral budget). */
 function serpentine(n: number, settings: Partial<Settings> = {}): PathDocument {
@@ -25,7 +25,7 @@ function serpentine(n: number, settings: Partial<Settings> = {}): PathDocument {
 
 /** The markers a fresh model computes for `doc` in one full recompute. */
 function fullMarkers(doc: PathDocument): Float64Array {
-  const fresh = createPathModel(arcs, MODEL_PARTS);
+  const fresh = createPathModel(math, MODEL_PARTS);
   fresh.update(doc);
   return fresh.markers.slice();
 }
@@ -70,7 +70,7 @@ function expectViewportCurrent(model: PathModel, doc: PathDocument, rect: WorldR
 
 describe('markers deferred during a drag', () => {
   it('with nothing deferred, a viewport or completing the markers changes nothing', () => {
-    const model = createPathModel(arcs, MODEL_PARTS);
+    const model = createPathModel(math, MODEL_PARTS);
     expect(model.setViewport({ left: 0, top: 0, right: 10, bottom: 10 })).toBe(false);
     expect(model.completeMarkers()).toBe(false);
     model.update(serpentine(3));
@@ -79,7 +79,7 @@ describe('markers deferred during a drag', () => {
   });
 
   it('a path of few markers is not deferred: every move rewrites them all', () => {
-    const model = createPathModel(arcs, MODEL_PARTS);
+    const model = createPathModel(math, MODEL_PARTS);
     const doc = serpentine(200);
     model.update(doc);
     model.setViewport({ left: 0, top: 0, right: 50, bottom: 50 });
@@ -90,7 +90,7 @@ describe('markers deferred during a drag', () => {
 
   it('every marker in the viewport is current after each move, and completing them equals a full recompute', () => {
     for (const closed of [false, true]) {
-      const model = createPathModel(arcs, MODEL_PARTS);
+      const model = createPathModel(math, MODEL_PARTS);
       const doc = serpentine(1500, { closed });
       model.update(doc);
       const rect = { left: 100, top: 200, right: 300, bottom: 330 };
@@ -115,7 +115,7 @@ describe('markers deferred during a drag', () => {
   });
 
   it('a point dragged out of the viewport, the viewport moved or a closed path’s start in view keep the visible markers current', () => {
-    const model = createPathModel(arcs, MODEL_PARTS);
+    const model = createPathModel(math, MODEL_PARTS);
     const doc = serpentine(1500, { closed: true });
     model.update(doc);
     // Around the start (and end) of the closed path, then elsewhere.
@@ -130,7 +130,7 @@ describe('markers deferred during a drag', () => {
   });
 
   it('without a viewport every marker stays current', () => {
-    const model = createPathModel(arcs, MODEL_PARTS);
+    const model = createPathModel(math, MODEL_PARTS);
     const doc = serpentine(1500);
     model.update(doc);
     const d = drag(model, doc, 10, 2, 4, 4);
@@ -143,7 +143,7 @@ describe('markers deferred during a drag', () => {
 
   it('any later update without deferral brings every marker up to date', () => {
     for (const next of ['settings', 'move'] as const) {
-      const model = createPathModel(arcs, MODEL_PARTS);
+      const model = createPathModel(math, MODEL_PARTS);
       const doc = serpentine(1500);
       model.update(doc);
       model.setViewport({ left: 0, top: 0, right: 60, bottom: 60 });
@@ -240,13 +240,13 @@ describe('completing deferred markers in steps', () => {
   };
 
   it('a small path has no steps; a large one, run to the end, equals the stepped full recompute exactly', () => {
-    const small = createPathModel(arcs, MODEL_PARTS);
+    const small = createPathModel(math, MODEL_PARTS);
     small.update(serpentine(1500));
     small.setViewport({ left: 0, top: 0, right: 50, bottom: 50 });
     drag(small, serpentine(1500), 5, 1, 1, 1);
     expect(small.completeMarkersSteps()).toBeNull();
 
-    const model = createPathModel(arcs, MODEL_PARTS);
+    const model = createPathModel(math, MODEL_PARTS);
     const doc = big();
     model.update(doc);
     model.setViewport({ left: 0, top: 0, right: 300, bottom: 300 });
@@ -265,14 +265,14 @@ describe('completing deferred markers in steps', () => {
     expect(r.value).toBe(true);
     expect(yields).toBeGreaterThan(1);
     expect(model.markerRuns).toBeNull();
-    const fresh = createPathModel(arcs, MODEL_PARTS);
+    const fresh = createPathModel(math, MODEL_PARTS);
     const job = fresh.updateSteps(d)!;
     while (!job.next().done);
     expect(model.markers).toEqual(fresh.markers);
   });
 
   it('ends without effect when the model moves on to another document', () => {
-    const model = createPathModel(arcs, MODEL_PARTS);
+    const model = createPathModel(math, MODEL_PARTS);
     const doc = big();
     model.update(doc);
     model.setViewport({ left: 0, top: 0, right: 300, bottom: 300 });

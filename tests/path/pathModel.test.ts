@@ -4,14 +4,15 @@ import { setSettings } from '../../src/document/edits';
 import { movePoint } from '../../src/document/pointEdits';
 import { EMPTY_DOCUMENT, type PathDocument, type Settings } from '../../src/document/types';
 import { createPathModel } from '../../src/path/pathModel';
-import { parameterize } from '../../src/spline';
+import { createSpline, parameterize } from '../../src/spline';
 import { expectClose } from '../helpers/close';
 import { SPLINE_KINDS } from '../../src/spline/types';
 import { MODEL_PARTS } from '../../src/path/modelParts';
 import { parameterizeWith } from '../../src/spline/arcMethods';
+import { createSplineWith } from '../../src/spline/createSplineWith';
 import { GAUSS_MEASURE } from '../../src/spline/gaussMeasure';
 
-const arcs = { parameterize };
+const math = { createSpline, parameterize };
 
 const docOf = (points: { x: number; y: number }[], settings: Partial<Settings> = {}): PathDocument => ({
   points,
@@ -25,7 +26,7 @@ function expectArraysClose(a: Float64Array, b: Float64Array, tol: number, what: 
 
 describe('the path model (recompute pipeline)', () => {
   it('an empty document has no samples, no markers and length 0', () => {
-    const model = createPathModel(arcs, MODEL_PARTS);
+    const model = createPathModel(math, MODEL_PARTS);
     model.update(EMPTY_DOCUMENT);
     expect(model.samples.length).toBe(0);
     expect(model.markers.length).toBe(0);
@@ -33,7 +34,7 @@ describe('the path model (recompute pipeline)', () => {
   });
 
   it('one point: no segment, nothing drawn but the point', () => {
-    const model = createPathModel(arcs, MODEL_PARTS);
+    const model = createPathModel(math, MODEL_PARTS);
     model.update(docOf([{ x: 1, y: 2 }]));
     expect(model.spline.segmentCount).toBe(0);
     expect(model.samples.length).toBe(0);
@@ -41,7 +42,7 @@ describe('the path model (recompute pipeline)', () => {
 
   it('density 0 gives no markers, with arc length on or off', () => {
     for (const arcLength of [true, false]) {
-      const model = createPathModel(arcs, MODEL_PARTS);
+      const model = createPathModel(math, MODEL_PARTS);
       model.update(
         docOf(
           [
@@ -57,7 +58,7 @@ describe('the path model (recompute pipeline)', () => {
   });
 
   it('samples grain per segment; density × segments markers, plus the end of an open path with arc length on', () => {
-    const model = createPathModel(arcs, MODEL_PARTS);
+    const model = createPathModel(math, MODEL_PARTS);
     const doc = docOf(
       [
         { x: 0, y: 0 },
@@ -88,7 +89,7 @@ describe('the path model (recompute pipeline)', () => {
   ];
 
   it('arc length on: markers at equal spacing along the whole curve, a long segment and a short one alike', () => {
-    const model = createPathModel(arcs, MODEL_PARTS);
+    const model = createPathModel(math, MODEL_PARTS);
     model.update(docOf(LONG_SHORT, { density: 4, arcLength: true, tension: 0 }));
     const m = model.markers;
     // M = 4 · 2 = 8 steps of 100/8 = 12.5 px, both ends included.
@@ -100,7 +101,7 @@ describe('the path model (recompute pipeline)', () => {
   });
 
   it('arc length on: the arc distances of the markers on a curved path are k·L/M (via distanceAt)', () => {
-    const model = createPathModel(arcs, MODEL_PARTS);
+    const model = createPathModel(math, MODEL_PARTS);
     const points = [
       { x: 0, y: 0 },
       { x: 30, y: 40 },
@@ -127,7 +128,7 @@ describe('the path model (recompute pipeline)', () => {
   });
 
   it('arc length on, closed path: M markers, the closing point not doubled', () => {
-    const model = createPathModel(arcs, MODEL_PARTS);
+    const model = createPathModel(math, MODEL_PARTS);
     const square = [
       { x: 0, y: 0 },
       { x: 100, y: 0 },
@@ -150,7 +151,7 @@ describe('the path model (recompute pipeline)', () => {
   });
 
   it('arc length off: markers sit at equal steps of u in each segment, bunching on the short one', () => {
-    const model = createPathModel(arcs, MODEL_PARTS);
+    const model = createPathModel(math, MODEL_PARTS);
     const doc = docOf(LONG_SHORT, { density: 4, arcLength: false, tension: 0 });
     model.update(doc);
     expect(model.markers.length).toBe(2 * 8);
@@ -183,11 +184,11 @@ describe('the path model (recompute pipeline)', () => {
           const doc = docOf(points, { kind, closed, grain: 5, density: 2, arcLength });
           const index = k % points.length;
           const moved = movePoint(doc, index, to);
-          const inc = createPathModel(arcs, MODEL_PARTS);
+          const inc = createPathModel(math, MODEL_PARTS);
           inc.update(doc);
           inc.update(moved.doc, moved.change);
           if (moved.doc !== doc) expect(inc.lastUpdate).toBe('partial');
-          const ref = createPathModel(arcs, MODEL_PARTS);
+          const ref = createPathModel(math, MODEL_PARTS);
           ref.update(moved.doc);
           expectArraysClose(inc.samples, ref.samples, 1e-9, 'samples');
           expectClose(inc.arc.length, ref.arc.length, 1e-9, 'length');
@@ -203,12 +204,12 @@ describe('the path model (recompute pipeline)', () => {
     const points = Array.from({ length: 30 }, (_, i) => ({ x: 40 * i, y: 100 * Math.sin(i) }));
     const doc = docOf(points, { grain: 7, density: 3 });
     const moved = movePoint(doc, 12, { x: 470, y: -80 });
-    const early = createPathModel(arcs);
+    const early = createPathModel(math);
     early.update(doc);
     expect(early.affected(12)).toEqual({ first: 0, last: -1 });
     early.update(moved.doc, moved.change);
     expect(early.lastUpdate).toBe('full');
-    const ref = createPathModel(arcs, MODEL_PARTS);
+    const ref = createPathModel(math, MODEL_PARTS);
     ref.update(doc);
     ref.update(moved.doc, moved.change);
     expect(ref.lastUpdate).toBe('partial');
@@ -223,31 +224,41 @@ describe('the path model (recompute pipeline)', () => {
     expect(early.lastUpdate).toBe('partial');
   });
 
-  it('before its parts, the model measures with its own parameterize; after useParts, with every method', () => {
-    const gaussOnly = createPathModel({
+  it('before its parts, the model has only the kinds and methods of its own math; after useParts, every one', () => {
+    const first = createPathModel({
+      createSpline: (points, options) => createSplineWith({}, points, options),
       parameterize: (spline, options) => parameterizeWith({ gauss: GAUSS_MEASURE }, spline, options),
     });
-    const doc = docOf(LONG_SHORT);
-    gaussOnly.update(doc);
+    const doc = docOf(LONG_SHORT, { kind: 'b-spline' });
+    first.update(doc);
     const simpson = setSettings(doc, { arcMethod: 'simpson' });
     expect(() => {
-      gaussOnly.update(simpson.doc, simpson.change);
+      first.update(simpson.doc, simpson.change);
     }).toThrow(new RangeError("The 'simpson' arc-length method is not loaded."));
-    expect(gaussOnly.doc).toBe(doc);
-    gaussOnly.useParts(MODEL_PARTS);
-    gaussOnly.update(simpson.doc, simpson.change);
-    expect(gaussOnly.arc.method).toBe('simpson');
+    const natural = setSettings(doc, { kind: 'natural' });
+    expect(() => {
+      first.update(natural.doc, natural.change);
+    }).toThrow(new RangeError("The 'natural' curve is not loaded."));
+    expect(first.doc).toBe(doc);
+    first.useParts(MODEL_PARTS);
+    first.update(simpson.doc, simpson.change);
+    expect(first.arc.method).toBe('simpson');
+    const both = setSettings(simpson.doc, { kind: 'natural' });
+    first.update(both.doc, both.change);
+    const ref = createPathModel(math, MODEL_PARTS);
+    ref.update(both.doc);
+    expectArraysClose(first.samples, ref.samples, 0, 'samples');
   });
 
   it('before its parts, a large path is recomputed in one task, not in steps', () => {
     const points = Array.from({ length: 20_002 }, (_, i) => ({ x: i, y: i % 2 }));
     const doc = docOf(points, { grain: 2, density: 1 });
-    expect(createPathModel(arcs).updateSteps(doc)).toBeNull();
-    expect(createPathModel(arcs, MODEL_PARTS).updateSteps(doc)).not.toBeNull();
+    expect(createPathModel(math).updateSteps(doc)).toBeNull();
+    expect(createPathModel(math, MODEL_PARTS).updateSteps(doc)).not.toBeNull();
   });
 
   it('a rejected document leaves the model as it was', () => {
-    const model = createPathModel(arcs, MODEL_PARTS);
+    const model = createPathModel(math, MODEL_PARTS);
     const good = docOf([
       { x: 0, y: 0 },
       { x: 50, y: 50 },
@@ -267,7 +278,7 @@ describe('the path model (recompute pipeline)', () => {
   });
 
   it('a setting that does not shape the curve keeps the geometry', () => {
-    const model = createPathModel(arcs, MODEL_PARTS);
+    const model = createPathModel(math, MODEL_PARTS);
     const doc = docOf([
       { x: 0, y: 0 },
       { x: 50, y: 50 },
@@ -282,7 +293,7 @@ describe('the path model (recompute pipeline)', () => {
   });
 
   it('the version grows with what is recomputed, not with a setting that derives nothing', () => {
-    const model = createPathModel(arcs, MODEL_PARTS);
+    const model = createPathModel(math, MODEL_PARTS);
     const doc = docOf([
       { x: 0, y: 0 },
       { x: 50, y: 50 },
@@ -306,7 +317,7 @@ describe('the path model (recompute pipeline)', () => {
 
 describe('the path model buffers', () => {
   it('samples and markers of a recompute of the same size land in the buffers already there', () => {
-    const model = createPathModel(arcs, MODEL_PARTS);
+    const model = createPathModel(math, MODEL_PARTS);
     const points = [
       { x: 0, y: 0 },
       { x: 100, y: 50 },
@@ -321,7 +332,7 @@ describe('the path model buffers', () => {
     expect(model.samples.buffer).toBe(samples);
     expect(model.markers.buffer).toBe(markers);
     // And they hold the new curve, not the old one: equal to a fresh model's.
-    const fresh = createPathModel(arcs, MODEL_PARTS);
+    const fresh = createPathModel(math, MODEL_PARTS);
     fresh.update(docOf(points, { grain: 32, tension: 0.2 }));
     expectArraysClose(model.samples, fresh.samples, 0, 'samples');
     expectArraysClose(model.markers, fresh.markers, 0, 'markers');

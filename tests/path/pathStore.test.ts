@@ -1,17 +1,17 @@
 import { describe, expect, it } from 'vitest';
 import { addPoint, createStore, EMPTY_DOCUMENT, setSettings, type PathDocument } from '../../src/document';
 import { createPathModel, createPathStore } from '../../src/path';
-import { parameterize } from '../../src/spline';
+import { createSpline, parameterize } from '../../src/spline';
 import { MODEL_PARTS } from '../../src/path/modelParts';
 
-const arcs = { parameterize };
+const math = { createSpline, parameterize };
 
 function setup(): {
   store: ReturnType<typeof createPathStore>;
   model: ReturnType<typeof createPathModel>;
   errors: unknown[];
 } {
-  const model = createPathModel(arcs, MODEL_PARTS);
+  const model = createPathModel(math, MODEL_PARTS);
   const errors: unknown[] = [];
   const store = createPathStore(createStore(EMPTY_DOCUMENT), model, (e) => errors.push(e));
   return { store, model, errors };

@@ -1,10 +1,10 @@
 import { describe, expect, it } from 'vitest';
 import { createStore, EMPTY_DOCUMENT, movePoint, type PathDocument } from '../../src/document';
 import { createPathModel, createPathStore } from '../../src/path';
-import { parameterize } from '../../src/spline';
+import { createSpline, parameterize } from '../../src/spline';
 import { MODEL_PARTS } from '../../src/path/modelParts';
 
-const arcs = { parameterize };
+const math = { createSpline, parameterize };
 
 /** A serpentine of `n` points, 200 to a row. */
 function serpentine(n: number): PathDocument {
@@ -20,7 +20,7 @@ function serpentine(n: number): PathDocument {
 describe('the path store during a drag', () => {
   it('merged point moves defer the markers; the end of the drag completes them and then tells the app', async () => {
     for (const n of [6000, 25_000]) {
-      const model = createPathModel(arcs, MODEL_PARTS);
+      const model = createPathModel(math, MODEL_PARTS);
       const ended: boolean[] = [];
       const store = createPathStore(
         createStore(EMPTY_DOCUMENT),
@@ -65,7 +65,7 @@ describe('the path store during a drag', () => {
         });
       }
       expect(ended, `${n}: told once, with every marker current`).toEqual([true]);
-      const fresh = createPathModel(arcs, MODEL_PARTS);
+      const fresh = createPathModel(math, MODEL_PARTS);
       const steps = fresh.updateSteps(d);
       if (steps) while (!steps.next().done);
       else fresh.update(d);

@@ -1,10 +1,10 @@
 import { describe, expect, it } from 'vitest';
 import { createStore, EMPTY_DOCUMENT, type PathDocument } from '../../src/document';
 import { createPathModel, createPathStore } from '../../src/path';
-import { parameterize } from '../../src/spline';
+import { createSpline, parameterize } from '../../src/spline';
 import { MODEL_PARTS } from '../../src/path/modelParts';
 
-const arcs = { parameterize };
+const math = { createSpline, parameterize };
 
 /** A serpentine of `n` points, like a long drawn path. */
 function serpentine(n: number, grain = 2, density = 1): PathDocument {
@@ -18,7 +18,7 @@ function serpentine(n: number, grain = 2, density = 1): PathDocument {
 }
 
 function setup() {
-  const model = createPathModel(arcs, MODEL_PARTS);
+  const model = createPathModel(math, MODEL_PARTS);
   const errors: unknown[] = [];
   const pending: (PathDocument | null)[] = [];
   const store = createPathStore(createStore(EMPTY_DOCUMENT), model, (e) => errors.push(e), {
@@ -67,7 +67,7 @@ describe('a large document is recomputed in steps', () => {
     await landed(store, doc);
     expect(pending).toEqual([doc, null]);
     expect(model.doc).toBe(doc);
-    const reference = createPathModel(arcs, MODEL_PARTS);
+    const reference = createPathModel(math, MODEL_PARTS);
     reference.update(doc);
     expect(model.arc.length).toBe(reference.arc.length);
     expect(differences(model.samples, reference.samples)).toBe(0);
