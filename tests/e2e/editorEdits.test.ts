@@ -7,6 +7,7 @@ import {
   curvePoint,
   docJSON,
   docPoints,
+  dragThirdOfFive,
   nextFrames,
   openEditor,
   openEditorWith,
@@ -25,12 +26,8 @@ async function openWithFive(): Promise<AppPage> {
 describe('editing points on the canvas', () => {
   it('dragging a point moves it, and the whole drag is one undo step', async () => {
     await withApp(openWithFive(), async ({ page, errors }) => {
-      const o = await canvasOrigin(page);
       const before = await docJSON(page);
-      await page.mouse.move(o.x + 420, o.y + 460);
-      await page.mouse.down();
-      for (let k = 1; k <= 10; k++) await page.mouse.move(o.x + 420 + 8 * k, o.y + 460 - 20 * k);
-      await page.mouse.up();
+      await dragThirdOfFive(page);
       await nextFrames(page);
       const pts = await docPoints(page);
       expect(pts[2]).toEqual({ x: 500, y: 260 });

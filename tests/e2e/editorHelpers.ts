@@ -155,6 +155,15 @@ export async function canvasHash(page: Page): Promise<number> {
   });
 }
 
+/** Drags FIVE's third point from (420, 460) in ten moves of (8, −20) to (500, 260), canvas CSS px. */
+export async function dragThirdOfFive(page: Page): Promise<void> {
+  const o = await canvasOrigin(page);
+  await page.mouse.move(o.x + 420, o.y + 460);
+  await page.mouse.down();
+  for (let k = 1; k <= 10; k++) await page.mouse.move(o.x + 420 + 8 * k, o.y + 460 - 20 * k);
+  await page.mouse.up();
+}
+
 /** Clicks at canvas CSS px (x, y). */
 export async function clickCanvas(page: Page, p: XY, options: { alt?: boolean; double?: boolean } = {}): Promise<void> {
   const o = await canvasOrigin(page);

@@ -12,7 +12,7 @@ import { VERSIONS_BUDGET_CHARS, VERSIONS_KEY } from '../../src/document/versions
 import { CURVE_NOTES } from '../../src/ui/help';
 import { appStarted, closeBrowser, launchBrowser, openApp, reloadApp, withApp, type AppPage } from './harness';
 import { AUTOSAVE_KEY, alertText, savedText, waitForSave } from './persistenceHelpers';
-import { FIVE, canvasOrigin, clickCanvas, docPoints, nextFrames } from './editorHelpers';
+import { FIVE, canvasHash, clickCanvas, docPoints, dragThirdOfFive, nextFrames } from './editorHelpers';
 import { pointCount } from './versionsHelpers';
 
 afterAll(closeBrowser);
@@ -91,11 +91,6 @@ async function typeTension(page: Page, value: string): Promise<void> {
 /** The tension of a stored document's text; undefined when the text has none (or is null). */
 function tensionOf(text: string | null): number | undefined {
   return (JSON.parse(text ?? '{}') as { settings?: { tension?: number } }).settings?.tension;
-}
-
-/** The canvas's picture, as a data URL. */
-function canvasPixels(page: Page): Promise<string> {
-  return page.evaluate(() => document.querySelector<HTMLCanvasElement>('#editor')!.toDataURL());
 }
 
 /** The canvas pixels of the curve's teal (green well over red): the drawn path. */
@@ -276,13 +271,9 @@ describe('chunks loaded on first use', () => {
     const { app, release } = await openHeld({ saved: null });
     await withApp(Promise.resolve(app), async ({ page, errors }) => {
       for (const p of FIVE) await clickCanvas(page, p);
-      const o = await canvasOrigin(page);
-      await page.mouse.move(o.x + 420, o.y + 460);
-      await page.mouse.down();
-      for (let k = 1; k <= 10; k++) await page.mouse.move(o.x + 420 + 8 * k, o.y + 460 - 20 * k);
-      await page.mouse.up();
+      await dragThirdOfFive(page);
       await nextFrames(page);
-      const dragged = await canvasPixels(page);
+      const dragged = await canvasHash(page);
       release();
       await appStarted(page);
       expect((await docPoints(page))[2]).toEqual({ x: 500, y: 260 });
@@ -290,10 +281,10 @@ describe('chunks loaded on first use', () => {
       const polygon = page.getByRole('checkbox', { name: 'Show control polygon' });
       await polygon.click();
       await nextFrames(page);
-      expect(await canvasPixels(page)).not.toBe(dragged);
+      expect(await canvasHash(page)).not.toBe(dragged);
       await polygon.click();
       await nextFrames(page);
-      expect(await canvasPixels(page)).toBe(dragged);
+      expect(await canvasHash(page)).toBe(dragged);
       expect(errors).toEqual([]);
     });
   });
@@ -331,27 +322,27 @@ describe('chunks loaded on first use', () => {
 
   it("a restored path of another curve kind or arc-length method waits for the model's parts", async () => {
     const simpson = serialize({ ...SAVED_DOC, settings: { ...SAVED_DOC.settings, arcMethod: 'simpson' } });
-    const { app, release } = await openHeld({ saved: simpson, chunk: 'modelParts' });
-    await withApp(Promise.resolve(app), async ({ page, errors }) => {
-      await page.waitForTimeout(400);
-      expect(await curvePixels(page)).toBe(0);
-      release();
-      await appStarted(page);
-      expect(await curvePixels(page)).toBeGreaterThan(200);
-      expect(await page.evaluate(() => window.__pathlab!.model.arc.method)).toBe('simpson');
-      expect(errors).toEqual([]);
-    });
     const kb = serialize({ ...SAVED_DOC, settings: { ...SAVED_DOC.settings, kind: 'kochanek-bartels' } });
-    const held = await openHeld({ saved: kb, chunk: 'createSpline' });
-    await withApp(Promise.resolve(held.app), async ({ page, errors }) => {
-      await page.waitForTimeout(400);
-      expect(await curvePixels(page)).toBe(0);
-      held.release();
-      await appStarted(page);
-      expect(await curvePixels(page)).toBeGreaterThan(200);
-      expect(await page.evaluate(() => window.__pathlab!.model.doc?.settings.kind)).toBe('kochanek-bartels');
-      expect(errors).toEqual([]);
-    });
+    // The chunk of the parts, and the one of the kinds' fills that it imports.
+    for (const [saved, chunk] of [
+      [simpson, 'modelParts'],
+      [kb, 'createSpline'],
+    ] as const) {
+      const { app, release } = await openHeld({ saved, chunk });
+      await withApp(Promise.resolve(app), async ({ page, errors }) => {
+        await page.waitForTimeout(400);
+        expect(await curvePixels(page)).toBe(0);
+        release();
+        await appStarted(page);
+        expect(await curvePixels(page)).toBeGreaterThan(200);
+        const settings = await page.evaluate(() => window.__pathlab!.model.doc?.settings);
+        const method = await page.evaluate(() => window.__pathlab!.model.arc.method);
+        expect([settings?.kind, method]).toEqual(
+          saved === kb ? ['kochanek-bartels', 'gauss'] : ['cardinal', 'simpson'],
+        );
+        expect(errors).toEqual([]);
+      });
+    }
     // Refused (offline before the service worker stored the app): the alert says so, and the save is kept.
     const refused = await openHeld({ saved: simpson, chunk: 'modelParts', refuse: true });
     await withApp(Promise.resolve(refused.app), async ({ page }) => {
