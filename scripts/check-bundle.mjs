@@ -10,10 +10,10 @@ import { gzipSync } from 'node:zlib';
 
 /**
  * Budget of the initial JavaScript, bytes of gzip (level 9). The goal is 30 kB; this is a ratchet at today's
- * figure (35,451 B, rounded up to the next 0.1 kB), so the bundle cannot grow unnoticed; it is lowered as code
+ * figure (35,166 B, rounded up to the next 0.1 kB), so the bundle cannot grow unnoticed; it is lowered as code
  * moves into chunks loaded on first use.
  */
-const INITIAL_BUDGET_BYTES = 35_500;
+const INITIAL_BUDGET_BYTES = 35_200;
 
 const dir = process.argv[2] ?? 'dist';
 /**

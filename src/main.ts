@@ -475,7 +475,7 @@ function start(restored: Restored, modelParts: ModelParts | null): void {
     editor.fit();
   };
   const restoredOpened = restored.kind === 'restored' && openDocument(store, restored.doc, false, onLoad);
-  setupExamples(panelRoot, canvas.parentElement ?? document.body, {
+  const examples = setupExamples(panelRoot, canvas.parentElement ?? document.body, {
     store,
     // The work in hand goes to Recent before an example replaces it. The example is the newest arrival: an
     // import or a link still being read (the URL's, opened once the File section is built) is dropped.
@@ -488,6 +488,9 @@ function start(restored: Restored, modelParts: ModelParts | null): void {
     ready: () => (later || laterFailed || !laterReady ? null : laterReady),
     onLoad: () => {
       editor.fit();
+    },
+    say: (text) => {
+      panel.showMessage(text, 'error');
     },
   });
   // A file dropped before the File section is built must not make the browser open it in place of the page
@@ -568,6 +571,7 @@ function start(restored: Restored, modelParts: ModelParts | null): void {
   /** Builds the parts of `parts`, in the panel's order, and returns them. */
   function startLater(parts: Later['parts']): Later {
     model.useParts(parts.MODEL_PARTS);
+    examples.useExamples(parts.EXAMPLES);
     useSnappedDots(parts.drawSnappedDots);
     const animation = parts.createAnimationState();
     // A page never starts playing by itself, whether it opens empty or restores saved work: a reload looks

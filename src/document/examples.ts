@@ -1,14 +1,11 @@
 // The example documents: small paths that each show one thing the lab is about. Plain data, world px;
 // loading one fits it to the canvas, so the coordinates only need to be right relative to each other.
 import type { Point } from '../spline/types';
+import { EXAMPLE_LIST, type ExampleId, type ExampleInfo } from './exampleList';
 import { DEFAULT_SETTINGS, type PathDocument, type Settings } from './types';
 
-/** One example: its id (stable, for tests and links), the name the "Example" select shows, and what to try. */
-export interface Example {
-  readonly id: string;
-  readonly name: string;
-  /** One or two sentences: what the example shows and what to change to see it. */
-  readonly description: string;
+/** One example: how it is offered (exampleList.ts) and its document. */
+export interface Example extends ExampleInfo {
   readonly doc: PathDocument;
 }
 
@@ -39,65 +36,25 @@ function figureEight(cx: number, cy: number, a: number): Point[] {
   });
 }
 
-export const EXAMPLES: readonly Example[] = [
-  {
-    id: 'tension',
-    name: 'Tension experiment',
-    description:
-      'One wave at τ = 0.5 (Catmull-Rom). Move the Tension slider to 0.2 and then 1.2: the same points give ' +
-      'a tight, almost straight curve and then wide swings.',
-    doc: doc(pts([80, 420], [200, 220], [340, 440], [480, 200], [620, 430], [760, 230], [880, 400]), {
-      tension: 0.5,
-    }),
-  },
-  {
-    id: 'coarse-grain',
-    name: 'Coarse grain on a sharp turn',
-    description:
-      'Grain 8: each segment is drawn with only eight straight pieces, so the hairpin shows its corners. ' +
-      'Raise Grain to smooth it; the car’s speed does not change, because arc length is exact.',
-    doc: doc(pts([100, 520], [520, 500], [690, 430], [720, 320], [600, 260], [180, 250]), { grain: 8 }),
-  },
-  {
-    id: 'uneven-spacing',
-    name: 'Uneven spacing (arc length off)',
-    description:
-      'Points close together, then far apart, with arc-length parameterisation off: the markers bunch on ' +
-      'the short segments and the car rushes along the long ones. Tick Arc-length parameterisation to space ' +
-      'them evenly.',
-    doc: doc(pts([80, 420], [120, 400], [160, 392], [200, 388], [560, 250], [900, 400]), {
-      arcLength: false,
-      density: 8,
-    }),
-  },
-  {
-    id: 'race-track',
-    name: 'Closed race track',
-    description:
-      'A closed Cardinal loop with a chicane: the car laps it forever. Try Motion “Ease in–out” or the ' +
-      'B-spline curve.',
-    doc: doc(
-      ring(10, 480, 340, 330, 190, (k) => (k === 2 ? -90 : k === 7 ? 40 : 0)),
-      { closed: true, speed: 320 },
-    ),
-  },
-  {
-    id: 'figure-eight',
-    name: 'Figure-eight',
-    description:
-      'A closed curve that crosses itself: the walker keeps to the road and turns the shortest way at the ' +
-      'crossing.',
-    doc: doc(figureEight(480, 340, 360), { closed: true, sprite: 'walker', speed: 120 }),
-  },
-  {
-    id: 'bezier-s',
-    name: 'Bézier S-curve with handles',
-    description:
-      'Every third point is an anchor the curve passes through; the two between are its handles, joined by ' +
-      'the control polygon. Drag a handle to bend the S.',
-    doc: doc(pts([120, 560], [120, 240], [420, 220], [480, 400], [540, 580], [840, 560], [840, 240]), {
-      kind: 'bezier',
-      density: 6,
-    }),
-  },
-];
+/** Each example's document, by id. */
+const DOCS: { readonly [K in ExampleId]: PathDocument } = {
+  tension: doc(pts([80, 420], [200, 220], [340, 440], [480, 200], [620, 430], [760, 230], [880, 400]), {
+    tension: 0.5,
+  }),
+  'coarse-grain': doc(pts([100, 520], [520, 500], [690, 430], [720, 320], [600, 260], [180, 250]), { grain: 8 }),
+  'uneven-spacing': doc(pts([80, 420], [120, 400], [160, 392], [200, 388], [560, 250], [900, 400]), {
+    arcLength: false,
+    density: 8,
+  }),
+  'race-track': doc(
+    ring(10, 480, 340, 330, 190, (k) => (k === 2 ? -90 : k === 7 ? 40 : 0)),
+    { closed: true, speed: 320 },
+  ),
+  'figure-eight': doc(figureEight(480, 340, 360), { closed: true, sprite: 'walker', speed: 120 }),
+  'bezier-s': doc(pts([120, 560], [120, 240], [420, 220], [480, 400], [540, 580], [840, 560], [840, 240]), {
+    kind: 'bezier',
+    density: 6,
+  }),
+};
+
+export const EXAMPLES: readonly Example[] = EXAMPLE_LIST.map((info) => ({ ...info, doc: DOCS[info.id] }));

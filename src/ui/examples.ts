@@ -1,9 +1,13 @@
 // Starting from something: the "Example" select at the top of the panel, and the same examples offered on
-// the empty canvas. Every load goes through loadExample, one undoable step.
+// the empty canvas. Every load goes through loadExample, one undoable step. The examples' documents come
+// with the part of the page built after the first frame (useExamples), or as a chunk of their own when an
+// example is chosen without them.
 import './examples.css';
-import { EXAMPLES, type Example } from '../document/examples';
+import type { Example } from '../document/examples';
+import { EXAMPLE_LIST, type ExampleInfo } from '../document/exampleList';
 import type { PathDocument, Store } from '../document';
 import { el, uid } from './controls';
+import { onFirstUse } from './onFirstUse';
 
 export interface ExamplesDeps {
   /** The store all commits go through. */
@@ -17,6 +21,8 @@ export interface ExamplesDeps {
    * it is still loading).
    */
   readonly ready?: () => Promise<unknown> | null;
+  /** Shows an error: the examples' documents could not be fetched. */
+  readonly say?: (text: string) => void;
 }
 
 /**
@@ -37,6 +43,8 @@ export function loadExample(example: Example, deps: ExamplesDeps): boolean {
 }
 
 export interface ExamplesUi {
+  /** The examples with their documents (document/examples.ts), once they are loaded. */
+  useExamples(examples: readonly Example[]): void;
   /** Removes the listeners and the store subscription. */
   destroy(): void;
 }
@@ -59,7 +67,7 @@ export function setupExamples(panelRoot: HTMLElement, stage: HTMLElement, deps: 
   const none = el('option', undefined, 'Choose…');
   none.value = '';
   select.append(none);
-  for (const e of EXAMPLES) {
+  for (const e of EXAMPLE_LIST) {
     const opt = el('option', undefined, e.name);
     opt.value = e.id;
     select.append(opt);
@@ -73,23 +81,41 @@ export function setupExamples(panelRoot: HTMLElement, stage: HTMLElement, deps: 
   if (actions) actions.after(row);
   else panelRoot.append(row);
 
-  const load = (example: Example): void => {
+  let examples: readonly Example[] | null = null;
+  const fetchExamples = onFirstUse(
+    async () => (await import('../document/examples')).EXAMPLES,
+    'The examples',
+    (text) => deps.say?.(text),
+  );
+  const choose = (info: ExampleInfo, all: readonly Example[]): void => {
+    const example = all.find((e) => e.id === info.id);
+    if (!example || signal.aborted || !loadExample(example, deps)) return;
+    select.value = example.id;
+    about.textContent = example.description;
+  };
+  const load = (info: ExampleInfo): void => {
     const wait = deps.ready?.();
     if (wait) {
       void wait.then(() => {
-        load(example);
+        load(info);
       });
       return;
     }
-    if (!loadExample(example, deps)) return;
-    select.value = example.id;
-    about.textContent = example.description;
+    if (examples) {
+      choose(info, examples);
+      return;
+    }
+    void fetchExamples().then((all) => {
+      if (!all) return;
+      examples = all;
+      choose(info, all);
+    });
   };
   select.addEventListener(
     'change',
     () => {
-      const example = EXAMPLES.find((e) => e.id === select.value);
-      if (example) load(example);
+      const info = EXAMPLE_LIST.find((e) => e.id === select.value);
+      if (info) load(info);
     },
     { signal },
   );
@@ -99,7 +125,7 @@ export function setupExamples(panelRoot: HTMLElement, stage: HTMLElement, deps: 
   offer.setAttribute('role', 'group');
   offer.setAttribute('aria-label', 'Start from an example');
   const list = el('ul', 'pl-offer-list');
-  for (const e of EXAMPLES) {
+  for (const e of EXAMPLE_LIST) {
     const b = el('button', 'pl-button', e.name);
     b.type = 'button';
     b.title = e.description;
@@ -125,6 +151,9 @@ export function setupExamples(panelRoot: HTMLElement, stage: HTMLElement, deps: 
   show(deps.store.doc);
 
   return {
+    useExamples(all) {
+      examples = all;
+    },
     destroy() {
       listening.abort();
       unsubscribe();

@@ -267,6 +267,20 @@ describe('chunks loaded on first use', () => {
     });
   });
 
+  it('when the lower panel cannot be fetched, a chosen example still loads, its documents fetched on their own', async () => {
+    const { app } = await openHeld({ refuse: true });
+    await withApp(Promise.resolve(app), async ({ page }) => {
+      await expect.poll(() => alertText(page)).toMatch(/could not be loaded/);
+      const before = await curvePixels(page);
+      const select = page.getByRole('combobox', { name: 'Example', exact: true });
+      await select.selectOption('race-track');
+      const about = () =>
+        select.evaluate((s) => document.getElementById(s.getAttribute('aria-describedby')!)!.textContent);
+      await expect.poll(about).toBe(EXAMPLES.find((e) => e.id === 'race-track')!.description);
+      await expect.poll(() => curvePixels(page)).not.toBe(before);
+    });
+  });
+
   it('a point dragged before the path model has its parts for it is drawn as a full redraw draws it', async () => {
     const { app, release } = await openHeld({ saved: null });
     await withApp(Promise.resolve(app), async ({ page, errors }) => {
