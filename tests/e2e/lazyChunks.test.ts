@@ -29,8 +29,8 @@ const SAVED_DOC: PathDocument = {
 const SAVED = serialize(SAVED_DOC);
 
 interface HeldOptions {
-  /** Refuse the chunk instead of holding it. */
-  refuse?: boolean;
+  /** Refuse the chunk instead of holding it; 'once': refuse its first request only, let later ones through. */
+  refuse?: boolean | 'once';
   /** The autosaved text the page starts from (null: nothing saved); default SAVED. */
   saved?: string | null;
   /** The chunk held back; default the one built after the first frame. */
@@ -62,9 +62,12 @@ async function openHeld(options: HeldOptions = {}): Promise<{ app: AppPage; rele
   const askedFor = new Promise<void>((resolve) => {
     asked = resolve;
   });
+  let requests = 0;
   await page.route(new RegExp(`/assets/${chunk}-[\\w-]+\\.js$`), async (route) => {
     asked();
-    if (refuse) return route.abort('internetdisconnected');
+    requests++;
+    if (refuse === true || (refuse === 'once' && requests === 1)) return route.abort('internetdisconnected');
+    if (refuse === 'once') return route.continue();
     await released;
     return route.continue();
   });
@@ -358,6 +361,25 @@ describe('chunks loaded on first use', () => {
       await expect.poll(() => alertText(page)).toMatch(/could not be loaded/);
       await page.waitForTimeout(400);
       expect(await savedText(page)).toBe(simpson);
+    });
+  });
+
+  it('a restored path refused for want of its code, which loads on a second try, is opened then and its save kept', async () => {
+    const simpson = serialize({ ...SAVED_DOC, settings: { ...SAVED_DOC.settings, arcMethod: 'simpson' } });
+    // The preload before the first frame is refused (a network blip); the after-first-frame chunk's is not.
+    const { app } = await openHeld({ saved: simpson, chunk: 'modelParts', refuse: 'once' });
+    await withApp(Promise.resolve(app), async ({ page, errors }) => {
+      await appStarted(page);
+      await expect.poll(() => page.evaluate(() => window.__pathlab!.store.doc.points.length)).toBe(3);
+      expect(await page.evaluate(() => window.__pathlab!.model.arc.method)).toBe('simpson');
+      expect(await curvePixels(page)).toBeGreaterThan(200);
+      expect(await alertText(page)).not.toMatch(/not loaded/);
+      // The next edit is saved over the restored path, not over an empty page's.
+      await typeTension(page, '0.8');
+      const saved = JSON.parse(await waitForSave(page)) as { points: unknown[]; settings: { arcMethod: string } };
+      expect(saved.points.length).toBe(3);
+      expect(saved.settings.arcMethod).toBe('simpson');
+      expect(errors.filter((e) => !/Failed to load resource/.test(e))).toEqual([]);
     });
   });
 
