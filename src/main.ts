@@ -58,7 +58,7 @@ void restoreAutosave().then(async (restored) => {
   if (large || (doc !== null && !inFirstStage(doc.settings))) {
     // Failing, a large path is opened in one task and its first frames stamp every point one by one: the
     // same picture, slower; a path of another kind or method is refused, with the message why, and its save
-    // kept.
+    // kept: it opens once the model's parts have loaded with the after-first-frame chunk (startLater).
     await Promise.all([
       large &&
         import('./render/snappedDots').then(
@@ -303,8 +303,10 @@ function start(restored: Restored, modelParts: ModelParts | null): void {
     // frame) is committed once it has.
     settingsReady: (patch) => (later || laterFailed || inFirstStage(patch) ? null : laterReady),
   });
+  /** Who the errors shown now belong to (the panel's message owner): 'restore' while the save is opened. */
+  let errorOwner = 'app';
   showMessage = (text) => {
-    panel.showMessage(text, 'error');
+    panel.showMessage(text, 'error', errorOwner);
   };
   baseStore.subscribe(onDocument);
 
@@ -474,7 +476,15 @@ function start(restored: Restored, modelParts: ModelParts | null): void {
   const onLoad = (): void => {
     editor.fit();
   };
-  const restoredOpened = restored.kind === 'restored' && openDocument(store, restored.doc, false, onLoad);
+  errorOwner = 'restore';
+  let restoredOpened = restored.kind === 'restored' && openDocument(store, restored.doc, false, onLoad);
+  errorOwner = 'app';
+  /**
+   * Whether the restored path was refused for want of the model's parts (their preload failed): it is
+   * opened again once they have loaded with the after-first-frame chunk (startLater).
+   */
+  const restoredLacksParts =
+    !restoredOpened && restored.kind === 'restored' && modelParts === null && !inFirstStage(restored.doc.settings);
   setupExamples(panelRoot, canvas.parentElement ?? document.body, {
     store,
     // The work in hand goes to Recent before an example replaces it. The example is the newest arrival: an
@@ -568,6 +578,12 @@ function start(restored: Restored, modelParts: ModelParts | null): void {
   /** Builds the parts of `parts`, in the panel's order, and returns them. */
   function startLater(parts: Later['parts']): Later {
     model.useParts(parts.MODEL_PARTS);
+    if (restoredLacksParts) {
+      // As an undoable step when something was done meanwhile, so that Undo brings it back; the refusal's
+      // message goes with it.
+      restoredOpened = openDocument(store, restored.doc, store.doc !== openedDoc, onLoad);
+      if (restoredOpened && panel.messageOwner === 'restore') panel.showMessage('', 'info');
+    }
     useSnappedDots(parts.drawSnappedDots);
     const animation = parts.createAnimationState();
     // A page never starts playing by itself, whether it opens empty or restores saved work: a reload looks
