@@ -383,6 +383,21 @@ describe('chunks loaded on first use', () => {
     });
   });
 
+  it('a restored path refused for want of its code is not written over when the page is left', async () => {
+    const simpson = serialize({ ...SAVED_DOC, settings: { ...SAVED_DOC.settings, arcMethod: 'simpson' } });
+    const { app } = await openHeld({ saved: simpson, chunk: 'modelParts', refuse: true });
+    await withApp(Promise.resolve(app), async ({ page }) => {
+      await expect.poll(() => alertText(page)).toMatch(/could not be loaded/);
+      // An edit on the empty page the refusal left, with the writer of an early save loaded.
+      await typeTension(page, '0.8');
+      await expect.poll(() => page.getByRole('button', { name: 'Undo', exact: true }).isEnabled()).toBe(true);
+      await page.waitForTimeout(500);
+      const other = await otherTab(app);
+      await page.goto('about:blank');
+      expect(await other.evaluate((key) => localStorage.getItem(key), AUTOSAVE_KEY)).toBe(simpson);
+    });
+  });
+
   it("a restored path of more than 200 points waits for its control points' stamping; a short one does not", async () => {
     const many = serialize({
       ...EMPTY_DOCUMENT,
