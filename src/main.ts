@@ -547,6 +547,9 @@ function start(restored: Restored, modelParts: ModelParts | null): void {
     () => {
       if (later || store.doc === openedDoc || !serializeEarly) return;
       if (restored.kind !== 'restored' && restored.kind !== 'none') return;
+      // Nor over a save refused for want of code that could not be fetched (as over one whose reader could
+      // not be): a later visit opens it.
+      if (restoredLacksParts && !restoredOpened) return;
       // A restored path computed in steps is current only after openedDoc was taken: unchanged still.
       if (restored.kind === 'restored' && store.doc === restored.doc && writtenEarly === null) return;
       try {
