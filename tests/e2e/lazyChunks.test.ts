@@ -29,7 +29,7 @@ const SAVED_DOC: PathDocument = {
 const SAVED = serialize(SAVED_DOC);
 
 interface HeldOptions {
-  /** Refuse the chunk instead of holding it; 'once': refuse its first request only, let later ones through. */
+  /** Refuse the chunk instead of holding it; 'once': refuse its first request, hold the later ones. */
   refuse?: boolean | 'once';
   /** The autosaved text the page starts from (null: nothing saved); default SAVED. */
   saved?: string | null;
@@ -67,7 +67,6 @@ async function openHeld(options: HeldOptions = {}): Promise<{ app: AppPage; rele
     asked();
     requests++;
     if (refuse === true || (refuse === 'once' && requests === 1)) return route.abort('internetdisconnected');
-    if (refuse === 'once') return route.continue();
     await released;
     return route.continue();
   });
@@ -367,8 +366,9 @@ describe('chunks loaded on first use', () => {
   it('a restored path refused for want of its code, which loads on a second try, is opened then and its save kept', async () => {
     const simpson = serialize({ ...SAVED_DOC, settings: { ...SAVED_DOC.settings, arcMethod: 'simpson' } });
     // The preload before the first frame is refused (a network blip); the after-first-frame chunk's is not.
-    const { app } = await openHeld({ saved: simpson, chunk: 'modelParts', refuse: 'once' });
+    const { app, release } = await openHeld({ saved: simpson, chunk: 'modelParts', refuse: 'once' });
     await withApp(Promise.resolve(app), async ({ page, errors }) => {
+      release();
       await appStarted(page);
       await expect.poll(() => page.evaluate(() => window.__pathlab!.store.doc.points.length)).toBe(3);
       expect(await page.evaluate(() => window.__pathlab!.model.arc.method)).toBe('simpson');
@@ -379,6 +379,24 @@ describe('chunks loaded on first use', () => {
       const saved = JSON.parse(await waitForSave(page)) as { points: unknown[]; settings: { arcMethod: string } };
       expect(saved.points.length).toBe(3);
       expect(saved.settings.arcMethod).toBe('simpson');
+      expect(errors.filter((e) => !/Failed to load resource/.test(e))).toEqual([]);
+    });
+  });
+
+  it('a restored path refused for want of its code opens over an edit made meanwhile as one undo step', async () => {
+    const simpson = serialize({ ...SAVED_DOC, settings: { ...SAVED_DOC.settings, arcMethod: 'simpson' } });
+    const { app, release } = await openHeld({ saved: simpson, chunk: 'modelParts', refuse: 'once' });
+    await withApp(Promise.resolve(app), async ({ page, errors }) => {
+      await expect.poll(() => alertText(page)).toMatch(/not loaded/);
+      await typeTension(page, '0.8');
+      await expect.poll(() => page.getByRole('button', { name: 'Undo', exact: true }).isEnabled()).toBe(true);
+      release();
+      await appStarted(page);
+      await expect.poll(() => page.evaluate(() => window.__pathlab!.store.doc.points.length)).toBe(3);
+      expect(await page.evaluate(() => window.__pathlab!.store.doc.settings.arcMethod)).toBe('simpson');
+      await page.getByRole('button', { name: 'Undo', exact: true }).click();
+      expect(await page.evaluate(() => window.__pathlab!.store.doc.points.length)).toBe(0);
+      expect(await page.evaluate(() => window.__pathlab!.store.doc.settings.tension)).toBe(0.8);
       expect(errors.filter((e) => !/Failed to load resource/.test(e))).toEqual([]);
     });
   });
