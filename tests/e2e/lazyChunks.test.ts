@@ -331,6 +331,25 @@ describe('chunks loaded on first use', () => {
     });
   });
 
+  it('a curve kind chosen before its code has loaded, then undone by Undo, is not used once it has', async () => {
+    const { app, release } = await openHeld();
+    await withApp(Promise.resolve(app), async ({ page, errors }) => {
+      await typeTension(page, '0.8');
+      const curve = page.getByLabel('Curve', { exact: true });
+      await curve.selectOption('natural');
+      // Undo steps back over the choice as over any edit: the tension and the curve go back.
+      await page.getByRole('button', { name: 'Undo', exact: true }).click();
+      expect(await curve.inputValue()).toBe('cardinal');
+      release();
+      await appStarted(page);
+      await page.waitForTimeout(300);
+      expect(await page.evaluate(() => window.__pathlab!.store.doc.settings.tension)).toBe(0.5);
+      expect(await page.evaluate(() => window.__pathlab!.store.doc.settings.kind)).toBe('cardinal');
+      expect(await curve.inputValue()).toBe('cardinal');
+      expect(errors).toEqual([]);
+    });
+  });
+
   it("a restored path of another curve kind or arc-length method waits for the model's parts", async () => {
     const simpson = serialize({ ...SAVED_DOC, settings: { ...SAVED_DOC.settings, arcMethod: 'simpson' } });
     const { app, release } = await openHeld({ saved: simpson, chunk: 'modelParts' });
