@@ -108,7 +108,10 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
 
   // Declared here, assigned below: commits re-render when the store refuses an edit.
   let render: (force: boolean) => void = () => undefined;
-  /** Each setting's latest choice, by number: a choice that waited commits only if none came after it. */
+  /**
+   * Each setting's latest choice, by number: a choice that waited commits only if none came after it, and
+   * if no document was put in place meanwhile (an undo, a redo, a load: the choice was made on another).
+   */
   const choices = new Map<string, number>();
   let choiceCount = 0;
   const commitSettings = (patch: Partial<Settings>, merge?: string): void => {
@@ -293,6 +296,7 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
   const unsubscribe = store.subscribe((_doc, change) => {
     // An edit went through: a refused value's message is old news.
     errors.resolved();
+    if (change.kind === 'all') choices.clear();
     render(change.kind === 'all');
   });
   render(true);
