@@ -350,6 +350,21 @@ describe('chunks loaded on first use', () => {
     });
   });
 
+  it('an arc-length method chosen after an example, both waiting for their code, is used on the example', async () => {
+    const { app, release } = await openHeld();
+    await withApp(Promise.resolve(app), async ({ page, errors }) => {
+      await page.getByRole('combobox', { name: 'Example', exact: true }).selectOption('tension');
+      await page.getByLabel('Arc-length method', { exact: true }).selectOption('simpson');
+      release();
+      await appStarted(page);
+      const tension = EXAMPLES.find((e) => e.id === 'tension')!;
+      await expect.poll(() => pointCount(page)).toBe(tension.doc.points.length);
+      await expect.poll(() => page.evaluate(() => window.__pathlab!.store.doc.settings.arcMethod)).toBe('simpson');
+      expect(await page.evaluate(() => window.__pathlab!.model.arc.method)).toBe('simpson');
+      expect(errors).toEqual([]);
+    });
+  });
+
   it("a restored path of another curve kind or arc-length method waits for the model's parts", async () => {
     const simpson = serialize({ ...SAVED_DOC, settings: { ...SAVED_DOC.settings, arcMethod: 'simpson' } });
     const { app, release } = await openHeld({ saved: simpson, chunk: 'modelParts' });
