@@ -2,7 +2,7 @@
 // Every change goes through the store as a settings commit; the panel re-renders from the store, so undo,
 // redo and loading a document update it too.
 import './panel.css';
-import { clearPoints, setSettings, type Settings, type Store } from '../document';
+import { clearPoints, setSettings, type PathDocument, type Settings, type Store } from '../document';
 import { createAboutCurves } from './aboutCurves';
 import { el, hint } from './controls';
 import { createFieldErrors } from './fieldErrors';
@@ -110,9 +110,12 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
   let render: (force: boolean) => void = () => undefined;
   /**
    * Each setting's latest choice, by number: a choice that waited commits only if none came after it, and
-   * if no document was put in place meanwhile (an undo, a redo, a load: the choice was made on another).
+   * if no undo or redo came meanwhile (which the panel shows, the choice still waiting, as stepping back or
+   * forward over it). A load that lands meanwhile (an example chosen before it) does not drop it.
    */
   const choices = new Map<string, number>();
+  /** The documents the panel has shown: one shown again is an undo's or a redo's. */
+  const shownDocs = new WeakSet<PathDocument>([store.doc]);
   let choiceCount = 0;
   const commitSettings = (patch: Partial<Settings>, merge?: string): void => {
     const choice = ++choiceCount;
@@ -293,10 +296,11 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
     setDisabled(redo, !store.canRedo);
     pointGroup?.sync(force);
   };
-  const unsubscribe = store.subscribe((_doc, change) => {
+  const unsubscribe = store.subscribe((doc, change) => {
     // An edit went through: a refused value's message is old news.
     errors.resolved();
-    if (change.kind === 'all') choices.clear();
+    if (change.kind === 'all' && shownDocs.has(doc)) choices.clear();
+    shownDocs.add(doc);
     render(change.kind === 'all');
   });
   render(true);
