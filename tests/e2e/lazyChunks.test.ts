@@ -29,8 +29,8 @@ const SAVED_DOC: PathDocument = {
 const SAVED = serialize(SAVED_DOC);
 
 interface HeldOptions {
-  /** Refuse the chunk instead of holding it. */
-  refuse?: boolean;
+  /** Refuse the chunk instead of holding it; 'once': refuse its first request, hold the later ones. */
+  refuse?: boolean | 'once';
   /** The autosaved text the page starts from (null: nothing saved); default SAVED. */
   saved?: string | null;
   /** The chunk held back; default the one built after the first frame. */
@@ -62,9 +62,11 @@ async function openHeld(options: HeldOptions = {}): Promise<{ app: AppPage; rele
   const askedFor = new Promise<void>((resolve) => {
     asked = resolve;
   });
+  let requests = 0;
   await page.route(new RegExp(`/assets/${chunk}-[\\w-]+\\.js$`), async (route) => {
     asked();
-    if (refuse) return route.abort('internetdisconnected');
+    requests++;
+    if (refuse === true || (refuse === 'once' && requests === 1)) return route.abort('internetdisconnected');
     await released;
     return route.continue();
   });
@@ -334,6 +336,40 @@ describe('chunks loaded on first use', () => {
     });
   });
 
+  it('a curve kind chosen before its code has loaded, then undone by Undo, is not used once it has', async () => {
+    const { app, release } = await openHeld();
+    await withApp(Promise.resolve(app), async ({ page, errors }) => {
+      await typeTension(page, '0.8');
+      const curve = page.getByLabel('Curve', { exact: true });
+      await curve.selectOption('natural');
+      // Undo steps back over the choice as over any edit: the tension and the curve go back.
+      await page.getByRole('button', { name: 'Undo', exact: true }).click();
+      expect(await curve.inputValue()).toBe('cardinal');
+      release();
+      await appStarted(page);
+      await page.waitForTimeout(300);
+      expect(await page.evaluate(() => window.__pathlab!.store.doc.settings.tension)).toBe(0.5);
+      expect(await page.evaluate(() => window.__pathlab!.store.doc.settings.kind)).toBe('cardinal');
+      expect(await curve.inputValue()).toBe('cardinal');
+      expect(errors).toEqual([]);
+    });
+  });
+
+  it('an arc-length method chosen after an example, both waiting for their code, is used on the example', async () => {
+    const { app, release } = await openHeld();
+    await withApp(Promise.resolve(app), async ({ page, errors }) => {
+      await page.getByRole('combobox', { name: 'Example', exact: true }).selectOption('tension');
+      await page.getByLabel('Arc-length method', { exact: true }).selectOption('simpson');
+      release();
+      await appStarted(page);
+      const tension = EXAMPLES.find((e) => e.id === 'tension')!;
+      await expect.poll(() => pointCount(page)).toBe(tension.doc.points.length);
+      await expect.poll(() => page.evaluate(() => window.__pathlab!.store.doc.settings.arcMethod)).toBe('simpson');
+      expect(await page.evaluate(() => window.__pathlab!.model.arc.method)).toBe('simpson');
+      expect(errors).toEqual([]);
+    });
+  });
+
   it("a restored path of another curve kind or arc-length method waits for the model's parts", async () => {
     const simpson = serialize({ ...SAVED_DOC, settings: { ...SAVED_DOC.settings, arcMethod: 'simpson' } });
     const kb = serialize({ ...SAVED_DOC, settings: { ...SAVED_DOC.settings, kind: 'kochanek-bartels' } });
@@ -363,6 +399,59 @@ describe('chunks loaded on first use', () => {
       await expect.poll(() => alertText(page)).toMatch(/could not be loaded/);
       await page.waitForTimeout(400);
       expect(await savedText(page)).toBe(simpson);
+    });
+  });
+
+  it('a restored path refused for want of its code, which loads on a second try, is opened then and its save kept', async () => {
+    const simpson = serialize({ ...SAVED_DOC, settings: { ...SAVED_DOC.settings, arcMethod: 'simpson' } });
+    // The preload before the first frame is refused (a network blip); the after-first-frame chunk's is not.
+    const { app, release } = await openHeld({ saved: simpson, chunk: 'modelParts', refuse: 'once' });
+    await withApp(Promise.resolve(app), async ({ page, errors }) => {
+      release();
+      await appStarted(page);
+      await expect.poll(() => page.evaluate(() => window.__pathlab!.store.doc.points.length)).toBe(3);
+      expect(await page.evaluate(() => window.__pathlab!.model.arc.method)).toBe('simpson');
+      expect(await curvePixels(page)).toBeGreaterThan(200);
+      expect(await alertText(page)).not.toMatch(/not loaded/);
+      // The next edit is saved over the restored path, not over an empty page's.
+      await typeTension(page, '0.8');
+      const saved = JSON.parse(await waitForSave(page)) as { points: unknown[]; settings: { arcMethod: string } };
+      expect(saved.points.length).toBe(3);
+      expect(saved.settings.arcMethod).toBe('simpson');
+      expect(errors.filter((e) => !/Failed to load resource/.test(e))).toEqual([]);
+    });
+  });
+
+  it('a restored path refused for want of its code opens over an edit made meanwhile as one undo step', async () => {
+    const simpson = serialize({ ...SAVED_DOC, settings: { ...SAVED_DOC.settings, arcMethod: 'simpson' } });
+    const { app, release } = await openHeld({ saved: simpson, chunk: 'modelParts', refuse: 'once' });
+    await withApp(Promise.resolve(app), async ({ page, errors }) => {
+      await expect.poll(() => alertText(page)).toMatch(/not loaded/);
+      await typeTension(page, '0.8');
+      await expect.poll(() => page.getByRole('button', { name: 'Undo', exact: true }).isEnabled()).toBe(true);
+      release();
+      await appStarted(page);
+      await expect.poll(() => page.evaluate(() => window.__pathlab!.store.doc.points.length)).toBe(3);
+      expect(await page.evaluate(() => window.__pathlab!.store.doc.settings.arcMethod)).toBe('simpson');
+      await page.getByRole('button', { name: 'Undo', exact: true }).click();
+      expect(await page.evaluate(() => window.__pathlab!.store.doc.points.length)).toBe(0);
+      expect(await page.evaluate(() => window.__pathlab!.store.doc.settings.tension)).toBe(0.8);
+      expect(errors.filter((e) => !/Failed to load resource/.test(e))).toEqual([]);
+    });
+  });
+
+  it('a restored path refused for want of its code is not written over when the page is left', async () => {
+    const simpson = serialize({ ...SAVED_DOC, settings: { ...SAVED_DOC.settings, arcMethod: 'simpson' } });
+    const { app } = await openHeld({ saved: simpson, chunk: 'modelParts', refuse: true });
+    await withApp(Promise.resolve(app), async ({ page }) => {
+      await expect.poll(() => alertText(page)).toMatch(/could not be loaded/);
+      // An edit on the empty page the refusal left, with the writer of an early save loaded.
+      await typeTension(page, '0.8');
+      await expect.poll(() => page.getByRole('button', { name: 'Undo', exact: true }).isEnabled()).toBe(true);
+      await page.waitForTimeout(500);
+      const other = await otherTab(app);
+      await page.goto('about:blank');
+      expect(await other.evaluate((key) => localStorage.getItem(key), AUTOSAVE_KEY)).toBe(simpson);
     });
   });
 
