@@ -300,9 +300,34 @@ function start(restored: Restored, modelParts: ModelParts | null): void {
       requestRender();
     },
     // A curve kind or arc-length method chosen before its code has loaded (the first moments after the first
-    // frame) is committed once it has.
-    settingsReady: (patch) => (later || laterFailed || inFirstStage(patch) ? null : laterReady),
+    // frame, or for good when the chunk after it could not be fetched) is committed once it has.
+    settingsReady: (patch) => {
+      if (partsInstalled || inFirstStage(patch)) return null;
+      return (laterReady ?? Promise.resolve(null)).then((ready) => ready !== null || loadModelParts());
+    },
   });
+  /** Whether the path model has its parts (from the preload, the chunk after the first frame, or alone). */
+  let partsInstalled = modelParts !== null;
+  let partsAlone: Promise<boolean> | null = null;
+  /**
+   * The model's parts on their own, when the chunk after the first frame could not be loaded: resolves to
+   * whether they are installed (failing, the alert says so and the next call tries again).
+   */
+  function loadModelParts(): Promise<boolean> {
+    partsAlone ??= import('./path/modelParts').then(
+      (m) => {
+        model.useParts(m.MODEL_PARTS);
+        partsInstalled = true;
+        return true;
+      },
+      (error: unknown) => {
+        partsAlone = null;
+        panel.showMessage(loadFailure('The curve kinds and arc-length methods', error), 'error');
+        return false;
+      },
+    );
+    return partsAlone;
+  }
   /** Who the errors shown now belong to (the panel's message owner): 'restore' while the save is opened. */
   let errorOwner = 'app';
   showMessage = (text) => {
@@ -584,6 +609,7 @@ function start(restored: Restored, modelParts: ModelParts | null): void {
   /** Builds the parts of `parts`, in the panel's order, and returns them. */
   function startLater(parts: Later['parts']): Later {
     model.useParts(parts.MODEL_PARTS);
+    partsInstalled = true;
     examples.useExamples(parts.EXAMPLES);
     if (restoredLacksParts) {
       // As an undoable step when something was done meanwhile, so that Undo brings it back; the refusal's

@@ -123,8 +123,10 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
     for (const key of keys) choices.set(key, choice);
     const wait = actions.settingsReady?.(patch) ?? null;
     if (wait) {
-      void wait.then(() => {
-        if (keys.every((key) => choices.get(key) === choice)) commitNow(patch, merge);
+      void wait.then((loaded) => {
+        if (!keys.every((key) => choices.get(key) === choice)) return;
+        if (loaded) commitNow(patch, merge);
+        else render(true);
       });
       return;
     }

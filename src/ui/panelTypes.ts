@@ -16,9 +16,10 @@ export interface PanelActions {
   selectPoint(index: number): void;
   /**
    * Null when the settings of `patch` can be committed at once, else what they wait for first (the code of
-   * an arc-length method loaded after the first frame). Absent: always at once.
+   * a curve kind or arc-length method loaded after the first frame), resolving to whether it has loaded
+   * (false: the choice is dropped, and the controls show the document again). Absent: always at once.
    */
-  settingsReady?(patch: Partial<Settings>): Promise<unknown> | null;
+  settingsReady?(patch: Partial<Settings>): Promise<boolean> | null;
 }
 
 /** Live figures shown in the panel's <output> readouts. Omitted fields keep their last value. */

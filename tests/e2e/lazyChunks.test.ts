@@ -283,6 +283,28 @@ describe('chunks loaded on first use', () => {
     });
   });
 
+  it("when the lower panel cannot be fetched, a curve kind chosen then waits for the model's parts alone", async () => {
+    const { app } = await openHeld({ refuse: true });
+    await withApp(Promise.resolve(app), async ({ page }) => {
+      await expect.poll(() => alertText(page)).toMatch(/^The playback, autosave and the lower panel could not/);
+      const before = await curvePixels(page);
+      const curve = page.getByLabel('Curve', { exact: true });
+      await curve.selectOption('natural');
+      await expect.poll(() => curvePixels(page)).not.toBe(before);
+      expect(await curve.inputValue()).toBe('natural');
+      expect(await alertText(page)).toMatch(/^The playback, autosave and the lower panel could not/);
+    });
+    // The parts refused too: the alert names them, and the controls show the document's kind again.
+    const none = await openHeld({ refuse: true, chunk: '(?:afterFirstFrame|modelParts)' });
+    await withApp(Promise.resolve(none.app), async ({ page }) => {
+      await expect.poll(() => alertText(page)).toMatch(/could not be loaded/);
+      const curve = page.getByLabel('Curve', { exact: true });
+      await curve.selectOption('natural');
+      await expect.poll(() => alertText(page)).toMatch(/^The curve kinds and arc-length methods could not be loaded/);
+      await expect.poll(() => curve.inputValue()).toBe('cardinal');
+    });
+  });
+
   it('a point dragged before the path model has its parts for it is drawn as a full redraw draws it', async () => {
     const { app, release } = await openHeld({ saved: null });
     await withApp(Promise.resolve(app), async ({ page, errors }) => {
