@@ -26,7 +26,7 @@ import { drawLoading } from './render/drawLoading';
 import { markerViewport } from './render/markerViewport';
 import { GAUSS_MEASURE } from './spline/gaussMeasure';
 import { parameterizeWith, type Measures } from './spline/arcMethods';
-import { createSplineWith } from './spline/createSplineWith';
+import { createSplineWith, FILLED_KINDS } from './spline/createSplineWith';
 import type { SplineKind } from './spline/types';
 import { TEST_BUILD, endFrame, installTestHook } from './testHook';
 import type { AnimationView } from './ui/animationView';
@@ -80,16 +80,15 @@ void restoreAutosave().then(async (restored) => {
 
 /**
  * The arc-length methods the path model measures before it has its parts (src/path/modelParts.ts, whose
- * createSpline and parameterize have every kind and method): the default one; and the curve kinds it builds
- * then: those without code of their own (src/spline/createSplineWith.ts).
+ * createSpline and parameterize have every kind and method): the default one. It builds the curve kinds
+ * without code of their own then, all but FILLED_KINDS (src/spline/createSplineWith.ts).
  */
 const FIRST_STAGE_MEASURES: Measures = { gauss: GAUSS_MEASURE };
-const FIRST_STAGE_KINDS: ReadonlySet<SplineKind> = new Set(['cardinal', 'blended-parabola', 'b-spline', 'bezier']);
 /** Whether settings `s` (all of them, or a patch) are drawn and measured before the path model's parts. */
 function inFirstStage(s: Partial<Settings>): boolean {
   return (
     (s.arcMethod === undefined || FIRST_STAGE_MEASURES[s.arcMethod] !== undefined) &&
-    (s.kind === undefined || FIRST_STAGE_KINDS.has(s.kind))
+    (s.kind === undefined || !(FILLED_KINDS as readonly SplineKind[]).includes(s.kind))
   );
 }
 
@@ -302,12 +301,10 @@ function start(restored: Restored, modelParts: ModelParts | null): void {
     // A curve kind or arc-length method chosen before its code has loaded (the first moments after the first
     // frame, or for good when the chunk after it could not be fetched) is committed once it has.
     settingsReady: (patch) => {
-      if (partsInstalled || inFirstStage(patch)) return null;
+      if (model.hasParts || inFirstStage(patch)) return null;
       return (laterReady ?? Promise.resolve(null)).then((ready) => ready !== null || loadModelParts());
     },
   });
-  /** Whether the path model has its parts (from the preload, the chunk after the first frame, or alone). */
-  let partsInstalled = modelParts !== null;
   let partsAlone: Promise<boolean> | null = null;
   /**
    * The model's parts on their own, when the chunk after the first frame could not be loaded: resolves to
@@ -317,7 +314,6 @@ function start(restored: Restored, modelParts: ModelParts | null): void {
     partsAlone ??= import('./path/modelParts').then(
       (m) => {
         model.useParts(m.MODEL_PARTS);
-        partsInstalled = true;
         return true;
       },
       (error: unknown) => {
@@ -577,7 +573,7 @@ function start(restored: Restored, modelParts: ModelParts | null): void {
       if (restored.kind !== 'restored' && restored.kind !== 'none') return;
       // Nor over a save refused for want of code that could not be fetched (as over one whose reader could
       // not be): a later visit opens it.
-      if (restoredLacksParts && !restoredOpened) return;
+      if (restoredLacksParts) return;
       // A restored path computed in steps is current only after openedDoc was taken: unchanged still.
       if (restored.kind === 'restored' && store.doc === restored.doc && writtenEarly === null) return;
       try {
@@ -609,7 +605,6 @@ function start(restored: Restored, modelParts: ModelParts | null): void {
   /** Builds the parts of `parts`, in the panel's order, and returns them. */
   function startLater(parts: Later['parts']): Later {
     model.useParts(parts.MODEL_PARTS);
-    partsInstalled = true;
     examples.useExamples(parts.EXAMPLES);
     if (restoredLacksParts) {
       // As an undoable step when something was done meanwhile, so that Undo brings it back; the refusal's

@@ -66,6 +66,8 @@ export interface PathModel {
   readonly timings: PathTimings;
   /** How the last recompute of a new document went: 'none' (geometry kept), 'partial' (some segments), 'full'. */
   readonly lastUpdate: 'none' | 'partial' | 'full';
+  /** Whether the model has its parts (useParts, or createPathModel's `parts`). */
+  readonly hasParts: boolean;
   /**
    * Brings the geometry up to date with `doc`. A `point` change recomputes only the segments that point
    * affects. On an error (e.g. a RangeError from the math) it throws and keeps the previous state. With
@@ -340,6 +342,9 @@ export function createPathModel(math: PathMath, parts: ModelParts | null = null)
     },
     get lastUpdate() {
       return lastUpdate;
+    },
+    get hasParts() {
+      return parts !== null;
     },
     affected(index) {
       if (parts === null || doc === null || index < 0 || index >= doc.points.length) return { first: 0, last: -1 };

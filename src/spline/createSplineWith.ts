@@ -11,7 +11,10 @@ import { segmentCountFor } from './segmentCountFor';
 import type { Point, Spline, SplineOptions } from './types';
 import { windowPoints } from './windowPoints';
 
-/** The kinds built by a module of their own: each one's fill, where it is loaded. */
+/** The kinds built by a module of their own, whose fills createSplineWith is given (KindFills). */
+export const FILLED_KINDS = ['natural', 'kochanek-bartels', 'catmull-rom'] as const;
+
+/** The fill of each of FILLED_KINDS, where it is loaded. */
 export interface KindFills {
   readonly natural?: typeof fillNatural;
   readonly 'kochanek-bartels'?: typeof fillKochanekBartels;

@@ -206,6 +206,7 @@ describe('the path model (recompute pipeline)', () => {
     const moved = movePoint(doc, 12, { x: 470, y: -80 });
     const early = createPathModel(math);
     early.update(doc);
+    expect(early.hasParts).toBe(false);
     expect(early.affected(12)).toEqual({ first: 0, last: -1 });
     early.update(moved.doc, moved.change);
     expect(early.lastUpdate).toBe('full');
@@ -218,6 +219,7 @@ describe('the path model (recompute pipeline)', () => {
     expectArraysClose(early.markers, ref.markers, 1e-6, 'markers');
 
     early.useParts(MODEL_PARTS);
+    expect(early.hasParts).toBe(true);
     expect(early.affected(12)).toEqual(ref.affected(12));
     const back = movePoint(moved.doc, 12, points[12]!);
     early.update(back.doc, back.change);
