@@ -3,17 +3,14 @@
 // flush's switch shows up in any script or page of the build, or when there is no script to check at all. Then it
 // prints the initial JavaScript (what index.html loads before anything is used: its module scripts and
 // their modulepreloads) gzipped, and fails when that is over INITIAL_BUDGET_BYTES; chunks loaded on first
-// use (dynamic import()) are listed apart.
+// use (dynamic import()) are listed apart. It also prints what a restored path's first frame waits for
+// besides: the path model's first-stage math (pathMath-*.js) and the chunks it imports.
 import { readdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
 
-/**
- * Budget of the initial JavaScript, bytes of gzip (level 9). The goal is 30 kB; this is a ratchet at today's
- * figure (35,349 B, rounded up to the next 0.1 kB), so the bundle cannot grow unnoticed; it is lowered as code
- * moves into chunks loaded on first use.
- */
-const INITIAL_BUDGET_BYTES = 35_400;
+/** Budget of the initial JavaScript, bytes of gzip (level 9): 30 kB. */
+const INITIAL_BUDGET_BYTES = 30_000;
 
 const dir = process.argv[2] ?? 'dist';
 /**
@@ -67,6 +64,28 @@ const lazyText = lazy.map((f) => `${f.replace(/^.*\//, '')} ${kB(gzipBytes(f))}`
 console.log(
   `check-bundle: initial JavaScript ${kB(initialBytes)} gzip (budget ${kB(INITIAL_BUDGET_BYTES)}); ` +
     `loaded on first use: ${lazy.length ? lazyText : 'nothing'}`,
+);
+
+/** `file` and every chunk it imports statically, transitively (Rolldown writes `from"./name.js"`). */
+function withImports(file, seen = new Set()) {
+  if (seen.has(file)) return seen;
+  seen.add(file);
+  const text = readFileSync(file, 'utf8');
+  for (const m of text.matchAll(/(?:^|[;\n])\s*import\s*(?:[\w$*{}\s,]*from\s*)?"(\.\/[^"]+\.js)"/g)) {
+    withImports(join(file, '..', m[1]), seen);
+  }
+  return seen;
+}
+const pathMath = lazy.find((f) => /\/pathMath-[\w-]+\.js$/.test(f));
+if (!pathMath) {
+  console.error('check-bundle: no pathMath-*.js chunk: a restored path has nothing to wait for?');
+  process.exit(1);
+}
+const restoredExtra = [...withImports(pathMath)].filter((f) => !initial.includes(f));
+const restoredBytes = restoredExtra.reduce((sum, file) => sum + gzipBytes(file), 0);
+console.log(
+  `check-bundle: before a restored path's first frame ${kB(initialBytes + restoredBytes)} gzip (the initial ` +
+    `JavaScript and ${restoredExtra.map((f) => f.replace(/^.*\//, '')).join(', ')}, ${kB(restoredBytes)})`,
 );
 if (initialBytes > INITIAL_BUDGET_BYTES) {
   console.error(

@@ -1,10 +1,11 @@
 // Wiring: builds the pieces and owns the one animation loop. The only file that queries the DOM.
 import './style.css';
-import { createStore, EMPTY_DOCUMENT, type Change, type PathDocument, type Settings } from './document';
+import { createStore, EMPTY_DOCUMENT, type Change, type PathDocument } from './document';
 import { AUTOSAVE_KEY } from './document/savedText';
 import { createEditorState, setupEditor } from './editor';
 import type { AnimationState, StepInput } from './motion';
-import { createPathModel, createPathStore } from './path';
+import { createPathModel, createPathStore, type PathMath } from './path';
+import { inFirstStage } from './path/firstStage';
 import type { ModelParts } from './path/modelParts';
 import {
   createStaticLayer,
@@ -24,10 +25,6 @@ import {
 } from './render';
 import { drawLoading } from './render/drawLoading';
 import { markerViewport } from './render/markerViewport';
-import { GAUSS_MEASURE } from './spline/gaussMeasure';
-import { parameterizeWith, type Measures } from './spline/arcMethods';
-import { createSplineWith, FILLED_KINDS } from './spline/createSplineWith';
-import type { SplineKind } from './spline/types';
 import { TEST_BUILD, endFrame, installTestHook } from './testHook';
 import type { AnimationView } from './ui/animationView';
 import type { Compare } from './ui/compareSection';
@@ -47,50 +44,48 @@ import { allVisible, fitView } from './view';
 // The autosaved document is read before anything is built, so that the first frame shows it; its reader
 // (the validator) is a chunk fetched only when something is saved. (An async start, not a top-level await:
 // Rolldown turns its chunk optimisations off for a module graph with top-level await.)
-// A restored path of more than DOT_BUDGET points gets its control points' stamping and the path model's
-// parts first (otherwise in the chunk loaded after the first frame), so that it is opened in steps and its
-// first frame costs what later ones do; so does one of a curve kind or arc-length method the first stage
-// leaves out.
+// A restored path with a curve gets the path model's first-stage math first (src/path/pathMath.ts; an empty
+// page starts without it, and gets it with the model's parts after the first frame), so that its first
+// frame shows the curve. One of more than DOT_BUDGET points gets its control points' stamping and the
+// model's parts too (otherwise in the chunk loaded after the first frame), so that it is opened in steps and
+// its first frame costs what later ones do; so does one of a curve kind or arc-length method the first stage
+// leaves out (src/path/firstStage.ts).
 void restoreAutosave().then(async (restored) => {
+  let pathMath: PathMath | null = null;
   let modelParts: ModelParts | null = null;
   const doc = restored.kind === 'restored' ? restored.doc : null;
   const large = doc !== null && doc.points.length > DOT_BUDGET;
-  if (large || (doc !== null && !inFirstStage(doc.settings))) {
-    // Failing, a large path is opened in one task and its first frames stamp every point one by one: the
-    // same picture, slower; a path of another kind or method is refused, with the message why, and its save
-    // kept: it opens once the model's parts have loaded with the after-first-frame chunk (startLater).
-    await Promise.all([
-      large &&
-        import('./render/snappedDots').then(
-          (m) => {
-            useSnappedDots(m.drawSnappedDots);
-          },
-          () => undefined,
-        ),
+  const firstStage = doc !== null && inFirstStage(doc.settings);
+  // Failing, a path is opened with its points only, and its curve follows with the model's parts; a large
+  // path is then opened in one task and its first frames stamp every point one by one: the same picture,
+  // slower; a path of another kind or method is refused, with the message why, and its save kept: it opens
+  // once the model's parts have loaded with the after-first-frame chunk (startLater).
+  await Promise.all([
+    firstStage &&
+      doc.points.length > 1 &&
+      import('./path/pathMath').then(
+        (m) => {
+          pathMath = m.FIRST_STAGE_MATH;
+        },
+        () => undefined,
+      ),
+    large &&
+      import('./render/snappedDots').then(
+        (m) => {
+          useSnappedDots(m.drawSnappedDots);
+        },
+        () => undefined,
+      ),
+    (large || (doc !== null && !firstStage)) &&
       import('./path/modelParts').then(
         (m) => {
           modelParts = m.MODEL_PARTS;
         },
         () => undefined,
       ),
-    ]);
-  }
-  start(restored, modelParts);
+  ]);
+  start(restored, pathMath, modelParts);
 });
-
-/**
- * The arc-length methods the path model measures before it has its parts (src/path/modelParts.ts, whose
- * createSpline and parameterize have every kind and method): the default one. It builds the curve kinds
- * without code of their own then, all but FILLED_KINDS (src/spline/createSplineWith.ts).
- */
-const FIRST_STAGE_MEASURES: Measures = { gauss: GAUSS_MEASURE };
-/** Whether settings `s` (all of them, or a patch) are drawn and measured before the path model's parts. */
-function inFirstStage(s: Partial<Settings>): boolean {
-  return (
-    (s.arcMethod === undefined || FIRST_STAGE_MEASURES[s.arcMethod] !== undefined) &&
-    (s.kind === undefined || !(FILLED_KINDS as readonly SplineKind[]).includes(s.kind))
-  );
-}
 
 /** The parts built once the first frame is drawn (src/afterFirstFrame.ts): the playback and the lower panel. */
 interface Later {
@@ -104,10 +99,10 @@ interface Later {
 }
 
 /**
- * Builds the app around the autosaved document `restored` and starts the animation loop; `modelParts`: the
- * path model's parts when they are loaded already.
+ * Builds the app around the autosaved document `restored` and starts the animation loop; `pathMath` and
+ * `modelParts`: the path model's first-stage math and its parts when they are loaded already.
  */
-function start(restored: Restored, modelParts: ModelParts | null): void {
+function start(restored: Restored, pathMath: PathMath | null, modelParts: ModelParts | null): void {
   // ---------------------------------------------------------------------------------------------------------
   // DOM
   const canvas = document.querySelector<HTMLCanvasElement>('#editor');
@@ -120,13 +115,7 @@ function start(restored: Restored, modelParts: ModelParts | null): void {
 
   // ---------------------------------------------------------------------------------------------------------
   // Document and the derived path: every commit, undo and redo recomputes the path in the path store, first.
-  const model = createPathModel(
-    {
-      createSpline: (points, options) => createSplineWith({}, points, options),
-      parameterize: (spline, options) => parameterizeWith(FIRST_STAGE_MEASURES, spline, options),
-    },
-    modelParts,
-  );
+  const model = createPathModel(pathMath, modelParts);
   const state = createEditorState();
   const baseStore = createStore(EMPTY_DOCUMENT);
   /** What the canvas says while a large document's geometry is computed in steps (see createPathStore). */
@@ -313,7 +302,7 @@ function start(restored: Restored, modelParts: ModelParts | null): void {
   function loadModelParts(): Promise<boolean> {
     partsAlone ??= import('./path/modelParts').then(
       (m) => {
-        model.useParts(m.MODEL_PARTS);
+        useModelParts(m.MODEL_PARTS);
         return true;
       },
       (error: unknown) => {
@@ -323,6 +312,17 @@ function start(restored: Restored, modelParts: ModelParts | null): void {
       },
     );
     return partsAlone;
+  }
+  /**
+   * Installs the model's parts; a path the model held the points of only (opened or drawn before any of its
+   * math had loaded) is then derived and drawn with its curve.
+   */
+  function useModelParts(parts: ModelParts): void {
+    try {
+      if (model.useParts(parts)) onDocument(store.doc, { kind: 'all' });
+    } catch (error) {
+      showError(error);
+    }
   }
   /** Who the errors shown now belong to (the panel's message owner): 'restore' while the save is opened. */
   let errorOwner = 'app';
@@ -498,14 +498,8 @@ function start(restored: Restored, modelParts: ModelParts | null): void {
     editor.fit();
   };
   errorOwner = 'restore';
-  let restoredOpened = restored.kind === 'restored' && openDocument(store, restored.doc, false, onLoad);
+  const restoredOpened = restored.kind === 'restored' && openDocument(store, restored.doc, false, onLoad);
   errorOwner = 'app';
-  /**
-   * Whether the restored path was refused for want of the model's parts (their preload failed): it is
-   * opened again once they have loaded with the after-first-frame chunk (startLater).
-   */
-  const restoredLacksParts =
-    !restoredOpened && restored.kind === 'restored' && modelParts === null && !inFirstStage(restored.doc.settings);
   const examples = setupExamples(panelRoot, canvas.parentElement ?? document.body, {
     store,
     // The work in hand goes to Recent before an example replaces it. The example is the newest arrival: an
@@ -571,9 +565,6 @@ function start(restored: Restored, modelParts: ModelParts | null): void {
     () => {
       if (later || store.doc === openedDoc || !serializeEarly) return;
       if (restored.kind !== 'restored' && restored.kind !== 'none') return;
-      // Nor over a save refused for want of code that could not be fetched (as over one whose reader could
-      // not be): a later visit opens it.
-      if (restoredLacksParts) return;
       // A restored path computed in steps is current only after openedDoc was taken: unchanged still.
       if (restored.kind === 'restored' && store.doc === restored.doc && writtenEarly === null) return;
       try {
@@ -596,6 +587,8 @@ function start(restored: Restored, modelParts: ModelParts | null): void {
     } catch (error) {
       laterFailed = true;
       panel.showMessage(loadFailure('The playback, autosave and the lower panel', error), 'error');
+      // The curves come with the model's parts: fetched on their own, so that the path is drawn in full.
+      if (!model.derived) void loadModelParts();
       return null;
     }
     requestRender();
@@ -604,14 +597,8 @@ function start(restored: Restored, modelParts: ModelParts | null): void {
 
   /** Builds the parts of `parts`, in the panel's order, and returns them. */
   function startLater(parts: Later['parts']): Later {
-    model.useParts(parts.MODEL_PARTS);
+    useModelParts(parts.MODEL_PARTS);
     examples.useExamples(parts.EXAMPLES);
-    if (restoredLacksParts) {
-      // As an undoable step when something was done meanwhile, so that Undo brings it back; the refusal's
-      // message goes with it.
-      restoredOpened = openDocument(store, restored.doc, store.doc !== openedDoc, onLoad);
-      if (restoredOpened && panel.messageOwner === 'restore') panel.showMessage('', 'info');
-    }
     useSnappedDots(parts.drawSnappedDots);
     const animation = parts.createAnimationState();
     // A page never starts playing by itself, whether it opens empty or restores saved work: a reload looks

@@ -1,12 +1,7 @@
 import type { Settings } from '../document/types';
 import { sampleEqualDistances, type ArcLength, type Spline } from '../spline';
 
-/** Number of marker coordinates (x and y each count) a path of `segments` segments carries. */
-export function markerCoordinates(settings: Settings, segments: number, closed: boolean): number {
-  const total = settings.density * segments;
-  if (total === 0) return 0;
-  return 2 * (settings.arcLength && !closed ? total + 1 : total);
-}
+export { markerCoordinates } from './markerCoordinates';
 
 /**
  * Writes the markers into `out` (which must hold exactly markerCoordinates(...) numbers), world px, x/y

@@ -3,25 +3,28 @@
 // arc-length methods that have code of their own (natural, Kochanek–Bartels, Catmull-Rom with α > 0;
 // Simpson, chords): a chunk loaded after the first frame (src/afterFirstFrame.ts), or before it for a
 // restored path that needs it (main.ts). Until the model has them, every change is a full recompute in one
-// task, with the kinds and methods the model was made with.
+// task, with the first stage's math (pathMath.ts) when the model has it, or else of the points only.
 import {
   affectedSegments,
   createSpline,
   parameterize,
   parameterizeSteps,
   reparameterize,
+  sampleEqualDistances,
+  sampleSpline,
   updateSpline,
 } from '../spline';
+import { writeMarkers } from './markers';
 import { writeMarkersSteps } from './markerSteps';
+import type { PathMath } from './pathModel';
 import { resample } from './resample';
 import { markerRuns, markVisibleSegments } from './visibleMarkers';
 
-/** The functions of MODEL_PARTS, as the path model calls them. */
-export interface ModelParts {
-  /** Every curve kind's createSpline. */
-  readonly createSpline: typeof createSpline;
-  /** Every arc-length method's parameterize. */
-  readonly parameterize: typeof parameterize;
+/**
+ * The functions of MODEL_PARTS, as the path model calls them: a PathMath whose createSpline has every curve
+ * kind and whose parameterize has every arc-length method, and the rest.
+ */
+export interface ModelParts extends PathMath {
   readonly affectedSegments: typeof affectedSegments;
   readonly updateSpline: typeof updateSpline;
   /**
@@ -34,11 +37,14 @@ export interface ModelParts {
   readonly writeMarkersSteps: typeof writeMarkersSteps;
   readonly markerRuns: typeof markerRuns;
   readonly markVisibleSegments: typeof markVisibleSegments;
+  readonly sampleEqualDistances: typeof sampleEqualDistances;
 }
 
 export const MODEL_PARTS: ModelParts = {
   createSpline,
   parameterize,
+  sampleSpline,
+  writeMarkers,
   affectedSegments,
   updateSpline,
   reparameterize,
@@ -47,4 +53,5 @@ export const MODEL_PARTS: ModelParts = {
   writeMarkersSteps,
   markerRuns,
   markVisibleSegments,
+  sampleEqualDistances,
 };

@@ -1,27 +1,33 @@
 import { DEFAULT_SETTINGS, type Change, type PathDocument, type Settings } from '../document';
 import {
   isClosed,
-  sampleEqualDistances,
-  sampleSpline,
   type ArcLength,
   type ArcMethod,
   type Point,
+  type sampleSpline,
   type SegmentRange,
   type Spline,
   type SplineOptions,
 } from '../spline';
-import { markerCoordinates, writeMarkers } from './markers';
+import { noSegmentsArc } from '../spline/noSegments';
+import { splineFromCoefficients } from '../spline/splineFromCoefficients';
+import { markerCoordinates } from './markerCoordinates';
+import type { writeMarkers } from './markers';
 import type { ModelParts } from './modelParts';
 import type { WorldRect } from './visibleMarkers';
 import { sameCurve, splineOptions } from './splineOptions';
 
 /**
- * The curve and arc-length functions the model calls until it has its parts: src/spline's `createSpline` and
- * `parameterize`, or `createSplineWith` and `parameterizeWith` some of the kinds and methods.
+ * The functions the model derives a path's geometry with: src/spline's `createSpline` and `parameterize` (or
+ * `createSplineWith` and `parameterizeWith` some of the kinds and methods), the sampling and the markers.
+ * The model is given them (createPathModel, useParts) so that a bundle can load them after its first
+ * frame; until then it holds the points only.
  */
 export interface PathMath {
   createSpline(points: readonly Point[], options: SplineOptions): Spline;
   parameterize(spline: Spline, options: { method: ArcMethod }): ArcLength;
+  readonly sampleSpline: typeof sampleSpline;
+  readonly writeMarkers: typeof writeMarkers;
 }
 
 /** Timings of the last recompute, measured around the real calls, ms. */
@@ -69,6 +75,12 @@ export interface PathModel {
   /** Whether the model has its parts (useParts, or createPathModel's `parts`). */
   readonly hasParts: boolean;
   /**
+   * Whether the geometry is derived from the document. False while the model has neither math nor parts: it
+   * then holds the document's points only (no segments, so no curve, samples or markers), and useParts
+   * derives the rest.
+   */
+  readonly derived: boolean;
+  /**
    * Brings the geometry up to date with `doc`. A `point` change recomputes only the segments that point
    * affects. On an error (e.g. a RangeError from the math) it throws and keeps the previous state. With
    * `deferMarkers` (one move of a drag), a `point` change on a path of more than DEFER_MARKERS markers
@@ -106,9 +118,11 @@ export interface PathModel {
   /**
    * Installs what a moved point, a large path, every curve kind and every arc-length method need
    * (src/path/modelParts.ts). Until then every change is a full recompute in one task (the same geometry,
-   * at a full recompute's cost; nothing is run in steps) with the model's own PathMath.
+   * at a full recompute's cost; nothing is run in steps) with the model's math, if it has any. Returns true
+   * when that derived the geometry of the current document (which the model held the points of only); the
+   * caller then redraws. It throws as `update` does, and the model stays as it was.
    */
-  useParts(parts: ModelParts): void;
+  useParts(parts: ModelParts): boolean;
 }
 
 /**
@@ -139,19 +153,25 @@ function reuse(buffer: Float64Array, length: number): Float64Array {
   return new Float64Array(Math.ceil(length * 1.25));
 }
 
+/** The spline of a path with no segments. */
+const NO_SEGMENTS = splineFromCoefficients(new Float64Array(0));
+
 /**
- * Creates the recompute pipeline; it starts with an empty path. `parts`: what a moved point, a large path and
- * the kinds and methods `math` lacks need (MODEL_PARTS in modelParts.ts), now or later through `useParts`.
+ * Creates the recompute pipeline; it starts with an empty path. `math`: the functions it derives a path
+ * with (null: it holds the points only until it has its parts). `parts`: what a moved point, a large path
+ * and the kinds and methods `math` lacks need (MODEL_PARTS in modelParts.ts), now or later through
+ * `useParts`.
  */
-export function createPathModel(math: PathMath, parts: ModelParts | null = null): PathModel {
+export function createPathModel(math: PathMath | null, parts: ModelParts | null = null): PathModel {
   let doc: PathDocument | null = null;
-  let spline = math.createSpline([], { kind: 'cardinal' });
+  let spline = NO_SEGMENTS;
   /** The buffers behind `samples` and `markers`, grown when a path needs more and otherwise reused. */
   let sampleBuffer: Float64Array = new Float64Array(0);
   let markerBuffer: Float64Array = new Float64Array(0);
   let samples = sampleBuffer;
   let markers = markerBuffer;
-  let arc = math.parameterize(spline, { method: DEFAULT_SETTINGS.arcMethod });
+  let arc = noSegmentsArc(DEFAULT_SETTINGS.arcMethod);
+  let derived = math !== null || parts !== null;
   let markersAlongPath = DEFAULT_SETTINGS.arcLength;
   /** While markers are deferred: the viewport, each segment's meeting it (valid when `flagsValid`), the runs. */
   let viewport: WorldRect | null = null;
@@ -169,7 +189,8 @@ export function createPathModel(math: PathMath, parts: ModelParts | null = null)
     const size = markerCoordinates(s, sp.segmentCount, closed);
     markerBuffer = reuse(markerBuffer, size);
     markers = markerBuffer.subarray(0, size);
-    writeMarkers(s, closed, sp, table, markers);
+    // A spline with segments comes from the model's math.
+    if (size > 0) (parts ?? math)!.writeMarkers(s, closed, sp, table, markers);
     markersAlongPath = s.arcLength;
     markerRunsView = null;
   }
@@ -203,9 +224,9 @@ export function createPathModel(math: PathMath, parts: ModelParts | null = null)
     const total = markers.length / 2;
     const step = table.length / (s.density * count);
     const pairs = p.markerRuns(flags, table, step, total, closed, runs);
-    for (let p = 0; p < pairs; p++) {
-      const to = runs[2 * p + 1]!;
-      sampleEqualDistances(table, step, to, markers, !closed && to === total, runs[2 * p]);
+    for (let r = 0; r < pairs; r++) {
+      const to = runs[2 * r + 1]!;
+      p.sampleEqualDistances(table, step, to, markers, !closed && to === total, runs[2 * r]);
     }
     markerRunsView = runs.subarray(0, 2 * pairs);
   }
@@ -221,8 +242,13 @@ export function createPathModel(math: PathMath, parts: ModelParts | null = null)
    */
   function* fullSteps(next: PathDocument, steps: ModelParts | null): Generator<void, void, void> {
     const s = next.settings;
+    const m = parts ?? math;
+    if (m === null) {
+      pointsOnly(s);
+      return;
+    }
     let t0 = performance.now();
-    const sp = (parts ?? math).createSpline(next.points, splineOptions(s, next.points));
+    const sp = m.createSpline(next.points, splineOptions(s, next.points));
     let interpolation = performance.now() - t0;
     let parameterisation = 0;
     let table: ArcLength;
@@ -240,7 +266,7 @@ export function createPathModel(math: PathMath, parts: ModelParts | null = null)
       }
     } else {
       t0 = performance.now();
-      table = (parts ?? math).parameterize(sp, { method: s.arcMethod });
+      table = m.parameterize(sp, { method: s.arcMethod });
       parameterisation = performance.now() - t0;
     }
     // Written into the buffers only now that nothing can throw any more.
@@ -265,11 +291,11 @@ export function createPathModel(math: PathMath, parts: ModelParts | null = null)
     } else {
       t0 = performance.now();
       sampleBuffer = reuse(sampleBuffer, length);
-      nextSamples = sampleSpline(sp, s.grain, sampleBuffer);
+      nextSamples = m.sampleSpline(sp, s.grain, sampleBuffer);
       interpolation += performance.now() - t0;
       markerBuffer = reuse(markerBuffer, markerSize);
       nextMarkers = markerBuffer.subarray(0, markerSize);
-      writeMarkers(s, closed, sp, table, nextMarkers);
+      m.writeMarkers(s, closed, sp, table, nextMarkers);
     }
     samples = nextSamples;
     markers = nextMarkers;
@@ -281,6 +307,30 @@ export function createPathModel(math: PathMath, parts: ModelParts | null = null)
     timings.interpolationMs = interpolation;
     timings.parameterisationMs = parameterisation;
     lastUpdate = 'full';
+    derived = true;
+  }
+
+  /** The geometry of a path whose points the model holds without its math: no segments. */
+  function pointsOnly(s: Settings): void {
+    samples = sampleBuffer.subarray(0, 0);
+    markers = markerBuffer.subarray(0, 0);
+    markersAlongPath = s.arcLength;
+    markerRunsView = null;
+    flagsValid = false;
+    spline = NO_SEGMENTS;
+    arc = noSegmentsArc(s.arcMethod);
+    timings.interpolationMs = 0;
+    timings.parameterisationMs = 0;
+    lastUpdate = 'full';
+    derived = false;
+  }
+
+  /** Derives the current document's geometry once the model has its parts (see useParts). */
+  function deriveHeld(): boolean {
+    if (derived || doc === null) return false;
+    full(doc);
+    version++;
+    return true;
   }
 
   /** One point moved: new coefficients, then resample and re-measure only the affected segments. */
@@ -302,7 +352,7 @@ export function createPathModel(math: PathMath, parts: ModelParts | null = null)
     if (deferMarkers && s.arcLength && markers.length / 2 > DEFER_MARKERS) {
       viewportMarkers(p, s, closed, sp, table, range.first, range.last);
     } else if (range.last >= range.first || markerRunsView !== null) {
-      writeMarkers(s, closed, sp, table, markers, range.first, range.last);
+      p.writeMarkers(s, closed, sp, table, markers, range.first, range.last);
       markerRunsView = null;
     }
     spline = sp;
@@ -345,6 +395,9 @@ export function createPathModel(math: PathMath, parts: ModelParts | null = null)
     },
     get hasParts() {
       return parts !== null;
+    },
+    get derived() {
+      return derived;
     },
     affected(index) {
       if (parts === null || doc === null || index < 0 || index >= doc.points.length) return { first: 0, last: -1 };
@@ -430,7 +483,14 @@ export function createPathModel(math: PathMath, parts: ModelParts | null = null)
       })();
     },
     useParts(p) {
+      const before = parts;
       parts = p;
+      try {
+        return deriveHeld();
+      } catch (error) {
+        parts = before;
+        throw error;
+      }
     },
   };
 

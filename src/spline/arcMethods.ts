@@ -4,11 +4,9 @@
 import type { ArcLength } from './arcLength';
 import { CumulativeTable } from './cumulativeTable';
 import type { Measure } from './measure';
-import type { Spline } from './types';
+import { ARC_METHODS, type ArcMethod, type Spline } from './types';
 
-/** How the arc-length table is integrated. */
-export const ARC_METHODS = ['simpson', 'gauss', 'chords'] as const;
-export type ArcMethod = (typeof ARC_METHODS)[number];
+export { ARC_METHODS, type ArcMethod };
 
 export interface ParameterizeOptions {
   /**

@@ -8,11 +8,11 @@ import type { fillKochanekBartels } from './kochanekBartels';
 import type { fillNatural } from './naturalSpline';
 import { resolveOptions } from './resolveOptions';
 import { segmentCountFor } from './segmentCountFor';
-import type { Point, Spline, SplineOptions } from './types';
+import { FILLED_KINDS, type Point, type Spline, type SplineOptions } from './types';
+import { splineFromCoefficients } from './splineFromCoefficients';
 import { windowPoints } from './windowPoints';
 
-/** The kinds built by a module of their own, whose fills createSplineWith is given (KindFills). */
-export const FILLED_KINDS = ['natural', 'kochanek-bartels', 'catmull-rom'] as const;
+export { FILLED_KINDS, splineFromCoefficients };
 
 /** The fill of each of FILLED_KINDS, where it is loaded. */
 export interface KindFills {
@@ -140,50 +140,4 @@ function bezierPiece(out: Float64Array, o: number, p: Float64Array, start: numbe
   out[o + 1] = 3 * q0 - 6 * q1 + 3 * q2;
   out[o + 2] = -3 * q0 + 3 * q1;
   out[o + 3] = q0;
-}
-
-/**
- * Wraps a coefficient array (8 per segment, [ax, bx, cx, dx, ay, by, cy, dy]) as a Spline.
- * The array is owned by the spline from then on.
- */
-export function splineFromCoefficients(coefficients: Float64Array): Spline {
-  if (coefficients.length % 8 !== 0) {
-    throw new RangeError(`Coefficients come 8 per segment; got ${coefficients.length} numbers.`);
-  }
-  const segmentCount = coefficients.length / 8;
-  const c = coefficients;
-  const offset = (segment: number): number => {
-    if (!Number.isInteger(segment) || segment < 0 || segment >= segmentCount) {
-      throw new RangeError(
-        segmentCount === 0
-          ? `Segment ${String(segment)} does not exist: this spline has no segments.`
-          : `Segment ${String(segment)} is out of range: use an integer in [0, ${segmentCount - 1}].`,
-      );
-    }
-    return 8 * segment;
-  };
-  const clamp = (u: number): number => {
-    if (Number.isNaN(u)) throw new RangeError('The curve parameter u is NaN; use a number in [0, 1].');
-    return u < 0 ? 0 : u > 1 ? 1 : u;
-  };
-  return Object.freeze({
-    segmentCount,
-    coefficients,
-    point(segment: number, u: number): Point {
-      const o = offset(segment);
-      const t = clamp(u);
-      return {
-        x: ((c[o]! * t + c[o + 1]!) * t + c[o + 2]!) * t + c[o + 3]!,
-        y: ((c[o + 4]! * t + c[o + 5]!) * t + c[o + 6]!) * t + c[o + 7]!,
-      };
-    },
-    derivative(segment: number, u: number): Point {
-      const o = offset(segment);
-      const t = clamp(u);
-      return {
-        x: (3 * c[o]! * t + 2 * c[o + 1]!) * t + c[o + 2]!,
-        y: (3 * c[o + 4]! * t + 2 * c[o + 5]!) * t + c[o + 6]!,
-      };
-    },
-  });
 }

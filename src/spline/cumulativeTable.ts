@@ -2,6 +2,7 @@ import * as fill from './fillArcPoint';
 import type { Measure, MeasuredTable } from './measure';
 import { newArcPoint, type ArcLength, type ArcPoint } from './arcLength';
 import type { ArcMethod } from './arcMethods';
+import { NO_SEGMENTS } from './noSegments';
 import type { Spline } from './types';
 
 // Bound once at load: see speedIntegral.ts on why hot paths do not call through an imported name.
@@ -116,7 +117,7 @@ export class CumulativeTable implements ArcLength, MeasuredTable {
 
   at(s: number, out: ArcPoint = newArcPoint()): ArcPoint {
     const n = this.lengths.length;
-    if (n === 0) throw new RangeError('The path has no segments: it needs more control points.');
+    if (n === 0) throw new RangeError(NO_SEGMENTS);
     if (this.bucketsStale) this.fillBuckets();
     const { cumulative, length, per } = this;
     const d = s > 0 ? (s < length ? s : length) : 0;
@@ -146,7 +147,7 @@ export class CumulativeTable implements ArcLength, MeasuredTable {
 
   atParameter(f: number, out: ArcPoint = newArcPoint()): ArcPoint {
     const n = this.segmentCount;
-    if (n === 0) throw new RangeError('The path has no segments: it needs more control points.');
+    if (n === 0) throw new RangeError(NO_SEGMENTS);
     const t = (f > 0 ? (f < 1 ? f : 1) : 0) * n;
     const segment = Math.min(n - 1, Math.floor(t));
     const u = t - segment;

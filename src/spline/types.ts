@@ -16,6 +16,13 @@ export const SPLINE_KINDS = [
 ] as const;
 export type SplineKind = (typeof SPLINE_KINDS)[number];
 
+/** The kinds built by a module of their own, whose fills createSplineWith is given (KindFills). */
+export const FILLED_KINDS = ['natural', 'kochanek-bartels', 'catmull-rom'] as const;
+
+/** How the arc-length table is integrated (see ParameterizeOptions in arcMethods.ts). */
+export const ARC_METHODS = ['simpson', 'gauss', 'chords'] as const;
+export type ArcMethod = (typeof ARC_METHODS)[number];
+
 /**
  * How an open windowed curve (cardinal, blended-parabola, b-spline, catmull-rom, kochanek-bartels) treats its
  * ends. The natural spline has its own end condition (zero second derivative) and ignores this.

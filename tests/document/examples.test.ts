@@ -3,7 +3,6 @@ import { EXAMPLES } from '../../src/document/examples';
 import { parseDocument, serialize } from '../../src/document/schema';
 import { DEFAULT_SETTINGS } from '../../src/document/types';
 import { createPathModel } from '../../src/path/pathModel';
-import { createSpline, parameterize } from '../../src/spline';
 import { MODEL_PARTS } from '../../src/path/modelParts';
 
 const byId = (id: string) => {
@@ -25,7 +24,7 @@ describe('the example documents', () => {
       const back = parseDocument(serialize(e.doc));
       expect(back.ok, e.id).toBe(true);
       if (back.ok) expect(back.doc, e.id).toEqual(e.doc);
-      const model = createPathModel({ createSpline, parameterize }, MODEL_PARTS);
+      const model = createPathModel(null, MODEL_PARTS);
       model.update(e.doc, { kind: 'all' });
       expect(model.arc.length, e.id).toBeGreaterThan(100);
     }

@@ -6,12 +6,12 @@ import type {} from '../../src/testHook';
 import type { PathDocument } from '../../src/document/types';
 import { createTraversal, type AnimationState } from '../../src/motion';
 import { createPathModel, type PathModel } from '../../src/path';
-import { createSpline, parameterize } from '../../src/spline';
+import { FULL_MATH } from '../helpers/fullMath';
 
 /** The app's document, and its path model rebuilt in Node. */
 export async function documentAndPath(page: Page): Promise<{ doc: PathDocument; model: PathModel }> {
   const doc = await page.evaluate(() => JSON.parse(JSON.stringify(window.__pathlab!.store.doc)) as PathDocument);
-  const model = createPathModel({ createSpline, parameterize });
+  const model = createPathModel(FULL_MATH);
   model.update(doc);
   return { doc, model };
 }

@@ -305,24 +305,59 @@ describe('chunks loaded on first use', () => {
     });
   });
 
-  it('a point dragged before the path model has its parts for it is drawn as a full redraw draws it', async () => {
+  it('points added to an empty page before the curve math has loaded get their curve once it has, as a redraw draws it', async () => {
     const { app, release } = await openHeld({ saved: null });
     await withApp(Promise.resolve(app), async ({ page, errors }) => {
       for (const p of FIVE) await clickCanvas(page, p);
       await dragThirdOfFive(page);
       await nextFrames(page);
-      const dragged = await canvasHash(page);
+      // The points and their polygon, without the curve: an empty page does not fetch the math a restored
+      // path's first frame waits for (its curve math comes with the chunk after the first frame).
+      const held = await canvasHash(page);
+      // (The selected point's ring is teal too: a few pixels, not a curve's.)
+      const heldTeal = await curvePixels(page);
+      expect(await page.getByRole('button', { name: 'Play', exact: true }).isDisabled()).toBe(true);
+      const fetched = await page.evaluate(() => performance.getEntriesByType('resource').map((e) => e.name));
+      expect(fetched.filter((url) => /\/pathMath-/.test(url))).toEqual([]);
       release();
       await appStarted(page);
       expect((await docPoints(page))[2]).toEqual({ x: 500, y: 260 });
-      // Off and on again: two full redraws of the static layer, with the model's parts loaded.
+      await expect.poll(() => curvePixels(page)).toBeGreaterThan(heldTeal + 500);
+      await nextFrames(page);
+      const derived = await canvasHash(page);
+      expect(derived).not.toBe(held);
+      // Off and on again: two full redraws of the static layer give the picture the parts' arrival drew.
       const polygon = page.getByRole('checkbox', { name: 'Show control polygon' });
       await polygon.click();
       await nextFrames(page);
-      expect(await canvasHash(page)).not.toBe(dragged);
+      expect(await canvasHash(page)).not.toBe(derived);
       await polygon.click();
       await nextFrames(page);
-      expect(await canvasHash(page)).toBe(dragged);
+      expect(await canvasHash(page)).toBe(derived);
+      expect(await page.getByRole('button', { name: 'Play', exact: true }).isEnabled()).toBe(true);
+      expect(errors).toEqual([]);
+    });
+  });
+
+  it('when the chunk after the first frame cannot be fetched, points added get their curve from the parts alone', async () => {
+    const { app } = await openHeld({ saved: null, refuse: true });
+    await withApp(Promise.resolve(app), async ({ page }) => {
+      await expect.poll(() => alertText(page)).toMatch(/^The playback, autosave and the lower panel could not/);
+      for (const p of FIVE) await clickCanvas(page, p);
+      await expect.poll(() => curvePixels(page)).toBeGreaterThan(200);
+    });
+  });
+
+  it('a restored path is drawn with its curve in its first frame: its math is fetched before it', async () => {
+    const { app, release } = await openHeld({ chunk: 'pathMath' });
+    await withApp(Promise.resolve(app), async ({ page, errors }) => {
+      await page.waitForTimeout(300);
+      // Nothing is drawn while the math is held back: the first frame waits for it.
+      expect(await page.getByRole('group', { name: 'Path', exact: true }).count()).toBe(0);
+      release();
+      await page.getByRole('group', { name: 'Path', exact: true }).waitFor();
+      expect(await curvePixels(page)).toBeGreaterThan(200);
+      await appStarted(page);
       expect(errors).toEqual([]);
     });
   });
@@ -424,18 +459,24 @@ describe('chunks loaded on first use', () => {
     });
   });
 
-  it('a restored path refused for want of its code, which loads on a second try, is opened then and its save kept', async () => {
+  it('a restored path whose code is refused before its first frame opens with its points, its curve following', async () => {
     const simpson = serialize({ ...SAVED_DOC, settings: { ...SAVED_DOC.settings, arcMethod: 'simpson' } });
     // The preload before the first frame is refused (a network blip); the after-first-frame chunk's is not.
     const { app, release } = await openHeld({ saved: simpson, chunk: 'modelParts', refuse: 'once' });
     await withApp(Promise.resolve(app), async ({ page, errors }) => {
+      // The first frame: the points without their curve, and nothing to play yet.
+      await page.getByRole('group', { name: 'Path', exact: true }).waitFor();
+      await nextFrames(page);
+      expect(await curvePixels(page)).toBe(0);
+      expect(await page.getByRole('button', { name: 'Play', exact: true }).isDisabled()).toBe(true);
       release();
       await appStarted(page);
-      await expect.poll(() => page.evaluate(() => window.__pathlab!.store.doc.points.length)).toBe(3);
+      expect(await page.evaluate(() => window.__pathlab!.store.doc.points.length)).toBe(3);
       expect(await page.evaluate(() => window.__pathlab!.model.arc.method)).toBe('simpson');
-      expect(await curvePixels(page)).toBeGreaterThan(200);
-      expect(await alertText(page)).not.toMatch(/not loaded/);
-      // The next edit is saved over the restored path, not over an empty page's.
+      await expect.poll(() => curvePixels(page)).toBeGreaterThan(200);
+      expect(await page.getByRole('button', { name: 'Play', exact: true }).isEnabled()).toBe(true);
+      expect(await alertText(page)).toBe('');
+      // The next edit is saved over the restored path.
       await typeTension(page, '0.8');
       const saved = JSON.parse(await waitForSave(page)) as { points: unknown[]; settings: { arcMethod: string } };
       expect(saved.points.length).toBe(3);
@@ -444,36 +485,41 @@ describe('chunks loaded on first use', () => {
     });
   });
 
-  it('a restored path refused for want of its code opens over an edit made meanwhile as one undo step', async () => {
+  it('an edit to a restored path held without its curve is one undo step on it once the curve has come', async () => {
     const simpson = serialize({ ...SAVED_DOC, settings: { ...SAVED_DOC.settings, arcMethod: 'simpson' } });
     const { app, release } = await openHeld({ saved: simpson, chunk: 'modelParts', refuse: 'once' });
     await withApp(Promise.resolve(app), async ({ page, errors }) => {
-      await expect.poll(() => alertText(page)).toMatch(/not loaded/);
       await typeTension(page, '0.8');
       await expect.poll(() => page.getByRole('button', { name: 'Undo', exact: true }).isEnabled()).toBe(true);
+      expect(await curvePixels(page)).toBe(0);
       release();
       await appStarted(page);
-      await expect.poll(() => page.evaluate(() => window.__pathlab!.store.doc.points.length)).toBe(3);
-      expect(await page.evaluate(() => window.__pathlab!.store.doc.settings.arcMethod)).toBe('simpson');
+      await expect.poll(() => curvePixels(page)).toBeGreaterThan(200);
+      const doc = () => page.evaluate(() => window.__pathlab!.store.doc);
+      expect((await doc()).settings).toMatchObject({ tension: 0.8, arcMethod: 'simpson' });
       await page.getByRole('button', { name: 'Undo', exact: true }).click();
-      expect(await page.evaluate(() => window.__pathlab!.store.doc.points.length)).toBe(0);
-      expect(await page.evaluate(() => window.__pathlab!.store.doc.settings.tension)).toBe(0.8);
+      expect((await doc()).points.length).toBe(3);
+      expect((await doc()).settings.tension).toBe(0.5);
       expect(errors.filter((e) => !/Failed to load resource/.test(e))).toEqual([]);
     });
   });
 
-  it('a restored path refused for want of its code is not written over when the page is left', async () => {
+  it('a restored path whose curve code never loads keeps its points, and an edit to it is saved on leaving', async () => {
     const simpson = serialize({ ...SAVED_DOC, settings: { ...SAVED_DOC.settings, arcMethod: 'simpson' } });
     const { app } = await openHeld({ saved: simpson, chunk: 'modelParts', refuse: true });
     await withApp(Promise.resolve(app), async ({ page }) => {
-      await expect.poll(() => alertText(page)).toMatch(/could not be loaded/);
-      // An edit on the empty page the refusal left, with the writer of an early save loaded.
       await typeTension(page, '0.8');
       await expect.poll(() => page.getByRole('button', { name: 'Undo', exact: true }).isEnabled()).toBe(true);
       await page.waitForTimeout(500);
+      expect(await curvePixels(page)).toBe(0);
       const other = await otherTab(app);
       await page.goto('about:blank');
-      expect(await other.evaluate((key) => localStorage.getItem(key), AUTOSAVE_KEY)).toBe(simpson);
+      const saved = JSON.parse((await other.evaluate((key) => localStorage.getItem(key), AUTOSAVE_KEY)) ?? '{}') as {
+        points: unknown[];
+        settings: { tension: number; arcMethod: string };
+      };
+      expect(saved.points.length).toBe(3);
+      expect(saved.settings).toMatchObject({ tension: 0.8, arcMethod: 'simpson' });
     });
   });
 

@@ -8,8 +8,7 @@ import { markerRuns, segmentMeets, type WorldRect } from '../../src/path/visible
 import { createSpline, parameterize } from '../../src/spline';
 import { expectClose } from '../helpers/close';
 import { MODEL_PARTS } from '../../src/path/modelParts';
-
-const math = { createSpline, parameterize };
+import { FULL_MATH as math } from '../helpers/fullMath';
 
 /** A serpentine of `n` points, 40 to a row, 12 px apart (n = 1,500 at density 4: 5,996 markers, beyond the deferral budget). */
 function serpentine(n: number, settings: Partial<Settings> = {}): PathDocument {

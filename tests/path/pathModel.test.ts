@@ -4,15 +4,12 @@ import { setSettings } from '../../src/document/edits';
 import { movePoint } from '../../src/document/pointEdits';
 import { EMPTY_DOCUMENT, type PathDocument, type Settings } from '../../src/document/types';
 import { createPathModel } from '../../src/path/pathModel';
-import { createSpline, parameterize } from '../../src/spline';
 import { expectClose } from '../helpers/close';
 import { SPLINE_KINDS } from '../../src/spline/types';
 import { MODEL_PARTS } from '../../src/path/modelParts';
-import { parameterizeWith } from '../../src/spline/arcMethods';
-import { createSplineWith } from '../../src/spline/createSplineWith';
-import { GAUSS_MEASURE } from '../../src/spline/gaussMeasure';
-
-const math = { createSpline, parameterize };
+import { FULL_MATH as math } from '../helpers/fullMath';
+import { FIRST_STAGE_MATH } from '../../src/path/pathMath';
+import { NO_SEGMENTS } from '../../src/spline/noSegments';
 
 const docOf = (points: { x: number; y: number }[], settings: Partial<Settings> = {}): PathDocument => ({
   points,
@@ -227,10 +224,7 @@ describe('the path model (recompute pipeline)', () => {
   });
 
   it('before its parts, the model has only the kinds and methods of its own math; after useParts, every one', () => {
-    const first = createPathModel({
-      createSpline: (points, options) => createSplineWith({}, points, options),
-      parameterize: (spline, options) => parameterizeWith({ gauss: GAUSS_MEASURE }, spline, options),
-    });
+    const first = createPathModel(FIRST_STAGE_MATH);
     const doc = docOf(LONG_SHORT, { kind: 'b-spline' });
     first.update(doc);
     const simpson = setSettings(doc, { arcMethod: 'simpson' });
@@ -250,6 +244,57 @@ describe('the path model (recompute pipeline)', () => {
     const ref = createPathModel(math, MODEL_PARTS);
     ref.update(both.doc);
     expectArraysClose(first.samples, ref.samples, 0, 'samples');
+  });
+
+  it('without math, it holds the points only; useParts derives them, as a model made with the parts', () => {
+    const doc = docOf(LONG_SHORT, { kind: 'natural', density: 3 });
+    const empty = createPathModel(null);
+    expect(empty.useParts(MODEL_PARTS)).toBe(false); // no document yet: nothing to derive
+    const bare = createPathModel(null);
+    expect(bare.derived).toBe(false);
+    bare.update(doc);
+    expect(bare.doc).toBe(doc);
+    expect(bare.derived).toBe(false);
+    expect(bare.spline.segmentCount).toBe(0);
+    expect(bare.samples.length).toBe(0);
+    expect(bare.markers.length).toBe(0);
+    expect(bare.arc.length).toBe(0);
+    expect(bare.arc.method).toBe(doc.settings.arcMethod);
+    expect(() => bare.arc.at(0)).toThrow(new RangeError(NO_SEGMENTS));
+    // Markers alone changed, or a point moved: still none, and nothing refused.
+    const denser = setSettings(doc, { density: 5 });
+    bare.update(denser.doc, denser.change);
+    const moved = movePoint(denser.doc, 1, { x: 5, y: 5 });
+    bare.update(moved.doc, moved.change);
+    expect(bare.markers.length).toBe(0);
+    expect(bare.lastUpdate).toBe('full');
+    const version = bare.version;
+
+    expect(bare.useParts(MODEL_PARTS)).toBe(true);
+    expect(bare.derived).toBe(true);
+    expect(bare.version).toBe(version + 1);
+    const ref = createPathModel(null, MODEL_PARTS);
+    ref.update(moved.doc);
+    expect(ref.derived).toBe(true);
+    expect(bare.spline.segmentCount).toBe(ref.spline.segmentCount);
+    expectArraysClose(bare.samples, ref.samples, 0, 'samples');
+    expectArraysClose(bare.markers, ref.markers, 0, 'markers');
+    expect(bare.arc.length).toBe(ref.arc.length);
+    // Derived already: installing again derives nothing.
+    expect(bare.useParts(MODEL_PARTS)).toBe(false);
+    expect(bare.version).toBe(version + 1);
+  });
+
+  it('the first-stage math derives as the full math for its kinds and method', () => {
+    const doc = docOf(LONG_SHORT, { kind: 'b-spline', density: 3 });
+    const first = createPathModel(FIRST_STAGE_MATH);
+    expect(first.derived).toBe(true);
+    first.update(doc);
+    const ref = createPathModel(math);
+    ref.update(doc);
+    expectArraysClose(first.samples, ref.samples, 0, 'samples');
+    expectArraysClose(first.markers, ref.markers, 0, 'markers');
+    expect(first.arc.length).toBe(ref.arc.length);
   });
 
   it('before its parts, a large path is recomputed in one task, not in steps', () => {

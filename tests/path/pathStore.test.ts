@@ -1,10 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import { addPoint, createStore, EMPTY_DOCUMENT, setSettings, type PathDocument } from '../../src/document';
 import { createPathModel, createPathStore } from '../../src/path';
-import { createSpline, parameterize } from '../../src/spline';
 import { MODEL_PARTS } from '../../src/path/modelParts';
-
-const math = { createSpline, parameterize };
+import { FULL_MATH as math } from '../helpers/fullMath';
 
 function setup(): {
   store: ReturnType<typeof createPathStore>;

@@ -1,10 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import { createStore, EMPTY_DOCUMENT, type PathDocument } from '../../src/document';
 import { createPathModel, createPathStore } from '../../src/path';
-import { createSpline, parameterize } from '../../src/spline';
 import { MODEL_PARTS } from '../../src/path/modelParts';
-
-const math = { createSpline, parameterize };
+import { FULL_MATH as math } from '../helpers/fullMath';
 
 /** A serpentine of `n` points, like a long drawn path. */
 function serpentine(n: number, grain = 2, density = 1): PathDocument {
