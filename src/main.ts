@@ -36,21 +36,28 @@ import { setupPanel } from './ui/panel';
 import type { Persistence } from './ui/persistence';
 import type { Plots } from './ui/plots';
 import type { Restored } from './document/restoreSaved';
-import { openDocument, restoreAutosave } from './ui/restoreAutosave';
+import { localStorageOf, openDocument, restoreAutosave } from './ui/restoreAutosave';
 import { startPwa } from './pwaStart';
 import { whenIdleAfterLoad } from './whenIdleAfterLoad';
 import { allVisible, fitView } from './view';
 
+/** The first stage's math, fetched while a save is read (it most likely holds a path with a curve). */
+let mathEarly: Promise<PathMath | null> | null = null;
 // The autosaved document is read before anything is built, so that the first frame shows it; its reader
 // (the validator) is a chunk fetched only when something is saved. (An async start, not a top-level await:
 // Rolldown turns its chunk optimisations off for a module graph with top-level await.)
-// A restored path with a curve gets the path model's first-stage math first (src/path/pathMath.ts; an empty
-// page starts without it, and gets it with the model's parts after the first frame), so that its first
-// frame shows the curve. One of more than DOT_BUDGET points gets its control points' stamping and the
+// A restored path with a curve gets the path model's first-stage math first (src/path/pathMath.ts, fetched
+// alongside the reader; an empty page starts without it, and gets it with the model's parts after the first
+// frame), so that its first frame shows the curve. One of more than DOT_BUDGET points gets its control points' stamping and the
 // model's parts too (otherwise in the chunk loaded after the first frame), so that it is opened in steps and
 // its first frame costs what later ones do; so does one of a curve kind or arc-length method the first stage
 // leaves out (src/path/firstStage.ts).
-void restoreAutosave().then(async (restored) => {
+void restoreAutosave(localStorageOf, () => {
+  mathEarly = import('./path/pathMath').then(
+    (m) => m.FIRST_STAGE_MATH,
+    () => null,
+  );
+}).then(async (restored) => {
   let pathMath: PathMath | null = null;
   let modelParts: ModelParts | null = null;
   const doc = restored.kind === 'restored' ? restored.doc : null;
@@ -63,12 +70,9 @@ void restoreAutosave().then(async (restored) => {
   await Promise.all([
     firstStage &&
       doc.points.length > 1 &&
-      import('./path/pathMath').then(
-        (m) => {
-          pathMath = m.FIRST_STAGE_MATH;
-        },
-        () => undefined,
-      ),
+      mathEarly?.then((m) => {
+        pathMath = m;
+      }),
     large &&
       import('./render/snappedDots').then(
         (m) => {

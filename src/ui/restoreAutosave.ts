@@ -20,13 +20,18 @@ export const loadedReader = (): Reader | null => reader;
 export const localStorageOf = (): VersionStorage => window.localStorage;
 
 /**
- * Reads the autosaved document. The reader is fetched only when something is saved. When it cannot be
- * fetched, the result is `unavailable`: autosave stays off, so the save it could not read is never
- * overwritten.
+ * Reads the autosaved document. The reader is fetched only when something is saved (and `whileReading` is
+ * called then, before it is fetched, so that what the saved path will need can be fetched alongside). When
+ * it cannot be fetched, the result is `unavailable`: autosave stays off, so the save it could not read is
+ * never overwritten.
  */
-export async function restoreAutosave(getStorage: () => VersionStorage = localStorageOf): Promise<Restored> {
+export async function restoreAutosave(
+  getStorage: () => VersionStorage = localStorageOf,
+  whileReading?: () => void,
+): Promise<Restored> {
   const saved = readSaved(getStorage);
   if (saved.kind !== 'text') return saved;
+  whileReading?.();
   try {
     return (await loadReader()).restoreText(saved.text);
   } catch (error) {
