@@ -194,6 +194,12 @@ function start(restored: Restored, pathMath: PathMath | null, modelParts: ModelP
       parameterisationMs: model.timings.parameterisationMs,
     });
     panel.setPlayable(drivable());
+    // Points without their curve (the model has no math yet): the math is fetched now rather than when the
+    // page is idle, and again on each change after it could not be (but not on each move of a drag).
+    if (!model.derived && doc.points.length > 1) {
+      if (!laterFailed) startLaterNow?.();
+      else if (change.kind !== 'point') void loadModelParts();
+    }
     if (drivable() && !spriteReady(doc.settings.sprite)) {
       // Each sprite's drawing is a chunk of its own, loaded when a path first needs it (an empty page draws
       // no sprite): drawn from the frame after it has loaded. A sprite not shown yet (before the first Play)
@@ -217,6 +223,8 @@ function start(restored: Restored, pathMath: PathMath | null, modelParts: ModelP
   /** Resolves once `later` is built, or to null when its chunk could not be loaded; null before the first frame. */
   let laterReady: Promise<Later | null> | null = null;
   let laterFailed = false;
+  /** Starts loading `later` before the page is idle (set with laterReady, null once the load has started). */
+  let startLaterNow: (() => void) | null = null;
   const reducedMotion = window.matchMedia('(prefers-reduced-motion: reduce)').matches;
   const stepInput: { -readonly [K in keyof StepInput]: StepInput[K] } = {
     now: 0,
@@ -456,9 +464,13 @@ function start(restored: Restored, pathMath: PathMath | null, modelParts: ModelP
     // The rest of the page loads once this first frame is drawn and the page has loaded, when the main thread
     // is idle: fetched during the first frame, it would count towards the first paint's network work.
     laterReady ??= new Promise((resolve) => {
-      whenIdleAfterLoad(() => {
+      const begin = (): void => {
+        if (startLaterNow === null) return;
+        startLaterNow = null;
         resolve(loadLater());
-      });
+      };
+      startLaterNow = begin;
+      whenIdleAfterLoad(begin);
     });
     if (later?.parts.isAnimating(later.animation)) requestRender();
   }

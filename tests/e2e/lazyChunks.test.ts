@@ -348,6 +348,21 @@ describe('chunks loaded on first use', () => {
     });
   });
 
+  it('when no curve math can be fetched, the alert says so, and the next point added fetches it again', async () => {
+    const { app } = await openHeld({ saved: null, refuse: true, chunk: '(?:afterFirstFrame|modelParts)' });
+    await withApp(Promise.resolve(app), async ({ page }) => {
+      await expect.poll(() => alertText(page)).toMatch(/could not be loaded/);
+      for (const p of FIVE.slice(0, 3)) await clickCanvas(page, p);
+      await expect.poll(() => alertText(page)).toMatch(/^The curve kinds and arc-length methods could not be loaded/);
+      expect(await page.getByRole('button', { name: 'Play', exact: true }).isDisabled()).toBe(true);
+      // Back online.
+      await page.unrouteAll();
+      await clickCanvas(page, FIVE[3]!);
+      await expect.poll(() => curvePixels(page)).toBeGreaterThan(200);
+      expect(await page.getByRole('button', { name: 'Play', exact: true }).isEnabled()).toBe(true);
+    });
+  });
+
   it('a restored path is drawn with its curve in its first frame: its math is fetched before it', async () => {
     const { app, release } = await openHeld({ chunk: 'pathMath' });
     await withApp(Promise.resolve(app), async ({ page, errors }) => {
