@@ -1,6 +1,6 @@
 // The path model's first-stage math (see firstStage.ts): a chunk of its own, loaded before the first frame
-// of a restored path that has a curve, and otherwise with the model's parts after the first frame, so that
-// an empty page starts without it.
+// of a restored path that has a curve. An empty page starts without it: the model's parts (modelParts.ts),
+// loaded after its first frame, bring the math of every kind and method.
 import { parameterizeWith } from '../spline/arcMethods';
 import { createSplineWith } from '../spline/createSplineWith';
 import { GAUSS_MEASURE } from '../spline/gaussMeasure';
