@@ -39,7 +39,7 @@ import type { Restored } from './document/restoreSaved';
 import { localStorageOf, openDocument, restoreAutosave } from './ui/restoreAutosave';
 import { startPwa } from './pwaStart';
 import { whenIdleAfterLoad } from './whenIdleAfterLoad';
-import { allVisible, fitView } from './view';
+import { allVisible, fitView, type View } from './view';
 
 /** The first stage's math, fetched while a save is read (it most likely holds a path with a curve). */
 let mathEarly: Promise<PathMath | null> | null = null;
@@ -254,6 +254,16 @@ function start(restored: Restored, pathMath: PathMath | null, modelParts: ModelP
     },
   });
   /**
+   * The view the path was last framed in (Fit, a document opened, lecture mode) and the document it framed:
+   * a path framed before its curve was there (points only, see useModelParts) is framed again once it is,
+   * unless the view or the document changed since.
+   */
+  let framed: { readonly view: View; readonly doc: PathDocument } | null = null;
+  function fit(): void {
+    editor.fit();
+    framed = { view: state.view, doc: store.doc };
+  }
+  /**
    * Play or pause; Play does nothing without a path to drive on (the panel's button is disabled then). A press
    * before the playback has loaded (the first moments after the first frame) takes effect once it has.
    */
@@ -283,7 +293,7 @@ function start(restored: Restored, pathMath: PathMath | null, modelParts: ModelP
       requestRender();
     },
     fit: () => {
-      editor.fit();
+      fit();
     },
     selectedPoint: () => state.selected,
     selectPoint: (index) => {
@@ -323,7 +333,10 @@ function start(restored: Restored, pathMath: PathMath | null, modelParts: ModelP
    */
   function useModelParts(parts: ModelParts): void {
     try {
-      if (model.useParts(parts)) onDocument(store.doc, { kind: 'all' });
+      if (!model.useParts(parts)) return;
+      // Framed by its points alone, a curve that bulges out of them would leave the canvas.
+      if (framed?.view === state.view && framed.doc === store.doc) fit();
+      onDocument(store.doc, { kind: 'all' });
     } catch (error) {
       showError(error);
     }
@@ -491,7 +504,7 @@ function start(restored: Restored, pathMath: PathMath | null, modelParts: ModelP
       // The layout changes with the class: measure once it has.
       requestAnimationFrame(() => {
         resize();
-        editor.fit();
+        fit();
       });
     },
     signal: new AbortController().signal,
@@ -499,7 +512,7 @@ function start(restored: Restored, pathMath: PathMath | null, modelParts: ModelP
 
   // The autosaved document: opened before the first frame, so that the frame shows it.
   const onLoad = (): void => {
-    editor.fit();
+    fit();
   };
   errorOwner = 'restore';
   const restoredOpened = restored.kind === 'restored' && openDocument(store, restored.doc, false, onLoad);
@@ -516,7 +529,7 @@ function start(restored: Restored, pathMath: PathMath | null, modelParts: ModelP
     // Until Recent has loaded (just after the first frame) a choice waits for it, so that it can be kept.
     ready: () => (later || laterFailed || !laterReady ? null : laterReady),
     onLoad: () => {
-      editor.fit();
+      fit();
     },
     say: (text) => {
       panel.showMessage(text, 'error');

@@ -523,6 +523,63 @@ describe('chunks loaded on first use', () => {
     });
   });
 
+  it('a restored path opened before its math could be fetched is framed with its curve once the curve has come', async () => {
+    // A closed curve through a square's corners bulges out of the square, by an eighth of its side.
+    const square = serialize({
+      ...EMPTY_DOCUMENT,
+      points: [
+        { x: 100, y: 100 },
+        { x: 900, y: 100 },
+        { x: 900, y: 900 },
+        { x: 100, y: 900 },
+      ],
+      settings: { ...EMPTY_DOCUMENT.settings, closed: true },
+    });
+    /** Whether every sample of the curve lies on the canvas, under the view. */
+    const curveOnCanvas = (page: Page) =>
+      page.evaluate(() => {
+        const { model, state } = window.__pathlab!;
+        const rect = document.querySelector('#editor')!.getBoundingClientRect();
+        const s = model.samples;
+        if (s.length === 0) return null;
+        for (let i = 0; i < s.length; i += 2) {
+          const x = s[i]! * state.view.scale + state.view.offsetX;
+          const y = s[i + 1]! * state.view.scale + state.view.offsetY;
+          if (x < 0 || x > rect.width || y < 0 || y > rect.height) return false;
+        }
+        return true;
+      });
+    // With its math, the path is framed with its curve from its first frame.
+    const loaded = await openHeld({ saved: square });
+    await withApp(Promise.resolve(loaded.app), async ({ page }) => {
+      loaded.release();
+      await appStarted(page);
+      expect(await curveOnCanvas(page)).toBe(true);
+    });
+    const { app } = await openHeld({ saved: square, chunk: 'pathMath', refuse: true });
+    await withApp(Promise.resolve(app), async ({ page, errors }) => {
+      await appStarted(page);
+      await expect.poll(() => curvePixels(page)).toBeGreaterThan(200);
+      expect(await curveOnCanvas(page)).toBe(true);
+      expect(errors.filter((e) => !/Failed to load resource/.test(e))).toEqual([]);
+    });
+    // A view zoomed before the curve has come is kept as it is.
+    const zoomed = await openHeld({ saved: square, chunk: '(?:pathMath|afterFirstFrame)', refuse: 'once' });
+    await withApp(Promise.resolve(zoomed.app), async ({ page }) => {
+      await page.getByRole('group', { name: 'Path', exact: true }).waitFor();
+      const box = (await page.locator('#editor').boundingBox())!;
+      await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+      await page.mouse.wheel(0, -200);
+      await nextFrames(page);
+      zoomed.release();
+      await appStarted(page);
+      await expect.poll(() => page.evaluate(() => window.__pathlab!.model.derived)).toBe(true);
+      // Zoomed in about the middle: the corners, and the curve through them, are off the canvas.
+      expect(await curveOnCanvas(page)).toBe(false);
+      expect((await page.evaluate(() => window.__pathlab!.state.view)).scale).toBeGreaterThan(0.9);
+    });
+  });
+
   it("a restored path of more than 200 points waits for its control points' stamping; a short one does not", async () => {
     const many = serialize({
       ...EMPTY_DOCUMENT,
