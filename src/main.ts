@@ -48,10 +48,10 @@ let mathEarly: Promise<PathMath | null> | null = null;
 // Rolldown turns its chunk optimisations off for a module graph with top-level await.)
 // A restored path with a curve gets the path model's first-stage math first (src/path/pathMath.ts, fetched
 // alongside the reader; an empty page starts without it, and gets it with the model's parts after the first
-// frame), so that its first frame shows the curve. One of more than DOT_BUDGET points gets its control points' stamping and the
-// model's parts too (otherwise in the chunk loaded after the first frame), so that it is opened in steps and
-// its first frame costs what later ones do; so does one of a curve kind or arc-length method the first stage
-// leaves out (src/path/firstStage.ts).
+// frame), so that its first frame shows the curve. One of more than DOT_BUDGET points gets its control
+// points' stamping and the model's parts too (otherwise in the chunk loaded after the first frame), so that
+// it is opened in steps and its first frame costs what later ones do; so does one of a curve kind or
+// arc-length method the first stage leaves out (src/path/firstStage.ts).
 void restoreAutosave(localStorageOf, () => {
   mathEarly = import('./path/pathMath').then(
     (m) => m.FIRST_STAGE_MATH,
@@ -63,10 +63,9 @@ void restoreAutosave(localStorageOf, () => {
   const doc = restored.kind === 'restored' ? restored.doc : null;
   const large = doc !== null && doc.points.length > DOT_BUDGET;
   const firstStage = doc !== null && inFirstStage(doc.settings);
-  // Failing, a path is opened with its points only, and its curve follows with the model's parts; a large
-  // path is then opened in one task and its first frames stamp every point one by one: the same picture,
-  // slower; a path of another kind or method is refused, with the message why, and its save kept: it opens
-  // once the model's parts have loaded with the after-first-frame chunk (startLater).
+  // Failing, a path is opened with its points only (of any kind or method), and its curve follows with the
+  // model's parts (startLater, or loadModelParts when that chunk fails); a large path is then opened in one
+  // task and its first frames stamp every point one by one: the same picture, slower.
   await Promise.all([
     firstStage &&
       doc.points.length > 1 &&

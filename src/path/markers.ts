@@ -1,8 +1,6 @@
 import type { Settings } from '../document/types';
 import { sampleEqualDistances, type ArcLength, type Spline } from '../spline';
 
-export { markerCoordinates } from './markerCoordinates';
-
 /**
  * Writes the markers into `out` (which must hold exactly markerCoordinates(...) numbers), world px, x/y
  * interleaved. With arc length on: M = density × segmentCount markers at equal arc-length spacing L/M along
