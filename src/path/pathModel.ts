@@ -327,7 +327,12 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
 
   /** Derives the current document's geometry once the model has its parts (see useParts). */
   function deriveHeld(): boolean {
-    if (derived || doc === null) return false;
+    if (derived) return false;
+    if (doc === null) {
+      // Nothing held: the next document is derived with the parts.
+      derived = true;
+      return false;
+    }
     full(doc);
     version++;
     return true;

@@ -250,6 +250,7 @@ describe('the path model (recompute pipeline)', () => {
     const doc = docOf(LONG_SHORT, { kind: 'natural', density: 3 });
     const empty = createPathModel(null);
     expect(empty.useParts(MODEL_PARTS)).toBe(false); // no document yet: nothing to derive
+    expect(empty.derived).toBe(true); // but it has its math now, as a model made with the parts
     const bare = createPathModel(null);
     expect(bare.derived).toBe(false);
     bare.update(doc);
