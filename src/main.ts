@@ -169,6 +169,9 @@ function start(restored: Restored, pathMath: PathMath | null, modelParts: ModelP
 
   function onDocument(doc: PathDocument, change: Change): void {
     if (state.selected !== null && state.selected >= doc.points.length) state.selected = null;
+    // The model's parts fetched on their own could not be either: an edit tries again, as the alert asks (a
+    // drag's moves do not, so that a drag offline is not one failed fetch per move).
+    if (laterFailed && !model.derived && change.kind !== 'point') void loadModelParts();
     picture = pathPicture(doc, model);
     // One point moving (a drag, a nudge): the static layer keeps everything else and the frame redraws the
     // few segments around it. Any other change rebuilds the static layer, and so does every change while

@@ -348,6 +348,23 @@ describe('chunks loaded on first use', () => {
     });
   });
 
+  it('when the parts alone cannot be fetched either, the next points added try again, as the alert asks', async () => {
+    const { app } = await openHeld({ saved: null, refuse: true, chunk: '(?:afterFirstFrame|modelParts)' });
+    await withApp(Promise.resolve(app), async ({ page }) => {
+      await expect.poll(() => alertText(page)).toMatch(/^The curve kinds and arc-length methods could not be loaded/);
+      await clickCanvas(page, FIVE[0]!);
+      await clickCanvas(page, FIVE[1]!);
+      await page.waitForTimeout(300);
+      // No curve: the teal is the selected point's ring.
+      const held = await curvePixels(page);
+      expect(held).toBeLessThan(200);
+      // The network is back (routes registered later are tried first).
+      await page.route(/\/assets\/modelParts-[\w-]+\.js$/, (route) => route.continue());
+      for (const p of FIVE.slice(2)) await clickCanvas(page, p);
+      await expect.poll(() => curvePixels(page)).toBeGreaterThan(held + 500);
+    });
+  });
+
   it('a restored path is drawn with its curve in its first frame: its math is fetched before it', async () => {
     const { app, release } = await openHeld({ chunk: 'pathMath' });
     await withApp(Promise.resolve(app), async ({ page, errors }) => {
