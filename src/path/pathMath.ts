@@ -1,6 +1,6 @@
-// The path model's first-stage math (see firstStage.ts): a chunk of its own, loaded before the first frame
-// of a restored path that has a curve, and otherwise with the model's parts after the first frame, so that
-// an empty page starts without it.
+// The path model's first-stage math (see firstStage.ts): a chunk of its own, fetched while a saved path is
+// read (main.ts) so that a restored path with a curve has it for its first frame. An empty page starts
+// without it: its curves come with the model's parts (modelParts.ts), after the first frame.
 import { parameterizeWith } from '../spline/arcMethods';
 import { createSplineWith } from '../spline/createSplineWith';
 import { GAUSS_MEASURE } from '../spline/gaussMeasure';
