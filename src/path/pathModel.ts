@@ -154,7 +154,7 @@ function reuse(buffer: Float64Array, length: number): Float64Array {
 }
 
 /** The spline of a path with no segments. */
-const NO_SEGMENTS = splineFromCoefficients(new Float64Array(0));
+const EMPTY_SPLINE = splineFromCoefficients(new Float64Array(0));
 
 /**
  * Creates the recompute pipeline; it starts with an empty path. `math`: the functions it derives a path
@@ -164,7 +164,7 @@ const NO_SEGMENTS = splineFromCoefficients(new Float64Array(0));
  */
 export function createPathModel(math: PathMath | null, parts: ModelParts | null = null): PathModel {
   let doc: PathDocument | null = null;
-  let spline = NO_SEGMENTS;
+  let spline = EMPTY_SPLINE;
   /** The buffers behind `samples` and `markers`, grown when a path needs more and otherwise reused. */
   let sampleBuffer: Float64Array = new Float64Array(0);
   let markerBuffer: Float64Array = new Float64Array(0);
@@ -317,7 +317,7 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
     markersAlongPath = s.arcLength;
     markerRunsView = null;
     flagsValid = false;
-    spline = NO_SEGMENTS;
+    spline = EMPTY_SPLINE;
     arc = noSegmentsArc(s.arcMethod);
     timings.interpolationMs = 0;
     timings.parameterisationMs = 0;
