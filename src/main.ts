@@ -348,10 +348,8 @@ function start(restored: Restored, pathMath: PathMath | null, modelParts: ModelP
       showError(error);
     }
   }
-  /** Who the errors shown now belong to (the panel's message owner): 'restore' while the save is opened. */
-  let errorOwner = 'app';
   showMessage = (text) => {
-    panel.showMessage(text, 'error', errorOwner);
+    panel.showMessage(text, 'error');
   };
   baseStore.subscribe(onDocument);
 
@@ -525,9 +523,7 @@ function start(restored: Restored, pathMath: PathMath | null, modelParts: ModelP
   const onLoad = (): void => {
     fit();
   };
-  errorOwner = 'restore';
   const restoredOpened = restored.kind === 'restored' && openDocument(store, restored.doc, false, onLoad);
-  errorOwner = 'app';
   const examples = setupExamples(panelRoot, canvas.parentElement ?? document.body, {
     store,
     // The work in hand goes to Recent before an example replaces it. The example is the newest arrival: an
