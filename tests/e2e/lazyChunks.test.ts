@@ -27,6 +27,8 @@ const SAVED_DOC: PathDocument = {
   ],
 };
 const SAVED = serialize(SAVED_DOC);
+/** The same path measured with Simpson's rule: a method the first stage leaves out. */
+const SAVED_SIMPSON = serialize({ ...SAVED_DOC, settings: { ...SAVED_DOC.settings, arcMethod: 'simpson' } });
 
 interface HeldOptions {
   /** Refuse the chunk instead of holding it; 'once': refuse its first request, hold the later ones. */
@@ -443,11 +445,10 @@ describe('chunks loaded on first use', () => {
   });
 
   it("a restored path of another curve kind or arc-length method waits for the model's parts", async () => {
-    const simpson = serialize({ ...SAVED_DOC, settings: { ...SAVED_DOC.settings, arcMethod: 'simpson' } });
     const kb = serialize({ ...SAVED_DOC, settings: { ...SAVED_DOC.settings, kind: 'kochanek-bartels' } });
     // The chunk of the parts, and the one of the kinds' fills that it imports.
     for (const [saved, chunk] of [
-      [simpson, 'modelParts'],
+      [SAVED_SIMPSON, 'modelParts'],
       [kb, 'createSpline'],
     ] as const) {
       const { app, release } = await openHeld({ saved, chunk });
@@ -466,18 +467,17 @@ describe('chunks loaded on first use', () => {
       });
     }
     // Refused (offline before the service worker stored the app): the alert says so, and the save is kept.
-    const refused = await openHeld({ saved: simpson, chunk: 'modelParts', refuse: true });
+    const refused = await openHeld({ saved: SAVED_SIMPSON, chunk: 'modelParts', refuse: true });
     await withApp(Promise.resolve(refused.app), async ({ page }) => {
       await expect.poll(() => alertText(page)).toMatch(/could not be loaded/);
       await page.waitForTimeout(400);
-      expect(await savedText(page)).toBe(simpson);
+      expect(await savedText(page)).toBe(SAVED_SIMPSON);
     });
   });
 
   it('a restored path whose code is refused before its first frame opens with its points, its curve following', async () => {
-    const simpson = serialize({ ...SAVED_DOC, settings: { ...SAVED_DOC.settings, arcMethod: 'simpson' } });
     // The preload before the first frame is refused (a network blip); the after-first-frame chunk's is not.
-    const { app, release } = await openHeld({ saved: simpson, chunk: 'modelParts', refuse: 'once' });
+    const { app, release } = await openHeld({ saved: SAVED_SIMPSON, chunk: 'modelParts', refuse: 'once' });
     await withApp(Promise.resolve(app), async ({ page, errors }) => {
       // The first frame: the points without their curve, and nothing to play yet.
       await page.getByRole('group', { name: 'Path', exact: true }).waitFor();
@@ -501,8 +501,7 @@ describe('chunks loaded on first use', () => {
   });
 
   it('an edit to a restored path held without its curve is one undo step on it once the curve has come', async () => {
-    const simpson = serialize({ ...SAVED_DOC, settings: { ...SAVED_DOC.settings, arcMethod: 'simpson' } });
-    const { app, release } = await openHeld({ saved: simpson, chunk: 'modelParts', refuse: 'once' });
+    const { app, release } = await openHeld({ saved: SAVED_SIMPSON, chunk: 'modelParts', refuse: 'once' });
     await withApp(Promise.resolve(app), async ({ page, errors }) => {
       await typeTension(page, '0.8');
       await expect.poll(() => page.getByRole('button', { name: 'Undo', exact: true }).isEnabled()).toBe(true);
@@ -520,8 +519,7 @@ describe('chunks loaded on first use', () => {
   });
 
   it('a restored path whose curve code never loads keeps its points, and an edit to it is saved on leaving', async () => {
-    const simpson = serialize({ ...SAVED_DOC, settings: { ...SAVED_DOC.settings, arcMethod: 'simpson' } });
-    const { app } = await openHeld({ saved: simpson, chunk: 'modelParts', refuse: true });
+    const { app } = await openHeld({ saved: SAVED_SIMPSON, chunk: 'modelParts', refuse: true });
     await withApp(Promise.resolve(app), async ({ page }) => {
       await typeTension(page, '0.8');
       await expect.poll(() => page.getByRole('button', { name: 'Undo', exact: true }).isEnabled()).toBe(true);
