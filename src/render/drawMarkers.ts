@@ -120,7 +120,12 @@ export function drawMarkers(
   const data = r.image.data;
   const [px0, py0, px1, py1] = r.dirty;
   for (let y = py0; y < py1; y++) words.fill(empty, y * W + px0, y * W + px1);
+  // The transform's numbers read once: each read of a DOMMatrix attribute is a call into the browser.
   const t = ctx.getTransform();
+  const ta = t.a,
+    te = t.e,
+    td = t.d,
+    tf = t.f;
   const R = radius * dpr;
   const reach = R + 1;
   const budget = screenBudget.on;
@@ -144,8 +149,8 @@ export function drawMarkers(
     const to = Math.min(count, runs[p + 1]!);
     for (let k = Math.max(0, runs[p]!); k < to; k++) {
       if (test && !test(k)) continue;
-      const cx = t.a * markers[2 * k]! + t.e;
-      const cy = t.d * markers[2 * k + 1]! + t.f;
+      const cx = ta * markers[2 * k]! + te;
+      const cy = td * markers[2 * k + 1]! + tf;
       if (Math.abs(cx - lx) < near && Math.abs(cy - ly) < near) continue;
       // The pixels whose centres lie within R + 0.5 of the centre (the others get no coverage).
       const ax = Math.max(0, Math.floor(cx - reach)),

@@ -72,7 +72,12 @@ export function drawSnappedDots(
 ): void {
   const { stamps, words, half } = variantsFor(dot, dpr);
   const side = 2 * half + 1;
+  // The transform's numbers read once: each read of a DOMMatrix attribute is a call into the browser.
   const t = ctx.getTransform();
+  const ta = t.a,
+    te = t.e,
+    td = t.d,
+    tf = t.f;
   const W = ctx.canvas.width;
   const H = ctx.canvas.height;
   if (scratch?.canvas.width !== W || scratch.canvas.height !== H) {
@@ -101,8 +106,8 @@ export function drawSnappedDots(
   else cells.fill(0, 0, columns * rows);
   for (let i = 0; i < points.length; i++) {
     const p = points[i]!;
-    const qx = Math.round((t.a * p.x + t.e) * STEPS);
-    const qy = Math.round((t.d * p.y + t.f) * STEPS);
+    const qx = Math.round((ta * p.x + te) * STEPS);
+    const qy = Math.round((td * p.y + tf) * STEPS);
     if (qx === lastX && qy === lastY) continue;
     const ix = Math.floor(qx / STEPS) - half;
     const iy = Math.floor(qy / STEPS) - half;
