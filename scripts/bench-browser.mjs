@@ -323,7 +323,50 @@ try {
     const playing = await playPhase();
     if ((await pause.count()) > 0) await pause.click();
     const redraws = await rebuildPhase(true);
-    return { n, loaded, heapMB: usedSize / 2 ** 20, buffersMB, drag, playing, redraws };
+    // Undo back to it: a two-point document committed over it, then undone (as the Undo button does), timed from
+    // the undo to the end of the frame after the document is current again, with the longest task meanwhile.
+    const undone = await page.evaluate(
+      () =>
+        new Promise((resolve) => {
+          const h = window.__pathlab;
+          const big = h.store.doc;
+          h.store.commit({
+            ...big,
+            points: [
+              { x: 20, y: 20 },
+              { x: 300, y: 120 },
+            ],
+          });
+          const tasks = [];
+          const observer = new PerformanceObserver((list) => {
+            for (const e of list.getEntries()) tasks.push(e.duration);
+          });
+          observer.observe({ type: 'longtask' });
+          // In a task of its own: a long task is reported only when it starts after the observer does.
+          setTimeout(() => {
+            const t0 = performance.now();
+            h.store.undo();
+            const landed = () =>
+              requestAnimationFrame(() =>
+                requestAnimationFrame(() => {
+                  const ms = performance.now() - t0;
+                  setTimeout(() => {
+                    observer.disconnect();
+                    resolve({ ms, longest: Math.max(0, ...tasks) });
+                  }, 100);
+                }),
+              );
+            if (h.store.doc === big) landed();
+            else {
+              const stop = h.store.subscribe(() => {
+                stop();
+                landed();
+              });
+            }
+          }, 0);
+        }),
+    );
+    return { n, loaded, heapMB: usedSize / 2 ** 20, buffersMB, drag, playing, redraws, undone };
   }
   const large = [];
   for (const n of LARGE) large.push(await largePhase(n));
@@ -371,6 +414,9 @@ try {
     console.log(line(`${r.n}: drag input work`, stats(r.drag.input)));
     console.log(line(`${r.n}: play frame work`, stats(r.playing.frames)));
     console.log(line(`${r.n}: redraw frame work`, stats(r.redraws)));
+    console.log(
+      `${r.n}: undo back to it (from a two-point document): ${fmt(r.undone.ms)} ms to its frame, longest task ${fmt(r.undone.longest)} ms`,
+    );
   }
   if (!hasPlay) console.log('play: no Play button found');
   if (wasPlaying) console.log('the app starts playing: the sprite also ran during the drag phases');

@@ -44,6 +44,16 @@ export interface Store {
   undo(): boolean;
   /** Steps forward one edit; false when there is nothing to redo. */
   redo(): boolean;
+  /**
+   * The document `steps` undo steps back (negative: redo steps ahead; 0: the current one), or null when the
+   * history does not reach that far.
+   */
+  peek(steps: number): PathDocument | null;
+  /**
+   * Moves `steps` undo steps back (negative: redo steps ahead) at once, notifying the listeners once, of the
+   * document it lands on; false, and nothing moves, when the history does not reach that far.
+   */
+  travel(steps: number): boolean;
   /** Calls `listener` after every change; returns the unsubscribe function. */
   subscribe(listener: Listener): () => void;
 }
@@ -62,6 +72,23 @@ export function createStore(initial: PathDocument, limit = HISTORY_LIMIT): Store
   const notify = (change: Change): void => {
     for (const l of listeners) l(doc, change);
   };
+
+  function travel(steps: number): boolean {
+    if (steps === 0 || !Number.isInteger(steps)) return false;
+    if (steps > 0 ? steps > past.length : -steps > future.length) return false;
+    for (let k = 0; k < Math.abs(steps); k++) {
+      if (steps > 0) {
+        future.push(doc);
+        doc = past.pop()!;
+      } else {
+        past.push(doc);
+        doc = future.pop()!;
+      }
+    }
+    mergeKey = undefined;
+    notify({ kind: 'all' });
+    return true;
+  }
 
   return {
     get doc() {
@@ -97,22 +124,16 @@ export function createStore(initial: PathDocument, limit = HISTORY_LIMIT): Store
       mergeKey = undefined;
     },
     undo() {
-      const prev = past.pop();
-      if (!prev) return false;
-      future.push(doc);
-      doc = prev;
-      mergeKey = undefined;
-      notify({ kind: 'all' });
-      return true;
+      return travel(1);
     },
     redo() {
-      const next = future.pop();
-      if (!next) return false;
-      past.push(doc);
-      doc = next;
-      mergeKey = undefined;
-      notify({ kind: 'all' });
-      return true;
+      return travel(-1);
+    },
+    travel,
+    peek(steps) {
+      if (steps === 0) return doc;
+      if (steps > 0) return past[past.length - steps] ?? null;
+      return future[future.length + steps] ?? null;
     },
     subscribe(listener) {
       listeners.add(listener);

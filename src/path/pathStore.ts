@@ -20,8 +20,11 @@ export interface PathStoreEvents {
  * drawing and answering meanwhile; the document becomes current only when its geometry is complete
  * (`pending` holds it until then, and `events.onPending` hears when it starts and stops waiting). The last choice
  * wins: any commit, undo or redo meanwhile abandons the pending one. Undo and redo restore documents that
- * were committed before, and the model follows them as the base store notifies (this store subscribes
- * first, so every other listener sees the model already current). Everything else forwards to `store`.
+ * were committed before: one of a large path is recomputed in steps as a commit is, and the history moves only
+ * when its geometry is complete (an undo or redo meanwhile counts from where the pending one would land, so
+ * that two undos go back two steps). Otherwise the model follows the base store as it notifies (this store
+ * subscribes first, so every other listener sees the model already current). Everything else forwards to
+ * `store`.
  */
 export function createPathStore(
   store: Store,
@@ -38,7 +41,16 @@ export function createPathStore(
       onError(error);
     }
   });
-  let job: { doc: PathDocument; options: CommitOptions; steps: Generator<void, void, void> } | null = null;
+  /**
+   * The pending recompute: of `doc`, which `finish` then makes current (a commit, or a move `shift` steps back
+   * through the history; 0 for a commit).
+   */
+  let job: {
+    doc: PathDocument;
+    shift: number;
+    steps: Generator<void, void, void>;
+    finish: () => void;
+  } | null = null;
   /**
    * The markers a drag deferred, completed in slices after it ended. An edit meanwhile that moves the model
    * to another document ends it without effect (the model then completes or defers them itself).
@@ -85,7 +97,40 @@ export function createPathStore(
       return;
     }
     abandon();
-    store.commit(current.doc, current.options);
+    current.finish();
+  };
+
+  /**
+   * Moves `by` steps through the history (1: undo, −1: redo), counted from where a pending undo or redo would
+   * land. False, with nothing changed, when the history does not reach that far.
+   */
+  const travel = (by: number): boolean => {
+    if (by === 0 || !Number.isInteger(by)) return false;
+    const shift = (job?.shift ?? 0) + by;
+    const target = shift === 0 ? null : store.peek(shift);
+    if (shift !== 0 && target === null) return false;
+    abandon();
+    if (target === null) return true;
+    let steps: Generator<void, void, void> | null;
+    try {
+      steps = model.updateSteps(target, { kind: 'all' });
+    } catch (error) {
+      onError(error);
+      return false;
+    }
+    if (steps === null) return store.travel(shift);
+    const current = {
+      doc: target,
+      shift,
+      steps,
+      finish: () => {
+        store.travel(shift);
+      },
+    };
+    job = current;
+    onPending?.(target);
+    setTimeout(run, 0, current);
+    return true;
   };
 
   return {
@@ -122,9 +167,17 @@ export function createPathStore(
         store.commit(next, options);
         return;
       }
-      job = { doc: next, options, steps };
+      const current = {
+        doc: next,
+        shift: 0,
+        steps,
+        finish: () => {
+          store.commit(next, options);
+        },
+      };
+      job = current;
       onPending?.(next);
-      setTimeout(run, 0, job);
+      setTimeout(run, 0, current);
     },
     endMerge: () => {
       store.endMerge();
@@ -137,14 +190,10 @@ export function createPathStore(
       model.completeMarkers();
       onEndMerge?.();
     },
-    undo: () => {
-      abandon();
-      return store.undo();
-    },
-    redo: () => {
-      abandon();
-      return store.redo();
-    },
+    undo: () => travel(1),
+    redo: () => travel(-1),
+    peek: (steps) => store.peek(steps),
+    travel,
     subscribe: (listener) => store.subscribe(listener),
   };
 }

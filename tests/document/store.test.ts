@@ -33,6 +33,39 @@ describe('document store', () => {
     expect(store.canRedo).toBe(false);
   });
 
+  it('peek names the documents back and ahead; travel moves there with one notification', () => {
+    const store = createStore(EMPTY_DOCUMENT);
+    const a = withPoints(EMPTY_DOCUMENT, 1);
+    const b = withPoints(a, 2);
+    const c = withPoints(b, 3);
+    for (const d of [a, b, c]) store.commit(d);
+    expect([store.peek(0), store.peek(1), store.peek(3), store.peek(4), store.peek(-1)]).toEqual([
+      c,
+      b,
+      EMPTY_DOCUMENT,
+      null,
+      null,
+    ]);
+    const heard: PathDocument[] = [];
+    store.subscribe((d) => heard.push(d));
+    expect(store.travel(2)).toBe(true);
+    expect(store.doc).toBe(a);
+    expect(heard).toEqual([a]);
+    expect([store.peek(-1), store.peek(-2), store.peek(-3)]).toEqual([b, c, null]);
+    // Beyond the history, or no move at all: nothing happens.
+    expect(store.travel(2)).toBe(false);
+    expect(store.travel(-3)).toBe(false);
+    expect(store.travel(0)).toBe(false);
+    expect(store.doc).toBe(a);
+    expect(heard).toEqual([a]);
+    expect(store.travel(-2)).toBe(true);
+    expect(store.doc).toBe(c);
+    expect(store.canRedo).toBe(false);
+    // The history is the one undo and redo walk: three undos from c reach the start.
+    expect(store.undo() && store.undo() && store.undo()).toBe(true);
+    expect(store.doc).toBe(EMPTY_DOCUMENT);
+  });
+
   it('a new edit after undo drops the redo branch', () => {
     const store = createStore(EMPTY_DOCUMENT);
     store.commit(withPoints(EMPTY_DOCUMENT, 1));

@@ -44,4 +44,37 @@ describe('a large document loads in steps', () => {
       expect(errors).toEqual([]);
     });
   }, 120_000);
+
+  it('undo back to 40,000 points loads them in steps too: Loading meanwhile, then the path', async () => {
+    await withApp(openEditor(), async ({ page, errors }) => {
+      const canvas = page.getByLabel('Path editor');
+      await importFile(page, 'big.json', serialize(serpentine(40_000)));
+      await page.waitForFunction(() => window.__pathlab!.store.doc.points.length === 40_000, undefined, {
+        timeout: 60_000,
+      });
+      await page.evaluate(() => {
+        const h = window.__pathlab!;
+        h.store.commit({
+          ...h.store.doc,
+          points: [
+            { x: 20, y: 20 },
+            { x: 300, y: 120 },
+          ],
+        });
+      });
+      await page.getByRole('button', { name: 'Undo', exact: true }).click();
+      // The two points stay, and the canvas is busy, until the 40,000 points' geometry is complete.
+      expect(await page.evaluate(() => window.__pathlab!.store.doc.points.length)).toBe(2);
+      expect(await canvas.getAttribute('aria-busy')).toBe('true');
+      await page.waitForFunction(() => window.__pathlab!.store.doc.points.length === 40_000, undefined, {
+        timeout: 60_000,
+      });
+      expect(await canvas.getAttribute('aria-busy')).toBe('false');
+      expect(await page.evaluate(() => window.__pathlab!.model.spline.segmentCount)).toBe(39_999);
+      // Redo goes forward to the two points at once.
+      await page.getByRole('button', { name: 'Redo', exact: true }).click();
+      expect(await page.evaluate(() => window.__pathlab!.store.doc.points.length)).toBe(2);
+      expect(errors).toEqual([]);
+    });
+  }, 120_000);
 });

@@ -87,6 +87,88 @@ describe('a large document is recomputed in steps', () => {
     expect(model.doc).toBe(small);
   });
 
+  it('an undo back to a large document is recomputed in steps, and the history moves when they end', async () => {
+    const { store, model, pending } = setup();
+    const big = serpentine(25_000);
+    store.commit(big);
+    await landed(store, big);
+    const small = serpentine(10);
+    store.commit(small);
+    const heard: PathDocument[] = [];
+    store.subscribe((d) => heard.push(d));
+    expect(store.undo()).toBe(true);
+    // Not undone yet: the small document and its geometry stay until the last step.
+    expect(store.doc).toBe(small);
+    expect(store.pending).toBe(big);
+    expect(model.doc).toBe(small);
+    await landed(store, big);
+    expect(heard).toEqual([big]);
+    expect(pending).toEqual([big, null, big, null]);
+    expect(model.doc).toBe(big);
+    const reference = createPathModel(math, MODEL_PARTS);
+    reference.update(big);
+    expect(differences(model.samples, reference.samples)).toBe(0);
+    expect(differences(model.markers, reference.markers)).toBe(0);
+    // And a redo forward to the small one is at once.
+    expect(store.redo()).toBe(true);
+    expect(store.doc).toBe(small);
+    expect(model.doc).toBe(small);
+  }, 60_000);
+
+  it('undos and redos while an undo is pending count from where it would land', async () => {
+    const { store, model } = setup();
+    const big = serpentine(25_000);
+    const small = serpentine(10);
+    const other = serpentine(12);
+    store.commit(small);
+    store.commit(big);
+    await landed(store, big);
+    store.commit(other);
+    store.commit(serpentine(14));
+    // Two undos: the first is cheap (other), so only the second, to big, waits for its steps.
+    expect(store.undo()).toBe(true);
+    expect(store.doc).toBe(other);
+    expect(store.undo()).toBe(true);
+    expect(store.pending).toBe(big);
+    // A third goes two steps back from `other`, to small, at once: the pending undo is dropped.
+    expect(store.undo()).toBe(true);
+    expect(store.pending ?? null).toBeNull();
+    expect(store.doc).toBe(small);
+    expect(model.doc).toBe(small);
+    // Redo to big waits again; an undo meanwhile returns to where the store is, with nothing to recompute.
+    expect(store.redo()).toBe(true);
+    expect(store.pending).toBe(big);
+    expect(store.undo()).toBe(true);
+    expect(store.pending ?? null).toBeNull();
+    expect(store.doc).toBe(small);
+    await new Promise((r) => setTimeout(r, 300));
+    expect(store.doc).toBe(small);
+    expect(model.doc).toBe(small);
+    // Two redos while the first is pending land on other, two steps ahead, in one move.
+    expect(store.redo()).toBe(true);
+    expect(store.pending).toBe(big);
+    expect(store.redo()).toBe(true);
+    expect(store.pending ?? null).toBeNull();
+    expect(store.doc).toBe(other);
+    expect(model.doc).toBe(other);
+  }, 60_000);
+
+  it('an undo beyond the history while one is pending is refused, and the pending one goes on', async () => {
+    const { store, model } = setup();
+    const big = serpentine(25_000);
+    const small = serpentine(10);
+    store.commit(big, { undoable: false });
+    await landed(store, big);
+    store.commit(small);
+    expect(store.undo()).toBe(true);
+    expect(store.pending).toBe(big);
+    expect(store.undo()).toBe(false);
+    expect(store.pending).toBe(big);
+    await landed(store, big);
+    expect(model.doc).toBe(big);
+    expect(store.canUndo).toBe(false);
+  }, 60_000);
+
   it('undo while one is pending abandons it too', async () => {
     const { store } = setup();
     const small = serpentine(10);
