@@ -180,3 +180,52 @@ describe('a large document is recomputed in steps', () => {
     expect(store.doc).toBe(EMPTY_DOCUMENT);
   });
 });
+
+describe('a merged run of large commits', () => {
+  /** `doc` with tension `tension` (a settings change that recomputes the whole curve). */
+  const withTension = (doc: PathDocument, tension: number): PathDocument => ({
+    ...doc,
+    settings: { ...doc.settings, tension },
+  });
+
+  it('ended while its last commit is pending, is one undo step and closed once that commit lands', async () => {
+    const { store, model } = setup();
+    const t0 = serpentine(25_000);
+    store.commit(t0);
+    await landed(store, t0);
+    // A slider held: the first move lands, the second is still computed when the slider is released.
+    const t1 = withTension(t0, 0.2);
+    store.commit(t1, { merge: 'slider:tension' });
+    await landed(store, t1);
+    const t2 = withTension(t0, 0.3);
+    store.commit(t2, { merge: 'slider:tension' });
+    store.endMerge();
+    expect(store.merging).toBe(false);
+    await landed(store, t2);
+    expect(store.merging).toBe(false);
+    // The run is one step: one undo goes back to before it.
+    expect(store.peek(1)).toBe(t0);
+    // And the run stays ended: a later move of the same slider is a step of its own.
+    const t3 = withTension(t0, 0.4);
+    store.commit(t3, { merge: 'slider:tension' });
+    await landed(store, t3);
+    expect(store.peek(1)).toBe(t2);
+    expect(model.doc).toBe(t3);
+  }, 60_000);
+
+  it('ended before any of its commits landed, is closed once the last lands', async () => {
+    const { store } = setup();
+    const t0 = serpentine(25_000);
+    store.commit(t0);
+    await landed(store, t0);
+    const t1 = withTension(t0, 0.2);
+    store.commit(t1, { merge: 'slider:tension' });
+    store.endMerge();
+    await landed(store, t1);
+    expect(store.merging).toBe(false);
+    const t2 = withTension(t0, 0.3);
+    store.commit(t2, { merge: 'slider:tension' });
+    await landed(store, t2);
+    expect([store.peek(1), store.peek(2)]).toEqual([t1, t0]);
+  }, 60_000);
+});
