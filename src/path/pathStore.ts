@@ -22,9 +22,10 @@ export interface PathStoreEvents {
  * wins: any commit, undo or redo meanwhile abandons the pending one. Undo and redo restore documents that
  * were committed before: one of a large path is recomputed in steps as a commit is, and the history moves only
  * when its geometry is complete (an undo or redo meanwhile counts from where the pending one would land, so
- * that two undos go back two steps). Otherwise the model follows the base store as it notifies (this store
- * subscribes first, so every other listener sees the model already current). Everything else forwards to
- * `store`.
+ * that two undos go back two steps). An endMerge while a merged commit is pending ends the run once that
+ * commit has landed, so that it still joins the run's undo step. Otherwise the model follows the base store as
+ * it notifies (this store subscribes first, so every other listener sees the model already current).
+ * Everything else forwards to `store`.
  */
 export function createPathStore(
   store: Store,
@@ -43,11 +44,15 @@ export function createPathStore(
   });
   /**
    * The pending recompute: of `doc`, which `finish` then makes current (a commit, or a move `shift` steps back
-   * through the history; 0 for a commit).
+   * through the history; 0 for a commit). `merge`: a commit's merge key. `mergeEnded`: endMerge came while this
+   * merged commit was pending; the run it belongs to ends once it has landed (it still joins that run's undo
+   * step), or when it is abandoned.
    */
   let job: {
     doc: PathDocument;
     shift: number;
+    merge: string | undefined;
+    mergeEnded: boolean;
     steps: Generator<void, void, void>;
     finish: () => void;
   } | null = null;
@@ -78,7 +83,9 @@ export function createPathStore(
 
   const abandon = (): void => {
     if (job === null) return;
+    const ended = job.mergeEnded;
     job = null;
+    if (ended) store.endMerge();
     onPending?.(null);
   };
   const run = (current: NonNullable<typeof job>): void => {
@@ -96,7 +103,8 @@ export function createPathStore(
       onError(error);
       return;
     }
-    abandon();
+    job = null;
+    onPending?.(null);
     current.finish();
   };
 
@@ -122,6 +130,8 @@ export function createPathStore(
     const current = {
       doc: target,
       shift,
+      merge: undefined,
+      mergeEnded: false,
       steps,
       finish: () => {
         store.travel(shift);
@@ -147,7 +157,7 @@ export function createPathStore(
       return store.canRedo;
     },
     get merging() {
-      return store.merging;
+      return store.merging && job?.mergeEnded !== true;
     },
     commit(next: PathDocument, options: CommitOptions = {}) {
       if (job?.doc === next) return;
@@ -170,9 +180,12 @@ export function createPathStore(
       const current = {
         doc: next,
         shift: 0,
+        merge: options.merge,
+        mergeEnded: false,
         steps,
         finish: () => {
           store.commit(next, options);
+          if (current.mergeEnded) store.endMerge();
         },
       };
       job = current;
@@ -180,7 +193,9 @@ export function createPathStore(
       setTimeout(run, 0, current);
     },
     endMerge: () => {
-      store.endMerge();
+      // A merged commit still pending belongs to the run being ended: the run ends once it has landed.
+      if (job !== null && job.merge !== undefined) job.mergeEnded = true;
+      else store.endMerge();
       const steps = model.completeMarkersSteps();
       if (steps !== null) {
         markerJob = { steps };
