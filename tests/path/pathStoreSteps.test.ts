@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { createStore, EMPTY_DOCUMENT, type PathDocument } from '../../src/document';
+import { createStore, EMPTY_DOCUMENT, type CommitOptions, type PathDocument } from '../../src/document';
+import fc from 'fast-check';
 import { createPathModel, createPathStore } from '../../src/path';
 import { MODEL_PARTS } from '../../src/path/modelParts';
 import { FULL_MATH as math } from '../helpers/fullMath';
@@ -228,4 +229,230 @@ describe('a merged run of large commits', () => {
     await landed(store, t2);
     expect([store.peek(1), store.peek(2)]).toEqual([t1, t0]);
   }, 60_000);
+  it('ended while its last commit is pending, stays ended when another commit abandons that one', async () => {
+    const { store } = setup();
+    const t0 = serpentine(25_000);
+    store.commit(t0);
+    await landed(store, t0);
+    const t1 = withTension(t0, 0.2);
+    store.commit(t1, { merge: 'slider:tension' });
+    await landed(store, t1);
+    store.commit(withTension(t0, 0.3), { merge: 'slider:tension' });
+    store.endMerge();
+    // A new run of the same slider starts before the last move of the old one landed: a step of its own.
+    const t4 = withTension(t0, 0.4);
+    store.commit(t4, { merge: 'slider:tension' });
+    await landed(store, t4);
+    expect([store.peek(1), store.peek(2)]).toEqual([t1, t0]);
+  }, 60_000);
+});
+
+describe('an undo whose steps throw', () => {
+  it('leaves the store where it was, reports the error, and a later undo counts from the store again', async () => {
+    const real = createPathModel(math, MODEL_PARTS);
+    /** The document whose stepped recompute throws at its third step. */
+    let failing: PathDocument | null = null;
+    const model = new Proxy(real, {
+      get(target, key, receiver) {
+        if (key !== 'updateSteps') return Reflect.get(target, key, receiver) as unknown;
+        return (next: PathDocument, change?: Parameters<typeof real.updateSteps>[1]) => {
+          const steps = real.updateSteps(next, change);
+          if (steps === null || next !== failing) return steps;
+          return (function* () {
+            steps.next();
+            yield;
+            steps.next();
+            yield;
+            throw new RangeError('refused at step 3');
+          })();
+        };
+      },
+    });
+    const errors: unknown[] = [];
+    const pending: (PathDocument | null)[] = [];
+    const store = createPathStore(createStore(EMPTY_DOCUMENT), model, (e) => errors.push(e), {
+      onPending: (doc) => pending.push(doc),
+    });
+    const big = serpentine(25_000);
+    const other = serpentine(25_001);
+    store.commit(big);
+    await landed(store, big);
+    store.commit(other);
+    await landed(store, other);
+    const small = serpentine(10);
+    store.commit(small);
+    const heard: PathDocument[] = [];
+    store.subscribe((d) => heard.push(d));
+    failing = other;
+    // Two undos: the second (to big) abandons the first; then a redo brings the target back to other, which throws.
+    expect(store.undo()).toBe(true);
+    expect(store.undo()).toBe(true);
+    expect(store.redo()).toBe(true);
+    expect(store.pending).toBe(other);
+    await new Promise((r) => setTimeout(r, 300));
+    expect(errors.map((e) => (e as Error).message)).toEqual(['refused at step 3']);
+    expect(store.pending ?? null).toBeNull();
+    expect(pending.at(-1)).toBeNull();
+    expect(heard).toEqual([]);
+    expect(store.doc).toBe(small);
+    expect(model.doc).toBe(small);
+    expect([store.peek(1), store.peek(2), store.peek(-1)]).toEqual([other, big, null]);
+    // The failed undo is not counted: the next one goes one step back from the store, to other, and lands.
+    failing = null;
+    expect(store.undo()).toBe(true);
+    expect(store.pending).toBe(other);
+    await landed(store, other);
+    expect(model.doc).toBe(other);
+    expect([store.peek(1), store.peek(-1)]).toEqual([big, small]);
+  }, 60_000);
+});
+
+describe('any sequence of commits, undos, redos and merge ends, large documents among them', () => {
+  /**
+   * What the path store promises, kept with a plain store and the pending choice: a large document (not the
+   * current one) waits for its steps; the last choice wins; an undo or redo counts from where a pending one
+   * would land; an endMerge while a merged commit is pending ends its run once it has landed.
+   */
+  function reference(heavy: (doc: PathDocument) => boolean) {
+    const base = createStore(EMPTY_DOCUMENT);
+    type Pending =
+      | { kind: 'commit'; doc: PathDocument; options: CommitOptions; ended: boolean }
+      | { kind: 'travel'; doc: PathDocument; shift: number };
+    let pending: Pending | null = null;
+    const drop = (): void => {
+      if (pending?.kind === 'commit' && pending.ended) base.endMerge();
+      pending = null;
+    };
+    const travel = (by: number): boolean => {
+      const shift = (pending?.kind === 'travel' ? pending.shift : 0) + by;
+      const target = shift === 0 ? null : base.peek(shift);
+      if (shift !== 0 && target === null) return false;
+      drop();
+      if (target === null) return true;
+      if (heavy(target) && target !== base.doc) pending = { kind: 'travel', doc: target, shift };
+      else base.travel(shift);
+      return true;
+    };
+    return {
+      base,
+      get pending() {
+        return pending?.doc ?? null;
+      },
+      get merging() {
+        return base.merging && !(pending?.kind === 'commit' && pending.ended);
+      },
+      commit(doc: PathDocument, options: CommitOptions) {
+        if (pending?.doc === doc && pending.kind === 'commit') return;
+        drop();
+        if (doc === base.doc) return;
+        if (heavy(doc)) pending = { kind: 'commit', doc, options, ended: false };
+        else base.commit(doc, options);
+      },
+      endMerge() {
+        if (pending?.kind === 'commit' && pending.options.merge !== undefined) pending.ended = true;
+        else base.endMerge();
+      },
+      undo: () => travel(1),
+      redo: () => travel(-1),
+      land() {
+        const p = pending;
+        pending = null;
+        if (p?.kind === 'commit') {
+          base.commit(p.doc, p.options);
+          if (p.ended) base.endMerge();
+        } else if (p?.kind === 'travel') {
+          base.travel(p.shift);
+        }
+      },
+    };
+  }
+
+  /** The whole history, oldest first, with the current document marked. */
+  function history(store: { peek(steps: number): PathDocument | null }, names: Map<PathDocument, string>): string[] {
+    const out: string[] = [];
+    let k = 1;
+    while (store.peek(k) !== null) k++;
+    for (let s = k - 1; s >= 1; s--) out.push(names.get(store.peek(s)!)!);
+    out.push(`[${names.get(store.peek(0)!)!}]`);
+    for (let s = -1; store.peek(s) !== null; s--) out.push(names.get(store.peek(s)!)!);
+    return out;
+  }
+
+  // Large by their samples (2,000 segments at grain 300: 600,000 samples), so cheap to recompute; each its own
+  // points, so that any move between them is a full recompute.
+  const large = [0, 1, 2].map((k) => {
+    const doc = serpentine(2_001, 300);
+    return { ...doc, points: doc.points.map((p) => ({ x: p.x + k, y: p.y })) };
+  });
+  const small = [0, 1, 2].map((k) => serpentine(10 + k));
+  const docs = [...large, ...small];
+  const names = new Map<PathDocument, string>([[EMPTY_DOCUMENT, 'empty']]);
+  large.forEach((d, k) => names.set(d, `L${k}`));
+  small.forEach((d, k) => names.set(d, `s${k}`));
+
+  type Op =
+    { op: 'commit'; doc: number; merge?: string; undoable: boolean } | { op: 'undo' | 'redo' | 'endMerge' | 'land' };
+  const op: fc.Arbitrary<Op> = fc.oneof(
+    {
+      weight: 4,
+      arbitrary: fc.record(
+        {
+          op: fc.constant('commit' as const),
+          doc: fc.integer({ min: 0, max: docs.length - 1 }),
+          merge: fc.constantFrom('a', 'b'),
+          undoable: fc.boolean(),
+        },
+        { requiredKeys: ['op', 'doc', 'undoable'] },
+      ),
+    },
+    { weight: 3, arbitrary: fc.constantFrom({ op: 'undo' as const }, { op: 'redo' as const }) },
+    { weight: 1, arbitrary: fc.constant({ op: 'endMerge' as const }) },
+    { weight: 2, arbitrary: fc.constant({ op: 'land' as const }) },
+  );
+
+  it('keeps the history, the pending document and the model as promised', async () => {
+    const probe = createPathModel(math, MODEL_PARTS);
+    const heavy = (doc: PathDocument): boolean => {
+      probe.update(EMPTY_DOCUMENT);
+      return probe.updateSteps(doc) !== null;
+    };
+    expect(large.every(heavy) && !small.some(heavy)).toBe(true);
+    await fc.assert(
+      fc.asyncProperty(fc.array(op, { minLength: 1, maxLength: 14 }), async (ops) => {
+        const { store, model, errors } = setup();
+        const ref = reference(heavy);
+        const settle = async (): Promise<void> => {
+          while (store.pending) await new Promise((r) => setTimeout(r, 2));
+          ref.land();
+        };
+        for (const o of ops) {
+          if (o.op === 'commit') {
+            const options: CommitOptions = { undoable: o.undoable, ...(o.merge ? { merge: o.merge } : {}) };
+            store.commit(docs[o.doc]!, options);
+            ref.commit(docs[o.doc]!, options);
+          } else if (o.op === 'undo' || o.op === 'redo') {
+            expect(store[o.op]()).toBe(ref[o.op]());
+          } else if (o.op === 'endMerge') {
+            store.endMerge();
+            ref.endMerge();
+          } else {
+            await settle();
+            expect(model.doc ?? EMPTY_DOCUMENT).toBe(store.doc);
+          }
+          expect(history(store, names)).toEqual(history(ref.base, names));
+          expect(store.pending ?? null).toBe(ref.pending);
+          expect([store.canUndo, store.canRedo, store.merging]).toEqual([
+            ref.base.canUndo,
+            ref.base.canRedo,
+            ref.merging,
+          ]);
+        }
+        await settle();
+        expect(history(store, names)).toEqual(history(ref.base, names));
+        expect(model.doc ?? EMPTY_DOCUMENT).toBe(store.doc);
+        expect(errors).toEqual([]);
+      }),
+      { seed: 11, numRuns: 400 },
+    );
+  }, 120_000);
 });
