@@ -74,3 +74,57 @@ describe('the path store during a drag', () => {
     }
   }, 60_000);
 });
+
+describe('an undo back over a drag of a large path', () => {
+  /** Runs tasks until `done` holds. */
+  const until = (done: () => boolean): Promise<void> =>
+    new Promise((resolve) => {
+      const wait = (): void => {
+        if (done()) resolve();
+        else setTimeout(wait, 5);
+      };
+      wait();
+    });
+
+  for (const when of ['during the drag', 'after it, its markers still being completed'] as const) {
+    it(`pressed ${when} lands on the document before it, with every marker of that one`, async () => {
+      const model = createPathModel(math, MODEL_PARTS);
+      const errors: unknown[] = [];
+      const store = createPathStore(createStore(EMPTY_DOCUMENT), model, (e) => errors.push(e));
+      const before = serpentine(25_000);
+      store.commit(before);
+      await until(() => store.doc === before);
+      model.setViewport({ left: 0, top: 0, right: 200, bottom: 200 });
+      let d = store.doc;
+      for (let m = 1; m <= 3; m++) {
+        const edit = movePoint(d, 50, { x: 300 + m, y: 10 + m });
+        store.commit(edit.doc, { change: edit.change, merge: 'drag' });
+        d = edit.doc;
+      }
+      expect(model.markerRuns).not.toBeNull();
+      if (when === 'during the drag') {
+        expect(store.undo()).toBe(true);
+        store.endMerge();
+      } else {
+        store.endMerge();
+        expect(store.undo()).toBe(true);
+      }
+      expect(store.doc).toBe(d);
+      await until(() => store.doc === before);
+      // Let a marker completion of the dragged document run out too.
+      await new Promise((r) => setTimeout(r, 100));
+      expect(store.doc).toBe(before);
+      expect(model.doc).toBe(before);
+      expect(model.markerRuns).toBeNull();
+      expect(store.peek(-1)).toBe(d);
+      const fresh = createPathModel(math, MODEL_PARTS);
+      const steps = fresh.updateSteps(before)!;
+      while (!steps.next().done);
+      expect(model.markers.length).toBe(fresh.markers.length);
+      let differ = 0;
+      for (let i = 0; i < fresh.markers.length; i++) if (model.markers[i] !== fresh.markers[i]) differ++;
+      expect(differ).toBe(0);
+      expect(errors).toEqual([]);
+    }, 60_000);
+  }
+});
