@@ -1,6 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import { createStore, EMPTY_DOCUMENT, type CommitOptions, type PathDocument } from '../../src/document';
 import fc from 'fast-check';
+import { AUTOSAVE_KEY, startAutosave } from '../../src/document/autosave';
+import { serialize } from '../../src/document/schema';
 import { createPathModel, createPathStore } from '../../src/path';
 import { MODEL_PARTS } from '../../src/path/modelParts';
 import { FULL_MATH as math } from '../helpers/fullMath';
@@ -455,4 +457,36 @@ describe('any sequence of commits, undos, redos and merge ends, large documents 
       { seed: 11, numRuns: 400 },
     );
   }, 120_000);
+});
+
+describe('autosave of a path store with stepped undos', () => {
+  it('saves the document an undo lands on, nothing while it is pending, and a merged run once it has ended', async () => {
+    const { store } = setup();
+    const data = new Map<string, string>();
+    const storage = {
+      getItem: (key: string) => data.get(key) ?? null,
+      setItem: (key: string, value: string) => void data.set(key, value),
+    };
+    const saved = (): string | undefined => data.get(AUTOSAVE_KEY);
+    const autosave = startAutosave(store, { getStorage: () => storage, onStatus: () => undefined, delayMs: 5 });
+    const big = serpentine(25_000);
+    store.commit(big);
+    await landed(store, big);
+    const moved = { ...big, settings: { ...big.settings, tension: 0.2 } };
+    store.commit(moved, { merge: 'slider:tension' });
+    store.endMerge();
+    await landed(store, moved);
+    // The run ended: saved after the short delay, not after MERGED_REST_MS.
+    await new Promise((r) => setTimeout(r, 100));
+    expect(saved()).toBe(serialize(moved));
+    expect(store.undo()).toBe(true);
+    autosave.flush();
+    await new Promise((r) => setTimeout(r, 20));
+    if (store.pending) expect(saved()).toBe(serialize(moved));
+    while (store.pending) await new Promise((r) => setTimeout(r, 5));
+    expect(store.doc).toBe(big);
+    autosave.flush();
+    expect(saved()).toBe(serialize(big));
+    autosave.dispose();
+  }, 60_000);
 });
