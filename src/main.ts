@@ -470,6 +470,7 @@ function start(restored: Restored, pathMath: PathMath | null, modelParts: ModelP
     if (loading) drawLoading(ctx!, loading, size.width, dpr);
     if (later) later.animationView.show(later.animation, model, s);
     panel.syncSelection();
+    panel.syncHistory();
     if (TEST_BUILD) endFrame(ctx!, start);
     // The rest of the page loads once this first frame is drawn and the page has loaded, when the main thread
     // is idle: fetched during the first frame, it would count towards the first paint's network work.

@@ -21,8 +21,8 @@ export interface PathStoreEvents {
  * (`pending` holds it until then, and `events.onPending` hears when it starts and stops waiting). The last choice
  * wins: any commit, undo or redo meanwhile abandons the pending one. Undo and redo restore documents that
  * were committed before: one of a large path is recomputed in steps as a commit is, and the history moves only
- * when its geometry is complete (an undo or redo meanwhile counts from where the pending one would land, so
- * that two undos go back two steps). An endMerge while a merged commit is pending ends the run once that
+ * when its geometry is complete. An undo or redo meanwhile counts from where the pending one would land: two
+ * undos go back two steps, and an undo while a large document loads cancels the load. An endMerge while a merged commit is pending ends the run once that
  * commit has landed, so that it still joins the run's undo step. Otherwise the model follows the base store as
  * it notifies (this store subscribes first, so every other listener sees the model already current).
  * Everything else forwards to `store`.
@@ -114,6 +114,13 @@ export function createPathStore(
    */
   const travel = (by: number): boolean => {
     if (by === 0 || !Number.isInteger(by)) return false;
+    if (job !== null && job.shift === 0) {
+      // A pending commit would land one step past the store's document, with nothing ahead of it: an undo
+      // cancels it (a longer one goes on back from the store's document), and there is nothing to redo.
+      if (by < 0) return false;
+      abandon();
+      return by === 1 || travel(by - 1);
+    }
     const shift = (job?.shift ?? 0) + by;
     const target = shift === 0 ? null : store.peek(shift);
     if (shift !== 0 && target === null) return false;
@@ -150,11 +157,15 @@ export function createPathStore(
     get pending() {
       return job?.doc ?? null;
     },
+    // Counted from where a pending commit, undo or redo would land, as `travel` counts.
     get canUndo() {
-      return store.canUndo;
+      if (job !== null && job.shift === 0) return true;
+      return store.peek((job?.shift ?? 0) + 1) !== null;
     },
     get canRedo() {
-      return store.canRedo;
+      if (job !== null && job.shift === 0) return false;
+      const shift = (job?.shift ?? 0) - 1;
+      return shift === 0 || store.peek(shift) !== null;
     },
     get merging() {
       return store.merging && job?.mergeEnded !== true;

@@ -240,6 +240,10 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
   const writeSelect = (select: HTMLSelectElement, value: string): void => {
     if (select.value !== value) select.value = value;
   };
+  const syncHistory = (): void => {
+    setDisabled(undo, !store.canUndo);
+    setDisabled(redo, !store.canRedo);
+  };
   let shown: Settings | undefined;
   render = (force: boolean): void => {
     const s = store.doc.settings;
@@ -294,8 +298,7 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
         writeNumber(p.high.input, vals[1], force);
       }
     }
-    setDisabled(undo, !store.canUndo);
-    setDisabled(redo, !store.canRedo);
+    syncHistory();
     pointGroup?.sync(force);
   };
   const unsubscribe = store.subscribe((doc, change) => {
@@ -317,6 +320,7 @@ export function setupPanel(root: HTMLElement, store: Store, actions: PanelAction
     syncSelection() {
       pointGroup?.sync();
     },
+    syncHistory,
     addPointGroup(create: typeof createPointTcbGroup) {
       if (pointGroup) return;
       pointGroup = create(store, () => actions.selectedPoint(), errors, signal);

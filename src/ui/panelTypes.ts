@@ -52,6 +52,11 @@ export interface Panel {
   /** Shows the selected point's overrides after the selection changed (cheap when nothing did). */
   syncSelection(): void;
   /**
+   * Enables Undo and Redo as the store allows them now (cheap when nothing changed): a pending undo, redo or
+   * load of a large document changes what they would do before the document does.
+   */
+  syncHistory(): void;
+  /**
    * Adds the "Selected point" group after the Path section, made by `create` (src/ui/pointTcbGroup.ts, built
    * after the first frame: it is hidden until a point is selected); once.
    */

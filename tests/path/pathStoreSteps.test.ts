@@ -172,15 +172,40 @@ describe('a large document is recomputed in steps', () => {
     expect(store.canUndo).toBe(false);
   }, 60_000);
 
-  it('undo while one is pending abandons it too', async () => {
-    const { store } = setup();
+  it('undo while one is pending cancels it, and the document stays; there is nothing to redo meanwhile', async () => {
+    const { store, model } = setup();
     const small = serpentine(10);
     store.commit(small);
-    store.commit(serpentine(25_000));
-    store.undo();
-    expect(store.doc).toBe(EMPTY_DOCUMENT);
+    const big = serpentine(25_000);
+    store.commit(big);
+    // The pending document would land past the history's end: Undo is enabled, Redo is not.
+    expect([store.canUndo, store.canRedo]).toEqual([true, false]);
+    expect(store.redo()).toBe(false);
+    expect(store.pending).toBe(big);
+    expect(store.undo()).toBe(true);
+    expect(store.pending ?? null).toBeNull();
+    expect(store.doc).toBe(small);
     await new Promise((r) => setTimeout(r, 300));
+    expect(store.doc).toBe(small);
+    expect(model.doc).toBe(small);
+    // A second undo goes back from there.
+    expect(store.undo()).toBe(true);
     expect(store.doc).toBe(EMPTY_DOCUMENT);
+  });
+
+  it('Undo and Redo are enabled as they count while an undo is pending', async () => {
+    const { store } = setup();
+    const big = serpentine(25_000);
+    store.commit(big, { undoable: false });
+    await landed(store, big);
+    store.commit(serpentine(10));
+    expect([store.canUndo, store.canRedo]).toEqual([true, false]);
+    store.undo();
+    expect(store.pending).toBe(big);
+    // It would land at the history's start: nothing further to undo, and a redo would cancel it.
+    expect([store.canUndo, store.canRedo]).toEqual([false, true]);
+    await landed(store, big);
+    expect([store.canUndo, store.canRedo]).toEqual([false, true]);
   });
 });
 
@@ -325,7 +350,14 @@ describe('any sequence of commits, undos, redos and merge ends, large documents 
       if (pending?.kind === 'commit' && pending.ended) base.endMerge();
       pending = null;
     };
+    /** Steps back from the base's document to where the pending choice would land (−1: a commit, past the end). */
+    const landing = (): number => (pending?.kind === 'commit' ? -1 : pending?.kind === 'travel' ? pending.shift : 0);
     const travel = (by: number): boolean => {
+      if (pending?.kind === 'commit') {
+        if (by < 0) return false;
+        drop();
+        return by === 1 || travel(by - 1);
+      }
       const shift = (pending?.kind === 'travel' ? pending.shift : 0) + by;
       const target = shift === 0 ? null : base.peek(shift);
       if (shift !== 0 && target === null) return false;
@@ -342,6 +374,13 @@ describe('any sequence of commits, undos, redos and merge ends, large documents 
       },
       get merging() {
         return base.merging && !(pending?.kind === 'commit' && pending.ended);
+      },
+      /** Whether an undo or a redo from where the pending choice lands has somewhere to go. */
+      get canUndo() {
+        return pending?.kind === 'commit' || base.peek(landing() + 1) !== null;
+      },
+      get canRedo() {
+        return pending?.kind !== 'commit' && (landing() === 1 || base.peek(landing() - 1) !== null);
       },
       commit(doc: PathDocument, options: CommitOptions) {
         if (pending?.doc === doc && pending.kind === 'commit') return;
@@ -443,11 +482,7 @@ describe('any sequence of commits, undos, redos and merge ends, large documents 
           }
           expect(history(store, names)).toEqual(history(ref.base, names));
           expect(store.pending ?? null).toBe(ref.pending);
-          expect([store.canUndo, store.canRedo, store.merging]).toEqual([
-            ref.base.canUndo,
-            ref.base.canRedo,
-            ref.merging,
-          ]);
+          expect([store.canUndo, store.canRedo, store.merging]).toEqual([ref.canUndo, ref.canRedo, ref.merging]);
         }
         await settle();
         expect(history(store, names)).toEqual(history(ref.base, names));
