@@ -171,7 +171,8 @@ export function createPathStore(
       return store.merging && job?.mergeEnded !== true;
     },
     commit(next: PathDocument, options: CommitOptions = {}) {
-      if (job?.doc === next) return;
+      // The document being loaded again changes nothing; the one a pending undo would land on is committed anew.
+      if (job?.doc === next && job.shift === 0) return;
       abandon();
       if (next === store.doc) return;
       const change = options.change ?? { kind: 'all' };

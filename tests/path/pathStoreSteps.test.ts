@@ -193,6 +193,21 @@ describe('a large document is recomputed in steps', () => {
     expect(store.doc).toBe(EMPTY_DOCUMENT);
   });
 
+  it('a commit of the document a pending undo would land on is a commit of its own', async () => {
+    const { store } = setup();
+    const big = serpentine(25_000);
+    const small = serpentine(10);
+    store.commit(big);
+    await landed(store, big);
+    store.commit(small);
+    store.undo();
+    expect(store.pending).toBe(big);
+    store.commit(big);
+    await landed(store, big);
+    // Committed after small, not undone to: small is one undo back, and there is nothing to redo.
+    expect([store.peek(1), store.peek(2), store.canRedo]).toEqual([small, big, false]);
+  });
+
   it('Undo and Redo are enabled as they count while an undo is pending', async () => {
     const { store } = setup();
     const big = serpentine(25_000);
