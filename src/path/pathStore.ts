@@ -1,4 +1,4 @@
-import type { CommitOptions, PathDocument, Store } from '../document';
+import type { Change, CommitOptions, PathDocument, Store } from '../document';
 import type { PathModel } from './pathModel';
 
 /** Longest stretch of a stepped recompute run in one task, ms: well under the 200 ms a task may take. */
@@ -126,9 +126,14 @@ export function createPathStore(
     if (shift !== 0 && target === null) return false;
     abandon();
     if (target === null) return true;
+    // Undoing a drag or a nudge moves one point back: the model then recomputes the segments it shapes, as for
+    // the move itself, rather than the whole path.
+    const index = onlyMovedPoint(store.doc, target);
+    const change: Change = index >= 0 ? { kind: 'point', index } : { kind: 'all' };
     let steps: Generator<void, void, void> | null;
     try {
-      steps = model.updateSteps(target, { kind: 'all' });
+      steps = model.updateSteps(target, change);
+      if (steps === null && change.kind === 'point' && model.doc === store.doc) model.update(target, change);
     } catch (error) {
       onError(error);
       return false;
@@ -223,4 +228,22 @@ export function createPathStore(
     travel,
     subscribe: (listener) => store.subscribe(listener),
   };
+}
+
+/**
+ * The index of the one point that differs between `a` and `b`, two documents of the same history, or −1 when
+ * none or several do or the lists differ in length. Edits copy the point list and replace what they change, so
+ * an unchanged point is the same object in both.
+ */
+function onlyMovedPoint(a: PathDocument, b: PathDocument): number {
+  const p = a.points;
+  const q = b.points;
+  if (p === q || p.length !== q.length) return -1;
+  let moved = -1;
+  for (let i = 0; i < p.length; i++) {
+    if (p[i] === q[i]) continue;
+    if (moved >= 0) return -1;
+    moved = i;
+  }
+  return moved;
 }

@@ -109,8 +109,10 @@ describe('an undo back over a drag of a large path', () => {
         store.endMerge();
         expect(store.undo()).toBe(true);
       }
-      expect(store.doc).toBe(d);
-      await until(() => store.doc === before);
+      // One point moved back: the segments it shapes are recomputed at once, not the path in steps.
+      expect(store.pending ?? null).toBeNull();
+      expect(store.doc).toBe(before);
+      expect(model.lastUpdate).toBe('partial');
       // Let a marker completion of the dragged document run out too.
       await new Promise((r) => setTimeout(r, 100));
       expect(store.doc).toBe(before);

@@ -2,6 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { createStore, EMPTY_DOCUMENT, type CommitOptions, type PathDocument } from '../../src/document';
 import fc from 'fast-check';
 import { AUTOSAVE_KEY, startAutosave } from '../../src/document/autosave';
+import { deletePoint, insertPoint, movePoint } from '../../src/document/pointEdits';
 import { serialize } from '../../src/document/schema';
 import { createPathModel, createPathStore } from '../../src/path';
 import { MODEL_PARTS } from '../../src/path/modelParts';
@@ -192,6 +193,47 @@ describe('a large document is recomputed in steps', () => {
     expect(store.undo()).toBe(true);
     expect(store.doc).toBe(EMPTY_DOCUMENT);
   });
+
+  it('undo and redo of a moved point recompute the segments it shapes, even on a large path', async () => {
+    const { store, model } = setup();
+    const big = serpentine(25_000);
+    store.commit(big);
+    await landed(store, big);
+    const same = (doc: PathDocument): void => {
+      const reference = createPathModel(math, MODEL_PARTS);
+      reference.update(doc);
+      expect(differences(model.samples, reference.samples)).toBe(0);
+      expect(differences(model.markers, reference.markers)).toBe(0);
+      expect(model.arc.length).toBe(reference.arc.length);
+    };
+    // A drag: merged moves of point 12,345, one undo step.
+    for (let k = 1; k <= 3; k++) {
+      const edit = movePoint(store.doc, 12_345, { x: 100 + 7 * k, y: 50 + 3 * k });
+      store.commit(edit.doc, { change: edit.change, merge: 'drag' });
+    }
+    store.endMerge();
+    const moved = store.doc;
+    expect(store.undo()).toBe(true);
+    expect(store.pending ?? null).toBeNull();
+    expect(store.doc).toBe(big);
+    expect(model.lastUpdate).toBe('partial');
+    same(big);
+    expect(store.redo()).toBe(true);
+    expect(store.doc).toBe(moved);
+    expect(model.lastUpdate).toBe('partial');
+    same(moved);
+    // An insert or a delete changes the list: a full recompute, in steps on this path.
+    const inserted = insertPoint(moved, 10, { x: 5, y: 5 }).doc;
+    store.commit(inserted, { change: { kind: 'points' } });
+    await landed(store, inserted);
+    store.commit(deletePoint(inserted, 3).doc, { change: { kind: 'points' } });
+    await new Promise((r) => setTimeout(r, 0));
+    while (store.pending) await new Promise((r) => setTimeout(r, 5));
+    store.undo();
+    expect(store.pending).toBe(inserted);
+    await landed(store, inserted);
+    same(inserted);
+  }, 60_000);
 
   it('a commit of the document a pending undo would land on is a commit of its own', async () => {
     const { store } = setup();
