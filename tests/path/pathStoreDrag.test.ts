@@ -2,6 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { createStore, EMPTY_DOCUMENT, movePoint, type PathDocument } from '../../src/document';
 import { createPathModel, createPathStore } from '../../src/path';
 import { MODEL_PARTS } from '../../src/path/modelParts';
+import type { WorldRect } from '../../src/path/visibleMarkers';
 import { FULL_MATH as math } from '../helpers/fullMath';
 
 /** A serpentine of `n` points, 200 to a row. */
@@ -129,4 +130,52 @@ describe('an undo back over a drag of a large path', () => {
       expect(errors).toEqual([]);
     }, 60_000);
   }
+});
+
+describe('a drag after an undo of another drag', () => {
+  it('keeps every marker in the viewport current where the undone point came back to', () => {
+    // A zigzag of 1,000 px strokes at density 64: 6,336 markers along the path, beyond the deferral budget.
+    const points = Array.from({ length: 100 }, (_, i) => ({ x: 1000 * i, y: (i % 2) * 1000 }));
+    const doc: PathDocument = { points, settings: { ...EMPTY_DOCUMENT.settings, density: 64 } };
+    const model = createPathModel(math, MODEL_PARTS);
+    const store = createPathStore(createStore(doc), model, (e) => {
+      throw e;
+    });
+    model.update(doc);
+    // The viewport: a square around the peak at point 11. Dragged below the line, none of the segments that
+    // point shapes meets it; moved back by the undo, they pass through it again.
+    const peak = points[11]!;
+    const rect: WorldRect = { left: peak.x - 50, top: peak.y - 50, right: peak.x + 50, bottom: peak.y + 50 };
+    model.setViewport(rect);
+    for (let m = 1; m <= 3; m++) {
+      const edit = movePoint(store.doc, 11, { x: peak.x + m, y: -1000 });
+      store.commit(edit.doc, { change: edit.change, merge: 'drag' });
+    }
+    store.endMerge();
+    expect(store.undo()).toBe(true);
+    expect(model.lastUpdate).toBe('partial');
+    // A drag of a point far from there, the viewport unchanged.
+    for (let m = 1; m <= 2; m++) {
+      const p = store.doc.points[80]!;
+      const edit = movePoint(store.doc, 80, { x: p.x + 1, y: p.y + 1 });
+      store.commit(edit.doc, { change: edit.change, merge: 'drag' });
+    }
+    const runs = model.markerRuns;
+    expect(runs).not.toBeNull();
+    const fresh = createPathModel(math, MODEL_PARTS);
+    fresh.update(store.doc);
+    const current = new Uint8Array(fresh.markers.length / 2);
+    for (let r = 0; r < runs!.length; r += 2) current.fill(1, runs![r], runs![r + 1]);
+    let inView = 0;
+    for (let k = 0; k < current.length; k++) {
+      const x = fresh.markers[2 * k]!;
+      const y = fresh.markers[2 * k + 1]!;
+      if (x < rect.left || x > rect.right || y < rect.top || y > rect.bottom) continue;
+      inView++;
+      expect(current[k], `marker ${k} at (${x}, ${y}) is in the viewport`).toBe(1);
+      expect(model.markers[2 * k]).toBe(x);
+      expect(model.markers[2 * k + 1]).toBe(y);
+    }
+    expect(inView).toBeGreaterThan(0);
+  });
 });
