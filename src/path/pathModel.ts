@@ -356,9 +356,16 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
     const closed = isClosed(next.points.length, s);
     if (deferMarkers && s.arcLength && markers.length / 2 > DEFER_MARKERS) {
       viewportMarkers(p, s, closed, sp, table, range.first, range.last);
-    } else if (range.last >= range.first || markerRunsView !== null) {
-      p.writeMarkers(s, closed, sp, table, markers, range.first, range.last);
-      markerRunsView = null;
+    } else {
+      if (range.last >= range.first || markerRunsView !== null) {
+        p.writeMarkers(s, closed, sp, table, markers, range.first, range.last);
+        markerRunsView = null;
+      }
+      // The segments that changed shape meet the viewport anew (an undo of a drag puts them back): flags kept
+      // for a later drag must say so, or its runs leave out the markers on them.
+      if (flagsValid && viewport !== null && range.last >= range.first) {
+        p.markVisibleSegments(sp, viewport, flags, range.first, range.last);
+      }
     }
     spline = sp;
     arc = table;
