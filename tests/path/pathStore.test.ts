@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { addPoint, createStore, EMPTY_DOCUMENT, setSettings, type PathDocument } from '../../src/document';
+import { addPoint, createStore, EMPTY_DOCUMENT, movePoint, setSettings, type PathDocument } from '../../src/document';
 import { createPathModel, createPathStore } from '../../src/path';
 import { MODEL_PARTS } from '../../src/path/modelParts';
 import { FULL_MATH as math } from '../helpers/fullMath';
@@ -57,5 +57,28 @@ describe('the path store', () => {
     expect(model.spline.segmentCount).toBe(4);
     store.redo();
     expect(model.spline.segmentCount).toBe(5);
+  });
+
+  it('an undo and a redo of a moved point give the samples a full recompute gives, bit for bit, at any grain', () => {
+    for (const grain of [3, 5, 7, 16]) {
+      const { store, model } = setup();
+      store.commit(setSettings(withPoints(store.doc, 12), { grain }).doc);
+      const before = store.doc;
+      const moved = movePoint(before, 6, { x: 250, y: -70 });
+      store.commit(moved.doc, { change: moved.change });
+      for (const [go, doc] of [
+        [() => store.undo(), before],
+        [() => store.redo(), moved.doc],
+      ] as const) {
+        expect(go()).toBe(true);
+        expect(store.doc).toBe(doc);
+        expect(model.lastUpdate).toBe('partial');
+        const fresh = createPathModel(math, MODEL_PARTS);
+        fresh.update(doc);
+        expect(model.samples.length).toBe(fresh.samples.length);
+        const differ = model.samples.filter((v, i) => v !== fresh.samples[i]).length;
+        expect(differ, `grain ${grain}: samples that differ`).toBe(0);
+      }
+    }
   });
 });
