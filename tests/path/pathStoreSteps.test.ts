@@ -298,6 +298,27 @@ describe('a merged run of large commits', () => {
     expect(model.doc).toBe(t3);
   }, 60_000);
 
+  it('undone while its last commit is pending, held or released, goes back to before the run in one undo', async () => {
+    for (const released of [false, true]) {
+      const { store } = setup();
+      const t0 = serpentine(25_000);
+      store.commit(t0);
+      await landed(store, t0);
+      const t1 = withTension(t0, 0.2);
+      store.commit(t1, { merge: 'slider:tension' });
+      await landed(store, t1);
+      // The next value of the same run is still computed: it would join the run's step, not make one.
+      store.commit(withTension(t0, 0.3), { merge: 'slider:tension' });
+      if (released) store.endMerge();
+      expect([store.canUndo, store.canRedo]).toEqual([true, false]);
+      expect(store.undo()).toBe(true);
+      // Back to before the run (recomputed in steps, t0 being large), not to its value before the last.
+      expect(store.pending, `released: ${released}`).toBe(t0);
+      await landed(store, t0);
+      expect([store.peek(1), store.peek(-1), store.merging]).toEqual([EMPTY_DOCUMENT, t1, false]);
+    }
+  }, 60_000);
+
   it('ended before any of its commits landed, is closed once the last lands', async () => {
     const { store } = setup();
     const t0 = serpentine(25_000);
