@@ -22,9 +22,11 @@ export interface PathStoreEvents {
  * wins: any commit, undo or redo meanwhile abandons the pending one. Undo and redo restore documents that
  * were committed before: one of a large path is recomputed in steps as a commit is, and the history moves only
  * when its geometry is complete. An undo or redo meanwhile counts from where the pending one would land: two
- * undos go back two steps, and an undo while a large document loads cancels the load. An endMerge while a merged commit is pending ends the run once that
- * commit has landed, so that it still joins the run's undo step. Otherwise the model follows the base store as
- * it notifies (this store subscribes first, so every other listener sees the model already current).
+ * undos go back two steps, and an undo while a large document loads cancels the load (a load that is the next
+ * value of a merged run, whose undo step it would join, is undone with that step). An endMerge while a merged
+ * commit is pending ends the run once that commit has landed, so that it still joins the run's undo step.
+ * Otherwise the model follows the base store as it notifies (this store subscribes first, so every other
+ * listener sees the model already current).
  * Everything else forwards to `store`.
  */
 export function createPathStore(
@@ -46,12 +48,13 @@ export function createPathStore(
    * The pending recompute: of `doc`, which `finish` then makes current (a commit, or a move `shift` steps back
    * through the history; 0 for a commit). `merge`: a commit's merge key. `mergeEnded`: endMerge came while this
    * merged commit was pending; the run it belongs to ends once it has landed (it still joins that run's undo
-   * step), or when it is abandoned.
+   * step), or when it is abandoned. `undoable`: a commit's own option (true for a move through the history).
    */
   let job: {
     doc: PathDocument;
     shift: number;
     merge: string | undefined;
+    undoable: boolean;
     mergeEnded: boolean;
     steps: Generator<void, void, void>;
     finish: () => void;
@@ -80,6 +83,19 @@ export function createPathStore(
     markerJob = null;
     if (r.value) onEndMerge?.();
   };
+
+  /**
+   * The merge key of the last commit the base store took. While the base store is merging, its run is that
+   * key's: a commit with it joins the step in hand rather than making one (see createStore).
+   */
+  let lastMerge: string | undefined;
+  const commitBase = (next: PathDocument, options: CommitOptions): void => {
+    lastMerge = options.merge;
+    store.commit(next, options);
+  };
+  /** Whether a commit with merge key `merge` would join the base store's current undo step. */
+  const joinsStep = (merge: string | undefined): boolean =>
+    merge !== undefined && store.merging && merge === lastMerge && store.peek(1) !== null;
 
   const abandon = (): void => {
     if (job === null) return;
@@ -116,10 +132,13 @@ export function createPathStore(
     if (by === 0 || !Number.isInteger(by)) return false;
     if (job !== null && job.shift === 0) {
       // A pending commit would land one step past the store's document, with nothing ahead of it: an undo
-      // cancels it (a longer one goes on back from the store's document), and there is nothing to redo.
+      // cancels it (a longer one goes on back from the store's document), and there is nothing to redo. One
+      // that would join the store's step (the next value of a merged run) would be undone with that step:
+      // the undo then goes back from the store's document, to before the run.
       if (by < 0) return false;
+      const joins = job.undoable && joinsStep(job.merge);
       abandon();
-      return by === 1 || travel(by - 1);
+      return joins ? travel(by) : by === 1 || travel(by - 1);
     }
     const shift = (job?.shift ?? 0) + by;
     const target = shift === 0 ? null : store.peek(shift);
@@ -143,6 +162,7 @@ export function createPathStore(
       doc: target,
       shift,
       merge: undefined,
+      undoable: true,
       mergeEnded: false,
       steps,
       finish: () => {
@@ -191,17 +211,18 @@ export function createPathStore(
         return;
       }
       if (steps === null) {
-        store.commit(next, options);
+        commitBase(next, options);
         return;
       }
       const current = {
         doc: next,
         shift: 0,
         merge: options.merge,
+        undoable: options.undoable ?? true,
         mergeEnded: false,
         steps,
         finish: () => {
-          store.commit(next, options);
+          commitBase(next, options);
           if (current.mergeEnded) store.endMerge();
         },
       };

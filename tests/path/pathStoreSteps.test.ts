@@ -416,7 +416,8 @@ describe('any sequence of commits, undos, redos and merge ends, large documents 
   /**
    * What the path store promises, kept with a plain store and the pending choice: a large document (not the
    * current one) waits for its steps; the last choice wins; an undo or redo counts from where a pending one
-   * would land; an endMerge while a merged commit is pending ends its run once it has landed.
+   * would land (an undo of a pending commit that would join the step in hand undoes that step); an endMerge while
+   * a merged commit is pending ends its run once it has landed.
    */
   function reference(heavy: (doc: PathDocument) => boolean) {
     const base = createStore(EMPTY_DOCUMENT);
@@ -430,11 +431,25 @@ describe('any sequence of commits, undos, redos and merge ends, large documents 
     };
     /** Steps back from the base's document to where the pending choice would land (−1: a commit, past the end). */
     const landing = (): number => (pending?.kind === 'commit' ? -1 : pending?.kind === 'travel' ? pending.shift : 0);
+    /** The merge key of the base's last commit: while the base is merging, a commit with it joins that step. */
+    let lastMerge: string | undefined;
+    const commitBase = (doc: PathDocument, options: CommitOptions): void => {
+      lastMerge = options.merge;
+      base.commit(doc, options);
+    };
     const travel = (by: number): boolean => {
       if (pending?.kind === 'commit') {
         if (by < 0) return false;
+        // One that would join the base's step is undone with it.
+        const merge = pending.options.merge;
+        const joins =
+          pending.options.undoable !== false &&
+          merge !== undefined &&
+          base.merging &&
+          merge === lastMerge &&
+          base.peek(1) !== null;
         drop();
-        return by === 1 || travel(by - 1);
+        return joins ? travel(by) : by === 1 || travel(by - 1);
       }
       const shift = (pending?.kind === 'travel' ? pending.shift : 0) + by;
       const target = shift === 0 ? null : base.peek(shift);
@@ -465,7 +480,7 @@ describe('any sequence of commits, undos, redos and merge ends, large documents 
         drop();
         if (doc === base.doc) return;
         if (heavy(doc)) pending = { kind: 'commit', doc, options, ended: false };
-        else base.commit(doc, options);
+        else commitBase(doc, options);
       },
       endMerge() {
         if (pending?.kind === 'commit' && pending.options.merge !== undefined) pending.ended = true;
@@ -477,7 +492,7 @@ describe('any sequence of commits, undos, redos and merge ends, large documents 
         const p = pending;
         pending = null;
         if (p?.kind === 'commit') {
-          base.commit(p.doc, p.options);
+          commitBase(p.doc, p.options);
           if (p.ended) base.endMerge();
         } else if (p?.kind === 'travel') {
           base.travel(p.shift);
