@@ -77,4 +77,61 @@ describe('a large document loads in steps', () => {
       expect(errors).toEqual([]);
     });
   }, 120_000);
+
+  it('Undo and Redo follow a pending load or undo: Undo cancels a load; both are as they count once it ends', async () => {
+    await withApp(openEditor(), async ({ page, errors }) => {
+      /**
+       * After the next frame: whether a choice is pending, whether Undo and Redo are enabled, and (with
+       * `press`, only while pending) the button pressed then, in the same task.
+       */
+      const look = (press?: 'Undo' | 'Redo') =>
+        page.evaluate(async (press) => {
+          await new Promise(requestAnimationFrame);
+          await new Promise(requestAnimationFrame);
+          const h = window.__pathlab!;
+          const button = (name: string): HTMLButtonElement =>
+            [...document.querySelectorAll<HTMLButtonElement>('button')].find((b) => b.title.startsWith(`${name} (`))!;
+          const pending = h.store.pending !== null;
+          const seen = { pending, undo: !button('Undo').disabled, redo: !button('Redo').disabled };
+          if (press && pending) button(press).click();
+          return seen;
+        }, press);
+      const points = () => page.evaluate(() => window.__pathlab!.store.doc.points.length);
+      const big = serialize(serpentine(100_000));
+      expect(await look()).toEqual({ pending: false, undo: false, redo: false });
+      // A load into an empty page: Undo would cancel it, and there is nothing to redo.
+      await importFile(page, 'big.json', big);
+      await page.waitForFunction(() => window.__pathlab!.store.pending != null);
+      expect(await look('Undo')).toEqual({ pending: true, undo: true, redo: false });
+      expect(await look()).toEqual({ pending: false, undo: false, redo: false });
+      expect(await points()).toBe(0);
+      // Loaded, then two points over it: an undo back to it waits for its steps, and a redo would cancel it.
+      await importFile(page, 'big.json', big);
+      await page.waitForFunction(() => window.__pathlab!.store.doc.points.length === 100_000, undefined, {
+        timeout: 90_000,
+      });
+      await page.evaluate(() => {
+        const h = window.__pathlab!;
+        h.store.commit({
+          ...h.store.doc,
+          points: [
+            { x: 20, y: 20 },
+            { x: 300, y: 120 },
+          ],
+        });
+      });
+      expect(await look()).toEqual({ pending: false, undo: true, redo: false });
+      await page.getByRole('button', { name: 'Undo', exact: true }).click();
+      expect(await look('Redo')).toEqual({ pending: true, undo: true, redo: true });
+      // The redo cancelled it: the two points stay, one undo back from the end.
+      expect(await look()).toEqual({ pending: false, undo: true, redo: false });
+      expect(await points()).toBe(2);
+      await page.getByRole('button', { name: 'Undo', exact: true }).click();
+      await page.waitForFunction(() => window.__pathlab!.store.doc.points.length === 100_000, undefined, {
+        timeout: 90_000,
+      });
+      expect(await look()).toEqual({ pending: false, undo: true, redo: true });
+      expect(errors).toEqual([]);
+    });
+  }, 240_000);
 });
