@@ -36,6 +36,8 @@ export interface Store {
    * joins the last undo step. `endMerge()`, an undo, a redo or another commit closes it.
    */
   readonly merging: boolean;
+  /** The merge key of that open run (the key a commit joins it with); undefined when none is open. */
+  readonly mergeKey: string | undefined;
   /** Makes `next` the current document and notifies listeners. A commit of the same object is a no-op. */
   commit(next: PathDocument, options?: CommitOptions): void;
   /** Ends the current merge run, so the next commit starts a new undo step. */
@@ -102,6 +104,9 @@ export function createStore(initial: PathDocument, limit = HISTORY_LIMIT): Store
     },
     get merging() {
       return mergeKey !== undefined;
+    },
+    get mergeKey() {
+      return mergeKey;
     },
     commit(next, options = {}) {
       if (next === doc) return;

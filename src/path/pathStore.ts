@@ -84,18 +84,9 @@ export function createPathStore(
     if (r.value) onEndMerge?.();
   };
 
-  /**
-   * The merge key of the last commit the base store took. While the base store is merging, its run is that
-   * key's: a commit with it joins the step in hand rather than making one (see createStore).
-   */
-  let lastMerge: string | undefined;
-  const commitBase = (next: PathDocument, options: CommitOptions): void => {
-    lastMerge = options.merge;
-    store.commit(next, options);
-  };
-  /** Whether a commit with merge key `merge` would join the base store's current undo step. */
+  /** Whether a commit with merge key `merge` would join the base store's current undo step (see createStore). */
   const joinsStep = (merge: string | undefined): boolean =>
-    merge !== undefined && store.merging && merge === lastMerge && store.peek(1) !== null;
+    merge !== undefined && merge === store.mergeKey && store.peek(1) !== null;
 
   const abandon = (): void => {
     if (job === null) return;
@@ -195,6 +186,9 @@ export function createPathStore(
     get merging() {
       return store.merging && job?.mergeEnded !== true;
     },
+    get mergeKey() {
+      return job?.mergeEnded === true ? undefined : store.mergeKey;
+    },
     commit(next: PathDocument, options: CommitOptions = {}) {
       // The document being loaded again changes nothing; the one a pending undo would land on is committed anew.
       if (job?.doc === next && job.shift === 0) return;
@@ -211,7 +205,7 @@ export function createPathStore(
         return;
       }
       if (steps === null) {
-        commitBase(next, options);
+        store.commit(next, options);
         return;
       }
       const current = {
@@ -222,7 +216,7 @@ export function createPathStore(
         mergeEnded: false,
         steps,
         finish: () => {
-          commitBase(next, options);
+          store.commit(next, options);
           if (current.mergeEnded) store.endMerge();
         },
       };

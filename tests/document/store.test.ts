@@ -112,6 +112,20 @@ describe('document store', () => {
     expect(store.merging).toBe(false);
   });
 
+  it('mergeKey names the open run, and is undefined whenever merging is false', () => {
+    const store = createStore(EMPTY_DOCUMENT);
+    expect(store.mergeKey).toBeUndefined();
+    store.commit(withPoints(store.doc, 1), { merge: 'drag' });
+    expect(store.mergeKey).toBe('drag');
+    store.commit(withPoints(store.doc, 2), { merge: 'slider' });
+    expect(store.mergeKey).toBe('slider');
+    store.commit(withPoints(store.doc, 3), { merge: 'slider', undoable: false });
+    expect([store.mergeKey, store.merging]).toEqual([undefined, false]);
+    store.commit(withPoints(store.doc, 4), { merge: 'drag' });
+    store.endMerge();
+    expect([store.mergeKey, store.merging]).toEqual([undefined, false]);
+  });
+
   it('a non-undoable commit replaces the document without an undo step', () => {
     const store = createStore(EMPTY_DOCUMENT);
     const loaded = withPoints(EMPTY_DOCUMENT, 4);
