@@ -2,9 +2,9 @@ import type { Spline } from '../spline';
 
 /**
  * Rewrites, in place, the samples of segments first … last (inclusive; on a closed curve the run may wrap
- * past the last segment), with sampleSpline's layout: `grain` samples per segment at u = j/grain, joints
- * once, x/y interleaved. Each u is j · (1/grain), as sampleSpline takes it, so that the samples are those of a
- * full sampling bit for bit (j/grain differs from it in the last bit at some grains, e.g. 5).
+ * past the last segment), with sampleSpline's layout: `grain` samples per segment at u = j · (1/grain), joints
+ * once, x/y interleaved. That u is sampleSpline's, so that the samples are those of a full sampling bit for bit
+ * (j/grain differs from it in the last bit at some grains, e.g. 5).
  */
 export function resample(spline: Spline, grain: number, first: number, last: number, out: Float64Array): void {
   const count = spline.segmentCount;
