@@ -1,3 +1,4 @@
+import type { Page } from 'playwright-core';
 import { afterAll, describe, expect, it } from 'vitest';
 import { serialize } from '../../src/document/schema';
 import { DEFAULT_SETTINGS, type PathDocument } from '../../src/document/types';
@@ -6,6 +7,23 @@ import { openEditor } from './editorHelpers';
 import { importFile } from './persistenceHelpers';
 
 afterAll(closeBrowser);
+
+/** Waits until the store's document has `n` points: a load in steps has landed. */
+const landedWith = (page: Page, n: number, timeout: number) =>
+  page.waitForFunction((k) => window.__pathlab!.store.doc.points.length === k, n, { timeout });
+
+/** Commits two points over the document in hand: an edit for an undo to go back from. */
+const commitTwoPoints = (page: Page) =>
+  page.evaluate(() => {
+    const h = window.__pathlab!;
+    h.store.commit({
+      ...h.store.doc,
+      points: [
+        { x: 20, y: 20 },
+        { x: 300, y: 120 },
+      ],
+    });
+  });
 
 /** A serpentine of `n` points 6 px apart, 200 to a row. */
 const serpentine = (n: number): PathDocument => ({
@@ -25,9 +43,7 @@ describe('a large document loads in steps', () => {
       // While its geometry is computed the previous document stays and the canvas is busy.
       await page.waitForFunction(() => document.querySelector('#editor')?.getAttribute('aria-busy') === 'true');
       expect(await page.evaluate(() => window.__pathlab!.store.doc.points.length)).toBe(0);
-      await page.waitForFunction(() => window.__pathlab!.store.doc.points.length === 40_000, undefined, {
-        timeout: 60_000,
-      });
+      await landedWith(page, 40_000, 60_000);
       expect(await canvas.getAttribute('aria-busy')).toBe('false');
       const state = await page.evaluate(() => {
         const h = window.__pathlab!;
@@ -49,26 +65,13 @@ describe('a large document loads in steps', () => {
     await withApp(openEditor(), async ({ page, errors }) => {
       const canvas = page.getByLabel('Path editor');
       await importFile(page, 'big.json', serialize(serpentine(40_000)));
-      await page.waitForFunction(() => window.__pathlab!.store.doc.points.length === 40_000, undefined, {
-        timeout: 60_000,
-      });
-      await page.evaluate(() => {
-        const h = window.__pathlab!;
-        h.store.commit({
-          ...h.store.doc,
-          points: [
-            { x: 20, y: 20 },
-            { x: 300, y: 120 },
-          ],
-        });
-      });
+      await landedWith(page, 40_000, 60_000);
+      await commitTwoPoints(page);
       await page.getByRole('button', { name: 'Undo', exact: true }).click();
       // The two points stay, and the canvas is busy, until the 40,000 points' geometry is complete.
       expect(await page.evaluate(() => window.__pathlab!.store.doc.points.length)).toBe(2);
       expect(await canvas.getAttribute('aria-busy')).toBe('true');
-      await page.waitForFunction(() => window.__pathlab!.store.doc.points.length === 40_000, undefined, {
-        timeout: 60_000,
-      });
+      await landedWith(page, 40_000, 60_000);
       expect(await canvas.getAttribute('aria-busy')).toBe('false');
       expect(await page.evaluate(() => window.__pathlab!.model.spline.segmentCount)).toBe(39_999);
       // Redo goes forward to the two points at once.
@@ -107,19 +110,8 @@ describe('a large document loads in steps', () => {
       expect(await points()).toBe(0);
       // Loaded, then two points over it: an undo back to it waits for its steps, and a redo would cancel it.
       await importFile(page, 'big.json', big);
-      await page.waitForFunction(() => window.__pathlab!.store.doc.points.length === 100_000, undefined, {
-        timeout: 90_000,
-      });
-      await page.evaluate(() => {
-        const h = window.__pathlab!;
-        h.store.commit({
-          ...h.store.doc,
-          points: [
-            { x: 20, y: 20 },
-            { x: 300, y: 120 },
-          ],
-        });
-      });
+      await landedWith(page, 100_000, 90_000);
+      await commitTwoPoints(page);
       expect(await look()).toEqual({ pending: false, undo: true, redo: false });
       await page.getByRole('button', { name: 'Undo', exact: true }).click();
       expect(await look('Redo')).toEqual({ pending: true, undo: true, redo: true });
@@ -127,9 +119,7 @@ describe('a large document loads in steps', () => {
       expect(await look()).toEqual({ pending: false, undo: true, redo: false });
       expect(await points()).toBe(2);
       await page.getByRole('button', { name: 'Undo', exact: true }).click();
-      await page.waitForFunction(() => window.__pathlab!.store.doc.points.length === 100_000, undefined, {
-        timeout: 90_000,
-      });
+      await landedWith(page, 100_000, 90_000);
       expect(await look()).toEqual({ pending: false, undo: true, redo: true });
       expect(errors).toEqual([]);
     });
