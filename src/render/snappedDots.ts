@@ -12,6 +12,8 @@ interface Variants {
   readonly stamps: Uint8ClampedArray[];
   /** The same stamps' pixels as 32-bit words (one per pixel, the platform's byte order), for whole-pixel copies. */
   readonly words: Uint32Array[];
+  /** Per stamp and row, the first and one past the last column of non-transparent pixels (a disc's row is one run). */
+  readonly spans: Uint8Array[];
   /** Half the stamp's side, device px, a whole number (the side is 2·half + 1). */
   readonly half: number;
   readonly source: OffscreenCanvas;
@@ -36,7 +38,19 @@ function variantsFor(dot: DotStamp, dpr: number): Variants {
       stamps.push(ctx.getImageData(0, 0, side, side).data);
     }
   }
-  variants = { key, source: dot.canvas, stamps, words: stamps.map((b) => new Uint32Array(b.buffer)), half };
+  const spans = stamps.map((stamp) => {
+    const span = new Uint8Array(2 * side);
+    for (let y = 0; y < side; y++) {
+      let a = 0;
+      let b = side;
+      while (a < side && stamp[4 * (y * side + a) + 3] === 0) a++;
+      while (b > a && stamp[4 * (y * side + b - 1) + 3] === 0) b--;
+      span[2 * y] = a;
+      span[2 * y + 1] = b;
+    }
+    return span;
+  });
+  variants = { key, source: dot.canvas, stamps, words: stamps.map((b) => new Uint32Array(b.buffer)), spans, half };
   return variants;
 }
 
@@ -46,21 +60,25 @@ let scratch: {
   ctx: OffscreenCanvasRenderingContext2D;
   image: ImageData;
   words: Uint32Array;
+  /** One bit per pixel, 32 to a word, row by row (`stride` words a row): set where the pixel is opaque. */
+  opaque: Uint32Array;
+  stride: number;
 } | null = null;
 let dirty: [number, number, number, number] = [0, 0, 0, 0];
-/** Per cell of side × side device px, whether a dot of the current call wrote into it (see drawSnappedDots). */
-let cells = new Uint8Array(0);
 
 /**
  * Draws the control points `points[i]` that `keep(i)` accepts as the stamp `dot` at screen resolution, for
  * paths with more points on screen than drawImage calls can keep up with: each dot is one of STEPS × STEPS
- * pre-resampled sub-pixel variants of the stamp (so within
- * 1/(2·STEPS) of a device px of its place) composited source-over, in order, into a scratch raster in
- * software, which is then drawn in one drawImage (source-over is associative, so the result is that of
- * drawing the dots one by one). A dot at the very place of the one before it is skipped. The context
- * carries the world transform (scale and offset, no rotation); it is left as it was. With `ontoClear` (the
- * context transparent wherever a dot can land), the raster is put on it instead (putImageData: the same
- * pixels as drawing it over transparent ones, without the composite).
+ * pre-resampled sub-pixel variants of the stamp (so within 1/(2·STEPS) of a device px of its place),
+ * composited in software into a scratch raster, which is then drawn in one drawImage. The result is that of
+ * drawing the dots one by one, in order, source-over (which is associative); a dot at the very place of the
+ * one before it is skipped. The dots are composited front to back — the last first, each under what is there
+ * (the same operator with the operands' roles swapped) — so that a pixel once opaque is final: a bitmap of
+ * opaque pixels lets each row of a stamp skip them 32 at a time, and a dot costs the pixels it still changes
+ * plus a test per row, not its whole area, however many dots overlap (a long path zoomed out stacks about a
+ * hundred on each pixel). The context carries the world transform (scale and offset, no rotation); it is
+ * left as it was. With `ontoClear` (the context transparent wherever a dot can land), the raster is put on it
+ * instead (putImageData: the same pixels as drawing it over transparent ones, without the composite).
  */
 export function drawSnappedDots(
   ctx: Ctx2D,
@@ -70,7 +88,7 @@ export function drawSnappedDots(
   dpr: number,
   ontoClear = false,
 ): void {
-  const { stamps, words, half } = variantsFor(dot, dpr);
+  const { stamps, words, spans, half } = variantsFor(dot, dpr);
   const side = 2 * half + 1;
   // The transform's numbers read once: each read of a DOMMatrix attribute is a call into the browser.
   const t = ctx.getTransform();
@@ -85,29 +103,36 @@ export function drawSnappedDots(
     const c = canvas.getContext('2d');
     if (!c) throw new Error('Pathlab: this browser gives no offscreen 2D canvas context');
     const image = new ImageData(W, H);
-    scratch = { canvas, ctx: c, image, words: new Uint32Array(image.data.buffer) };
+    const stride = Math.ceil(W / 32);
+    scratch = {
+      canvas,
+      ctx: c,
+      image,
+      words: new Uint32Array(image.data.buffer),
+      opaque: new Uint32Array(stride * H),
+      stride,
+    };
     dirty = [0, 0, 0, 0];
   }
   const data = scratch.image.data;
   const out = scratch.words;
+  const { opaque, stride } = scratch;
   const [dx0, dy0, dx1, dy1] = dirty;
-  for (let y = dy0; y < dy1; y++) out.fill(0, y * W + dx0, y * W + dx1);
+  for (let y = dy0; y < dy1; y++) {
+    out.fill(0, y * W + dx0, y * W + dx1);
+    opaque.fill(0, y * stride + (dx0 >> 5), y * stride + ((dx1 + 31) >> 5));
+  }
   let x0 = W,
     y0 = H,
     x1 = 0,
     y1 = 0;
   let lastX = NaN,
     lastY = NaN;
-  // A dot none of whose cells an earlier dot wrote into lands on transparent pixels only: its rows are copied
-  // (the same words as the source-over below gives over transparent pixels).
-  const columns = Math.ceil(W / side);
-  const rows = Math.ceil(H / side);
-  if (cells.length < columns * rows) cells = new Uint8Array(columns * rows);
-  else cells.fill(0, 0, columns * rows);
-  for (let i = 0; i < points.length; i++) {
+  for (let i = points.length - 1; i >= 0; i--) {
     const p = points[i]!;
     const qx = Math.round((ta * p.x + te) * STEPS);
     const qy = Math.round((td * p.y + tf) * STEPS);
+    // Runs of dots at one place (with none drawn between) are drawn once, whichever end they are met from.
     if (qx === lastX && qy === lastY) continue;
     const ix = Math.floor(qx / STEPS) - half;
     const iy = Math.floor(qy / STEPS) - half;
@@ -117,50 +142,51 @@ export function drawSnappedDots(
     const variant = (qy - (iy + half) * STEPS) * STEPS + (qx - (ix + half) * STEPS);
     const stamp = stamps[variant]!;
     const stampWords = words[variant]!;
-    const ax = Math.max(0, ix),
-      bx = Math.min(W, ix + side);
+    const span = spans[variant]!;
     const ay = Math.max(0, iy),
       by = Math.min(H, iy + side);
-    if (ax < x0) x0 = ax;
-    if (ay < y0) y0 = ay;
-    if (bx > x1) x1 = bx;
-    if (by > y1) y1 = by;
-    const c0 = Math.floor(ax / side),
-      c1 = Math.floor((bx - 1) / side);
-    const r0 = Math.floor(ay / side),
-      r1 = Math.floor((by - 1) / side);
-    let written = 0;
-    for (let r = r0; r <= r1; r++) {
-      for (let c = c0; c <= c1; c++) {
-        written |= cells[r * columns + c]!;
-        cells[r * columns + c] = 1;
-      }
-    }
-    if (written === 0) {
-      for (let y = ay; y < by; y++) {
-        const s = (y - iy) * side - ix;
-        out.set(stampWords.subarray(s + ax, s + bx), y * W + ax);
-      }
-      continue;
-    }
     for (let y = ay; y < by; y++) {
-      let s = 4 * ((y - iy) * side + (ax - ix));
-      let d = 4 * (y * W + ax);
-      for (let x = ax; x < bx; x++, s += 4, d += 4) {
-        const sa = stamp[s + 3]!;
-        if (sa === 0) continue;
-        const da = data[d + 3]!;
-        if (sa === 255 || da === 0) {
-          out[d >> 2] = stampWords[s >> 2]!;
-          continue;
+      const row = y - iy;
+      const from = Math.max(0, ix + span[2 * row]!);
+      const to = Math.min(W, ix + span[2 * row + 1]!);
+      if (from >= to) continue;
+      if (from < x0) x0 = from;
+      if (to > x1) x1 = to;
+      if (y < y0) y0 = y;
+      if (y >= y1) y1 = y + 1;
+      const rowBits = y * stride;
+      const rowStamp = row * side - ix;
+      for (let w = from >> 5, lastWord = (to - 1) >> 5; w <= lastWord; w++) {
+        const lo = w === from >> 5 ? from & 31 : 0;
+        const hi = w === lastWord ? ((to - 1) & 31) + 1 : 32;
+        // The pixels lo ≤ b < hi of this word that are not opaque yet.
+        let m = ~opaque[rowBits + w]! & (hi === 32 ? -1 : (1 << hi) - 1) & -(1 << lo);
+        while (m !== 0) {
+          const low = m & -m;
+          m ^= low;
+          const x = (w << 5) | (31 - Math.clz32(low));
+          const si = rowStamp + x;
+          const d = y * W + x;
+          const sa = stamp[4 * si + 3]!;
+          if (sa === 0) continue;
+          const da = data[4 * d + 3]!;
+          if (da === 0) {
+            out[d] = stampWords[si]!;
+            if (sa === 255) opaque[rowBits + w] = opaque[rowBits + w]! | low;
+            continue;
+          }
+          // Under, in straight alpha (the dot behind what is there): a = da + sa·(1 − da),
+          // c = (cd·da + cs·sa·(1 − da)) / a.
+          const k = (sa * (255 - da)) / 255;
+          const a = da + k;
+          const s = 4 * si;
+          const o = 4 * d;
+          data[o] = (data[o]! * da + stamp[s]! * k) / a;
+          data[o + 1] = (data[o + 1]! * da + stamp[s + 1]! * k) / a;
+          data[o + 2] = (data[o + 2]! * da + stamp[s + 2]! * k) / a;
+          data[o + 3] = a;
+          if (data[o + 3] === 255) opaque[rowBits + w] = opaque[rowBits + w]! | low;
         }
-        // Source-over in straight alpha: a = sa + da·(1 − sa), c = (cs·sa + cd·da·(1 − sa)) / a.
-        const k = (da * (255 - sa)) / 255;
-        const a = sa + k;
-        data[d] = (stamp[s]! * sa + data[d]! * k) / a;
-        data[d + 1] = (stamp[s + 1]! * sa + data[d + 1]! * k) / a;
-        data[d + 2] = (stamp[s + 2]! * sa + data[d + 2]! * k) / a;
-        data[d + 3] = a;
       }
     }
   }

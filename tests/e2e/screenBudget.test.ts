@@ -20,7 +20,7 @@ async function redraw(page: Page, exactDrawing: boolean): Promise<PNG> {
 }
 
 describe('drawing bounded by what is on the canvas keeps the picture', () => {
-  it('a dense 6,000-point path half off the canvas, and the same path zoomed out, differ by a few anti-aliasing pixels', async () => {
+  it('a dense 6,000-point path half off the canvas, and the same path zoomed out and far out, differ by a few anti-aliasing pixels', async () => {
     await withApp(openEditor(), async ({ page, errors }) => {
       await page.evaluate(() => {
         const h = window.__pathlab!;
@@ -34,10 +34,13 @@ describe('drawing bounded by what is on the canvas keeps the picture', () => {
         h.store.commit({ points, settings: { ...h.store.doc.settings, grain: 8 } });
         h.state.view = { scale: 1.5, offsetX: -300, offsetY: -250 };
       });
-      const pictures: { differing: number; total: number; drawn: number }[] = [];
-      for (const view of [
-        { scale: 1.5, offsetX: -300, offsetY: -250 },
-        { scale: 0.6, offsetX: 20, offsetY: 20 },
+      const pictures: { differing: number; total: number; drawn: number; least: number }[] = [];
+      // least: the part of the canvas the path covers at least.
+      for (const { least, ...view } of [
+        { scale: 1.5, offsetX: -300, offsetY: -250, least: 0.05 },
+        { scale: 0.6, offsetX: 20, offsetY: 20, least: 0.05 },
+        // Zoomed out as a long path framed whole: dots a pixel apart, dozens stacked on each pixel.
+        { scale: 0.15, offsetX: 100, offsetY: 60, least: 0.01 },
       ]) {
         await page.evaluate((v) => {
           window.__pathlab!.state.view = v;
@@ -57,10 +60,10 @@ describe('drawing bounded by what is on the canvas keeps the picture', () => {
         // Something was drawn: the picture is not the empty canvas.
         let drawn = 0;
         for (let i = 0; i < exact.data.length; i += 4) if (exact.data[i]! < 200) drawn++;
-        pictures.push({ differing, total: width * height, drawn });
+        pictures.push({ differing, total: width * height, drawn, least });
       }
       for (const p of pictures) {
-        expect(p.drawn).toBeGreaterThan(0.05 * p.total);
+        expect(p.drawn).toBeGreaterThan(p.least * p.total);
         expect(p.differing).toBeLessThanOrEqual(0.0005 * p.total);
       }
       expect(errors).toEqual([]);
