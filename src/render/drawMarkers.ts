@@ -1,5 +1,6 @@
 import { blitScratch } from './blitScratch';
 import type { Ctx2D } from './context';
+import { OCCLUDER_CELL as CELL, OCCLUDER_SHIFT as CELL_SHIFT, type Occluder } from './occluder';
 import { screenBudget } from './screenBudget';
 
 /**
@@ -14,6 +15,9 @@ interface Raster {
   words: Uint32Array;
   /** The buffer's empty pixel (marker colour, alpha 0) as one word. */
   empty: number;
+  /** One bit per pixel, 32 to a word, row by row (`stride` words a row): set where the coverage is full (255). */
+  full: Uint32Array;
+  stride: number;
   colour: string;
   /** The part of canvas and buffer the last call wrote, device px: x0, y0, x1, y1 (exclusive); empty when x1 ≤ x0. */
   dirty: [number, number, number, number];
@@ -24,7 +28,8 @@ let raster: Raster | null = null;
 /** Markers beyond this many are drawn from pre-computed discs at 1/SNAP_STEPS px positions (discsFor). */
 const SNAP_BUDGET = 1000;
 const SNAP_STEPS = 4;
-let discCache: { radius: number; half: number; alpha: Uint8Array[]; spans: Uint8Array[] } | null = null;
+let discCache: { radius: number; half: number; alpha: Uint8Array[]; spans: Uint8Array[]; extent: Int8Array } | null =
+  null;
 
 /**
  * The coverage of a disc of radius R device px centred at (f/SNAP_STEPS, g/SNAP_STEPS) px into its
@@ -32,7 +37,7 @@ let discCache: { radius: number; half: number; alpha: Uint8Array[]; spans: Uint8
  * side 2·half + 1): the same coverage the exact loop below computes, with the centre moved by at most
  * 1/(2·SNAP_STEPS) px, so a marker costs a table look-up per pixel instead of a square root.
  */
-function discsFor(R: number): { half: number; alpha: Uint8Array[]; spans: Uint8Array[] } {
+function discsFor(R: number): { half: number; alpha: Uint8Array[]; spans: Uint8Array[]; extent: Int8Array } {
   if (discCache?.radius === R) return discCache;
   const half = Math.ceil(R + 1);
   const side = 2 * half + 1;
@@ -63,7 +68,18 @@ function discsFor(R: number): { half: number; alpha: Uint8Array[]; spans: Uint8A
       spans.push(span);
     }
   }
-  discCache = { radius: R, half, alpha, spans };
+  // The rows and columns with coverage in any variant, from the centre pixel: [extent[0], extent[1]).
+  let lo = side,
+    hi = 0;
+  for (const table of alpha) {
+    for (let k = 0; k < side * side; k++) {
+      if (table[k] === 0) continue;
+      lo = Math.min(lo, k % side, Math.floor(k / side));
+      hi = Math.max(hi, (k % side) + 1, Math.floor(k / side) + 1);
+    }
+  }
+  const extent = Int8Array.of(lo - half, hi - half);
+  discCache = { radius: R, half, alpha, spans, extent };
   return discCache;
 }
 
@@ -88,7 +104,18 @@ function rasterFor(width: number, height: number, colour: string): Raster {
   const words = new Uint32Array(image.data.buffer);
   const empty = words[0]!;
   words.fill(empty);
-  raster = { canvas, ctx, image, words, empty, colour, dirty: [0, 0, 0, 0] };
+  const stride = Math.ceil(width / 32);
+  raster = {
+    canvas,
+    ctx,
+    image,
+    words,
+    empty,
+    full: new Uint32Array(stride * height),
+    stride,
+    colour,
+    dirty: [0, 0, 0, 0],
+  };
   return raster;
 }
 
@@ -103,7 +130,9 @@ const EVERY = new Int32Array(2);
  * context's current world transform (scale and offset, no rotation). The discs are rasterised in software
  * into a reused buffer (coverage-antialiased at their exact sub-pixel position; overlapping discs take the larger
  * coverage) and composited in one drawImage: thousands of markers cost about a millisecond and a half,
- * where as many stamped or filled dots cost 10–20 ms in a software-rendering browser.
+ * where as many stamped or filled dots cost 10–20 ms in a software-rendering browser. Beyond SNAP_BUDGET
+ * markers, a marker wholly within blocks that `hiddenBy` (made for this canvas) says a layer drawn later
+ * covers is left out.
  */
 export function drawMarkers(
   ctx: Ctx2D,
@@ -112,14 +141,19 @@ export function drawMarkers(
   colour: string,
   dpr: number,
   keep?: ((k: number) => boolean) | Int32Array,
+  hiddenBy?: Occluder | null,
 ): void {
   const W = ctx.canvas.width;
   const H = ctx.canvas.height;
+  const hidden = hiddenBy?.width === W && hiddenBy.height === H ? hiddenBy : null;
   const r = rasterFor(W, H, colour);
-  const { words, empty } = r;
+  const { words, empty, full, stride } = r;
   const data = r.image.data;
   const [px0, py0, px1, py1] = r.dirty;
-  for (let y = py0; y < py1; y++) words.fill(empty, y * W + px0, y * W + px1);
+  for (let y = py0; y < py1; y++) {
+    words.fill(empty, y * W + px0, y * W + px1);
+    full.fill(0, y * stride + (px0 >> 5), y * stride + ((px1 + 31) >> 5));
+  }
   // The transform's numbers read once: each read of a DOMMatrix attribute is a call into the browser.
   const t = ctx.getTransform();
   const ta = t.a,
@@ -130,6 +164,7 @@ export function drawMarkers(
   const reach = R + 1;
   const budget = screenBudget.on;
   const discs = budget && markers.length / 2 > SNAP_BUDGET ? discsFor(R) : null;
+  const inner = discs !== null && hidden !== null && R + 1.5 < CELL ? hidden.inner : null;
   const near = budget ? NEAR : 0;
   let x0 = W,
     y0 = H,
@@ -152,6 +187,10 @@ export function drawMarkers(
       const cx = ta * markers[2 * k]! + te;
       const cy = td * markers[2 * k + 1]! + tf;
       if (Math.abs(cx - lx) < near && Math.abs(cy - ly) < near) continue;
+      // Deep in what `hiddenBy` covers, one look-up: the disc lies within a block of its centre's.
+      if (inner !== null && cx >= 0 && cy >= 0 && cx < W && cy < H) {
+        if (inner[(cy >> CELL_SHIFT) * hidden!.stride + (cx >> CELL_SHIFT)] === 1) continue;
+      }
       // The pixels whose centres lie within R + 0.5 of the centre (the others get no coverage).
       const ax = Math.max(0, Math.floor(cx - reach)),
         bx = Math.min(W, Math.ceil(cx + R) + 1);
@@ -183,15 +222,47 @@ export function drawMarkers(
         if (sy < y0) y0 = sy;
         if (ex > x1) x1 = ex;
         if (ey > y1) y1 = ey;
+        // A marker all of whose pixels lie in blocks that `hiddenBy` covers changes nothing that shows.
+        let covered = hidden !== null;
+        if (hidden !== null) {
+          const c0 = Math.max(0, ix + discs.extent[0]!) >> CELL_SHIFT,
+            c1 = (Math.min(W, ix + discs.extent[1]!) - 1) >> CELL_SHIFT;
+          const r0 = Math.max(0, iy + discs.extent[0]!) >> CELL_SHIFT,
+            r1 = (Math.min(H, iy + discs.extent[1]!) - 1) >> CELL_SHIFT;
+          for (let cr = r0; cr <= r1 && covered; cr++) {
+            for (let cc = c0; cc <= c1; cc++) {
+              if (hidden.cells[cr * hidden.stride + cc] === 0) {
+                covered = false;
+                break;
+              }
+            }
+          }
+        }
+        if (covered) continue;
+        // A pixel at full coverage stays so (the larger coverage is kept): the bitmap skips those 32 at a time,
+        // so that markers stacked thickly (a long path zoomed out) cost the pixels they still raise.
         for (let y = sy; y < ey; y++) {
           const py = y - iy + h;
           const from = Math.max(sx, ix - h + span[2 * py]!);
           const to = Math.min(ex, ix - h + span[2 * py + 1]!);
-          let j = py * side + (from - ix + h);
-          let i = 4 * (y * W + from) + 3;
-          for (let x = from; x < to; x++, j++, i += 4) {
-            const a = disc[j]!;
-            if (a > data[i]!) data[i] = a;
+          if (from >= to) continue;
+          const rowBits = y * stride;
+          const rowDisc = py * side + h - ix;
+          for (let w = from >> 5, lastWord = (to - 1) >> 5; w <= lastWord; w++) {
+            const lo = w === from >> 5 ? from & 31 : 0;
+            const hi = w === lastWord ? ((to - 1) & 31) + 1 : 32;
+            let m = ~full[rowBits + w]! & (hi === 32 ? -1 : (1 << hi) - 1) & -(1 << lo);
+            while (m !== 0) {
+              const low = m & -m;
+              m ^= low;
+              const x = (w << 5) | (31 - Math.clz32(low));
+              const a = disc[rowDisc + x]!;
+              const i = 4 * (y * W + x) + 3;
+              if (a > data[i]!) {
+                data[i] = a;
+                if (a === 255) full[rowBits + w] = full[rowBits + w]! | low;
+              }
+            }
           }
         }
         continue;

@@ -4,6 +4,7 @@ import { dotStamp } from './dotStamp';
 import type { drawSnappedDots } from './snappedDots';
 import { screenBudget } from './screenBudget';
 import { drawMarkers } from './drawMarkers';
+import { OCCLUDER_SHIFT, occluded, type Occluder } from './occluder';
 import { curveTolerance } from './curveTolerance';
 import { createPolylineSimplifier } from './polylineSimplifier';
 import { createStrokeRaster } from './strokeRaster';
@@ -62,6 +63,13 @@ export interface PathLayers {
   readonly curve?: boolean;
   /** Whether the context is transparent wherever a control point can land (drawSnappedDots' ontoClear). */
   readonly pointsOntoClear?: boolean;
+  /**
+   * Where the control points will be composited opaque over the lines and markers drawn now (a layer drawn
+   * later, at the same device px): curve runs and markers wholly hidden there may be left out.
+   */
+  readonly hiddenBy?: Occluder | null;
+  /** Set to where the control points drawn leave the canvas opaque (nothing, when they are drawn one by one). */
+  readonly opaqueInto?: Occluder;
 }
 
 /** Every layer. */
@@ -135,6 +143,34 @@ export function drawPath(
       if (y > y1) y1 = y;
     }
     return x1 >= left && x0 <= right && y1 >= top && y0 <= bottom;
+  };
+  // Whether the curve's stroke along samples first … end lies wholly in blocks that layers.hiddenBy covers.
+  const hidden = budget ? (layers.hiddenBy ?? null) : null;
+  const reach = (THEME.curveWidth / 2 + 1) * dpr;
+  const ta = t.a,
+    te = t.e,
+    td = t.d,
+    tf = t.f;
+  const strokeHidden = (first: number, end: number): boolean => {
+    if (hidden === null) return false;
+    // Most runs that show have their first sample outside the blocks deep in the hidden part.
+    const sx = ta * samples[first]! + te,
+      sy = td * samples[first + 1]! + tf;
+    if (sx < 0 || sy < 0 || sx >= hidden.width || sy >= hidden.height) return false;
+    if (hidden.inner[(sy >> OCCLUDER_SHIFT) * hidden.stride + (sx >> OCCLUDER_SHIFT)] === 0) return false;
+    let x0 = Infinity,
+      x1 = -Infinity,
+      y0 = Infinity,
+      y1 = -Infinity;
+    for (let k = first; k <= end; k += 2) {
+      const x = samples[k]!;
+      const y = samples[k + 1]!;
+      if (x < x0) x0 = x;
+      if (x > x1) x1 = x;
+      if (y < y0) y0 = y;
+      if (y > y1) y1 = y;
+    }
+    return occluded(hidden, ta * x0 + te - reach, td * y0 + tf - reach, ta * x1 + te + reach, td * y1 + tf + reach);
   };
 
   ctx.lineJoin = 'round';
@@ -215,7 +251,9 @@ export function drawPath(
       if (!raster) ctx.stroke();
     };
     for (let i = 0; i < segments; i++) {
-      if (!want(segLive(i)) || (budget && !onCanvas(2 * i * grain, 2 * (i + 1) * grain))) {
+      const first = 2 * i * grain,
+        end = 2 * (i + 1) * grain;
+      if (!want(segLive(i)) || (budget && !onCanvas(first, end)) || strokeHidden(first, end)) {
         if (drawing) endRun();
         drawing = false;
         continue;
@@ -236,10 +274,15 @@ export function drawPath(
   }
   if (layers.markers && pic.showMarkers && markers.length > 0 && density > 0) {
     if (!pic.markersAlongPath) {
-      drawMarkers(ctx, markers, THEME.markerRadius, THEME.marker, dpr, (k) => want(segLive(Math.floor(k / density))));
+      const keep = (k: number): boolean => want(segLive(Math.floor(k / density)));
+      drawMarkers(ctx, markers, THEME.markerRadius, THEME.marker, dpr, keep, hidden);
     } else if (want(live !== null)) {
-      drawMarkers(ctx, markers, THEME.markerRadius, THEME.marker, dpr, pic.markerRuns ?? undefined);
+      drawMarkers(ctx, markers, THEME.markerRadius, THEME.marker, dpr, pic.markerRuns ?? undefined, hidden);
     }
+  }
+  if (layers.opaqueInto) {
+    layers.opaqueInto.cells.fill(0);
+    layers.opaqueInto.inner.fill(0);
   }
   if (layers.points && budget && snappedDots && n > DOT_BUDGET) {
     let visible = 0;
@@ -250,7 +293,7 @@ export function drawPath(
     if (visible > DOT_BUDGET) {
       const keep = (i: number): boolean => want(pointLive(i));
       const dot = dotStamp(THEME.pointRadius, THEME.point, THEME.pointStroke, 1.5, dpr);
-      snappedDots(ctx, points, keep, dot, dpr, layers.pointsOntoClear === true);
+      snappedDots(ctx, points, keep, dot, dpr, layers.pointsOntoClear === true, layers.opaqueInto);
       return;
     }
   }

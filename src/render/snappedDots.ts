@@ -2,6 +2,7 @@ import type { Point } from '../spline';
 import { blitScratch } from './blitScratch';
 import type { Ctx2D } from './context';
 import type { DotStamp } from './dotStamp';
+import { OCCLUDER_CELL, OCCLUDER_SHIFT, settle, type Occluder } from './occluder';
 
 /** Sub-pixel positions per device px along each axis that the snapped stamps are drawn for. */
 const STEPS = 4;
@@ -63,6 +64,9 @@ let scratch: {
   /** One bit per pixel, 32 to a word, row by row (`stride` words a row): set where the pixel is opaque. */
   opaque: Uint32Array;
   stride: number;
+  /** Per OCCLUDER_CELL-square block of pixels (`cellStride` a row), how many of its pixels are opaque. */
+  cells: Uint8Array;
+  cellStride: number;
 } | null = null;
 let dirty: [number, number, number, number] = [0, 0, 0, 0];
 
@@ -79,6 +83,8 @@ let dirty: [number, number, number, number] = [0, 0, 0, 0];
  * hundred on each pixel). The context carries the world transform (scale and offset, no rotation); it is
  * left as it was. With `ontoClear` (the context transparent wherever a dot can land), the raster is put on it
  * instead (putImageData: the same pixels as drawing it over transparent ones, without the composite).
+ * `opaqueInto`, when given (for a canvas of the context's size), is set to where the dots left the pixels
+ * opaque, for what is drawn under them to leave out (occluder.ts).
  */
 export function drawSnappedDots(
   ctx: Ctx2D,
@@ -87,6 +93,7 @@ export function drawSnappedDots(
   dot: DotStamp,
   dpr: number,
   ontoClear = false,
+  opaqueInto?: Occluder,
 ): void {
   const { stamps, words, spans, half } = variantsFor(dot, dpr);
   const side = 2 * half + 1;
@@ -104,6 +111,7 @@ export function drawSnappedDots(
     if (!c) throw new Error('Pathlab: this browser gives no offscreen 2D canvas context');
     const image = new ImageData(W, H);
     const stride = Math.ceil(W / 32);
+    const cellStride = Math.ceil(W / OCCLUDER_CELL);
     scratch = {
       canvas,
       ctx: c,
@@ -111,12 +119,15 @@ export function drawSnappedDots(
       words: new Uint32Array(image.data.buffer),
       opaque: new Uint32Array(stride * H),
       stride,
+      cells: new Uint8Array(cellStride * Math.ceil(H / OCCLUDER_CELL)),
+      cellStride,
     };
     dirty = [0, 0, 0, 0];
   }
   const data = scratch.image.data;
   const out = scratch.words;
-  const { opaque, stride } = scratch;
+  const { opaque, stride, cells, cellStride } = scratch;
+  cells.fill(0);
   const [dx0, dy0, dx1, dy1] = dirty;
   for (let y = dy0; y < dy1; y++) {
     out.fill(0, y * W + dx0, y * W + dx1);
@@ -172,7 +183,11 @@ export function drawSnappedDots(
           const da = data[4 * d + 3]!;
           if (da === 0) {
             out[d] = stampWords[si]!;
-            if (sa === 255) opaque[rowBits + w] = opaque[rowBits + w]! | low;
+            if (sa === 255) {
+              opaque[rowBits + w] = opaque[rowBits + w]! | low;
+              const cell = (y >> OCCLUDER_SHIFT) * cellStride + (x >> OCCLUDER_SHIFT);
+              cells[cell] = cells[cell]! + 1;
+            }
             continue;
           }
           // Under, in straight alpha (the dot behind what is there): a = da + sa·(1 − da),
@@ -185,10 +200,19 @@ export function drawSnappedDots(
           data[o + 1] = (data[o + 1]! * da + stamp[s + 1]! * k) / a;
           data[o + 2] = (data[o + 2]! * da + stamp[s + 2]! * k) / a;
           data[o + 3] = a;
-          if (data[o + 3] === 255) opaque[rowBits + w] = opaque[rowBits + w]! | low;
+          if (data[o + 3] === 255) {
+            opaque[rowBits + w] = opaque[rowBits + w]! | low;
+            const cell = (y >> OCCLUDER_SHIFT) * cellStride + (x >> OCCLUDER_SHIFT);
+            cells[cell] = cells[cell]! + 1;
+          }
         }
       }
     }
+  }
+  if (opaqueInto?.width === W && opaqueInto.height === H) {
+    const full = OCCLUDER_CELL * OCCLUDER_CELL;
+    for (let k = 0; k < cells.length; k++) opaqueInto.cells[k] = cells[k] === full ? 1 : 0;
+    settle(opaqueInto);
   }
   const r = scratch;
   dirty = x1 > x0 ? [x0, y0, x1, y1] : [0, 0, 0, 0];

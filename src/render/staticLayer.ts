@@ -1,6 +1,7 @@
 import type { View } from '../view';
 import { setScreenTransform, setWorldTransform, type Ctx2D } from './context';
 import { drawGrid } from './drawGrid';
+import { createOccluder } from './occluder';
 import {
   DOT_BUDGET,
   drawHint,
@@ -166,6 +167,8 @@ export function createStaticLayer(): StaticLayer {
   const pointsCtx = context(pointsCanvas);
   const baseKey = emptyKey();
   const pointsKey = emptyKey();
+  /** Where the points canvas is opaque (drawPath's opaqueInto), for the curve and markers under it to skip. */
+  let pointsOpaque = createOccluder(1, 1);
   /** The device-px rectangle of pointsCanvas that holds points: x0, y0, x1, y1 (exclusive). */
   const pointsRect = [0, 0, 0, 0];
   /** What the layer was last drawn for (copied, so the caller may reuse one scene record). */
@@ -190,11 +193,15 @@ export function createStaticLayer(): StaticLayer {
       sizeTo(pointsCanvas, w, h);
       pointsRect.fill(0);
     }
+    if (pointsOpaque.width !== w || pointsOpaque.height !== h) pointsOpaque = createOccluder(w, h);
     pointsCtx.setTransform(1, 0, 0, 1, 0, 0);
     const [cx0, cy0, cx1, cy1] = pointsRect as [number, number, number, number];
     if (cx1 > cx0 && cy1 > cy0) pointsCtx.clearRect(cx0, cy0, cx1 - cx0, cy1 - cy0);
     setWorldTransform(pointsCtx, scene.view, scene.dpr);
-    drawPath(pointsCtx, scene.picture, scene.view.scale, scene.dpr, part, POINTS_ALONE);
+    drawPath(pointsCtx, scene.picture, scene.view.scale, scene.dpr, part, {
+      ...POINTS_ALONE,
+      opaqueInto: pointsOpaque,
+    });
     // The points' bounding box on the canvas, widened by a stamp's size and a pixel for its resampling.
     let x0 = Infinity,
       y0 = Infinity,
@@ -258,10 +265,13 @@ export function createStaticLayer(): StaticLayer {
       ctx.globalCompositeOperation = 'source-over';
       setWorldTransform(ctx, scene.view, scene.dpr);
       split = scene.live !== null && pic.markersAlongPath && pic.showMarkers && pic.markers.length > 0;
-      drawPath(ctx, pic, scene.view.scale, scene.dpr, part, split ? CURVE : CURVE_AND_MARKERS);
       const cachePoints = split || (screenBudget.on && pic.points.length > DOT_BUDGET);
+      // The points first, when they have a canvas of their own: the curve and markers then leave out what
+      // the points will cover opaque (composited over them below, or by the frame when split).
+      if (cachePoints && !sameKey(pointsKey, scene, false)) drawPoints(scene, part, w, h);
+      const lines = split ? CURVE : CURVE_AND_MARKERS;
+      drawPath(ctx, pic, scene.view.scale, scene.dpr, part, cachePoints ? { ...lines, hiddenBy: pointsOpaque } : lines);
       if (cachePoints) {
-        if (!sameKey(pointsKey, scene, false)) drawPoints(scene, part, w, h);
         if (!split) {
           const [x0, y0, x1, y1] = pointsRect as [number, number, number, number];
           ctx.setTransform(1, 0, 0, 1, 0, 0);
