@@ -65,7 +65,7 @@ export interface PathLayers {
   readonly pointsOntoClear?: boolean;
   /**
    * Where the control points will be composited opaque over the lines and markers drawn now (a layer drawn
-   * later, at the same device px): curve runs and markers wholly hidden there may be left out.
+   * later, at the same device px): polygon edges, curve runs and markers wholly hidden there may be left out.
    */
   readonly hiddenBy?: Occluder | null;
   /** Set to where the control points drawn leave the canvas opaque (nothing, when they are drawn one by one). */
@@ -144,20 +144,30 @@ export function drawPath(
     }
     return x1 >= left && x0 <= right && y1 >= top && y0 <= bottom;
   };
-  // Whether the curve's stroke along samples first … end lies wholly in blocks that layers.hiddenBy covers.
+  // Whether what is drawn within `reach` device px of the world box x0..x1 × y0..y1 lies wholly in blocks that
+  // layers.hiddenBy covers. (x, y) is a point of the box: most boxes that show are rejected at once, as it
+  // lies outside the blocks deep in the hidden part.
   const hidden = budget ? (layers.hiddenBy ?? null) : null;
-  const reach = (THEME.curveWidth / 2 + 1) * dpr;
   const ta = t.a,
     te = t.e,
     td = t.d,
     tf = t.f;
-  const strokeHidden = (first: number, end: number): boolean => {
+  const boxHidden = (x: number, y: number, x0: number, y0: number, x1: number, y1: number, reach: number): boolean => {
     if (hidden === null) return false;
-    // Most runs that show have their first sample outside the blocks deep in the hidden part.
-    const sx = ta * samples[first]! + te,
-      sy = td * samples[first + 1]! + tf;
+    const sx = ta * x + te,
+      sy = td * y + tf;
     if (sx < 0 || sy < 0 || sx >= hidden.width || sy >= hidden.height) return false;
     if (hidden.inner[(sy >> OCCLUDER_SHIFT) * hidden.stride + (sx >> OCCLUDER_SHIFT)] === 0) return false;
+    return occluded(hidden, ta * x0 + te - reach, td * y0 + tf - reach, ta * x1 + te + reach, td * y1 + tf + reach);
+  };
+  const curveReach = (THEME.curveWidth / 2 + 1) * dpr;
+  const polygonReach = (THEME.polygonWidth / 2 + 1) * dpr;
+  // Whether the curve's stroke along samples first … end is hidden.
+  const strokeHidden = (first: number, end: number): boolean => {
+    if (hidden === null) return false;
+    const fx = samples[first]!,
+      fy = samples[first + 1]!;
+    if (!boxHidden(fx, fy, fx, fy, fx, fy, 0)) return false;
     let x0 = Infinity,
       x1 = -Infinity,
       y0 = Infinity,
@@ -170,7 +180,7 @@ export function drawPath(
       if (y < y0) y0 = y;
       if (y > y1) y1 = y;
     }
-    return occluded(hidden, ta * x0 + te - reach, td * y0 + tf - reach, ta * x1 + te + reach, td * y1 + tf + reach);
+    return boxHidden(fx, fy, x0, y0, x1, y1, curveReach);
   };
 
   ctx.lineJoin = 'round';
@@ -201,13 +211,22 @@ export function drawPath(
         move = true;
         open = true;
       }
-      // An edge wholly beyond one side of the canvas is left out; the visible edges after it start a
-      // subpath whose dashes are offset by the length left out, so that every dash lands where it did.
+      // An edge wholly beyond one side of the canvas, or hidden, is left out; the visible edges after it start
+      // a subpath whose dashes are offset by the length left out, so that every dash lands where it did.
       if (
         (a.x < left && b.x < left) ||
         (a.x > right && b.x > right) ||
         (a.y < top && b.y < top) ||
-        (a.y > bottom && b.y > bottom)
+        (a.y > bottom && b.y > bottom) ||
+        boxHidden(
+          a.x,
+          a.y,
+          Math.min(a.x, b.x),
+          Math.min(a.y, b.y),
+          Math.max(a.x, b.x),
+          Math.max(a.y, b.y),
+          polygonReach,
+        )
       ) {
         along += length;
         move = true;

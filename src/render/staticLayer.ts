@@ -1,7 +1,7 @@
 import type { View } from '../view';
 import { setScreenTransform, setWorldTransform, type Ctx2D } from './context';
 import { drawGrid } from './drawGrid';
-import { createOccluder } from './occluder';
+import { createOccluder, type Occluder } from './occluder';
 import {
   DOT_BUDGET,
   drawHint,
@@ -169,6 +169,14 @@ export function createStaticLayer(): StaticLayer {
   const pointsKey = emptyKey();
   /** Where the points canvas is opaque (drawPath's opaqueInto), for the curve and markers under it to skip. */
   let pointsOpaque = createOccluder(1, 1);
+  /** How many times the points canvas was drawn: pointsOpaque changes each time. */
+  let pointsDrawn = 0;
+  /**
+   * The occluder the base's polygon was drawn under (null: none) and pointsDrawn then: the base is redrawn
+   * when either differs, so that it never leaves out what the points no longer cover.
+   */
+  let baseHiddenBy: Occluder | null = null;
+  let baseUnderPoints = 0;
   /** The device-px rectangle of pointsCanvas that holds points: x0, y0, x1, y1 (exclusive). */
   const pointsRect = [0, 0, 0, 0];
   /** What the layer was last drawn for (copied, so the caller may reuse one scene record). */
@@ -194,6 +202,7 @@ export function createStaticLayer(): StaticLayer {
       pointsRect.fill(0);
     }
     if (pointsOpaque.width !== w || pointsOpaque.height !== h) pointsOpaque = createOccluder(w, h);
+    pointsDrawn++;
     pointsCtx.setTransform(1, 0, 0, 1, 0, 0);
     const [cx0, cy0, cx1, cy1] = pointsRect as [number, number, number, number];
     if (cx1 > cx0 && cy1 > cy0) pointsCtx.clearRect(cx0, cy0, cx1 - cx0, cy1 - cy0);
@@ -246,7 +255,17 @@ export function createStaticLayer(): StaticLayer {
       sizeTo(canvas, w, h);
       const pic = scene.picture;
       const part = scene.live ? ({ kind: 'except', live: scene.live } as const) : ({ kind: 'all' } as const);
-      if (!sameKey(baseKey, scene, scene.underlay != null)) {
+      split = scene.live !== null && pic.markersAlongPath && pic.showMarkers && pic.markers.length > 0;
+      const cachePoints = split || (screenBudget.on && pic.points.length > DOT_BUDGET);
+      // The points first, when they have a canvas of their own: what is drawn under them then leaves out
+      // what they will cover opaque (composited over it below, or by the frame when split).
+      if (cachePoints && !sameKey(pointsKey, scene, false)) drawPoints(scene, part, w, h);
+      const hiddenBy = cachePoints ? pointsOpaque : null;
+      if (
+        !sameKey(baseKey, scene, scene.underlay != null) ||
+        baseHiddenBy !== hiddenBy ||
+        (hiddenBy !== null && baseUnderPoints !== pointsDrawn)
+      ) {
         sizeTo(baseCanvas, w, h);
         baseCtx.setTransform(1, 0, 0, 1, 0, 0);
         baseCtx.fillStyle = THEME.background;
@@ -256,21 +275,18 @@ export function createStaticLayer(): StaticLayer {
         if (pic.points.length === 0) drawHint(baseCtx, scene.hint, scene.width, scene.height);
         setWorldTransform(baseCtx, scene.view, scene.dpr);
         scene.underlay?.(baseCtx, scene.view.scale);
-        drawPath(baseCtx, pic, scene.view.scale, scene.dpr, part, BASE);
+        drawPath(baseCtx, pic, scene.view.scale, scene.dpr, part, hiddenBy ? { ...BASE, hiddenBy } : BASE);
         setKey(baseKey, scene);
+        baseHiddenBy = hiddenBy;
+        baseUnderPoints = pointsDrawn;
       }
       ctx.setTransform(1, 0, 0, 1, 0, 0);
       ctx.globalCompositeOperation = 'copy';
       ctx.drawImage(baseCanvas, 0, 0);
       ctx.globalCompositeOperation = 'source-over';
       setWorldTransform(ctx, scene.view, scene.dpr);
-      split = scene.live !== null && pic.markersAlongPath && pic.showMarkers && pic.markers.length > 0;
-      const cachePoints = split || (screenBudget.on && pic.points.length > DOT_BUDGET);
-      // The points first, when they have a canvas of their own: the curve and markers then leave out what
-      // the points will cover opaque (composited over them below, or by the frame when split).
-      if (cachePoints && !sameKey(pointsKey, scene, false)) drawPoints(scene, part, w, h);
       const lines = split ? CURVE : CURVE_AND_MARKERS;
-      drawPath(ctx, pic, scene.view.scale, scene.dpr, part, cachePoints ? { ...lines, hiddenBy: pointsOpaque } : lines);
+      drawPath(ctx, pic, scene.view.scale, scene.dpr, part, hiddenBy ? { ...lines, hiddenBy } : lines);
       if (cachePoints) {
         if (!split) {
           const [x0, y0, x1, y1] = pointsRect as [number, number, number, number];
