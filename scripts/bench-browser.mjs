@@ -12,6 +12,8 @@
 // Canvas drawing is deferred: the browser rasterises it when the frame is presented, after the callback.
 // So both phases run twice, the second time with __pathlab.frameOptions.flush, which ends each frame with a
 // 1-pixel read-back that forces the rasterisation into the measured time (an upper bound: it also waits).
+// The 10,000- and 100,000-point documents are measured at scale 1, then framed whole ("Fit", as an import
+// frames a path), where every point, sample and marker is on the canvas at once.
 import { chromium } from 'playwright-core';
 import { CHROMIUM_ARGS, findChromium, HOW_TO_GET_CHROMIUM } from './find-chromium.mjs';
 import { serveBuiltApp } from './serve-app.mjs';
@@ -366,7 +368,16 @@ try {
           }, 0);
         }),
     );
-    return { n, loaded, heapMB: usedSize / 2 ** 20, buffersMB, drag, playing, redraws, undone };
+    // Framed whole, as an import frames it ("Fit"): every point, sample and marker on the canvas at once.
+    await page.getByRole('button', { name: 'Fit', exact: true }).click();
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    const fitScale = await page.evaluate(() => window.__pathlab.state.view.scale);
+    const fitDrag = await dragPhase();
+    const fitPlaying = await playPhase();
+    if ((await pause.count()) > 0) await pause.click();
+    const fitRedraws = await rebuildPhase(true);
+    const fitted = { scale: fitScale, drag: fitDrag, playing: fitPlaying, redraws: fitRedraws };
+    return { n, loaded, heapMB: usedSize / 2 ** 20, buffersMB, drag, playing, redraws, undone, fitted };
   }
   const large = [];
   for (const n of LARGE) large.push(await largePhase(n));
@@ -417,6 +428,13 @@ try {
     console.log(
       `${r.n}: undo back to it (from a two-point document): ${fmt(r.undone.ms)} ms to its frame, longest task ${fmt(r.undone.longest)} ms`,
     );
+    console.log(
+      `${r.n} framed whole ("Fit", scale ${r.fitted.scale.toFixed(3)}): drag: ${r.fitted.drag.moves} moves, static ` +
+        `layer rebuilt ${r.fitted.drag.rebuiltDuringDrag} times during it, slowest warm-up frame ${fmt(r.fitted.drag.warmMax)} ms`,
+    );
+    console.log(line(`${r.n} whole: drag frame work`, stats(r.fitted.drag.frames)));
+    console.log(line(`${r.n} whole: play frame work`, stats(r.fitted.playing.frames)));
+    console.log(line(`${r.n} whole: redraw frame work`, stats(r.fitted.redraws)));
   }
   if (!hasPlay) console.log('play: no Play button found');
   if (wasPlaying) console.log('the app starts playing: the sprite also ran during the drag phases');

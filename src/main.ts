@@ -449,7 +449,9 @@ function start(restored: Restored, pathMath: PathMath | null, modelParts: ModelP
     if (livePart) {
       // Split layer (markers along the whole path, which all move): live lines, all markers, then the points
       // layer and the live points over them.
-      drawPath(ctx!, picture, state.view.scale, dpr, livePart, staticLayer.split ? LIVE_UNDER : undefined);
+      // Split, what the points layer covers opaque is left out of the live lines and markers drawn under it.
+      const under = staticLayer.split ? { ...LIVE_UNDER, hiddenBy: staticLayer.pointsOpaque } : undefined;
+      drawPath(ctx!, picture, state.view.scale, dpr, livePart, under);
       if (staticLayer.split) {
         staticLayer.blitPoints(ctx!);
         setWorldTransform(ctx!, state.view, dpr);

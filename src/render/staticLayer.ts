@@ -48,6 +48,11 @@ export interface StaticLayer {
   readonly split: boolean;
   /** Copies the points layer onto `ctx` when split (a no-op otherwise). */
   blitPoints(ctx: Ctx2D): void;
+  /**
+   * Where the points layer is opaque, when split (null otherwise): what is drawn before `blitPoints` may
+   * leave it out (drawPath's hiddenBy).
+   */
+  readonly pointsOpaque: Occluder | null;
   /** How many times the layer was redrawn (for tests and benchmarks). */
   readonly rebuilds: number;
 }
@@ -237,6 +242,9 @@ export function createStaticLayer(): StaticLayer {
     },
     get split() {
       return split;
+    },
+    get pointsOpaque() {
+      return split ? pointsOpaque : null;
     },
     update(scene) {
       if (

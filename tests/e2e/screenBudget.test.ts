@@ -69,4 +69,66 @@ describe('drawing bounded by what is on the canvas keeps the picture', () => {
       expect(errors).toEqual([]);
     });
   });
+
+  it('a long path zoomed far out, mid-drag with its markers along the path, differs by a few anti-aliasing pixels', async () => {
+    await withApp(openEditor(), async ({ page, errors }) => {
+      // 8,000 points, markers along the path (31,996): while a point moves they all move, and the frame
+      // draws them between the layer and its points, leaving out what the points cover.
+      await page.evaluate(() => {
+        const h = window.__pathlab!;
+        const points = [];
+        for (let i = 0; i < 8_000; i++) {
+          const row = Math.floor(i / 200);
+          const k = i % 200;
+          points.push({ x: 10 + (row % 2 === 0 ? k : 199 - k) * 6, y: 10 + row * 8 + (k % 2) * 3 });
+        }
+        h.store.commit({ points, settings: { ...h.store.doc.settings, grain: 8, arcLength: true, density: 4 } });
+        h.state.view = { scale: 0.3, offsetX: 60, offsetY: 60 };
+      });
+      const pause = page.getByRole('button', { name: 'Pause', exact: true });
+      if ((await pause.count()) > 0) await pause.click();
+      await nextFrames(page);
+      // Point 4,100 (row 20, column 100), dragged 30 px to the right and down.
+      const at = { x: 60 + 0.3 * (10 + 100 * 6), y: 60 + 0.3 * (10 + 20 * 8) };
+      const box = (await page.getByLabel('Path editor').boundingBox())!;
+      await page.mouse.move(box.x + at.x, box.y + at.y);
+      await page.mouse.down();
+      for (let k = 1; k <= 6; k++) await page.mouse.move(box.x + at.x + 5 * k, box.y + at.y + 5 * k);
+      await nextFrames(page);
+      const shot = async (exact: boolean): Promise<PNG> => {
+        await page.evaluate((e) => {
+          const h = window.__pathlab!;
+          h.frameOptions.exactDrawing = e;
+          // A copy of the view: the layer redraws all it holds, the drag going on.
+          h.state.view = { ...h.state.view };
+        }, exact);
+        await nextFrames(page);
+        return PNG.sync.read(await page.getByLabel('Path editor').screenshot());
+      };
+      const budgeted = await shot(false);
+      const state = await page.evaluate(() => ({
+        split: window.__pathlab!.model.markerRuns !== null,
+        moved: window.__pathlab!.store.doc.points.some((p, i) => i >= 4000 && i < 4200 && p.y > 200),
+      }));
+      const exact = await shot(true);
+      await page.evaluate(() => {
+        window.__pathlab!.frameOptions.exactDrawing = false;
+      });
+      await page.mouse.up();
+      expect(state).toEqual({ split: true, moved: true });
+      const { width, height } = exact;
+      const differing = pixelmatch(exact.data, budgeted.data, null, width, height, { threshold: 0.1 });
+      let drawn = 0;
+      for (let i = 0; i < exact.data.length; i += 4) if (exact.data[i]! < 200) drawn++;
+      if (process.env.DEBUG_PNG) {
+        const fs = await import('node:fs');
+        fs.writeFileSync('test-results/budget-drag-exact.png', PNG.sync.write(exact));
+        fs.writeFileSync('test-results/budget-drag-budget.png', PNG.sync.write(budgeted));
+        console.log(`mid-drag: ${differing} of ${width * height} pixels differ, ${drawn} drawn`);
+      }
+      expect(drawn).toBeGreaterThan(0.02 * width * height);
+      expect(differing).toBeLessThanOrEqual(0.0005 * width * height);
+      expect(errors).toEqual([]);
+    });
+  }, 60_000);
 });
