@@ -444,6 +444,8 @@ function start(restored: Restored, pathMath: PathMath | null, modelParts: ModelP
     scene.live = live;
     scene.underlay = later?.compare.underlay ?? null;
     staticLayer.update(scene);
+    // Markers deferred by a drag need not be current where the points layer hides them.
+    if (model.setHidden(staticLayer.hiddenMarkers)) picture = pathPicture(doc, model);
     staticLayer.blit(ctx!);
     setWorldTransform(ctx!, state.view, dpr);
     if (livePart) {

@@ -3,4 +3,4 @@
 export { createPathModel, type PathMath, type PathModel, type PathTimings } from './pathModel';
 export { createPathStore, type PathStoreEvents } from './pathStore';
 export { splineOptions } from './splineOptions';
-export type { WorldRect } from './visibleMarkers';
+export type { HiddenBox, WorldRect } from './visibleMarkers';

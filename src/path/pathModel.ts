@@ -14,7 +14,7 @@ import { splineFromCoefficients } from '../spline/splineFromCoefficients';
 import { markerCoordinates } from './markerCoordinates';
 import type { writeMarkers } from './markers';
 import type { ModelParts } from './modelParts';
-import type { WorldRect } from './visibleMarkers';
+import type { HiddenBox, WorldRect } from './visibleMarkers';
 import { sameCurve, splineOptions } from './splineOptions';
 
 /**
@@ -93,6 +93,12 @@ export interface PathModel {
    * it). Returns true when that rewrote markers (`markerRuns` changed).
    */
   setViewport(rect: WorldRect | null): boolean;
+  /**
+   * What a marker need not be current in while the markers are deferred, besides what is out of the
+   * viewport: the boxes `hidden` calls hidden (null: none). A new test must be a new function. Returns true
+   * when that rewrote markers (`markerRuns` changed).
+   */
+  setHidden(hidden: HiddenBox | null): boolean;
   /** Brings every deferred marker up to date, as a full recompute writes them; false when none was deferred. */
   completeMarkers(): boolean;
   /**
@@ -175,6 +181,7 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
   let markersAlongPath = DEFAULT_SETTINGS.arcLength;
   /** While markers are deferred: the viewport, each segment's meeting it (valid when `flagsValid`), the runs. */
   let viewport: WorldRect | null = null;
+  let hidden: HiddenBox | null = null;
   let flags = new Uint8Array(0);
   let flagsValid = false;
   let runs = new Int32Array(0);
@@ -215,10 +222,10 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
       flagsValid = false;
     } else if (!flagsValid || flags.length !== count) {
       if (flags.length !== count) flags = new Uint8Array(count);
-      p.markVisibleSegments(sp, viewport, flags);
+      p.markVisibleSegments(sp, viewport, flags, 0, sp.segmentCount - 1, hidden);
       flagsValid = true;
     } else if (last >= first) {
-      p.markVisibleSegments(sp, viewport, flags, first, last);
+      p.markVisibleSegments(sp, viewport, flags, first, last, hidden);
     }
     if (runs.length < count + 3) runs = new Int32Array(count + 3);
     const total = markers.length / 2;
@@ -364,7 +371,7 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
       // The segments that changed shape meet the viewport anew (an undo of a drag puts them back): flags kept
       // for a later drag must say so, or its runs leave out the markers on them.
       if (flagsValid && viewport !== null && range.last >= range.first) {
-        p.markVisibleSegments(sp, viewport, flags, range.first, range.last);
+        p.markVisibleSegments(sp, viewport, flags, range.first, range.last, hidden);
       }
     }
     spline = sp;
@@ -452,6 +459,14 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
         return false;
       }
       viewport = rect;
+      flagsValid = false;
+      if (markerRunsView === null || doc === null || parts === null) return false;
+      viewportMarkers(parts, doc.settings, isClosed(doc.points.length, doc.settings), spline, arc, 0, -1);
+      return true;
+    },
+    setHidden(next) {
+      if (next === hidden) return false;
+      hidden = next;
       flagsValid = false;
       if (markerRunsView === null || doc === null || parts === null) return false;
       viewportMarkers(parts, doc.settings, isClosed(doc.points.length, doc.settings), spline, arc, 0, -1);

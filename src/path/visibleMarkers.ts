@@ -9,6 +9,12 @@ export interface WorldRect {
 }
 
 /**
+ * Whether a marker anywhere in the world box left … right × top … bottom (px) would be hidden where it is
+ * drawn (under something opaque drawn over the markers): markers only there need not be current.
+ */
+export type HiddenBox = (left: number, top: number, right: number, bottom: number) => boolean;
+
+/**
  * The range of a(u) = p·u³ + q·u² + r·u + w over u ∈ [0, 1], exactly: the ends and the roots of a′ inside
  * (0, 1). Writes [min, max] to `out[at]`, `out[at + 1]`.
  */
@@ -52,7 +58,8 @@ export function segmentMeets(coefficients: Float64Array, i: number, rect: WorldR
 
 /**
  * Sets `flags[i]` to 1 where segment i of `spline` meets `rect` and to 0 where not, for i = first … last
- * (inclusive; past the last segment it wraps, as on a closed curve).
+ * (inclusive; past the last segment it wraps, as on a closed curve). With `hidden`, a segment whose exact
+ * bounding box it calls hidden is 0 too.
  */
 export function markVisibleSegments(
   spline: Spline,
@@ -60,12 +67,15 @@ export function markVisibleSegments(
   flags: Uint8Array,
   first = 0,
   last = spline.segmentCount - 1,
+  hidden: HiddenBox | null = null,
 ): void {
   const count = spline.segmentCount;
   const c = spline.coefficients;
   for (let r = first; r <= last; r++) {
     const i = r % count;
-    flags[i] = segmentMeets(c, i, rect) ? 1 : 0;
+    // segmentMeets leaves the segment's box in `range`: x from, to, y from, to.
+    const shows = segmentMeets(c, i, rect) && !(hidden !== null && hidden(range[0]!, range[2]!, range[1]!, range[3]!));
+    flags[i] = shows ? 1 : 0;
   }
 }
 

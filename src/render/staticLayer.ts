@@ -1,7 +1,8 @@
 import type { View } from '../view';
 import { setScreenTransform, setWorldTransform, type Ctx2D } from './context';
 import { drawGrid } from './drawGrid';
-import { createOccluder, type Occluder } from './occluder';
+import type { HiddenBox } from '../path';
+import { createOccluder, occluded, type Occluder } from './occluder';
 import {
   DOT_BUDGET,
   drawHint,
@@ -53,6 +54,12 @@ export interface StaticLayer {
    * leave it out (drawPath's hiddenBy).
    */
   readonly pointsOpaque: Occluder | null;
+  /**
+   * The same, for the markers, in world px, when split (null otherwise): whether a marker anywhere in a box
+   * would be hidden under the points layer (PathModel.setHidden). A new function whenever the points are
+   * redrawn.
+   */
+  readonly hiddenMarkers: HiddenBox | null;
   /** How many times the layer was redrawn (for tests and benchmarks). */
   readonly rebuilds: number;
 }
@@ -176,6 +183,7 @@ export function createStaticLayer(): StaticLayer {
   let pointsOpaque = createOccluder(1, 1);
   /** How many times the points canvas was drawn: pointsOpaque changes each time. */
   let pointsDrawn = 0;
+  let hiddenMarkers: HiddenBox | null = null;
   /**
    * The occluder the base's polygon was drawn under (null: none) and pointsDrawn then: the base is redrawn
    * when either differs, so that it never leaves out what the points no longer cover.
@@ -234,6 +242,20 @@ export function createStaticLayer(): StaticLayer {
     pointsRect[2] = Math.min(w, Math.ceil(t.a * x1 + t.e + reach));
     pointsRect[3] = Math.min(h, Math.ceil(t.d * y1 + t.f + reach));
     setKey(pointsKey, scene);
+    // World px to this canvas's device px, and a marker's reach there (its disc and a pixel of anti-aliasing).
+    const opaque = pointsOpaque;
+    const k = t.a,
+      ox = t.e,
+      oy = t.f;
+    const markerReach = (THEME.markerRadius + 1.5) * scene.dpr;
+    hiddenMarkers = (left, top, right, bottom) =>
+      occluded(
+        opaque,
+        k * left + ox - markerReach,
+        k * top + oy - markerReach,
+        k * right + ox + markerReach,
+        k * bottom + oy + markerReach,
+      );
   }
 
   return {
@@ -245,6 +267,9 @@ export function createStaticLayer(): StaticLayer {
     },
     get pointsOpaque() {
       return split ? pointsOpaque : null;
+    },
+    get hiddenMarkers() {
+      return split ? hiddenMarkers : null;
     },
     update(scene) {
       if (

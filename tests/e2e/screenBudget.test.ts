@@ -93,24 +93,40 @@ describe('drawing bounded by what is on the canvas keeps the picture', () => {
       const box = (await page.getByLabel('Path editor').boundingBox())!;
       await page.mouse.move(box.x + at.x, box.y + at.y);
       await page.mouse.down();
-      for (let k = 1; k <= 6; k++) await page.mouse.move(box.x + at.x + 5 * k, box.y + at.y + 5 * k);
+      const moveTo = (k: number) => page.mouse.move(box.x + at.x + 5 * k, box.y + at.y + 5 * k);
+      for (let k = 1; k <= 6; k++) await moveTo(k);
       await nextFrames(page);
       const shot = async (exact: boolean): Promise<PNG> => {
         await page.evaluate((e) => {
           const h = window.__pathlab!;
           h.frameOptions.exactDrawing = e;
-          // A copy of the view: the layer redraws all it holds, the drag going on.
+          // A copy of the view: the layer redraws all it holds at the next frame, the drag going on.
           h.state.view = { ...h.state.view };
         }, exact);
+        // The point goes back and comes to the same place again: a frame, and the same document.
+        await moveTo(5);
+        await moveTo(6);
         await nextFrames(page);
         return PNG.sync.read(await page.getByLabel('Path editor').screenshot());
       };
+      /** How many markers are current (the drag defers the others). */
+      const current = (): Promise<number> =>
+        page.evaluate(() => {
+          const runs = window.__pathlab!.model.markerRuns;
+          let n = 0;
+          for (let p = 0; runs && p < runs.length; p += 2) n += runs[p + 1]! - runs[p]!;
+          return n;
+        });
       const budgeted = await shot(false);
       const state = await page.evaluate(() => ({
         split: window.__pathlab!.model.markerRuns !== null,
         moved: window.__pathlab!.store.doc.points.some((p, i) => i >= 4000 && i < 4200 && p.y > 200),
       }));
+      const currentBudgeted = await current();
       const exact = await shot(true);
+      // Drawn one by one, the points leave nothing known opaque: every marker on the canvas is current.
+      const currentExact = await current();
+      expect(currentBudgeted).toBeLessThan(currentExact / 2);
       await page.evaluate(() => {
         window.__pathlab!.frameOptions.exactDrawing = false;
       });

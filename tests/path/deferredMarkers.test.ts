@@ -44,8 +44,16 @@ function drag(model: PathModel, doc: PathDocument, index: number, moves: number,
   return d;
 }
 
-/** Every marker of the fresh full recompute that lies in `rect` is current in `model` (inside its runs, within 1e-9 of the length). */
-function expectViewportCurrent(model: PathModel, doc: PathDocument, rect: WorldRect): void {
+/**
+ * Every marker of the fresh full recompute that lies in `rect` (and is `needed`) is current in `model`
+ * (inside its runs, within 1e-9 of the length). Returns how many markers are not current.
+ */
+function expectViewportCurrent(
+  model: PathModel,
+  doc: PathDocument,
+  rect: WorldRect,
+  needed: (x: number, y: number) => boolean = () => true,
+): number {
   const expected = fullMarkers(doc);
   const runs = model.markerRuns;
   expect(runs, 'markers deferred').not.toBeNull();
@@ -59,12 +67,13 @@ function expectViewportCurrent(model: PathModel, doc: PathDocument, rect: WorldR
     if (current[k] === 1) {
       expect(Math.abs(model.markers[2 * k]! - x), `marker ${k}.x`).toBeLessThanOrEqual(tol);
       expect(Math.abs(model.markers[2 * k + 1]! - y), `marker ${k}.y`).toBeLessThanOrEqual(tol);
-    } else if (inRect(x, y, rect)) {
+    } else if (inRect(x, y, rect) && needed(x, y)) {
       expect.fail(`marker ${k} at (${x}, ${y}) lies in the viewport but is not current`);
     }
     if (inRect(x, y, rect)) seen++;
   }
   expect(seen, 'markers in the viewport').toBeGreaterThan(0);
+  return current.length - current.reduce((a, c) => a + c, 0);
 }
 
 describe('markers deferred during a drag', () => {
@@ -126,6 +135,36 @@ describe('markers deferred during a drag', () => {
     expect(model.setViewport(elsewhere)).toBe(true);
     expectViewportCurrent(model, d, elsewhere);
     expect(model.setViewport({ ...elsewhere })).toBe(false);
+  });
+
+  it('markers only where a hidden test says they are covered need not be current; completing them equals a full recompute', () => {
+    const model = createPathModel(math, MODEL_PARTS);
+    const doc = serpentine(1500);
+    model.update(doc);
+    const rect = { left: -50, top: -50, right: 600, bottom: 600 };
+    model.setViewport(rect);
+    let d = drag(model, doc, 700, 1, 3, 5);
+    const withoutHiding = expectViewportCurrent(model, d, rect);
+    // Covered: a box wholly inside 100 … 300 × 100 … 400.
+    const cover = { left: 100, top: 100, right: 300, bottom: 400 };
+    const hidden = (l: number, t: number, r: number, b: number): boolean =>
+      l >= cover.left && r <= cover.right && t >= cover.top && b <= cover.bottom;
+    const outsideCover = (x: number, y: number): boolean => !inRect(x, y, cover);
+    expect(model.setHidden(hidden)).toBe(true);
+    expect(model.setHidden(hidden)).toBe(false);
+    const hiddenNow = expectViewportCurrent(model, d, rect, outsideCover);
+    for (let round = 0; round < 3; round++) {
+      d = drag(model, d, 720, 1, -4 + round, 2);
+      expect(expectViewportCurrent(model, d, rect, outsideCover)).toBeGreaterThan(withoutHiding);
+    }
+    expect(hiddenNow, 'markers under the cover are left out').toBeGreaterThan(withoutHiding + 1000);
+    // No test any more: every marker in the viewport is current again.
+    expect(model.setHidden(null)).toBe(true);
+    expectViewportCurrent(model, d, rect);
+    expect(model.setHidden(hidden)).toBe(true);
+    expect(model.completeMarkers()).toBe(true);
+    const expected = fullMarkers(d);
+    for (let i = 0; i < expected.length; i++) expectClose(model.markers[i]!, expected[i]!, 1e-9, `coordinate ${i}`);
   });
 
   it('without a viewport every marker stays current', () => {
