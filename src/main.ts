@@ -14,11 +14,11 @@ import {
   drawKeyboardCursor,
   drawSelection,
   loadSprite,
+  pathLayers,
   pathPicture,
   setWorldTransform,
   spriteReady,
   type LiveRegion,
-  type PathLayers,
   type PathPicture,
   type StaticScene,
   useSnappedDots,
@@ -393,8 +393,8 @@ function start(restored: Restored, pathMath: PathMath | null, modelParts: ModelP
   // changed; each frame blits it and draws the dynamic things on top: the live region, the selection and the
   // sprite.
   const staticLayer = createStaticLayer();
-  const LIVE_UNDER: PathLayers = { lines: true, markers: true, points: false };
-  const LIVE_POINTS: PathLayers = { lines: false, markers: false, points: true };
+  const LIVE_UNDER = pathLayers({ lines: true, markers: true, points: false });
+  const LIVE_POINTS = pathLayers({ lines: false, markers: false, points: true });
   /** The static layer's scene, one record rewritten each frame. */
   const scene: { -readonly [K in keyof StaticScene]: StaticScene[K] } = {
     version: 0,
@@ -452,7 +452,7 @@ function start(restored: Restored, pathMath: PathMath | null, modelParts: ModelP
       // Split layer (markers along the whole path, which all move): live lines, all markers, then the points
       // layer and the live points over them.
       // Split, what the points layer covers opaque is left out of the live lines and markers drawn under it.
-      const under = staticLayer.split ? { ...LIVE_UNDER, hiddenBy: staticLayer.pointsOpaque } : undefined;
+      const under = staticLayer.split ? pathLayers({ ...LIVE_UNDER, hiddenBy: staticLayer.pointsOpaque }) : undefined;
       drawPath(ctx!, picture, state.view.scale, dpr, livePart, under);
       if (staticLayer.split) {
         staticLayer.blitPoints(ctx!);

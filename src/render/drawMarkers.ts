@@ -15,9 +15,6 @@ interface Raster {
   words: Uint32Array;
   /** The buffer's empty pixel (marker colour, alpha 0) as one word. */
   empty: number;
-  /** One bit per pixel, 32 to a word, row by row (`stride` words a row): set where the coverage is full (255). */
-  full: Uint32Array;
-  stride: number;
   colour: string;
   /** The part of canvas and buffer the last call wrote, device px: x0, y0, x1, y1 (exclusive); empty when x1 ≤ x0. */
   dirty: [number, number, number, number];
@@ -104,18 +101,7 @@ function rasterFor(width: number, height: number, colour: string): Raster {
   const words = new Uint32Array(image.data.buffer);
   const empty = words[0]!;
   words.fill(empty);
-  const stride = Math.ceil(width / 32);
-  raster = {
-    canvas,
-    ctx,
-    image,
-    words,
-    empty,
-    full: new Uint32Array(stride * height),
-    stride,
-    colour,
-    dirty: [0, 0, 0, 0],
-  };
+  raster = { canvas, ctx, image, words, empty, colour, dirty: [0, 0, 0, 0] };
   return raster;
 }
 
@@ -147,13 +133,10 @@ export function drawMarkers(
   const H = ctx.canvas.height;
   const hidden = hiddenBy?.width === W && hiddenBy.height === H ? hiddenBy : null;
   const r = rasterFor(W, H, colour);
-  const { words, empty, full, stride } = r;
+  const { words, empty } = r;
   const data = r.image.data;
   const [px0, py0, px1, py1] = r.dirty;
-  for (let y = py0; y < py1; y++) {
-    words.fill(empty, y * W + px0, y * W + px1);
-    full.fill(0, y * stride + (px0 >> 5), y * stride + ((px1 + 31) >> 5));
-  }
+  for (let y = py0; y < py1; y++) words.fill(empty, y * W + px0, y * W + px1);
   // The transform's numbers read once: each read of a DOMMatrix attribute is a call into the browser.
   const t = ctx.getTransform();
   const ta = t.a,
@@ -239,30 +222,15 @@ export function drawMarkers(
           }
         }
         if (covered) continue;
-        // A pixel at full coverage stays so (the larger coverage is kept): the bitmap skips those 32 at a time,
-        // so that markers stacked thickly (a long path zoomed out) cost the pixels they still raise.
         for (let y = sy; y < ey; y++) {
           const py = y - iy + h;
           const from = Math.max(sx, ix - h + span[2 * py]!);
           const to = Math.min(ex, ix - h + span[2 * py + 1]!);
-          if (from >= to) continue;
-          const rowBits = y * stride;
-          const rowDisc = py * side + h - ix;
-          for (let w = from >> 5, lastWord = (to - 1) >> 5; w <= lastWord; w++) {
-            const lo = w === from >> 5 ? from & 31 : 0;
-            const hi = w === lastWord ? ((to - 1) & 31) + 1 : 32;
-            let m = ~full[rowBits + w]! & (hi === 32 ? -1 : (1 << hi) - 1) & -(1 << lo);
-            while (m !== 0) {
-              const low = m & -m;
-              m ^= low;
-              const x = (w << 5) | (31 - Math.clz32(low));
-              const a = disc[rowDisc + x]!;
-              const i = 4 * (y * W + x) + 3;
-              if (a > data[i]!) {
-                data[i] = a;
-                if (a === 255) full[rowBits + w] = full[rowBits + w]! | low;
-              }
-            }
+          let j = py * side + (from - ix + h);
+          let i = 4 * (y * W + from) + 3;
+          for (let x = from; x < to; x++, j++, i += 4) {
+            const a = disc[j]!;
+            if (a > data[i]!) data[i] = a;
           }
         }
         continue;

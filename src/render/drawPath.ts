@@ -4,6 +4,7 @@ import { dotStamp } from './dotStamp';
 import type { drawSnappedDots } from './snappedDots';
 import { screenBudget } from './screenBudget';
 import { drawMarkers } from './drawMarkers';
+import { liveMarkerRuns } from './liveRuns';
 import { OCCLUDER_SHIFT, occluded, type Occluder } from './occluder';
 import { curveTolerance } from './curveTolerance';
 import { createPolylineSimplifier } from './polylineSimplifier';
@@ -72,8 +73,25 @@ export interface PathLayers {
   readonly opaqueInto?: Occluder;
 }
 
+/**
+ * `choice` with every field of PathLayers given, in one order: drawPath then always sees objects of one
+ * shape, which keeps its optimised code (a new shape each call would undo it).
+ */
+export function pathLayers(choice: PathLayers): PathLayers {
+  return {
+    lines: choice.lines,
+    markers: choice.markers,
+    points: choice.points,
+    polygon: choice.polygon ?? choice.lines,
+    curve: choice.curve ?? choice.lines,
+    pointsOntoClear: choice.pointsOntoClear ?? false,
+    hiddenBy: choice.hiddenBy ?? null,
+    opaqueInto: choice.opaqueInto,
+  };
+}
+
 /** Every layer. */
-export const ALL_LAYERS: PathLayers = { lines: true, markers: true, points: true };
+export const ALL_LAYERS = pathLayers({ lines: true, markers: true, points: true });
 
 function inRun(k: number, first: number, last: number, count: number): boolean {
   if (last < first || count === 0) return false;
@@ -144,44 +162,13 @@ export function drawPath(
     }
     return x1 >= left && x0 <= right && y1 >= top && y0 <= bottom;
   };
-  // Whether what is drawn within `reach` device px of the world box x0..x1 × y0..y1 lies wholly in blocks that
-  // layers.hiddenBy covers. (x, y) is a point of the box: most boxes that show are rejected at once, as it
-  // lies outside the blocks deep in the hidden part.
   const hidden = budget ? (layers.hiddenBy ?? null) : null;
-  const ta = t.a,
-    te = t.e,
-    td = t.d,
-    tf = t.f;
-  const boxHidden = (x: number, y: number, x0: number, y0: number, x1: number, y1: number, reach: number): boolean => {
-    if (hidden === null) return false;
-    const sx = ta * x + te,
-      sy = td * y + tf;
-    if (sx < 0 || sy < 0 || sx >= hidden.width || sy >= hidden.height) return false;
-    if (hidden.inner[(sy >> OCCLUDER_SHIFT) * hidden.stride + (sx >> OCCLUDER_SHIFT)] === 0) return false;
-    return occluded(hidden, ta * x0 + te - reach, td * y0 + tf - reach, ta * x1 + te + reach, td * y1 + tf + reach);
-  };
+  toDevice[0] = t.a;
+  toDevice[1] = t.e;
+  toDevice[2] = t.d;
+  toDevice[3] = t.f;
   const curveReach = (THEME.curveWidth / 2 + 1) * dpr;
   const polygonReach = (THEME.polygonWidth / 2 + 1) * dpr;
-  // Whether the curve's stroke along samples first … end is hidden.
-  const strokeHidden = (first: number, end: number): boolean => {
-    if (hidden === null) return false;
-    const fx = samples[first]!,
-      fy = samples[first + 1]!;
-    if (!boxHidden(fx, fy, fx, fy, fx, fy, 0)) return false;
-    let x0 = Infinity,
-      x1 = -Infinity,
-      y0 = Infinity,
-      y1 = -Infinity;
-    for (let k = first; k <= end; k += 2) {
-      const x = samples[k]!;
-      const y = samples[k + 1]!;
-      if (x < x0) x0 = x;
-      if (x > x1) x1 = x;
-      if (y < y0) y0 = y;
-      if (y > y1) y1 = y;
-    }
-    return boxHidden(fx, fy, x0, y0, x1, y1, curveReach);
-  };
 
   ctx.lineJoin = 'round';
   ctx.lineCap = 'round';
@@ -218,15 +205,17 @@ export function drawPath(
         (a.x > right && b.x > right) ||
         (a.y < top && b.y < top) ||
         (a.y > bottom && b.y > bottom) ||
-        boxHidden(
-          a.x,
-          a.y,
-          Math.min(a.x, b.x),
-          Math.min(a.y, b.y),
-          Math.max(a.x, b.x),
-          Math.max(a.y, b.y),
-          polygonReach,
-        )
+        (hidden !== null &&
+          boxHidden(
+            hidden,
+            a.x,
+            a.y,
+            Math.min(a.x, b.x),
+            Math.min(a.y, b.y),
+            Math.max(a.x, b.x),
+            Math.max(a.y, b.y),
+            polygonReach,
+          ))
       ) {
         along += length;
         move = true;
@@ -272,7 +261,11 @@ export function drawPath(
     for (let i = 0; i < segments; i++) {
       const first = 2 * i * grain,
         end = 2 * (i + 1) * grain;
-      if (!want(segLive(i)) || (budget && !onCanvas(first, end)) || strokeHidden(first, end)) {
+      if (
+        !want(segLive(i)) ||
+        (budget && !onCanvas(first, end)) ||
+        (hidden !== null && strokeHidden(hidden, samples, first, end, curveReach))
+      ) {
         if (drawing) endRun();
         drawing = false;
         continue;
@@ -293,8 +286,9 @@ export function drawPath(
   }
   if (layers.markers && pic.showMarkers && markers.length > 0 && density > 0) {
     if (!pic.markersAlongPath) {
-      const keep = (k: number): boolean => want(segLive(Math.floor(k / density)));
-      drawMarkers(ctx, markers, THEME.markerRadius, THEME.marker, dpr, keep, hidden);
+      const runs =
+        live === null ? undefined : liveMarkerRuns(live.first, live.last, segments, density, part.kind === 'only');
+      drawMarkers(ctx, markers, THEME.markerRadius, THEME.marker, dpr, runs, hidden);
     } else if (want(live !== null)) {
       drawMarkers(ctx, markers, THEME.markerRadius, THEME.marker, dpr, pic.markerRuns ?? undefined, hidden);
     }
@@ -332,6 +326,55 @@ export function drawPath(
       ctx.drawImage(dot.canvas, p.x - size / 2, p.y - size / 2, size, size);
     }
   }
+}
+
+/** The world transform's numbers a, e, d, f (scale and offset), with which the two tests below map world px to device px. */
+const toDevice = new Float64Array(4);
+
+/**
+ * Whether what is drawn within `reach` device px of the world box x0..x1 × y0..y1 lies wholly in blocks that
+ * `hidden` covers. (x, y) is a point of the box: most boxes that show are rejected at once, as it lies
+ * outside the blocks deep in the hidden part.
+ */
+function boxHidden(
+  hidden: Occluder,
+  x: number,
+  y: number,
+  x0: number,
+  y0: number,
+  x1: number,
+  y1: number,
+  reach: number,
+): boolean {
+  const a = toDevice[0]!,
+    e = toDevice[1]!,
+    d = toDevice[2]!,
+    f = toDevice[3]!;
+  const sx = a * x + e,
+    sy = d * y + f;
+  if (!(sx >= 0 && sy >= 0 && sx < hidden.width && sy < hidden.height)) return false;
+  if (hidden.inner[(sy >> OCCLUDER_SHIFT) * hidden.stride + (sx >> OCCLUDER_SHIFT)] === 0) return false;
+  return occluded(hidden, a * x0 + e - reach, d * y0 + f - reach, a * x1 + e + reach, d * y1 + f + reach);
+}
+
+/** Whether the curve's stroke along `samples` first … end (x/y interleaved indices) is hidden, `reach` its half width and a pixel. */
+function strokeHidden(hidden: Occluder, samples: Float64Array, first: number, end: number, reach: number): boolean {
+  const fx = samples[first]!,
+    fy = samples[first + 1]!;
+  if (!boxHidden(hidden, fx, fy, fx, fy, fx, fy, 0)) return false;
+  let x0 = Infinity,
+    x1 = -Infinity,
+    y0 = Infinity,
+    y1 = -Infinity;
+  for (let k = first; k <= end; k += 2) {
+    const x = samples[k]!;
+    const y = samples[k + 1]!;
+    if (x < x0) x0 = x;
+    if (x > x1) x1 = x;
+    if (y < y0) y0 = y;
+    if (y > y1) y1 = y;
+  }
+  return boxHidden(hidden, fx, fy, x0, y0, x1, y1, reach);
 }
 
 /** Samples per stroked run of the curve. */

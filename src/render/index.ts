@@ -4,6 +4,7 @@ export {
   DOT_BUDGET,
   drawPath,
   drawSelection,
+  pathLayers,
   useSnappedDots,
   type LiveRegion,
   type PathLayers,

@@ -7,8 +7,8 @@ import {
   DOT_BUDGET,
   drawHint,
   drawPath,
+  pathLayers,
   type LiveRegion,
-  type PathLayers,
   type PathPart,
   type PathPicture,
 } from './drawPath';
@@ -65,12 +65,12 @@ export interface StaticLayer {
 }
 
 /** The base: background, grid, hint, underlay and polygon. */
-const BASE: PathLayers = { lines: true, curve: false, markers: false, points: false };
-const CURVE: PathLayers = { lines: true, polygon: false, markers: false, points: false };
-const CURVE_AND_MARKERS: PathLayers = { lines: true, polygon: false, markers: true, points: false };
+const BASE = pathLayers({ lines: true, curve: false, markers: false, points: false });
+const CURVE = pathLayers({ lines: true, polygon: false, markers: false, points: false });
+const CURVE_AND_MARKERS = pathLayers({ lines: true, polygon: false, markers: true, points: false });
 /** The control points, onto the points canvas (cleared where they were before: see drawPoints). */
-const POINTS_ALONE: PathLayers = { lines: false, markers: false, points: true, pointsOntoClear: true };
-const POINTS: PathLayers = { lines: false, markers: false, points: true };
+const POINTS_ALONE = pathLayers({ lines: false, markers: false, points: true, pointsOntoClear: true });
+const POINTS = pathLayers({ lines: false, markers: false, points: true });
 
 /** What one cached part of the layer was drawn for; `drawn` false: nothing yet. */
 interface PartKey {
@@ -308,7 +308,7 @@ export function createStaticLayer(): StaticLayer {
         if (pic.points.length === 0) drawHint(baseCtx, scene.hint, scene.width, scene.height);
         setWorldTransform(baseCtx, scene.view, scene.dpr);
         scene.underlay?.(baseCtx, scene.view.scale);
-        drawPath(baseCtx, pic, scene.view.scale, scene.dpr, part, hiddenBy ? { ...BASE, hiddenBy } : BASE);
+        drawPath(baseCtx, pic, scene.view.scale, scene.dpr, part, hiddenBy ? pathLayers({ ...BASE, hiddenBy }) : BASE);
         setKey(baseKey, scene);
         baseHiddenBy = hiddenBy;
         baseUnderPoints = pointsDrawn;
@@ -319,7 +319,7 @@ export function createStaticLayer(): StaticLayer {
       ctx.globalCompositeOperation = 'source-over';
       setWorldTransform(ctx, scene.view, scene.dpr);
       const lines = split ? CURVE : CURVE_AND_MARKERS;
-      drawPath(ctx, pic, scene.view.scale, scene.dpr, part, hiddenBy ? { ...lines, hiddenBy } : lines);
+      drawPath(ctx, pic, scene.view.scale, scene.dpr, part, hiddenBy ? pathLayers({ ...lines, hiddenBy }) : lines);
       if (cachePoints) {
         if (!split) {
           const [x0, y0, x1, y1] = pointsRect as [number, number, number, number];
