@@ -25,8 +25,7 @@ let raster: Raster | null = null;
 /** Markers beyond this many are drawn from pre-computed discs at 1/SNAP_STEPS px positions (discsFor). */
 const SNAP_BUDGET = 1000;
 const SNAP_STEPS = 4;
-let discCache: { radius: number; half: number; alpha: Uint8Array[]; spans: Uint8Array[]; extent: Int8Array } | null =
-  null;
+let discCache: { radius: number; half: number; alpha: Uint8Array[]; spans: Uint8Array[] } | null = null;
 
 /**
  * The coverage of a disc of radius R device px centred at (f/SNAP_STEPS, g/SNAP_STEPS) px into its
@@ -34,7 +33,7 @@ let discCache: { radius: number; half: number; alpha: Uint8Array[]; spans: Uint8
  * side 2·half + 1): the same coverage the exact loop below computes, with the centre moved by at most
  * 1/(2·SNAP_STEPS) px, so a marker costs a table look-up per pixel instead of a square root.
  */
-function discsFor(R: number): { half: number; alpha: Uint8Array[]; spans: Uint8Array[]; extent: Int8Array } {
+function discsFor(R: number): { half: number; alpha: Uint8Array[]; spans: Uint8Array[] } {
   if (discCache?.radius === R) return discCache;
   const half = Math.ceil(R + 1);
   const side = 2 * half + 1;
@@ -65,18 +64,7 @@ function discsFor(R: number): { half: number; alpha: Uint8Array[]; spans: Uint8A
       spans.push(span);
     }
   }
-  // The rows and columns with coverage in any variant, from the centre pixel: [extent[0], extent[1]).
-  let lo = side,
-    hi = 0;
-  for (const table of alpha) {
-    for (let k = 0; k < side * side; k++) {
-      if (table[k] === 0) continue;
-      lo = Math.min(lo, k % side, Math.floor(k / side));
-      hi = Math.max(hi, (k % side) + 1, Math.floor(k / side) + 1);
-    }
-  }
-  const extent = Int8Array.of(lo - half, hi - half);
-  discCache = { radius: R, half, alpha, spans, extent };
+  discCache = { radius: R, half, alpha, spans };
   return discCache;
 }
 
@@ -117,8 +105,8 @@ const EVERY = new Int32Array(2);
  * into a reused buffer (coverage-antialiased at their exact sub-pixel position; overlapping discs take the larger
  * coverage) and composited in one drawImage: thousands of markers cost about a millisecond and a half,
  * where as many stamped or filled dots cost 10–20 ms in a software-rendering browser. Beyond SNAP_BUDGET
- * markers, a marker wholly within blocks that `hiddenBy` (made for this canvas) says a layer drawn later
- * covers is left out.
+ * markers, a marker centred deep inside the blocks that `hiddenBy` (made for this canvas) says a layer drawn
+ * later covers is left out.
  */
 export function drawMarkers(
   ctx: Ctx2D,
@@ -205,23 +193,6 @@ export function drawMarkers(
         if (sy < y0) y0 = sy;
         if (ex > x1) x1 = ex;
         if (ey > y1) y1 = ey;
-        // A marker all of whose pixels lie in blocks that `hiddenBy` covers changes nothing that shows.
-        let covered = hidden !== null;
-        if (hidden !== null) {
-          const c0 = Math.max(0, ix + discs.extent[0]!) >> CELL_SHIFT,
-            c1 = (Math.min(W, ix + discs.extent[1]!) - 1) >> CELL_SHIFT;
-          const r0 = Math.max(0, iy + discs.extent[0]!) >> CELL_SHIFT,
-            r1 = (Math.min(H, iy + discs.extent[1]!) - 1) >> CELL_SHIFT;
-          for (let cr = r0; cr <= r1 && covered; cr++) {
-            for (let cc = c0; cc <= c1; cc++) {
-              if (hidden.cells[cr * hidden.stride + cc] === 0) {
-                covered = false;
-                break;
-              }
-            }
-          }
-        }
-        if (covered) continue;
         for (let y = sy; y < ey; y++) {
           const py = y - iy + h;
           const from = Math.max(sx, ix - h + span[2 * py]!);

@@ -7,7 +7,7 @@
 export interface Occluder {
   readonly cells: Uint8Array;
   /**
-   * 1 where a block and its eight neighbours are opaque (set by `settle`): anything within OCCLUDER_CELL px
+   * 1 where a block and its eight neighbours are opaque (set by snappedDots' `settle`): anything within OCCLUDER_CELL px
    * (along each axis) of a point in such a block is hidden, so one look-up clears a small disc.
    */
   readonly inner: Uint8Array;
@@ -25,28 +25,6 @@ export function createOccluder(width: number, height: number): Occluder {
   const stride = Math.ceil(width / OCCLUDER_CELL);
   const count = stride * Math.ceil(height / OCCLUDER_CELL);
   return { cells: new Uint8Array(count), inner: new Uint8Array(count), stride, width, height };
-}
-
-/** Sets `occluder.inner` from its cells (blocks on the canvas's edge are never inner). */
-export function settle(occluder: Occluder): void {
-  const { cells, inner, stride } = occluder;
-  const rows = cells.length / stride;
-  inner.fill(0);
-  for (let r = 1; r < rows - 1; r++) {
-    for (let c = 1; c < stride - 1; c++) {
-      const k = r * stride + c;
-      inner[k] =
-        cells[k - stride - 1]! &
-        cells[k - stride]! &
-        cells[k - stride + 1]! &
-        cells[k - 1]! &
-        cells[k]! &
-        cells[k + 1]! &
-        cells[k + stride - 1]! &
-        cells[k + stride]! &
-        cells[k + stride + 1]!;
-    }
-  }
 }
 
 /**

@@ -2,7 +2,7 @@ import type { Point } from '../spline';
 import { blitScratch } from './blitScratch';
 import type { Ctx2D } from './context';
 import type { DotStamp } from './dotStamp';
-import { OCCLUDER_CELL, OCCLUDER_SHIFT, settle, type Occluder } from './occluder';
+import { OCCLUDER_CELL, OCCLUDER_SHIFT, type Occluder } from './occluder';
 
 /** Sub-pixel positions per device px along each axis that the snapped stamps are drawn for. */
 const STEPS = 4;
@@ -53,6 +53,28 @@ function variantsFor(dot: DotStamp, dpr: number): Variants {
   });
   variants = { key, source: dot.canvas, stamps, words: stamps.map((b) => new Uint32Array(b.buffer)), spans, half };
   return variants;
+}
+
+/** Sets `occluder.inner` from its cells (blocks on the canvas's edge are never inner). */
+export function settle(occluder: Occluder): void {
+  const { cells, inner, stride } = occluder;
+  const rows = cells.length / stride;
+  inner.fill(0);
+  for (let r = 1; r < rows - 1; r++) {
+    for (let c = 1; c < stride - 1; c++) {
+      const k = r * stride + c;
+      inner[k] =
+        cells[k - stride - 1]! &
+        cells[k - stride]! &
+        cells[k - stride + 1]! &
+        cells[k - 1]! &
+        cells[k]! &
+        cells[k + 1]! &
+        cells[k + stride - 1]! &
+        cells[k + stride]! &
+        cells[k + stride + 1]!;
+    }
+  }
 }
 
 /** The scratch raster the dots are composited into, the target's size, and the part last written. */

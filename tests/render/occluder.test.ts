@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { OCCLUDER_CELL, createOccluder, occluded, settle } from '../../src/render/occluder';
+import { OCCLUDER_CELL, createOccluder, occluded } from '../../src/render/occluder';
+import { settle } from '../../src/render/snappedDots';
 
 /** An occluder for a 40 × 24 px canvas (5 × 3 blocks) with the blocks `opaque` ([column, row]) set. */
 function occluderWith(opaque: [number, number][]) {
