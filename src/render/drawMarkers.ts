@@ -106,7 +106,8 @@ const EVERY = new Int32Array(2);
  * coverage) and composited in one drawImage: thousands of markers cost about a millisecond and a half,
  * where as many stamped or filled dots cost 10–20 ms in a software-rendering browser. Beyond SNAP_BUDGET
  * markers, a marker centred deep inside the blocks that `hiddenBy` (made for this canvas) says a layer drawn
- * later covers is left out.
+ * later covers is left out, with the markers after it that `spacing` (world px, an upper bound on the distance
+ * between consecutive markers; 0: none known) puts within a block of it.
  */
 export function drawMarkers(
   ctx: Ctx2D,
@@ -116,6 +117,7 @@ export function drawMarkers(
   dpr: number,
   keep?: ((k: number) => boolean) | Int32Array,
   hiddenBy?: Occluder | null,
+  spacing = 0,
 ): void {
   const W = ctx.canvas.width;
   const H = ctx.canvas.height;
@@ -136,6 +138,7 @@ export function drawMarkers(
   const budget = screenBudget.on;
   const discs = budget && markers.length / 2 > SNAP_BUDGET ? discsFor(R) : null;
   const inner = discs !== null && hidden !== null && R + 1.5 < CELL ? hidden.inner : null;
+  const inner2 = inner !== null ? hidden!.inner2 : null;
   const near = budget ? NEAR : 0;
   let x0 = W,
     y0 = H,
@@ -147,6 +150,9 @@ export function drawMarkers(
   const count = markers.length / 2;
   const test = typeof keep === 'function' ? keep : null;
   let runs = keep instanceof Int32Array ? keep : null;
+  // Markers that follow one centred in an inner2 block and lie less than a block from it are hidden too:
+  // consecutive markers are at most `spacing` world px apart, so the next `jump` are.
+  const jump = spacing > 0 && test === null ? Math.max(0, Math.ceil(CELL / (spacing * Math.abs(ta))) - 1) : 0;
   if (runs === null) {
     EVERY[1] = count;
     runs = EVERY;
@@ -160,7 +166,11 @@ export function drawMarkers(
       if (Math.abs(cx - lx) < near && Math.abs(cy - ly) < near) continue;
       // Deep in what `hiddenBy` covers, one look-up: the disc lies within a block of its centre's.
       if (inner !== null && cx >= 0 && cy >= 0 && cx < W && cy < H) {
-        if (inner[(cy >> CELL_SHIFT) * hidden!.stride + (cx >> CELL_SHIFT)] === 1) continue;
+        const cell = (cy >> CELL_SHIFT) * hidden!.stride + (cx >> CELL_SHIFT);
+        if (inner[cell] === 1) {
+          if (inner2![cell] === 1) k += jump;
+          continue;
+        }
       }
       // The pixels whose centres lie within R + 0.5 of the centre (the others get no coverage).
       const ax = Math.max(0, Math.floor(cx - reach)),

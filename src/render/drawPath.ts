@@ -5,6 +5,7 @@ import type { drawSnappedDots } from './snappedDots';
 import { screenBudget } from './screenBudget';
 import { drawMarkers } from './drawMarkers';
 import { liveMarkerRuns } from './liveRuns';
+import { segmentBox } from '../path/segmentBox';
 import { OCCLUDER_SHIFT, occluded, type Occluder } from './occluder';
 import { curveTolerance } from './curveTolerance';
 import { createPolylineSimplifier } from './polylineSimplifier';
@@ -18,6 +19,8 @@ export interface PathPicture {
   readonly closed: boolean;
   /** The curve's polyline, x/y interleaved, `grain` samples per segment (joints once). */
   readonly samples: Float64Array;
+  /** The curve the samples lie on, in power basis (8 numbers per segment, as Spline.coefficients), if known. */
+  readonly coefficients?: Float64Array;
   readonly grain: number;
   /**
    * Marker positions, x/y interleaved: spread along the whole path when `markersAlongPath` (arc length on),
@@ -27,6 +30,8 @@ export interface PathPicture {
   readonly density: number;
   /** Whether the markers belong to the whole path (any moving point moves them all) rather than to segments. */
   readonly markersAlongPath: boolean;
+  /** Along the path: the arc length between consecutive markers, world px (so at most their distance apart). */
+  readonly markerSpacing?: number;
   /** When only some markers along the path are current (a drag, PathModel.markerRuns): their [from, to) index pairs. */
   readonly markerRuns?: Int32Array | null;
   readonly showPolygon: boolean;
@@ -168,6 +173,8 @@ export function drawPath(
   toDevice[2] = t.d;
   toDevice[3] = t.f;
   const curveReach = (THEME.curveWidth / 2 + 1) * dpr;
+  // Each segment's exact box, from the curve's coefficients when they are the samples' curve's.
+  const boxes = pic.coefficients !== undefined && pic.coefficients.length >= 8 * segments ? pic.coefficients : null;
   const polygonReach = (THEME.polygonWidth / 2 + 1) * dpr;
 
   ctx.lineJoin = 'round';
@@ -264,7 +271,7 @@ export function drawPath(
       if (
         !want(segLive(i)) ||
         (budget && !onCanvas(first, end)) ||
-        (hidden !== null && strokeHidden(hidden, samples, first, end, curveReach))
+        (hidden !== null && strokeHidden(hidden, samples, boxes, i, grain, curveReach))
       ) {
         if (drawing) endRun();
         drawing = false;
@@ -290,12 +297,14 @@ export function drawPath(
         live === null ? undefined : liveMarkerRuns(live.first, live.last, segments, density, part.kind === 'only');
       drawMarkers(ctx, markers, THEME.markerRadius, THEME.marker, dpr, runs, hidden);
     } else if (want(live !== null)) {
-      drawMarkers(ctx, markers, THEME.markerRadius, THEME.marker, dpr, pic.markerRuns ?? undefined, hidden);
+      const runs = pic.markerRuns ?? undefined;
+      drawMarkers(ctx, markers, THEME.markerRadius, THEME.marker, dpr, runs, hidden, pic.markerSpacing ?? 0);
     }
   }
   if (layers.opaqueInto) {
     layers.opaqueInto.cells.fill(0);
     layers.opaqueInto.inner.fill(0);
+    layers.opaqueInto.inner2.fill(0);
   }
   if (layers.points && budget && snappedDots && n > DOT_BUDGET) {
     let visible = 0;
@@ -357,16 +366,33 @@ function boxHidden(
   return occluded(hidden, a * x0 + e - reach, d * y0 + f - reach, a * x1 + e + reach, d * y1 + f + reach);
 }
 
-/** Whether the curve's stroke along `samples` first … end (x/y interleaved indices) is hidden, `reach` its half width and a pixel. */
-function strokeHidden(hidden: Occluder, samples: Float64Array, first: number, end: number, reach: number): boolean {
+const box = new Float64Array(4);
+
+/**
+ * Whether the curve's stroke along segment i (samples i·grain … (i + 1)·grain) is hidden, `reach` its half
+ * width and a pixel: its samples' box, or with `coefficients` the segment's exact box, which holds them.
+ */
+function strokeHidden(
+  hidden: Occluder,
+  samples: Float64Array,
+  coefficients: Float64Array | null,
+  i: number,
+  grain: number,
+  reach: number,
+): boolean {
+  const first = 2 * i * grain;
   const fx = samples[first]!,
     fy = samples[first + 1]!;
   if (!boxHidden(hidden, fx, fy, fx, fy, fx, fy, 0)) return false;
+  if (coefficients !== null) {
+    segmentBox(coefficients, i, box);
+    return boxHidden(hidden, fx, fy, box[0]!, box[2]!, box[1]!, box[3]!, reach);
+  }
   let x0 = Infinity,
     x1 = -Infinity,
     y0 = Infinity,
     y1 = -Infinity;
-  for (let k = first; k <= end; k += 2) {
+  for (let k = first, end = 2 * (i + 1) * grain; k <= end; k += 2) {
     const x = samples[k]!;
     const y = samples[k + 1]!;
     if (x < x0) x0 = x;

@@ -7,10 +7,12 @@
 export interface Occluder {
   readonly cells: Uint8Array;
   /**
-   * 1 where a block and its eight neighbours are opaque (set by snappedDots' `settle`): anything within OCCLUDER_CELL px
-   * (along each axis) of a point in such a block is hidden, so one look-up clears a small disc.
+   * 1 where a block and its eight neighbours are opaque (set by snappedDots' `settle`): anything within
+   * OCCLUDER_CELL px (along each axis) of a point in such a block is hidden, so one look-up clears a small disc.
    */
   readonly inner: Uint8Array;
+  /** 1 where a block and its eight neighbours are inner: a small disc centred within OCCLUDER_CELL px of a point in it is hidden. */
+  readonly inner2: Uint8Array;
   readonly stride: number;
   readonly width: number;
   readonly height: number;
@@ -24,7 +26,14 @@ export const OCCLUDER_CELL = 1 << OCCLUDER_SHIFT;
 export function createOccluder(width: number, height: number): Occluder {
   const stride = Math.ceil(width / OCCLUDER_CELL);
   const count = stride * Math.ceil(height / OCCLUDER_CELL);
-  return { cells: new Uint8Array(count), inner: new Uint8Array(count), stride, width, height };
+  return {
+    cells: new Uint8Array(count),
+    inner: new Uint8Array(count),
+    inner2: new Uint8Array(count),
+    stride,
+    width,
+    height,
+  };
 }
 
 /**

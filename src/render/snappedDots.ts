@@ -55,26 +55,31 @@ function variantsFor(dot: DotStamp, dpr: number): Variants {
   return variants;
 }
 
-/** Sets `occluder.inner` from its cells (blocks on the canvas's edge are never inner). */
-export function settle(occluder: Occluder): void {
-  const { cells, inner, stride } = occluder;
-  const rows = cells.length / stride;
-  inner.fill(0);
+/** Sets `to[k]` to 1 where block k and its eight neighbours are 1 in `from` (never on the canvas's edge). */
+function erode(from: Uint8Array, to: Uint8Array, stride: number): void {
+  const rows = from.length / stride;
+  to.fill(0);
   for (let r = 1; r < rows - 1; r++) {
     for (let c = 1; c < stride - 1; c++) {
       const k = r * stride + c;
-      inner[k] =
-        cells[k - stride - 1]! &
-        cells[k - stride]! &
-        cells[k - stride + 1]! &
-        cells[k - 1]! &
-        cells[k]! &
-        cells[k + 1]! &
-        cells[k + stride - 1]! &
-        cells[k + stride]! &
-        cells[k + stride + 1]!;
+      to[k] =
+        from[k - stride - 1]! &
+        from[k - stride]! &
+        from[k - stride + 1]! &
+        from[k - 1]! &
+        from[k]! &
+        from[k + 1]! &
+        from[k + stride - 1]! &
+        from[k + stride]! &
+        from[k + stride + 1]!;
     }
   }
+}
+
+/** Sets `occluder.inner` and `inner2` from its cells. */
+export function settle(occluder: Occluder): void {
+  erode(occluder.cells, occluder.inner, occluder.stride);
+  erode(occluder.inner, occluder.inner2, occluder.stride);
 }
 
 /** The scratch raster the dots are composited into, the target's size, and the part last written. */
