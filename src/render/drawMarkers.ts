@@ -153,6 +153,9 @@ export function drawMarkers(
   // Markers that follow one centred in an inner2 block and lie less than a block from it are hidden too:
   // consecutive markers are at most `spacing` world px apart, so the next `jump` are.
   const jump = spacing > 0 && test === null ? Math.max(0, Math.ceil(CELL / (spacing * Math.abs(ta))) - 1) : 0;
+  // And the markers after one drawn that lie within NEAR of it are left out without being looked at.
+  const nearJump =
+    discs !== null && spacing > 0 && test === null ? Math.max(0, Math.ceil(NEAR / (spacing * Math.abs(ta))) - 1) : 0;
   if (runs === null) {
     EVERY[1] = count;
     runs = EVERY;
@@ -214,6 +217,7 @@ export function drawMarkers(
             if (a > data[i]!) data[i] = a;
           }
         }
+        k += nearJump;
         continue;
       }
       for (let y = ay; y < by; y++) {
