@@ -450,8 +450,7 @@ function start(restored: Restored, pathMath: PathMath | null, modelParts: ModelP
     setWorldTransform(ctx!, state.view, dpr);
     if (livePart) {
       // Split layer (markers along the whole path, which all move): live lines, all markers, then the points
-      // layer and the live points over them.
-      // Split, what the points layer covers opaque is left out of the live lines and markers drawn under it.
+      // layer and the live points over them; what the points layer covers opaque is left out under it.
       const under = staticLayer.split ? pathLayers({ ...LIVE_UNDER, hiddenBy: staticLayer.pointsOpaque }) : undefined;
       drawPath(ctx!, picture, state.view.scale, dpr, livePart, under);
       if (staticLayer.split) {

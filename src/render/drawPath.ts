@@ -172,10 +172,12 @@ export function drawPath(
   toDevice[1] = t.e;
   toDevice[2] = t.d;
   toDevice[3] = t.f;
+  // How far past a line what draws it reaches, device px: half its width and a pixel of anti-aliasing.
   const curveReach = (THEME.curveWidth / 2 + 1) * dpr;
-  // Each segment's exact box, from the curve's coefficients when they are the samples' curve's.
-  const boxes = pic.coefficients !== undefined && pic.coefficients.length >= 8 * segments ? pic.coefficients : null;
   const polygonReach = (THEME.polygonWidth / 2 + 1) * dpr;
+  // The curve's coefficients, which give each segment's exact box, when they are there for every segment.
+  const coefficients =
+    pic.coefficients !== undefined && pic.coefficients.length >= 8 * segments ? pic.coefficients : null;
 
   ctx.lineJoin = 'round';
   ctx.lineCap = 'round';
@@ -271,7 +273,7 @@ export function drawPath(
       if (
         !want(segLive(i)) ||
         (budget && !onCanvas(first, end)) ||
-        (hidden !== null && strokeHidden(hidden, samples, boxes, i, grain, curveReach))
+        (hidden !== null && strokeHidden(hidden, samples, coefficients, i, grain, curveReach))
       ) {
         if (drawing) endRun();
         drawing = false;

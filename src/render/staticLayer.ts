@@ -220,10 +220,8 @@ export function createStaticLayer(): StaticLayer {
     const [cx0, cy0, cx1, cy1] = pointsRect as [number, number, number, number];
     if (cx1 > cx0 && cy1 > cy0) pointsCtx.clearRect(cx0, cy0, cx1 - cx0, cy1 - cy0);
     setWorldTransform(pointsCtx, scene.view, scene.dpr);
-    drawPath(pointsCtx, scene.picture, scene.view.scale, scene.dpr, part, {
-      ...POINTS_ALONE,
-      opaqueInto: pointsOpaque,
-    });
+    const layers = pathLayers({ ...POINTS_ALONE, opaqueInto: pointsOpaque });
+    drawPath(pointsCtx, scene.picture, scene.view.scale, scene.dpr, part, layers);
     // The points' bounding box on the canvas, widened by a stamp's size and a pixel for its resampling.
     let x0 = Infinity,
       y0 = Infinity,
