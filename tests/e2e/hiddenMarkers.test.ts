@@ -93,8 +93,8 @@ describe('markers a drag leaves out under the points layer', () => {
     await withApp(openEditor(), async ({ page, errors }) => {
       // 3,000 points of a seeded random walk, then 3,000 in rows 2 px apart, closed, markers along the path
       // (24,000: deferred while a point moves): the points hide some of the walk's markers and not others, and
-      // all of the rows'; the walk's left part is off the canvas. No polygon: while a point is dragged its dashes
-      // restart after the edges of the dragged point, so they differ from the finished picture's anyway.
+      // all of the rows'; the walk's left part is off the canvas. No polygon: while a point is dragged the layer
+      // restarts its dashes past the dragged point's edges, so they differ from the finished picture's anyway.
       const view = { scale: 0.7, offsetX: -120, offsetY: 20 };
       await page.evaluate((v) => {
         const h = window.__pathlab!;
