@@ -12,7 +12,7 @@ export { createAnimationState, isAnimating, restartAnimation, setHidden, setPlay
 export { EXAMPLES } from './document/examples';
 export { MODEL_PARTS } from './path/modelParts';
 export { drawSprite } from './render';
-export { drawSnappedDots } from './render/snappedDots';
+export { drawSnappedDots, prepareSnappedDots } from './render/snappedDots';
 export { createAnimationView } from './ui/animationView';
 export { setupCompare } from './ui/compareSection';
 export { setupExportMotion } from './ui/exportMotion';

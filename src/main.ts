@@ -75,7 +75,7 @@ void restoreAutosave(localStorageOf, () => {
     large &&
       import('./render/snappedDots').then(
         (m) => {
-          useSnappedDots(m.drawSnappedDots);
+          useSnappedDots(m.drawSnappedDots, m.prepareSnappedDots);
         },
         () => undefined,
       ),
@@ -123,9 +123,12 @@ function start(restored: Restored, pathMath: PathMath | null, modelParts: ModelP
   const baseStore = createStore(EMPTY_DOCUMENT);
   /** What the canvas says while a large document's geometry is computed in steps (see createPathStore). */
   let loading: string | null = null;
+  let prepareLarge = false;
   const store = createPathStore(baseStore, model, showError, {
     onPending: (doc) => {
       loading = doc ? `Loading ${doc.points.length.toLocaleString('en-US')} points…` : null;
+      // The next frame makes the buffers the large document's first frame draws with (StaticLayer.prepare).
+      if (doc) prepareLarge = true;
       canvas.setAttribute('aria-busy', String(doc !== null));
       if (editorStatus) editorStatus.textContent = loading ?? '';
       requestRender();
@@ -443,6 +446,10 @@ function start(restored: Restored, pathMath: PathMath | null, modelParts: ModelP
     scene.dpr = dpr;
     scene.live = live;
     scene.underlay = later?.compare.underlay ?? null;
+    if (prepareLarge) {
+      prepareLarge = false;
+      staticLayer.prepare(size.width, size.height, dpr);
+    }
     staticLayer.update(scene);
     // Markers deferred by a drag need not be current where the points layer hides them.
     if (model.setHidden(staticLayer.hiddenMarkers)) picture = pathPicture(doc, model);
@@ -627,7 +634,7 @@ function start(restored: Restored, pathMath: PathMath | null, modelParts: ModelP
   function startLater(parts: Later['parts']): Later {
     useModelParts(parts.MODEL_PARTS);
     examples.useExamples(parts.EXAMPLES);
-    useSnappedDots(parts.drawSnappedDots);
+    useSnappedDots(parts.drawSnappedDots, parts.prepareSnappedDots);
     const animation = parts.createAnimationState();
     // A page never starts playing by itself, whether it opens empty or restores saved work: a reload looks
     // like a first visit, and an idle page stays still (WCAG 2.2.2) until the user presses Play.

@@ -93,6 +93,16 @@ function rasterFor(width: number, height: number, colour: string): Raster {
   return raster;
 }
 
+/**
+ * Makes the markers' raster for a target of width × height device px in `colour` ahead of its first use, and
+ * has the browser give its canvas pixels (a one-pixel put), so that a large document's first frame does not
+ * pay for them.
+ */
+export function prepareMarkers(width: number, height: number, colour: string): void {
+  const r = rasterFor(width, height, colour);
+  r.ctx.putImageData(r.image, 0, 0, 0, 0, 1, 1);
+}
+
 /** The one run [0, count) that stands for every marker (rewritten per call). */
 const EVERY = new Int32Array(2);
 

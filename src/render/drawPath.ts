@@ -1,9 +1,9 @@
 import type { Point } from '../spline';
 import type { Ctx2D } from './context';
 import { dotStamp } from './dotStamp';
-import type { drawSnappedDots } from './snappedDots';
+import type { drawSnappedDots, prepareSnappedDots } from './snappedDots';
 import { screenBudget } from './screenBudget';
-import { drawMarkers } from './drawMarkers';
+import { drawMarkers, prepareMarkers } from './drawMarkers';
 import { liveMarkerRuns } from './liveRuns';
 import { segmentBox } from '../path/segmentBox';
 import { OCCLUDER_SHIFT, occluded, type Occluder } from './occluder';
@@ -420,10 +420,23 @@ export const DOT_BUDGET = 200;
  * it is, every control point is stamped one by one, the picture the budget is measured against.
  */
 let snappedDots: typeof drawSnappedDots | null = null;
+let prepareDots: typeof prepareSnappedDots | null = null;
 
 /** Installs the stamping at screen resolution for paths of more than DOT_BUDGET points on the canvas. */
-export function useSnappedDots(draw: typeof drawSnappedDots): void {
+export function useSnappedDots(draw: typeof drawSnappedDots, prepare: typeof prepareSnappedDots): void {
   snappedDots = draw;
+  prepareDots = prepare;
+}
+
+/**
+ * Makes, for a target of width × height device px, the software rasters a large path draws with (markers,
+ * curve, the points once their stamping is installed) ahead of their first use: called while a large document
+ * loads, so that its first frame does not pay for them.
+ */
+export function prepareLargeDrawing(width: number, height: number): void {
+  prepareMarkers(width, height, THEME.marker);
+  curveRaster.prepare(width, height, THEME.curve);
+  prepareDots?.(width, height);
 }
 /** CSS px: a control point this close to the one drawn just before it is not stamped again. */
 const NEAR_POINT = 1 / 16;

@@ -97,6 +97,39 @@ let scratch: {
 } | null = null;
 let dirty: [number, number, number, number] = [0, 0, 0, 0];
 
+/** The scratch raster for a target of W × H device px, made (and the part last written reset) when the size changes. */
+function scratchFor(W: number, H: number): NonNullable<typeof scratch> {
+  if (scratch?.canvas.width !== W || scratch.canvas.height !== H) {
+    const canvas = new OffscreenCanvas(W, H);
+    const c = canvas.getContext('2d');
+    if (!c) throw new Error('Pathlab: this browser gives no offscreen 2D canvas context');
+    const image = new ImageData(W, H);
+    const stride = Math.ceil(W / 32);
+    const cellStride = Math.ceil(W / OCCLUDER_CELL);
+    scratch = {
+      canvas,
+      ctx: c,
+      image,
+      words: new Uint32Array(image.data.buffer),
+      opaque: new Uint32Array(stride * H),
+      stride,
+      cells: new Uint8Array(cellStride * Math.ceil(H / OCCLUDER_CELL)),
+      cellStride,
+    };
+    dirty = [0, 0, 0, 0];
+  }
+  return scratch;
+}
+
+/**
+ * Makes the scratch raster for a target of width × height device px ahead of its first use, and has the
+ * browser give its canvas pixels (a one-pixel put): a large document's first frame then does not pay for them.
+ */
+export function prepareSnappedDots(width: number, height: number): void {
+  const r = scratchFor(width, height);
+  r.ctx.putImageData(r.image, 0, 0, 0, 0, 1, 1);
+}
+
 /**
  * Draws the control points `points[i]` that `keep(i)` accepts as the stamp `dot` at screen resolution, for
  * paths with more points on screen than drawImage calls can keep up with: each dot is one of STEPS × STEPS
@@ -132,28 +165,10 @@ export function drawSnappedDots(
     tf = t.f;
   const W = ctx.canvas.width;
   const H = ctx.canvas.height;
-  if (scratch?.canvas.width !== W || scratch.canvas.height !== H) {
-    const canvas = new OffscreenCanvas(W, H);
-    const c = canvas.getContext('2d');
-    if (!c) throw new Error('Pathlab: this browser gives no offscreen 2D canvas context');
-    const image = new ImageData(W, H);
-    const stride = Math.ceil(W / 32);
-    const cellStride = Math.ceil(W / OCCLUDER_CELL);
-    scratch = {
-      canvas,
-      ctx: c,
-      image,
-      words: new Uint32Array(image.data.buffer),
-      opaque: new Uint32Array(stride * H),
-      stride,
-      cells: new Uint8Array(cellStride * Math.ceil(H / OCCLUDER_CELL)),
-      cellStride,
-    };
-    dirty = [0, 0, 0, 0];
-  }
-  const data = scratch.image.data;
-  const out = scratch.words;
-  const { opaque, stride, cells, cellStride } = scratch;
+  const r = scratchFor(W, H);
+  const data = r.image.data;
+  const out = r.words;
+  const { opaque, stride, cells, cellStride } = r;
   cells.fill(0);
   const [dx0, dy0, dx1, dy1] = dirty;
   for (let y = dy0; y < dy1; y++) {
@@ -241,7 +256,6 @@ export function drawSnappedDots(
     for (let k = 0; k < cells.length; k++) opaqueInto.cells[k] = cells[k] === full ? 1 : 0;
     settle(opaqueInto);
   }
-  const r = scratch;
   dirty = x1 > x0 ? [x0, y0, x1, y1] : [0, 0, 0, 0];
   if (x1 <= x0) return;
   if (ontoClear) ctx.putImageData(r.image, 0, 0, x0, y0, x1 - x0, y1 - y0);

@@ -8,6 +8,7 @@ import {
   drawHint,
   drawPath,
   pathLayers,
+  prepareLargeDrawing,
   type LiveRegion,
   type PathPart,
   type PathPicture,
@@ -62,6 +63,11 @@ export interface StaticLayer {
   readonly hiddenMarkers: HiddenBox | null;
   /** How many times the layer was redrawn (for tests and benchmarks). */
   readonly rebuilds: number;
+  /**
+   * Makes the canvases and software rasters a large document is drawn with for a canvas of width × height CSS
+   * px at `dpr`, ahead of its first frame (while it loads), so that frame does not pay for them.
+   */
+  prepare(width: number, height: number, dpr: number): void;
 }
 
 /** The base: background, grid, hint, underlay and polygon. */
@@ -259,6 +265,18 @@ export function createStaticLayer(): StaticLayer {
   return {
     get rebuilds() {
       return rebuilds;
+    },
+    prepare(width, height, dpr) {
+      const w = Math.max(1, Math.round(width * dpr));
+      const h = Math.max(1, Math.round(height * dpr));
+      if (pointsCanvas.width !== w || pointsCanvas.height !== h) {
+        sizeTo(pointsCanvas, w, h);
+        pointsRect.fill(0);
+        pointsKey.drawn = false;
+        pointsCtx.clearRect(0, 0, 1, 1);
+      }
+      if (pointsOpaque.width !== w || pointsOpaque.height !== h) pointsOpaque = createOccluder(w, h);
+      prepareLargeDrawing(w, h);
     },
     get split() {
       return split;

@@ -20,6 +20,11 @@ export interface StrokeRaster extends PathSink {
   begin(target: Ctx2D, colour: string, width: number): void;
   /** Composites what was stroked since `begin` onto the target; the target's state is left as it was. */
   end(): void;
+  /**
+   * Makes the buffer for a target of width × height device px in `colour` ahead of its first use, and has the
+   * browser give its canvas pixels (a one-pixel put), so that a large document's first frame does not pay for them.
+   */
+  prepare(width: number, height: number, colour: string): void;
 }
 
 /**
@@ -57,6 +62,23 @@ export function createStrokeRaster(): StrokeRaster {
   /** The previous vertex, device px. */
   let px = 0,
     py = 0;
+
+  /** Makes the buffer and canvas for a target of w × h device px and `nextColour`, when they differ. */
+  function allocate(w: number, h: number, nextColour: string): void {
+    if (canvas?.width === w && canvas.height === h && colour === nextColour) return;
+    canvas = new OffscreenCanvas(w, h);
+    rctx = canvas.getContext('2d');
+    if (!rctx) throw new Error('Pathlab: this browser gives no offscreen 2D canvas context');
+    image = new ImageData(w, h);
+    const rgb = Number.parseInt(nextColour.slice(1), 16);
+    // Byte order independent: write one pixel's bytes, read the word back.
+    image.data.set([(rgb >> 16) & 255, (rgb >> 8) & 255, rgb & 255, 0], 0);
+    words = new Uint32Array(image.data.buffer);
+    empty = words[0]!;
+    words.fill(empty);
+    colour = nextColour;
+    last = [0, 0, 0, 0];
+  }
 
   function capsule(x0: number, y0: number, x1: number, y1: number): void {
     const data = image!.data;
@@ -101,20 +123,7 @@ export function createStrokeRaster(): StrokeRaster {
       target = ctx;
       const w = ctx.canvas.width;
       const h = ctx.canvas.height;
-      if (canvas?.width !== w || canvas.height !== h || colour !== nextColour) {
-        canvas = new OffscreenCanvas(w, h);
-        rctx = canvas.getContext('2d');
-        if (!rctx) throw new Error('Pathlab: this browser gives no offscreen 2D canvas context');
-        image = new ImageData(w, h);
-        const rgb = Number.parseInt(nextColour.slice(1), 16);
-        // Byte order independent: write one pixel's bytes, read the word back.
-        image.data.set([(rgb >> 16) & 255, (rgb >> 8) & 255, rgb & 255, 0], 0);
-        words = new Uint32Array(image.data.buffer);
-        empty = words[0]!;
-        words.fill(empty);
-        colour = nextColour;
-        last = [0, 0, 0, 0];
-      }
+      allocate(w, h, nextColour);
       W = w;
       H = h;
       const [x0, y0, x1, y1] = last;
@@ -141,6 +150,10 @@ export function createStrokeRaster(): StrokeRaster {
       capsule(px, py, nx, ny);
       px = nx;
       py = ny;
+    },
+    prepare(width, height, nextColour) {
+      allocate(width, height, nextColour);
+      rctx!.putImageData(image!, 0, 0, 0, 0, 1, 1);
     },
     end() {
       last = dx1 > dx0 ? [dx0, dy0, dx1, dy1] : [0, 0, 0, 0];
