@@ -153,19 +153,8 @@ export function drawPath(
       (ex >= left && ex <= right && ey >= top && ey <= bottom)
     )
       return true;
-    let x0 = Infinity,
-      x1 = -Infinity,
-      y0 = Infinity,
-      y1 = -Infinity;
-    for (let k = first; k <= end; k += 2) {
-      const x = samples[k]!;
-      const y = samples[k + 1]!;
-      if (x < x0) x0 = x;
-      if (x > x1) x1 = x;
-      if (y < y0) y0 = y;
-      if (y > y1) y1 = y;
-    }
-    return x1 >= left && x0 <= right && y1 >= top && y0 <= bottom;
+    samplesBox(samples, first, end, box);
+    return box[1]! >= left && box[0]! <= right && box[3]! >= top && box[2]! <= bottom;
   };
   const hidden = budget ? (layers.hiddenBy ?? null) : null;
   toDevice[0] = t.a;
@@ -386,15 +375,18 @@ function strokeHidden(
   const fx = samples[first]!,
     fy = samples[first + 1]!;
   if (!boxHidden(hidden, fx, fy, fx, fy, fx, fy, 0)) return false;
-  if (coefficients !== null) {
-    segmentBox(coefficients, i, box);
-    return boxHidden(hidden, fx, fy, box[0]!, box[2]!, box[1]!, box[3]!, reach);
-  }
+  if (coefficients !== null) segmentBox(coefficients, i, box);
+  else samplesBox(samples, first, 2 * (i + 1) * grain, box);
+  return boxHidden(hidden, fx, fy, box[0]!, box[2]!, box[1]!, box[3]!, reach);
+}
+
+/** The box of samples first … end (x/y interleaved indices), written to `out` as [x from, x to, y from, y to]. */
+function samplesBox(samples: Float64Array, first: number, end: number, out: Float64Array): void {
   let x0 = Infinity,
     x1 = -Infinity,
     y0 = Infinity,
     y1 = -Infinity;
-  for (let k = first, end = 2 * (i + 1) * grain; k <= end; k += 2) {
+  for (let k = first; k <= end; k += 2) {
     const x = samples[k]!;
     const y = samples[k + 1]!;
     if (x < x0) x0 = x;
@@ -402,7 +394,10 @@ function strokeHidden(
     if (y < y0) y0 = y;
     if (y > y1) y1 = y;
   }
-  return boxHidden(hidden, fx, fy, x0, y0, x1, y1, reach);
+  out[0] = x0;
+  out[1] = x1;
+  out[2] = y0;
+  out[3] = y1;
 }
 
 /** Samples per stroked run of the curve. */

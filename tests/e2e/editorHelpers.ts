@@ -17,6 +17,20 @@ export const FIVE: readonly XY[] = [
   { x: 740, y: 400 },
 ];
 
+/**
+ * `n` points in rows of 200, 6 px apart, drawn back and forth with a 3 px zigzag, rows 8 px apart from
+ * (10, 10): a long drawn path that fills its part of the canvas (scripts/serpentine.mjs's LARGE_SPACING).
+ */
+export function longSerpentine(n: number): XY[] {
+  const points: XY[] = [];
+  for (let i = 0; i < n; i++) {
+    const row = Math.floor(i / 200);
+    const k = i % 200;
+    points.push({ x: 10 + (row % 2 === 0 ? k : 199 - k) * 6, y: 10 + row * 8 + (k % 2) * 3 });
+  }
+  return points;
+}
+
 /** Opens the app (harness openApp), waits for the canvas and pauses the sprite, so the canvas holds still. */
 export async function openEditor(options: OpenOptions = {}): Promise<AppPage> {
   return prepare(await openApp(options), editorReady);

@@ -3,7 +3,7 @@ import pixelmatch from 'pixelmatch';
 import { PNG } from 'pngjs';
 import type { Page } from 'playwright-core';
 import { closeBrowser, withApp } from './harness';
-import { nextFrames, openEditor } from './editorHelpers';
+import { longSerpentine, nextFrames, openEditor } from './editorHelpers';
 
 afterAll(closeBrowser);
 
@@ -14,19 +14,13 @@ describe('dragging a point of a long path', () => {
   it('defers the markers off screen while it moves, and ends with the markers and picture of a full recompute', async () => {
     await withApp(openEditor(), async ({ page, errors }) => {
       // 8,000 points (31,996 markers along the path), the dragged one in the middle of the canvas.
-      const start = await page.evaluate(() => {
+      const start = await page.evaluate((points) => {
         const h = window.__pathlab!;
-        const points = [];
-        for (let i = 0; i < 8_000; i++) {
-          const row = Math.floor(i / 200);
-          const k = i % 200;
-          points.push({ x: 10 + (row % 2 === 0 ? k : 199 - k) * 6, y: 10 + row * 8 + (k % 2) * 3 });
-        }
         h.store.commit({ points, settings: { ...h.store.doc.settings, grain: 8, arcLength: true, density: 4 } });
         const mid = points[4000]!;
         h.state.view = { scale: 1, offsetX: 400 - mid.x, offsetY: 300 - mid.y };
         return { x: 400, y: 300 };
-      });
+      }, longSerpentine(8_000));
       const pause = page.getByRole('button', { name: 'Pause', exact: true });
       if ((await pause.count()) > 0) await pause.click();
       await nextFrames(page);

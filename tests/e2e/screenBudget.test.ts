@@ -3,7 +3,7 @@ import pixelmatch from 'pixelmatch';
 import { PNG } from 'pngjs';
 import type { Page } from 'playwright-core';
 import { closeBrowser, withApp } from './harness';
-import { nextFrames, openEditor } from './editorHelpers';
+import { longSerpentine, nextFrames, openEditor } from './editorHelpers';
 
 afterAll(closeBrowser);
 
@@ -74,17 +74,11 @@ describe('drawing bounded by what is on the canvas keeps the picture', () => {
     await withApp(openEditor(), async ({ page, errors }) => {
       // 8,000 points, markers along the path (31,996): while a point moves they all move, and the frame
       // draws them between the layer and its points, leaving out what the points cover.
-      await page.evaluate(() => {
+      await page.evaluate((points) => {
         const h = window.__pathlab!;
-        const points = [];
-        for (let i = 0; i < 8_000; i++) {
-          const row = Math.floor(i / 200);
-          const k = i % 200;
-          points.push({ x: 10 + (row % 2 === 0 ? k : 199 - k) * 6, y: 10 + row * 8 + (k % 2) * 3 });
-        }
         h.store.commit({ points, settings: { ...h.store.doc.settings, grain: 8, arcLength: true, density: 4 } });
         h.state.view = { scale: 0.3, offsetX: 60, offsetY: 60 };
-      });
+      }, longSerpentine(8_000));
       const pause = page.getByRole('button', { name: 'Pause', exact: true });
       if ((await pause.count()) > 0) await pause.click();
       await nextFrames(page);
