@@ -16,6 +16,24 @@ function serpentine(n: number): PathDocument {
   return { points, settings: { ...EMPTY_DOCUMENT.settings, grain: 2, density: 1 } };
 }
 
+/**
+ * Point 50 dragged three moves (merged, as the editor commits a drag) with the viewport on the path's start,
+ * so that the markers elsewhere are deferred; returns the document after the last move.
+ */
+function dragPoint50(
+  store: ReturnType<typeof createPathStore>,
+  model: ReturnType<typeof createPathModel>,
+): PathDocument {
+  model.setViewport({ left: 0, top: 0, right: 200, bottom: 200 });
+  let d = store.doc;
+  for (let m = 1; m <= 3; m++) {
+    const edit = movePoint(d, 50, { x: 300 + m, y: 10 + m });
+    store.commit(edit.doc, { change: edit.change, merge: 'drag' });
+    d = edit.doc;
+  }
+  return d;
+}
+
 describe('the path store during a drag', () => {
   it('merged point moves defer the markers; the end of the drag completes them and then tells the app', async () => {
     for (const n of [6000, 25_000]) {
@@ -43,13 +61,7 @@ describe('the path store during a drag', () => {
       } else {
         store.commit(doc);
       }
-      model.setViewport({ left: 0, top: 0, right: 200, bottom: 200 });
-      let d = store.doc;
-      for (let m = 1; m <= 3; m++) {
-        const edit = movePoint(d, 50, { x: 300 + m, y: 10 + m });
-        store.commit(edit.doc, { change: edit.change, merge: 'drag' });
-        d = edit.doc;
-      }
+      const d = dragPoint50(store, model);
       expect(model.markerRuns, `${n}: deferred`).not.toBeNull();
       store.endMerge();
       if (n > 20_000) {
@@ -95,13 +107,7 @@ describe('an undo back over a drag of a large path', () => {
       const before = serpentine(25_000);
       store.commit(before);
       await until(() => store.doc === before);
-      model.setViewport({ left: 0, top: 0, right: 200, bottom: 200 });
-      let d = store.doc;
-      for (let m = 1; m <= 3; m++) {
-        const edit = movePoint(d, 50, { x: 300 + m, y: 10 + m });
-        store.commit(edit.doc, { change: edit.change, merge: 'drag' });
-        d = edit.doc;
-      }
+      const d = dragPoint50(store, model);
       expect(model.markerRuns).not.toBeNull();
       if (when === 'during the drag') {
         expect(store.undo()).toBe(true);

@@ -273,15 +273,23 @@ describe('a merged run of large commits', () => {
     settings: { ...doc.settings, tension },
   });
 
-  it('ended while its last commit is pending, is one undo step and closed once that commit lands', async () => {
+  /** A store holding a large document t0 (landed), and `t1`, when asked, its first "Tension" move, landed too. */
+  async function largeRun(firstMove: boolean) {
     const { store, model } = setup();
     const t0 = serpentine(25_000);
     store.commit(t0);
     await landed(store, t0);
-    // A slider held: the first move lands, the second is still computed when the slider is released.
     const t1 = withTension(t0, 0.2);
-    store.commit(t1, { merge: 'slider:tension' });
-    await landed(store, t1);
+    if (firstMove) {
+      store.commit(t1, { merge: 'slider:tension' });
+      await landed(store, t1);
+    }
+    return { store, model, t0, t1 };
+  }
+
+  it('ended while its last commit is pending, is one undo step and closed once that commit lands', async () => {
+    // A slider held: the first move lands, the second is still computed when the slider is released.
+    const { store, model, t0 } = await largeRun(true);
     const t2 = withTension(t0, 0.3);
     store.commit(t2, { merge: 'slider:tension' });
     store.endMerge();
@@ -300,13 +308,7 @@ describe('a merged run of large commits', () => {
 
   it('undone while its last commit is pending, held or released, goes back to before the run in one undo', async () => {
     for (const released of [false, true]) {
-      const { store } = setup();
-      const t0 = serpentine(25_000);
-      store.commit(t0);
-      await landed(store, t0);
-      const t1 = withTension(t0, 0.2);
-      store.commit(t1, { merge: 'slider:tension' });
-      await landed(store, t1);
+      const { store, t0, t1 } = await largeRun(true);
       // The next value of the same run is still computed: it would join the run's step, not make one.
       store.commit(withTension(t0, 0.3), { merge: 'slider:tension' });
       if (released) store.endMerge();
@@ -320,11 +322,7 @@ describe('a merged run of large commits', () => {
   }, 60_000);
 
   it('ended before any of its commits landed, is closed once the last lands', async () => {
-    const { store } = setup();
-    const t0 = serpentine(25_000);
-    store.commit(t0);
-    await landed(store, t0);
-    const t1 = withTension(t0, 0.2);
+    const { store, t0, t1 } = await largeRun(false);
     store.commit(t1, { merge: 'slider:tension' });
     store.endMerge();
     await landed(store, t1);
@@ -335,13 +333,7 @@ describe('a merged run of large commits', () => {
     expect([store.peek(1), store.peek(2)]).toEqual([t1, t0]);
   }, 60_000);
   it('ended while its last commit is pending, stays ended when another commit abandons that one', async () => {
-    const { store } = setup();
-    const t0 = serpentine(25_000);
-    store.commit(t0);
-    await landed(store, t0);
-    const t1 = withTension(t0, 0.2);
-    store.commit(t1, { merge: 'slider:tension' });
-    await landed(store, t1);
+    const { store, t0, t1 } = await largeRun(true);
     store.commit(withTension(t0, 0.3), { merge: 'slider:tension' });
     store.endMerge();
     // A new run of the same slider starts before the last move of the old one landed: a step of its own.
