@@ -7,7 +7,6 @@ export {
   pathLayers,
   useSnappedDots,
   type LiveRegion,
-  type PathLayers,
   type PathPicture,
 } from './drawPath';
 export { createStaticLayer, type StaticScene } from './staticLayer';
