@@ -395,7 +395,7 @@ function start(restored: Restored, pathMath: PathMath | null, modelParts: ModelP
   // curve, markers, points) is cached and redrawn only when the path, a setting, the view or the size
   // changed; each frame blits it and draws the dynamic things on top: the live region, the selection and the
   // sprite.
-  const staticLayer = createStaticLayer();
+  const staticLayer = createStaticLayer({ spread: true });
   const LIVE_UNDER = pathLayers({ lines: true, markers: true, points: false });
   const LIVE_POINTS = pathLayers({ lines: false, markers: false, points: true });
   /** The static layer's scene, one record rewritten each frame. */
@@ -451,6 +451,8 @@ function start(restored: Restored, pathMath: PathMath | null, modelParts: ModelP
       staticLayer.prepare(size.width, size.height, dpr);
     }
     staticLayer.update(scene);
+    // A large document drawn for the first time: its points this frame, the rest of the layer the next.
+    if (staticLayer.pending) requestRender();
     // Markers deferred by a drag need not be current where the points layer hides them.
     if (model.setHidden(staticLayer.hiddenMarkers)) picture = pathPicture(doc, model);
     staticLayer.blit(ctx!);

@@ -64,6 +64,12 @@ export interface StaticLayer {
   /** How many times the layer was redrawn (for tests and benchmarks). */
   readonly rebuilds: number;
   /**
+   * Whether the last `update` drew only the points of a large document it had not drawn yet and left the
+   * rest for the next one (see createStaticLayer's `spread`): the caller then asks for another frame, and
+   * `blit` meanwhile copies what the layer showed before.
+   */
+  readonly pending: boolean;
+  /**
    * Makes the canvases and software rasters a large document is drawn with for a canvas of width × height CSS
    * px at `dpr`, ahead of its first frame (while it loads), so that frame does not pay for them.
    */
@@ -77,6 +83,16 @@ const CURVE_AND_MARKERS = pathLayers({ lines: true, polygon: false, markers: tru
 /** The control points, onto the points canvas (cleared where they were before: see drawPoints). */
 const POINTS_ALONE = pathLayers({ lines: false, markers: false, points: true, pointsOntoClear: true });
 const POINTS = pathLayers({ lines: false, markers: false, points: true });
+
+/**
+ * A layer made with `spread` draws a document of more than this many points that it has not drawn yet (a
+ * load, an undo back to it) over two updates: its points first, the rest in the next. The points' stamping
+ * and the curve and markers under them each cost about as much on such a document: in one frame, the
+ * heaviest document the schema accepts (100,000 points at grain 256 and density 64) took 187 ms, 78 ms of it
+ * stamping the points (`node scripts/bench-import.mjs 100000 256 64`). Smaller documents, whose whole redraw
+ * is short, are drawn in one.
+ */
+export const SPREAD_POINTS = 50_000;
 
 /** What one cached part of the layer was drawn for; `drawn` false: nothing yet. */
 interface PartKey {
@@ -175,8 +191,13 @@ function sizeTo(canvas: OffscreenCanvas, w: number, h: number): void {
  * parts are put together as the whole layer was drawn: the base copied, then curve and markers drawn on
  * it, then the points canvas (points stamped onto a transparent canvas and composited once give the same
  * pixels as stamped onto the layer, up to rounding; small paths still stamp theirs onto the layer).
+ *
+ * With `spread` (the app's frames; not a single picture, such as a video's background), a large document
+ * the layer has not drawn yet is drawn over two updates (SPREAD_POINTS): each frame's work stays well under
+ * the 200 ms that would freeze the page. Never two updates in a row stop short, so a view that changes
+ * every frame is still drawn.
  */
-export function createStaticLayer(): StaticLayer {
+export function createStaticLayer({ spread = false }: { readonly spread?: boolean } = {}): StaticLayer {
   const canvas = new OffscreenCanvas(1, 1);
   const ctx = context(canvas);
   const baseCanvas = new OffscreenCanvas(1, 1);
@@ -210,6 +231,7 @@ export function createStaticLayer(): StaticLayer {
   };
   let rebuilds = 0;
   let split = false;
+  let pending = false;
 
   /**
    * Draws the control points onto pointsCanvas, and notes the part they cover: only that part is ever
@@ -266,6 +288,9 @@ export function createStaticLayer(): StaticLayer {
     get rebuilds() {
       return rebuilds;
     },
+    get pending() {
+      return pending;
+    },
     prepare(width, height, dpr) {
       const w = Math.max(1, Math.round(width * dpr));
       const h = Math.max(1, Math.round(height * dpr));
@@ -301,14 +326,31 @@ export function createStaticLayer(): StaticLayer {
       }
       const w = Math.max(1, Math.round(scene.width * scene.dpr));
       const h = Math.max(1, Math.round(scene.height * scene.dpr));
-      sizeTo(canvas, w, h);
       const pic = scene.picture;
       const part = scene.live ? ({ kind: 'except', live: scene.live } as const) : ({ kind: 'all' } as const);
+      // A layer split last time shows no points of its own: it is not left showing until the next update.
+      const wasSplit = split;
       split = scene.live !== null && pic.markersAlongPath && pic.showMarkers && pic.markers.length > 0;
       const cachePoints = split || (screenBudget.on && pic.points.length > DOT_BUDGET);
       // The points first, when they have a canvas of their own: what is drawn under them then leaves out
       // what they will cover opaque (composited over it below, or by the frame when split).
-      if (cachePoints && !sameKey(pointsKey, scene, false)) drawPoints(scene, part, w, h);
+      if (cachePoints && !sameKey(pointsKey, scene, false)) {
+        const stopShort =
+          spread &&
+          !pending &&
+          !wasSplit &&
+          scene.live === null &&
+          pic.points !== pointsKey.points &&
+          pic.points.length > SPREAD_POINTS;
+        drawPoints(scene, part, w, h);
+        if (stopShort) {
+          // The rest next time; until then the layer's canvas keeps what it showed.
+          pending = true;
+          return true;
+        }
+      }
+      pending = false;
+      sizeTo(canvas, w, h);
       const hiddenBy = cachePoints ? pointsOpaque : null;
       if (
         !sameKey(baseKey, scene, scene.underlay != null) ||

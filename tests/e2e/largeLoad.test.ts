@@ -1,9 +1,11 @@
 import type { Page } from 'playwright-core';
+import pixelmatch from 'pixelmatch';
+import { PNG } from 'pngjs';
 import { afterAll, describe, expect, it } from 'vitest';
 import { serialize } from '../../src/document/schema';
 import { DEFAULT_SETTINGS, type PathDocument } from '../../src/document/types';
 import { closeBrowser, withApp } from './harness';
-import { openEditor } from './editorHelpers';
+import { nextFrames, openEditor } from './editorHelpers';
 import { importFile } from './persistenceHelpers';
 
 afterAll(closeBrowser);
@@ -124,4 +126,70 @@ describe('a large document loads in steps', () => {
       expect(errors).toEqual([]);
     });
   }, 240_000);
+
+  it('a large document is drawn over two frames, its points first, into the picture one frame draws', async () => {
+    await withApp(openEditor(), async ({ page, errors }) => {
+      const canvas = page.getByLabel('Path editor');
+      /**
+       * Commits `doc` (or only redraws: a copy of the view and the same settings) and, for each of the six
+       * frames after it is current, how many frames the app drew and how many times its static layer was
+       * redrawn since then.
+       */
+      const framesAfter = (doc: PathDocument | null) =>
+        page.evaluate(
+          (doc) =>
+            new Promise<[number, number][]>((resolve) => {
+              const h = window.__pathlab!;
+              const watch = () => {
+                const frames = h.frameTimes.length;
+                const rebuilds = h.staticRebuilds();
+                const seen: [number, number][] = [];
+                const tick = () => {
+                  seen.push([h.frameTimes.length - frames, h.staticRebuilds() - rebuilds]);
+                  if (seen.length < 6) requestAnimationFrame(tick);
+                  else resolve(seen);
+                };
+                requestAnimationFrame(tick);
+              };
+              if (doc) {
+                const stop = h.store.subscribe(() => {
+                  stop();
+                  watch();
+                });
+                h.store.commit(doc);
+              } else {
+                h.state.view = { ...h.state.view };
+                h.store.commit(
+                  { ...h.store.doc, settings: { ...h.store.doc.settings } },
+                  { change: { kind: 'settings' } },
+                );
+                watch();
+              }
+            }),
+          doc,
+        );
+      // 60,000 points: more than the layer draws in one frame when it has not drawn them yet.
+      const spread = await framesAfter(serpentine(60_000));
+      // Its first frame stamps the points only; the second, asked for by the first, draws the rest; no more.
+      const rebuildsAt = (seen: [number, number][], frame: number) =>
+        seen.filter(([f]) => f === frame).map(([, r]) => r);
+      expect(rebuildsAt(spread, 1).length).toBeGreaterThan(0);
+      expect(new Set(rebuildsAt(spread, 1))).toEqual(new Set([0]));
+      expect(new Set(rebuildsAt(spread, 2))).toEqual(new Set([1]));
+      expect(Math.max(...spread.map(([f]) => f))).toBe(2);
+      await nextFrames(page);
+      const inTwo = PNG.sync.read(await canvas.screenshot());
+      // A full redraw of the same points, new view included, is one frame's work, and draws the same pixels.
+      const once = await framesAfter(null);
+      expect(new Set(rebuildsAt(once, 1))).toEqual(new Set([1]));
+      await nextFrames(page);
+      const inOne = PNG.sync.read(await canvas.screenshot());
+      const { width, height } = inOne;
+      let dark = 0;
+      for (let i = 0; i < inOne.data.length; i += 4) if (inOne.data[i]! < 200) dark++;
+      expect(dark).toBeGreaterThan(0.02 * width * height);
+      expect(pixelmatch(inTwo.data, inOne.data, null, width, height, { threshold: 0 })).toBe(0);
+      expect(errors).toEqual([]);
+    });
+  }, 120_000);
 });
