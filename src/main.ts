@@ -133,8 +133,8 @@ function start(restored: Restored, pathMath: PathMath | null, modelParts: ModelP
       if (editorStatus) editorStatus.textContent = loading ?? '';
       requestRender();
     },
-    onEndMerge: () => {
-      // The path store has brought the markers a drag deferred up to date.
+    onMarkersCurrent: () => {
+      // The path store has brought the markers a drag or a lone move deferred up to date.
       picture = pathPicture(store.doc, model);
       requestRender();
       endLiveRegion();

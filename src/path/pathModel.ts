@@ -84,8 +84,10 @@ export interface PathModel {
    * Brings the geometry up to date with `doc`. A `point` change recomputes only the segments that point
    * affects. On an error (e.g. a RangeError from the math) it throws and keeps the previous state. With
    * `deferMarkers` (one move of a drag), a `point` change on a path of more than DEFER_MARKERS markers
-   * along the path rewrites only the markers in the viewport (see `markerRuns`); `completeMarkers` or any
-   * later update without it brings the rest up to date.
+   * along the path rewrites only the markers in the viewport (see `markerRuns`); so does every `point`
+   * change on a path of more than HEAVY_MARKERS of them, whose rewrite would hold the page (the caller then
+   * completes them). `completeMarkers`, or a later update that is not a `point` change or (below
+   * HEAVY_MARKERS) is one without `deferMarkers`, brings the rest up to date.
    */
   update(doc: PathDocument, change?: Change, deferMarkers?: boolean): void;
   /**
@@ -182,6 +184,8 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
   /** While markers are deferred: the viewport, each segment's meeting it (valid when `flagsValid`), the runs. */
   let viewport: WorldRect | null = null;
   let hidden: HiddenBox | null = null;
+  /** The point the last `point` change moved (−1: the last change was another), for `hidden` (see HiddenBox). */
+  let moving = -1;
   let flags = new Uint8Array(0);
   let flagsValid = false;
   let runs = new Int32Array(0);
@@ -222,10 +226,10 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
       flagsValid = false;
     } else if (!flagsValid || flags.length !== count) {
       if (flags.length !== count) flags = new Uint8Array(count);
-      p.markVisibleSegments(sp, viewport, flags, 0, sp.segmentCount - 1, hidden);
+      p.markVisibleSegments(sp, viewport, flags, 0, sp.segmentCount - 1, hidden, moving);
       flagsValid = true;
     } else if (last >= first) {
-      p.markVisibleSegments(sp, viewport, flags, first, last, hidden);
+      p.markVisibleSegments(sp, viewport, flags, first, last, hidden, moving);
     }
     if (runs.length < count + 3) runs = new Int32Array(count + 3);
     const total = markers.length / 2;
@@ -314,6 +318,7 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
     timings.interpolationMs = interpolation;
     timings.parameterisationMs = parameterisation;
     lastUpdate = 'full';
+    moving = -1;
     derived = true;
   }
 
@@ -329,6 +334,7 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
     timings.interpolationMs = 0;
     timings.parameterisationMs = 0;
     lastUpdate = 'full';
+    moving = -1;
     derived = false;
   }
 
@@ -361,7 +367,9 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
     p.resample(sp, s.grain, range.first, range.last, samples);
     const t3 = performance.now();
     const closed = isClosed(next.points.length, s);
-    if (deferMarkers && s.arcLength && markers.length / 2 > DEFER_MARKERS) {
+    moving = index;
+    const along = s.arcLength ? markers.length / 2 : 0;
+    if ((deferMarkers && along > DEFER_MARKERS) || along > HEAVY_MARKERS) {
       viewportMarkers(p, s, closed, sp, table, range.first, range.last);
     } else {
       if (range.last >= range.first || markerRunsView !== null) {
@@ -371,7 +379,7 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
       // The segments that changed shape meet the viewport anew (an undo of a drag puts them back): flags kept
       // for a later drag must say so, or its runs leave out the markers on them.
       if (flagsValid && viewport !== null && range.last >= range.first) {
-        p.markVisibleSegments(sp, viewport, flags, range.first, range.last, hidden);
+        p.markVisibleSegments(sp, viewport, flags, range.first, range.last, hidden, moving);
       }
     }
     spline = sp;

@@ -8,8 +8,11 @@ const SLICE_MS = 30;
 export interface PathStoreEvents {
   /** A large document started (`doc`) or stopped (null) waiting for its geometry. */
   readonly onPending?: (doc: PathDocument | null) => void;
-  /** A run of merged edits ended (a drag, a slider released); every marker is current again by then. */
-  readonly onEndMerge?: () => void;
+  /**
+   * Every marker is current again: a run of merged edits ended (a drag, a slider released), or the markers a
+   * lone move of a long path deferred (PathModel.update) were completed in slices after it.
+   */
+  readonly onMarkersCurrent?: () => void;
 }
 
 /**
@@ -35,7 +38,7 @@ export function createPathStore(
   onError: (error: unknown) => void,
   events: PathStoreEvents = {},
 ): Store {
-  const { onPending, onEndMerge } = events;
+  const { onPending, onMarkersCurrent } = events;
   store.subscribe((doc, change) => {
     if (model.doc === doc) return;
     try {
@@ -60,8 +63,8 @@ export function createPathStore(
     finish: () => void;
   } | null = null;
   /**
-   * The markers a drag deferred, completed in slices after it ended. An edit meanwhile that moves the model
-   * to another document ends it without effect (the model then completes or defers them itself).
+   * The markers a drag or a lone move deferred, completed in slices after it. An edit meanwhile that moves
+   * the model to another document ends it without effect (the model then completes or defers them itself).
    */
   let markerJob: { steps: Generator<void, boolean, void> } | null = null;
   const runMarkers = (current: NonNullable<typeof markerJob>): void => {
@@ -81,7 +84,22 @@ export function createPathStore(
       return;
     }
     markerJob = null;
-    if (r.value) onEndMerge?.();
+    if (r.value) onMarkersCurrent?.();
+  };
+  /** Brings the deferred markers up to date, in slices when that is heavy, then tells the app. */
+  const completeMarkers = (): void => {
+    const steps = model.completeMarkersSteps();
+    if (steps !== null) {
+      markerJob = { steps };
+      setTimeout(runMarkers, 0, markerJob);
+      return;
+    }
+    model.completeMarkers();
+    onMarkersCurrent?.();
+  };
+  /** After a change that is not part of a merged run: the markers a lone move of a long path deferred. */
+  const afterLoneChange = (): void => {
+    if (model.markerRuns !== null && !store.merging) completeMarkers();
   };
 
   /** Whether a commit with merge key `merge` would join the base store's current undo step (see createStore). */
@@ -148,7 +166,11 @@ export function createPathStore(
       onError(error);
       return false;
     }
-    if (steps === null) return store.travel(shift);
+    if (steps === null) {
+      const moved = store.travel(shift);
+      afterLoneChange();
+      return moved;
+    }
     const current = {
       doc: target,
       shift,
@@ -206,6 +228,7 @@ export function createPathStore(
       }
       if (steps === null) {
         store.commit(next, options);
+        if (options.merge === undefined) afterLoneChange();
         return;
       }
       const current = {
@@ -228,14 +251,7 @@ export function createPathStore(
       // A merged commit still pending belongs to the run being ended: the run ends once it has landed.
       if (job !== null && job.merge !== undefined) job.mergeEnded = true;
       else store.endMerge();
-      const steps = model.completeMarkersSteps();
-      if (steps !== null) {
-        markerJob = { steps };
-        setTimeout(runMarkers, 0, markerJob);
-        return;
-      }
-      model.completeMarkers();
-      onEndMerge?.();
+      completeMarkers();
     },
     undo: () => travel(1),
     redo: () => travel(-1),

@@ -11,9 +11,11 @@ export interface WorldRect {
 
 /**
  * Whether a marker anywhere in the world box left … right × top … bottom (px) would be hidden where it is
- * drawn (under something opaque drawn over the markers): markers only there need not be current.
+ * drawn (under something opaque drawn over the markers): markers only there need not be current. `moving`:
+ * the index of a point that moved since what hides them was drawn (−1: none); what that point, and the points
+ * drawn with it while it moves, covered is not counted as hiding anything.
  */
-export type HiddenBox = (left: number, top: number, right: number, bottom: number) => boolean;
+export type HiddenBox = (left: number, top: number, right: number, bottom: number, moving: number) => boolean;
 
 const range = new Float64Array(4);
 
@@ -26,7 +28,7 @@ export function segmentMeets(coefficients: Float64Array, i: number, rect: WorldR
 /**
  * Sets `flags[i]` to 1 where segment i of `spline` meets `rect` and to 0 where not, for i = first … last
  * (inclusive; past the last segment it wraps, as on a closed curve). With `hidden`, a segment whose exact
- * bounding box it calls hidden is 0 too.
+ * bounding box it calls hidden (point `moving` moving) is 0 too.
  */
 export function markVisibleSegments(
   spline: Spline,
@@ -35,13 +37,15 @@ export function markVisibleSegments(
   first = 0,
   last = spline.segmentCount - 1,
   hidden: HiddenBox | null = null,
+  moving = -1,
 ): void {
   const count = spline.segmentCount;
   const c = spline.coefficients;
   for (let r = first; r <= last; r++) {
     const i = r % count;
     // segmentMeets leaves the segment's box in `range`: x from, to, y from, to.
-    const shows = segmentMeets(c, i, rect) && !(hidden !== null && hidden(range[0]!, range[2]!, range[1]!, range[3]!));
+    const shows =
+      segmentMeets(c, i, rect) && !(hidden !== null && hidden(range[0]!, range[2]!, range[1]!, range[3]!, moving));
     flags[i] = shows ? 1 : 0;
   }
 }

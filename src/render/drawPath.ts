@@ -52,7 +52,7 @@ export interface LiveRegion {
 }
 
 /** Points within this many indices of the moving one are drawn live (they may sit under a live segment). */
-const LIVE_POINT_REACH = 3;
+export const LIVE_POINT_REACH = 3;
 
 /** Which part of the picture to draw: everything, everything but a live region, or only the region. */
 export type PathPart = { kind: 'all' } | { kind: 'except'; live: LiveRegion } | { kind: 'only'; live: LiveRegion };

@@ -2,9 +2,10 @@ import type { View } from '../view';
 import { setScreenTransform, setWorldTransform, type Ctx2D } from './context';
 import { drawGrid } from './drawGrid';
 import type { HiddenBox } from '../path';
-import { createOccluder, occluded, type Occluder } from './occluder';
+import { createOccluder, OCCLUDER_CELL, occluded, type Occluder } from './occluder';
 import {
   DOT_BUDGET,
+  LIVE_POINT_REACH,
   drawHint,
   drawPath,
   pathLayers,
@@ -56,9 +57,10 @@ export interface StaticLayer {
    */
   readonly pointsOpaque: Occluder | null;
   /**
-   * The same, for the markers, in world px, when split (null otherwise): whether a marker anywhere in a box
-   * would be hidden under the points layer (PathModel.setHidden). A new function whenever the points are
-   * redrawn.
+   * For the markers, in world px, whenever the points have a canvas of their own (null otherwise): whether
+   * a marker anywhere in a box would be hidden under the points layer (PathModel.setHidden), not counting
+   * what the moving point and the points drawn live with it (LIVE_POINT_REACH) cover there. A new function
+   * whenever the points are redrawn.
    */
   readonly hiddenMarkers: HiddenBox | null;
   /** How many times the layer was redrawn (for tests and benchmarks). */
@@ -211,6 +213,8 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
   /** How many times the points canvas was drawn: pointsOpaque changes each time. */
   let pointsDrawn = 0;
   let hiddenMarkers: HiddenBox | null = null;
+  /** Whether the last update drew the points on pointsCanvas. */
+  let pointsCached = false;
   /**
    * The occluder the base's polygon was drawn under (null: none) and pointsDrawn then: the base is redrawn
    * when either differs, so that it never leaves out what the points no longer cover.
@@ -274,14 +278,31 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
       ox = t.e,
       oy = t.f;
     const markerReach = (THEME.markerRadius + 1.5) * scene.dpr;
-    hiddenMarkers = (left, top, right, bottom) =>
-      occluded(
-        opaque,
-        k * left + ox - markerReach,
-        k * top + oy - markerReach,
-        k * right + ox + markerReach,
-        k * bottom + oy + markerReach,
-      );
+    // A moving point's stamp, and those of the points drawn live with it, reach this far into the blocks
+    // around them: what they made opaque there is not counted.
+    const stampReach = reach + OCCLUDER_CELL;
+    const { points, closed } = scene.picture;
+    const n = points.length;
+    hiddenMarkers = (left, top, right, bottom, moving) => {
+      const x0 = k * left + ox - markerReach,
+        y0 = k * top + oy - markerReach,
+        x1 = k * right + ox + markerReach,
+        y1 = k * bottom + oy + markerReach;
+      if (moving >= 0 && moving < n) {
+        for (let d = -LIVE_POINT_REACH; d <= LIVE_POINT_REACH; d++) {
+          let i = moving + d;
+          if (closed) i = (i + n) % n;
+          else if (i < 0 || i >= n) continue;
+          const p = points[i]!;
+          const cx = k * p.x + ox,
+            cy = k * p.y + oy;
+          if (cx + stampReach >= x0 && cx - stampReach <= x1 && cy + stampReach >= y0 && cy - stampReach <= y1) {
+            return false;
+          }
+        }
+      }
+      return occluded(opaque, x0, y0, x1, y1);
+    };
   }
 
   return {
@@ -310,7 +331,7 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
       return split ? pointsOpaque : null;
     },
     get hiddenMarkers() {
-      return split ? hiddenMarkers : null;
+      return pointsCached ? hiddenMarkers : null;
     },
     update(scene) {
       if (
@@ -332,6 +353,7 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
       const wasSplit = split;
       split = scene.live !== null && pic.markersAlongPath && pic.showMarkers && pic.markers.length > 0;
       const cachePoints = split || (screenBudget.on && pic.points.length > DOT_BUDGET);
+      pointsCached = cachePoints;
       // The points first, when they have a canvas of their own: what is drawn under them then leaves out
       // what they will cover opaque (composited over it below, or by the frame when split).
       if (cachePoints && !sameKey(pointsKey, scene, false)) {

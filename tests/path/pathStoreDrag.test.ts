@@ -45,7 +45,7 @@ describe('the path store during a drag', () => {
         (e) => {
           throw e;
         },
-        { onEndMerge: () => ended.push(model.markerRuns === null) },
+        { onMarkersCurrent: () => ended.push(model.markerRuns === null) },
       );
       const doc = serpentine(n);
       if (n > 20_000) {
@@ -183,5 +183,85 @@ describe('a drag after an undo of another drag', () => {
       expect(model.markers[2 * k + 1]).toBe(y);
     }
     expect(inView).toBeGreaterThan(0);
+  });
+});
+
+describe('a lone move of a point of a path with more than 100,000 markers along it', () => {
+  it('defers the markers off screen and completes them in slices, for the move and for its undo', async () => {
+    // 12,000 points at density 10: 119,991 markers, whose rewrite at once would hold the page.
+    const doc: PathDocument = { ...serpentine(12_000), settings: { ...serpentine(1).settings, density: 10 } };
+    const model = createPathModel(math, MODEL_PARTS);
+    const told: boolean[] = [];
+    const store = createPathStore(
+      createStore(EMPTY_DOCUMENT),
+      model,
+      (e) => {
+        throw e;
+      },
+      { onMarkersCurrent: () => told.push(model.markerRuns === null) },
+    );
+    const landed = new Promise<void>((resolve) => {
+      const stop = store.subscribe(() => {
+        stop();
+        resolve();
+      });
+    });
+    store.commit(doc);
+    await landed;
+    expect(model.markers.length / 2).toBe(119_991);
+    model.setViewport({ left: 0, top: 0, right: 200, bottom: 200 });
+    const untilTold = (n: number): Promise<void> =>
+      new Promise((resolve) => {
+        const wait = (): void => {
+          if (told.length >= n) resolve();
+          else setTimeout(wait, 5);
+        };
+        wait();
+      });
+    /** The markers of a full recompute of `d`. */
+    const fresh = (d: PathDocument): Float64Array => {
+      const m = createPathModel(math, MODEL_PARTS);
+      const steps = m.updateSteps(d)!;
+      while (!steps.next().done);
+      return m.markers;
+    };
+    const edit = movePoint(doc, 50, { x: 320, y: 14 });
+    store.commit(edit.doc, { change: edit.change });
+    expect(model.lastUpdate).toBe('partial');
+    expect(model.markerRuns, 'deferred after the move').not.toBeNull();
+    expect(told).toEqual([]);
+    await untilTold(1);
+    expect(told, 'told once, every marker current').toEqual([true]);
+    const moved = fresh(edit.doc);
+    const tol = 1e-9 * model.arc.length;
+    for (let i = 0; i < moved.length; i++) expect(Math.abs(model.markers[i]! - moved[i]!)).toBeLessThanOrEqual(tol);
+    expect(store.undo()).toBe(true);
+    expect(store.doc).toBe(doc);
+    expect(model.markerRuns, 'deferred after the undo').not.toBeNull();
+    await untilTold(2);
+    expect(told).toEqual([true, true]);
+    const back = fresh(doc);
+    for (let i = 0; i < back.length; i++) expect(Math.abs(model.markers[i]! - back[i]!)).toBeLessThanOrEqual(tol);
+  }, 60_000);
+
+  it('on a path with fewer, rewrites them all at once', () => {
+    const doc = serpentine(6000);
+    const model = createPathModel(math, MODEL_PARTS);
+    const told: boolean[] = [];
+    const store = createPathStore(
+      createStore(EMPTY_DOCUMENT),
+      model,
+      (e) => {
+        throw e;
+      },
+      { onMarkersCurrent: () => told.push(true) },
+    );
+    store.commit(doc);
+    model.setViewport({ left: 0, top: 0, right: 200, bottom: 200 });
+    const edit = movePoint(doc, 50, { x: 320, y: 14 });
+    store.commit(edit.doc, { change: edit.change });
+    expect(model.lastUpdate).toBe('partial');
+    expect(model.markerRuns).toBeNull();
+    expect(told).toEqual([]);
   });
 });
