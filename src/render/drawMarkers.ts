@@ -117,7 +117,8 @@ const EVERY = new Int32Array(2);
  * where as many stamped or filled dots cost 10–20 ms in a software-rendering browser. Beyond SNAP_BUDGET
  * markers, a marker centred deep inside the blocks that `hiddenBy` (made for this canvas) says a layer drawn
  * later covers is left out, with the markers after it that `spacing` (world px, an upper bound on the distance
- * between consecutive markers; 0: none known) puts within a block of it.
+ * between consecutive markers; 0: none known) puts within a block of it; with `spacing`, the markers after
+ * one off the canvas that cannot have reached it yet are passed over unread.
  */
 export function drawMarkers(
   ctx: Ctx2D,
@@ -163,6 +164,9 @@ export function drawMarkers(
   // Markers that follow one centred in an inner2 block and lie less than a block from it are hidden too:
   // consecutive markers are at most `spacing` world px apart, so the next `jump` are.
   const jump = spacing > 0 && test === null ? Math.max(0, Math.ceil(CELL / (spacing * Math.abs(ta))) - 1) : 0;
+  // Markers after one that lies off the canvas, `out` device px beyond its reach, are off it too while
+  // consecutive markers, at most `spacing` world px apart, cannot have come back.
+  const step = budget && spacing > 0 && test === null ? spacing * Math.max(Math.abs(ta), Math.abs(td)) : 0;
   // And the markers after one drawn that lie within NEAR of it are left out without being looked at.
   const nearJump =
     discs !== null && spacing > 0 && test === null ? Math.max(0, Math.ceil(NEAR / (spacing * Math.abs(ta))) - 1) : 0;
@@ -176,6 +180,13 @@ export function drawMarkers(
       if (test && !test(k)) continue;
       const cx = ta * markers[2 * k]! + te;
       const cy = td * markers[2 * k + 1]! + tf;
+      if (step > 0) {
+        const out = Math.max(-(cx + reach + 1), cx - reach - 1 - W, -(cy + reach + 1), cy - reach - 1 - H);
+        if (out > 0) {
+          k += Math.ceil(out / step) - 1;
+          continue;
+        }
+      }
       if (Math.abs(cx - lx) < near && Math.abs(cy - ly) < near) continue;
       // Deep in what `hiddenBy` covers, one look-up: the disc lies within a block of its centre's.
       if (inner !== null && cx >= 0 && cy >= 0 && cx < W && cy < H) {

@@ -142,20 +142,6 @@ export function drawPath(
   const right = budget ? (ctx.canvas.width - t.e) / t.a + margin : Infinity;
   const top = budget ? (0 - t.f) / t.d - margin : -Infinity;
   const bottom = budget ? (ctx.canvas.height - t.f) / t.d + margin : Infinity;
-  const onCanvas = (first: number, end: number): boolean => {
-    // Most runs have an end on the canvas: then no need to look at the samples between.
-    const fx = samples[first]!,
-      fy = samples[first + 1]!,
-      ex = samples[end]!,
-      ey = samples[end + 1]!;
-    if (
-      (fx >= left && fx <= right && fy >= top && fy <= bottom) ||
-      (ex >= left && ex <= right && ey >= top && ey <= bottom)
-    )
-      return true;
-    samplesBox(samples, first, end, box);
-    return box[1]! >= left && box[0]! <= right && box[3]! >= top && box[2]! <= bottom;
-  };
   const hidden = budget ? (layers.hiddenBy ?? null) : null;
   toDevice[0] = t.a;
   toDevice[1] = t.e;
@@ -167,6 +153,25 @@ export function drawPath(
   // The curve's coefficients, which give each segment's exact box, when they are there for every segment.
   const coefficients =
     pic.coefficients !== undefined && pic.coefficients.length >= 8 * segments ? pic.coefficients : null;
+  /** Whether segment i's samples can show on the canvas. */
+  const onCanvas = (i: number): boolean => {
+    // Most segments have an end on the canvas: then no need to look at the samples between.
+    const first = 2 * i * grain,
+      end = 2 * (i + 1) * grain;
+    const fx = samples[first]!,
+      fy = samples[first + 1]!,
+      ex = samples[end]!,
+      ey = samples[end + 1]!;
+    if (
+      (fx >= left && fx <= right && fy >= top && fy <= bottom) ||
+      (ex >= left && ex <= right && ey >= top && ey <= bottom)
+    )
+      return true;
+    // The segment's exact box holds its samples, and costs a few operations rather than a look at each.
+    if (coefficients !== null) segmentBox(coefficients, i, box);
+    else samplesBox(samples, first, end, box);
+    return box[1]! >= left && box[0]! <= right && box[3]! >= top && box[2]! <= bottom;
+  };
 
   ctx.lineJoin = 'round';
   ctx.lineCap = 'round';
@@ -257,11 +262,9 @@ export function drawPath(
       if (!raster) ctx.stroke();
     };
     for (let i = 0; i < segments; i++) {
-      const first = 2 * i * grain,
-        end = 2 * (i + 1) * grain;
       if (
         !want(segLive(i)) ||
-        (budget && !onCanvas(first, end)) ||
+        (budget && !onCanvas(i)) ||
         (hidden !== null && strokeHidden(hidden, samples, coefficients, i, grain, curveReach))
       ) {
         if (drawing) endRun();
