@@ -189,6 +189,8 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
   let flags = new Uint8Array(0);
   let flagsValid = false;
   let runs = new Int32Array(0);
+  /** A copy of the runs current before viewportMarkers recomputes them with the geometry unchanged. */
+  let kept = new Int32Array(0);
   let markerRunsView: Int32Array | null = null;
   let version = 0;
   let lastUpdate: PathModel['lastUpdate'] = 'none';
@@ -209,6 +211,8 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
   /**
    * Rewrites the markers of `sp` (arc length on) that can lie in the viewport, after segments first … last
    * changed shape (their flags are refreshed; all flags when they are not valid), and records their runs.
+   * With `sameGeometry` (the viewport or what hides markers changed, not the path), the markers of the runs
+   * current until then hold their positions already: only the others are written.
    */
   function viewportMarkers(
     p: ModelParts,
@@ -218,6 +222,7 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
     table: ArcLength,
     first: number,
     last: number,
+    sameGeometry = false,
   ): void {
     const count = sp.segmentCount;
     if (viewport === null) {
@@ -232,12 +237,30 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
       p.markVisibleSegments(sp, viewport, flags, first, last, hidden, moving);
     }
     if (runs.length < count + 3) runs = new Int32Array(count + 3);
+    let keptPairs = 0;
+    if (sameGeometry && markerRunsView !== null) {
+      if (kept.length < runs.length) kept = new Int32Array(runs.length);
+      kept.set(markerRunsView);
+      keptPairs = markerRunsView.length / 2;
+    }
     const total = markers.length / 2;
     const step = table.length / (s.density * count);
+    const write = (from: number, to: number): void => {
+      p.sampleEqualDistances(table, step, to, markers, !closed && to === total, from);
+    };
     const pairs = p.markerRuns(flags, table, step, total, closed, runs);
+    // Both lists of runs ascend: one pass writes the parts of each new run that no kept run covers.
+    let j = 0;
     for (let r = 0; r < pairs; r++) {
-      const to = runs[2 * r + 1]!;
-      p.sampleEqualDistances(table, step, to, markers, !closed && to === total, runs[2 * r]);
+      const from = runs[2 * r]!,
+        to = runs[2 * r + 1]!;
+      while (j < keptPairs && kept[2 * j + 1]! <= from) j++;
+      let at = from;
+      for (let q = j; q < keptPairs && kept[2 * q]! < to; q++) {
+        if (kept[2 * q]! > at) write(at, kept[2 * q]!);
+        at = Math.max(at, kept[2 * q + 1]!);
+      }
+      if (at < to) write(at, to);
     }
     markerRunsView = runs.subarray(0, 2 * pairs);
   }
@@ -469,7 +492,7 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
       viewport = rect;
       flagsValid = false;
       if (markerRunsView === null || doc === null || parts === null) return false;
-      viewportMarkers(parts, doc.settings, isClosed(doc.points.length, doc.settings), spline, arc, 0, -1);
+      viewportMarkers(parts, doc.settings, isClosed(doc.points.length, doc.settings), spline, arc, 0, -1, true);
       return true;
     },
     setHidden(next) {
@@ -477,7 +500,7 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
       hidden = next;
       flagsValid = false;
       if (markerRunsView === null || doc === null || parts === null) return false;
-      viewportMarkers(parts, doc.settings, isClosed(doc.points.length, doc.settings), spline, arc, 0, -1);
+      viewportMarkers(parts, doc.settings, isClosed(doc.points.length, doc.settings), spline, arc, 0, -1, true);
       return true;
     },
     completeMarkersSteps() {

@@ -167,6 +167,53 @@ describe('markers deferred during a drag', () => {
     for (let i = 0; i < expected.length; i++) expectClose(model.markers[i]!, expected[i]!, 1e-9, `coordinate ${i}`);
   });
 
+  it('a new viewport or hidden test writes only the markers that were not current already', () => {
+    let written = 0;
+    const parts = {
+      ...MODEL_PARTS,
+      sampleEqualDistances: (...args: Parameters<typeof MODEL_PARTS.sampleEqualDistances>) => {
+        written += args[2] - (args[5] ?? 0);
+        MODEL_PARTS.sampleEqualDistances(...args);
+      },
+    };
+    const model = createPathModel(math, parts);
+    const doc = serpentine(1500);
+    model.update(doc);
+    const rect = { left: -50, top: -50, right: 600, bottom: 600 };
+    model.setViewport(rect);
+    const d = drag(model, doc, 700, 1, 3, 5);
+    const cover = { left: 100, top: 100, right: 300, bottom: 400 };
+    const hidden = (l: number, t: number, r: number, b: number): boolean =>
+      l >= cover.left && r <= cover.right && t >= cover.top && b <= cover.bottom;
+    // Hiding more leaves fewer markers to keep current: none is written.
+    written = 0;
+    expect(model.setHidden(hidden)).toBe(true);
+    expect(written).toBe(0);
+    // Hiding nothing again writes those under the cover only, and every marker in the viewport is current.
+    const runs = (): number => {
+      const r = model.markerRuns!;
+      let n = 0;
+      for (let i = 0; i < r.length; i += 2) n += r[i + 1]! - r[i]!;
+      return n;
+    };
+    const before = runs();
+    expect(model.setHidden(null)).toBe(true);
+    expect(written).toBe(runs() - before);
+    expect(written).toBeGreaterThan(1000);
+    expectViewportCurrent(model, d, rect);
+    // A smaller viewport inside it needs no marker written; one shifted from there, its markers outside it.
+    written = 0;
+    const corner = { left: -50, top: -50, right: 200, bottom: 200 };
+    expect(model.setViewport(corner)).toBe(true);
+    expect(written).toBe(0);
+    expectViewportCurrent(model, d, corner);
+    const shifted = { left: 100, top: 100, right: 350, bottom: 350 };
+    expect(model.setViewport(shifted)).toBe(true);
+    expect(written).toBeGreaterThan(0);
+    expect(written).toBeLessThan(runs());
+    expectViewportCurrent(model, d, shifted);
+  });
+
   it('without a viewport every marker stays current', () => {
     const model = createPathModel(math, MODEL_PARTS);
     const doc = serpentine(1500);
