@@ -10,7 +10,6 @@ import {
   parameterize,
   parameterizeSteps,
   reparameterize,
-  sampleEqualDistances,
   sampleSpline,
   updateSpline,
 } from '../spline';
@@ -18,7 +17,7 @@ import { writeMarkers } from './markers';
 import { writeMarkersSteps } from './markerSteps';
 import type { PathMath } from './pathModel';
 import { resample } from './resample';
-import { markerRuns, markVisibleSegments } from './visibleMarkers';
+import { markVisibleSegments, viewportMarkers } from './visibleMarkers';
 
 /**
  * The functions of MODEL_PARTS, as the path model calls them: a PathMath whose createSpline has every curve
@@ -35,9 +34,8 @@ export interface ModelParts extends PathMath {
   readonly parameterizeSteps: typeof parameterizeSteps;
   readonly resample: typeof resample;
   readonly writeMarkersSteps: typeof writeMarkersSteps;
-  readonly markerRuns: typeof markerRuns;
   readonly markVisibleSegments: typeof markVisibleSegments;
-  readonly sampleEqualDistances: typeof sampleEqualDistances;
+  readonly viewportMarkers: typeof viewportMarkers;
 }
 
 export const MODEL_PARTS: ModelParts = {
@@ -51,7 +49,6 @@ export const MODEL_PARTS: ModelParts = {
   parameterizeSteps,
   resample,
   writeMarkersSteps,
-  markerRuns,
   markVisibleSegments,
-  sampleEqualDistances,
+  viewportMarkers,
 };

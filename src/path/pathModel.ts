@@ -14,7 +14,7 @@ import { splineFromCoefficients } from '../spline/splineFromCoefficients';
 import { markerCoordinates } from './markerCoordinates';
 import type { writeMarkers } from './markers';
 import type { ModelParts } from './modelParts';
-import type { HiddenBox, WorldRect } from './visibleMarkers';
+import type { DeferredMarkers, HiddenBox, WorldRect } from './visibleMarkers';
 import { sameCurve, splineOptions } from './splineOptions';
 
 /**
@@ -181,16 +181,17 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
   let arc = noSegmentsArc(DEFAULT_SETTINGS.arcMethod);
   let derived = math !== null || parts !== null;
   let markersAlongPath = DEFAULT_SETTINGS.arcLength;
-  /** While markers are deferred: the viewport, each segment's meeting it (valid when `flagsValid`), the runs. */
-  let viewport: WorldRect | null = null;
-  let hidden: HiddenBox | null = null;
-  /** The point the last `point` change moved (−1: the last change was another), for `hidden` (see HiddenBox). */
-  let moving = -1;
-  let flags = new Uint8Array(0);
-  let flagsValid = false;
-  let runs = new Int32Array(0);
-  /** A copy of the runs current before viewportMarkers recomputes them with the geometry unchanged. */
-  let kept = new Int32Array(0);
+  /** What deferring the markers keeps (see DeferredMarkers). */
+  const deferred: DeferredMarkers = {
+    viewport: null,
+    hidden: null,
+    moving: -1,
+    flags: new Uint8Array(0),
+    flagsValid: false,
+    runs: new Int32Array(0),
+    kept: new Int32Array(0),
+    fresh: new Int32Array(0),
+  };
   let markerRunsView: Int32Array | null = null;
   let version = 0;
   let lastUpdate: PathModel['lastUpdate'] = 'none';
@@ -208,61 +209,11 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
     markerRunsView = null;
   }
 
-  /**
-   * Rewrites the markers of `sp` (arc length on) that can lie in the viewport, after segments first … last
-   * changed shape (their flags are refreshed; all flags when they are not valid), and records their runs.
-   * With `sameGeometry` (the viewport or what hides markers changed, not the path), the markers of the runs
-   * current until then hold their positions already: only the others are written.
-   */
-  function viewportMarkers(
-    p: ModelParts,
-    s: Settings,
-    closed: boolean,
-    sp: Spline,
-    table: ArcLength,
-    first: number,
-    last: number,
-    sameGeometry = false,
-  ): void {
-    const count = sp.segmentCount;
-    if (viewport === null) {
-      if (flags.length !== count) flags = new Uint8Array(count);
-      flags.fill(1);
-      flagsValid = false;
-    } else if (!flagsValid || flags.length !== count) {
-      if (flags.length !== count) flags = new Uint8Array(count);
-      p.markVisibleSegments(sp, viewport, flags, 0, sp.segmentCount - 1, hidden, moving);
-      flagsValid = true;
-    } else if (last >= first) {
-      p.markVisibleSegments(sp, viewport, flags, first, last, hidden, moving);
-    }
-    if (runs.length < count + 3) runs = new Int32Array(count + 3);
-    let keptPairs = 0;
-    if (sameGeometry && markerRunsView !== null) {
-      if (kept.length < runs.length) kept = new Int32Array(runs.length);
-      kept.set(markerRunsView);
-      keptPairs = markerRunsView.length / 2;
-    }
-    const total = markers.length / 2;
-    const step = table.length / (s.density * count);
-    const write = (from: number, to: number): void => {
-      p.sampleEqualDistances(table, step, to, markers, !closed && to === total, from);
-    };
-    const pairs = p.markerRuns(flags, table, step, total, closed, runs);
-    // Both lists of runs ascend: one pass writes the parts of each new run that no kept run covers.
-    let j = 0;
-    for (let r = 0; r < pairs; r++) {
-      const from = runs[2 * r]!,
-        to = runs[2 * r + 1]!;
-      while (j < keptPairs && kept[2 * j + 1]! <= from) j++;
-      let at = from;
-      for (let q = j; q < keptPairs && kept[2 * q]! < to; q++) {
-        if (kept[2 * q]! > at) write(at, kept[2 * q]!);
-        at = Math.max(at, kept[2 * q + 1]!);
-      }
-      if (at < to) write(at, to);
-    }
-    markerRunsView = runs.subarray(0, 2 * pairs);
+  /** The deferred markers after a change of the viewport or of what hides them, the path unchanged. */
+  function rewriteInView(): void {
+    const s = doc!.settings;
+    const closed = isClosed(doc!.points.length, s);
+    markerRunsView = parts!.viewportMarkers(deferred, spline, arc, s.density, closed, markers, markerRunsView, 0, -1);
   }
 
   function full(next: PathDocument): void {
@@ -335,13 +286,13 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
     markers = nextMarkers;
     markersAlongPath = s.arcLength;
     markerRunsView = null;
-    flagsValid = false;
+    deferred.flagsValid = false;
     spline = sp;
     arc = table;
     timings.interpolationMs = interpolation;
     timings.parameterisationMs = parameterisation;
     lastUpdate = 'full';
-    moving = -1;
+    deferred.moving = -1;
     derived = true;
   }
 
@@ -351,13 +302,13 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
     markers = markerBuffer.subarray(0, 0);
     markersAlongPath = s.arcLength;
     markerRunsView = null;
-    flagsValid = false;
+    deferred.flagsValid = false;
     spline = EMPTY_SPLINE;
     arc = noSegmentsArc(s.arcMethod);
     timings.interpolationMs = 0;
     timings.parameterisationMs = 0;
     lastUpdate = 'full';
-    moving = -1;
+    deferred.moving = -1;
     derived = false;
   }
 
@@ -390,10 +341,20 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
     p.resample(sp, s.grain, range.first, range.last, samples);
     const t3 = performance.now();
     const closed = isClosed(next.points.length, s);
-    moving = index;
+    deferred.moving = index;
     const along = s.arcLength ? markers.length / 2 : 0;
     if ((deferMarkers && along > DEFER_MARKERS) || along > HEAVY_MARKERS) {
-      viewportMarkers(p, s, closed, sp, table, range.first, range.last);
+      markerRunsView = p.viewportMarkers(
+        deferred,
+        sp,
+        table,
+        s.density,
+        closed,
+        markers,
+        null,
+        range.first,
+        range.last,
+      );
     } else {
       if (range.last >= range.first || markerRunsView !== null) {
         p.writeMarkers(s, closed, sp, table, markers, range.first, range.last);
@@ -401,8 +362,9 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
       }
       // The segments that changed shape meet the viewport anew (an undo of a drag puts them back): flags kept
       // for a later drag must say so, or its runs leave out the markers on them.
-      if (flagsValid && viewport !== null && range.last >= range.first) {
-        p.markVisibleSegments(sp, viewport, flags, range.first, range.last, hidden, moving);
+      const { viewport } = deferred;
+      if (deferred.flagsValid && viewport !== null && range.last >= range.first) {
+        p.markVisibleSegments(sp, viewport, deferred.flags, range.first, range.last, deferred.hidden, index);
       }
     }
     spline = sp;
@@ -478,6 +440,7 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
       if (recomputed) version++;
     },
     setViewport(rect) {
+      const viewport = deferred.viewport;
       if (
         rect === viewport ||
         (rect !== null &&
@@ -489,18 +452,18 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
       ) {
         return false;
       }
-      viewport = rect;
-      flagsValid = false;
+      deferred.viewport = rect;
+      deferred.flagsValid = false;
       if (markerRunsView === null || doc === null || parts === null) return false;
-      viewportMarkers(parts, doc.settings, isClosed(doc.points.length, doc.settings), spline, arc, 0, -1, true);
+      rewriteInView();
       return true;
     },
     setHidden(next) {
-      if (next === hidden) return false;
-      hidden = next;
-      flagsValid = false;
+      if (next === deferred.hidden) return false;
+      deferred.hidden = next;
+      deferred.flagsValid = false;
       if (markerRunsView === null || doc === null || parts === null) return false;
-      viewportMarkers(parts, doc.settings, isClosed(doc.points.length, doc.settings), spline, arc, 0, -1, true);
+      rewriteInView();
       return true;
     },
     completeMarkersSteps() {

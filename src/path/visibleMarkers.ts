@@ -1,4 +1,4 @@
-import type { ArcLength, Spline } from '../spline';
+import { sampleEqualDistances, type ArcLength, type Spline } from '../spline';
 import { segmentBox } from './segmentBox';
 
 /** A rectangle of the world, px: what the canvas shows, widened by the largest thing drawn there. */
@@ -94,4 +94,104 @@ export function markerRuns(
     }
   }
   return pairs;
+}
+
+/**
+ * The parts of the runs [from, to) in `runs` (`pairs` of them) that no run of `kept` (`keptPairs`) covers, both
+ * ascending and disjoint, written to `out` as pairs, ascending; returns their number. `out` must hold
+ * 2 · (pairs + keptPairs) numbers.
+ */
+export function uncoveredRuns(
+  runs: Int32Array,
+  pairs: number,
+  kept: Int32Array,
+  keptPairs: number,
+  out: Int32Array,
+): number {
+  let n = 0;
+  let j = 0;
+  for (let r = 0; r < pairs; r++) {
+    const from = runs[2 * r]!,
+      to = runs[2 * r + 1]!;
+    while (j < keptPairs && kept[2 * j + 1]! <= from) j++;
+    let at = from;
+    for (let q = j; q < keptPairs && kept[2 * q]! < to; q++) {
+      if (kept[2 * q]! > at) {
+        out[2 * n] = at;
+        out[2 * n + 1] = kept[2 * q]!;
+        n++;
+      }
+      at = Math.max(at, kept[2 * q + 1]!);
+    }
+    if (at < to) {
+      out[2 * n] = at;
+      out[2 * n + 1] = to;
+      n++;
+    }
+  }
+  return n;
+}
+
+/**
+ * What the path model keeps while the markers along the path are deferred (PathModel.markerRuns): the
+ * viewport (null: all of the world), what hides markers and the point moving (HiddenBox), each segment's
+ * meeting the viewport (`flags`, valid when `flagsValid`), and the buffers of the runs.
+ */
+export interface DeferredMarkers {
+  viewport: WorldRect | null;
+  hidden: HiddenBox | null;
+  moving: number;
+  flags: Uint8Array;
+  flagsValid: boolean;
+  runs: Int32Array;
+  kept: Int32Array;
+  fresh: Int32Array;
+}
+
+/**
+ * Rewrites the markers of `spline` (`density` per segment along the path, into `markers`) that can lie in
+ * the viewport and are not hidden, after segments first … last changed shape (their flags are refreshed;
+ * all flags when they are not valid), and returns their runs (a view of `d.runs`). `current`: the runs whose
+ * markers hold their positions already when the path has not changed since (a new viewport or hidden test);
+ * only the others are written. Null after a change of shape.
+ */
+export function viewportMarkers(
+  d: DeferredMarkers,
+  spline: Spline,
+  table: ArcLength,
+  density: number,
+  closed: boolean,
+  markers: Float64Array,
+  current: Int32Array | null,
+  first: number,
+  last: number,
+): Int32Array {
+  const count = spline.segmentCount;
+  if (d.flags.length !== count) {
+    d.flags = new Uint8Array(count);
+    d.flagsValid = false;
+  }
+  if (d.viewport === null) {
+    d.flags.fill(1);
+    d.flagsValid = false;
+  } else if (!d.flagsValid) {
+    markVisibleSegments(spline, d.viewport, d.flags, 0, count - 1, d.hidden, d.moving);
+    d.flagsValid = true;
+  } else if (last >= first) {
+    markVisibleSegments(spline, d.viewport, d.flags, first, last, d.hidden, d.moving);
+  }
+  if (d.runs.length < count + 3) d.runs = new Int32Array(count + 3);
+  const keptPairs = current === null ? 0 : current.length / 2;
+  if (d.kept.length < d.runs.length) d.kept = new Int32Array(d.runs.length);
+  if (current !== null) d.kept.set(current);
+  const total = markers.length / 2;
+  const step = table.length / (density * count);
+  const pairs = markerRuns(d.flags, table, step, total, closed, d.runs);
+  if (d.fresh.length < 2 * d.runs.length) d.fresh = new Int32Array(2 * d.runs.length);
+  const writes = uncoveredRuns(d.runs, pairs, d.kept, keptPairs, d.fresh);
+  for (let r = 0; r < writes; r++) {
+    const to = d.fresh[2 * r + 1]!;
+    sampleEqualDistances(table, step, to, markers, !closed && to === total, d.fresh[2 * r]);
+  }
+  return d.runs.subarray(0, 2 * pairs);
 }

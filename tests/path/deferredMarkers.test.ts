@@ -168,49 +168,52 @@ describe('markers deferred during a drag', () => {
   });
 
   it('a new viewport or hidden test writes only the markers that were not current already', () => {
-    let written = 0;
-    const parts = {
-      ...MODEL_PARTS,
-      sampleEqualDistances: (...args: Parameters<typeof MODEL_PARTS.sampleEqualDistances>) => {
-        written += args[2] - (args[5] ?? 0);
-        MODEL_PARTS.sampleEqualDistances(...args);
-      },
-    };
-    const model = createPathModel(math, parts);
+    const model = createPathModel(math, MODEL_PARTS);
     const doc = serpentine(1500);
     model.update(doc);
     const rect = { left: -50, top: -50, right: 600, bottom: 600 };
     model.setViewport(rect);
     const d = drag(model, doc, 700, 1, 3, 5);
-    const cover = { left: 100, top: 100, right: 300, bottom: 400 };
-    const hidden = (l: number, t: number, r: number, b: number): boolean =>
-      l >= cover.left && r <= cover.right && t >= cover.top && b <= cover.bottom;
-    // Hiding more leaves fewer markers to keep current: none is written.
-    written = 0;
-    expect(model.setHidden(hidden)).toBe(true);
-    expect(written).toBe(0);
-    // Hiding nothing again writes those under the cover only, and every marker in the viewport is current.
-    const runs = (): number => {
+    /** Runs `change` with every marker coordinate set to NaN first; returns how many it wrote, the rest put back. */
+    const written = (change: () => boolean): number => {
+      const m = model.markers;
+      const before = m.slice();
+      m.fill(NaN);
+      expect(change()).toBe(true);
+      let n = 0;
+      for (let i = 0; i < m.length; i += 2) {
+        if (Number.isNaN(m[i]!)) {
+          m[i] = before[i]!;
+          m[i + 1] = before[i + 1]!;
+        } else n++;
+      }
+      return n;
+    };
+    const current = (): number => {
       const r = model.markerRuns!;
       let n = 0;
       for (let i = 0; i < r.length; i += 2) n += r[i + 1]! - r[i]!;
       return n;
     };
-    const before = runs();
-    expect(model.setHidden(null)).toBe(true);
-    expect(written).toBe(runs() - before);
-    expect(written).toBeGreaterThan(1000);
+    const cover = { left: 100, top: 100, right: 300, bottom: 400 };
+    const hidden = (l: number, t: number, r: number, b: number): boolean =>
+      l >= cover.left && r <= cover.right && t >= cover.top && b <= cover.bottom;
+    // Hiding more leaves fewer markers to keep current: none is written.
+    expect(written(() => model.setHidden(hidden))).toBe(0);
+    // Hiding nothing again writes those under the cover only, and every marker in the viewport is current.
+    const before = current();
+    const again = written(() => model.setHidden(null));
+    expect(again).toBe(current() - before);
+    expect(again).toBeGreaterThan(1000);
     expectViewportCurrent(model, d, rect);
     // A smaller viewport inside it needs no marker written; one shifted from there, its markers outside it.
-    written = 0;
     const corner = { left: -50, top: -50, right: 200, bottom: 200 };
-    expect(model.setViewport(corner)).toBe(true);
-    expect(written).toBe(0);
+    expect(written(() => model.setViewport(corner))).toBe(0);
     expectViewportCurrent(model, d, corner);
     const shifted = { left: 100, top: 100, right: 350, bottom: 350 };
-    expect(model.setViewport(shifted)).toBe(true);
-    expect(written).toBeGreaterThan(0);
-    expect(written).toBeLessThan(runs());
+    const moved = written(() => model.setViewport(shifted));
+    expect(moved).toBeGreaterThan(0);
+    expect(moved).toBeLessThan(current());
     expectViewportCurrent(model, d, shifted);
   });
 
