@@ -162,6 +162,20 @@ function start(restored: Restored, pathMath: PathMath | null, modelParts: ModelP
    * the drag is over they go back into the static layer, redrawn once.
    */
   const LIVE_MARKER_BUDGET = 5000;
+  /**
+   * Markers along the path beyond this many make the first move of a drag heavy: its task would compute the
+   * markers on the canvas, rebuild the static layer without the moving region and draw every marker (on the
+   * heaviest document, 6.4 million markers framed whole, 245 ms). A press on a point of such a path draws the
+   * point's region live from the press on, the static layer rebuilt without it in the press's own task.
+   */
+  const GRAB_MARKERS = 1_000_000;
+  /** The region point `index` moves, drawn live over a static layer that leaves it out (see onDocument). */
+  function startLiveRegion(index: number): void {
+    const range = model.affected(index);
+    live = { index, first: range.first, last: range.last };
+    livePart = { kind: 'only', live };
+    backgroundVersion++;
+  }
   function endLiveRegion(): void {
     if (live === null || !picture.markersAlongPath || picture.markers.length / 2 <= LIVE_MARKER_BUDGET) return;
     live = null;
@@ -178,12 +192,7 @@ function start(restored: Restored, pathMath: PathMath | null, modelParts: ModelP
     // compare curves (which one point changes along their whole length) are drawn in it, and a point moved
     // before the model has its parts for it (a full recompute, no affected segments known).
     if (change.kind === 'point' && model.lastUpdate === 'partial' && !later?.compare.underlay) {
-      if (live?.index !== change.index) {
-        const range = model.affected(change.index);
-        live = { index: change.index, first: range.first, last: range.last };
-        livePart = { kind: 'only', live };
-        backgroundVersion++;
-      }
+      if (live?.index !== change.index) startLiveRegion(change.index);
     } else {
       live = null;
       livePart = null;
@@ -261,6 +270,15 @@ function start(restored: Restored, pathMath: PathMath | null, modelParts: ModelP
     },
     showHelp: () => {
       panel.openHelp();
+    },
+    onGrab: (index) => {
+      const { markersAlongPath, markers } = picture;
+      if (live !== null || !markersAlongPath || markers.length / 2 <= GRAB_MARKERS || later?.compare.underlay) return;
+      if (!model.hasParts || model.doc !== store.doc) return;
+      startLiveRegion(index);
+      // Now, in the press's task: the first move's frame may come before any other.
+      updateStaticLayer();
+      requestRender();
     },
   });
   /**
@@ -413,6 +431,27 @@ function start(restored: Restored, pathMath: PathMath | null, modelParts: ModelP
 
   let frameRequested = false;
 
+  /** Brings the static layer up to date with the picture, the view, the size and the live region. */
+  function updateStaticLayer(): void {
+    scene.version = backgroundVersion;
+    scene.picture = picture;
+    scene.view = state.view;
+    scene.width = size.width;
+    scene.height = size.height;
+    scene.dpr = dpr;
+    scene.live = live;
+    scene.underlay = later?.compare.underlay ?? null;
+    if (prepareLarge) {
+      prepareLarge = false;
+      staticLayer.prepare(size.width, size.height, dpr);
+    }
+    staticLayer.update(scene);
+    // A large document drawn for the first time: its points this frame, the rest of the layer the next.
+    if (staticLayer.pending) requestRender();
+    // Markers deferred by a drag need not be current where the points layer hides them.
+    if (model.setHidden(staticLayer.hiddenMarkers)) picture = pathPicture(store.doc, model);
+  }
+
   function requestRender(): void {
     if (frameRequested) return;
     frameRequested = true;
@@ -438,23 +477,7 @@ function start(restored: Restored, pathMath: PathMath | null, modelParts: ModelP
     if (model.setViewport(markerViewport(state.view, size.width, size.height))) picture = pathPicture(doc, model);
 
     // Draw: everything below only reads.
-    scene.version = backgroundVersion;
-    scene.picture = picture;
-    scene.view = state.view;
-    scene.width = size.width;
-    scene.height = size.height;
-    scene.dpr = dpr;
-    scene.live = live;
-    scene.underlay = later?.compare.underlay ?? null;
-    if (prepareLarge) {
-      prepareLarge = false;
-      staticLayer.prepare(size.width, size.height, dpr);
-    }
-    staticLayer.update(scene);
-    // A large document drawn for the first time: its points this frame, the rest of the layer the next.
-    if (staticLayer.pending) requestRender();
-    // Markers deferred by a drag need not be current where the points layer hides them.
-    if (model.setHidden(staticLayer.hiddenMarkers)) picture = pathPicture(doc, model);
+    updateStaticLayer();
     staticLayer.blit(ctx!);
     setWorldTransform(ctx!, state.view, dpr);
     if (livePart) {

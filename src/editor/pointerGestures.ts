@@ -119,6 +119,7 @@ export function createPointerGestures(ctx: EditorContext): PointerGestures {
       ctx.select(index);
       gesture = { kind: 'drag', id: e.pointerId, index, merge: `drag-${++dragCount}`, dx: p.x - w.x, dy: p.y - w.y };
       ctx.setCursor('grabbing');
+      deps.onGrab?.(index);
       return;
     }
     gesture = { kind: 'press', id: e.pointerId, start: at, last: at, alt: e.altKey, moved: false };

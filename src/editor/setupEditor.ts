@@ -37,6 +37,8 @@ export interface EditorDeps {
   togglePlay?(): void;
   /** `?`: open the help. */
   showHelp?(): void;
+  /** A press on control point `index` that may drag it: before its first move. */
+  onGrab?(index: number): void;
 }
 
 export interface Editor {

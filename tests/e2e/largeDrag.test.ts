@@ -67,4 +67,72 @@ describe('dragging a point of a long path', () => {
       expect(errors).toEqual([]);
     });
   }, 120_000);
+
+  it('on a path of over a million markers, a press rebuilds the layer before the first move, and shows the same picture', async () => {
+    await withApp(openEditor(), async ({ page, errors }) => {
+      // 16,000 points at density 64: 1,023,937 markers along the path. Point 8000 (row 40, column 0) in the middle.
+      await page.evaluate(
+        (points) =>
+          new Promise<void>((resolve) => {
+            const h = window.__pathlab!;
+            const stop = h.store.subscribe(() => {
+              stop();
+              resolve();
+            });
+            h.store.commit({ points, settings: { ...h.store.doc.settings, grain: 8, arcLength: true, density: 64 } });
+          }),
+        longSerpentine(16_000),
+      );
+      const count = await page.evaluate(() => {
+        const h = window.__pathlab!;
+        const p = h.store.doc.points[8000]!;
+        h.state.view = { scale: 1, offsetX: 400 - p.x, offsetY: 300 - p.y };
+        h.requestRender();
+        return h.model.markers.length / 2;
+      });
+      expect(count).toBeGreaterThan(1_000_000);
+      await nextFrames(page);
+      const rebuilds = () => page.evaluate(() => window.__pathlab!.staticRebuilds());
+      const before = await canvasPixels(page);
+      const box = (await page.getByLabel('Path editor').boundingBox())!;
+      await page.mouse.move(box.x + 400, box.y + 300);
+      const r0 = await rebuilds();
+      await page.mouse.down();
+      await nextFrames(page);
+      // Pressed: the layer was rebuilt without the point's region, which the frame draws over it.
+      expect(await rebuilds()).toBe(r0 + 1);
+      const held = await canvasPixels(page);
+      const { width, height } = before;
+      // Apart from the pressed point's neighbourhood (selected, and its neighbours drawn over the points after
+      // them, as during any drag), the same pixels.
+      const apart = (png: PNG): Uint8Array => {
+        const data = Uint8Array.from(png.data);
+        for (let y = 270; y < 330; y++) data.fill(255, 4 * (y * width + 370), 4 * (y * width + 430));
+        return data;
+      };
+      expect(pixelmatch(apart(before), apart(held), null, width, height, { threshold: 0.1 })).toBeLessThanOrEqual(10);
+      // The first move draws over that layer: no rebuild.
+      await page.mouse.move(box.x + 404, box.y + 303);
+      await nextFrames(page);
+      expect(await rebuilds()).toBe(r0 + 1);
+      // Back where it was and released: the markers are completed and the layer holds the whole path again.
+      await page.mouse.move(box.x + 400, box.y + 300);
+      await page.mouse.up();
+      await page.waitForFunction(() => window.__pathlab!.model.markerRuns === null, undefined, { timeout: 30_000 });
+      await nextFrames(page);
+      expect(await rebuilds()).toBeGreaterThan(r0 + 1);
+      // A press and a release without a move leaves the picture as it was too.
+      const r1 = await rebuilds();
+      await page.mouse.down();
+      await page.mouse.up();
+      await nextFrames(page);
+      await nextFrames(page);
+      expect(await rebuilds()).toBe(r1 + 2);
+      const released = await canvasPixels(page);
+      expect(pixelmatch(apart(before), apart(released), null, width, height, { threshold: 0.1 })).toBeLessThanOrEqual(
+        10,
+      );
+      expect(errors).toEqual([]);
+    });
+  }, 120_000);
 });
