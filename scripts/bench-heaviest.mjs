@@ -1,0 +1,164 @@
+// `node scripts/bench-heaviest.mjs [points [grain [density]]]` (`npm run bench:heaviest`): the heaviest document
+// the schema accepts (100,000 points of the benchmarks' serpentine, LARGE_SPACING, at grain 256 and density 64:
+// 25.6 million samples, 6.4 million markers along the path) used as a user would, in the test build
+// (scripts/pair-pages.mjs) in headless Chromium: imported through "Import", zoomed in and out with the wheel,
+// framed with "Fit", its last point dragged and released, the drag undone, the import undone and redone,
+// "Tension" stepped, the page reloaded (the autosave restores it), and a "Share link" of it opened in a fresh
+// page. For each step it prints the main thread's long tasks (the Long Tasks API: tasks over 50 ms) as
+// duration@start ms, start from the step's beginning. The task in which Playwright builds the imported file
+// inside the page, before the input's change event, is left out.
+import { openPairPages } from './pair-pages.mjs';
+import { LARGE_SPACING, serpentine } from './serpentine.mjs';
+
+const N = Number(process.argv[2] ?? 100000);
+const GRAIN = Number(process.argv[3] ?? 256);
+const DENSITY = Number(process.argv[4] ?? 64);
+const { pages, close } = await openPairPages(['.']);
+const page = pages[0];
+
+/** Installs the long-task log (`window.__tasks`: [start, duration]) in a page, from its start. */
+const watchTasks = () => {
+  window.__tasks = [];
+  new PerformanceObserver((list) => {
+    for (const e of list.getEntries()) window.__tasks.push([e.startTime, e.duration]);
+  }).observe({ type: 'longtask', buffered: true });
+};
+await page.addInitScript(watchTasks);
+await page.evaluate(watchTasks);
+
+const longest = [];
+/** Runs `step`, waits `settle` ms, and prints the tasks that started since `from()` (the step's start by default). */
+async function phase(name, step, settle = 2000, from = () => page.evaluate(() => performance.now())) {
+  const start = await from();
+  await step();
+  await page.waitForTimeout(settle);
+  const t0 = typeof start === 'number' ? start : await start();
+  const tasks = await page.evaluate((t0) => window.__tasks.filter(([s]) => s >= t0), t0);
+  const max = Math.max(0, ...tasks.map(([, d]) => d));
+  longest.push([name, max]);
+  const list = tasks.map(([s, d]) => `${Math.round(d)}@${Math.round(s - t0)}`).join(' ');
+  console.log(
+    `${name.padEnd(22)} longest ${Math.round(max).toString().padStart(4)} ms   ${list || '(no task over 50 ms)'}`,
+  );
+}
+const landed = (p = page) =>
+  p.waitForFunction((n) => window.__pathlab?.store.doc.points.length === n && !window.__pathlab.store.pending, N, {
+    timeout: 300_000,
+  });
+
+const doc = {
+  format: 'pathlab',
+  version: 2,
+  points: serpentine(N, LARGE_SPACING).map((p) => [p.x, p.y]),
+  settings: { grain: GRAIN, density: DENSITY },
+};
+console.log(`${N} points, grain ${GRAIN}, density ${DENSITY}: long tasks per step (duration@start, ms)`);
+await page.evaluate(() => {
+  document.addEventListener('change', () => (window.__change = performance.now()), { capture: true, once: true });
+});
+await phase(
+  'import',
+  async () => {
+    await page.getByLabel('Import', { exact: true }).setInputFiles({
+      name: 'heaviest.json',
+      mimeType: 'application/json',
+      buffer: Buffer.from(JSON.stringify(doc)),
+    });
+    await landed();
+  },
+  2500,
+  async () => () => page.evaluate(() => window.__change),
+);
+const canvas = page.getByLabel('Path editor');
+const box = await canvas.boundingBox();
+await phase('zoom in (wheel ×5)', async () => {
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  for (let i = 0; i < 5; i++) {
+    await page.mouse.wheel(0, -200);
+    await page.waitForTimeout(50);
+  }
+});
+await phase('zoom out (wheel ×5)', async () => {
+  for (let i = 0; i < 5; i++) {
+    await page.mouse.wheel(0, 200);
+    await page.waitForTimeout(50);
+  }
+});
+await phase('Fit', () => page.getByRole('button', { name: 'Fit', exact: true }).click());
+const end = await page.evaluate(() => {
+  const h = window.__pathlab;
+  const p = h.store.doc.points[h.store.doc.points.length - 1];
+  const v = h.state.view;
+  return { x: p.x * v.scale + v.offsetX, y: p.y * v.scale + v.offsetY };
+});
+const last = { x: box.x + end.x, y: box.y + end.y };
+await phase(
+  'drag the last point',
+  async () => {
+    await page.mouse.move(last.x, last.y);
+    await page.mouse.down();
+    for (let i = 1; i <= 20; i++) {
+      await page.mouse.move(last.x - i * 5, last.y - i * 3);
+      await page.waitForTimeout(16);
+    }
+    await page.mouse.up();
+  },
+  4000,
+);
+await phase('undo the drag', () => page.getByRole('button', { name: 'Undo', exact: true }).click(), 4000);
+await phase('undo the import', () => page.getByRole('button', { name: 'Undo', exact: true }).click());
+await phase(
+  'redo the import',
+  async () => {
+    await page.getByRole('button', { name: 'Redo', exact: true }).click();
+    await landed();
+  },
+  3000,
+);
+await phase(
+  'Tension up one step',
+  async () => {
+    await page.getByLabel('Tension', { exact: true }).focus();
+    await page.keyboard.press('ArrowUp');
+    await page.waitForFunction(() => window.__pathlab.store.doc.settings.tension !== 0.5, undefined, {
+      timeout: 60_000,
+    });
+  },
+  3000,
+);
+await phase(
+  'reload (autosave)',
+  async () => {
+    await page.reload();
+    await page.waitForFunction(() => window.__pathlab !== undefined);
+    await landed();
+  },
+  4000,
+  async () => () => 0,
+);
+await page.getByRole('button', { name: 'Share link', exact: true }).click();
+const out = page.getByRole('textbox', { name: 'Share URL', exact: true });
+await out.waitFor();
+const url = await out.inputValue();
+const other = await page
+  .context()
+  .browser()
+  .newContext({ viewport: { width: 1280, height: 800 } });
+const fresh = await other.newPage();
+await fresh.addInitScript(watchTasks);
+const t0 = Date.now();
+await fresh.goto(url);
+await landed(fresh);
+const opened = Date.now() - t0;
+await fresh.waitForTimeout(3000);
+const shared = await fresh.evaluate(() => window.__tasks);
+const sharedMax = Math.max(0, ...shared.map(([, d]) => d));
+longest.push(['share link opened', sharedMax]);
+console.log(
+  `${'share link opened'.padEnd(22)} longest ${Math.round(sharedMax).toString().padStart(4)} ms   ` +
+    `${shared.map(([s, d]) => `${Math.round(d)}@${Math.round(s)}`).join(' ')} (a ${url.length}-character link, ` +
+    `its path current ${opened} ms after the navigation began)`,
+);
+const worst = longest.reduce((a, b) => (b[1] > a[1] ? b : a));
+console.log(`longest task of all: ${Math.round(worst[1])} ms (${worst[0]})`);
+await close();
