@@ -164,11 +164,12 @@ function start(restored: Restored, pathMath: PathMath | null, modelParts: ModelP
   const LIVE_MARKER_BUDGET = 5000;
   /**
    * Markers along the path beyond this many make the first move of a drag heavy: its task would compute the
-   * markers on the canvas, rebuild the static layer without the moving region and draw every marker (on the
-   * heaviest document, 6.4 million markers framed whole, 245 ms). A press on a point of such a path draws the
+   * markers on the canvas, rebuild the static layer without the moving region and draw every marker (framed
+   * whole, 181 ms on 100,000 points at grain 16, 400,000 markers; 245 ms on the heaviest document, 6.4 million;
+   * `node scripts/bench-heaviest.mjs 100000 16 4`). A press on a point of such a path draws the
    * point's region live from the press on, the static layer rebuilt without it in the press's own task.
    */
-  const GRAB_MARKERS = 1_000_000;
+  const GRAB_MARKERS = 100_000;
   /** The region point `index` moves, drawn live over a static layer that leaves it out (see onDocument). */
   function startLiveRegion(index: number): void {
     const range = model.affected(index);

@@ -68,9 +68,9 @@ describe('dragging a point of a long path', () => {
     });
   }, 120_000);
 
-  it('on a path of over a million markers, a press rebuilds the layer before the first move, and shows the same picture', async () => {
+  it('on a path of over 100,000 markers, a press rebuilds the layer before the first move, and shows the same picture', async () => {
     await withApp(openEditor(), async ({ page, errors }) => {
-      // 16,000 points at density 64: 1,023,937 markers along the path. Point 8000 (row 40, column 0) in the middle.
+      // 8,000 points at density 16: 127,985 markers along the path. Point 4000 (row 20, column 0) in the middle.
       await page.evaluate(
         (points) =>
           new Promise<void>((resolve) => {
@@ -79,18 +79,18 @@ describe('dragging a point of a long path', () => {
               stop();
               resolve();
             });
-            h.store.commit({ points, settings: { ...h.store.doc.settings, grain: 8, arcLength: true, density: 64 } });
+            h.store.commit({ points, settings: { ...h.store.doc.settings, grain: 8, arcLength: true, density: 16 } });
           }),
-        longSerpentine(16_000),
+        longSerpentine(8_000),
       );
       const count = await page.evaluate(() => {
         const h = window.__pathlab!;
-        const p = h.store.doc.points[8000]!;
+        const p = h.store.doc.points[4000]!;
         h.state.view = { scale: 1, offsetX: 400 - p.x, offsetY: 300 - p.y };
         h.requestRender();
         return h.model.markers.length / 2;
       });
-      expect(count).toBeGreaterThan(1_000_000);
+      expect(count).toBe(127_985);
       await nextFrames(page);
       const rebuilds = () => page.evaluate(() => window.__pathlab!.staticRebuilds());
       const before = await canvasPixels(page);
