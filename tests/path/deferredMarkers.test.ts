@@ -44,6 +44,15 @@ function drag(model: PathModel, doc: PathDocument, index: number, moves: number,
   return d;
 }
 
+/** A model of the 1,500-point serpentine with the viewport `rect`, point 700 dragged one move by (3, 5). */
+function dragged700(rect: WorldRect): { model: PathModel; d: PathDocument } {
+  const model = createPathModel(math, MODEL_PARTS);
+  const doc = serpentine(1500);
+  model.update(doc);
+  model.setViewport(rect);
+  return { model, d: drag(model, doc, 700, 1, 3, 5) };
+}
+
 /**
  * Every marker of the fresh full recompute that lies in `rect` (and is `needed`) is current in `model`
  * (inside its runs, within 1e-9 of the length). Returns how many markers are not current.
@@ -138,12 +147,9 @@ describe('markers deferred during a drag', () => {
   });
 
   it('markers only where a hidden test says they are covered need not be current; completing them equals a full recompute', () => {
-    const model = createPathModel(math, MODEL_PARTS);
-    const doc = serpentine(1500);
-    model.update(doc);
     const rect = { left: -50, top: -50, right: 600, bottom: 600 };
-    model.setViewport(rect);
-    let d = drag(model, doc, 700, 1, 3, 5);
+    const { model, d: first } = dragged700(rect);
+    let d = first;
     const withoutHiding = expectViewportCurrent(model, d, rect);
     // Covered: a box wholly inside 100 … 300 × 100 … 400.
     const cover = { left: 100, top: 100, right: 300, bottom: 400 };
@@ -168,12 +174,8 @@ describe('markers deferred during a drag', () => {
   });
 
   it('a new viewport or hidden test writes only the markers that were not current already', () => {
-    const model = createPathModel(math, MODEL_PARTS);
-    const doc = serpentine(1500);
-    model.update(doc);
     const rect = { left: -50, top: -50, right: 600, bottom: 600 };
-    model.setViewport(rect);
-    const d = drag(model, doc, 700, 1, 3, 5);
+    const { model, d } = dragged700(rect);
     /** Runs `change` with every marker coordinate set to NaN first; returns how many it wrote, the rest put back. */
     const written = (change: () => boolean): number => {
       const m = model.markers;

@@ -34,53 +34,59 @@ function dragPoint50(
   return d;
 }
 
+/** A path store over `model` that throws any error; `told` gets, each time it says every marker is current, whether they are. */
+function tellingStore(model: ReturnType<typeof createPathModel>) {
+  const told: boolean[] = [];
+  const store = createPathStore(
+    createStore(EMPTY_DOCUMENT),
+    model,
+    (e) => {
+      throw e;
+    },
+    { onMarkersCurrent: () => told.push(model.markerRuns === null) },
+  );
+  return { store, told };
+}
+
+/** Runs tasks until `done` holds. */
+const until = (done: () => boolean): Promise<void> =>
+  new Promise((resolve) => {
+    const wait = (): void => {
+      if (done()) resolve();
+      else setTimeout(wait, 5);
+    };
+    wait();
+  });
+
+/** The markers of a full recompute of `d` (in steps when it is large). */
+function freshMarkers(d: PathDocument): { markers: Float64Array; length: number } {
+  const fresh = createPathModel(math, MODEL_PARTS);
+  const steps = fresh.updateSteps(d);
+  if (steps) while (!steps.next().done);
+  else fresh.update(d);
+  return { markers: fresh.markers, length: fresh.arc.length };
+}
+
 describe('the path store during a drag', () => {
   it('merged point moves defer the markers; the end of the drag completes them and then tells the app', async () => {
     for (const n of [6000, 25_000]) {
       const model = createPathModel(math, MODEL_PARTS);
-      const ended: boolean[] = [];
-      const store = createPathStore(
-        createStore(EMPTY_DOCUMENT),
-        model,
-        (e) => {
-          throw e;
-        },
-        { onMarkersCurrent: () => ended.push(model.markerRuns === null) },
-      );
+      const { store, told: ended } = tellingStore(model);
       const doc = serpentine(n);
-      if (n > 20_000) {
-        // A stepped load: wait for it to land.
-        const landed = new Promise<void>((resolve) => {
-          const stop = store.subscribe(() => {
-            stop();
-            resolve();
-          });
-        });
-        store.commit(doc);
-        await landed;
-      } else {
-        store.commit(doc);
-      }
+      store.commit(doc);
+      // A stepped load: wait for it to land.
+      await until(() => store.doc === doc);
       const d = dragPoint50(store, model);
       expect(model.markerRuns, `${n}: deferred`).not.toBeNull();
       store.endMerge();
       if (n > 20_000) {
         // Completed in slices across tasks: not yet.
         expect(ended).toEqual([]);
-        await new Promise<void>((resolve) => {
-          const wait = (): void => {
-            if (ended.length > 0) resolve();
-            else setTimeout(wait, 5);
-          };
-          wait();
-        });
+        await until(() => ended.length > 0);
       }
       expect(ended, `${n}: told once, with every marker current`).toEqual([true]);
-      const fresh = createPathModel(math, MODEL_PARTS);
-      const steps = fresh.updateSteps(d);
-      if (steps) while (!steps.next().done);
-      else fresh.update(d);
-      const tol = 1e-9 * fresh.arc.length;
+      const fresh = freshMarkers(d);
+      const tol = 1e-9 * fresh.length;
       for (let i = 0; i < fresh.markers.length; i++) {
         expect(Math.abs(model.markers[i]! - fresh.markers[i]!), `${n}: coordinate ${i}`).toBeLessThanOrEqual(tol);
       }
@@ -89,16 +95,6 @@ describe('the path store during a drag', () => {
 });
 
 describe('an undo back over a drag of a large path', () => {
-  /** Runs tasks until `done` holds. */
-  const until = (done: () => boolean): Promise<void> =>
-    new Promise((resolve) => {
-      const wait = (): void => {
-        if (done()) resolve();
-        else setTimeout(wait, 5);
-      };
-      wait();
-    });
-
   for (const when of ['during the drag', 'after it, its markers still being completed'] as const) {
     it(`pressed ${when} lands on the document before it, with every marker of that one`, async () => {
       const model = createPathModel(math, MODEL_PARTS);
@@ -126,9 +122,7 @@ describe('an undo back over a drag of a large path', () => {
       expect(model.doc).toBe(before);
       expect(model.markerRuns).toBeNull();
       expect(store.peek(-1)).toBe(d);
-      const fresh = createPathModel(math, MODEL_PARTS);
-      const steps = fresh.updateSteps(before)!;
-      while (!steps.next().done);
+      const fresh = freshMarkers(before);
       expect(model.markers.length).toBe(fresh.markers.length);
       let differ = 0;
       for (let i = 0; i < fresh.markers.length; i++) if (model.markers[i] !== fresh.markers[i]) differ++;
@@ -191,71 +185,34 @@ describe('a lone move of a point of a path with more than 100,000 markers along 
     // 12,000 points at density 10: 119,991 markers, whose rewrite at once would hold the page.
     const doc: PathDocument = { ...serpentine(12_000), settings: { ...serpentine(1).settings, density: 10 } };
     const model = createPathModel(math, MODEL_PARTS);
-    const told: boolean[] = [];
-    const store = createPathStore(
-      createStore(EMPTY_DOCUMENT),
-      model,
-      (e) => {
-        throw e;
-      },
-      { onMarkersCurrent: () => told.push(model.markerRuns === null) },
-    );
-    const landed = new Promise<void>((resolve) => {
-      const stop = store.subscribe(() => {
-        stop();
-        resolve();
-      });
-    });
+    const { store, told } = tellingStore(model);
     store.commit(doc);
-    await landed;
+    await until(() => store.doc === doc);
     expect(model.markers.length / 2).toBe(119_991);
     model.setViewport({ left: 0, top: 0, right: 200, bottom: 200 });
-    const untilTold = (n: number): Promise<void> =>
-      new Promise((resolve) => {
-        const wait = (): void => {
-          if (told.length >= n) resolve();
-          else setTimeout(wait, 5);
-        };
-        wait();
-      });
-    /** The markers of a full recompute of `d`. */
-    const fresh = (d: PathDocument): Float64Array => {
-      const m = createPathModel(math, MODEL_PARTS);
-      const steps = m.updateSteps(d)!;
-      while (!steps.next().done);
-      return m.markers;
-    };
     const edit = movePoint(doc, 50, { x: 320, y: 14 });
     store.commit(edit.doc, { change: edit.change });
     expect(model.lastUpdate).toBe('partial');
     expect(model.markerRuns, 'deferred after the move').not.toBeNull();
     expect(told).toEqual([]);
-    await untilTold(1);
+    await until(() => told.length >= 1);
     expect(told, 'told once, every marker current').toEqual([true]);
-    const moved = fresh(edit.doc);
+    const moved = freshMarkers(edit.doc).markers;
     const tol = 1e-9 * model.arc.length;
     for (let i = 0; i < moved.length; i++) expect(Math.abs(model.markers[i]! - moved[i]!)).toBeLessThanOrEqual(tol);
     expect(store.undo()).toBe(true);
     expect(store.doc).toBe(doc);
     expect(model.markerRuns, 'deferred after the undo').not.toBeNull();
-    await untilTold(2);
+    await until(() => told.length >= 2);
     expect(told).toEqual([true, true]);
-    const back = fresh(doc);
+    const back = freshMarkers(doc).markers;
     for (let i = 0; i < back.length; i++) expect(Math.abs(model.markers[i]! - back[i]!)).toBeLessThanOrEqual(tol);
   }, 60_000);
 
   it('on a path with fewer, rewrites them all at once', () => {
     const doc = serpentine(6000);
     const model = createPathModel(math, MODEL_PARTS);
-    const told: boolean[] = [];
-    const store = createPathStore(
-      createStore(EMPTY_DOCUMENT),
-      model,
-      (e) => {
-        throw e;
-      },
-      { onMarkersCurrent: () => told.push(true) },
-    );
+    const { store, told } = tellingStore(model);
     store.commit(doc);
     model.setViewport({ left: 0, top: 0, right: 200, bottom: 200 });
     const edit = movePoint(doc, 50, { x: 320, y: 14 });
