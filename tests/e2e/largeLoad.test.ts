@@ -43,8 +43,12 @@ describe('a large document loads in steps', () => {
       const canvas = page.getByLabel('Path editor');
       await importFile(page, 'big.json', serialize(serpentine(40_000)));
       // While its geometry is computed the previous document stays and the canvas is busy.
-      await page.waitForFunction(() => document.querySelector('#editor')?.getAttribute('aria-busy') === 'true');
-      expect(await page.evaluate(() => window.__pathlab!.store.doc.points.length)).toBe(0);
+      // (Seen together in one look: the load may land right after it.)
+      await page.waitForFunction(
+        () =>
+          document.querySelector('#editor')?.getAttribute('aria-busy') === 'true' &&
+          window.__pathlab!.store.doc.points.length === 0,
+      );
       await landedWith(page, 40_000, 60_000);
       expect(await canvas.getAttribute('aria-busy')).toBe('false');
       const state = await page.evaluate(() => {
@@ -69,10 +73,16 @@ describe('a large document loads in steps', () => {
       await importFile(page, 'big.json', serialize(serpentine(40_000)));
       await landedWith(page, 40_000, 60_000);
       await commitTwoPoints(page);
-      await page.getByRole('button', { name: 'Undo', exact: true }).click();
-      // The two points stay, and the canvas is busy, until the 40,000 points' geometry is complete.
-      expect(await page.evaluate(() => window.__pathlab!.store.doc.points.length)).toBe(2);
-      expect(await canvas.getAttribute('aria-busy')).toBe('true');
+      // The two points stay, and the canvas is busy, until the 40,000 points' geometry is complete: looked at in
+      // the task of the press, before any step of the load can have run.
+      const pressed = await page.evaluate(() => {
+        [...document.querySelectorAll<HTMLButtonElement>('button')].find((b) => b.title.startsWith('Undo ('))!.click();
+        return {
+          points: window.__pathlab!.store.doc.points.length,
+          busy: document.querySelector('#editor')?.getAttribute('aria-busy'),
+        };
+      });
+      expect(pressed).toEqual({ points: 2, busy: 'true' });
       await landedWith(page, 40_000, 60_000);
       expect(await canvas.getAttribute('aria-busy')).toBe('false');
       expect(await page.evaluate(() => window.__pathlab!.model.spline.segmentCount)).toBe(39_999);
