@@ -134,7 +134,9 @@ function start(restored: Restored, pathMath: PathMath | null, modelParts: ModelP
       requestRender();
     },
     onMarkersCurrent: () => {
-      // The path store has brought the markers a drag or a lone move deferred up to date.
+      // The path store has brought the markers a drag or a lone move deferred up to date. A static layer that
+      // drew them itself (no live region: an undo, compare curves) drew only those current then: once more.
+      if (live === null && picture.markerRuns) backgroundVersion++;
       picture = pathPicture(store.doc, model);
       requestRender();
       endLiveRegion();
@@ -274,8 +276,7 @@ function start(restored: Restored, pathMath: PathMath | null, modelParts: ModelP
     },
     onGrab: (index) => {
       const { markersAlongPath, markers } = picture;
-      if (live !== null || !markersAlongPath || markers.length / 2 <= GRAB_MARKERS || later?.compare.underlay) return;
-      if (!model.hasParts || model.doc !== store.doc) return;
+      if (live !== null || !markersAlongPath || markers.length / 2 <= GRAB_MARKERS) return;
       startLiveRegion(index);
       // Now, in the press's task: the first move's frame may come before any other.
       updateStaticLayer();
@@ -449,8 +450,15 @@ function start(restored: Restored, pathMath: PathMath | null, modelParts: ModelP
     staticLayer.update(scene);
     // A large document drawn for the first time: its points this frame, the rest of the layer the next.
     if (staticLayer.pending) requestRender();
-    // Markers deferred by a drag need not be current where the points layer hides them.
-    if (model.setHidden(staticLayer.hiddenMarkers)) picture = pathPicture(store.doc, model);
+    // Markers deferred by a drag need not be current where the points layer hides them. A layer that drew them
+    // itself (not split) chose them with what the points hid before: it draws them again next frame.
+    if (model.setHidden(staticLayer.hiddenMarkers)) {
+      picture = pathPicture(store.doc, model);
+      if (!staticLayer.split) {
+        backgroundVersion++;
+        requestRender();
+      }
+    }
   }
 
   function requestRender(): void {

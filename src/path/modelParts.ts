@@ -14,7 +14,7 @@ import {
   updateSpline,
 } from '../spline';
 import { writeMarkers } from './markers';
-import { writeMarkersSteps } from './markerSteps';
+import { allMarkersSteps, markersChangeSteps, writeMarkersSteps } from './markerSteps';
 import type { PathMath } from './pathModel';
 import { resample } from './resample';
 import { markVisibleSegments, viewportMarkers } from './visibleMarkers';
@@ -34,6 +34,8 @@ export interface ModelParts extends PathMath {
   readonly parameterizeSteps: typeof parameterizeSteps;
   readonly resample: typeof resample;
   readonly writeMarkersSteps: typeof writeMarkersSteps;
+  readonly allMarkersSteps: typeof allMarkersSteps;
+  readonly markersChangeSteps: typeof markersChangeSteps;
   readonly markVisibleSegments: typeof markVisibleSegments;
   readonly viewportMarkers: typeof viewportMarkers;
 }
@@ -49,6 +51,8 @@ export const MODEL_PARTS: ModelParts = {
   parameterizeSteps,
   resample,
   writeMarkersSteps,
+  allMarkersSteps,
+  markersChangeSteps,
   markVisibleSegments,
   viewportMarkers,
 };

@@ -118,7 +118,8 @@ export interface PathModel {
   affected(index: number): SegmentRange;
   /**
    * When bringing the geometry up to date with `doc` is a full recompute of a large path (see
-   * HEAVY_SEGMENTS and friends below), the same recompute cut into steps of a few milliseconds each: run
+   * HEAVY_SEGMENTS and friends below), or a rewrite of more than HEAVY_MARKERS markers for a new density or
+   * arc length on or off, the same work cut into steps of a few milliseconds each: run
    * it to its end and the model is as `update(doc)` leaves it; stop early and the model is unchanged (the
    * steps write into buffers of their own until the last). Null when `update` is cheap enough to run at once.
    */
@@ -341,6 +342,8 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
     p.resample(sp, s.grain, range.first, range.last, samples);
     const t3 = performance.now();
     const closed = isClosed(next.points.length, s);
+    // What the hidden test counts as hiding depends on the point moving: flags kept for another are stale.
+    if (deferred.moving !== index) deferred.flagsValid = false;
     deferred.moving = index;
     const along = s.arcLength ? markers.length / 2 : 0;
     if ((deferMarkers && along > DEFER_MARKERS) || along > HEAVY_MARKERS) {
@@ -427,9 +430,14 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
         // Only settings that do not shape the curve changed: markers at most.
         const a = prev.settings;
         const b = next.settings;
-        if (a.density !== b.density || a.arcLength !== b.arcLength || markerRunsView !== null) {
+        if (
+          a.density !== b.density ||
+          a.arcLength !== b.arcLength ||
+          (markerRunsView !== null && markers.length / 2 <= HEAVY_MARKERS)
+        ) {
           allMarkers(b, next.points.length, spline, arc);
         } else {
+          // Markers deferred on a long path stay so: the caller completes them in slices (see update).
           recomputed = false;
         }
         lastUpdate = 'none';
@@ -470,23 +478,7 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
       const d = doc;
       const p = parts;
       if (markerRunsView === null || d === null || p === null || !heavy(d)) return null;
-      const s = d.settings;
-      const sp = spline;
-      const table = arc;
-      const size = markers.length;
-      return (function* () {
-        const next = new Float64Array(size);
-        const writing = p.writeMarkersSteps(s, isClosed(d.points.length, s), sp, table, next, STEP_MARKERS);
-        while (!writing.next().done) {
-          if (doc !== d) return false;
-          yield;
-        }
-        if (doc !== d) return false;
-        markerBuffer = next;
-        markers = next;
-        markerRunsView = null;
-        return true;
-      })();
+      return markersInSteps(p, d.settings, isClosed(d.points.length, d.settings), markers.length, d);
     },
     completeMarkers() {
       if (markerRunsView === null || doc === null) return false;
@@ -495,7 +487,8 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
     },
     updateSteps(next, change = { kind: 'all' }) {
       const p = parts;
-      if (p === null || next === doc || !needsFull(next, change)) return null;
+      if (p === null || next === doc) return null;
+      if (!needsFull(next, change)) return markersSteps(p, next);
       if (!heavy(next)) return null;
       return (function* () {
         yield* fullSteps(next, p);
@@ -514,6 +507,53 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
       }
     },
   };
+
+  /** A change of the markers alone to more than HEAVY_MARKERS of them, in steps (markersChangeSteps); else null. */
+  function markersSteps(p: ModelParts, next: PathDocument): Generator<void, void, void> | null {
+    const writing = p.markersChangeSteps(doc, next, spline, arc, HEAVY_MARKERS, STEP_MARKERS);
+    return (
+      writing &&
+      (function* () {
+        const out = (yield* writing)!;
+        markerBuffer = out;
+        markers = out;
+        markersAlongPath = next.settings.arcLength;
+        markerRunsView = null;
+        lastUpdate = 'none';
+        doc = next;
+        version++;
+      })()
+    );
+  }
+
+  /**
+   * Every marker of the current spline for settings `s`, `size` coordinates, written in steps into a buffer of
+   * their own and then made current; with `still`, it stops without effect (false) once the model has moved
+   * on from that document.
+   */
+  function* markersInSteps(
+    p: ModelParts,
+    s: Settings,
+    closed: boolean,
+    size: number,
+    still: PathDocument | null,
+  ): Generator<void, boolean, void> {
+    const next = yield* p.allMarkersSteps(
+      s,
+      closed,
+      spline,
+      arc,
+      size,
+      STEP_MARKERS,
+      () => still !== null && doc !== still,
+    );
+    if (next === null) return false;
+    markerBuffer = next;
+    markers = next;
+    markersAlongPath = s.arcLength;
+    markerRunsView = null;
+    return true;
+  }
 
   /** Whether a full recompute of `next` is run in steps (HEAVY_SEGMENTS and friends). */
   function heavy(next: PathDocument): boolean {

@@ -99,7 +99,7 @@ export function createPathStore(
   };
   /** After a change that is not part of a merged run: the markers a lone move of a long path deferred. */
   const afterLoneChange = (): void => {
-    if (model.markerRuns !== null && !store.merging) completeMarkers();
+    if (model.markerRuns !== null) completeMarkers();
   };
 
   /** Whether a commit with merge key `merge` would join the base store's current undo step (see createStore). */

@@ -166,7 +166,7 @@ export function drawMarkers(
   const jump = spacing > 0 && test === null ? Math.max(0, Math.ceil(CELL / (spacing * Math.abs(ta))) - 1) : 0;
   // Markers after one that lies off the canvas, `out` device px beyond its reach, are off it too while
   // consecutive markers, at most `spacing` world px apart, cannot have come back.
-  const step = budget && spacing > 0 && test === null ? spacing * Math.max(Math.abs(ta), Math.abs(td)) : 0;
+  const step = budget && spacing > 0 && test === null ? spacing * Math.abs(ta) : 0;
   // And the markers after one drawn that lie within NEAR of it are left out without being looked at.
   const nearJump =
     discs !== null && spacing > 0 && test === null ? Math.max(0, Math.ceil(NEAR / (spacing * Math.abs(ta))) - 1) : 0;

@@ -197,7 +197,8 @@ function sizeTo(canvas: OffscreenCanvas, w: number, h: number): void {
  * With `spread` (the app's frames; not a single picture, such as a video's background), a large document
  * the layer has not drawn yet is drawn over two updates (SPREAD_POINTS): each frame's work stays well under
  * the 200 ms that would freeze the page. Never two updates in a row stop short, so a view that changes
- * every frame is still drawn.
+ * every frame is still drawn; nor one under compare curves (a drag then redraws the whole layer on every
+ * move). (A document that large is always loaded in steps, so the layer has drawn another before it.)
  */
 export function createStaticLayer({ spread = false }: { readonly spread?: boolean } = {}): StaticLayer {
   const canvas = new OffscreenCanvas(1, 1);
@@ -241,12 +242,19 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
    * Draws the control points onto pointsCanvas, and notes the part they cover: only that part is ever
    * copied from it, so only the part the last points covered needs clearing (a resize clears it all).
    */
-  function drawPoints(scene: StaticScene, part: PathPart, w: number, h: number): void {
-    if (pointsCanvas.width !== w || pointsCanvas.height !== h) {
+  /** Sizes the points canvas and its occluder to w × h device px; true when the canvas was resized (cleared). */
+  function sizePoints(w: number, h: number): boolean {
+    const resized = pointsCanvas.width !== w || pointsCanvas.height !== h;
+    if (resized) {
       sizeTo(pointsCanvas, w, h);
       pointsRect.fill(0);
     }
     if (pointsOpaque.width !== w || pointsOpaque.height !== h) pointsOpaque = createOccluder(w, h);
+    return resized;
+  }
+
+  function drawPoints(scene: StaticScene, part: PathPart, w: number, h: number): void {
+    sizePoints(w, h);
     pointsDrawn++;
     pointsCtx.setTransform(1, 0, 0, 1, 0, 0);
     const [cx0, cy0, cx1, cy1] = pointsRect as [number, number, number, number];
@@ -288,17 +296,13 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
         y0 = k * top + oy - markerReach,
         x1 = k * right + ox + markerReach,
         y1 = k * bottom + oy + markerReach;
-      if (moving >= 0 && moving < n) {
-        for (let d = -LIVE_POINT_REACH; d <= LIVE_POINT_REACH; d++) {
-          let i = moving + d;
-          if (closed) i = (i + n) % n;
-          else if (i < 0 || i >= n) continue;
-          const p = points[i]!;
-          const cx = k * p.x + ox,
-            cy = k * p.y + oy;
-          if (cx + stampReach >= x0 && cx - stampReach <= x1 && cy + stampReach >= y0 && cy - stampReach <= y1) {
-            return false;
-          }
+      for (let d = -LIVE_POINT_REACH; moving >= 0 && d <= LIVE_POINT_REACH; d++) {
+        const p = points[closed ? (moving + d + n) % n : moving + d];
+        if (!p) continue;
+        const cx = k * p.x + ox,
+          cy = k * p.y + oy;
+        if (cx + stampReach >= x0 && cx - stampReach <= x1 && cy + stampReach >= y0 && cy - stampReach <= y1) {
+          return false;
         }
       }
       return occluded(opaque, x0, y0, x1, y1);
@@ -315,13 +319,10 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
     prepare(width, height, dpr) {
       const w = Math.max(1, Math.round(width * dpr));
       const h = Math.max(1, Math.round(height * dpr));
-      if (pointsCanvas.width !== w || pointsCanvas.height !== h) {
-        sizeTo(pointsCanvas, w, h);
-        pointsRect.fill(0);
+      if (sizePoints(w, h)) {
         pointsKey.drawn = false;
         pointsCtx.clearRect(0, 0, 1, 1);
       }
-      if (pointsOpaque.width !== w || pointsOpaque.height !== h) pointsOpaque = createOccluder(w, h);
       prepareLargeDrawing(w, h);
     },
     get split() {
@@ -362,6 +363,7 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
           !pending &&
           !wasSplit &&
           scene.live === null &&
+          !scene.underlay &&
           pic.points !== pointsKey.points &&
           pic.points.length > SPREAD_POINTS;
         drawPoints(scene, part, w, h);

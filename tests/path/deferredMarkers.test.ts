@@ -4,7 +4,7 @@ import { setSettings } from '../../src/document/edits';
 import { movePoint } from '../../src/document/pointEdits';
 import { EMPTY_DOCUMENT, type PathDocument, type Settings } from '../../src/document/types';
 import { createPathModel, type PathModel } from '../../src/path/pathModel';
-import { markerRuns, segmentMeets, type WorldRect } from '../../src/path/visibleMarkers';
+import { markerRuns, segmentMeets, type HiddenBox, type WorldRect } from '../../src/path/visibleMarkers';
 import { createSpline, parameterize } from '../../src/spline';
 import { expectClose } from '../helpers/close';
 import { MODEL_PARTS } from '../../src/path/modelParts';
@@ -217,6 +217,46 @@ describe('markers deferred during a drag', () => {
     expect(moved).toBeGreaterThan(0);
     expect(moved).toBeLessThan(current());
     expectViewportCurrent(model, d, shifted);
+  });
+
+  it('a move of another point refreshes every flag: what the point moved before covered may show now', () => {
+    // What hides markers: point j's stamp (a square of half-side 16), not counting the moving point and its
+    // three neighbours on either side, as the points layer's test does.
+    const layerFor = (doc: PathDocument, j: number): HiddenBox => {
+      const pts = doc.points;
+      const meets = (p: { x: number; y: number }, l: number, t: number, r: number, b: number) =>
+        p.x + 16 >= l && p.x - 16 <= r && p.y + 16 >= t && p.y - 16 <= b;
+      return (l, t, r, b, moving) => {
+        for (let d = -3; moving >= 0 && d <= 3; d++) {
+          const p = pts[moving + d];
+          if (p && meets(p, l, t, r, b)) return false;
+        }
+        const c = pts[j]!;
+        return l >= c.x - 16 && r <= c.x + 16 && t >= c.y - 16 && b <= c.y + 16;
+      };
+    };
+    const model = createPathModel(math, MODEL_PARTS);
+    const doc0 = serpentine(1500);
+    model.update(doc0);
+    const rect = { left: -100, top: -100, right: 1000, bottom: 1000 };
+    model.setViewport(rect);
+    // Point j dragged onto row 8, the layer drawn with it there; then point i far away moves.
+    const j = 300;
+    const orig = doc0.points[j]!;
+    const e1 = movePoint(doc0, j, { x: orig.x, y: 121 });
+    model.update(e1.doc, e1.change, true);
+    model.completeMarkers();
+    model.setHidden(layerFor(e1.doc, j));
+    const pi = e1.doc.points[1000]!;
+    const e2 = movePoint(e1.doc, 1000, { x: pi.x + 3, y: pi.y + 2 });
+    model.update(e2.doc, e2.change, true);
+    expect(model.setHidden(layerFor(e2.doc, j))).toBe(true);
+    expect(model.completeMarkers()).toBe(true);
+    // Point j back where it was: the markers its stamp covered on row 8 show again and must be current.
+    const e3 = movePoint(e2.doc, j, orig);
+    model.update(e3.doc, e3.change, true);
+    const stamp = { left: orig.x - 16, top: 121 - 16, right: orig.x + 16, bottom: 121 + 16 };
+    expectViewportCurrent(model, e3.doc, rect, (x, y) => inRect(x, y, stamp));
   });
 
   it('without a viewport every marker stays current', () => {

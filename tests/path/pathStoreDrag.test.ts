@@ -222,3 +222,40 @@ describe('a lone move of a point of a path with more than 100,000 markers along 
     expect(told).toEqual([]);
   });
 });
+
+describe('the markers alone changing on a path of more than 100,000 of them', () => {
+  it('a new density is written in steps, and a display setting keeps deferred markers for the store to complete', async () => {
+    const doc: PathDocument = { ...serpentine(12_000), settings: { ...serpentine(1).settings, density: 10 } };
+    const model = createPathModel(math, MODEL_PARTS);
+    const { store, told } = tellingStore(model);
+    store.commit(doc);
+    await until(() => store.doc === doc);
+    // Density 11: 131,990 markers, written across tasks; the document lands once they are.
+    const denser: PathDocument = { ...doc, settings: { ...doc.settings, density: 11 } };
+    store.commit(denser);
+    expect(store.pending).toBe(denser);
+    expect(store.doc).toBe(doc);
+    await until(() => store.doc === denser);
+    const expected = freshMarkers(denser);
+    expect(model.markers.length).toBe(expected.markers.length);
+    const tol = 1e-9 * expected.length;
+    for (let i = 0; i < expected.markers.length; i++) {
+      expect(Math.abs(model.markers[i]! - expected.markers[i]!)).toBeLessThanOrEqual(tol);
+    }
+    // A lone move defers them; the polygon hidden meanwhile leaves them deferred, and the store completes them.
+    model.setViewport({ left: 0, top: 0, right: 200, bottom: 200 });
+    const edit = movePoint(denser, 50, { x: 320, y: 14 });
+    store.commit(edit.doc, { change: edit.change });
+    expect(model.markerRuns).not.toBeNull();
+    const plain: PathDocument = { ...edit.doc, settings: { ...edit.doc.settings, showPolygon: false } };
+    store.commit(plain, { change: { kind: 'settings' } });
+    expect(store.doc).toBe(plain);
+    expect(model.markerRuns, 'still deferred').not.toBeNull();
+    await until(() => model.markerRuns === null);
+    expect(told.at(-1)).toBe(true);
+    const moved = freshMarkers(plain);
+    for (let i = 0; i < moved.markers.length; i++) {
+      expect(Math.abs(model.markers[i]! - moved.markers[i]!)).toBeLessThanOrEqual(tol);
+    }
+  }, 60_000);
+});
