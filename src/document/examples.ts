@@ -4,8 +4,10 @@ import type { Point } from '../spline/types';
 import { EXAMPLE_LIST, type ExampleId, type ExampleInfo } from './exampleList';
 import { DEFAULT_SETTINGS, type PathDocument, type Settings } from './types';
 
-/** One example: how it is offered (exampleList.ts) and its document. */
+/** One example: how it is offered (exampleList.ts), what it shows and its document. */
 export interface Example extends ExampleInfo {
+  /** One or two sentences: what the example shows and what to change to see it. */
+  readonly description: string;
   readonly doc: PathDocument;
 }
 
@@ -36,6 +38,28 @@ function figureEight(cx: number, cy: number, a: number): Point[] {
   });
 }
 
+/** What each example shows and what to change to see it, by id. */
+const DESCRIPTIONS: { readonly [K in ExampleId]: string } = {
+  tension:
+    'One wave at τ = 0.5 (Catmull-Rom). Move the Tension slider to 0.2 and then 1.2: the same points give ' +
+    'a tight, almost straight curve and then wide swings.',
+  'coarse-grain':
+    'Grain 8: each segment is drawn with only eight straight pieces, so the hairpin shows its corners. ' +
+    'Raise Grain to smooth it; the car’s speed does not change, because arc length is exact.',
+  'uneven-spacing':
+    'Points close together, then far apart, with arc-length parameterisation off: the markers bunch on ' +
+    'the short segments and the car rushes along the long ones. Tick Arc-length parameterisation to space ' +
+    'them evenly.',
+  'race-track':
+    'A closed Cardinal loop with a chicane: the car laps it forever. Try Motion “Ease in–out” or the ' +
+    'B-spline curve.',
+  'figure-eight':
+    'A closed curve that crosses itself: the walker keeps to the road and turns the shortest way at the crossing.',
+  'bezier-s':
+    'Every third point is an anchor the curve passes through; the two between are its handles, joined by ' +
+    'the control polygon. Drag a handle to bend the S.',
+};
+
 /** Each example's document, by id. */
 const DOCS: { readonly [K in ExampleId]: PathDocument } = {
   tension: doc(pts([80, 420], [200, 220], [340, 440], [480, 200], [620, 430], [760, 230], [880, 400]), {
@@ -57,4 +81,8 @@ const DOCS: { readonly [K in ExampleId]: PathDocument } = {
   }),
 };
 
-export const EXAMPLES: readonly Example[] = EXAMPLE_LIST.map((info) => ({ ...info, doc: DOCS[info.id] }));
+export const EXAMPLES: readonly Example[] = EXAMPLE_LIST.map((info) => ({
+  ...info,
+  description: DESCRIPTIONS[info.id],
+  doc: DOCS[info.id],
+}));

@@ -1,7 +1,7 @@
 // Starting from something: the "Example" select at the top of the panel, and the same examples offered on
-// the empty canvas. Every load goes through loadExample, one undoable step. The examples' documents come
-// with the part of the page built after the first frame (useExamples), or as a chunk of their own when an
-// example is chosen without them.
+// the empty canvas. Every load goes through loadExample, one undoable step. The examples' documents and
+// descriptions come with the part of the page built after the first frame (useExamples), or as a chunk of
+// their own when an example is chosen, or the offer hovered or focused, without them.
 import './examples.css';
 import type { Example } from '../document/examples';
 import { EXAMPLE_LIST, type ExampleInfo } from '../document/exampleList';
@@ -82,6 +82,15 @@ export function setupExamples(panelRoot: HTMLElement, stage: HTMLElement, deps: 
   else panelRoot.append(row);
 
   let examples: readonly Example[] | null = null;
+  /** The offer's buttons, by example id: their titles (the descriptions) come with the examples. */
+  const offered = new Map<string, HTMLButtonElement>();
+  const know = (all: readonly Example[]): void => {
+    examples = all;
+    for (const e of all) {
+      const b = offered.get(e.id);
+      if (b) b.title = e.description;
+    }
+  };
   const fetchExamples = onFirstUse(
     async () => (await import('../document/examples')).EXAMPLES,
     'The examples',
@@ -107,7 +116,7 @@ export function setupExamples(panelRoot: HTMLElement, stage: HTMLElement, deps: 
     }
     void fetchExamples().then((all) => {
       if (!all) return;
-      examples = all;
+      know(all);
       choose(info, all);
     });
   };
@@ -128,7 +137,7 @@ export function setupExamples(panelRoot: HTMLElement, stage: HTMLElement, deps: 
   for (const e of EXAMPLE_LIST) {
     const b = el('button', 'pl-button', e.name);
     b.type = 'button';
-    b.title = e.description;
+    offered.set(e.id, b);
     b.addEventListener(
       'click',
       () => {
@@ -141,6 +150,18 @@ export function setupExamples(panelRoot: HTMLElement, stage: HTMLElement, deps: 
     list.append(item);
   }
   offer.append(el('p', 'pl-offer-lead', 'Click to add points, or start from an example:'), list);
+  // A pointer over the offer, or the focus in it, before the examples are here: their descriptions (the
+  // buttons' titles) are fetched then, so that a tooltip has its text. Failing, they come with a choice.
+  const prefetch = (): void => {
+    if (examples) return;
+    import('../document/examples').then(
+      (m) => {
+        if (!examples) know(m.EXAMPLES);
+      },
+      () => undefined,
+    );
+  };
+  for (const type of ['pointerover', 'focusin']) offer.addEventListener(type, prefetch, { once: true, signal });
   stage.append(offer);
 
   const show = (doc: PathDocument): void => {
@@ -151,9 +172,7 @@ export function setupExamples(panelRoot: HTMLElement, stage: HTMLElement, deps: 
   show(deps.store.doc);
 
   return {
-    useExamples(all) {
-      examples = all;
-    },
+    useExamples: know,
     destroy() {
       listening.abort();
       unsubscribe();
