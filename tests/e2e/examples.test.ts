@@ -1,5 +1,6 @@
-// Starting from something: the "Example" select and the examples offered on the empty canvas; loading one is
-// one undoable step, paused, and framed by Fit with at least 5 % of the canvas clear on every side.
+// Starting from something: the "Example" select and the examples offered on the empty canvas (each titled with
+// its description); loading one is one undoable step, paused, and framed by Fit with at least 5 % of the canvas
+// clear on every side.
 import { afterAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import type {} from '../../src/testHook';
@@ -87,6 +88,10 @@ describe('examples', () => {
       await screenshot(page, 'example-offer');
       const buttons = offer.getByRole('button');
       expect(await buttons.allTextContents()).toEqual(EXAMPLES.map((e) => e.name));
+      // Each button's title is its example's description (which comes with the examples' documents).
+      await expect
+        .poll(() => buttons.evaluateAll((bs) => bs.map((b) => b.getAttribute('title'))))
+        .toEqual(EXAMPLES.map((e) => e.description));
       await offer.getByRole('button', { name: 'Figure-eight', exact: true }).click();
       const eight = EXAMPLES.find((e) => e.id === 'figure-eight')!;
       expect(JSON.parse(await docJSON(page))).toEqual(eight.doc);
