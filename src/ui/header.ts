@@ -1,8 +1,9 @@
 // The panel header: the page's title, the mascot, the "Help" button, and the toggle that folds the settings
-// away on a phone (where the panel is a sheet below the canvas; panel.css shows the toggle only there).
+// away on a phone (where the panel is a sheet below the canvas; panel.css shows the toggle only there). The
+// title and the mascot are index.html's markup (the mascot is decoration: static markup costs the initial
+// JavaScript nothing); the buttons are added here.
 import { el } from './controls';
 import { icon } from './icons';
-import { createMascot } from './mascot';
 import { onFirstUse } from './onFirstUse';
 
 export interface Header {
@@ -16,7 +17,8 @@ export interface Header {
 }
 
 /**
- * Prepares `root`'s header (creating one with the title if index.html has none) and returns it.
+ * Prepares `root`'s header (creating one with the title if index.html has none, then without the mascot) and
+ * returns it.
  * The toggle collapses `body` by setting `is-collapsed` on `root`; `say` shows an error (the help sheet's
  * code failing to load).
  */
@@ -64,13 +66,13 @@ export function setupHeader(root: HTMLElement, body: HTMLElement, say: (text: st
   };
   help.addEventListener('click', openHelp);
 
-  const mascot = createMascot();
-  header.append(mascot, help, toggle);
+  const mascot = header.querySelector('.pl-mascot');
+  header.append(help, toggle);
   return {
     element: header,
     openHelp,
     setDriving(driving) {
-      mascot.classList.toggle('is-driving', driving);
+      mascot?.classList.toggle('is-driving', driving);
     },
     destroy() {
       destroyed = true;
