@@ -3,7 +3,8 @@ import './style.css';
 import { createStore, EMPTY_DOCUMENT, type Change, type PathDocument } from './document';
 import { AUTOSAVE_KEY } from './document/savedText';
 import { createEditorState, setupEditor } from './editor';
-import type { AnimationState, StepInput } from './motion';
+import type { Later } from './afterFirstFrame';
+import type { StepInput } from './motion';
 import { createPathModel, createPathStore, type PathMath } from './path';
 import { inFirstStage } from './path/firstStage';
 import type { ModelParts } from './path/modelParts';
@@ -26,15 +27,10 @@ import {
 import { drawLoading } from './render/drawLoading';
 import { markerViewport } from './render/markerViewport';
 import { TEST_BUILD, endFrame, installTestHook } from './testHook';
-import type { AnimationView } from './ui/animationView';
-import type { Compare } from './ui/compareSection';
 import { LECTURE_PLOT_SCALE, LECTURE_SCALE, setupLectureMode } from './ui/lectureMode';
-import type { MathToggle } from './ui/mathToggle';
 import { setupExamples } from './ui/examples';
 import { loadFailure } from './ui/onFirstUse';
 import { setupPanel } from './ui/panel';
-import type { Persistence } from './ui/persistence';
-import type { Plots } from './ui/plots';
 import type { Restored } from './document/restoreSaved';
 import { localStorageOf, openDocument, restoreAutosave } from './ui/restoreAutosave';
 import { startPwa } from './pwaStart';
@@ -89,17 +85,6 @@ void restoreAutosave(localStorageOf, () => {
   ]);
   start(restored, pathMath, modelParts);
 });
-
-/** The parts built once the first frame is drawn (src/afterFirstFrame.ts): the playback and the lower panel. */
-interface Later {
-  readonly parts: typeof import('./afterFirstFrame');
-  readonly animation: AnimationState;
-  readonly plots: Plots;
-  readonly animationView: AnimationView;
-  readonly math: MathToggle;
-  readonly compare: Compare;
-  readonly persistence: Persistence;
-}
 
 /**
  * Builds the app around the autosaved document `restored` and starts the animation loop; `pathMath` and
@@ -652,7 +637,49 @@ function start(restored: Restored, pathMath: PathMath | null, modelParts: ModelP
   );
   async function loadLater(): Promise<Later | null> {
     try {
-      later = startLater(await import('./afterFirstFrame'));
+      const { startLater } = await import('./afterFirstFrame');
+      // The parts, in the panel's order (src/afterFirstFrame.ts).
+      const built = startLater({
+        panelRoot: panelRoot!,
+        panel,
+        store,
+        model,
+        state,
+        canvas: canvas!,
+        restored,
+        restoredOpened,
+        writtenBefore: writtenEarly,
+        lectureOn: lecture.on,
+        onLoad,
+        useModelParts,
+        useExamples: examples.useExamples,
+        pixelScale: () => pixelScale,
+        canvasView: () => ({ view: state.view, width: size.width, height: size.height, dpr }),
+        invalidate: () => {
+          live = null;
+          livePart = null;
+          backgroundVersion++;
+          requestRender();
+        },
+        requestRender,
+        onError: showError,
+      });
+      later = built;
+      const { persistence } = built;
+      if (store.doc !== openedDoc) persistence.autosave.changed();
+      beforeLater.abort();
+      if (droppedEarly) persistence.importFile(droppedEarly);
+      if (TEST_BUILD) {
+        installTestHook({
+          store,
+          model,
+          state,
+          animation: built.animation,
+          compareAnimation: built.compare.animation,
+          staticRebuilds: () => staticLayer.rebuilds,
+          requestRender,
+        });
+      }
     } catch (error) {
       laterFailed = true;
       panel.showMessage(loadFailure('The playback, autosave and the lower panel', error), 'error');
@@ -662,97 +689,5 @@ function start(restored: Restored, pathMath: PathMath | null, modelParts: ModelP
     }
     requestRender();
     return later;
-  }
-
-  /** Builds the parts of `parts`, in the panel's order, and returns them. */
-  function startLater(parts: Later['parts']): Later {
-    useModelParts(parts.MODEL_PARTS);
-    examples.useExamples(parts.EXAMPLES);
-    useSnappedDots(parts.drawSnappedDots, parts.prepareSnappedDots);
-    const animation = parts.createAnimationState();
-    // A page never starts playing by itself, whether it opens empty or restores saved work: a reload looks
-    // like a first visit, and an idle page stays still (WCAG 2.2.2) until the user presses Play.
-    animation.started = true;
-    // A page can load hidden (a background tab): the clock stands still until it is shown.
-    parts.setHidden(animation, document.hidden);
-    // The ui pieces get their drawings from here: ui and render are peers.
-    const plots = parts.setupPlots(
-      panelRoot!,
-      () => import('./render/drawPlots'),
-      (text) => {
-        panel.showMessage(text, 'error');
-      },
-    );
-    if (lecture.on) plots.setScale(LECTURE_PLOT_SCALE);
-    panel.addPointGroup(parts.createPointTcbGroup);
-    const animationView = parts.createAnimationView(panel, plots);
-    // The heading convention beside the readouts, and "Show math" under them (the math view loads on first
-    // use).
-    const readoutsBox = panelRoot!.querySelector<HTMLElement>('.pl-readouts');
-    const headingOutput = readoutsBox?.querySelector<HTMLElement>('output[id^="pl-heading-"]');
-    if (readoutsBox && headingOutput) parts.setupHeadingConvention(readoutsBox, headingOutput, store);
-    const math = parts.setupMathToggle(readoutsBox ?? panelRoot!, {
-      store,
-      model,
-      editor: state,
-      animation,
-      canvas: canvas!,
-      pixelScale: () => pixelScale,
-      requestRender,
-      loadDrawing: () => import('./render/mathDrawing'),
-      onError: showError,
-    });
-    const compare = parts.setupCompare(panelRoot!, {
-      store,
-      model,
-      plots,
-      invalidate: () => {
-        live = null;
-        livePart = null;
-        backgroundVersion++;
-        requestRender();
-      },
-      requestRender,
-      onError: showError,
-    });
-    // Autosave, Recent, import, export and share links (a link in the URL opens now).
-    const persistence = parts.setupPersistence({
-      root: panelRoot!,
-      store,
-      canvas: canvas!,
-      panel,
-      restored,
-      restoredOpened,
-      writtenBefore: writtenEarly,
-      // Loaded on first use: the initial bundle stays small.
-      exportSvg: async (doc) => (await import('./render/exportSvg')).exportSvg(doc),
-      onLoad,
-    });
-    if (store.doc !== openedDoc) persistence.autosave.changed();
-    beforeLater.abort();
-    if (droppedEarly) persistence.importFile(droppedEarly);
-    // Video, keyframes and CSS animation exports, in the File section; their code loads on first use.
-    parts.setupExportMotion({
-      section: persistence.section,
-      store,
-      model,
-      canvas: () => ({ view: state.view, width: size.width, height: size.height, dpr }),
-      load: () => import('./render/motionExports'),
-      say: (text, level) => {
-        panel.showMessage(text, level);
-      },
-    });
-    if (TEST_BUILD) {
-      installTestHook({
-        store,
-        model,
-        state,
-        animation,
-        compareAnimation: compare.animation,
-        staticRebuilds: () => staticLayer.rebuilds,
-        requestRender,
-      });
-    }
-    return { parts, animation, plots, animationView, math, compare, persistence };
   }
 }

@@ -44,7 +44,7 @@ export function loadExample(example: Example, deps: ExamplesDeps): boolean {
 
 export interface ExamplesUi {
   /** The examples with their documents (document/examples.ts), once they are loaded. */
-  useExamples(examples: readonly Example[]): void;
+  readonly useExamples: (examples: readonly Example[]) => void;
   /** Removes the listeners and the store subscription. */
   destroy(): void;
 }

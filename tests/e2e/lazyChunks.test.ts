@@ -446,10 +446,11 @@ describe('chunks loaded on first use', () => {
 
   it("a restored path of another curve kind or arc-length method waits for the model's parts", async () => {
     const kb = serialize({ ...SAVED_DOC, settings: { ...SAVED_DOC.settings, kind: 'kochanek-bartels' } });
-    // The chunk of the parts, and the one of the kinds' fills that it imports.
+    // The chunk of the parts (which holds the other kinds' fills), and one that it imports (the curve math
+    // that pathMath shares).
     for (const [saved, chunk] of [
       [SAVED_SIMPSON, 'modelParts'],
-      [kb, 'createSpline'],
+      [kb, 'markers'],
     ] as const) {
       const { app, release } = await openHeld({ saved, chunk });
       await withApp(Promise.resolve(app), async ({ page, errors }) => {
