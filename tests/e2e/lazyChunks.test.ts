@@ -255,6 +255,20 @@ describe('chunks loaded on first use', () => {
     });
   });
 
+  it("an example offered on the empty canvas, hovered before the lower panel has loaded, gets its description's title", async () => {
+    const { app } = await openHeld({ saved: null });
+    await withApp(Promise.resolve(app), async ({ page, errors }) => {
+      const offer = page.getByRole('group', { name: 'Start from an example' });
+      const eight = offer.getByRole('button', { name: 'Figure-eight', exact: true });
+      // The descriptions come with the examples' documents: nothing has fetched them yet.
+      expect(await eight.getAttribute('title')).toBeNull();
+      await eight.hover();
+      const description = EXAMPLES.find((e) => e.id === 'figure-eight')!.description;
+      await expect.poll(() => eight.getAttribute('title')).toBe(description);
+      expect(errors).toEqual([]);
+    });
+  });
+
   it('when the playback and the lower panel cannot be fetched, the alert says so and the path stays drawn', async () => {
     const { app } = await openHeld({ refuse: true });
     await withApp(Promise.resolve(app), async ({ page, errors }) => {
