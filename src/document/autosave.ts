@@ -4,7 +4,7 @@
  * throws a SecurityError where storage is blocked), so all of this runs in unit tests with a fake.
  * Failures never throw into the app: they become one warning text for the UI, and the app keeps working.
  */
-import { AUTOSAVE_KEY, storageWarning, type StorageLike } from './savedText';
+import { AUTOSAVE_KEY, type StorageLike } from './savedText';
 import { serialize } from './serialize';
 import type { Store } from './store';
 
@@ -13,7 +13,30 @@ export const AUTOSAVE_DELAY_MS = 200;
 /** How long a run of merged commits that has not ended must rest before it is saved anyway, ms. */
 export const MERGED_REST_MS = 2000;
 
-export { AUTOSAVE_KEY, readSaved, storageWarning, type Saved, type StorageLike } from './savedText';
+export { AUTOSAVE_KEY, readSaved, type Saved, type StorageLike } from './savedText';
+
+const KEEP_WORK = 'Your work stays in this tab only: use Export JSON to keep it.';
+
+function errorName(e: unknown): string {
+  return typeof e === 'object' && e !== null && 'name' in e ? String(e.name) : 'Error';
+}
+
+function isQuotaError(e: unknown): boolean {
+  if (typeof e !== 'object' || e === null) return false;
+  const { name, code } = e as { name?: unknown; code?: unknown };
+  // 22: Chromium/WebKit legacy code; 1014 and NS_ERROR_DOM_QUOTA_REACHED: Firefox.
+  return name === 'QuotaExceededError' || name === 'NS_ERROR_DOM_QUOTA_REACHED' || code === 22 || code === 1014;
+}
+
+/** The user-facing text for a storage failure. */
+export function storageWarning(e: unknown): string {
+  if (isQuotaError(e)) {
+    return (
+      'Autosave failed: the browser’s storage for this site is full, so your latest changes are not saved. ' + KEEP_WORK
+    );
+  }
+  return `Autosave is off: this browser does not let Pathlab use storage here (${errorName(e)}). ${KEEP_WORK}`;
+}
 
 export interface AutosaveOptions {
   /** Returns the storage; may throw (SecurityError) where storage is blocked. Called on every save. */

@@ -11,7 +11,9 @@ export type Restored =
   | { kind: 'restored'; doc: PathDocument; text: string }
   /** Something is saved but it is not a valid document; `message` is for the user, `text` is what is saved. */
   | { kind: 'corrupt'; message: string; text: string }
-  /** Storage cannot be read at all; `message` is for the user. */
+  /** Storage cannot be read at all; `error` is what reading it threw (storageWarning words it for the user). */
+  | { kind: 'unavailable'; error: unknown }
+  /** What is saved could not be read here (its reader could not be loaded); `message` is for the user. */
   | { kind: 'unavailable'; message: string };
 
 /** Reads the stored text `text` of the autosaved document. */

@@ -1,7 +1,7 @@
 /**
  * @file The autosaved document's stored text, read before the page is built (restoreSaved.ts then reads
- * the document in it), and the user-facing text for a storage failure. Apart from autosave.ts, which
- * writes, so that reading needs none of the writing code.
+ * the document in it). Apart from autosave.ts, which writes and words a storage failure for the user, so that
+ * reading needs none of that code.
  */
 
 /** The part of the Web Storage API that autosave uses. */
@@ -19,31 +19,11 @@ export type Saved =
   | { kind: 'none' }
   /** The stored text, to be read by restoreSaved.ts. */
   | { kind: 'text'; text: string }
-  /** Storage cannot be read at all; `message` is for the user. */
-  | { kind: 'unavailable'; message: string };
-
-const KEEP_WORK = 'Your work stays in this tab only: use Export JSON to keep it.';
-
-function errorName(e: unknown): string {
-  return typeof e === 'object' && e !== null && 'name' in e ? String(e.name) : 'Error';
-}
-
-function isQuotaError(e: unknown): boolean {
-  if (typeof e !== 'object' || e === null) return false;
-  const { name, code } = e as { name?: unknown; code?: unknown };
-  // 22: Chromium/WebKit legacy code; 1014 and NS_ERROR_DOM_QUOTA_REACHED: Firefox.
-  return name === 'QuotaExceededError' || name === 'NS_ERROR_DOM_QUOTA_REACHED' || code === 22 || code === 1014;
-}
-
-/** The user-facing text for a storage failure. */
-export function storageWarning(e: unknown): string {
-  if (isQuotaError(e)) {
-    return (
-      'Autosave failed: the browser’s storage for this site is full, so your latest changes are not saved. ' + KEEP_WORK
-    );
-  }
-  return `Autosave is off: this browser does not let Pathlab use storage here (${errorName(e)}). ${KEEP_WORK}`;
-}
+  /**
+   * Storage cannot be read at all; `error` is what reading it threw (storageWarning words it for the user, once
+   * the page shows it: the words are not needed to open the page).
+   */
+  | { kind: 'unavailable'; error: unknown };
 
 /**
  * The stored text of the autosaved document, not yet read (restoreSaved.ts reads it: the validator is not
@@ -54,7 +34,7 @@ export function readSaved(getStorage: () => StorageLike, key = AUTOSAVE_KEY): Sa
   try {
     text = getStorage().getItem(key);
   } catch (e) {
-    return { kind: 'unavailable', message: storageWarning(e) };
+    return { kind: 'unavailable', error: e };
   }
   return text === null ? { kind: 'none' } : { kind: 'text', text };
 }

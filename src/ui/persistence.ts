@@ -13,7 +13,7 @@ import {
   type PathDocument,
   type Store,
 } from '../document';
-import { NO_AUTOSAVE } from '../document/autosave';
+import { NO_AUTOSAVE, storageWarning } from '../document/autosave';
 import { AUTOSAVE_KEY } from '../document/savedText';
 import type { Restored } from '../document/restoreSaved';
 import { fileVersion, type VersionStorage } from '../document/versions';
@@ -214,7 +214,7 @@ export function setupPersistence(options: PersistenceOptions): Persistence {
     savedText = options.writtenBefore ?? null;
   } else {
     // Storage that cannot be read is never written: a save could overwrite work this tab never saw.
-    off = restored.message;
+    off = 'error' in restored ? storageWarning(restored.error) : restored.message;
   }
   setStatus(off);
   // After the status, so the alert keeps the whole story rather than the status's part of it.

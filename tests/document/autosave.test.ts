@@ -51,7 +51,10 @@ describe('restoreSaved', () => {
   it('reports blocked storage without throwing', () => {
     const r = restoreSaved(blocked);
     expect(r.kind).toBe('unavailable');
-    expect(r.kind === 'unavailable' && r.message).toMatch(/Autosave is off.*SecurityError.*Export JSON/);
+    // What reading threw, worded for the user when the page shows it.
+    expect(r.kind === 'unavailable' && 'error' in r && storageWarning(r.error)).toMatch(
+      /Autosave is off.*SecurityError.*Export JSON/,
+    );
     const throwingGet = restoreSaved(() => ({
       getItem: () => {
         throw new Error('broken');
