@@ -2,7 +2,8 @@
 // the schema accepts (100,000 points of the benchmarks' serpentine, LARGE_SPACING, at grain 256 and density 64:
 // 25.6 million samples, 6.4 million markers along the path) used as a user would, in the test build
 // (scripts/pair-pages.mjs) in headless Chromium: imported through "Import", zoomed in and out with the wheel,
-// framed with "Fit", its last point dragged and released, the drag undone, the import undone and redone,
+// framed with "Fit", zoomed while the car plays (the gaps between frames: what the playback clock's 100 ms
+// clamp drops), framed again, its last point dragged and released, the drag undone, the import undone and redone,
 // "Tension" stepped, the page reloaded (the autosave restores it), and a "Share link" of it opened in a fresh
 // page. For each step it prints the main thread's long tasks (the Long Tasks API: tasks over 50 ms) as
 // duration@start ms, start from the step's beginning. The task in which Playwright builds the imported file
@@ -85,6 +86,37 @@ await phase('zoom out (wheel ×5)', async () => {
   }
 });
 await phase('Fit', () => page.getByRole('button', { name: 'Fit', exact: true }).click());
+// Zoomed in and out while the car plays: the gaps between animation frames, and how much of them the playback
+// clock's 100 ms clamp drops (the car's lost time).
+const play = page.getByRole('button', { name: 'Play', exact: true });
+if ((await play.count()) > 0) await play.click();
+await page.evaluate(() => {
+  window.__gaps = [];
+  let prev;
+  const tick = (now) => {
+    if (prev !== undefined) window.__gaps.push(now - prev);
+    prev = now;
+    if (!window.__gapsDone) requestAnimationFrame(tick);
+  };
+  requestAnimationFrame(tick);
+});
+await phase('zoom while playing', async () => {
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  for (const dy of [-200, -200, -200, 200, 200, 200]) {
+    await page.mouse.wheel(0, dy);
+    await page.waitForTimeout(150);
+  }
+});
+const gaps = await page.evaluate(() => {
+  window.__gapsDone = true;
+  return window.__gaps;
+});
+console.log(
+  `${''.padEnd(22)} frame gaps: longest ${Math.max(...gaps).toFixed(1)} ms of ${gaps.length}; lost to the 100 ms ` +
+    `clamp ${gaps.reduce((a, g) => a + Math.max(0, g - 100), 0).toFixed(1)} ms`,
+);
+await page.getByRole('button', { name: 'Pause', exact: true }).click();
+await phase('Fit again', () => page.getByRole('button', { name: 'Fit', exact: true }).click());
 const end = await page.evaluate(() => {
   const h = window.__pathlab;
   const p = h.store.doc.points[h.store.doc.points.length - 1];

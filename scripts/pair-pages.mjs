@@ -83,7 +83,18 @@ export function redrawOnce(page, kind) {
           if (kind === 'redraw') h.state.view = { ...h.state.view };
           h.store.commit({ ...doc, settings: { ...doc.settings } }, { change: { kind: 'settings' } });
         }
-        requestAnimationFrame(() => requestAnimationFrame(() => resolve(Math.max(...h.frameTimes))));
+        // Until the static layer's redraw is done (one frame, or a few when a large document's is spread over
+        // frames: staticLayer.ts), then one frame more: the longest frame's work among them.
+        // (At most 60 frames.)
+        const rebuilds = h.staticRebuilds();
+        let frames = 0;
+        const wait = () =>
+          requestAnimationFrame(() =>
+            h.staticRebuilds() > rebuilds || ++frames > 60
+              ? requestAnimationFrame(() => resolve(Math.max(...h.frameTimes)))
+              : wait(),
+          );
+        wait();
       }),
     kind,
   );

@@ -10,6 +10,8 @@ import { inFirstStage } from './path/firstStage';
 import type { ModelParts } from './path/modelParts';
 import {
   createStaticLayer,
+  LIVE_POINTS,
+  LIVE_UNDER,
   DOT_BUDGET,
   drawPath,
   drawKeyboardCursor,
@@ -401,8 +403,6 @@ function start(restored: Restored, pathMath: PathMath | null, modelParts: ModelP
   // changed; each frame blits it and draws the dynamic things on top: the live region, the selection and the
   // sprite.
   const staticLayer = createStaticLayer({ spread: true });
-  const LIVE_UNDER = pathLayers({ lines: true, markers: true, points: false });
-  const LIVE_POINTS = pathLayers({ lines: false, markers: false, points: true });
   /** The static layer's scene, one record rewritten each frame. */
   const scene: { -readonly [K in keyof StaticScene]: StaticScene[K] } = {
     version: 0,
@@ -433,7 +433,7 @@ function start(restored: Restored, pathMath: PathMath | null, modelParts: ModelP
       staticLayer.prepare(size.width, size.height, dpr);
     }
     staticLayer.update(scene);
-    // A large document drawn for the first time: its points this frame, the rest of the layer the next.
+    // A large document's redraw spread over frames: the rest of it in the next.
     if (staticLayer.pending) requestRender();
     // Markers deferred by a drag need not be current where the points layer hides them. A layer that drew them
     // itself (not split) chose them with what the points hid before: it draws them again next frame.
@@ -474,7 +474,8 @@ function start(restored: Restored, pathMath: PathMath | null, modelParts: ModelP
     updateStaticLayer();
     staticLayer.blit(ctx!);
     setWorldTransform(ctx!, state.view, dpr);
-    if (livePart) {
+    if (livePart && !staticLayer.pending) {
+      // (While the layer without the live region is drawn over frames, the shown one still holds it.)
       // Split layer (markers along the whole path, which all move): live lines, all markers, then the points
       // layer and the live points over them; what the points layer covers opaque is left out under it.
       const under = staticLayer.split ? pathLayers({ ...LIVE_UNDER, hiddenBy: staticLayer.pointsOpaque }) : undefined;
@@ -677,6 +678,7 @@ function start(restored: Restored, pathMath: PathMath | null, modelParts: ModelP
           animation: built.animation,
           compareAnimation: built.compare.animation,
           staticRebuilds: () => staticLayer.rebuilds,
+          staticPending: () => staticLayer.pending,
           requestRender,
         });
       }

@@ -4,6 +4,7 @@ import type { AnimationState } from './motion';
 import type { PathModel } from './path';
 import { CURVE_TOLERANCE_PX, curveTolerance } from './render/curveTolerance';
 import { screenBudget } from './render/screenBudget';
+import { staging } from './render/staticLayer';
 
 /**
  * `window.__pathlab`: what the browser tests (tests/e2e) and `npm run bench:browser` read and drive — the
@@ -20,6 +21,8 @@ export interface PathlabHook extends FrameLog {
   readonly compareAnimation: Readonly<AnimationState>;
   /** How many times the static layer was redrawn. */
   staticRebuilds(): number;
+  /** Whether the static layer's redraw is spread over frames and not done yet (staticLayer.ts's `pending`). */
+  staticPending(): boolean;
   /** Asks the loop for a frame (a test that changed the animation state by hand, say). */
   requestRender(): void;
 }
@@ -45,8 +48,10 @@ export interface FrameLog {
    * flush: rasterise each frame before its time is taken (a 1-pixel read-back), for benchmarks. exactCurve:
    * stroke every sample of the curve (no simplification), the reference the picture tests compare with.
    * exactDrawing: draw everything one by one, on the canvas or not (no screen budget, screenBudget.ts).
+   * spreadAfterMs: how long a large document's redraw may take before the next is spread over frames
+   * (staticLayer.ts's `staging`).
    */
-  readonly frameOptions: { flush: boolean; exactCurve: boolean; exactDrawing: boolean };
+  readonly frameOptions: { flush: boolean; exactCurve: boolean; exactDrawing: boolean; spreadAfterMs: number };
 }
 
 const FRAME_LOG = 5000;
@@ -65,6 +70,12 @@ const log: FrameLog = {
     },
     set exactDrawing(exact: boolean) {
       screenBudget.on = !exact;
+    },
+    get spreadAfterMs() {
+      return staging.ms;
+    },
+    set spreadAfterMs(ms: number) {
+      staging.ms = ms;
     },
   },
 };

@@ -9,7 +9,7 @@ export {
   type LiveRegion,
   type PathPicture,
 } from './drawPath';
-export { createStaticLayer, type StaticScene } from './staticLayer';
+export { createStaticLayer, LIVE_POINTS, LIVE_UNDER, type StaticScene } from './staticLayer';
 export { drawSprite, loadSprite, spriteReady } from './drawSprite';
 export { drawKeyboardCursor } from './drawKeyboardCursor';
 // The motion plots' drawing (./drawPlots) is a chunk of its own, imported by main.ts on first use.

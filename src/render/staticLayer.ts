@@ -66,9 +66,9 @@ export interface StaticLayer {
   /** How many times the layer was redrawn (for tests and benchmarks). */
   readonly rebuilds: number;
   /**
-   * Whether the last `update` drew only the points of a large document it had not drawn yet and left the
-   * rest for the next one (see createStaticLayer's `spread`): the caller then asks for another frame, and
-   * `blit` meanwhile copies what the layer showed before.
+   * Whether a redraw spread over updates is under way (see createStaticLayer's `spread`): the caller then asks
+   * for another frame, and `blit` meanwhile copies what the layer showed before (moved and scaled to the view
+   * asked for, when only the view changed).
    */
   readonly pending: boolean;
   /**
@@ -81,10 +81,16 @@ export interface StaticLayer {
 /** The base: background, grid, hint, underlay and polygon. */
 const BASE = pathLayers({ lines: true, curve: false, markers: false, points: false });
 const CURVE = pathLayers({ lines: true, polygon: false, markers: false, points: false });
-const CURVE_AND_MARKERS = pathLayers({ lines: true, polygon: false, markers: true, points: false });
+const MARKERS = pathLayers({ lines: false, markers: true, points: false });
 /** The control points, onto the points canvas (cleared where they were before: see drawPoints). */
 const POINTS_ALONE = pathLayers({ lines: false, markers: false, points: true, pointsOntoClear: true });
 const POINTS = pathLayers({ lines: false, markers: false, points: true });
+/**
+ * What the frame draws of a live region over a split layer: its lines and every marker under the points
+ * layer (hiddenBy its `pointsOpaque`), then its points over it.
+ */
+export const LIVE_UNDER = pathLayers({ lines: true, markers: true, points: false });
+export const LIVE_POINTS = pathLayers({ lines: false, markers: false, points: true });
 
 /**
  * A layer made with `spread` draws a document of more than this many points that it has not drawn yet (a
@@ -95,6 +101,14 @@ const POINTS = pathLayers({ lines: false, markers: false, points: true });
  * is short, are drawn in one.
  */
 export const SPREAD_POINTS = 50_000;
+
+/**
+ * A redraw of a document of more than SPREAD_POINTS points, by a layer made with `spread`, is also spread over
+ * updates when the last one took longer than `ms` in all: at the fitted view, the heaviest document's full
+ * redraw takes 80–150 ms, more than the playback clock's 100 ms clamp (`npm run bench:import` with
+ * `100000 256 64`). (Mutable for the browser tests, through the test build's hook.)
+ */
+export const staging = { ms: 50 };
 
 /** What one cached part of the layer was drawn for; `drawn` false: nothing yet. */
 interface PartKey {
@@ -194,15 +208,21 @@ function sizeTo(canvas: OffscreenCanvas, w: number, h: number): void {
  * it, then the points canvas (points stamped onto a transparent canvas and composited once give the same
  * pixels as stamped onto the layer, up to rounding; small paths still stamp theirs onto the layer).
  *
- * With `spread` (the app's frames; not a single picture, such as a video's background), a large document
- * the layer has not drawn yet is drawn over two updates (SPREAD_POINTS): each frame's work stays well under
- * the 200 ms that would freeze the page. Never two updates in a row stop short, so a view that changes
- * every frame is still drawn; nor one under compare curves (a drag then redraws the whole layer on every
- * move). (A document that large is always loaded in steps, so the layer has drawn another before it.)
+ * With `spread` (the app's frames; not a single picture, such as a video's background), a redraw of a large
+ * document (SPREAD_POINTS) the layer has not drawn yet, or whose last redraw took longer than `staging.ms`, is
+ * spread over up to three updates: the points, then base and curve, then the markers, into a second canvas
+ * that replaces the shown one when it is done. Each frame's work then stays under the playback clock's
+ * 100 ms clamp. A redraw begun is finished for the scene it began with, so a view that changes every frame
+ * is still drawn, a few frames late; not one with a live region or under compare curves, which is drawn
+ * whole at once (a drag then redraws the whole layer on every move). Memory: the second canvas, 4 bytes per
+ * device pixel.
  */
 export function createStaticLayer({ spread = false }: { readonly spread?: boolean } = {}): StaticLayer {
-  const canvas = new OffscreenCanvas(1, 1);
-  const ctx = context(canvas);
+  // The layer shown (`shown`, which blit copies) and the one drawn into, swapped when a redraw is done: a
+  // redraw spread over updates never shows half drawn.
+  let shown = new OffscreenCanvas(1, 1);
+  let drawing = new OffscreenCanvas(1, 1);
+  let ctx = context(drawing);
   const baseCanvas = new OffscreenCanvas(1, 1);
   const baseCtx = context(baseCanvas);
   const pointsCanvas = new OffscreenCanvas(1, 1);
@@ -237,6 +257,18 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
   let rebuilds = 0;
   let split = false;
   let pending = false;
+  /** Whether the redraw last finished was for a scene that has changed since (a spread redraw's). */
+  let behind = false;
+  /** The scene a redraw spread over updates draws (copied when it starts), and how far it got: 0, 1 or 2. */
+  const target = {} as { -readonly [K in keyof StaticScene]: StaticScene[K] };
+  let stage = 0;
+  /** How long the redraw under way has taken so far, and the last one in all, ms. */
+  let cost = 0;
+  let lastCost = 0;
+  /** What the shown layer was drawn for, and the view and points asked for since. */
+  let shownView: View | null = null;
+  let shownPoints: StaticScene['picture']['points'] | null = null;
+  let wanted: StaticScene | null = null;
 
   /**
    * Draws the control points onto pointsCanvas, and notes the part they cover: only that part is ever
@@ -309,12 +341,22 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
     };
   }
 
-  return {
+  /** Whether the layer last finished shows `scene`. */
+  const shows = (scene: StaticScene): boolean =>
+    last.drawn &&
+    last.version === scene.version &&
+    last.view === scene.view &&
+    last.width === scene.width &&
+    last.height === scene.height &&
+    last.dpr === scene.dpr &&
+    last.live === scene.live;
+
+  const layer: StaticLayer = {
     get rebuilds() {
       return rebuilds;
     },
     get pending() {
-      return pending;
+      return pending || behind;
     },
     prepare(width, height, dpr) {
       const w = Math.max(1, Math.round(width * dpr));
@@ -335,95 +377,172 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
       return pointsCached ? hiddenMarkers : null;
     },
     update(scene) {
-      if (
-        last.drawn &&
-        last.version === scene.version &&
-        last.view === scene.view &&
-        last.width === scene.width &&
-        last.height === scene.height &&
-        last.dpr === scene.dpr &&
-        last.live === scene.live
-      ) {
+      if (!pending && shows(scene)) {
+        behind = false;
         return false;
       }
-      const w = Math.max(1, Math.round(scene.width * scene.dpr));
-      const h = Math.max(1, Math.round(scene.height * scene.dpr));
-      const pic = scene.picture;
-      const part = scene.live ? ({ kind: 'except', live: scene.live } as const) : ({ kind: 'all' } as const);
+      wanted = scene;
       // A layer split last time shows no points of its own: it is not left showing until the next update.
       const wasSplit = split;
-      split = scene.live !== null && pic.markersAlongPath && pic.showMarkers && pic.markers.length > 0;
-      const cachePoints = split || (screenBudget.on && pic.points.length > DOT_BUDGET);
-      pointsCached = cachePoints;
-      // The points first, when they have a canvas of their own: what is drawn under them then leaves out
-      // what they will cover opaque (composited over it below, or by the frame when split).
-      if (cachePoints && !sameKey(pointsKey, scene, false)) {
-        const stopShort =
+      const asked = scene.picture;
+      const sameSize = last.width === scene.width && last.height === scene.height && last.dpr === scene.dpr;
+      // Spread over updates: the points (when they have a canvas of their own), then base and curve, then the
+      // markers. A redraw begun is finished for the scene it began with, whatever is asked for meanwhile,
+      // unless a live region begins or ends or an underlay is asked for (then drawn whole at once). A live
+      // region that begins before its point moves (a press) is spread too: the shown layer is then the
+      // picture still, and the frame draws no live region over it until the layer without it is done, at
+      // once when the point moves first.
+      if (pending && (scene.live !== target.live || scene.underlay)) pending = false;
+      if (!pending) {
+        stage = 0;
+        cost = 0;
+        pending =
           spread &&
-          !pending &&
-          !wasSplit &&
-          scene.live === null &&
           !scene.underlay &&
-          pic.points !== pointsKey.points &&
-          pic.points.length > SPREAD_POINTS;
-        drawPoints(scene, part, w, h);
-        if (stopShort) {
-          // The rest next time; until then the layer's canvas keeps what it showed.
-          pending = true;
+          asked.points.length > SPREAD_POINTS &&
+          (asked.points !== pointsKey.points || lastCost > staging.ms) &&
+          (scene.live === null
+            ? // A split layer (a live region just ended) needs what the frame drew over it, below.
+              !wasSplit || sameSize
+            : last.live === null && !wasSplit && sameSize && scene.view === last.view && asked.points === shownPoints);
+        if (pending) Object.assign(target, scene);
+        if (pending && wasSplit) {
+          // The shown layer lacks what the frame drew over it: the live region's lines, every marker, the
+          // points layer and the live points. Drawn into it as the frame drew them, it shows alone meanwhile.
+          const began = performance.now();
+          const view = last.view!;
+          const only = { kind: 'only', live: last.live! } as const;
+          sizeTo(drawing, shown.width, shown.height);
+          ctx.setTransform(1, 0, 0, 1, 0, 0);
+          ctx.globalCompositeOperation = 'copy';
+          ctx.drawImage(shown, 0, 0);
+          ctx.globalCompositeOperation = 'source-over';
+          setWorldTransform(ctx, view, last.dpr);
+          drawPath(ctx, asked, view.scale, last.dpr, only, pathLayers({ ...LIVE_UNDER, hiddenBy: pointsOpaque }));
+          layer.blitPoints(ctx);
+          setWorldTransform(ctx, view, last.dpr);
+          drawPath(ctx, asked, view.scale, last.dpr, only, LIVE_POINTS);
+          [shown, drawing] = [drawing, shown];
+          ctx = context(drawing);
+          split = false;
+          cost = performance.now() - began;
           return true;
         }
       }
-      pending = false;
-      sizeTo(canvas, w, h);
+      const s = pending ? target : scene;
+      // The point of a live region moved: the layer without it is needed now.
+      const hurry = pending && s.live !== null && scene.picture.points !== s.picture.points;
+      const began = performance.now();
+      const w = Math.max(1, Math.round(s.width * s.dpr));
+      const h = Math.max(1, Math.round(s.height * s.dpr));
+      const part = s.live ? ({ kind: 'except', live: s.live } as const) : ({ kind: 'all' } as const);
+      const pic = s.picture;
+      const splits = s.live !== null && pic.markersAlongPath && pic.showMarkers && pic.markers.length > 0;
+      const cachePoints = splits || (screenBudget.on && pic.points.length > DOT_BUDGET);
+      pointsCached = cachePoints;
       const hiddenBy = cachePoints ? pointsOpaque : null;
-      if (
-        !sameKey(baseKey, scene, scene.underlay != null) ||
-        baseHiddenBy !== hiddenBy ||
-        (hiddenBy !== null && baseUnderPoints !== pointsDrawn)
-      ) {
-        sizeTo(baseCanvas, w, h);
-        baseCtx.setTransform(1, 0, 0, 1, 0, 0);
-        baseCtx.fillStyle = THEME.background;
-        baseCtx.fillRect(0, 0, w, h);
-        setScreenTransform(baseCtx, scene.dpr);
-        drawGrid(baseCtx, scene.view, scene.width, scene.height);
-        if (pic.points.length === 0) drawHint(baseCtx, scene.hint, scene.width, scene.height);
-        setWorldTransform(baseCtx, scene.view, scene.dpr);
-        scene.underlay?.(baseCtx, scene.view.scale);
-        drawPath(baseCtx, pic, scene.view.scale, scene.dpr, part, hiddenBy ? pathLayers({ ...BASE, hiddenBy }) : BASE);
-        setKey(baseKey, scene);
-        baseHiddenBy = hiddenBy;
-        baseUnderPoints = pointsDrawn;
+      /** Ends this update's part of a spread redraw: true when the rest waits for the next. */
+      const pause = (next: number): boolean => {
+        stage = next;
+        cost += performance.now() - began;
+        return pending && !hurry;
+      };
+      // The points first, when they have a canvas of their own: what is drawn under them then leaves out
+      // what they will cover opaque (composited over it below, or by the frame when split).
+      if (stage === 0 && cachePoints && !sameKey(pointsKey, s, false)) {
+        drawPoints(s, part, w, h);
+        if (pause(1)) return true;
       }
-      ctx.setTransform(1, 0, 0, 1, 0, 0);
-      ctx.globalCompositeOperation = 'copy';
-      ctx.drawImage(baseCanvas, 0, 0);
-      ctx.globalCompositeOperation = 'source-over';
-      setWorldTransform(ctx, scene.view, scene.dpr);
-      const lines = split ? CURVE : CURVE_AND_MARKERS;
-      drawPath(ctx, pic, scene.view.scale, scene.dpr, part, hiddenBy ? pathLayers({ ...lines, hiddenBy }) : lines);
+      if (stage < 2) {
+        sizeTo(drawing, w, h);
+        if (
+          !sameKey(baseKey, s, s.underlay != null) ||
+          baseHiddenBy !== hiddenBy ||
+          (hiddenBy !== null && baseUnderPoints !== pointsDrawn)
+        ) {
+          sizeTo(baseCanvas, w, h);
+          baseCtx.setTransform(1, 0, 0, 1, 0, 0);
+          baseCtx.fillStyle = THEME.background;
+          baseCtx.fillRect(0, 0, w, h);
+          setScreenTransform(baseCtx, s.dpr);
+          drawGrid(baseCtx, s.view, s.width, s.height);
+          if (pic.points.length === 0) drawHint(baseCtx, s.hint, s.width, s.height);
+          setWorldTransform(baseCtx, s.view, s.dpr);
+          s.underlay?.(baseCtx, s.view.scale);
+          drawPath(baseCtx, pic, s.view.scale, s.dpr, part, hiddenBy ? pathLayers({ ...BASE, hiddenBy }) : BASE);
+          setKey(baseKey, s);
+          baseHiddenBy = hiddenBy;
+          baseUnderPoints = pointsDrawn;
+        }
+        ctx.setTransform(1, 0, 0, 1, 0, 0);
+        ctx.globalCompositeOperation = 'copy';
+        ctx.drawImage(baseCanvas, 0, 0);
+        ctx.globalCompositeOperation = 'source-over';
+        setWorldTransform(ctx, s.view, s.dpr);
+        drawPath(ctx, pic, s.view.scale, s.dpr, part, hiddenBy ? pathLayers({ ...CURVE, hiddenBy }) : CURVE);
+        if (pause(2)) return true;
+      }
+      setWorldTransform(ctx, s.view, s.dpr);
+      if (!splits) {
+        drawPath(ctx, pic, s.view.scale, s.dpr, part, hiddenBy ? pathLayers({ ...MARKERS, hiddenBy }) : MARKERS);
+      }
       if (cachePoints) {
-        if (!split) {
+        if (!splits) {
           const [x0, y0, x1, y1] = pointsRect as [number, number, number, number];
           ctx.setTransform(1, 0, 0, 1, 0, 0);
           if (x1 > x0 && y1 > y0) ctx.drawImage(pointsCanvas, x0, y0, x1 - x0, y1 - y0, x0, y0, x1 - x0, y1 - y0);
         }
       } else {
-        drawPath(ctx, pic, scene.view.scale, scene.dpr, part, POINTS);
+        drawPath(ctx, pic, s.view.scale, s.dpr, part, POINTS);
       }
+      [shown, drawing] = [drawing, shown];
+      ctx = context(drawing);
+      split = splits;
+      shownView = s.view;
+      shownPoints = pic.points;
+      pause(0);
+      lastCost = cost;
+      pending = false;
       last.drawn = true;
-      last.version = scene.version;
-      last.view = scene.view;
-      last.width = scene.width;
-      last.height = scene.height;
-      last.dpr = scene.dpr;
-      last.live = scene.live;
+      last.version = s.version;
+      last.view = s.view;
+      last.width = s.width;
+      last.height = s.height;
+      last.dpr = s.dpr;
+      last.live = s.live;
+      behind = !shows(scene);
       rebuilds++;
       return true;
     },
-    blit(target) {
-      target.setTransform(1, 0, 0, 1, 0, 0);
-      target.drawImage(canvas, 0, 0);
+    blit(to) {
+      to.setTransform(1, 0, 0, 1, 0, 0);
+      const from = shownView;
+      const want = wanted;
+      // While a redraw is under way: the shown layer, moved and scaled to the view asked for when it shows
+      // the same points at the same size (a pan or zoom), the background around it.
+      if (
+        (pending || behind) &&
+        want !== null &&
+        from !== null &&
+        from !== want.view &&
+        shownPoints === want.picture.points &&
+        shown.width === to.canvas.width &&
+        shown.height === to.canvas.height
+      ) {
+        const k = want.view.scale / from.scale;
+        const d = want.dpr;
+        to.fillStyle = THEME.background;
+        to.fillRect(0, 0, shown.width, shown.height);
+        to.setTransform(
+          k,
+          0,
+          0,
+          k,
+          d * (want.view.offsetX - k * from.offsetX),
+          d * (want.view.offsetY - k * from.offsetY),
+        );
+      }
+      to.drawImage(shown, 0, 0);
     },
     blitPoints(target) {
       if (!split) return;
@@ -432,4 +551,5 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
       if (x1 > x0 && y1 > y0) target.drawImage(pointsCanvas, x0, y0, x1 - x0, y1 - y0, x0, y0, x1 - x0, y1 - y0);
     },
   };
+  return layer;
 }

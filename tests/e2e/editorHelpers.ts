@@ -199,3 +199,18 @@ export async function pausePlayback(page: Page): Promise<void> {
   if ((await pause.count()) > 0) await pause.click();
   await page.getByRole('button', { name: 'Play', exact: true }).waitFor();
 }
+
+/** Resolves once the static layer's redraw has not been under way for three frames in a row. */
+export const layerSettled = (page: Page): Promise<void> =>
+  page.evaluate(
+    () =>
+      new Promise<void>((resolve) => {
+        let quiet = 0;
+        const tick = () => {
+          quiet = window.__pathlab!.staticPending() ? 0 : quiet + 1;
+          if (quiet >= 3) resolve();
+          else requestAnimationFrame(tick);
+        };
+        requestAnimationFrame(tick);
+      }),
+  );

@@ -5,7 +5,7 @@ import { afterAll, describe, expect, it } from 'vitest';
 import { serialize } from '../../src/document/schema';
 import { DEFAULT_SETTINGS, type PathDocument } from '../../src/document/types';
 import { closeBrowser, withApp } from './harness';
-import { nextFrames, openEditor } from './editorHelpers';
+import { layerSettled, nextFrames, openEditor } from './editorHelpers';
 import { importFile } from './persistenceHelpers';
 
 afterAll(closeBrowser);
@@ -137,27 +137,49 @@ describe('a large document loads in steps', () => {
     });
   }, 240_000);
 
-  it('a large document is drawn over two frames, its points first, into the picture one frame draws', async () => {
+  it('a large document is drawn over three frames (points, then curve, then markers) into the picture one frame draws; so is a slow redraw, showing the last picture panned meanwhile', async () => {
     await withApp(openEditor(), async ({ page, errors }) => {
       const canvas = page.getByLabel('Path editor');
       /**
-       * Commits `doc` (or only redraws: a copy of the view and the same settings) and, for each of the six
-       * frames after it is current, how many frames the app drew and how many times its static layer was
-       * redrawn since then.
+       * Commits `doc` (or only redraws: the view moved by `pan` CSS px and the same settings) and, for each
+       * of the six frames after it is current, how many frames the app drew and how many times its static
+       * layer was redrawn since then, and how many device pixels of the first of those frames differ from
+       * the frame before it moved by `pan` (away from the edges and the car).
        */
-      const framesAfter = (doc: PathDocument | null) =>
+      const framesAfter = (doc: PathDocument | null, pan = 0) =>
         page.evaluate(
-          (doc) =>
-            new Promise<[number, number][]>((resolve) => {
+          ([doc, pan]) =>
+            new Promise<{ seen: [number, number][]; moved: number }>((resolve) => {
               const h = window.__pathlab!;
+              const el = document.querySelector<HTMLCanvasElement>('canvas[aria-label="Path editor"]')!;
+              const read = () => el.getContext('2d')!.getImageData(0, 0, el.width, el.height);
+              const before = read();
               const watch = () => {
                 const frames = h.frameTimes.length;
                 const rebuilds = h.staticRebuilds();
                 const seen: [number, number][] = [];
+                let moved = -1;
                 const tick = () => {
                   seen.push([h.frameTimes.length - frames, h.staticRebuilds() - rebuilds]);
+                  if (moved < 0 && h.frameTimes.length > frames) {
+                    // The first frame drawn: the earlier picture, shifted by the pan.
+                    const now = read();
+                    const d = Math.round(pan * (el.width / el.clientWidth));
+                    const car = h.animation.pose;
+                    moved = 0;
+                    for (let y = d + 40; y < el.height - 40; y++) {
+                      for (let x = d + 40; x < el.width - 40; x++) {
+                        const cx = (car.x * h.state.view.scale + h.state.view.offsetX) * (el.width / el.clientWidth);
+                        const cy = (car.y * h.state.view.scale + h.state.view.offsetY) * (el.width / el.clientWidth);
+                        if (Math.abs(x - cx) < 60 && Math.abs(y - cy) < 60) continue;
+                        const i = 4 * (y * el.width + x);
+                        const j = 4 * ((y - d) * el.width + (x - d));
+                        if (now.data[i] !== before.data[j] || now.data[i + 1] !== before.data[j + 1]) moved++;
+                      }
+                    }
+                  }
                   if (seen.length < 6) requestAnimationFrame(tick);
-                  else resolve(seen);
+                  else resolve({ seen, moved });
                 };
                 requestAnimationFrame(tick);
               };
@@ -168,37 +190,75 @@ describe('a large document loads in steps', () => {
                 });
                 h.store.commit(doc);
               } else {
-                h.state.view = { ...h.state.view };
+                const v = h.state.view;
+                h.state.view = { ...v, offsetX: v.offsetX + pan, offsetY: v.offsetY + pan };
                 h.store.commit(
                   { ...h.store.doc, settings: { ...h.store.doc.settings } },
                   { change: { kind: 'settings' } },
                 );
+                h.requestRender();
                 watch();
               }
             }),
-          doc,
+          [doc, pan] as const,
         );
-      // 60,000 points: more than the layer draws in one frame when it has not drawn them yet.
-      const spread = await framesAfter(serpentine(60_000));
-      // Its first frame stamps the points only; the second, asked for by the first, draws the rest; no more.
       const rebuildsAt = (seen: [number, number][], frame: number) =>
         seen.filter(([f]) => f === frame).map(([, r]) => r);
+      const screenshot = async () => {
+        await nextFrames(page);
+        return PNG.sync.read(await canvas.screenshot());
+      };
+      // 60,000 points: more than the layer draws in one frame when it has not drawn them yet.
+      const { seen: spread } = await framesAfter(serpentine(60_000));
+      // Its first frame stamps the points only, the second draws the curve, the third the markers; no more.
       expect(rebuildsAt(spread, 1).length).toBeGreaterThan(0);
       expect(new Set(rebuildsAt(spread, 1))).toEqual(new Set([0]));
-      expect(new Set(rebuildsAt(spread, 2))).toEqual(new Set([1]));
-      expect(Math.max(...spread.map(([f]) => f))).toBe(2);
-      await nextFrames(page);
-      const inTwo = PNG.sync.read(await canvas.screenshot());
-      // A full redraw of the same points, new view included, is one frame's work, and draws the same pixels.
-      const once = await framesAfter(null);
+      expect(new Set(rebuildsAt(spread, 2))).toEqual(new Set([0]));
+      expect(new Set(rebuildsAt(spread, 3))).toEqual(new Set([1]));
+      expect(Math.max(...spread.map(([f]) => f))).toBe(3);
+      const inThree = await screenshot();
+      // A full redraw of the same points, new view included, is one frame's work when the last was quick
+      // enough, and draws the same pixels.
+      await page.evaluate(() => (window.__pathlab!.frameOptions.spreadAfterMs = Infinity));
+      const { seen: once } = await framesAfter(null);
       expect(new Set(rebuildsAt(once, 1))).toEqual(new Set([1]));
-      await nextFrames(page);
-      const inOne = PNG.sync.read(await canvas.screenshot());
+      const inOne = await screenshot();
       const { width, height } = inOne;
       let dark = 0;
       for (let i = 0; i < inOne.data.length; i += 4) if (inOne.data[i]! < 200) dark++;
       expect(dark).toBeGreaterThan(0.02 * width * height);
-      expect(pixelmatch(inTwo.data, inOne.data, null, width, height, { threshold: 0 })).toBe(0);
+      expect(pixelmatch(inThree.data, inOne.data, null, width, height, { threshold: 0 })).toBe(0);
+      // When the last redraw took longer than spreadAfterMs, a pan is drawn over three frames too; meanwhile
+      // the frame shows the last picture moved with the view. Panned back, it is the same picture again.
+      await page.evaluate(() => (window.__pathlab!.frameOptions.spreadAfterMs = 0));
+      const panned = await framesAfter(null, 30);
+      expect(new Set(rebuildsAt(panned.seen, 1))).toEqual(new Set([0]));
+      expect(new Set(rebuildsAt(panned.seen, 3))).toEqual(new Set([1]));
+      expect(panned.moved).toBe(0);
+      const back = await framesAfter(null, -30);
+      expect(Math.max(...back.seen.map(([f]) => f))).toBe(3);
+      const inThreeAgain = await screenshot();
+      expect(pixelmatch(inThreeAgain.data, inOne.data, null, width, height, { threshold: 0 })).toBe(0);
+      // Panned during such a redraw, and back: once that redraw is done, the layer is drawn again for the view
+      // asked for last.
+      await page.evaluate(
+        () =>
+          new Promise<void>((resolve) => {
+            const h = window.__pathlab!;
+            const v = h.state.view;
+            h.state.view = { ...v, offsetX: v.offsetX + 30, offsetY: v.offsetY + 30 };
+            h.store.commit({ ...h.store.doc, settings: { ...h.store.doc.settings } }, { change: { kind: 'settings' } });
+            h.requestRender();
+            requestAnimationFrame(() => {
+              h.state.view = { ...v };
+              h.requestRender();
+              resolve();
+            });
+          }),
+      );
+      await layerSettled(page);
+      const afterTwo = await screenshot();
+      expect(pixelmatch(afterTwo.data, inOne.data, null, width, height, { threshold: 0 })).toBe(0);
       expect(errors).toEqual([]);
     });
   }, 120_000);

@@ -1,0 +1,157 @@
+import { afterAll, describe, expect, it } from 'vitest';
+import pixelmatch from 'pixelmatch';
+import { PNG } from 'pngjs';
+import type { Page } from 'playwright-core';
+import { closeBrowser, withApp } from './harness';
+import { layerSettled, longSerpentine, nextFrames, openEditor } from './editorHelpers';
+
+afterAll(closeBrowser);
+
+/**
+ * Loads 60,000 points at density 4 (239,987 markers along the path, so a press draws the point's region
+ * live), point 30000 (row 150, column 0) in the middle of the canvas, every redraw of it spread however long
+ * it took; resolves once it is drawn.
+ */
+async function loadLarge(page: Page): Promise<void> {
+  await page.evaluate(
+    (points) =>
+      new Promise<void>((resolve) => {
+        const h = window.__pathlab!;
+        const stop = h.store.subscribe(() => {
+          if (h.store.doc.points.length !== points.length || h.store.pending) return;
+          stop();
+          resolve();
+        });
+        h.store.commit({ points, settings: { ...h.store.doc.settings, grain: 8, arcLength: true, density: 4 } });
+      }),
+    longSerpentine(60_000),
+  );
+  await page.evaluate(() => {
+    const h = window.__pathlab!;
+    const p = h.store.doc.points[30_000]!;
+    h.state.view = { scale: 1, offsetX: 400 - p.x, offsetY: 300 - p.y };
+    h.frameOptions.spreadAfterMs = 0;
+    h.requestRender();
+  });
+  await layerSettled(page);
+}
+
+/**
+ * From now on, for the frame in hand and each frame drawn: a hash of its pixels, whether the layer's redraw
+ * was under way, and the layer's rebuilds (read back with `seenFrames`).
+ */
+const watchFrames = (page: Page) =>
+  page.evaluate(() => {
+    const h = window.__pathlab!;
+    const el = document.querySelector<HTMLCanvasElement>('canvas[aria-label="Path editor"]')!;
+    const hash = () => {
+      const data = el.getContext('2d')!.getImageData(0, 0, el.width, el.height).data;
+      let x = 0;
+      for (let i = 0; i < data.length; i++) x = (Math.imul(x, 31) + data[i]!) | 0;
+      return x;
+    };
+    const seen: [number, boolean, number][] = [[hash(), h.staticPending(), h.staticRebuilds()]];
+    (window as unknown as { __seen: typeof seen }).__seen = seen;
+    const times = h.frameTimes;
+    const push = times.push.bind(times);
+    times.push = (...v: number[]) => {
+      seen.push([hash(), h.staticPending(), h.staticRebuilds()]);
+      return push(...v);
+    };
+  });
+const seenFrames = (page: Page) =>
+  page.evaluate(() => (window as unknown as { __seen: [number, boolean, number][] }).__seen);
+
+describe('a slow redraw of a large document is spread over frames', () => {
+  it('after a drag, the frames show the picture the drag ended with until the whole layer is redrawn, which is the picture of a full redraw', async () => {
+    await withApp(openEditor(), async ({ page, errors }) => {
+      await loadLarge(page);
+      const box = (await page.getByLabel('Path editor').boundingBox())!;
+      await page.mouse.move(box.x + 400, box.y + 300);
+      await page.mouse.down();
+      for (let k = 1; k <= 3; k++) await page.mouse.move(box.x + 400 + 4 * k, box.y + 300 + 3 * k);
+      await nextFrames(page);
+      await watchFrames(page);
+      await page.mouse.up();
+      await page.waitForFunction(() => window.__pathlab!.model.markerRuns === null, undefined, { timeout: 30_000 });
+      await layerSettled(page);
+      const seen = await seenFrames(page);
+      const [dragged, , rebuilt] = seen[0]!;
+      // The release's redraw was spread: its first frames drew no layer of their own, and showed exactly what
+      // the drag's last frame showed (the live region drawn into the layer as the frame drew it over).
+      const spread = seen.slice(1).filter(([, pending]) => pending);
+      expect(spread.length).toBeGreaterThanOrEqual(2);
+      for (const [hash, , rebuilds] of spread.slice(0, 2)) {
+        expect(rebuilds).toBe(rebuilt);
+        expect(hash).toBe(dragged);
+      }
+      for (const [hash] of spread) expect(hash).toBe(dragged);
+      expect(seen.at(-1)![2]).toBeGreaterThan(rebuilt);
+      const inSteps = PNG.sync.read(await page.getByLabel('Path editor').screenshot());
+      // The same view redrawn whole in one frame.
+      await page.evaluate(() => {
+        const h = window.__pathlab!;
+        h.frameOptions.spreadAfterMs = Infinity;
+        h.state.view = { ...h.state.view };
+        h.store.commit({ ...h.store.doc, settings: { ...h.store.doc.settings } }, { change: { kind: 'settings' } });
+      });
+      await nextFrames(page);
+      expect(await page.evaluate(() => window.__pathlab!.staticPending())).toBe(false);
+      const whole = PNG.sync.read(await page.getByLabel('Path editor').screenshot());
+      const { width, height } = whole;
+      expect(pixelmatch(inSteps.data, whole.data, null, width, height, { threshold: 0 })).toBe(0);
+      expect(errors).toEqual([]);
+    });
+  }, 120_000);
+
+  it('a press stamps the points in its own task and draws the rest in the next frame, or at once in the frame of a first move', async () => {
+    await withApp(openEditor(), async ({ page, errors }) => {
+      await loadLarge(page);
+      const box = (await page.getByLabel('Path editor').boundingBox())!;
+      await page.mouse.move(box.x + 400, box.y + 300);
+      await watchFrames(page);
+      await page.mouse.down();
+      await layerSettled(page);
+      const pressed = await seenFrames(page);
+      const r0 = pressed[0]![2];
+      // The first frame after the press showed the picture as it was (pending, no rebuild yet); the next
+      // one had the layer without the point's region.
+      expect(pressed[1]).toEqual([expect.any(Number), true, r0]);
+      expect(pressed[2]![1]).toBe(false);
+      expect(pressed[2]![2]).toBe(r0 + 1);
+      await page.mouse.up();
+      await page.waitForFunction(() => window.__pathlab!.model.markerRuns === null, undefined, { timeout: 30_000 });
+      await layerSettled(page);
+      const held = await page.evaluate(() => window.__pathlab!.store.doc.points[30_000]!);
+      await watchFrames(page);
+      // Pressed and moved before the frame: that frame draws the whole layer without the point's region, so
+      // nothing shows the point where it was.
+      await page.evaluate(() => {
+        const el = document.querySelector<HTMLCanvasElement>('canvas[aria-label="Path editor"]')!;
+        const box = el.getBoundingClientRect();
+        const at = (type: string, dx: number) =>
+          el.dispatchEvent(
+            new PointerEvent(type, {
+              bubbles: true,
+              pointerId: 1,
+              isPrimary: true,
+              pointerType: 'mouse',
+              button: type === 'pointermove' ? -1 : 0,
+              buttons: 1,
+              clientX: box.x + 400 + dx,
+              clientY: box.y + 300 + dx,
+            }),
+          );
+        at('pointerdown', 0);
+        at('pointermove', 8);
+      });
+      await nextFrames(page);
+      const moved = await seenFrames(page);
+      expect(await page.evaluate(() => window.__pathlab!.store.doc.points[30_000]!)).not.toEqual(held);
+      expect(moved[0]![1]).toBe(false);
+      expect(moved[1]![1]).toBe(false);
+      expect(moved[1]![2]).toBeGreaterThan(moved[0]![2]);
+      expect(errors).toEqual([]);
+    });
+  }, 120_000);
+});
