@@ -168,8 +168,8 @@ try {
 
   // Full redraws of the static layer (what an undo, a load, a pan or a zoom costs): commit the same
   // document as a settings change with a copy of the view, which rebuilds the layer (all of it: base and
-  // points are cached for the view) without recomputing the geometry, and take
-  // the next frame's work. Sprite paused, so the frame is the rebuild alone.
+  // points are cached for the view) without recomputing the geometry, and take the longest frame's work
+  // until it is redrawn. Sprite paused, so the frames are the rebuild alone.
   async function rebuildPhase(flush) {
     await setFlush(flush);
     const times = [];
@@ -184,7 +184,20 @@ try {
         h.state.view = { ...h.state.view };
         h.store.commit({ ...doc, settings: { ...doc.settings } }, { change: { kind: 'settings' } });
       });
-      await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+      // Until the layer is redrawn (one frame, or three when a large document's redraw is spread over
+      // frames: staticLayer.ts), and one frame more; at most 60 frames.
+      await page.evaluate(
+        (before) =>
+          new Promise((r) => {
+            let frames = 0;
+            const wait = () =>
+              requestAnimationFrame(() =>
+                window.__pathlab.staticRebuilds() > before || ++frames > 60 ? requestAnimationFrame(r) : wait(),
+              );
+            wait();
+          }),
+        before,
+      );
       const after = await collect();
       if (after.rebuilds > before) (k < WARMUP_REBUILDS ? warm : times).push(Math.max(...after.frames));
     }

@@ -86,23 +86,25 @@ await phase('zoom out (wheel ×5)', async () => {
   }
 });
 await phase('Fit', () => page.getByRole('button', { name: 'Fit', exact: true }).click());
-// Zoomed in and out while the car plays: the gaps between animation frames, and how much of them the playback
+// Zoomed out and back while the car plays (every point, sample and marker on the canvas): the gaps between animation frames, and how much of them the playback
 // clock's 100 ms clamp drops (the car's lost time).
 const play = page.getByRole('button', { name: 'Play', exact: true });
 if ((await play.count()) > 0) await play.click();
 await page.evaluate(() => {
   window.__gaps = [];
-  let prev;
+  let prev, prevWall;
   const tick = (now) => {
-    if (prev !== undefined) window.__gaps.push(now - prev);
+    const wall = performance.now();
+    if (prev !== undefined) window.__gaps.push([now - prev, wall - prevWall]);
     prev = now;
+    prevWall = wall;
     if (!window.__gapsDone) requestAnimationFrame(tick);
   };
   requestAnimationFrame(tick);
 });
 await phase('zoom while playing', async () => {
   await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
-  for (const dy of [-200, -200, -200, 200, 200, 200]) {
+  for (const dy of [200, 200, -200, -200, 200, -200]) {
     await page.mouse.wheel(0, dy);
     await page.waitForTimeout(150);
   }
@@ -111,9 +113,12 @@ const gaps = await page.evaluate(() => {
   window.__gapsDone = true;
   return window.__gaps;
 });
+// The clock steps by the frames' timestamps; the wall-clock gaps between the callbacks are printed beside them.
+const stamps = gaps.map(([g]) => g);
 console.log(
-  `${''.padEnd(22)} frame gaps: longest ${Math.max(...gaps).toFixed(1)} ms of ${gaps.length}; lost to the 100 ms ` +
-    `clamp ${gaps.reduce((a, g) => a + Math.max(0, g - 100), 0).toFixed(1)} ms`,
+  `${''.padEnd(22)} frame gaps: longest ${Math.max(...stamps).toFixed(1)} ms of ${gaps.length} (callbacks ` +
+    `${Math.max(...gaps.map(([, w]) => w)).toFixed(1)} ms apart at most); lost to the 100 ms clamp ` +
+    `${stamps.reduce((a, g) => a + Math.max(0, g - 100), 0).toFixed(1)} ms`,
 );
 await page.getByRole('button', { name: 'Pause', exact: true }).click();
 await phase('Fit again', () => page.getByRole('button', { name: 'Fit', exact: true }).click());
