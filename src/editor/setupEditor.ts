@@ -1,4 +1,5 @@
 import type { Store } from '../document';
+import { segmentBox } from '../path/segmentBox';
 import { fitView, zoomAbout } from '../view';
 import { createEditorContext } from './editorContext';
 import type { EditorState } from './editorState';
@@ -12,6 +13,8 @@ import { createLazyPointerGestures } from './lazyPointerGestures';
 export interface EditorModel {
   /** The curve's polyline, world px, x/y interleaved. */
   readonly samples: Float64Array;
+  /** Its power-basis coefficients, 8 per segment (exact segment boxes, for Fit). */
+  readonly spline: { readonly coefficients: Float64Array };
 }
 
 export interface EditorDeps {
@@ -100,7 +103,13 @@ export function setupEditor(canvas: HTMLCanvasElement, deps: EditorDeps): Editor
   return {
     fit() {
       const { width, height } = deps.size();
-      state.view = fitView(store.doc.points, width, height, undefined, deps.model.samples);
+      const c = deps.model.spline.coefficients;
+      state.view = fitView(store.doc.points, width, height, undefined, deps.model.samples, {
+        count: c.length >> 3,
+        box: (i, out) => {
+          segmentBox(c, i, out);
+        },
+      });
       deps.requestRender();
     },
     loadInput: async () => {

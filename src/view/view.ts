@@ -58,9 +58,23 @@ export function panBy(view: View, dx: number, dy: number): View {
 export const FIT_MARGIN = 0.06;
 
 /**
+ * The exact bounding box of each segment of a curve sampled `grain` times per segment: `box(i, out)` writes
+ * segment i's as [x from, x to, y from, y to] (path/segmentBox).
+ */
+export interface SegmentBoxes {
+  readonly count: number;
+  box(i: number, out: Float64Array): void;
+}
+
+const segBox = new Float64Array(4);
+
+/**
  * The view that frames `points` (and `samples`, world px x/y interleaved: the curve, which may swing outside
  * its points) in a width × height (CSS px) canvas, leaving at least `margin` px and FIT_MARGIN of the canvas
- * on every side, at most at MAX_FIT_SCALE. Nothing to frame: the identity.
+ * on every side, at most at MAX_FIT_SCALE. Nothing to frame: the identity. With `segments`, the samples of a
+ * segment whose exact box (widened by a rounding's worth) lies inside the box found so far are passed over:
+ * they cannot widen it, so the view is the same, and a long path's samples (25.6 million at the schema's
+ * limits) are mostly not read.
  */
 export function fitView(
   points: readonly Point[],
@@ -68,6 +82,7 @@ export function fitView(
   height: number,
   margin = 40,
   samples?: ArrayLike<number>,
+  segments?: SegmentBoxes,
 ): View {
   if (points.length === 0 || width <= 0 || height <= 0) return IDENTITY_VIEW;
   let minX = Infinity,
@@ -81,13 +96,29 @@ export function fitView(
     if (p.y > maxY) maxY = p.y;
   }
   const n = samples ? samples.length - (samples.length % 2) : 0;
-  for (let i = 0; i < n; i += 2) {
-    const x = samples![i]!;
-    const y = samples![i + 1]!;
-    if (x < minX) minX = x;
-    if (x > maxX) maxX = x;
-    if (y < minY) minY = y;
-    if (y > maxY) maxY = y;
+  const scan = (from: number, to: number): void => {
+    for (let k = from; k < to; k += 2) {
+      const x = samples![k]!;
+      const y = samples![k + 1]!;
+      if (x < minX) minX = x;
+      if (x > maxX) maxX = x;
+      if (y < minY) minY = y;
+      if (y > maxY) maxY = y;
+    }
+  };
+  const count = segments?.count ?? 0;
+  // Pairs per segment, when the samples are the segments' (each segment's last pair the next one's first).
+  const per = count > 0 ? (n / 2 - 1) / count : 0;
+  if (!(per >= 1 && Number.isInteger(per))) scan(0, n);
+  else {
+    for (let i = 0; i < count; i++) {
+      segments!.box(i, segBox);
+      const [x0, x1, y0, y1] = segBox as unknown as [number, number, number, number];
+      const pad = 1e-9 * (Math.abs(x0) + Math.abs(x1) + Math.abs(y0) + Math.abs(y1) + 1);
+      if (x0 - pad < minX || x1 + pad > maxX || y0 - pad < minY || y1 + pad > maxY) {
+        scan(2 * i * per, 2 * (i + 1) * per + 2);
+      }
+    }
   }
   const w = Math.max(maxX - minX, 1e-9);
   const h = Math.max(maxY - minY, 1e-9);

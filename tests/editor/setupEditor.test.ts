@@ -13,7 +13,7 @@ function editorOn(canvas: FakeCanvas, keys: ListenerLedger) {
   const store = createStore(EMPTY_DOCUMENT);
   const editor = setupEditor(canvas as unknown as HTMLCanvasElement, {
     store,
-    model: { samples: new Float64Array(0) },
+    model: { samples: new Float64Array(0), spline: { coefficients: new Float64Array(0) } },
     state: createEditorState(),
     keyTarget: keys as unknown as Window,
     size: () => ({ width: 800, height: 600 }),

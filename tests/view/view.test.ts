@@ -1,5 +1,8 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
+import { segmentBox } from '../../src/path/segmentBox';
+import { createSpline } from '../../src/spline/createSpline';
+import { sampleSpline } from '../../src/spline/sampleSpline';
 import {
   allVisible,
   FIT_MARGIN,
@@ -15,6 +18,14 @@ import {
   zoomAbout,
 } from '../../src/view';
 import { expectClose, expectPointClose } from '../helpers/close';
+
+/** The exact boxes of a curve's segments, from its coefficients. */
+const boxesOf = (c: Float64Array) => ({
+  count: c.length / 8,
+  box: (i: number, out: Float64Array) => {
+    segmentBox(c, i, out);
+  },
+});
 
 describe('the view transform', () => {
   it('fitting no points gives the identity', () => {
@@ -72,6 +83,41 @@ describe('the view transform', () => {
     // Without the samples the swing is not framed: it would cross the top edge of a short canvas.
     const pointsOnly = fitView(pts, 3000, 300, 0);
     expect(toScreen(pointsOnly, world(50, -40)).y).toBeLessThan(0.05 * 300);
+  });
+
+  it("fit with the segments' exact boxes gives the same view as reading every sample", () => {
+    const kinds = ['cardinal', 'b-spline', 'bezier', 'blended-parabola', 'natural', 'catmull-rom'] as const;
+    fc.assert(
+      fc.property(
+        fc.array(fc.tuple(fc.integer({ min: -500, max: 500 }), fc.integer({ min: -500, max: 500 })), {
+          minLength: 4,
+          maxLength: 40,
+        }),
+        fc.constantFrom(...kinds),
+        fc.constantFrom(1, 3, 16),
+        fc.double({ min: -1, max: 2, noNaN: true }),
+        (xy, kind, grain, tension) => {
+          const pts = xy.map(([x, y]) => world(x, y));
+          const spline = createSpline(pts, { kind, tension });
+          const c = spline.coefficients;
+          if (c.length === 0) return;
+          const samples = sampleSpline(spline, grain);
+          const boxes = boxesOf(c);
+          expect(fitView(pts, 800, 600, 40, samples, boxes)).toEqual(fitView(pts, 800, 600, 40, samples));
+        },
+      ),
+      { numRuns: 300 },
+    );
+    // A segment whose box leaves the points' box has its samples read: the swing is framed.
+    const pts = [world(0, 0), world(100, 0), world(200, 0), world(300, 0)];
+    const spline = createSpline(pts, { kind: 'bezier' });
+    const lifted = [world(0, 0), world(100, -1000), world(200, 1000), world(300, 0)];
+    const swing = createSpline(lifted, { kind: 'bezier' });
+    const c = swing.coefficients;
+    const boxes = boxesOf(c);
+    const v = fitView(pts, 800, 600, 40, sampleSpline(swing, 16), boxes);
+    expect(v).toEqual(fitView(pts, 800, 600, 40, sampleSpline(swing, 16)));
+    expect(v.scale).toBeLessThan(fitView(pts, 800, 600, 40, sampleSpline(spline, 16), boxes).scale);
   });
 
   it('fit frames every point inside the canvas with its margin', () => {
