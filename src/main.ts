@@ -474,8 +474,8 @@ function start(restored: Restored, pathMath: PathMath | null, modelParts: ModelP
     updateStaticLayer();
     staticLayer.blit(ctx!);
     setWorldTransform(ctx!, state.view, dpr);
-    if (livePart && !staticLayer.pending) {
-      // (While the layer without the live region is drawn over frames, the shown one still holds it.)
+    if (livePart && staticLayer.leftOut === live) {
+      // Over a layer that leaves it out only: while a press's layer is drawn over frames, the shown one holds it.
       // Split layer (markers along the whole path, which all move): live lines, all markers, then the points
       // layer and the live points over them; what the points layer covers opaque is left out under it.
       const under = staticLayer.split ? pathLayers({ ...LIVE_UNDER, hiddenBy: staticLayer.pointsOpaque }) : undefined;

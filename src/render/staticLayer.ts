@@ -49,6 +49,12 @@ export interface StaticLayer {
    * the control points, so that the frame can draw all the markers between the two.
    */
   readonly split: boolean;
+  /**
+   * The live region the layer shown leaves out, for the frame to draw over it (null: none). While a redraw is
+   * under way it may differ from the scene's: a press's layer still shows the point's region, and a redraw
+   * ended for a scene since changed (a view) leaves out the region it was drawn for.
+   */
+  readonly leftOut: LiveRegion | null;
   /** Copies the points layer onto `ctx` when split (a no-op otherwise). */
   blitPoints(ctx: Ctx2D): void;
   /**
@@ -269,6 +275,7 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
   let shownView: View | null = null;
   let shownPoints: StaticScene['picture']['points'] | null = null;
   let wanted: StaticScene | null = null;
+  let leftOut: LiveRegion | null = null;
 
   /**
    * Draws the control points onto pointsCanvas, and notes the part they cover: only that part is ever
@@ -370,6 +377,9 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
     get split() {
       return split;
     },
+    get leftOut() {
+      return leftOut;
+    },
     get pointsOpaque() {
       return split ? pointsOpaque : null;
     },
@@ -425,6 +435,7 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
           [shown, drawing] = [drawing, shown];
           ctx = context(drawing);
           split = false;
+          leftOut = null;
           cost = performance.now() - began;
           return true;
         }
@@ -498,6 +509,7 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
       [shown, drawing] = [drawing, shown];
       ctx = context(drawing);
       split = splits;
+      leftOut = s.live;
       shownView = s.view;
       shownPoints = pic.points;
       pause(0);

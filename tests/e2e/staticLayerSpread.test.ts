@@ -155,3 +155,58 @@ describe('a slow redraw of a large document is spread over frames', () => {
     });
   }, 120_000);
 });
+
+describe('the live region over a spread redraw', () => {
+  it('a view changed while a press is being drawn leaves every frame with the points', async () => {
+    await withApp(openEditor(), async ({ page, errors }) => {
+      await loadLarge(page);
+      // From now on, for the frame in hand and each frame drawn: how many pixels are dark (the points' strokes,
+      // which cover the markers at this view).
+      await page.evaluate(() => {
+        const h = window.__pathlab!;
+        const el = document.querySelector<HTMLCanvasElement>('canvas[aria-label="Path editor"]')!;
+        const dark = () => {
+          const data = el.getContext('2d')!.getImageData(0, 0, el.width, el.height).data;
+          let n = 0;
+          for (let i = 0; i < data.length; i += 4) if (data[i]! < 120) n++;
+          return n;
+        };
+        const seen = [dark()];
+        (window as unknown as { __dark: number[] }).__dark = seen;
+        const times = h.frameTimes;
+        const push = times.push.bind(times);
+        times.push = (...v: number[]) => {
+          seen.push(dark());
+          return push(...v);
+        };
+      });
+      // A press on point 30000 and, in the same task, the same view as a new record (a wheel, a resize would
+      // change it as well): the press's redraw ends for the view it began with, and another follows.
+      await page.evaluate(() => {
+        const h = window.__pathlab!;
+        const el = document.querySelector<HTMLCanvasElement>('canvas[aria-label="Path editor"]')!;
+        const box = el.getBoundingClientRect();
+        el.dispatchEvent(
+          new PointerEvent('pointerdown', {
+            bubbles: true,
+            pointerId: 1,
+            isPrimary: true,
+            pointerType: 'mouse',
+            button: 0,
+            buttons: 1,
+            clientX: box.x + 400,
+            clientY: box.y + 300,
+          }),
+        );
+        h.state.view = { ...h.state.view };
+        h.requestRender();
+      });
+      await layerSettled(page);
+      const seen = await page.evaluate(() => (window as unknown as { __dark: number[] }).__dark);
+      expect(seen.length).toBeGreaterThan(3);
+      expect(seen[0]).toBeGreaterThan(10_000);
+      for (const n of seen) expect(n).toBeGreaterThan(0.9 * seen[0]!);
+      expect(errors).toEqual([]);
+    });
+  }, 120_000);
+});
