@@ -436,6 +436,8 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
           ctx = context(drawing);
           split = false;
           leftOut = null;
+          // The points outside the live region are those the layer was drawn with: it shows `asked`'s.
+          shownPoints = asked.points;
           cost = performance.now() - began;
           return true;
         }

@@ -210,3 +210,58 @@ describe('the live region over a spread redraw', () => {
     });
   }, 120_000);
 });
+
+describe('a view changed during a spread redraw', () => {
+  it('after a drag, a pan while the layer is redrawn moves the picture the drag ended with', async () => {
+    await withApp(openEditor(), async ({ page, errors }) => {
+      await loadLarge(page);
+      const box = (await page.getByLabel('Path editor').boundingBox())!;
+      await page.mouse.move(box.x + 400, box.y + 300);
+      await page.mouse.down();
+      for (let k = 1; k <= 3; k++) await page.mouse.move(box.x + 400 + 4 * k, box.y + 300 + 3 * k);
+      await nextFrames(page);
+      // In the first frame of the release's redraw, the view is panned by 30 CSS px: the next frame shows what
+      // that one did, moved by the pan (away from the edges): how many device pixels differ (by more than the
+      // selection ring's anti-aliasing at another offset).
+      const differ = page.evaluate(
+        () =>
+          new Promise<number>((resolve) => {
+            const h = window.__pathlab!;
+            const el = document.querySelector<HTMLCanvasElement>('canvas[aria-label="Path editor"]')!;
+            const read = () => el.getContext('2d')!.getImageData(0, 0, el.width, el.height).data;
+            const times = h.frameTimes;
+            const push = times.push.bind(times);
+            let before: Uint8ClampedArray | null = null;
+            times.push = (...v: number[]) => {
+              if (before === null && h.staticPending()) {
+                before = read();
+                const view = h.state.view;
+                h.state.view = { ...view, offsetX: view.offsetX + 30, offsetY: view.offsetY + 30 };
+                h.requestRender();
+              } else if (before !== null) {
+                times.push = push;
+                const now = read();
+                const d = Math.round(30 * (el.width / el.clientWidth));
+                let n = 0;
+                for (let y = d + 40; y < el.height - 40; y++) {
+                  for (let x = d + 40; x < el.width - 40; x++) {
+                    const i = 4 * (y * el.width + x);
+                    const j = 4 * ((y - d) * el.width + (x - d));
+                    const far = (c: number) => Math.abs(now[i + c]! - before[j + c]!) > 24;
+                    if (far(0) || far(1) || far(2)) n++;
+                  }
+                }
+                resolve(h.staticPending() ? n : -1);
+              }
+              return push(...v);
+            };
+          }),
+      );
+      await page.mouse.up();
+      // -1: the redraw was over by then (nothing tested).
+      expect(await differ).toBe(0);
+      await layerSettled(page);
+      expect(errors).toEqual([]);
+    });
+  }, 120_000);
+});
