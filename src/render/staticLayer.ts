@@ -532,26 +532,24 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
       to.setTransform(1, 0, 0, 1, 0, 0);
       const from = shownView;
       const want = wanted;
-      // While a redraw is under way: the shown layer, moved and scaled to the view asked for when it shows
-      // the same points at the same size (a pan or zoom), the background around it.
+      // While a redraw is under way: the shown layer, moved and scaled to the view, size and devicePixelRatio
+      // asked for when it shows the same points (a pan, a zoom, a resize), the background around it.
       if (
         (pending || behind) &&
         want !== null &&
         from !== null &&
-        from !== want.view &&
         shownPoints === want.picture.points &&
-        shown.width === to.canvas.width &&
-        shown.height === to.canvas.height
+        (from !== want.view || shown.width !== to.canvas.width || shown.height !== to.canvas.height)
       ) {
         const k = want.view.scale / from.scale;
         const d = want.dpr;
         to.fillStyle = THEME.background;
-        to.fillRect(0, 0, shown.width, shown.height);
+        to.fillRect(0, 0, to.canvas.width, to.canvas.height);
         to.setTransform(
-          k,
+          (k * d) / last.dpr,
           0,
           0,
-          k,
+          (k * d) / last.dpr,
           d * (want.view.offsetX - k * from.offsetX),
           d * (want.view.offsetY - k * from.offsetY),
         );

@@ -265,3 +265,56 @@ describe('a view changed during a spread redraw', () => {
     });
   }, 120_000);
 });
+
+describe('a size changed during a spread redraw', () => {
+  it('a devicePixelRatio change shows the last picture scaled to the new canvas until the layer is redrawn', async () => {
+    await withApp(openEditor(), async ({ page, errors }) => {
+      await loadLarge(page);
+      // For the frames from the change of devicePixelRatio (1 to 2) until the layer is redrawn, and the first
+      // frame after it: how many device pixels are not opaque, and how many are dark in the lower right
+      // quarter of the canvas.
+      const frames = await page.evaluate(
+        () =>
+          new Promise<[number, number][]>((resolve) => {
+            const h = window.__pathlab!;
+            const el = document.querySelector<HTMLCanvasElement>('canvas[aria-label="Path editor"]')!;
+            const read = (): [number, number] => {
+              const data = el.getContext('2d')!.getImageData(0, 0, el.width, el.height).data;
+              let clear = 0;
+              let dark = 0;
+              for (let y = 0; y < el.height; y++) {
+                for (let x = 0; x < el.width; x++) {
+                  const i = 4 * (y * el.width + x);
+                  if (data[i + 3]! < 255) clear++;
+                  else if (2 * x >= el.width && 2 * y >= el.height && data[i]! < 120) dark++;
+                }
+              }
+              return [clear, dark];
+            };
+            const seen: [number, number][] = [];
+            const times = h.frameTimes;
+            const push = times.push.bind(times);
+            times.push = (...v: number[]) => {
+              seen.push(read());
+              if (!h.staticPending()) {
+                times.push = push;
+                resolve(seen);
+              }
+              return push(...v);
+            };
+            Object.defineProperty(window, 'devicePixelRatio', { configurable: true, get: () => 2 });
+            h.requestRender();
+          }),
+      );
+      expect(frames.length).toBeGreaterThan(2);
+      const [, settled] = frames.at(-1)!;
+      expect(settled).toBeGreaterThan(10_000);
+      for (const [clear, dark] of frames) {
+        expect(clear).toBe(0);
+        expect(dark).toBeGreaterThan(0.8 * settled);
+        expect(dark).toBeLessThan(1.25 * settled);
+      }
+      expect(errors).toEqual([]);
+    });
+  }, 120_000);
+});
