@@ -240,6 +240,7 @@ describe('a view changed during a spread redraw', () => {
                 h.requestRender();
               } else if (before !== null) {
                 times.push = push;
+                const was = before;
                 const now = read();
                 const d = Math.round(30 * (el.width / el.clientWidth));
                 let n = 0;
@@ -247,7 +248,7 @@ describe('a view changed during a spread redraw', () => {
                   for (let x = d + 40; x < el.width - 40; x++) {
                     const i = 4 * (y * el.width + x);
                     const j = 4 * ((y - d) * el.width + (x - d));
-                    const far = (c: number) => Math.abs(now[i + c]! - before[j + c]!) > 24;
+                    const far = (c: number) => Math.abs(now[i + c]! - was[j + c]!) > 24;
                     if (far(0) || far(1) || far(2)) n++;
                   }
                 }
