@@ -73,8 +73,8 @@ export interface StaticLayer {
   readonly rebuilds: number;
   /**
    * Whether a redraw spread over updates is under way (see createStaticLayer's `spread`): the caller then asks
-   * for another frame, and `blit` meanwhile copies what the layer showed before (moved and scaled to the view
-   * asked for, when only the view changed).
+   * for another frame, and `blit` meanwhile copies what the layer showed before (moved and scaled to the view,
+   * size and devicePixelRatio asked for, when it shows the same points).
    */
   readonly pending: boolean;
   /**
