@@ -59,6 +59,15 @@ const watchFrames = (page: Page) =>
       return push(...v);
     };
   });
+/** Presses point 30000 (in the middle of the canvas) and moves it 12, 9 px in three moves, still held. */
+async function dragHeld(page: Page): Promise<void> {
+  const box = (await page.getByLabel('Path editor').boundingBox())!;
+  await page.mouse.move(box.x + 400, box.y + 300);
+  await page.mouse.down();
+  for (let k = 1; k <= 3; k++) await page.mouse.move(box.x + 400 + 4 * k, box.y + 300 + 3 * k);
+  await nextFrames(page);
+}
+
 const seenFrames = (page: Page) =>
   page.evaluate(() => (window as unknown as { __seen: [number, boolean, number][] }).__seen);
 
@@ -66,11 +75,7 @@ describe('a slow redraw of a large document is spread over frames', () => {
   it('after a drag, the frames show the picture the drag ended with until the whole layer is redrawn, which is the picture of a full redraw', async () => {
     await withApp(openEditor(), async ({ page, errors }) => {
       await loadLarge(page);
-      const box = (await page.getByLabel('Path editor').boundingBox())!;
-      await page.mouse.move(box.x + 400, box.y + 300);
-      await page.mouse.down();
-      for (let k = 1; k <= 3; k++) await page.mouse.move(box.x + 400 + 4 * k, box.y + 300 + 3 * k);
-      await nextFrames(page);
+      await dragHeld(page);
       await watchFrames(page);
       await page.mouse.up();
       await page.waitForFunction(() => window.__pathlab!.model.markerRuns === null, undefined, { timeout: 30_000 });
@@ -215,11 +220,7 @@ describe('a view changed during a spread redraw', () => {
   it('after a drag, a pan while the layer is redrawn moves the picture the drag ended with', async () => {
     await withApp(openEditor(), async ({ page, errors }) => {
       await loadLarge(page);
-      const box = (await page.getByLabel('Path editor').boundingBox())!;
-      await page.mouse.move(box.x + 400, box.y + 300);
-      await page.mouse.down();
-      for (let k = 1; k <= 3; k++) await page.mouse.move(box.x + 400 + 4 * k, box.y + 300 + 3 * k);
-      await nextFrames(page);
+      await dragHeld(page);
       // In the first frame of the release's redraw, the view is panned by 30 CSS px: the next frame shows what
       // that one did, moved by the pan (away from the edges): how many device pixels differ (by more than the
       // selection ring's anti-aliasing at another offset).
