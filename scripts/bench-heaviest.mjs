@@ -3,7 +3,8 @@
 // 25.6 million samples, 6.4 million markers along the path) used as a user would, in the test build
 // (scripts/pair-pages.mjs) in headless Chromium: imported through "Import", zoomed in and out with the wheel,
 // framed with "Fit", zoomed while the car plays (the gaps between frames: what the playback clock's 100 ms
-// clamp drops), framed again, its last point dragged and released, the drag undone, the import undone and redone,
+// clamp drops), framed again, its last point dragged and released while the car plays and undone, the same drag
+// with the car paused and undone, the import undone and redone,
 // "Tension" stepped, the page reloaded (the autosave restores it), and a "Share link" of it opened in a fresh
 // page. For each step it prints the main thread's long tasks (the Long Tasks API: tasks over 50 ms) as
 // duration@start ms, start from the step's beginning. The task in which Playwright builds the imported file
@@ -86,41 +87,48 @@ await phase('zoom out (wheel ×5)', async () => {
   }
 });
 await phase('Fit', () => page.getByRole('button', { name: 'Fit', exact: true }).click());
-// Zoomed out and back while the car plays (every point, sample and marker on the canvas): the gaps between animation frames, and how much of them the playback
-// clock's 100 ms clamp drops (the car's lost time).
-const play = page.getByRole('button', { name: 'Play', exact: true });
-if ((await play.count()) > 0) await play.click();
-await page.evaluate(() => {
-  window.__gaps = [];
-  let prev, prevWall;
-  const tick = (now) => {
-    const wall = performance.now();
-    if (prev !== undefined) window.__gaps.push([now - prev, wall - prevWall]);
-    prev = now;
-    prevWall = wall;
-    if (!window.__gapsDone) requestAnimationFrame(tick);
-  };
-  requestAnimationFrame(tick);
-});
-await phase('zoom while playing', async () => {
+/**
+ * Runs phase `name` while the car plays and prints the gaps between animation frames, and how much of them
+ * the playback clock's 100 ms clamp drops (the car's lost time). The clock steps by the frames' timestamps;
+ * the wall-clock gaps between the callbacks are printed beside them.
+ */
+async function whilePlaying(name, step, settle) {
+  const play = page.getByRole('button', { name: 'Play', exact: true });
+  if ((await play.count()) > 0) await play.click();
+  await page.evaluate(() => {
+    window.__gaps = [];
+    window.__gapsDone = false;
+    let prev, prevWall;
+    const tick = (now) => {
+      const wall = performance.now();
+      if (prev !== undefined) window.__gaps.push([now - prev, wall - prevWall]);
+      prev = now;
+      prevWall = wall;
+      if (!window.__gapsDone) requestAnimationFrame(tick);
+    };
+    requestAnimationFrame(tick);
+  });
+  await phase(name, step, settle);
+  const gaps = await page.evaluate(() => {
+    window.__gapsDone = true;
+    return window.__gaps;
+  });
+  const stamps = gaps.map(([g]) => g);
+  console.log(
+    `${''.padEnd(22)} frame gaps: longest ${Math.max(...stamps).toFixed(1)} ms of ${gaps.length} (callbacks ` +
+      `${Math.max(...gaps.map(([, w]) => w)).toFixed(1)} ms apart at most); lost to the 100 ms clamp ` +
+      `${stamps.reduce((a, g) => a + Math.max(0, g - 100), 0).toFixed(1)} ms`,
+  );
+  await page.getByRole('button', { name: 'Pause', exact: true }).click();
+}
+// Zoomed out and back (every point, sample and marker on the canvas).
+await whilePlaying('zoom while playing', async () => {
   await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
   for (const dy of [200, 200, -200, -200, 200, -200]) {
     await page.mouse.wheel(0, dy);
     await page.waitForTimeout(150);
   }
 });
-const gaps = await page.evaluate(() => {
-  window.__gapsDone = true;
-  return window.__gaps;
-});
-// The clock steps by the frames' timestamps; the wall-clock gaps between the callbacks are printed beside them.
-const stamps = gaps.map(([g]) => g);
-console.log(
-  `${''.padEnd(22)} frame gaps: longest ${Math.max(...stamps).toFixed(1)} ms of ${gaps.length} (callbacks ` +
-    `${Math.max(...gaps.map(([, w]) => w)).toFixed(1)} ms apart at most); lost to the 100 ms clamp ` +
-    `${stamps.reduce((a, g) => a + Math.max(0, g - 100), 0).toFixed(1)} ms`,
-);
-await page.getByRole('button', { name: 'Pause', exact: true }).click();
 await phase('Fit again', () => page.getByRole('button', { name: 'Fit', exact: true }).click());
 const end = await page.evaluate(() => {
   const h = window.__pathlab;
@@ -129,19 +137,21 @@ const end = await page.evaluate(() => {
   return { x: p.x * v.scale + v.offsetX, y: p.y * v.scale + v.offsetY };
 });
 const last = { x: box.x + end.x, y: box.y + end.y };
-await phase(
-  'drag the last point',
-  async () => {
-    await page.mouse.move(last.x, last.y);
-    await page.mouse.down();
-    for (let i = 1; i <= 20; i++) {
-      await page.mouse.move(last.x - i * 5, last.y - i * 3);
-      await page.waitForTimeout(16);
-    }
-    await page.mouse.up();
-  },
-  4000,
-);
+/** Drags the last point 100, 60 px in 20 moves 16 ms apart, and releases it. */
+async function dragLast() {
+  await page.mouse.move(last.x, last.y);
+  await page.mouse.down();
+  for (let i = 1; i <= 20; i++) {
+    await page.mouse.move(last.x - i * 5, last.y - i * 3);
+    await page.waitForTimeout(16);
+  }
+  await page.mouse.up();
+}
+// The first drag of the page (its gestures' code loaded on first use) while the car plays, then the same drag
+// with the car paused.
+await whilePlaying('drag while playing', dragLast, 4000);
+await phase('undo it', () => page.getByRole('button', { name: 'Undo', exact: true }).click(), 4000);
+await phase('drag the last point', () => dragLast(), 4000);
 await phase('undo the drag', () => page.getByRole('button', { name: 'Undo', exact: true }).click(), 4000);
 await phase('undo the import', () => page.getByRole('button', { name: 'Undo', exact: true }).click());
 await phase(
