@@ -271,16 +271,18 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
   /** How long the redraw under way has taken so far, and the last one in all, ms. */
   let cost = 0;
   let lastCost = 0;
-  /** What the shown layer was drawn for, and the view and points asked for since. */
-  let shownView: View | null = null;
+  /** The points the shown layer shows (its view: last.view), and the scene asked for since. */
   let shownPoints: StaticScene['picture']['points'] | null = null;
   let wanted: StaticScene | null = null;
   let leftOut: LiveRegion | null = null;
 
-  /**
-   * Draws the control points onto pointsCanvas, and notes the part they cover: only that part is ever
-   * copied from it, so only the part the last points covered needs clearing (a resize clears it all).
-   */
+  /** Copies the part of the points canvas that holds points onto `target` (device px, identity transform). */
+  function copyPoints(target: Ctx2D): void {
+    const [x0, y0, x1, y1] = pointsRect as [number, number, number, number];
+    target.setTransform(1, 0, 0, 1, 0, 0);
+    if (x1 > x0 && y1 > y0) target.drawImage(pointsCanvas, x0, y0, x1 - x0, y1 - y0, x0, y0, x1 - x0, y1 - y0);
+  }
+
   /** Sizes the points canvas and its occluder to w × h device px; true when the canvas was resized (cleared). */
   function sizePoints(w: number, h: number): boolean {
     const resized = pointsCanvas.width !== w || pointsCanvas.height !== h;
@@ -292,6 +294,10 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
     return resized;
   }
 
+  /**
+   * Draws the control points onto pointsCanvas, and notes the part they cover: only that part is ever
+   * copied from it, so only the part the last points covered needs clearing (a resize clears it all).
+   */
   function drawPoints(scene: StaticScene, part: PathPart, w: number, h: number): void {
     sizePoints(w, h);
     pointsDrawn++;
@@ -358,7 +364,7 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
     last.dpr === scene.dpr &&
     last.live === scene.live;
 
-  const layer: StaticLayer = {
+  return {
     get rebuilds() {
       return rebuilds;
     },
@@ -429,7 +435,7 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
           ctx.globalCompositeOperation = 'source-over';
           setWorldTransform(ctx, view, last.dpr);
           drawPath(ctx, asked, view.scale, last.dpr, only, pathLayers({ ...LIVE_UNDER, hiddenBy: pointsOpaque }));
-          layer.blitPoints(ctx);
+          copyPoints(ctx);
           setWorldTransform(ctx, view, last.dpr);
           drawPath(ctx, asked, view.scale, last.dpr, only, LIVE_POINTS);
           [shown, drawing] = [drawing, shown];
@@ -500,11 +506,7 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
         drawPath(ctx, pic, s.view.scale, s.dpr, part, hiddenBy ? pathLayers({ ...MARKERS, hiddenBy }) : MARKERS);
       }
       if (cachePoints) {
-        if (!splits) {
-          const [x0, y0, x1, y1] = pointsRect as [number, number, number, number];
-          ctx.setTransform(1, 0, 0, 1, 0, 0);
-          if (x1 > x0 && y1 > y0) ctx.drawImage(pointsCanvas, x0, y0, x1 - x0, y1 - y0, x0, y0, x1 - x0, y1 - y0);
-        }
+        if (!splits) copyPoints(ctx);
       } else {
         drawPath(ctx, pic, s.view.scale, s.dpr, part, POINTS);
       }
@@ -512,7 +514,6 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
       ctx = context(drawing);
       split = splits;
       leftOut = s.live;
-      shownView = s.view;
       shownPoints = pic.points;
       pause(0);
       lastCost = cost;
@@ -530,7 +531,7 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
     },
     blit(to) {
       to.setTransform(1, 0, 0, 1, 0, 0);
-      const from = shownView;
+      const from = last.view;
       const want = wanted;
       // While a redraw is under way: the shown layer, moved and scaled to the view, size and devicePixelRatio
       // asked for when it shows the same points (a pan, a zoom, a resize), the background around it.
@@ -557,11 +558,7 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
       to.drawImage(shown, 0, 0);
     },
     blitPoints(target) {
-      if (!split) return;
-      const [x0, y0, x1, y1] = pointsRect as [number, number, number, number];
-      target.setTransform(1, 0, 0, 1, 0, 0);
-      if (x1 > x0 && y1 > y0) target.drawImage(pointsCanvas, x0, y0, x1 - x0, y1 - y0, x0, y0, x1 - x0, y1 - y0);
+      if (split) copyPoints(target);
     },
   };
-  return layer;
 }
