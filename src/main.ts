@@ -164,7 +164,6 @@ function start(restored: Restored, pathMath: PathMath | null, modelParts: ModelP
     const range = model.affected(index);
     live = { index, first: range.first, last: range.last };
     livePart = { kind: 'only', live };
-    backgroundVersion++;
   }
   function endLiveRegion(): void {
     if (live === null || !picture.markersAlongPath || picture.markers.length / 2 <= LIVE_MARKER_BUDGET) return;

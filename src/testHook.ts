@@ -49,9 +49,16 @@ export interface FrameLog {
    * stroke every sample of the curve (no simplification), the reference the picture tests compare with.
    * exactDrawing: draw everything one by one, on the canvas or not (no screen budget, screenBudget.ts).
    * spreadAfterMs: how long a large document's redraw may take before the next is spread over frames
-   * (staticLayer.ts's `staging`).
+   * (staticLayer.ts's `staging`). patchPress: whether a press on a large document redraws only what leaving
+   * its point's region out changes (`staging.patch`), rather than the whole layer.
    */
-  readonly frameOptions: { flush: boolean; exactCurve: boolean; exactDrawing: boolean; spreadAfterMs: number };
+  readonly frameOptions: {
+    flush: boolean;
+    exactCurve: boolean;
+    exactDrawing: boolean;
+    spreadAfterMs: number;
+    patchPress: boolean;
+  };
 }
 
 const FRAME_LOG = 5000;
@@ -76,6 +83,12 @@ const log: FrameLog = {
     },
     set spreadAfterMs(ms: number) {
       staging.ms = ms;
+    },
+    get patchPress() {
+      return staging.patch;
+    },
+    set patchPress(on: boolean) {
+      staging.patch = on;
     },
   },
 };

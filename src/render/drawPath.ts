@@ -76,6 +76,13 @@ export interface PathLayers {
   readonly hiddenBy?: Occluder | null;
   /** Set to where the control points drawn leave the canvas opaque (nothing, when they are drawn one by one). */
   readonly opaqueInto?: Occluder;
+  /**
+   * Only what can show in this device-px rectangle of the canvas (x0, y0, x1, y1, exclusive ends) is drawn,
+   * the rest left out as what lies off the canvas is: for a redraw of that rectangle alone, under a clip to
+   * it. The control points are still stamped as they are for the whole canvas (at screen resolution when
+   * there are more than DOT_BUDGET on it). Null: the whole canvas.
+   */
+  readonly within?: readonly [number, number, number, number] | null;
 }
 
 /**
@@ -92,6 +99,7 @@ export function pathLayers(choice: PathLayers): PathLayers {
     pointsOntoClear: choice.pointsOntoClear ?? false,
     hiddenBy: choice.hiddenBy ?? null,
     opaqueInto: choice.opaqueInto,
+    within: choice.within ?? null,
   };
 }
 
@@ -138,10 +146,17 @@ export function drawPath(
   const t = ctx.getTransform();
   const margin = 2 * THEME.selectedRadius * px;
   const budget = screenBudget.on;
-  const left = budget ? (0 - t.e) / t.a - margin : -Infinity;
-  const right = budget ? (ctx.canvas.width - t.e) / t.a + margin : Infinity;
-  const top = budget ? (0 - t.f) / t.d - margin : -Infinity;
-  const bottom = budget ? (ctx.canvas.height - t.f) / t.d + margin : Infinity;
+  const W = ctx.canvas.width,
+    H = ctx.canvas.height;
+  const canvasLeft = budget ? (0 - t.e) / t.a - margin : -Infinity;
+  const canvasRight = budget ? (W - t.e) / t.a + margin : Infinity;
+  const canvasTop = budget ? (0 - t.f) / t.d - margin : -Infinity;
+  const canvasBottom = budget ? (H - t.f) / t.d + margin : Infinity;
+  const within = layers.within ?? null;
+  const left = within !== null ? (within[0] - t.e) / t.a - margin : canvasLeft;
+  const right = within !== null ? (within[2] - t.e) / t.a + margin : canvasRight;
+  const top = within !== null ? (within[1] - t.f) / t.d - margin : canvasTop;
+  const bottom = within !== null ? (within[3] - t.f) / t.d + margin : canvasBottom;
   const hidden = budget ? (layers.hiddenBy ?? null) : null;
   toDevice[0] = t.a;
   toDevice[1] = t.e;
@@ -188,7 +203,55 @@ export function drawPath(
     let offset = 0;
     /** Whether the next visible edge starts a new subpath (a run's first, or the first after edges left out). */
     let move = true;
-    for (let j = 0; j < edges; j++) {
+    if (within !== null) {
+      // Only the edges near `within` are looked at: each subpath's dash offset comes from the polygon's length
+      // up to its first edge, less that up to the first edge of its run (after the live edges left out).
+      const lengths = polygonLengths(points, edges);
+      const prev = live === null ? -1 : pic.closed ? (live.index - 1 + n) % n : live.index - 1;
+      for (let j = 0; j < edges; j++) {
+        const a = points[j]!;
+        const b = points[(j + 1) % n]!;
+        if (
+          (a.x < left && b.x < left) ||
+          (a.x > right && b.x > right) ||
+          (a.y < top && b.y < top) ||
+          (a.y > bottom && b.y > bottom) ||
+          !want(edgeLive(j)) ||
+          (hidden !== null &&
+            boxHidden(
+              hidden,
+              a.x,
+              a.y,
+              Math.min(a.x, b.x),
+              Math.min(a.y, b.y),
+              Math.max(a.x, b.x),
+              Math.max(a.y, b.y),
+              polygonReach,
+            ))
+        ) {
+          move = true;
+          continue;
+        }
+        if (move) {
+          let start = 0;
+          if (live !== null && part.kind === 'except') {
+            if (live.index < j) start = live.index + 1;
+            else if (prev >= 0 && prev < j) start = prev + 1;
+          }
+          const o = (lengths[j]! - lengths[start]!) % period;
+          if (o !== offset) {
+            ctx.stroke();
+            ctx.beginPath();
+            ctx.lineDashOffset = o;
+            offset = o;
+          }
+          ctx.moveTo(a.x, a.y);
+          move = false;
+        }
+        ctx.lineTo(b.x, b.y);
+      }
+    }
+    for (let j = 0; j < edges && within === null; j++) {
       if (!want(edgeLive(j))) {
         open = false;
         continue;
@@ -263,6 +326,7 @@ export function drawPath(
     };
     for (let i = 0; i < segments; i++) {
       if (
+        (within !== null && coefficients !== null && farOff(coefficients, i, left, right, top, bottom)) ||
         !want(segLive(i)) ||
         (budget && !onCanvas(i)) ||
         (hidden !== null && strokeHidden(hidden, samples, coefficients, i, grain, curveReach))
@@ -304,10 +368,16 @@ export function drawPath(
     let visible = 0;
     for (let i = 0; i < n && visible <= DOT_BUDGET; i++) {
       const p = points[i]!;
-      if (p.x >= left && p.x <= right && p.y >= top && p.y <= bottom) visible++;
+      if (p.x >= canvasLeft && p.x <= canvasRight && p.y >= canvasTop && p.y <= canvasBottom) visible++;
     }
     if (visible > DOT_BUDGET) {
-      const keep = (i: number): boolean => want(pointLive(i));
+      const keep = (i: number): boolean => {
+        if (within !== null) {
+          const p = points[i]!;
+          if (p.x < left || p.x > right || p.y < top || p.y > bottom) return false;
+        }
+        return want(pointLive(i));
+      };
       const dot = dotStamp(THEME.pointRadius, THEME.point, THEME.pointStroke, 1.5, dpr);
       snappedDots(ctx, points, keep, dot, dpr, layers.pointsOntoClear === true, layers.opaqueInto);
       return;
@@ -329,6 +399,25 @@ export function drawPath(
       ctx.drawImage(dot.canvas, p.x - size / 2, p.y - size / 2, size, size);
     }
   }
+}
+
+/** Per points array: the polygon's length up to each edge (element j: edges 0 … j − 1), for polygonLengths. */
+const polygonLengthsOf = new WeakMap<readonly Point[], Float64Array>();
+
+/** The lengths up to each of the `edges` edges of the polygon through `points`, and their sum (made once per array). */
+function polygonLengths(points: readonly Point[], edges: number): Float64Array {
+  let lengths = polygonLengthsOf.get(points);
+  if (lengths?.length !== edges + 1) {
+    lengths = new Float64Array(edges + 1);
+    const n = points.length;
+    for (let j = 0; j < edges; j++) {
+      const a = points[j]!;
+      const b = points[(j + 1) % n]!;
+      lengths[j + 1] = lengths[j]! + Math.hypot(b.x - a.x, b.y - a.y);
+    }
+    polygonLengthsOf.set(points, lengths);
+  }
+  return lengths;
 }
 
 /** The world transform's numbers a, e, d, f (scale and offset), with which the two tests below map world px to device px. */
@@ -381,6 +470,20 @@ function strokeHidden(
   if (coefficients !== null) segmentBox(coefficients, i, box);
   else samplesBox(samples, first, 2 * (i + 1) * grain, box);
   return boxHidden(hidden, fx, fy, box[0]!, box[2]!, box[1]!, box[3]!, reach);
+}
+
+/**
+ * Whether segment i of a curve with power-basis `coefficients` lies wholly outside left … right × top … bottom
+ * (world px) by a box that holds its exact one (|x(u) − w| ≤ |p| + |q| + |r| on [0, 1]): a few operations that
+ * rule out the segments far from a small rectangle before anything else looks at them. False: it may meet it.
+ */
+function farOff(c: Float64Array, i: number, left: number, right: number, top: number, bottom: number): boolean {
+  const o = 8 * i;
+  const rx = Math.abs(c[o]!) + Math.abs(c[o + 1]!) + Math.abs(c[o + 2]!);
+  const ry = Math.abs(c[o + 4]!) + Math.abs(c[o + 5]!) + Math.abs(c[o + 6]!);
+  const wx = c[o + 3]!,
+    wy = c[o + 7]!;
+  return wx + rx < left || wx - rx > right || wy + ry < top || wy - ry > bottom;
 }
 
 /** The box of samples first … end (x/y interleaved indices), written to `out` as [x from, x to, y from, y to]. */

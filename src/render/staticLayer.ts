@@ -2,7 +2,7 @@ import type { View } from '../view';
 import { setScreenTransform, setWorldTransform, type Ctx2D } from './context';
 import { drawGrid } from './drawGrid';
 import type { HiddenBox } from '../path';
-import { createOccluder, OCCLUDER_CELL, occluded, type Occluder } from './occluder';
+import { createOccluder, OCCLUDER_CELL, OCCLUDER_SHIFT, occluded, type Occluder } from './occluder';
 import {
   DOT_BUDGET,
   LIVE_POINT_REACH,
@@ -112,9 +112,10 @@ export const SPREAD_POINTS = 50_000;
  * A redraw of a document of more than SPREAD_POINTS points, by a layer made with `spread`, is also spread over
  * updates when the last one took longer than `ms` in all: at the fitted view, the heaviest document's full
  * redraw takes 80–150 ms, more than the playback clock's 100 ms clamp (`npm run bench:import` with
- * `100000 256 64`). (Mutable for the browser tests, through the test build's hook.)
+ * `100000 256 64`). `patch`: whether a press is drawn by patchPress when it can be. (Mutable for the browser
+ * tests, through the test build's hook.)
  */
-export const staging = { ms: 50 };
+export const staging = { ms: 50, patch: true };
 
 /** What one cached part of the layer was drawn for; `drawn` false: nothing yet. */
 interface PartKey {
@@ -153,8 +154,11 @@ function emptyKey(): PartKey {
   };
 }
 
-/** Whether `key` holds what `scene` would draw into the part (the version counting only if `followVersion`). */
-function sameKey(key: PartKey, scene: StaticScene, followVersion: boolean): boolean {
+/**
+ * Whether `key` holds what `scene` would draw into the part (the version counting only if `followVersion`),
+ * the live region taken as `live`.
+ */
+function sameKey(key: PartKey, scene: StaticScene, followVersion: boolean, live = scene.live): boolean {
   const pic = scene.picture;
   return (
     key.drawn &&
@@ -165,7 +169,7 @@ function sameKey(key: PartKey, scene: StaticScene, followVersion: boolean): bool
     key.width === scene.width &&
     key.height === scene.height &&
     key.dpr === scene.dpr &&
-    key.live === scene.live &&
+    key.live === live &&
     key.hint === scene.hint &&
     key.underlay === (scene.underlay ?? null) &&
     key.budget === screenBudget.on &&
@@ -188,6 +192,80 @@ function setKey(key: PartKey, scene: StaticScene): void {
   key.underlay = scene.underlay ?? null;
   key.budget = screenBudget.on;
   key.version = scene.version;
+}
+
+/** How far a control point's stamp reaches from its centre, device px: the selection ring's and a pixel for its resampling. */
+function stampReach(dpr: number): number {
+  return (THEME.selectedRadius + THEME.pointRadius) * dpr + 2;
+}
+
+/**
+ * The device-px rectangle (x0, y0, x1, y1, exclusive ends, within w × h) of what leaving `live` out of the
+ * picture changes, world transform `view` at `dpr`: its curve segments, the polygon edges on either side of
+ * its point, and the stamps of the points drawn live with it (LIVE_POINT_REACH), each with its reach.
+ */
+function liveRect(
+  pic: PathPicture,
+  live: LiveRegion,
+  view: View,
+  dpr: number,
+  w: number,
+  h: number,
+): [number, number, number, number] {
+  const k = dpr * view.scale,
+    ox = dpr * view.offsetX,
+    oy = dpr * view.offsetY;
+  let x0 = Infinity,
+    y0 = Infinity,
+    x1 = -Infinity,
+    y1 = -Infinity;
+  const add = (x: number, y: number, reach: number): void => {
+    const sx = k * x + ox,
+      sy = k * y + oy;
+    x0 = Math.min(x0, sx - reach);
+    x1 = Math.max(x1, sx + reach);
+    y0 = Math.min(y0, sy - reach);
+    y1 = Math.max(y1, sy + reach);
+  };
+  const { points, samples, grain, closed } = pic;
+  const n = points.length;
+  const lineReach = (Math.max(THEME.curveWidth, THEME.polygonWidth) / 2 + 1) * dpr + 1;
+  const segments = samples.length >= 4 ? (samples.length / 2 - 1) / grain : 0;
+  for (let r = live.first; r <= live.last && segments > 0; r++) {
+    const i = r % segments;
+    for (let j = 2 * i * grain; j <= 2 * (i + 1) * grain; j += 2) add(samples[j]!, samples[j + 1]!, lineReach);
+  }
+  // The polygon's edges on either side of the point end at its neighbours, which are among the live points.
+  const reach = Math.max(stampReach(dpr), lineReach);
+  for (let d = -LIVE_POINT_REACH; d <= LIVE_POINT_REACH; d++) {
+    const p = points[closed ? (((live.index + d) % n) + n) % n : live.index + d];
+    if (p) add(p.x, p.y, reach);
+  }
+  return [
+    Math.max(0, Math.floor(x0)),
+    Math.max(0, Math.floor(y0)),
+    Math.min(w, Math.ceil(x1)),
+    Math.min(h, Math.ceil(y1)),
+  ];
+}
+
+/**
+ * Marks the blocks of `occluder` that device-px rectangle r touches as not opaque, with the inner blocks that
+ * counted on them (one and two blocks further: see snappedDots' settle).
+ */
+function uncover(occluder: Occluder, r: readonly [number, number, number, number]): void {
+  const { cells, inner, inner2, stride } = occluder;
+  const rows = cells.length / stride;
+  const clear = (cells: Uint8Array, grow: number): void => {
+    const c0 = Math.max(0, (r[0] >> OCCLUDER_SHIFT) - grow),
+      c1 = Math.min(stride - 1, ((r[2] - 1) >> OCCLUDER_SHIFT) + grow);
+    const r0 = Math.max(0, (r[1] >> OCCLUDER_SHIFT) - grow),
+      r1 = Math.min(rows - 1, ((r[3] - 1) >> OCCLUDER_SHIFT) + grow);
+    for (let row = r0; row <= r1; row++) cells.fill(0, row * stride + c0, row * stride + c1 + 1);
+  };
+  clear(cells, 0);
+  clear(inner, 1);
+  clear(inner2, 2);
 }
 
 function context(canvas: OffscreenCanvas): OffscreenCanvasRenderingContext2D {
@@ -235,6 +313,13 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
   const pointsCtx = context(pointsCanvas);
   const baseKey = emptyKey();
   const pointsKey = emptyKey();
+  /**
+   * With `spread`: base and curve as the last full picture of a large document drew them (before its markers
+   * and points), for a press to patch into the split layer (patchPress) rather than redraw it all.
+   */
+  const linesCanvas = spread ? new OffscreenCanvas(1, 1) : null;
+  const linesCtx = linesCanvas && context(linesCanvas);
+  const linesKey = emptyKey();
   /** Where the points canvas is opaque (drawPath's opaqueInto), for the curve and markers under it to skip. */
   let pointsOpaque = createOccluder(1, 1);
   /** How many times the points canvas was drawn: pointsOpaque changes each time. */
@@ -319,24 +404,31 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
       if (p.y > y1) y1 = p.y;
     }
     const t = pointsCtx.getTransform();
-    const reach = (THEME.selectedRadius + THEME.pointRadius) * scene.dpr + 2;
+    const reach = stampReach(scene.dpr);
     pointsRect[0] = Math.max(0, Math.floor(t.a * x0 + t.e - reach));
     pointsRect[1] = Math.max(0, Math.floor(t.d * y0 + t.f - reach));
     pointsRect[2] = Math.min(w, Math.ceil(t.a * x1 + t.e + reach));
     pointsRect[3] = Math.min(h, Math.ceil(t.d * y1 + t.f + reach));
     setKey(pointsKey, scene);
+    hiddenMarkers = hiddenUnder(scene);
+  }
+
+  /**
+   * PathModel's hidden test for the points canvas as it is now, drawn for `scene` (a new function each time).
+   */
+  function hiddenUnder(scene: StaticScene): HiddenBox {
     // World px to this canvas's device px, and a marker's reach there (its disc and a pixel of anti-aliasing).
     const opaque = pointsOpaque;
-    const k = t.a,
-      ox = t.e,
-      oy = t.f;
+    const k = scene.dpr * scene.view.scale,
+      ox = scene.dpr * scene.view.offsetX,
+      oy = scene.dpr * scene.view.offsetY;
     const markerReach = (THEME.markerRadius + 1.5) * scene.dpr;
     // A moving point's stamp, and those of the points drawn live with it, reach this far into the blocks
     // around them: what they made opaque there is not counted.
-    const stampReach = reach + OCCLUDER_CELL;
+    const liveReach = stampReach(scene.dpr) + OCCLUDER_CELL;
     const { points, closed } = scene.picture;
     const n = points.length;
-    hiddenMarkers = (left, top, right, bottom, moving) => {
+    return (left, top, right, bottom, moving) => {
       const x0 = k * left + ox - markerReach,
         y0 = k * top + oy - markerReach,
         x1 = k * right + ox + markerReach,
@@ -346,12 +438,111 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
         if (!p) continue;
         const cx = k * p.x + ox,
           cy = k * p.y + oy;
-        if (cx + stampReach >= x0 && cx - stampReach <= x1 && cy + stampReach >= y0 && cy - stampReach <= y1) {
+        if (cx + liveReach >= x0 && cx - liveReach <= x1 && cy + liveReach >= y0 && cy - liveReach <= y1) {
           return false;
         }
       }
       return occluded(opaque, x0, y0, x1, y1);
     };
+  }
+
+  /**
+   * Whether `scene` is a press on what the layer shows (a live region begins, nothing else changed) that
+   * patchPress can draw: the layer shows the whole picture of a large document split (the markers along the
+   * whole path, which the frame then draws), with its base and curve kept in linesCanvas.
+   */
+  function patchable(scene: StaticScene, wasSplit: boolean): boolean {
+    const pic = scene.picture;
+    return (
+      staging.patch &&
+      scene.live !== null &&
+      !wasSplit &&
+      last.drawn &&
+      last.live === null &&
+      last.version === scene.version &&
+      last.view === scene.view &&
+      last.width === scene.width &&
+      last.height === scene.height &&
+      last.dpr === scene.dpr &&
+      !scene.underlay &&
+      pic.markersAlongPath &&
+      pic.showMarkers &&
+      pic.markers.length > 0 &&
+      sameKey(linesKey, scene, true, null) &&
+      sameKey(pointsKey, scene, false, null) &&
+      sameKey(baseKey, scene, false, null) &&
+      baseHiddenBy === pointsOpaque &&
+      baseUnderPoints === pointsDrawn
+    );
+  }
+
+  /** Saves `c`'s state, then clips it to device-px rectangle r with the identity transform set. */
+  function clipTo(c: OffscreenCanvasRenderingContext2D, r: readonly [number, number, number, number]): void {
+    c.save();
+    c.setTransform(1, 0, 0, 1, 0, 0);
+    c.beginPath();
+    c.rect(r[0], r[1], r[2] - r[0], r[3] - r[1]);
+    c.clip();
+  }
+
+  /**
+   * A press (see patchable): the split layer without the live region, drawn by redrawing only the rectangle
+   * that leaving it out changes (liveRect) in the points canvas, the base and the kept base and curve, each as
+   * the whole is drawn there, clipped to it. Its cost is what that rectangle shows, not the document: on the
+   * heaviest document the schema accepts, a whole redraw takes 120–190 ms.
+   */
+  function patchPress(s: StaticScene): void {
+    const live = s.live!;
+    const pic = s.picture;
+    const w = shown.width,
+      h = shown.height;
+    const rect = liveRect(pic, live, s.view, s.dpr, w, h);
+    const [x0, y0, x1, y1] = rect;
+    const part = { kind: 'except', live } as const;
+    const scale = s.view.scale;
+    pointsDrawn++;
+    if (x1 > x0 && y1 > y0) {
+      // The points but the live ones; what they covered is no longer hidden.
+      clipTo(pointsCtx, rect);
+      pointsCtx.clearRect(x0, y0, x1 - x0, y1 - y0);
+      setWorldTransform(pointsCtx, s.view, s.dpr);
+      drawPath(pointsCtx, pic, scale, s.dpr, part, pathLayers({ ...POINTS, within: rect }));
+      pointsCtx.restore();
+      uncover(pointsOpaque, rect);
+      // The base, then base and curve, under them.
+      clipTo(baseCtx, rect);
+      baseCtx.fillStyle = THEME.background;
+      baseCtx.fillRect(x0, y0, x1 - x0, y1 - y0);
+      setScreenTransform(baseCtx, s.dpr);
+      drawGrid(baseCtx, s.view, s.width, s.height);
+      setWorldTransform(baseCtx, s.view, s.dpr);
+      drawPath(baseCtx, pic, scale, s.dpr, part, pathLayers({ ...BASE, hiddenBy: pointsOpaque, within: rect }));
+      baseCtx.restore();
+      clipTo(linesCtx!, rect);
+      linesCtx!.drawImage(baseCanvas, x0, y0, x1 - x0, y1 - y0, x0, y0, x1 - x0, y1 - y0);
+      setWorldTransform(linesCtx!, s.view, s.dpr);
+      drawPath(linesCtx!, pic, scale, s.dpr, part, pathLayers({ ...CURVE, hiddenBy: pointsOpaque, within: rect }));
+      linesCtx!.restore();
+    }
+    hiddenMarkers = hiddenUnder(s);
+    setKey(pointsKey, s);
+    setKey(baseKey, s);
+    setKey(linesKey, s);
+    baseUnderPoints = pointsDrawn;
+    sizeTo(drawing, w, h);
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.globalCompositeOperation = 'copy';
+    ctx.drawImage(linesCanvas!, 0, 0);
+    ctx.globalCompositeOperation = 'source-over';
+    [shown, drawing] = [drawing, shown];
+    ctx = context(drawing);
+    split = true;
+    pointsCached = true;
+    leftOut = live;
+    shownPoints = pic.points;
+    last.live = live;
+    behind = false;
+    rebuilds++;
   }
 
   /** Whether the layer last finished shows `scene`. */
@@ -409,6 +600,10 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
       // picture still, and the frame draws no live region over it until the layer without it is done, at
       // once when the point moves first.
       if (pending && (scene.live !== target.live || scene.underlay)) pending = false;
+      if (!pending && patchable(scene, wasSplit)) {
+        patchPress(scene);
+        return true;
+      }
       if (!pending) {
         stage = 0;
         cost = 0;
@@ -499,6 +694,15 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
         ctx.globalCompositeOperation = 'source-over';
         setWorldTransform(ctx, s.view, s.dpr);
         drawPath(ctx, pic, s.view.scale, s.dpr, part, hiddenBy ? pathLayers({ ...CURVE, hiddenBy }) : CURVE);
+        if (linesCanvas !== null && s.live === null && !splits && cachePoints && pic.points.length > SPREAD_POINTS) {
+          // Kept for a press (patchPress).
+          sizeTo(linesCanvas, w, h);
+          linesCtx!.setTransform(1, 0, 0, 1, 0, 0);
+          linesCtx!.globalCompositeOperation = 'copy';
+          linesCtx!.drawImage(drawing, 0, 0);
+          linesCtx!.globalCompositeOperation = 'source-over';
+          setKey(linesKey, s);
+        }
         if (pause(2)) return true;
       }
       setWorldTransform(ctx, s.view, s.dpr);

@@ -112,6 +112,10 @@ describe('a slow redraw of a large document is spread over frames', () => {
   it('a press stamps the points in its own task and draws the rest in the next frame, or at once in the frame of a first move', async () => {
     await withApp(openEditor(), async ({ page, errors }) => {
       await loadLarge(page);
+      // The whole layer redrawn for a press, as when patching it cannot serve (see the tests below).
+      await page.evaluate(() => {
+        window.__pathlab!.frameOptions.patchPress = false;
+      });
       const box = (await page.getByLabel('Path editor').boundingBox())!;
       await page.mouse.move(box.x + 400, box.y + 300);
       await watchFrames(page);
@@ -161,10 +165,98 @@ describe('a slow redraw of a large document is spread over frames', () => {
   }, 120_000);
 });
 
+/** The editor canvas's pixels now, read in the page (after the frame in hand). */
+const canvasPixels = (page: Page) =>
+  page.evaluate(() => {
+    const el = document.querySelector<HTMLCanvasElement>('canvas[aria-label="Path editor"]')!;
+    return {
+      width: el.width,
+      height: el.height,
+      data: [...el.getContext('2d')!.getImageData(0, 0, el.width, el.height).data],
+    };
+  });
+
+describe('a press on a large document redraws only what leaving its region out changes', () => {
+  for (const [name, scale, kind] of [
+    ['zoomed in, the curve between the points', 3, 'cardinal'],
+    ['zoomed in further, a B-spline beside its polygon', 8, 'b-spline'],
+    ['zoomed out, points and markers a few to a pixel', 0.25, 'cardinal'],
+  ] as const) {
+    it(`in the press's own task, the picture of the whole layer redrawn (${name})`, async () => {
+      await withApp(openEditor(), async ({ page, errors }) => {
+        await loadLarge(page);
+        await page.evaluate(
+          ({ scale, kind }) => {
+            const h = window.__pathlab!;
+            const p = h.store.doc.points[30_100]!;
+            h.state.view = { scale, offsetX: 400 - scale * p.x, offsetY: 300 - scale * p.y };
+            h.store.commit({ ...h.store.doc, settings: { ...h.store.doc.settings, kind } });
+            h.requestRender();
+          },
+          { scale, kind },
+        );
+        await layerSettled(page);
+        const box = (await page.getByLabel('Path editor').boundingBox())!;
+        const pressed: { width: number; height: number; data: number[] }[] = [];
+        for (const patch of [true, false]) {
+          await page.evaluate((patch) => {
+            window.__pathlab!.frameOptions.patchPress = patch;
+          }, patch);
+          await page.mouse.move(box.x + 400, box.y + 300);
+          await watchFrames(page);
+          await page.mouse.down();
+          await layerSettled(page);
+          const seen = await seenFrames(page);
+          if (patch) {
+            // Redrawn in the press's task: the first frame after it shows the layer without the region.
+            expect(seen[1]![1]).toBe(false);
+            expect(seen[1]![2]).toBe(seen[0]![2] + 1);
+          } else {
+            expect(seen[1]![1]).toBe(true);
+          }
+          expect(await page.evaluate(() => window.__pathlab!.state.selected)).not.toBeNull();
+          // Moved away, so that what the layer shows where the point was counts.
+          for (let k = 1; k <= 2; k++) await page.mouse.move(box.x + 400 + 9 * k, box.y + 300 + 6 * k);
+          await layerSettled(page);
+          pressed.push(await canvasPixels(page));
+          await page.mouse.up();
+          await page.evaluate(() => {
+            window.__pathlab!.store.undo();
+          });
+          await page.waitForFunction(() => window.__pathlab!.model.markerRuns === null, undefined, { timeout: 30_000 });
+          await layerSettled(page);
+        }
+        const [patched, whole] = pressed as [(typeof pressed)[0], (typeof pressed)[0]];
+        const { width, height } = patched;
+        const a = Uint8Array.from(patched.data),
+          b = Uint8Array.from(whole.data);
+        // Around where the point was, what the patch redrew: the same pixels. Elsewhere markers may differ by a
+        // quarter-pixel snap (drawMarkers' discs) at a few places: the markers current while a point is moved
+        // are placed by a sweep that starts elsewhere when the points hide other runs of them.
+        const around = (img: Uint8Array) => {
+          const out = new Uint8Array(4 * 160 * 120);
+          for (let y = 0; y < 120; y++)
+            out.set(img.subarray(4 * ((240 + y) * width + 320), 4 * ((240 + y) * width + 480)), 4 * 160 * y);
+          return out;
+        };
+        expect(pixelmatch(around(a), around(b), null, 160, 120, { threshold: 0.1 })).toBe(0);
+        expect(pixelmatch(a, b, null, width, height, { threshold: 0.1 })).toBeLessThanOrEqual(40);
+        // Not a blank canvas: the pressed point's selection ring, the points and markers show.
+        expect(pixelmatch(a, new Uint8Array(a.length), null, width, height, { threshold: 0.1 })).toBeGreaterThan(1000);
+        expect(errors).toEqual([]);
+      });
+    }, 120_000);
+  }
+});
+
 describe('the live region over a spread redraw', () => {
   it('a view changed while a press is being drawn leaves every frame with the points', async () => {
     await withApp(openEditor(), async ({ page, errors }) => {
       await loadLarge(page);
+      // The press's whole layer redrawn over frames (not patched in its task).
+      await page.evaluate(() => {
+        window.__pathlab!.frameOptions.patchPress = false;
+      });
       // From now on, for the frame in hand and each frame drawn: how many pixels are dark (the points' strokes,
       // which cover the markers at this view).
       await page.evaluate(() => {
