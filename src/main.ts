@@ -266,6 +266,9 @@ function start(restored: Restored, pathMath: PathMath | null, modelParts: ModelP
       startLiveRegion(index);
       // Now, in the press's task: the first move's frame may come before any other.
       updateStaticLayer();
+      // From the press on, the frame draws only the markers a move of the point keeps current: not those the
+      // points layer hides, which the layer just drawn says (its hidden test, given to the model above).
+      if (model.deferFor(index)) picture = pathPicture(store.doc, model);
       requestRender();
     },
   });

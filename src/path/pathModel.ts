@@ -101,6 +101,14 @@ export interface PathModel {
    * when that rewrote markers (`markerRuns` changed).
    */
   setHidden(hidden: HiddenBox | null): boolean;
+  /**
+   * A press on point `index` of a path with more than DEFER_MARKERS markers along it, before it moves: the
+   * markers stay as they are, and from now on `markerRuns` counts as current only those a move of that point
+   * keeps current (in the viewport and not hidden: see `update`'s `deferMarkers`), so that what draws them
+   * draws those alone, and the first move finds what it rewrites already worked out. Until a move, completing
+   * them writes nothing. Returns true when that set `markerRuns`.
+   */
+  deferFor(index: number): boolean;
   /** Brings every deferred marker up to date, as a full recompute writes them; false when none was deferred. */
   completeMarkers(): boolean;
   /**
@@ -194,6 +202,10 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
     fresh: new Int32Array(0),
   };
   let markerRunsView: Int32Array | null = null;
+  /** Whether the markers are deferred by a press alone (deferFor): all of them still hold their positions. */
+  let pressedOnly = false;
+  /** The one run [0, count) of every marker, for deferFor (rewritten per call). */
+  const everyMarker = new Int32Array(2);
   let version = 0;
   let lastUpdate: PathModel['lastUpdate'] = 'none';
   const timings: PathTimings = { interpolationMs: 0, parameterisationMs: 0 };
@@ -342,6 +354,7 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
     p.resample(sp, s.grain, range.first, range.last, samples);
     const t3 = performance.now();
     const closed = isClosed(next.points.length, s);
+    pressedOnly = false;
     // What the hidden test counts as hiding depends on the point moving: flags kept for another are stale.
     if (deferred.moving !== index) deferred.flagsValid = false;
     deferred.moving = index;
@@ -474,14 +487,41 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
       rewriteInView();
       return true;
     },
+    deferFor(index) {
+      const d = doc;
+      if (d === null || parts === null || markerRunsView !== null || !d.settings.arcLength) return false;
+      if (markers.length / 2 <= DEFER_MARKERS || index < 0 || index >= d.points.length) return false;
+      if (deferred.moving !== index) deferred.flagsValid = false;
+      deferred.moving = index;
+      everyMarker[1] = markers.length / 2;
+      const closed = isClosed(d.points.length, d.settings);
+      markerRunsView = parts.viewportMarkers(
+        deferred,
+        spline,
+        arc,
+        d.settings.density,
+        closed,
+        markers,
+        everyMarker,
+        0,
+        -1,
+      );
+      pressedOnly = true;
+      return true;
+    },
     completeMarkersSteps() {
       const d = doc;
       const p = parts;
-      if (markerRunsView === null || d === null || p === null || !heavy(d)) return null;
+      if (markerRunsView === null || pressedOnly || d === null || p === null || !heavy(d)) return null;
       return markersInSteps(p, d.settings, isClosed(d.points.length, d.settings), markers.length, d);
     },
     completeMarkers() {
       if (markerRunsView === null || doc === null) return false;
+      if (pressedOnly) {
+        markerRunsView = null;
+        pressedOnly = false;
+        return true;
+      }
       allMarkers(doc.settings, doc.points.length, spline, arc);
       return true;
     },

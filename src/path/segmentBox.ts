@@ -4,29 +4,29 @@
  */
 function cubicRange(p: number, q: number, r: number, w: number, out: Float64Array, at: number): void {
   const end = p + q + r + w;
-  let lo = w < end ? w : end;
-  let hi = w < end ? end : w;
+  out[at] = w < end ? w : end;
+  out[at + 1] = w < end ? end : w;
   // a′(u) = 3p·u² + 2q·u + r.
   const A = 3 * p;
   const B = 2 * q;
-  const consider = (u: number): void => {
-    if (!(u > 0 && u < 1)) return;
-    const v = ((p * u + q) * u + r) * u + w;
-    if (v < lo) lo = v;
-    if (v > hi) hi = v;
-  };
   if (A === 0) {
-    if (B !== 0) consider(-r / B);
+    if (B !== 0) widen(p, q, r, w, -r / B, out, at);
   } else {
     const disc = B * B - 4 * A * r;
     if (disc >= 0) {
       const root = Math.sqrt(disc);
-      consider((-B - root) / (2 * A));
-      consider((-B + root) / (2 * A));
+      widen(p, q, r, w, (-B - root) / (2 * A), out, at);
+      widen(p, q, r, w, (-B + root) / (2 * A), out, at);
     }
   }
-  out[at] = lo;
-  out[at + 1] = hi;
+}
+
+/** Widens the range [out[at], out[at + 1]] to hold a(u), for u inside (0, 1). */
+function widen(p: number, q: number, r: number, w: number, u: number, out: Float64Array, at: number): void {
+  if (!(u > 0 && u < 1)) return;
+  const v = ((p * u + q) * u + r) * u + w;
+  if (v < out[at]!) out[at] = v;
+  if (v > out[at + 1]!) out[at + 1] = v;
 }
 
 /**

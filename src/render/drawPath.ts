@@ -208,14 +208,14 @@ export function drawPath(
       // up to its first edge, less that up to the first edge of its run (after the live edges left out).
       const lengths = polygonLengths(points, edges);
       const prev = live === null ? -1 : pic.closed ? (live.index - 1 + n) % n : live.index - 1;
-      for (let j = 0; j < edges; j++) {
+      const count = edgesNear(points, edges, left, right, top, bottom);
+      for (let c = 0, last = -2; c < count; c++) {
+        const j = near[c]!;
+        if (j !== last + 1) move = true;
+        last = j;
         const a = points[j]!;
         const b = points[(j + 1) % n]!;
         if (
-          (a.x < left && b.x < left) ||
-          (a.x > right && b.x > right) ||
-          (a.y < top && b.y < top) ||
-          (a.y > bottom && b.y > bottom) ||
           !want(edgeLive(j)) ||
           (hidden !== null &&
             boxHidden(
@@ -324,9 +324,18 @@ export function drawPath(
       simplifier.end();
       if (!raster) ctx.stroke();
     };
-    for (let i = 0; i < segments; i++) {
+    // Within a rectangle, only the segments near it (in a list of their own) are looked at; a gap between two
+    // of them ends a run, as a segment left out does.
+    const listed = within !== null && coefficients !== null;
+    const count = listed ? segmentsNear(coefficients, segments, left, right, top, bottom) : segments;
+    for (let c = 0, last = -2; c < count; c++) {
+      const i = listed ? near[c]! : c;
+      if (listed && i !== last + 1 && drawing) {
+        endRun();
+        drawing = false;
+      }
+      last = i;
       if (
-        (within !== null && coefficients !== null && farOff(coefficients, i, left, right, top, bottom)) ||
         !want(segLive(i)) ||
         (budget && !onCanvas(i)) ||
         (hidden !== null && strokeHidden(hidden, samples, coefficients, i, grain, curveReach))
@@ -371,15 +380,21 @@ export function drawPath(
       if (p.x >= canvasLeft && p.x <= canvasRight && p.y >= canvasTop && p.y <= canvasBottom) visible++;
     }
     if (visible > DOT_BUDGET) {
-      const keep = (i: number): boolean => {
-        if (within !== null) {
-          const p = points[i]!;
-          if (p.x < left || p.x > right || p.y < top || p.y > bottom) return false;
-        }
-        return want(pointLive(i));
-      };
       const dot = dotStamp(THEME.pointRadius, THEME.point, THEME.pointStroke, 1.5, dpr);
-      snappedDots(ctx, points, keep, dot, dpr, layers.pointsOntoClear === true, layers.opaqueInto);
+      const onto = layers.pointsOntoClear === true;
+      if (within !== null || part.kind === 'only') {
+        // Only the points near the rectangle, or the few of a live region, in their order (which the stamping
+        // composites in).
+        const count =
+          part.kind === 'only'
+            ? livePoints(part.live.index, n, pic.closed)
+            : pointsNear(points, left, right, top, bottom);
+        const index = near.slice(0, count);
+        const subset = Array.from(index, (i) => points[i]!);
+        snappedDots(ctx, subset, (k) => want(pointLive(index[k]!)), dot, dpr, onto, layers.opaqueInto);
+        return;
+      }
+      snappedDots(ctx, points, (i) => want(pointLive(i)), dot, dpr, onto, layers.opaqueInto);
       return;
     }
   }
@@ -473,17 +488,88 @@ function strokeHidden(
 }
 
 /**
- * Whether segment i of a curve with power-basis `coefficients` lies wholly outside left … right × top … bottom
- * (world px) by a box that holds its exact one (|x(u) − w| ≤ |p| + |q| + |r| on [0, 1]): a few operations that
- * rule out the segments far from a small rectangle before anything else looks at them. False: it may meet it.
+ * The indices a drawing `within` a rectangle looks at (segmentsNear, edgesNear, pointsNear), ascending; grown
+ * as needed and reused.
  */
-function farOff(c: Float64Array, i: number, left: number, right: number, top: number, bottom: number): boolean {
-  const o = 8 * i;
-  const rx = Math.abs(c[o]!) + Math.abs(c[o + 1]!) + Math.abs(c[o + 2]!);
-  const ry = Math.abs(c[o + 4]!) + Math.abs(c[o + 5]!) + Math.abs(c[o + 6]!);
-  const wx = c[o + 3]!,
-    wy = c[o + 7]!;
-  return wx + rx < left || wx - rx > right || wy + ry < top || wy - ry > bottom;
+let near = new Int32Array(1024);
+
+function nearFor(count: number): Int32Array {
+  if (near.length < count) near = new Int32Array(count);
+  return near;
+}
+
+/**
+ * The segments of a curve with power-basis `c` (`count` of them) that may meet left … right × top … bottom
+ * (world px), into `near`; returns their number. A segment is left out when a box that holds its exact one
+ * (|x(u) − w| ≤ |p| + |q| + |r| on [0, 1]) misses the rectangle: a few operations each, in a loop of its own,
+ * so that a small rectangle costs little more than the segments near it.
+ */
+function segmentsNear(
+  c: Float64Array,
+  count: number,
+  left: number,
+  right: number,
+  top: number,
+  bottom: number,
+): number {
+  const out = nearFor(count);
+  let m = 0;
+  for (let i = 0; i < count; i++) {
+    const o = 8 * i;
+    const rx = Math.abs(c[o]!) + Math.abs(c[o + 1]!) + Math.abs(c[o + 2]!);
+    const ry = Math.abs(c[o + 4]!) + Math.abs(c[o + 5]!) + Math.abs(c[o + 6]!);
+    const wx = c[o + 3]!,
+      wy = c[o + 7]!;
+    if (wx + rx < left || wx - rx > right || wy + ry < top || wy - ry > bottom) continue;
+    out[m++] = i;
+  }
+  return m;
+}
+
+/** The edges j = 0 … edges − 1 (from points[j] to the next) whose box meets the rectangle, into `near`. */
+function edgesNear(
+  points: readonly Point[],
+  edges: number,
+  left: number,
+  right: number,
+  top: number,
+  bottom: number,
+): number {
+  const out = nearFor(edges);
+  const n = points.length;
+  let m = 0;
+  for (let j = 0; j < edges; j++) {
+    const a = points[j]!;
+    const b = points[j + 1 === n ? 0 : j + 1]!;
+    if ((a.x < left && b.x < left) || (a.x > right && b.x > right)) continue;
+    if ((a.y < top && b.y < top) || (a.y > bottom && b.y > bottom)) continue;
+    out[m++] = j;
+  }
+  return m;
+}
+
+/** The points drawn live with point `index` of `n` (pointLive: LIVE_POINT_REACH either side), ascending, into `near`. */
+function livePoints(index: number, n: number, closed: boolean): number {
+  const found: number[] = [];
+  for (let d = -LIVE_POINT_REACH; d <= LIVE_POINT_REACH; d++) {
+    const i = closed ? (((index + d) % n) + n) % n : index + d;
+    if (i >= 0 && i < n && !found.includes(i)) found.push(i);
+  }
+  found.sort((a, b) => a - b);
+  const out = nearFor(found.length);
+  out.set(found);
+  return found.length;
+}
+
+/** The points in the rectangle, into `near`. */
+function pointsNear(points: readonly Point[], left: number, right: number, top: number, bottom: number): number {
+  const out = nearFor(points.length);
+  let m = 0;
+  for (let i = 0; i < points.length; i++) {
+    const p = points[i]!;
+    if (p.x >= left && p.x <= right && p.y >= top && p.y <= bottom) out[m++] = i;
+  }
+  return m;
 }
 
 /** The box of samples first … end (x/y interleaved indices), written to `out` as [x from, x to, y from, y to]. */

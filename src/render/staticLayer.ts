@@ -428,20 +428,32 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
     const liveReach = stampReach(scene.dpr) + OCCLUDER_CELL;
     const { points, closed } = scene.picture;
     const n = points.length;
+    // The box, device px, of what the stamps of the points drawn live with point `boxFor` reach (empty: none).
+    let boxFor = -1;
+    let bx0 = Infinity,
+      by0 = Infinity,
+      bx1 = -Infinity,
+      by1 = -Infinity;
     return (left, top, right, bottom, moving) => {
       const x0 = k * left + ox - markerReach,
         y0 = k * top + oy - markerReach,
         x1 = k * right + ox + markerReach,
         y1 = k * bottom + oy + markerReach;
-      for (let d = -LIVE_POINT_REACH; moving >= 0 && d <= LIVE_POINT_REACH; d++) {
-        const p = points[closed ? (moving + d + n) % n : moving + d];
-        if (!p) continue;
-        const cx = k * p.x + ox,
-          cy = k * p.y + oy;
-        if (cx + liveReach >= x0 && cx - liveReach <= x1 && cy + liveReach >= y0 && cy - liveReach <= y1) {
-          return false;
+      if (moving !== boxFor) {
+        boxFor = moving;
+        bx0 = by0 = Infinity;
+        bx1 = by1 = -Infinity;
+        for (let d = -LIVE_POINT_REACH; moving >= 0 && d <= LIVE_POINT_REACH; d++) {
+          const p = points[closed ? (moving + d + n) % n : moving + d];
+          if (!p) continue;
+          bx0 = Math.min(bx0, k * p.x + ox - liveReach);
+          bx1 = Math.max(bx1, k * p.x + ox + liveReach);
+          by0 = Math.min(by0, k * p.y + oy - liveReach);
+          by1 = Math.max(by1, k * p.y + oy + liveReach);
         }
       }
+      // Within their box, what those stamps covered may be gone once the point moves: not hidden.
+      if (bx1 >= x0 && bx0 <= x1 && by1 >= y0 && by0 <= y1) return false;
       return occluded(opaque, x0, y0, x1, y1);
     };
   }

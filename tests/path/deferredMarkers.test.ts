@@ -418,3 +418,51 @@ describe('completing deferred markers in steps', () => {
     expect(model.markerRuns).toBe(runs);
   });
 });
+
+describe('markers deferred by a press (deferFor)', () => {
+  const rect: WorldRect = { left: 100, top: 100, right: 260, bottom: 220 };
+
+  it('keeps every marker where it is and counts as current only those in the viewport; completing them writes nothing', () => {
+    const model = createPathModel(math, MODEL_PARTS);
+    const doc = serpentine(1500);
+    model.update(doc);
+    model.setViewport(rect);
+    const before = model.markers.slice();
+    expect(model.deferFor(700)).toBe(true);
+    expect(model.markers).toEqual(before);
+    const left = expectViewportCurrent(model, doc, rect);
+    // Far fewer than all: the viewport shows a corner of the path.
+    expect(left).toBeGreaterThan(before.length / 4);
+    // Deferred already: a second press does nothing.
+    expect(model.deferFor(700)).toBe(false);
+    expect(model.completeMarkers()).toBe(true);
+    expect(model.markerRuns).toBeNull();
+    expect(model.markers).toEqual(before);
+  });
+
+  it('the moves after it keep the viewport current, and completing them then equals a full recompute', () => {
+    const model = createPathModel(math, MODEL_PARTS);
+    const doc = serpentine(1500);
+    model.update(doc);
+    model.setViewport(rect);
+    model.deferFor(700);
+    const moved = drag(model, doc, 700, 3, 3, 5);
+    expectViewportCurrent(model, moved, rect);
+    expect(model.completeMarkers()).toBe(true);
+    const expected = fullMarkers(moved);
+    expect(model.markers.length).toBe(expected.length);
+    const tol = 1e-9 * model.arc.length;
+    for (let i = 0; i < expected.length; i++)
+      expect(Math.abs(model.markers[i]! - expected[i]!)).toBeLessThanOrEqual(tol);
+  });
+
+  it('is not taken on a path of few markers along it, nor with arc length off', () => {
+    const model = createPathModel(math, MODEL_PARTS);
+    model.update(serpentine(200));
+    model.setViewport(rect);
+    expect(model.deferFor(100)).toBe(false);
+    model.update(serpentine(1500, { arcLength: false }));
+    expect(model.deferFor(700)).toBe(false);
+    expect(model.markerRuns).toBeNull();
+  });
+});
