@@ -25,7 +25,7 @@ import {
 import type { PathModel } from './path';
 import { MODEL_PARTS, type ModelParts } from './path/modelParts';
 import { drawSprite, useSnappedDots } from './render';
-import { drawSnappedDots, prepareSnappedDots } from './render/snappedDots';
+import { drawSnappedDots, NEAR_RECT, prepareSnappedDots } from './render/snappedDots';
 import { createAnimationView, type AnimationView } from './ui/animationView';
 import { setupCompare, type Compare } from './ui/compareSection';
 import { setupExportMotion, type ExportMotionOptions } from './ui/exportMotion';
@@ -92,7 +92,7 @@ export function startLater(deps: LaterDeps): Later {
   const { panelRoot, panel, store, model, canvas, requestRender, onError } = deps;
   deps.useModelParts(MODEL_PARTS);
   deps.useExamples(EXAMPLES);
-  useSnappedDots(drawSnappedDots, prepareSnappedDots);
+  useSnappedDots(drawSnappedDots, prepareSnappedDots, NEAR_RECT);
   const animation = createAnimationState();
   // A page never starts playing by itself, whether it opens empty or restores saved work: a reload looks
   // like a first visit, and an idle page stays still (WCAG 2.2.2) until the user presses Play.

@@ -73,7 +73,7 @@ void restoreAutosave(localStorageOf, () => {
     large &&
       import('./render/snappedDots').then(
         (m) => {
-          useSnappedDots(m.drawSnappedDots, m.prepareSnappedDots);
+          useSnappedDots(m.drawSnappedDots, m.prepareSnappedDots, m.NEAR_RECT);
         },
         () => undefined,
       ),

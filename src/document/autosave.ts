@@ -5,13 +5,20 @@
  * Failures never throw into the app: they become one warning text for the UI, and the app keeps working.
  */
 import { AUTOSAVE_KEY, type StorageLike } from './savedText';
-import { serialize } from './serialize';
+import { serialize, serializeSteps } from './serialize';
 import type { Store } from './store';
+import type { PathDocument } from './types';
 
 /** Quiet time after the last change before saving, ms. */
 export const AUTOSAVE_DELAY_MS = 200;
 /** How long a run of merged commits that has not ended must rest before it is saved anyway, ms. */
 export const MERGED_REST_MS = 2000;
+/**
+ * A document of more points than this is written out this many points per task (serializeSteps), the text
+ * stored once it is whole: the heaviest document's text took 111–114 ms in one task (a trace of
+ * `npm run bench:heaviest`'s drag), a slice of this many points a few.
+ */
+export const SAVE_STEP_POINTS = 20_000;
 
 export { AUTOSAVE_KEY, readSaved, type Saved, type StorageLike } from './savedText';
 
@@ -101,9 +108,30 @@ export function startAutosave(store: Store, options: AutosaveOptions): Autosave 
     options.onStatus(next);
   };
 
+  /** A large document's text being made in steps (SAVE_STEP_POINTS), and the document it is of. */
+  let job: { readonly doc: PathDocument; readonly steps: Generator<void, string, void> } | null = null;
+
   const write = (): void => {
     timer = undefined;
-    const text = serialize(store.doc);
+    const doc = store.doc;
+    if (doc.points.length > SAVE_STEP_POINTS) {
+      job = { doc, steps: serializeSteps(doc, SAVE_STEP_POINTS) };
+      step(job);
+    } else put(serialize(doc));
+  };
+  const step = (current: NonNullable<typeof job>): void => {
+    // A change meanwhile drops the job (schedule) and is saved in its turn.
+    if (job !== current) return;
+    const r = current.steps.next();
+    if (!r.done) {
+      setTimeout(step, 0, current);
+      return;
+    }
+    job = null;
+    put(r.value);
+  };
+  /** Stores `text` unless it is what this tab stored last. */
+  const put = (text: string): void => {
     if (text === lastSaved) return;
     try {
       const storage = options.getStorage();
@@ -139,6 +167,7 @@ export function startAutosave(store: Store, options: AutosaveOptions): Autosave 
     else write();
   };
   const schedule = (): void => {
+    job = null;
     changedAt = Date.now();
     if (timer !== undefined) clearTimeout(timer);
     timer = setTimeout(save, delay);
@@ -147,9 +176,12 @@ export function startAutosave(store: Store, options: AutosaveOptions): Autosave 
 
   return {
     flush() {
-      if (timer === undefined) return;
+      if (timer === undefined && job === null) return;
       clearTimeout(timer);
-      write();
+      timer = undefined;
+      job = null;
+      // Leaving the page: the whole text now.
+      put(serialize(store.doc));
     },
     saveSoon() {
       lastSaved = undefined;
@@ -157,11 +189,12 @@ export function startAutosave(store: Store, options: AutosaveOptions): Autosave 
     },
     changed: schedule,
     get pending() {
-      return timer !== undefined;
+      return timer !== undefined || job !== null;
     },
     dispose() {
       if (timer !== undefined) clearTimeout(timer);
       timer = undefined;
+      job = null;
       unsubscribe();
     },
   };

@@ -44,17 +44,42 @@ function tcbData(t: PointTcb): PointTcb {
 
 /** The document as the plain JSON value of the schema (keys in a fixed order). */
 export function toSerialized(doc: PathDocument): SerializedDocument {
-  const s: Settings = doc.settings;
+  return {
+    format: FORMAT,
+    version: VERSION,
+    points: doc.points.map(pointData),
+    settings: settingsData(doc.settings),
+  };
+}
+
+/** A point as the schema writes it: [x, y], or [x, y, tcb] with its own tension, continuity and bias. */
+function pointData(p: ControlPoint): [number, number] | [number, number, PointTcb] {
+  return p.tcb === undefined ? [p.x, p.y] : [p.x, p.y, tcbData(p.tcb)];
+}
+
+/** The settings as the schema writes them (keys in DEFAULT_SETTINGS order). */
+function settingsData(s: Settings): Record<string, unknown> {
   const settings: Record<string, unknown> = {};
   for (const key of Object.keys(DEFAULT_SETTINGS) as (keyof Settings)[]) {
     settings[key] = key === 'profile' ? profileData(s.profile) : s[key];
   }
-  return {
-    format: FORMAT,
-    version: VERSION,
-    points: doc.points.map((p: ControlPoint) => (p.tcb === undefined ? [p.x, p.y] : [p.x, p.y, tcbData(p.tcb)])),
-    settings,
-  };
+  return settings;
+}
+
+/**
+ * The text `serialize(doc)` writes (compact), made `perStep` points at a time, yielding between: for a large
+ * document, whose text takes tens of milliseconds to make, so that no one task holds the page that long.
+ */
+export function* serializeSteps(doc: PathDocument, perStep: number): Generator<void, string, void> {
+  const { points } = doc;
+  const parts: string[] = [];
+  for (let from = 0; from < points.length; from += perStep) {
+    if (from > 0) yield;
+    // JSON.stringify of the slice's values, without its brackets: the pieces joined by commas are the array's.
+    parts.push(JSON.stringify(points.slice(from, from + perStep).map(pointData)).slice(1, -1));
+  }
+  const head = `{"format":${JSON.stringify(FORMAT)},"version":${VERSION},"points":[`;
+  return `${head}${parts.join(',')}],"settings":${JSON.stringify(settingsData(doc.settings))}}`;
 }
 
 /**

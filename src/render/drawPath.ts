@@ -2,6 +2,7 @@ import type { Point } from '../spline';
 import type { Ctx2D } from './context';
 import { dotStamp } from './dotStamp';
 import type { drawSnappedDots, prepareSnappedDots } from './snappedDots';
+import type { NearRect } from './nearRect';
 import { screenBudget } from './screenBudget';
 import { drawMarkers, prepareMarkers } from './drawMarkers';
 import { liveMarkerRuns } from './liveRuns';
@@ -203,62 +204,24 @@ export function drawPath(
     let offset = 0;
     /** Whether the next visible edge starts a new subpath (a run's first, or the first after edges left out). */
     let move = true;
-    if (within !== null) {
-      // Only the edges near `within` are looked at: each subpath's dash offset comes from the polygon's length
-      // up to its first edge, less that up to the first edge of its run (after the live edges left out).
-      const lengths = polygonLengths(points, edges);
-      const prev = live === null ? -1 : pic.closed ? (live.index - 1 + n) % n : live.index - 1;
-      const count = edgesNear(points, edges, left, right, top, bottom);
-      for (let c = 0, last = -2; c < count; c++) {
-        const j = near[c]!;
-        if (j !== last + 1) move = true;
-        last = j;
-        const a = points[j]!;
-        const b = points[(j + 1) % n]!;
-        if (
-          !want(edgeLive(j)) ||
-          (hidden !== null &&
-            boxHidden(
-              hidden,
-              a.x,
-              a.y,
-              Math.min(a.x, b.x),
-              Math.min(a.y, b.y),
-              Math.max(a.x, b.x),
-              Math.max(a.y, b.y),
-              polygonReach,
-            ))
-        ) {
-          move = true;
-          continue;
-        }
-        if (move) {
-          let start = 0;
-          if (live !== null && part.kind === 'except') {
-            if (live.index < j) start = live.index + 1;
-            else if (prev >= 0 && prev < j) start = prev + 1;
-          }
-          const o = (lengths[j]! - lengths[start]!) % period;
-          if (o !== offset) {
-            ctx.stroke();
-            ctx.beginPath();
-            ctx.lineDashOffset = o;
-            offset = o;
-          }
-          ctx.moveTo(a.x, a.y);
-          move = false;
-        }
-        ctx.lineTo(b.x, b.y);
-      }
-    }
-    for (let j = 0; j < edges && within === null; j++) {
+    // Within a rectangle, only the edges near it (in a list of their own) are looked at: each subpath's dash
+    // offset then comes from the polygon's length up to its first edge, less that up to its run's first (after
+    // the live edges left out).
+    const nearby = within !== null ? nearRect : null;
+    const lengths = nearby && nearby.polygonLengths(points, edges);
+    const list = nearby && nearby.edgesNear(points, edges, left, right, top, bottom);
+    const prev = live === null ? -1 : pic.closed ? (live.index - 1 + n) % n : live.index - 1;
+    for (let c = 0, last = -2, count = list ? list.length : edges; c < count; c++) {
+      const j = list ? list[c]! : c;
+      if (j !== last + 1) move = true;
+      last = j;
       if (!want(edgeLive(j))) {
         open = false;
         continue;
       }
       const a = points[j]!;
       const b = points[(j + 1) % n]!;
-      const length = Math.hypot(b.x - a.x, b.y - a.y);
+      const length = lengths ? 0 : Math.hypot(b.x - a.x, b.y - a.y);
       if (!open) {
         along = 0;
         move = true;
@@ -288,7 +251,12 @@ export function drawPath(
         continue;
       }
       if (move) {
-        const o = along % period;
+        let start = 0;
+        if (lengths && live !== null && part.kind === 'except') {
+          if (live.index < j) start = live.index + 1;
+          else if (prev >= 0 && prev < j) start = prev + 1;
+        }
+        const o = (lengths ? lengths[j]! - lengths[start]! : along) % period;
         if (o !== offset) {
           ctx.stroke();
           ctx.beginPath();
@@ -326,11 +294,13 @@ export function drawPath(
     };
     // Within a rectangle, only the segments near it (in a list of their own) are looked at; a gap between two
     // of them ends a run, as a segment left out does.
-    const listed = within !== null && coefficients !== null;
-    const count = listed ? segmentsNear(coefficients, segments, left, right, top, bottom) : segments;
-    for (let c = 0, last = -2; c < count; c++) {
-      const i = listed ? near[c]! : c;
-      if (listed && i !== last + 1 && drawing) {
+    const list =
+      within !== null && coefficients !== null && nearRect !== null
+        ? nearRect.segmentsNear(coefficients, segments, left, right, top, bottom)
+        : null;
+    for (let c = 0, last = -2, count = list ? list.length : segments; c < count; c++) {
+      const i = list ? list[c]! : c;
+      if (list && i !== last + 1 && drawing) {
         endRun();
         drawing = false;
       }
@@ -382,14 +352,14 @@ export function drawPath(
     if (visible > DOT_BUDGET) {
       const dot = dotStamp(THEME.pointRadius, THEME.point, THEME.pointStroke, 1.5, dpr);
       const onto = layers.pointsOntoClear === true;
-      if (within !== null || part.kind === 'only') {
+      if ((within !== null || part.kind === 'only') && nearRect !== null) {
         // Only the points near the rectangle, or the few of a live region, in their order (which the stamping
         // composites in).
-        const count =
+        const index = Int32Array.from(
           part.kind === 'only'
-            ? livePoints(part.live.index, n, pic.closed)
-            : pointsNear(points, left, right, top, bottom);
-        const index = near.slice(0, count);
+            ? nearRect.livePoints(part.live.index, n, pic.closed)
+            : nearRect.pointsNear(points, left, right, top, bottom),
+        );
         const subset = Array.from(index, (i) => points[i]!);
         snappedDots(ctx, subset, (k) => want(pointLive(index[k]!)), dot, dpr, onto, layers.opaqueInto);
         return;
@@ -414,25 +384,6 @@ export function drawPath(
       ctx.drawImage(dot.canvas, p.x - size / 2, p.y - size / 2, size, size);
     }
   }
-}
-
-/** Per points array: the polygon's length up to each edge (element j: edges 0 … j − 1), for polygonLengths. */
-const polygonLengthsOf = new WeakMap<readonly Point[], Float64Array>();
-
-/** The lengths up to each of the `edges` edges of the polygon through `points`, and their sum (made once per array). */
-function polygonLengths(points: readonly Point[], edges: number): Float64Array {
-  let lengths = polygonLengthsOf.get(points);
-  if (lengths?.length !== edges + 1) {
-    lengths = new Float64Array(edges + 1);
-    const n = points.length;
-    for (let j = 0; j < edges; j++) {
-      const a = points[j]!;
-      const b = points[(j + 1) % n]!;
-      lengths[j + 1] = lengths[j]! + Math.hypot(b.x - a.x, b.y - a.y);
-    }
-    polygonLengthsOf.set(points, lengths);
-  }
-  return lengths;
 }
 
 /** The world transform's numbers a, e, d, f (scale and offset), with which the two tests below map world px to device px. */
@@ -487,91 +438,6 @@ function strokeHidden(
   return boxHidden(hidden, fx, fy, box[0]!, box[2]!, box[1]!, box[3]!, reach);
 }
 
-/**
- * The indices a drawing `within` a rectangle looks at (segmentsNear, edgesNear, pointsNear), ascending; grown
- * as needed and reused.
- */
-let near = new Int32Array(1024);
-
-function nearFor(count: number): Int32Array {
-  if (near.length < count) near = new Int32Array(count);
-  return near;
-}
-
-/**
- * The segments of a curve with power-basis `c` (`count` of them) that may meet left … right × top … bottom
- * (world px), into `near`; returns their number. A segment is left out when a box that holds its exact one
- * (|x(u) − w| ≤ |p| + |q| + |r| on [0, 1]) misses the rectangle: a few operations each, in a loop of its own,
- * so that a small rectangle costs little more than the segments near it.
- */
-function segmentsNear(
-  c: Float64Array,
-  count: number,
-  left: number,
-  right: number,
-  top: number,
-  bottom: number,
-): number {
-  const out = nearFor(count);
-  let m = 0;
-  for (let i = 0; i < count; i++) {
-    const o = 8 * i;
-    const rx = Math.abs(c[o]!) + Math.abs(c[o + 1]!) + Math.abs(c[o + 2]!);
-    const ry = Math.abs(c[o + 4]!) + Math.abs(c[o + 5]!) + Math.abs(c[o + 6]!);
-    const wx = c[o + 3]!,
-      wy = c[o + 7]!;
-    if (wx + rx < left || wx - rx > right || wy + ry < top || wy - ry > bottom) continue;
-    out[m++] = i;
-  }
-  return m;
-}
-
-/** The edges j = 0 … edges − 1 (from points[j] to the next) whose box meets the rectangle, into `near`. */
-function edgesNear(
-  points: readonly Point[],
-  edges: number,
-  left: number,
-  right: number,
-  top: number,
-  bottom: number,
-): number {
-  const out = nearFor(edges);
-  const n = points.length;
-  let m = 0;
-  for (let j = 0; j < edges; j++) {
-    const a = points[j]!;
-    const b = points[j + 1 === n ? 0 : j + 1]!;
-    if ((a.x < left && b.x < left) || (a.x > right && b.x > right)) continue;
-    if ((a.y < top && b.y < top) || (a.y > bottom && b.y > bottom)) continue;
-    out[m++] = j;
-  }
-  return m;
-}
-
-/** The points drawn live with point `index` of `n` (pointLive: LIVE_POINT_REACH either side), ascending, into `near`. */
-function livePoints(index: number, n: number, closed: boolean): number {
-  const found: number[] = [];
-  for (let d = -LIVE_POINT_REACH; d <= LIVE_POINT_REACH; d++) {
-    const i = closed ? (((index + d) % n) + n) % n : index + d;
-    if (i >= 0 && i < n && !found.includes(i)) found.push(i);
-  }
-  found.sort((a, b) => a - b);
-  const out = nearFor(found.length);
-  out.set(found);
-  return found.length;
-}
-
-/** The points in the rectangle, into `near`. */
-function pointsNear(points: readonly Point[], left: number, right: number, top: number, bottom: number): number {
-  const out = nearFor(points.length);
-  let m = 0;
-  for (let i = 0; i < points.length; i++) {
-    const p = points[i]!;
-    if (p.x >= left && p.x <= right && p.y >= top && p.y <= bottom) out[m++] = i;
-  }
-  return m;
-}
-
 /** The box of samples first … end (x/y interleaved indices), written to `out` as [x from, x to, y from, y to]. */
 function samplesBox(samples: Float64Array, first: number, end: number, out: Float64Array): void {
   let x0 = Infinity,
@@ -608,11 +474,27 @@ export const DOT_BUDGET = 200;
  */
 let snappedDots: typeof drawSnappedDots | null = null;
 let prepareDots: typeof prepareSnappedDots | null = null;
+/** What a redraw `within` a rectangle finds what lies near it with (nearRect.ts); null until installed. */
+let nearRect: NearRect | null = null;
 
-/** Installs the stamping at screen resolution for paths of more than DOT_BUDGET points on the canvas. */
-export function useSnappedDots(draw: typeof drawSnappedDots, prepare: typeof prepareSnappedDots): void {
+/**
+ * Installs the stamping at screen resolution for paths of more than DOT_BUDGET points on the canvas, and what
+ * redraws of a small rectangle of a large path need (nearRect.ts): until then, `within` still draws only what
+ * shows there, but after looking at everything.
+ */
+export function useSnappedDots(
+  draw: typeof drawSnappedDots,
+  prepare: typeof prepareSnappedDots,
+  near: NearRect | null = null,
+): void {
   snappedDots = draw;
   prepareDots = prepare;
+  nearRect = near;
+}
+
+/** The helpers useSnappedDots installed for redraws of a small rectangle (null: none yet). */
+export function installedNearRect(): NearRect | null {
+  return nearRect;
 }
 
 /**

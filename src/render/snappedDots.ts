@@ -4,6 +4,9 @@ import type { Ctx2D } from './context';
 import type { DotStamp } from './dotStamp';
 import { OCCLUDER_CELL, OCCLUDER_SHIFT, type Occluder } from './occluder';
 
+// Installed with the stamping (drawPath's useSnappedDots): what a redraw of a small rectangle of a large path needs.
+export { NEAR_RECT } from './nearRect';
+
 /** Sub-pixel positions per device px along each axis that the snapped stamps are drawn for. */
 const STEPS = 4;
 

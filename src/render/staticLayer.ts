@@ -2,12 +2,13 @@ import type { View } from '../view';
 import { setScreenTransform, setWorldTransform, type Ctx2D } from './context';
 import { drawGrid } from './drawGrid';
 import type { HiddenBox } from '../path';
-import { createOccluder, OCCLUDER_CELL, OCCLUDER_SHIFT, occluded, type Occluder } from './occluder';
+import { createOccluder, OCCLUDER_CELL, occluded, type Occluder } from './occluder';
 import {
   DOT_BUDGET,
   LIVE_POINT_REACH,
   drawHint,
   drawPath,
+  installedNearRect,
   pathLayers,
   prepareLargeDrawing,
   type LiveRegion,
@@ -199,75 +200,6 @@ function stampReach(dpr: number): number {
   return (THEME.selectedRadius + THEME.pointRadius) * dpr + 2;
 }
 
-/**
- * The device-px rectangle (x0, y0, x1, y1, exclusive ends, within w × h) of what leaving `live` out of the
- * picture changes, world transform `view` at `dpr`: its curve segments, the polygon edges on either side of
- * its point, and the stamps of the points drawn live with it (LIVE_POINT_REACH), each with its reach.
- */
-function liveRect(
-  pic: PathPicture,
-  live: LiveRegion,
-  view: View,
-  dpr: number,
-  w: number,
-  h: number,
-): [number, number, number, number] {
-  const k = dpr * view.scale,
-    ox = dpr * view.offsetX,
-    oy = dpr * view.offsetY;
-  let x0 = Infinity,
-    y0 = Infinity,
-    x1 = -Infinity,
-    y1 = -Infinity;
-  const add = (x: number, y: number, reach: number): void => {
-    const sx = k * x + ox,
-      sy = k * y + oy;
-    x0 = Math.min(x0, sx - reach);
-    x1 = Math.max(x1, sx + reach);
-    y0 = Math.min(y0, sy - reach);
-    y1 = Math.max(y1, sy + reach);
-  };
-  const { points, samples, grain, closed } = pic;
-  const n = points.length;
-  const lineReach = (Math.max(THEME.curveWidth, THEME.polygonWidth) / 2 + 1) * dpr + 1;
-  const segments = samples.length >= 4 ? (samples.length / 2 - 1) / grain : 0;
-  for (let r = live.first; r <= live.last && segments > 0; r++) {
-    const i = r % segments;
-    for (let j = 2 * i * grain; j <= 2 * (i + 1) * grain; j += 2) add(samples[j]!, samples[j + 1]!, lineReach);
-  }
-  // The polygon's edges on either side of the point end at its neighbours, which are among the live points.
-  const reach = Math.max(stampReach(dpr), lineReach);
-  for (let d = -LIVE_POINT_REACH; d <= LIVE_POINT_REACH; d++) {
-    const p = points[closed ? (((live.index + d) % n) + n) % n : live.index + d];
-    if (p) add(p.x, p.y, reach);
-  }
-  return [
-    Math.max(0, Math.floor(x0)),
-    Math.max(0, Math.floor(y0)),
-    Math.min(w, Math.ceil(x1)),
-    Math.min(h, Math.ceil(y1)),
-  ];
-}
-
-/**
- * Marks the blocks of `occluder` that device-px rectangle r touches as not opaque, with the inner blocks that
- * counted on them (one and two blocks further: see snappedDots' settle).
- */
-function uncover(occluder: Occluder, r: readonly [number, number, number, number]): void {
-  const { cells, inner, inner2, stride } = occluder;
-  const rows = cells.length / stride;
-  const clear = (cells: Uint8Array, grow: number): void => {
-    const c0 = Math.max(0, (r[0] >> OCCLUDER_SHIFT) - grow),
-      c1 = Math.min(stride - 1, ((r[2] - 1) >> OCCLUDER_SHIFT) + grow);
-    const r0 = Math.max(0, (r[1] >> OCCLUDER_SHIFT) - grow),
-      r1 = Math.min(rows - 1, ((r[3] - 1) >> OCCLUDER_SHIFT) + grow);
-    for (let row = r0; row <= r1; row++) cells.fill(0, row * stride + c0, row * stride + c1 + 1);
-  };
-  clear(cells, 0);
-  clear(inner, 1);
-  clear(inner2, 2);
-}
-
 function context(canvas: OffscreenCanvas): OffscreenCanvasRenderingContext2D {
   const ctx = canvas.getContext('2d');
   if (!ctx) throw new Error('Pathlab: this browser gives no offscreen 2D canvas context');
@@ -428,32 +360,20 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
     const liveReach = stampReach(scene.dpr) + OCCLUDER_CELL;
     const { points, closed } = scene.picture;
     const n = points.length;
-    // The box, device px, of what the stamps of the points drawn live with point `boxFor` reach (empty: none).
-    let boxFor = -1;
-    let bx0 = Infinity,
-      by0 = Infinity,
-      bx1 = -Infinity,
-      by1 = -Infinity;
     return (left, top, right, bottom, moving) => {
       const x0 = k * left + ox - markerReach,
         y0 = k * top + oy - markerReach,
         x1 = k * right + ox + markerReach,
         y1 = k * bottom + oy + markerReach;
-      if (moving !== boxFor) {
-        boxFor = moving;
-        bx0 = by0 = Infinity;
-        bx1 = by1 = -Infinity;
-        for (let d = -LIVE_POINT_REACH; moving >= 0 && d <= LIVE_POINT_REACH; d++) {
-          const p = points[closed ? (moving + d + n) % n : moving + d];
-          if (!p) continue;
-          bx0 = Math.min(bx0, k * p.x + ox - liveReach);
-          bx1 = Math.max(bx1, k * p.x + ox + liveReach);
-          by0 = Math.min(by0, k * p.y + oy - liveReach);
-          by1 = Math.max(by1, k * p.y + oy + liveReach);
+      for (let d = -LIVE_POINT_REACH; moving >= 0 && d <= LIVE_POINT_REACH; d++) {
+        const p = points[closed ? (moving + d + n) % n : moving + d];
+        if (!p) continue;
+        const cx = k * p.x + ox,
+          cy = k * p.y + oy;
+        if (cx + liveReach >= x0 && cx - liveReach <= x1 && cy + liveReach >= y0 && cy - liveReach <= y1) {
+          return false;
         }
       }
-      // Within their box, what those stamps covered may be gone once the point moves: not hidden.
-      if (bx1 >= x0 && bx0 <= x1 && by1 >= y0 && by0 <= y1) return false;
       return occluded(opaque, x0, y0, x1, y1);
     };
   }
@@ -467,15 +387,10 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
     const pic = scene.picture;
     return (
       staging.patch &&
+      installedNearRect() !== null &&
       scene.live !== null &&
       !wasSplit &&
-      last.drawn &&
-      last.live === null &&
-      last.version === scene.version &&
-      last.view === scene.view &&
-      last.width === scene.width &&
-      last.height === scene.height &&
-      last.dpr === scene.dpr &&
+      shows(scene, null) &&
       !scene.underlay &&
       pic.markersAlongPath &&
       pic.showMarkers &&
@@ -486,15 +401,6 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
       baseHiddenBy === pointsOpaque &&
       baseUnderPoints === pointsDrawn
     );
-  }
-
-  /** Saves `c`'s state, then clips it to device-px rectangle r with the identity transform set. */
-  function clipTo(c: OffscreenCanvasRenderingContext2D, r: readonly [number, number, number, number]): void {
-    c.save();
-    c.setTransform(1, 0, 0, 1, 0, 0);
-    c.beginPath();
-    c.rect(r[0], r[1], r[2] - r[0], r[3] - r[1]);
-    c.clip();
   }
 
   /**
@@ -508,34 +414,8 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
     const pic = s.picture;
     const w = shown.width,
       h = shown.height;
-    const rect = liveRect(pic, live, s.view, s.dpr, w, h);
-    const [x0, y0, x1, y1] = rect;
-    const part = { kind: 'except', live } as const;
-    const scale = s.view.scale;
     pointsDrawn++;
-    if (x1 > x0 && y1 > y0) {
-      // The points but the live ones; what they covered is no longer hidden.
-      clipTo(pointsCtx, rect);
-      pointsCtx.clearRect(x0, y0, x1 - x0, y1 - y0);
-      setWorldTransform(pointsCtx, s.view, s.dpr);
-      drawPath(pointsCtx, pic, scale, s.dpr, part, pathLayers({ ...POINTS, within: rect }));
-      pointsCtx.restore();
-      uncover(pointsOpaque, rect);
-      // The base, then base and curve, under them.
-      clipTo(baseCtx, rect);
-      baseCtx.fillStyle = THEME.background;
-      baseCtx.fillRect(x0, y0, x1 - x0, y1 - y0);
-      setScreenTransform(baseCtx, s.dpr);
-      drawGrid(baseCtx, s.view, s.width, s.height);
-      setWorldTransform(baseCtx, s.view, s.dpr);
-      drawPath(baseCtx, pic, scale, s.dpr, part, pathLayers({ ...BASE, hiddenBy: pointsOpaque, within: rect }));
-      baseCtx.restore();
-      clipTo(linesCtx!, rect);
-      linesCtx!.drawImage(baseCanvas, x0, y0, x1 - x0, y1 - y0, x0, y0, x1 - x0, y1 - y0);
-      setWorldTransform(linesCtx!, s.view, s.dpr);
-      drawPath(linesCtx!, pic, scale, s.dpr, part, pathLayers({ ...CURVE, hiddenBy: pointsOpaque, within: rect }));
-      linesCtx!.restore();
-    }
+    installedNearRect()!.patchRect(s, stampReach(s.dpr), pointsCtx, pointsOpaque, baseCanvas, baseCtx, linesCtx!);
     hiddenMarkers = hiddenUnder(s);
     setKey(pointsKey, s);
     setKey(baseKey, s);
@@ -557,15 +437,15 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
     rebuilds++;
   }
 
-  /** Whether the layer last finished shows `scene`. */
-  const shows = (scene: StaticScene): boolean =>
+  /** Whether the layer last finished shows `scene`, its live region taken as `live`. */
+  const shows = (scene: StaticScene, live = scene.live): boolean =>
     last.drawn &&
     last.version === scene.version &&
     last.view === scene.view &&
     last.width === scene.width &&
     last.height === scene.height &&
     last.dpr === scene.dpr &&
-    last.live === scene.live;
+    last.live === live;
 
   return {
     get rebuilds() {

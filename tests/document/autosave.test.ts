@@ -3,6 +3,7 @@ import {
   AUTOSAVE_DELAY_MS,
   AUTOSAVE_KEY,
   MERGED_REST_MS,
+  SAVE_STEP_POINTS,
   startAutosave,
   storageWarning,
   type StorageLike,
@@ -180,6 +181,44 @@ describe('startAutosave', () => {
     store.commit(withPoints(store.doc, 5));
     vi.advanceTimersByTime(10 * AUTOSAVE_DELAY_MS);
     expect(s.writes).toBe(1);
+  });
+
+  it('a large document is written out over several tasks, stored once whole; a change meanwhile is saved instead; leaving the page stores it at once', () => {
+    const s = new FakeStorage();
+    const store = createStore(EMPTY_DOCUMENT);
+    const autosave = startAutosave(store, { getStorage: () => s, onStatus: () => undefined });
+    const n = 3 * SAVE_STEP_POINTS + 5;
+    store.commit(withPoints(store.doc, n));
+    vi.advanceTimersByTime(AUTOSAVE_DELAY_MS);
+    // Its first slice only: three more tasks, then the write.
+    expect(s.writes).toBe(0);
+    expect(autosave.pending).toBe(true);
+    let tasks = 0;
+    while (s.writes === 0 && tasks < 10) {
+      vi.advanceTimersToNextTimer();
+      tasks++;
+    }
+    expect(tasks).toBe(3);
+    expect(s.writes).toBe(1);
+    expect(autosave.pending).toBe(false);
+    expect(s.getItem(AUTOSAVE_KEY)).toBe(serialize(store.doc));
+    // A change while the text is being made: that save is dropped, the change's lands.
+    store.commit(withPoints(store.doc, n + 1));
+    vi.advanceTimersByTime(AUTOSAVE_DELAY_MS);
+    store.commit(withPoints(store.doc, n + 2));
+    vi.advanceTimersByTime(10 * AUTOSAVE_DELAY_MS);
+    expect(s.writes).toBe(2);
+    expect(s.getItem(AUTOSAVE_KEY)).toBe(serialize(store.doc));
+    // Leaving the page mid-way: stored whole at once, and nothing after.
+    store.commit(withPoints(store.doc, n + 3));
+    vi.advanceTimersByTime(AUTOSAVE_DELAY_MS);
+    expect(autosave.pending).toBe(true);
+    autosave.flush();
+    expect(s.writes).toBe(3);
+    expect(s.getItem(AUTOSAVE_KEY)).toBe(serialize(store.doc));
+    expect(autosave.pending).toBe(false);
+    vi.advanceTimersByTime(10 * AUTOSAVE_DELAY_MS);
+    expect(s.writes).toBe(3);
   });
 
   it('warns once when storage is full, keeps the document, and clears the warning when saving works again', () => {

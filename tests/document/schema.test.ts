@@ -10,6 +10,9 @@ import {
   utf8Length,
 } from '../../src/document/schema';
 import { DEFAULT_SETTINGS, EMPTY_DOCUMENT, LIMITS, type PathDocument } from '../../src/document/types';
+import { serializeSteps } from '../../src/document/serialize';
+import fc from 'fast-check';
+import { documentArb, SEED } from './arbitraries';
 
 /** A generous ceiling for the heavy tests, not a speed claim: the machine is shared. */
 const SLOW_TEST_TIMEOUT_MS = 120_000;
@@ -290,6 +293,27 @@ describe('serialize', () => {
     const lines = serialize(doc, { pretty: true }).split('\n');
     expect(lines).toContain('    [0.30000000000000004, -1e-300],');
     expect(lines).toContain('    [123456789.123, 5e-324]');
+  });
+
+  it('in steps, the same text as in one: any document, any step', () => {
+    const whole = (d: PathDocument, perStep: number): { text: string; steps: number } => {
+      const steps = serializeSteps(d, perStep);
+      for (let n = 0; ; n++) {
+        const r = steps.next();
+        if (r.done) return { text: r.value, steps: n };
+      }
+    };
+    fc.assert(
+      fc.property(documentArb(), fc.integer({ min: 1, max: 12 }), (d, perStep) => {
+        const { text, steps } = whole(d, perStep);
+        expect(text).toBe(serialize(d));
+        // A yield between slices, none after the last.
+        expect(steps).toBe(Math.max(0, Math.ceil(d.points.length / perStep) - 1));
+      }),
+      { seed: SEED, numRuns: 200 },
+    );
+    expect(whole(EMPTY_DOCUMENT, 5).text).toBe(serialize(EMPTY_DOCUMENT));
+    expect(whole(doc, 1).text).toBe(serialize(doc));
   });
 
   it("writes only a profile's own parameters", () => {

@@ -1,0 +1,263 @@
+/**
+ * @file What a redraw of a small rectangle of a large document needs (drawPath's `within`, the static layer's
+ * press): the segments, edges and points near it found in loops of their own, so that it costs little more
+ * than what it shows, and the rectangle a live region's leaving out changes. A chunk of its own, installed
+ * with the stamping at screen resolution (useSnappedDots): until it is, such a redraw looks at everything.
+ */
+import type { Point } from '../spline';
+import type { View } from '../view';
+import { setScreenTransform, setWorldTransform } from './context';
+import { drawGrid } from './drawGrid';
+import { drawPath, LIVE_POINT_REACH, pathLayers, type LiveRegion, type PathPicture } from './drawPath';
+import { OCCLUDER_SHIFT, type Occluder } from './occluder';
+import { THEME } from './theme';
+
+/**
+ * The indices a drawing `within` a rectangle looks at (segmentsNear, edgesNear, pointsNear, livePoints),
+ * ascending: each returns a view of this buffer, grown as needed and reused, valid until the next call.
+ */
+let near = new Int32Array(1024);
+
+function nearFor(count: number): Int32Array {
+  if (near.length < count) near = new Int32Array(count);
+  return near;
+}
+
+/**
+ * The segments of a curve with power-basis `c` (`count` of them) that may meet left … right × top … bottom
+ * (world px). A segment is left out when a box that holds its exact one
+ * (|x(u) − w| ≤ |p| + |q| + |r| on [0, 1]) misses the rectangle: a few operations each, in a loop of its own,
+ * so that a small rectangle costs little more than the segments near it.
+ */
+function segmentsNear(
+  c: Float64Array,
+  count: number,
+  left: number,
+  right: number,
+  top: number,
+  bottom: number,
+): Int32Array {
+  const out = nearFor(count);
+  let m = 0;
+  for (let i = 0; i < count; i++) {
+    const o = 8 * i;
+    const rx = Math.abs(c[o]!) + Math.abs(c[o + 1]!) + Math.abs(c[o + 2]!);
+    const ry = Math.abs(c[o + 4]!) + Math.abs(c[o + 5]!) + Math.abs(c[o + 6]!);
+    const wx = c[o + 3]!,
+      wy = c[o + 7]!;
+    if (wx + rx < left || wx - rx > right || wy + ry < top || wy - ry > bottom) continue;
+    out[m++] = i;
+  }
+  return out.subarray(0, m);
+}
+
+/** The edges j = 0 … edges − 1 (from points[j] to the next) whose box meets the rectangle. */
+function edgesNear(
+  points: readonly Point[],
+  edges: number,
+  left: number,
+  right: number,
+  top: number,
+  bottom: number,
+): Int32Array {
+  const out = nearFor(edges);
+  const n = points.length;
+  let m = 0;
+  for (let j = 0; j < edges; j++) {
+    const a = points[j]!;
+    const b = points[j + 1 === n ? 0 : j + 1]!;
+    if ((a.x < left && b.x < left) || (a.x > right && b.x > right)) continue;
+    if ((a.y < top && b.y < top) || (a.y > bottom && b.y > bottom)) continue;
+    out[m++] = j;
+  }
+  return out.subarray(0, m);
+}
+
+/** The points drawn live with point `index` of `n` (pointLive: LIVE_POINT_REACH either side), ascending. */
+function livePoints(index: number, n: number, closed: boolean): Int32Array {
+  const found: number[] = [];
+  for (let d = -LIVE_POINT_REACH; d <= LIVE_POINT_REACH; d++) {
+    const i = closed ? (((index + d) % n) + n) % n : index + d;
+    if (i >= 0 && i < n && !found.includes(i)) found.push(i);
+  }
+  found.sort((a, b) => a - b);
+  const out = nearFor(found.length);
+  out.set(found);
+  return out.subarray(0, found.length);
+}
+
+/** The points in the rectangle. */
+function pointsNear(points: readonly Point[], left: number, right: number, top: number, bottom: number): Int32Array {
+  const out = nearFor(points.length);
+  let m = 0;
+  for (let i = 0; i < points.length; i++) {
+    const p = points[i]!;
+    if (p.x >= left && p.x <= right && p.y >= top && p.y <= bottom) out[m++] = i;
+  }
+  return out.subarray(0, m);
+}
+
+/** Per points array: the polygon's length up to each edge (element j: edges 0 … j − 1), for polygonLengths. */
+const polygonLengthsOf = new WeakMap<readonly Point[], Float64Array>();
+
+/** The lengths up to each of the `edges` edges of the polygon through `points`, and their sum (made once per array). */
+function polygonLengths(points: readonly Point[], edges: number): Float64Array {
+  let lengths = polygonLengthsOf.get(points);
+  if (lengths?.length !== edges + 1) {
+    lengths = new Float64Array(edges + 1);
+    const n = points.length;
+    for (let j = 0; j < edges; j++) {
+      const a = points[j]!;
+      const b = points[(j + 1) % n]!;
+      lengths[j + 1] = lengths[j]! + Math.hypot(b.x - a.x, b.y - a.y);
+    }
+    polygonLengthsOf.set(points, lengths);
+  }
+  return lengths;
+}
+
+/**
+ * The device-px rectangle (x0, y0, x1, y1, exclusive ends, within w × h) of what leaving `live` out of the
+ * picture changes, world transform `view` at `dpr`: its curve segments, the polygon edges on either side of
+ * its point, and the stamps of the points drawn live with it (LIVE_POINT_REACH, reaching `stampReach` device
+ * px from their centres), each with its reach.
+ */
+function liveRect(
+  pic: PathPicture,
+  live: LiveRegion,
+  view: View,
+  dpr: number,
+  w: number,
+  h: number,
+  stampReach: number,
+): [number, number, number, number] {
+  const k = dpr * view.scale,
+    ox = dpr * view.offsetX,
+    oy = dpr * view.offsetY;
+  let x0 = Infinity,
+    y0 = Infinity,
+    x1 = -Infinity,
+    y1 = -Infinity;
+  const add = (x: number, y: number, reach: number): void => {
+    const sx = k * x + ox,
+      sy = k * y + oy;
+    x0 = Math.min(x0, sx - reach);
+    x1 = Math.max(x1, sx + reach);
+    y0 = Math.min(y0, sy - reach);
+    y1 = Math.max(y1, sy + reach);
+  };
+  const { points, samples, grain, closed } = pic;
+  const n = points.length;
+  const lineReach = (Math.max(THEME.curveWidth, THEME.polygonWidth) / 2 + 1) * dpr + 1;
+  const segments = samples.length >= 4 ? (samples.length / 2 - 1) / grain : 0;
+  for (let r = live.first; r <= live.last && segments > 0; r++) {
+    const i = r % segments;
+    for (let j = 2 * i * grain; j <= 2 * (i + 1) * grain; j += 2) add(samples[j]!, samples[j + 1]!, lineReach);
+  }
+  // The polygon's edges on either side of the point end at its neighbours, which are among the live points.
+  const reach = Math.max(stampReach, lineReach);
+  for (let d = -LIVE_POINT_REACH; d <= LIVE_POINT_REACH; d++) {
+    const p = points[closed ? (((live.index + d) % n) + n) % n : live.index + d];
+    if (p) add(p.x, p.y, reach);
+  }
+  return [
+    Math.max(0, Math.floor(x0)),
+    Math.max(0, Math.floor(y0)),
+    Math.min(w, Math.ceil(x1)),
+    Math.min(h, Math.ceil(y1)),
+  ];
+}
+
+/**
+ * Marks the blocks of `occluder` that device-px rectangle r touches as not opaque, with the inner blocks that
+ * counted on them (one and two blocks further: see snappedDots' settle).
+ */
+function uncover(occluder: Occluder, r: readonly [number, number, number, number]): void {
+  const { cells, inner, inner2, stride } = occluder;
+  const rows = cells.length / stride;
+  const clear = (cells: Uint8Array, grow: number): void => {
+    const c0 = Math.max(0, (r[0] >> OCCLUDER_SHIFT) - grow),
+      c1 = Math.min(stride - 1, ((r[2] - 1) >> OCCLUDER_SHIFT) + grow);
+    const r0 = Math.max(0, (r[1] >> OCCLUDER_SHIFT) - grow),
+      r1 = Math.min(rows - 1, ((r[3] - 1) >> OCCLUDER_SHIFT) + grow);
+    for (let row = r0; row <= r1; row++) cells.fill(0, row * stride + c0, row * stride + c1 + 1);
+  };
+  clear(cells, 0);
+  clear(inner, 1);
+  clear(inner2, 2);
+}
+
+/** Saves `c`'s state, then clips it to device-px rectangle r with the identity transform set. */
+function clipTo(c: OffscreenCanvasRenderingContext2D, r: readonly [number, number, number, number]): void {
+  c.save();
+  c.setTransform(1, 0, 0, 1, 0, 0);
+  c.beginPath();
+  c.rect(r[0], r[1], r[2] - r[0], r[3] - r[1]);
+  c.clip();
+}
+
+/** What the static layer's press draws for: its scene's picture, view, canvas size and live region. */
+interface PatchScene {
+  readonly picture: PathPicture;
+  readonly view: View;
+  readonly width: number;
+  readonly height: number;
+  readonly dpr: number;
+  readonly live: LiveRegion | null;
+}
+
+/**
+ * Redraws, for scene `s`, the rectangle its live region's leaving out changes (liveRect; points stamped
+ * `stampReach` device px) of the static layer's canvases, each as the whole is drawn there, clipped to it: the
+ * control points but the live ones (what they covered in `occluder` no longer counts as hidden), then the
+ * base (background, grid, polygon) and the kept base and curve (`lines`) under them.
+ */
+function patchRect(
+  s: PatchScene,
+  stampReach: number,
+  points: OffscreenCanvasRenderingContext2D,
+  occluder: Occluder,
+  base: OffscreenCanvas,
+  baseCtx: OffscreenCanvasRenderingContext2D,
+  lines: OffscreenCanvasRenderingContext2D,
+): void {
+  const pic = s.picture;
+  const rect = liveRect(pic, s.live!, s.view, s.dpr, base.width, base.height, stampReach);
+  const [x0, y0, x1, y1] = rect;
+  if (x1 <= x0 || y1 <= y0) return;
+  const part = { kind: 'except', live: s.live! } as const;
+  const scale = s.view.scale;
+  const layers = (lines: boolean, curve: boolean) =>
+    pathLayers({
+      lines,
+      polygon: lines && !curve,
+      curve,
+      markers: false,
+      points: !lines,
+      hiddenBy: lines ? occluder : null,
+      within: rect,
+    });
+  clipTo(points, rect);
+  points.clearRect(x0, y0, x1 - x0, y1 - y0);
+  setWorldTransform(points, s.view, s.dpr);
+  drawPath(points, pic, scale, s.dpr, part, layers(false, false));
+  points.restore();
+  uncover(occluder, rect);
+  clipTo(baseCtx, rect);
+  baseCtx.fillStyle = THEME.background;
+  baseCtx.fillRect(x0, y0, x1 - x0, y1 - y0);
+  setScreenTransform(baseCtx, s.dpr);
+  drawGrid(baseCtx, s.view, s.width, s.height);
+  setWorldTransform(baseCtx, s.view, s.dpr);
+  drawPath(baseCtx, pic, scale, s.dpr, part, layers(true, false));
+  baseCtx.restore();
+  clipTo(lines, rect);
+  lines.drawImage(base, x0, y0, x1 - x0, y1 - y0, x0, y0, x1 - x0, y1 - y0);
+  setWorldTransform(lines, s.view, s.dpr);
+  drawPath(lines, pic, scale, s.dpr, part, layers(true, true));
+  lines.restore();
+}
+
+/** The helpers above, as one record (drawPath's useSnappedDots installs it). */
+export const NEAR_RECT = { segmentsNear, edgesNear, pointsNear, livePoints, polygonLengths, patchRect };
+export type NearRect = typeof NEAR_RECT;
