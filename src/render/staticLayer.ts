@@ -230,8 +230,10 @@ function sizeTo(canvas: OffscreenCanvas, w: number, h: number): void {
  * that replaces the shown one when it is done. Each frame's work then stays under the playback clock's
  * 100 ms clamp. A redraw begun is finished for the scene it began with, so a view that changes every frame
  * is still drawn, a few frames late; not one with a live region or under compare curves, which is drawn
- * whole at once (a drag then redraws the whole layer on every move). Memory: the second canvas, 4 bytes per
- * device pixel.
+ * whole at once (a drag then redraws the whole layer on every move). A press on such a document (a live
+ * region begins, nothing else changed) redraws only the rectangle that leaving the region out changes, in its
+ * own task (patchPress), when the layer shows the whole picture it kept the base and curve of. Memory: the
+ * second canvas and that copy, 4 bytes per device pixel each.
  */
 export function createStaticLayer({ spread = false }: { readonly spread?: boolean } = {}): StaticLayer {
   // The layer shown (`shown`, which blit copies) and the one drawn into, swapped when a redraw is done: a
@@ -488,9 +490,9 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
       // Spread over updates: the points (when they have a canvas of their own), then base and curve, then the
       // markers. A redraw begun is finished for the scene it began with, whatever is asked for meanwhile,
       // unless a live region begins or ends or an underlay is asked for (then drawn whole at once). A live
-      // region that begins before its point moves (a press) is spread too: the shown layer is then the
-      // picture still, and the frame draws no live region over it until the layer without it is done, at
-      // once when the point moves first.
+      // region that begins before its point moves (a press) is patched in when it can be (patchable), else
+      // spread too: the shown layer is then the picture still, and the frame draws no live region over it
+      // until the layer without it is done, at once when the point moves first.
       if (pending && (scene.live !== target.live || scene.underlay)) pending = false;
       if (!pending && patchable(scene, wasSplit)) {
         patchPress(scene);
