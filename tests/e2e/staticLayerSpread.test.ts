@@ -165,16 +165,13 @@ describe('a slow redraw of a large document is spread over frames', () => {
   }, 120_000);
 });
 
-/** The editor canvas's pixels now, read in the page (after the frame in hand). */
-const canvasPixels = (page: Page) =>
-  page.evaluate(() => {
-    const el = document.querySelector<HTMLCanvasElement>('canvas[aria-label="Path editor"]')!;
-    return {
-      width: el.width,
-      height: el.height,
-      data: [...el.getContext('2d')!.getImageData(0, 0, el.width, el.height).data],
-    };
-  });
+/** The editor canvas's pixels now (after the frame in hand), read in the page as a PNG (an opaque canvas). */
+async function canvasPixels(page: Page): Promise<PNG> {
+  const url = await page.evaluate(() =>
+    document.querySelector<HTMLCanvasElement>('canvas[aria-label="Path editor"]')!.toDataURL('image/png'),
+  );
+  return PNG.sync.read(Buffer.from(url.slice(url.indexOf(',') + 1), 'base64'));
+}
 
 describe('a press on a large document redraws only what leaving its region out changes', () => {
   for (const [name, scale, kind] of [
@@ -197,7 +194,7 @@ describe('a press on a large document redraws only what leaving its region out c
         );
         await layerSettled(page);
         const box = (await page.getByLabel('Path editor').boundingBox())!;
-        const pressed: { width: number; height: number; data: number[] }[] = [];
+        const pressed: PNG[] = [];
         for (const patch of [true, false]) {
           await page.evaluate((patch) => {
             window.__pathlab!.frameOptions.patchPress = patch;
@@ -228,8 +225,8 @@ describe('a press on a large document redraws only what leaving its region out c
         }
         const [patched, whole] = pressed as [(typeof pressed)[0], (typeof pressed)[0]];
         const { width, height } = patched;
-        const a = Uint8Array.from(patched.data),
-          b = Uint8Array.from(whole.data);
+        const a = new Uint8Array(patched.data),
+          b = new Uint8Array(whole.data);
         // Around where the point was, what the patch redrew: the same pixels. Elsewhere markers may differ by a
         // quarter-pixel snap (drawMarkers' discs) at a few places: the markers current while a point is moved
         // are placed by a sweep that starts elsewhere when the points hide other runs of them.
