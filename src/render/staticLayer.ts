@@ -206,6 +206,14 @@ function context(canvas: OffscreenCanvas): OffscreenCanvasRenderingContext2D {
   return ctx;
 }
 
+/** Copies the whole of `from` onto `to` at the same device px, replacing what was there. */
+function copyWhole(to: OffscreenCanvasRenderingContext2D, from: OffscreenCanvas): void {
+  to.setTransform(1, 0, 0, 1, 0, 0);
+  to.globalCompositeOperation = 'copy';
+  to.drawImage(from, 0, 0);
+  to.globalCompositeOperation = 'source-over';
+}
+
 function sizeTo(canvas: OffscreenCanvas, w: number, h: number): void {
   if (canvas.width !== w || canvas.height !== h) {
     canvas.width = w;
@@ -294,6 +302,12 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
   let shownPoints: StaticScene['picture']['points'] | null = null;
   let wanted: StaticScene | null = null;
   let leftOut: LiveRegion | null = null;
+
+  /** Shows the layer drawn into, and draws into the one shown until now. */
+  function swap(): void {
+    [shown, drawing] = [drawing, shown];
+    ctx = context(drawing);
+  }
 
   /** Copies the part of the points canvas that holds points onto `target` (device px, identity transform). */
   function copyPoints(target: Ctx2D): void {
@@ -424,12 +438,8 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
     setKey(linesKey, s);
     baseUnderPoints = pointsDrawn;
     sizeTo(drawing, w, h);
-    ctx.setTransform(1, 0, 0, 1, 0, 0);
-    ctx.globalCompositeOperation = 'copy';
-    ctx.drawImage(linesCanvas!, 0, 0);
-    ctx.globalCompositeOperation = 'source-over';
-    [shown, drawing] = [drawing, shown];
-    ctx = context(drawing);
+    copyWhole(ctx, linesCanvas!);
+    swap();
     split = true;
     pointsCached = true;
     leftOut = live;
@@ -518,17 +528,13 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
           const view = last.view!;
           const only = { kind: 'only', live: last.live! } as const;
           sizeTo(drawing, shown.width, shown.height);
-          ctx.setTransform(1, 0, 0, 1, 0, 0);
-          ctx.globalCompositeOperation = 'copy';
-          ctx.drawImage(shown, 0, 0);
-          ctx.globalCompositeOperation = 'source-over';
+          copyWhole(ctx, shown);
           setWorldTransform(ctx, view, last.dpr);
           drawPath(ctx, asked, view.scale, last.dpr, only, pathLayers({ ...LIVE_UNDER, hiddenBy: pointsOpaque }));
           copyPoints(ctx);
           setWorldTransform(ctx, view, last.dpr);
           drawPath(ctx, asked, view.scale, last.dpr, only, LIVE_POINTS);
-          [shown, drawing] = [drawing, shown];
-          ctx = context(drawing);
+          swap();
           split = false;
           leftOut = null;
           // The points outside the live region are those the layer was drawn with: it shows `asked`'s.
@@ -582,19 +588,13 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
           baseHiddenBy = hiddenBy;
           baseUnderPoints = pointsDrawn;
         }
-        ctx.setTransform(1, 0, 0, 1, 0, 0);
-        ctx.globalCompositeOperation = 'copy';
-        ctx.drawImage(baseCanvas, 0, 0);
-        ctx.globalCompositeOperation = 'source-over';
+        copyWhole(ctx, baseCanvas);
         setWorldTransform(ctx, s.view, s.dpr);
         drawPath(ctx, pic, s.view.scale, s.dpr, part, hiddenBy ? pathLayers({ ...CURVE, hiddenBy }) : CURVE);
         if (linesCanvas !== null && s.live === null && !splits && cachePoints && pic.points.length > SPREAD_POINTS) {
           // Kept for a press (patchPress).
           sizeTo(linesCanvas, w, h);
-          linesCtx!.setTransform(1, 0, 0, 1, 0, 0);
-          linesCtx!.globalCompositeOperation = 'copy';
-          linesCtx!.drawImage(drawing, 0, 0);
-          linesCtx!.globalCompositeOperation = 'source-over';
+          copyWhole(linesCtx!, drawing);
           setKey(linesKey, s);
         }
         if (pause(2)) return true;
@@ -608,8 +608,7 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
       } else {
         drawPath(ctx, pic, s.view.scale, s.dpr, part, POINTS);
       }
-      [shown, drawing] = [drawing, shown];
-      ctx = context(drawing);
+      swap();
       split = splits;
       leftOut = s.live;
       shownPoints = pic.points;
