@@ -7,7 +7,6 @@
 import { AUTOSAVE_KEY, type StorageLike } from './savedText';
 import { serialize, serializeSteps } from './serialize';
 import type { Store } from './store';
-import type { PathDocument } from './types';
 
 /** Quiet time after the last change before saving, ms. */
 export const AUTOSAVE_DELAY_MS = 200;
@@ -108,14 +107,14 @@ export function startAutosave(store: Store, options: AutosaveOptions): Autosave 
     options.onStatus(next);
   };
 
-  /** A large document's text being made in steps (SAVE_STEP_POINTS), and the document it is of. */
-  let job: { readonly doc: PathDocument; readonly steps: Generator<void, string, void> } | null = null;
+  /** A large document's text being made in steps (SAVE_STEP_POINTS); a change drops it (schedule). */
+  let job: { readonly steps: Generator<void, string, void> } | null = null;
 
   const write = (): void => {
     timer = undefined;
     const doc = store.doc;
     if (doc.points.length > SAVE_STEP_POINTS) {
-      job = { doc, steps: serializeSteps(doc, SAVE_STEP_POINTS) };
+      job = { steps: serializeSteps(doc, SAVE_STEP_POINTS) };
       step(job);
     } else put(serialize(doc));
   };

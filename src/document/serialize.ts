@@ -78,8 +78,10 @@ export function* serializeSteps(doc: PathDocument, perStep: number): Generator<v
     // JSON.stringify of the slice's values, without its brackets: the pieces joined by commas are the array's.
     parts.push(JSON.stringify(points.slice(from, from + perStep).map(pointData)).slice(1, -1));
   }
-  const head = `{"format":${JSON.stringify(FORMAT)},"version":${VERSION},"points":[`;
-  return `${head}${parts.join(',')}],"settings":${JSON.stringify(settingsData(doc.settings))}}`;
+  // The rest as toSerialized writes it, the points put in its empty array (the first `"points":[]`: only the
+  // format and the version come before it).
+  const shell = JSON.stringify(toSerialized({ ...doc, points: [] }));
+  return shell.replace('"points":[]', () => `"points":[${parts.join(',')}]`);
 }
 
 /**
