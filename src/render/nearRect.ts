@@ -1,8 +1,9 @@
 /**
  * @file What a redraw of a small rectangle of a large document needs (drawPath's `within`, the static layer's
  * press): the segments, edges and points near it found in loops of their own, so that it costs little more
- * than what it shows, and the rectangle a live region's leaving out changes. A chunk of its own, installed
- * with the stamping at screen resolution (useSnappedDots): until it is, such a redraw looks at everything.
+ * than what it shows, and the rectangle a live region's leaving out changes, redrawn there. In the chunk of
+ * the stamping at screen resolution (snappedDots.ts), and installed with it (useSnappedDots): until it is, a
+ * press redraws the whole layer.
  */
 import type { Point } from '../spline';
 import type { View } from '../view';
@@ -147,7 +148,6 @@ function liveRect(
     y1 = Math.max(y1, sy + reach);
   };
   const { points, samples, grain, closed } = pic;
-  const n = points.length;
   const lineReach = (Math.max(THEME.curveWidth, THEME.polygonWidth) / 2 + 1) * dpr + 1;
   const segments = samples.length >= 4 ? (samples.length / 2 - 1) / grain : 0;
   for (let r = live.first; r <= live.last && segments > 0; r++) {
@@ -156,10 +156,7 @@ function liveRect(
   }
   // The polygon's edges on either side of the point end at its neighbours, which are among the live points.
   const reach = Math.max(stampReach, lineReach);
-  for (let d = -LIVE_POINT_REACH; d <= LIVE_POINT_REACH; d++) {
-    const p = points[closed ? (((live.index + d) % n) + n) % n : live.index + d];
-    if (p) add(p.x, p.y, reach);
-  }
+  for (const i of livePoints(live.index, points.length, closed)) add(points[i]!.x, points[i]!.y, reach);
   return [
     Math.max(0, Math.floor(x0)),
     Math.max(0, Math.floor(y0)),
