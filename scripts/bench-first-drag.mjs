@@ -1,0 +1,76 @@
+// `node scripts/bench-first-drag.mjs [points [grain [density [runs]]]]` (`npm run bench:first-drag`): a page's
+// very first drag while the car plays, right after a large document is imported and before any other input on
+// the canvas (default: the heaviest document the schema accepts, 100,000 points of the benchmarks' serpentine at
+// grain 256 and density 64), in the test build (scripts/pair-pages.mjs) in headless Chromium. The last point is
+// pressed, moved 100, 60 px in 20 moves and released; from just before the press to 4 s after the release it prints the gaps between
+// frame timestamps over 60 ms (gap@time since the press, ms) and what the playback clock's 100 ms clamp dropped
+// (the sum of each gap's part over 100 ms). Each run opens a fresh browser, so that every drag is a first one.
+// `npm run bench:heaviest`'s "drag while playing" step drags after zooms and "Fit", in a page already warm.
+import { openPairPages } from './pair-pages.mjs';
+import { LARGE_SPACING, serpentine } from './serpentine.mjs';
+
+const [N = 100_000, GRAIN = 256, DENSITY = 64, RUNS = 1] = process.argv.slice(2).map(Number);
+const doc = {
+  format: 'pathlab',
+  version: 2,
+  points: serpentine(N, LARGE_SPACING).map((p) => [p.x, p.y]),
+  settings: { grain: GRAIN, density: DENSITY },
+};
+const file = { name: 'large.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(doc)) };
+console.log(`${N} points, grain ${GRAIN}, density ${DENSITY}: the first drag while the car plays`);
+
+for (let run = 1; run <= RUNS; run++) {
+  const { pages, close } = await openPairPages(['.']);
+  try {
+    const page = pages[0];
+    await page.getByLabel('Import', { exact: true }).setInputFiles(file);
+    await page.waitForFunction(
+      (n) => window.__pathlab.store.doc.points.length === n && !window.__pathlab.store.pending,
+      N,
+      { timeout: 300_000 },
+    );
+    await page.waitForTimeout(2000);
+    const box = await page.getByLabel('Path editor').boundingBox();
+    const play = page.getByRole('button', { name: 'Play', exact: true });
+    if ((await play.count()) > 0) await play.click();
+    const end = await page.evaluate(() => {
+      const h = window.__pathlab;
+      const p = h.store.doc.points[h.store.doc.points.length - 1];
+      const v = h.state.view;
+      return { x: p.x * v.scale + v.offsetX, y: p.y * v.scale + v.offsetY };
+    });
+    await page.evaluate(() => {
+      window.__gaps = [];
+      let prev;
+      const tick = (now) => {
+        if (prev !== undefined) window.__gaps.push([now - prev, now]);
+        prev = now;
+        if (!window.__done) requestAnimationFrame(tick);
+      };
+      requestAnimationFrame(tick);
+    });
+    const last = { x: box.x + end.x, y: box.y + end.y };
+    await page.mouse.move(last.x, last.y);
+    const down = await page.evaluate(() => performance.now());
+    await page.mouse.down();
+    for (let i = 1; i <= 20; i++) {
+      await page.mouse.move(last.x - i * 5, last.y - i * 3);
+      await page.waitForTimeout(16);
+    }
+    await page.mouse.up();
+    await page.waitForTimeout(4000);
+    const gaps = await page.evaluate(() => {
+      window.__done = true;
+      return window.__gaps;
+    });
+    const long = gaps.filter(([g]) => g > 60).map(([g, t]) => `${g.toFixed(0)}@${(t - down).toFixed(0)}`);
+    const longest = Math.max(...gaps.map(([g]) => g));
+    const lost = gaps.reduce((a, [g]) => a + Math.max(0, g - 100), 0);
+    console.log(
+      `run ${run}: longest gap ${longest.toFixed(1)} ms, lost to the 100 ms clamp ${lost.toFixed(1)} ms; ` +
+        `gaps over 60 ms: ${long.join(' ') || 'none'}`,
+    );
+  } finally {
+    await close();
+  }
+}
