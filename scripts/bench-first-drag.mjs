@@ -41,6 +41,10 @@ for (let run = 1; run <= RUNS; run++) {
     });
     await page.evaluate(() => {
       window.__gaps = [];
+      window.__tasks = [];
+      new PerformanceObserver((list) => {
+        for (const e of list.getEntries()) window.__tasks.push([e.duration, e.startTime]);
+      }).observe({ type: 'longtask' });
       let prev;
       const tick = (now) => {
         if (prev !== undefined) window.__gaps.push([now - prev, now]);
@@ -59,16 +63,17 @@ for (let run = 1; run <= RUNS; run++) {
     }
     await page.mouse.up();
     await page.waitForTimeout(4000);
-    const gaps = await page.evaluate(() => {
+    const { gaps, tasks } = await page.evaluate(() => {
       window.__done = true;
-      return window.__gaps;
+      return { gaps: window.__gaps, tasks: window.__tasks };
     });
     const long = gaps.filter(([g]) => g > 60).map(([g, t]) => `${g.toFixed(0)}@${(t - down).toFixed(0)}`);
     const longest = Math.max(...gaps.map(([g]) => g));
     const lost = gaps.reduce((a, [g]) => a + Math.max(0, g - 100), 0);
     console.log(
       `run ${run}: longest gap ${longest.toFixed(1)} ms, lost to the 100 ms clamp ${lost.toFixed(1)} ms; ` +
-        `gaps over 60 ms: ${long.join(' ') || 'none'}`,
+        `gaps over 60 ms: ${long.join(' ') || 'none'}; tasks over 50 ms: ` +
+        tasks.map(([d, t]) => `${d.toFixed(0)}@${(t - down).toFixed(0)}`).join(' '),
     );
   } finally {
     await close();

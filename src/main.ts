@@ -167,9 +167,9 @@ function start(restored: Restored, pathMath: PathMath | null, modelParts: ModelP
   }
   function endLiveRegion(): void {
     if (live === null || !picture.markersAlongPath || picture.markers.length / 2 <= LIVE_MARKER_BUDGET) return;
+    // The layer's version stays: the region's end is all that changed, which the layer draws back in alone.
     live = null;
     livePart = null;
-    backgroundVersion++;
     requestRender();
   }
 

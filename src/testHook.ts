@@ -49,8 +49,8 @@ export interface FrameLog {
    * stroke every sample of the curve (no simplification), the reference the picture tests compare with.
    * exactDrawing: draw everything one by one, on the canvas or not (no screen budget, screenBudget.ts).
    * spreadAfterMs: how long a large document's redraw may take before the next is spread over frames
-   * (staticLayer.ts's `staging`). patchPress: whether a press on a large document redraws only what leaving
-   * its point's region out changes (`staging.patch`), rather than the whole layer.
+   * (staticLayer.ts's `staging`). patchPress: whether a press on a large document, and the end of its drag,
+   * redraw only what its point's region changes (`staging.patch`), rather than the whole layer.
    */
   readonly frameOptions: {
     flush: boolean;

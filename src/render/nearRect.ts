@@ -10,7 +10,8 @@ import type { View } from '../view';
 import { setScreenTransform, setWorldTransform } from './context';
 import { drawGrid } from './drawGrid';
 import { drawPath, LIVE_POINT_REACH, pathLayers, type LiveRegion, type PathPicture } from './drawPath';
-import { OCCLUDER_SHIFT, type Occluder } from './occluder';
+import type { HiddenBox } from '../path';
+import { OCCLUDER_CELL, OCCLUDER_SHIFT, occluded, type Occluder } from './occluder';
 import { THEME } from './theme';
 
 /**
@@ -207,7 +208,10 @@ interface PatchScene {
  * Redraws, for scene `s`, the rectangle its live region's leaving out changes (liveRect; points stamped
  * `stampReach` device px) of the static layer's canvases, each as the whole is drawn there, clipped to it: the
  * control points but the live ones (what they covered in `occluder` no longer counts as hidden), then the
- * base (background, grid, polygon) and the kept base and curve (`lines`) under them.
+ * base (background, grid, polygon) and the kept base and curve (`lines`) under them. With `held` (the part of
+ * the points canvas that holds points: x0, y0, x1, y1, widened to the rectangle), the region is drawn back in
+ * rather than left out (its drag over, where its points are now); `occluder` is then left as it is, which
+ * leaves out less than it could (the points only add opacity there).
  */
 function patchRect(
   s: PatchScene,
@@ -217,12 +221,21 @@ function patchRect(
   base: OffscreenCanvas,
   baseCtx: OffscreenCanvasRenderingContext2D,
   lines: OffscreenCanvasRenderingContext2D,
+  held: number[] | null,
 ): void {
   const pic = s.picture;
   const rect = liveRect(pic, s.live!, s.view, s.dpr, base.width, base.height, stampReach);
   const [x0, y0, x1, y1] = rect;
   if (x1 <= x0 || y1 <= y0) return;
-  const part = { kind: 'except', live: s.live! } as const;
+  const restore = held !== null;
+  if (restore) {
+    // The moved points may lie beyond the part of the points canvas that held points.
+    held[0] = Math.min(held[0]!, x0);
+    held[1] = Math.min(held[1]!, y0);
+    held[2] = Math.max(held[2]!, x1);
+    held[3] = Math.max(held[3]!, y1);
+  }
+  const part = restore ? ({ kind: 'all' } as const) : ({ kind: 'except', live: s.live! } as const);
   const scale = s.view.scale;
   const layers = (lines: boolean, curve: boolean) =>
     pathLayers({
@@ -239,7 +252,7 @@ function patchRect(
   setWorldTransform(points, s.view, s.dpr);
   drawPath(points, pic, scale, s.dpr, part, layers(false, false));
   points.restore();
-  uncover(occluder, rect);
+  if (!restore) uncover(occluder, rect);
   clipTo(baseCtx, rect);
   baseCtx.fillStyle = THEME.background;
   baseCtx.fillRect(x0, y0, x1 - x0, y1 - y0);
@@ -255,6 +268,48 @@ function patchRect(
   lines.restore();
 }
 
+/**
+ * PathModel's hidden test (setHidden) for a points canvas drawn for scene `s`, opaque where `opaque` says, its
+ * stamps reaching `stampReach` device px: whether a marker anywhere in a world box would lie under it, not
+ * counting what the moving point and the points drawn live with it covered.
+ */
+function hiddenUnder(s: PatchScene, opaque: Occluder, stampReach: number): HiddenBox {
+  // World px to this canvas's device px, and a marker's reach there (its disc and a pixel of anti-aliasing).
+  const k = s.dpr * s.view.scale,
+    ox = s.dpr * s.view.offsetX,
+    oy = s.dpr * s.view.offsetY;
+  const markerReach = (THEME.markerRadius + 1.5) * s.dpr;
+  // A moving point's stamp, and those of the points drawn live with it, reach this far into the blocks
+  // around them: what they made opaque there is not counted.
+  const liveReach = stampReach + OCCLUDER_CELL;
+  const { points, closed } = s.picture;
+  const n = points.length;
+  return (left, top, right, bottom, moving) => {
+    const x0 = k * left + ox - markerReach,
+      y0 = k * top + oy - markerReach,
+      x1 = k * right + ox + markerReach,
+      y1 = k * bottom + oy + markerReach;
+    for (let d = -LIVE_POINT_REACH; moving >= 0 && d <= LIVE_POINT_REACH; d++) {
+      const p = points[closed ? (moving + d + n) % n : moving + d];
+      if (!p) continue;
+      const cx = k * p.x + ox,
+        cy = k * p.y + oy;
+      if (cx + liveReach >= x0 && cx - liveReach <= x1 && cy + liveReach >= y0 && cy - liveReach <= y1) {
+        return false;
+      }
+    }
+    return occluded(opaque, x0, y0, x1, y1);
+  };
+}
+
 /** The helpers above, as one record (drawPath's useSnappedDots installs it). */
-export const NEAR_RECT = { segmentsNear, edgesNear, pointsNear, livePoints, polygonLengths, patchRect };
+export const NEAR_RECT = {
+  segmentsNear,
+  edgesNear,
+  pointsNear,
+  livePoints,
+  polygonLengths,
+  patchRect,
+  hiddenUnder,
+};
 export type NearRect = typeof NEAR_RECT;

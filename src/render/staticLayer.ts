@@ -2,10 +2,9 @@ import type { View } from '../view';
 import { setScreenTransform, setWorldTransform, type Ctx2D } from './context';
 import { drawGrid } from './drawGrid';
 import type { HiddenBox } from '../path';
-import { createOccluder, OCCLUDER_CELL, occluded, type Occluder } from './occluder';
+import { createOccluder, type Occluder } from './occluder';
 import {
   DOT_BUDGET,
-  LIVE_POINT_REACH,
   drawHint,
   drawPath,
   installedNearRect,
@@ -64,10 +63,10 @@ export interface StaticLayer {
    */
   readonly pointsOpaque: Occluder | null;
   /**
-   * For the markers, in world px, whenever the points have a canvas of their own (null otherwise): whether
-   * a marker anywhere in a box would be hidden under the points layer (PathModel.setHidden), not counting
-   * what the moving point and the points drawn live with it (LIVE_POINT_REACH) cover there. A new function
-   * whenever the points are redrawn.
+   * For the markers, in world px, whenever the points have a canvas of their own and the helpers for large
+   * documents are installed (useSnappedDots; null otherwise): whether a marker anywhere in a box would be
+   * hidden under the points layer (PathModel.setHidden), not counting what the moving point and the points
+   * drawn live with it (LIVE_POINT_REACH) cover there. A new function whenever the points are redrawn.
    */
   readonly hiddenMarkers: HiddenBox | null;
   /** How many times the layer was redrawn (for tests and benchmarks). */
@@ -113,7 +112,7 @@ export const SPREAD_POINTS = 50_000;
  * A redraw of a document of more than SPREAD_POINTS points, by a layer made with `spread`, is also spread over
  * updates when the last one took longer than `ms` in all: at the fitted view, the heaviest document's full
  * redraw takes 80–150 ms, more than the playback clock's 100 ms clamp (`npm run bench:import` with
- * `100000 256 64`). `patch`: whether a press is drawn by patchPress when it can be. (Mutable for the browser
+ * `100000 256 64`). `patch`: whether a press or a drag's end is drawn by `patch` when it can be. (Mutable for the browser
  * tests, through the test build's hook.)
  */
 export const staging = { ms: 50, patch: true };
@@ -157,13 +156,19 @@ function emptyKey(): PartKey {
 
 /**
  * Whether `key` holds what `scene` would draw into the part (the version counting only if `followVersion`),
- * the live region taken as `live`.
+ * the live region taken as `live` and the points as `points`.
  */
-function sameKey(key: PartKey, scene: StaticScene, followVersion: boolean, live = scene.live): boolean {
+function sameKey(
+  key: PartKey,
+  scene: StaticScene,
+  followVersion: boolean,
+  live = scene.live,
+  points: PartKey['points'] = scene.picture.points,
+): boolean {
   const pic = scene.picture;
   return (
     key.drawn &&
-    key.points === pic.points &&
+    key.points === points &&
     key.closed === pic.closed &&
     key.showPolygon === pic.showPolygon &&
     key.view === scene.view &&
@@ -206,8 +211,9 @@ function context(canvas: OffscreenCanvas): OffscreenCanvasRenderingContext2D {
   return ctx;
 }
 
-/** Copies the whole of `from` onto `to` at the same device px, replacing what was there. */
+/** Copies the whole of `from` onto `to` at the same device px, replacing what was there (`to` sized to it). */
 function copyWhole(to: OffscreenCanvasRenderingContext2D, from: OffscreenCanvas): void {
+  sizeTo(to.canvas, from.width, from.height);
   to.setTransform(1, 0, 0, 1, 0, 0);
   to.globalCompositeOperation = 'copy';
   to.drawImage(from, 0, 0);
@@ -240,7 +246,8 @@ function sizeTo(canvas: OffscreenCanvas, w: number, h: number): void {
  * is still drawn, a few frames late; not one with a live region or under compare curves, which is drawn
  * whole at once (a drag then redraws the whole layer on every move). A press on such a document (a live
  * region begins, nothing else changed) redraws only the rectangle that leaving the region out changes, in its
- * own task (patchPress), when the layer shows the whole picture it kept the base and curve of. Memory: the
+ * own task (patch), when the layer shows the whole picture it kept the base and curve of; the end of a drag
+ * there draws the region back in the same way, with every marker, in one task. Memory: the
  * second canvas and that copy, 4 bytes per device pixel each.
  */
 export function createStaticLayer({ spread = false }: { readonly spread?: boolean } = {}): StaticLayer {
@@ -257,7 +264,7 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
   const pointsKey = emptyKey();
   /**
    * With `spread`: base and curve as the last full picture of a large document drew them (before its markers
-   * and points), for a press to patch into the split layer (patchPress) rather than redraw it all.
+   * and points), for a press to patch into the split layer (patch) rather than redraw it all.
    */
   const linesCanvas = spread ? new OffscreenCanvas(1, 1) : null;
   const linesCtx = linesCanvas && context(linesCanvas);
@@ -362,89 +369,84 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
   }
 
   /**
-   * PathModel's hidden test for the points canvas as it is now, drawn for `scene` (a new function each time).
+   * PathModel's hidden test for the points canvas as it is now, drawn for `scene` (a new function each time);
+   * null until the helpers for large documents are installed (no marker then counts as hidden).
    */
-  function hiddenUnder(scene: StaticScene): HiddenBox {
-    // World px to this canvas's device px, and a marker's reach there (its disc and a pixel of anti-aliasing).
-    const opaque = pointsOpaque;
-    const k = scene.dpr * scene.view.scale,
-      ox = scene.dpr * scene.view.offsetX,
-      oy = scene.dpr * scene.view.offsetY;
-    const markerReach = (THEME.markerRadius + 1.5) * scene.dpr;
-    // A moving point's stamp, and those of the points drawn live with it, reach this far into the blocks
-    // around them: what they made opaque there is not counted.
-    const liveReach = stampReach(scene.dpr) + OCCLUDER_CELL;
-    const { points, closed } = scene.picture;
-    const n = points.length;
-    return (left, top, right, bottom, moving) => {
-      const x0 = k * left + ox - markerReach,
-        y0 = k * top + oy - markerReach,
-        x1 = k * right + ox + markerReach,
-        y1 = k * bottom + oy + markerReach;
-      for (let d = -LIVE_POINT_REACH; moving >= 0 && d <= LIVE_POINT_REACH; d++) {
-        const p = points[closed ? (moving + d + n) % n : moving + d];
-        if (!p) continue;
-        const cx = k * p.x + ox,
-          cy = k * p.y + oy;
-        if (cx + liveReach >= x0 && cx - liveReach <= x1 && cy + liveReach >= y0 && cy - liveReach <= y1) {
-          return false;
-        }
-      }
-      return occluded(opaque, x0, y0, x1, y1);
-    };
-  }
+  const hiddenUnder = (scene: StaticScene): HiddenBox | null =>
+    installedNearRect()?.hiddenUnder(scene, pointsOpaque, stampReach(scene.dpr)) ?? null;
 
   /**
-   * Whether `scene` is a press on what the layer shows (a live region begins, nothing else changed) that
-   * patchPress can draw: the layer shows the whole picture of a large document split (the markers along the
-   * whole path, which the frame then draws), with its base and curve kept in linesCanvas.
+   * Whether `patch` can draw `scene`, on a large document whose markers are spread along the whole path: a
+   * press on what the layer shows (a live region begins, nothing else changed), the layer showing the whole
+   * picture with its base and curve kept in linesCanvas; or the end of the live region the split layer leaves
+   * out, nothing else changed (the same version: only the region's point moved since it was drawn). Either way
+   * the layer's points and base are those of the picture without the region.
    */
   function patchable(scene: StaticScene, wasSplit: boolean): boolean {
     const pic = scene.picture;
+    const release = scene.live === null;
+    /** The live region the parts were drawn without, and the points they were drawn for as far as they show. */
+    const drawnFor = release ? last.live : null;
+    const points = (key: PartKey) => (release ? key.points : pic.points);
     return (
       staging.patch &&
+      linesCanvas !== null &&
       installedNearRect() !== null &&
-      scene.live !== null &&
-      !wasSplit &&
-      shows(scene, null) &&
       !scene.underlay &&
       pic.markersAlongPath &&
       pic.showMarkers &&
       pic.markers.length > 0 &&
-      sameKey(linesKey, scene, true, null) &&
-      sameKey(pointsKey, scene, false, null) &&
-      sameKey(baseKey, scene, false, null) &&
+      (release
+        ? drawnFor !== null && wasSplit && leftOut === drawnFor && pic.points.length > SPREAD_POINTS
+        : !wasSplit && sameKey(linesKey, scene, true, null)) &&
+      shows(scene, drawnFor) &&
+      sameKey(pointsKey, scene, false, drawnFor, points(pointsKey)) &&
+      sameKey(baseKey, scene, false, drawnFor, points(baseKey)) &&
       baseHiddenBy === pointsOpaque &&
       baseUnderPoints === pointsDrawn
     );
   }
 
   /**
-   * A press (see patchable): the split layer without the live region, drawn by redrawing only the rectangle
-   * that leaving it out changes (liveRect) in the points canvas, the base and the kept base and curve, each as
-   * the whole is drawn there, clipped to it. Its cost is what that rectangle shows, not the document: on the
-   * heaviest document the schema accepts, a whole redraw takes 120–190 ms.
+   * A change patchable says it can draw, by redrawing only the rectangle its live region covers (patchRect) in
+   * the points canvas, the base and the kept base and curve, each as the whole is drawn there, clipped to it.
+   * A press leaves the region out there and shows the split layer (base and curve). A release draws it back in
+   * where its points are now, into a copy of the split layer shown, and puts the whole layer together from that,
+   * every marker and the points. Its cost is that rectangle (and at a release the markers), not the document:
+   * on the heaviest document the schema accepts, a whole redraw takes two or three frames of 70–110 ms.
    */
-  function patchPress(s: StaticScene): void {
-    const live = s.live!;
+  function patch(s: StaticScene): void {
+    const release = s.live === null;
     const pic = s.picture;
-    const w = shown.width,
-      h = shown.height;
-    pointsDrawn++;
-    installedNearRect()!.patchRect(s, stampReach(s.dpr), pointsCtx, pointsOpaque, baseCanvas, baseCtx, linesCtx!);
+    if (release) copyWhole(linesCtx!, shown);
+    else pointsDrawn++;
+    installedNearRect()!.patchRect(
+      release ? { ...s, live: last.live } : s,
+      stampReach(s.dpr),
+      pointsCtx,
+      pointsOpaque,
+      baseCanvas,
+      baseCtx,
+      linesCtx!,
+      release ? pointsRect : null,
+    );
     hiddenMarkers = hiddenUnder(s);
     setKey(pointsKey, s);
     setKey(baseKey, s);
     setKey(linesKey, s);
     baseUnderPoints = pointsDrawn;
-    sizeTo(drawing, w, h);
     copyWhole(ctx, linesCanvas!);
+    if (release) {
+      setWorldTransform(ctx, s.view, s.dpr);
+      drawPath(ctx, pic, s.view.scale, s.dpr, undefined, pathLayers({ ...MARKERS, hiddenBy: pointsOpaque }));
+      copyPoints(ctx);
+    }
     swap();
-    split = true;
+    split = !release;
     pointsCached = true;
-    leftOut = live;
+    leftOut = s.live;
     shownPoints = pic.points;
-    last.live = live;
+    last.live = s.live;
     behind = false;
     rebuilds++;
   }
@@ -505,7 +507,7 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
       // until the layer without it is done, at once when the point moves first.
       if (pending && (scene.live !== target.live || scene.underlay)) pending = false;
       if (!pending && patchable(scene, wasSplit)) {
-        patchPress(scene);
+        patch(scene);
         return true;
       }
       if (!pending) {
@@ -527,7 +529,6 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
           const began = performance.now();
           const view = last.view!;
           const only = { kind: 'only', live: last.live! } as const;
-          sizeTo(drawing, shown.width, shown.height);
           copyWhole(ctx, shown);
           setWorldTransform(ctx, view, last.dpr);
           drawPath(ctx, asked, view.scale, last.dpr, only, pathLayers({ ...LIVE_UNDER, hiddenBy: pointsOpaque }));
@@ -568,7 +569,6 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
         if (pause(1)) return true;
       }
       if (stage < 2) {
-        sizeTo(drawing, w, h);
         if (
           !sameKey(baseKey, s, s.underlay != null) ||
           baseHiddenBy !== hiddenBy ||
@@ -592,8 +592,7 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
         setWorldTransform(ctx, s.view, s.dpr);
         drawPath(ctx, pic, s.view.scale, s.dpr, part, hiddenBy ? pathLayers({ ...CURVE, hiddenBy }) : CURVE);
         if (linesCanvas !== null && s.live === null && !splits && cachePoints && pic.points.length > SPREAD_POINTS) {
-          // Kept for a press (patchPress).
-          sizeTo(linesCanvas, w, h);
+          // Kept for a press (patch).
           copyWhole(linesCtx!, drawing);
           setKey(linesKey, s);
         }

@@ -68,6 +68,15 @@ async function dragHeld(page: Page): Promise<void> {
   await nextFrames(page);
 }
 
+/**
+ * A press and a drag's end redraw the whole layer, as when patching it cannot serve (see the tests of
+ * patching below).
+ */
+const wholeLayer = (page: Page) =>
+  page.evaluate(() => {
+    window.__pathlab!.frameOptions.patchPress = false;
+  });
+
 const seenFrames = (page: Page) =>
   page.evaluate(() => (window as unknown as { __seen: [number, boolean, number][] }).__seen);
 
@@ -75,6 +84,7 @@ describe('a slow redraw of a large document is spread over frames', () => {
   it('after a drag, the frames show the picture the drag ended with until the whole layer is redrawn, which is the picture of a full redraw', async () => {
     await withApp(openEditor(), async ({ page, errors }) => {
       await loadLarge(page);
+      await wholeLayer(page);
       await dragHeld(page);
       await watchFrames(page);
       await page.mouse.up();
@@ -112,10 +122,7 @@ describe('a slow redraw of a large document is spread over frames', () => {
   it('a press stamps the points in its own task and draws the rest in the next frame, or at once in the frame of a first move', async () => {
     await withApp(openEditor(), async ({ page, errors }) => {
       await loadLarge(page);
-      // The whole layer redrawn for a press, as when patching it cannot serve (see the tests below).
-      await page.evaluate(() => {
-        window.__pathlab!.frameOptions.patchPress = false;
-      });
+      await wholeLayer(page);
       const box = (await page.getByLabel('Path editor').boundingBox())!;
       await page.mouse.move(box.x + 400, box.y + 300);
       await watchFrames(page);
@@ -246,14 +253,72 @@ describe('a press on a large document redraws only what leaving its region out c
   }
 });
 
+describe("a drag's end on a large document redraws the region and the markers only", () => {
+  for (const [name, index, dx, dy] of [
+    ['a point amid the others', 30_000, 15, 10],
+    ['the last point, dragged beyond all the others', 59_999, -15, 10],
+  ] as const) {
+    it(`in one task, the picture of the whole layer redrawn (${name})`, async () => {
+      await withApp(openEditor(), async ({ page, errors }) => {
+        await loadLarge(page);
+        await page.evaluate((index) => {
+          const h = window.__pathlab!;
+          const p = h.store.doc.points[index]!;
+          h.state.view = { scale: 3, offsetX: 400 - 3 * p.x, offsetY: 300 - 3 * p.y };
+          h.requestRender();
+        }, index);
+        await layerSettled(page);
+        const before = await canvasPixels(page);
+        const box = (await page.getByLabel('Path editor').boundingBox())!;
+        await page.mouse.move(box.x + 400, box.y + 300);
+        await page.mouse.down();
+        for (let k = 1; k <= 4; k++) await page.mouse.move(box.x + 400 + dx * k, box.y + 300 + dy * k);
+        await layerSettled(page);
+        await watchFrames(page);
+        await page.mouse.up();
+        await page.waitForFunction(() => window.__pathlab!.model.markerRuns === null, undefined, { timeout: 30_000 });
+        await layerSettled(page);
+        const seen = await seenFrames(page);
+        // Drawn in one update, no frame of it spread.
+        expect(seen.at(-1)![2] - seen[0]![2]).toBe(1);
+        for (const [, pending] of seen) expect(pending).toBe(false);
+        // Deselected, so that the picture shows the layer alone where the point is.
+        await page.evaluate(() => {
+          const h = window.__pathlab!;
+          h.state.selected = null;
+          h.requestRender();
+        });
+        await nextFrames(page);
+        const patched = await canvasPixels(page);
+        // The same view redrawn whole in one frame.
+        await page.evaluate(() => {
+          const h = window.__pathlab!;
+          h.frameOptions.spreadAfterMs = Infinity;
+          h.state.view = { ...h.state.view };
+          h.store.commit({ ...h.store.doc, settings: { ...h.store.doc.settings } }, { change: { kind: 'settings' } });
+        });
+        await nextFrames(page);
+        expect(await page.evaluate(() => window.__pathlab!.staticPending())).toBe(false);
+        const whole = await canvasPixels(page);
+        const { width, height } = patched;
+        // The same picture. At threshold 0 some 200 pixels of markers differ by a quarter-pixel snap (drawMarkers'
+        // discs): which markers are left out under the points differs where the region was drawn back in (what the
+        // points hide is not worked out again there), and with it which of the markers packed a few to a pixel are
+        // drawn; never by more than a few levels.
+        expect(pixelmatch(patched.data, whole.data, null, width, height, { threshold: 0.1 })).toBe(0);
+        // The point moved: where it was and where it went differ from the picture before the drag.
+        expect(pixelmatch(patched.data, before.data, null, width, height, { threshold: 0.1 })).toBeGreaterThan(500);
+        expect(errors).toEqual([]);
+      });
+    }, 120_000);
+  }
+});
+
 describe('the live region over a spread redraw', () => {
   it('a view changed while a press is being drawn leaves every frame with the points', async () => {
     await withApp(openEditor(), async ({ page, errors }) => {
       await loadLarge(page);
-      // The press's whole layer redrawn over frames (not patched in its task).
-      await page.evaluate(() => {
-        window.__pathlab!.frameOptions.patchPress = false;
-      });
+      await wholeLayer(page);
       // From now on, for the frame in hand and each frame drawn: how many pixels are dark (the points' strokes,
       // which cover the markers at this view).
       await page.evaluate(() => {
@@ -309,6 +374,7 @@ describe('a view changed during a spread redraw', () => {
   it('after a drag, a pan while the layer is redrawn moves the picture the drag ended with', async () => {
     await withApp(openEditor(), async ({ page, errors }) => {
       await loadLarge(page);
+      await wholeLayer(page);
       await dragHeld(page);
       // In the first frame of the release's redraw, the view is panned by 30 CSS px: the next frame shows what
       // that one did, moved by the pan (away from the edges): how many device pixels differ (by more than the
