@@ -28,6 +28,7 @@ import {
 } from './render';
 import { drawLoading } from './render/drawLoading';
 import { markerViewport } from './render/markerViewport';
+import { markerNear } from './render/drawMarkers';
 import { TEST_BUILD, endFrame, installTestHook } from './testHook';
 import { LECTURE_PLOT_SCALE, LECTURE_SCALE, setupLectureMode } from './ui/lectureMode';
 import { setupExamples } from './ui/examples';
@@ -470,7 +471,8 @@ function start(restored: Restored, pathMath: PathMath | null, modelParts: ModelP
     }
 
     // Markers deferred by a drag are kept current where the canvas shows them.
-    if (model.setViewport(markerViewport(state.view, size.width, size.height))) picture = pathPicture(doc, model);
+    const viewport = markerViewport(state.view, size.width, size.height);
+    if (model.setViewport(viewport, markerNear(state.view.scale * dpr))) picture = pathPicture(doc, model);
 
     // Draw: everything below only reads.
     updateStaticLayer();

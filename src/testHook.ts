@@ -3,6 +3,7 @@ import type { EditorState } from './editor';
 import type { AnimationState } from './motion';
 import type { PathModel } from './path';
 import { CURVE_TOLERANCE_PX, curveTolerance } from './render/curveTolerance';
+import { drawMarkers } from './render/drawMarkers';
 import { screenBudget } from './render/screenBudget';
 import { staging } from './render/staticLayer';
 
@@ -25,6 +26,8 @@ export interface PathlabHook extends FrameLog {
   staticPending(): boolean;
   /** Asks the loop for a frame (a test that changed the animation state by hand, say). */
   requestRender(): void;
+  /** drawMarkers itself, for tests that draw markers onto a canvas of their own. */
+  readonly drawMarkers: typeof drawMarkers;
 }
 
 declare global {
@@ -106,6 +109,6 @@ export function endFrame(ctx: CanvasRenderingContext2D, start: number): void {
 }
 
 /** Publishes the hook, with the frame log, on `window`. */
-export function installTestHook(hook: Omit<PathlabHook, keyof FrameLog>): void {
-  window.__pathlab = { ...hook, ...log };
+export function installTestHook(hook: Omit<PathlabHook, keyof FrameLog | 'drawMarkers'>): void {
+  window.__pathlab = { ...hook, ...log, drawMarkers };
 }

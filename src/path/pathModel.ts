@@ -67,6 +67,11 @@ export interface PathModel {
    * positions and must not be drawn). A view that changes with the geometry: read it, do not keep it.
    */
   readonly markerRuns: Int32Array | null;
+  /**
+   * With `markerRuns`: of the markers in them, only those whose index is a multiple of this are current (the
+   * viewport's `near` allows it: see setViewport); 1 otherwise.
+   */
+  readonly markerStride: number;
   readonly arc: ArcLength;
   readonly version: number;
   readonly timings: PathTimings;
@@ -92,9 +97,12 @@ export interface PathModel {
   update(doc: PathDocument, change?: Change, deferMarkers?: boolean): void;
   /**
    * The part of the world the markers must be current in while they are deferred, world px (null: all of
-   * it). Returns true when that rewrote markers (`markerRuns` changed).
+   * it), and how close along the path markers may be and still not be told apart there (`near`, world px; 0:
+   * none): then only every few markers are written, so that the markers a few to a pixel of a long path
+   * zoomed out cost what the path's length on screen costs (see `markerStride`). Returns true when that
+   * rewrote markers (`markerRuns` changed).
    */
-  setViewport(rect: WorldRect | null): boolean;
+  setViewport(rect: WorldRect | null, near?: number): boolean;
   /**
    * What a marker need not be current in while the markers are deferred, besides what is out of the
    * viewport: the boxes `hidden` calls hidden (null: none). A new test must be a new function. Returns true
@@ -193,6 +201,8 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
   /** What deferring the markers keeps (see DeferredMarkers). */
   const deferred: DeferredMarkers = {
     viewport: null,
+    near: 0,
+    stride: 1,
     hidden: null,
     moving: -1,
     flags: new Uint8Array(0),
@@ -226,7 +236,19 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
   function rewriteInView(): void {
     const s = doc!.settings;
     const closed = isClosed(doc!.points.length, s);
-    markerRunsView = parts!.viewportMarkers(deferred, spline, arc, s.density, closed, markers, markerRunsView, 0, -1);
+    const { stride } = deferred;
+    markerRunsView = parts!.viewportMarkers(
+      deferred,
+      spline,
+      arc,
+      s.density,
+      closed,
+      markers,
+      markerRunsView,
+      0,
+      -1,
+      stride,
+    );
   }
 
   function full(next: PathDocument): void {
@@ -409,6 +431,9 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
     get markerRuns() {
       return markerRunsView;
     },
+    get markerStride() {
+      return markerRunsView ? deferred.stride : 1;
+    },
     get arc() {
       return arc;
     },
@@ -460,19 +485,21 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
       doc = next;
       if (recomputed) version++;
     },
-    setViewport(rect) {
+    setViewport(rect, near = 0) {
       const viewport = deferred.viewport;
       if (
-        rect === viewport ||
-        (rect !== null &&
-          viewport !== null &&
-          rect.left === viewport.left &&
-          rect.top === viewport.top &&
-          rect.right === viewport.right &&
-          rect.bottom === viewport.bottom)
+        near === deferred.near &&
+        (rect === viewport ||
+          (rect !== null &&
+            viewport !== null &&
+            rect.left === viewport.left &&
+            rect.top === viewport.top &&
+            rect.right === viewport.right &&
+            rect.bottom === viewport.bottom))
       ) {
         return false;
       }
+      deferred.near = near;
       deferred.viewport = rect;
       deferred.flagsValid = false;
       if (markerRunsView === null || doc === null || parts === null) return false;

@@ -134,11 +134,15 @@ export function uncoveredRuns(
 
 /**
  * What the path model keeps while the markers along the path are deferred (PathModel.markerRuns): the
- * viewport (null: all of the world), what hides markers and the point moving (HiddenBox), each segment's
- * meeting the viewport (`flags`, valid when `flagsValid`), and the buffers of the runs.
+ * viewport (null: all of the world), how far apart along the path markers must be to be told apart there
+ * (`near`, world px; 0: any), what hides markers and the point moving (HiddenBox), each segment's meeting the
+ * viewport (`flags`, valid when `flagsValid`), the buffers of the runs and the stride of the markers current
+ * in them (markerStride).
  */
 export interface DeferredMarkers {
   viewport: WorldRect | null;
+  near: number;
+  stride: number;
   hidden: HiddenBox | null;
   moving: number;
   flags: Uint8Array;
@@ -149,11 +153,22 @@ export interface DeferredMarkers {
 }
 
 /**
+ * Of markers `step` world px apart along the path, what stride the markers current while deferred are written
+ * at when those closer than `near` world px need not be told apart: every stride-th (index a multiple of it),
+ * such that the stride − 1 markers after one lie within `near` of it. 1 when `near` is 0.
+ */
+export function markerStride(near: number, step: number): number {
+  return near > 0 && step > 0 ? Math.max(1, Math.ceil(near / step)) : 1;
+}
+
+/**
  * Rewrites the markers of `spline` (`density` per segment along the path, into `markers`) that can lie in
  * the viewport and are not hidden, after segments first … last changed shape (their flags are refreshed;
- * all flags when they are not valid), and returns their runs (a view of `d.runs`). `current`: the runs whose
- * markers hold their positions already when the path has not changed since (a new viewport or hidden test);
- * only the others are written. Null after a change of shape.
+ * all flags when they are not valid), and returns their runs (a view of `d.runs`). Only every `d.stride`-th
+ * marker is written, the stride markerStride gives for `d.near`. `current`: the runs whose markers hold their
+ * positions already when the path has not changed since (a new viewport or hidden test), at a stride of
+ * `currentStride`; only the others are written, and all of them when the stride is not a multiple of that.
+ * Null after a change of shape.
  */
 export function viewportMarkers(
   d: DeferredMarkers,
@@ -165,6 +180,7 @@ export function viewportMarkers(
   current: Int32Array | null,
   first: number,
   last: number,
+  currentStride = 1,
 ): Int32Array {
   const count = spline.segmentCount;
   if (d.flags.length !== count) {
@@ -181,17 +197,19 @@ export function viewportMarkers(
     markVisibleSegments(spline, d.viewport, d.flags, first, last, d.hidden, d.moving);
   }
   if (d.runs.length < count + 3) d.runs = new Int32Array(count + 3);
-  const keptPairs = current === null ? 0 : current.length / 2;
-  if (d.kept.length < d.runs.length) d.kept = new Int32Array(d.runs.length);
-  if (current !== null) d.kept.set(current);
   const total = markers.length / 2;
   const step = table.length / (density * count);
+  const stride = markerStride(d.near, step);
+  d.stride = stride;
+  const keptPairs = current === null || stride % currentStride !== 0 ? 0 : current.length / 2;
+  if (d.kept.length < d.runs.length) d.kept = new Int32Array(d.runs.length);
+  if (keptPairs > 0) d.kept.set(current!);
   const pairs = markerRuns(d.flags, table, step, total, closed, d.runs);
   if (d.fresh.length < 2 * d.runs.length) d.fresh = new Int32Array(2 * d.runs.length);
   const writes = uncoveredRuns(d.runs, pairs, d.kept, keptPairs, d.fresh);
   for (let r = 0; r < writes; r++) {
     const to = d.fresh[2 * r + 1]!;
-    sampleEqualDistances(table, step, to, markers, !closed && to === total, d.fresh[2 * r]);
+    sampleEqualDistances(table, step, to, markers, !closed && to === total, d.fresh[2 * r], stride);
   }
   return d.runs.subarray(0, 2 * pairs);
 }

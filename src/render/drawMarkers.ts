@@ -76,6 +76,15 @@ function discsFor(R: number): { half: number; alpha: Uint8Array[]; spans: Uint8A
  */
 const NEAR = 1 / 16;
 
+/**
+ * How close along a path (world px) markers drawn at `devicePerWorld` device px per world px are when they
+ * cannot be told apart: those within NEAR of one drawn are left out (PathModel.setViewport's `near`). 0 when
+ * everything is drawn one by one.
+ */
+export function markerNear(devicePerWorld: number): number {
+  return screenBudget.on ? NEAR / devicePerWorld : 0;
+}
+
 function rasterFor(width: number, height: number, colour: string): Raster {
   if (raster && raster.canvas.width === width && raster.canvas.height === height && raster.colour === colour)
     return raster;
@@ -118,7 +127,9 @@ const EVERY = new Int32Array(2);
  * markers, a marker centred deep inside the blocks that `hiddenBy` (made for this canvas) says a layer drawn
  * later covers is left out, with the markers after it that `spacing` (world px, an upper bound on the distance
  * between consecutive markers; 0: none known) puts within a block of it; with `spacing`, the markers after
- * one off the canvas that cannot have reached it yet are passed over unread.
+ * one off the canvas that cannot have reached it yet are passed over unread. With runs and a `stride` > 1,
+ * only the markers in them whose index is a multiple of it are read (the others are not current: see
+ * PathModel.markerStride).
  */
 export function drawMarkers(
   ctx: Ctx2D,
@@ -129,6 +140,7 @@ export function drawMarkers(
   keep?: ((k: number) => boolean) | Int32Array,
   hiddenBy?: Occluder | null,
   spacing = 0,
+  stride = 1,
 ): void {
   const W = ctx.canvas.width;
   const H = ctx.canvas.height;
@@ -177,6 +189,10 @@ export function drawMarkers(
   for (let p = 0; p + 1 < runs.length; p += 2) {
     const to = Math.min(count, runs[p + 1]!);
     for (let k = Math.max(0, runs[p]!); k < to; k++) {
+      if (k % stride !== 0) {
+        k += stride - (k % stride);
+        if (k >= to) break;
+      }
       if (test && !test(k)) continue;
       const cx = ta * markers[2 * k]! + te;
       const cy = td * markers[2 * k + 1]! + tf;

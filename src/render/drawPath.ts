@@ -35,6 +35,8 @@ export interface PathPicture {
   readonly markerSpacing?: number;
   /** When only some markers along the path are current (a drag, PathModel.markerRuns): their [from, to) index pairs. */
   readonly markerRuns?: Int32Array | null;
+  /** With markerRuns: of the markers in them, only those whose index is a multiple of this are current (1: all). */
+  readonly markerStride?: number;
   readonly showPolygon: boolean;
   readonly showCurve: boolean;
   readonly showMarkers: boolean;
@@ -335,7 +337,17 @@ export function drawPath(
       drawMarkers(ctx, markers, THEME.markerRadius, THEME.marker, dpr, runs, hidden);
     } else if (want(live !== null)) {
       const runs = pic.markerRuns ?? undefined;
-      drawMarkers(ctx, markers, THEME.markerRadius, THEME.marker, dpr, runs, hidden, pic.markerSpacing ?? 0);
+      drawMarkers(
+        ctx,
+        markers,
+        THEME.markerRadius,
+        THEME.marker,
+        dpr,
+        runs,
+        hidden,
+        pic.markerSpacing,
+        pic.markerStride,
+      );
     }
   }
   if (layers.opaqueInto) {

@@ -26,6 +26,7 @@ export function pathPicture(doc: PathDocument, model: PathModel): PathPicture {
     markersAlongPath: model.markersAlongPath,
     markerSpacing: markerSpacing(model, s.density),
     markerRuns: model.markerRuns,
+    markerStride: model.markerStride,
     showPolygon: s.showPolygon,
     showCurve: s.showCurve,
     showMarkers: s.showMarkers,

@@ -10,8 +10,11 @@ const point = newArcPoint();
  * so the table entry is found by stepping forward, never by a search, and inside an entry each point is
  * inverted from the one before (Newton from a Hermite guess, see gaussMeasure.ts) — the same accuracy as
  * `at(s)`, at a fraction of its cost per point. Allocates nothing. With `from` > 0 only k = from … count − 1
- * are written (the rest of `out` is left as it is), so that a long run can be split across calls.
- * @throws RangeError when the path has no segments, step is negative or not finite, or out is too short.
+ * are written (the rest of `out` is left as it is), so that a long run can be split across calls; with
+ * `stride` > 1 only those k that are multiples of it (for a picture that cannot tell points closer than
+ * `stride` steps apart: see PathModel.setViewport).
+ * @throws RangeError when the path has no segments, step is negative or not finite, stride is not a whole
+ * number ≥ 1, or out is too short.
  */
 export function sampleEqualDistances(
   arc: ArcLength,
@@ -20,7 +23,13 @@ export function sampleEqualDistances(
   out: Float64Array,
   lastAtEnd = false,
   from = 0,
+  stride = 1,
 ): void {
+  if (!(Number.isInteger(stride) && stride >= 1)) {
+    throw new RangeError(`The stride between samples written must be a whole number ≥ 1, got ${stride}.`);
+  }
+  // The first k ≥ from that is a multiple of the stride.
+  if (stride > 1) from += (stride - (from % stride)) % stride;
   if (count <= from) return;
   if (!(step >= 0 && Number.isFinite(step))) {
     throw new RangeError(`The step between samples must be a finite number ≥ 0 px, got ${step}.`);
@@ -29,7 +38,7 @@ export function sampleEqualDistances(
     throw new RangeError(`The buffer holds ${out.length} numbers; ${count} samples need ${2 * count}.`);
   }
   if (!(arc instanceof CumulativeTable)) {
-    for (let k = from; k < count; k++) {
+    for (let k = from; k < count; k += stride) {
       arc.at(lastAtEnd && k === count - 1 ? arc.length : k * step, point);
       out[2 * k] = point.x;
       out[2 * k + 1] = point.y;
@@ -54,7 +63,7 @@ export function sampleEqualDistances(
   let lastEntry = -1;
   let lastU = 0;
   let lastR = 0;
-  for (let k = from; k < count; k++) {
+  for (let k = from; k < count; k += stride) {
     const s = lastAtEnd && k === count - 1 ? length : k * step;
     const d = s > 0 ? (s < length ? s : length) : 0;
     // Largest node j ∈ [0, n − 1] with cumulative[j] ≤ d, as at(s) finds it, by stepping forward.

@@ -4,7 +4,7 @@ import { setSettings } from '../../src/document/edits';
 import { movePoint } from '../../src/document/pointEdits';
 import { EMPTY_DOCUMENT, type PathDocument, type Settings } from '../../src/document/types';
 import { createPathModel, type PathModel } from '../../src/path/pathModel';
-import { markerRuns, segmentMeets, type HiddenBox, type WorldRect } from '../../src/path/visibleMarkers';
+import { markerRuns, markerStride, segmentMeets, type HiddenBox, type WorldRect } from '../../src/path/visibleMarkers';
 import { createSpline, parameterize } from '../../src/spline';
 import { expectClose } from '../helpers/close';
 import { MODEL_PARTS } from '../../src/path/modelParts';
@@ -55,7 +55,8 @@ function dragged700(rect: WorldRect): { model: PathModel; d: PathDocument } {
 
 /**
  * Every marker of the fresh full recompute that lies in `rect` (and is `needed`) is current in `model`
- * (inside its runs, within 1e-9 of the length). Returns how many markers are not current.
+ * (inside its runs, within 1e-9 of the length), of those whose index is a multiple of its markerStride.
+ * Returns how many markers are not in its runs.
  */
 function expectViewportCurrent(
   model: PathModel,
@@ -69,10 +70,12 @@ function expectViewportCurrent(
   const current = new Uint8Array(expected.length / 2);
   for (let p = 0; p < runs!.length; p += 2) current.fill(1, runs![p], runs![p + 1]);
   const tol = 1e-9 * model.arc.length;
+  const stride = model.markerStride;
   let seen = 0;
   for (let k = 0; k < current.length; k++) {
     const x = expected[2 * k]!;
     const y = expected[2 * k + 1]!;
+    if (k % stride !== 0) continue;
     if (current[k] === 1) {
       expect(Math.abs(model.markers[2 * k]! - x), `marker ${k}.x`).toBeLessThanOrEqual(tol);
       expect(Math.abs(model.markers[2 * k + 1]! - y), `marker ${k}.y`).toBeLessThanOrEqual(tol);
@@ -464,5 +467,103 @@ describe('markers deferred by a press (deferFor)', () => {
     model.update(serpentine(1500, { arcLength: false }));
     expect(model.deferFor(700)).toBe(false);
     expect(model.markerRuns).toBeNull();
+  });
+});
+
+describe('markers deferred at a stride (setViewport’s near)', () => {
+  const rect: WorldRect = { left: 100, top: 100, right: 260, bottom: 220 };
+  /** The markers' spacing along the 1,500-point serpentine (density 4), world px. */
+  const spacing = (model: PathModel) => model.arc.length / (4 * model.spline.segmentCount);
+
+  it('writes every stride-th marker, the markers between within `near` of it, at the stride markerStride gives', () => {
+    const model = createPathModel(math, MODEL_PARTS);
+    const doc = serpentine(1500);
+    model.update(doc);
+    const near = 10;
+    model.setViewport(rect, near);
+    expect(model.markerStride, 'nothing deferred').toBe(1);
+    const moved = drag(model, doc, 700, 2, 3, 5);
+    const stride = model.markerStride;
+    expect(stride).toBe(markerStride(near, spacing(model)));
+    expect(stride).toBeGreaterThan(2);
+    const all = expectViewportCurrent(model, moved, rect);
+    expect(all).toBeGreaterThan(0);
+    // Not every marker in the runs was written: those between the strides still hold where they were.
+    const full = fullMarkers(moved);
+    const runs = model.markerRuns!;
+    let stale = 0;
+    for (let p = 0; p < runs.length; p += 2) {
+      for (let k = runs[p]!; k < runs[p + 1]!; k++) {
+        if (k % stride !== 0 && Math.abs(model.markers[2 * k]! - full[2 * k]!) > 1e-6) stale++;
+        // The markers up to the next current one lie within `near` of the current one before them.
+        const base = k - (k % stride);
+        const d = Math.hypot(full[2 * k]! - full[2 * base]!, full[2 * k + 1]! - full[2 * base + 1]!);
+        expect(d, `marker ${k} from ${base}`).toBeLessThan(near);
+      }
+    }
+    expect(stale).toBeGreaterThan(0);
+    expect(model.completeMarkers()).toBe(true);
+    expect(model.markerStride).toBe(1);
+    const tol = 1e-9 * model.arc.length;
+    for (let i = 0; i < full.length; i++) expect(Math.abs(model.markers[i]! - full[i]!)).toBeLessThanOrEqual(tol);
+  });
+
+  it('a new near rewrites the runs at its stride: all of them unless it is a multiple of the one written', () => {
+    for (const wider of [(s: number) => 2 * s, (s: number) => s + 1]) {
+      const model = createPathModel(math, MODEL_PARTS);
+      const doc = serpentine(1500);
+      model.update(doc);
+      model.setViewport(rect, 7);
+      const moved = drag(model, doc, 700, 1, 3, 5);
+      const stride = model.markerStride;
+      expect(stride).toBeGreaterThan(1);
+      const step = spacing(model);
+      // A near for exactly the wider stride.
+      const next = wider(stride);
+      expect(model.setViewport(rect, next * step - step / 2)).toBe(true);
+      expect(model.markerStride).toBe(next);
+      expectViewportCurrent(model, moved, rect);
+      // And back to every marker.
+      expect(model.setViewport(rect, 0)).toBe(true);
+      expect(model.markerStride).toBe(1);
+      expectViewportCurrent(model, moved, rect);
+    }
+  });
+
+  it('a press keeps every marker, at the stride, and completing them writes nothing', () => {
+    const model = createPathModel(math, MODEL_PARTS);
+    const doc = serpentine(1500);
+    model.update(doc);
+    model.setViewport(rect, 10);
+    const before = model.markers.slice();
+    expect(model.deferFor(700)).toBe(true);
+    expect(model.markerStride).toBeGreaterThan(1);
+    expect(model.markers).toEqual(before);
+    expectViewportCurrent(model, doc, rect);
+    expect(model.completeMarkers()).toBe(true);
+    expect(model.markers).toEqual(before);
+  });
+});
+
+describe('markerStride', () => {
+  it('the fewest markers apart that leaves every marker between within near of the one before', () => {
+    expect(markerStride(0, 1)).toBe(1);
+    expect(markerStride(1, 0)).toBe(1);
+    expect(markerStride(0.5, 1)).toBe(1);
+    expect(markerStride(1, 1)).toBe(1);
+    expect(markerStride(1.01, 1)).toBe(2);
+    expect(markerStride(3.33, 1)).toBe(4);
+    fc.assert(
+      fc.property(
+        fc.double({ min: 1e-3, max: 1e3, noNaN: true }),
+        fc.double({ min: 1e-3, max: 1e3, noNaN: true }),
+        (near, step) => {
+          const s = markerStride(near, step);
+          expect(s).toBeGreaterThanOrEqual(1);
+          expect((s - 1) * step).toBeLessThan(near);
+          if (s > 1) expect(s * step).toBeGreaterThanOrEqual(near * (1 - 1e-12));
+        },
+      ),
+    );
   });
 });

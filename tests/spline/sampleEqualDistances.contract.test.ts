@@ -19,6 +19,11 @@ describe('sampleEqualDistances: its messages', () => {
     expect(() => {
       sampleEqualDistances(parameterize(handSpline([])), 1, 1, new Float64Array(2));
     }).toThrow(new RangeError('The path has no segments: it needs more control points.'));
+    for (const stride of [0, 1.5, -2, Number.NaN]) {
+      expect(() => {
+        sampleEqualDistances(withStop, 1, 3, new Float64Array(6), false, 0, stride);
+      }).toThrow(new RangeError(`The stride between samples written must be a whole number ≥ 1, got ${stride}.`));
+    }
   });
 
   it('a buffer of exactly 2 · count numbers is enough; nothing is checked when there is nothing to write', () => {
@@ -53,6 +58,34 @@ describe('sampleEqualDistances: across a stop and at the end', () => {
       expectClose(out[7]!, 8, 1e-9);
       expectClose(out[8]!, 10, 1e-9);
       expectClose(out[9]!, 14, 1e-9);
+    });
+  }
+
+  for (const [name, arc] of [
+    ['the arc table', withStop],
+    ['another ArcLength', foreignArc(withStop)],
+  ] as const) {
+    it(`${name}: a stride writes only the multiples of it from \`from\` on, each as a stride of 1 writes it`, () => {
+      const every = new Float64Array(2 * 13);
+      sampleEqualDistances(arc, 2.5, 13, every, true);
+      for (const [stride, from] of [
+        [3, 0],
+        [3, 4],
+        [4, 1],
+        [12, 0],
+        [13, 0],
+        [5, 11],
+      ] as const) {
+        const out = new Float64Array(2 * 13).fill(-1);
+        sampleEqualDistances(arc, 2.5, 13, out, true, from, stride);
+        for (let k = 0; k < 13; k++) {
+          const written = k >= from && k % stride === 0;
+          for (const c of [2 * k, 2 * k + 1]) {
+            if (written) expectClose(out[c]!, every[c]!, 1e-9, `stride ${stride}, from ${from}: out[${c}]`);
+            else expect(out[c], `stride ${stride}, from ${from}: out[${c}] untouched`).toBe(-1);
+          }
+        }
+      }
     });
   }
 
