@@ -211,11 +211,19 @@ export function drawPath(
     // the live edges left out).
     const nearby = within !== null ? nearRect : null;
     const lengths = nearby && nearby.polygonLengths(points, edges);
-    const list = nearby && nearby.edgesNear(points, edges, left, right, top, bottom);
+    // Of a live region alone, only its edges.
+    const list = nearby
+      ? nearby.edgesNear(points, edges, left, right, top, bottom)
+      : part.kind === 'only' && nearRect
+        ? nearRect.liveEdges(part.live.index, n, edges, pic.closed)
+        : null;
     const prev = live === null ? -1 : pic.closed ? (live.index - 1 + n) % n : live.index - 1;
     for (let c = 0, last = -2, count = list ? list.length : edges; c < count; c++) {
       const j = list ? list[c]! : c;
-      if (j !== last + 1) move = true;
+      if (j !== last + 1) {
+        move = true;
+        open = false;
+      }
       last = j;
       if (!want(edgeLive(j))) {
         open = false;
@@ -294,12 +302,16 @@ export function drawPath(
       simplifier.end();
       if (!raster) ctx.stroke();
     };
-    // Within a rectangle, only the segments near it (in a list of their own) are looked at; a gap between two
-    // of them ends a run, as a segment left out does.
+    // Within a rectangle, only the segments near it (in a list of their own) are looked at, and of a live
+    // region alone only its own; a gap between two of them ends a run, as a segment left out does.
     const list =
-      within !== null && coefficients !== null && nearRect !== null
-        ? nearRect.segmentsNear(coefficients, segments, left, right, top, bottom)
-        : null;
+      nearRect === null
+        ? null
+        : part.kind === 'only'
+          ? nearRect.liveSegments(part.live, segments)
+          : within !== null && coefficients !== null
+            ? nearRect.segmentsNear(coefficients, segments, left, right, top, bottom)
+            : null;
     for (let c = 0, last = -2, count = list ? list.length : segments; c < count; c++) {
       const i = list ? list[c]! : c;
       if (list && i !== last + 1 && drawing) {

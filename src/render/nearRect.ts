@@ -88,6 +88,23 @@ function livePoints(index: number, n: number, closed: boolean): Int32Array {
   return out.subarray(0, found.length);
 }
 
+/** The segments of live region `live`'s curve (first … last, wrapping past the last of `count`), ascending. */
+function liveSegments(live: LiveRegion, count: number): Int32Array {
+  const span = live.last < live.first ? 0 : Math.min(count, live.last - live.first + 1);
+  const out = nearFor(span);
+  for (let d = 0; d < span; d++) out[d] = span === count ? d : (((live.first + d) % count) + count) % count;
+  return out.subarray(0, span).sort();
+}
+
+/** The polygon edges (`edges` of them, edge j from point j to the next) at either side of point `index` of `n`. */
+function liveEdges(index: number, n: number, edges: number, closed: boolean): Int32Array {
+  const out = nearFor(2);
+  let m = 0;
+  for (const j of [closed ? (index - 1 + n) % n : index - 1, index])
+    if (j >= 0 && j < edges && (m === 0 || out[0] !== j)) out[m++] = j;
+  return out.subarray(0, m).sort();
+}
+
 /** The points in the rectangle. */
 function pointsNear(points: readonly Point[], left: number, right: number, top: number, bottom: number): Int32Array {
   const out = nearFor(points.length);
@@ -308,6 +325,8 @@ export const NEAR_RECT = {
   edgesNear,
   pointsNear,
   livePoints,
+  liveSegments,
+  liveEdges,
   polygonLengths,
   patchRect,
   hiddenUnder,

@@ -86,3 +86,71 @@ describe('a redraw within a rectangle (nearRect)', () => {
     }
   });
 });
+
+describe('a live region drawn alone (nearRect.liveSegments, liveEdges)', () => {
+  /** inRun of drawPath: whether segment k of `count` lies in first … last (wrapping). */
+  const inRun = (k: number, first: number, last: number, count: number) =>
+    last >= first &&
+    count > 0 &&
+    (last - first + 1 >= count || (((k - first) % count) + count) % count <= last - first);
+
+  it('lists exactly the segments and edges a live region covers, ascending', () => {
+    for (const count of [1, 2, 5, 12]) {
+      for (let first = -2; first < count + 2; first++) {
+        for (let last = first - 1; last <= first + count + 1; last++) {
+          const want = Array.from({ length: count }, (_, k) => k).filter((k) => inRun(k, first, last, count));
+          expect(
+            Array.from(NEAR_RECT.liveSegments({ index: 0, first, last }, count)),
+            `${count}: ${first}…${last}`,
+          ).toEqual(want);
+        }
+      }
+    }
+    for (const n of [1, 2, 3, 7]) {
+      for (const closed of [false, true]) {
+        const edges = closed ? n : n - 1;
+        for (let index = 0; index < n; index++) {
+          const prev = closed ? (index - 1 + n) % n : index - 1;
+          const want = Array.from({ length: Math.max(0, edges) }, (_, j) => j).filter((j) => j === index || j === prev);
+          expect(Array.from(NEAR_RECT.liveEdges(index, n, edges, closed)), `${n} ${closed} ${index}`).toEqual(want);
+        }
+      }
+    }
+  });
+
+  it('draws what looking at every segment and edge draws: the same subpaths, with the same dash offsets', () => {
+    for (const closed of [false, true]) {
+      const points = Array.from({ length: 60 }, (_, i) => ({ x: 10 + 11 * i, y: 30 + (i % 3) * 7 }));
+      const ring = closed ? [...points, points[0]!] : points;
+      const samples = new Float64Array(ring.flatMap((p) => [p.x, p.y]));
+      const pic: PathPicture = {
+        points,
+        closed,
+        samples,
+        grain: 1,
+        markers: new Float64Array(0),
+        density: 0,
+        markersAlongPath: true,
+        showPolygon: true,
+        showCurve: true,
+        showMarkers: false,
+      };
+      const layers = pathLayers({ lines: true, markers: false, points: false });
+      for (const index of [0, 1, 30, 59]) {
+        const span = { index, first: index - 2, last: index + 1 };
+        const live = closed ? span : { index, first: Math.max(0, span.first), last: Math.min(58, span.last) };
+        const part = { kind: 'only', live } as const;
+        const drawn = (installed: boolean) => {
+          useSnappedDots(drawSnappedDots, prepareSnappedDots, installed ? NEAR_RECT : null);
+          const r = recorder(700, 60);
+          drawPath(r.ctx, pic, 1, 1, part, layers);
+          return r.ops;
+        };
+        const every = drawn(false);
+        expect(every.length).toBeGreaterThanOrEqual(4);
+        expect(drawn(true), `closed ${closed}, point ${index}`).toEqual(every);
+      }
+    }
+    useSnappedDots(drawSnappedDots, prepareSnappedDots, NEAR_RECT);
+  });
+});
