@@ -22,50 +22,32 @@ interface Raster {
 
 let raster: Raster | null = null;
 
-/** Markers beyond this many are drawn from pre-computed discs at 1/SNAP_STEPS px positions (discsFor). */
+/** Markers beyond this many are drawn from pre-computed discs at 1/SNAP_STEPS px positions (useDiscs). */
 const SNAP_BUDGET = 1000;
-const SNAP_STEPS = 4;
-let discCache: { radius: number; half: number; alpha: Uint8Array[]; spans: Uint8Array[] } | null = null;
+export const SNAP_STEPS = 4;
 
 /**
- * The coverage of a disc of radius R device px centred at (f/SNAP_STEPS, g/SNAP_STEPS) px into its
- * centre pixel, for each f, g, over the pixels within `half` of it (index g·SNAP_STEPS + f; row-major,
- * side 2·half + 1): the same coverage the exact loop below computes, with the centre moved by at most
- * 1/(2·SNAP_STEPS) px, so a marker costs a table look-up per pixel instead of a square root.
+ * The coverage of a disc of radius `radius` device px centred at (f/SNAP_STEPS, g/SNAP_STEPS) px into its centre
+ * pixel, for each f, g (variant g·SNAP_STEPS + f), over the pixels within `half` of it (row-major, side
+ * 2·half + 1), with each row's first and one past its last column with coverage (`spans`, two per row).
  */
-function discsFor(R: number): { half: number; alpha: Uint8Array[]; spans: Uint8Array[] } {
-  if (discCache?.radius === R) return discCache;
-  const half = Math.ceil(R + 1);
-  const side = 2 * half + 1;
-  const alpha: Uint8Array[] = [];
-  /** Per variant and row, the first and one past the last column with coverage (the rest adds nothing). */
-  const spans: Uint8Array[] = [];
-  for (let g = 0; g < SNAP_STEPS; g++) {
-    for (let f = 0; f < SNAP_STEPS; f++) {
-      const table = new Uint8Array(side * side);
-      for (let py = 0; py < side; py++) {
-        const dy = py - half + 0.5 - g / SNAP_STEPS;
-        for (let px = 0; px < side; px++) {
-          const dx = px - half + 0.5 - f / SNAP_STEPS;
-          const c = R + 0.5 - Math.sqrt(dx * dx + dy * dy);
-          table[py * side + px] = c <= 0 ? 0 : c >= 1 ? 255 : (c * 255 + 0.5) | 0;
-        }
-      }
-      alpha.push(table);
-      const span = new Uint8Array(2 * side);
-      for (let py = 0; py < side; py++) {
-        let a = 0;
-        let b = side;
-        while (a < side && table[py * side + a] === 0) a++;
-        while (b > a && table[py * side + b - 1] === 0) b--;
-        span[2 * py] = a;
-        span[2 * py + 1] = b;
-      }
-      spans.push(span);
-    }
-  }
-  discCache = { radius: R, half, alpha, spans };
-  return discCache;
+export interface Discs {
+  readonly radius: number;
+  readonly half: number;
+  readonly alpha: readonly Uint8Array[];
+  readonly spans: readonly Uint8Array[];
+}
+
+/**
+ * What makes the disc tables for a radius (nearRect.ts's discsFor, in the chunk of the stamping at screen
+ * resolution, installed with it by useSnappedDots); until then markers are drawn one by one, the picture the
+ * tables are measured against.
+ */
+let discTables: ((radius: number) => Discs) | null = null;
+
+/** Installs what makes the disc tables (see discTables); null: none. */
+export function useDiscs(make: ((radius: number) => Discs) | null): void {
+  discTables = make;
 }
 
 /**
@@ -159,7 +141,7 @@ export function drawMarkers(
   const R = radius * dpr;
   const reach = R + 1;
   const budget = screenBudget.on;
-  const discs = budget && markers.length / 2 > SNAP_BUDGET ? discsFor(R) : null;
+  const discs = budget && markers.length / 2 > SNAP_BUDGET && discTables !== null ? discTables(R) : null;
   const inner = discs !== null && hidden !== null && R + 1.5 < CELL ? hidden.inner : null;
   const inner2 = inner !== null ? hidden!.inner2 : null;
   const near = budget ? NEAR : 0;
@@ -170,6 +152,9 @@ export function drawMarkers(
   /** The last disc rasterised, device px: a marker within NEAR of it adds (almost) nothing and is skipped. */
   let lx = -Infinity,
     ly = -Infinity;
+  /** Where the last disc rasterised was centred, in 1/SNAP_STEPS px. */
+  let lqx = NaN,
+    lqy = NaN;
   const count = markers.length / 2;
   const test = typeof keep === 'function' ? keep : null;
   let runs = keep instanceof Int32Array ? keep : null;
@@ -228,6 +213,13 @@ export function drawMarkers(
         // The disc centred on the nearest 1/SNAP_STEPS of a pixel, from the table.
         const qx = Math.round(cx * SNAP_STEPS);
         const qy = Math.round(cy * SNAP_STEPS);
+        // The disc rasterised last, again: it adds nothing (overlapping discs take the larger coverage).
+        if (qx === lqx && qy === lqy) {
+          k += nearJump;
+          continue;
+        }
+        lqx = qx;
+        lqy = qy;
         const ix = Math.floor(qx / SNAP_STEPS);
         const iy = Math.floor(qy / SNAP_STEPS);
         const variant = (qy - iy * SNAP_STEPS) * SNAP_STEPS + (qx - ix * SNAP_STEPS);

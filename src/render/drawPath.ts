@@ -4,7 +4,7 @@ import { dotStamp } from './dotStamp';
 import type { drawSnappedDots, prepareSnappedDots } from './snappedDots';
 import type { NearRect } from './nearRect';
 import { screenBudget } from './screenBudget';
-import { drawMarkers, prepareMarkers } from './drawMarkers';
+import { drawMarkers, prepareMarkers, useDiscs } from './drawMarkers';
 import { liveMarkerRuns } from './liveRuns';
 import { segmentBox } from '../path/segmentBox';
 import { OCCLUDER_SHIFT, occluded, type Occluder } from './occluder';
@@ -504,7 +504,8 @@ let nearRect: NearRect | null = null;
 /**
  * Installs the stamping at screen resolution for paths of more than DOT_BUDGET points on the canvas, and what
  * redraws of a small rectangle of a large path need (nearRect.ts): until then, `within` still draws only what
- * shows there, but after looking at everything.
+ * shows there, but after looking at everything. With the latter come the disc tables drawMarkers draws many
+ * markers with (until then one by one).
  */
 export function useSnappedDots(
   draw: typeof drawSnappedDots,
@@ -514,6 +515,7 @@ export function useSnappedDots(
   snappedDots = draw;
   prepareDots = prepare;
   nearRect = near;
+  useDiscs(near && near.discsFor);
 }
 
 /** The helpers useSnappedDots installed for redraws of a small rectangle (null: none yet). */

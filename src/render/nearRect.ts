@@ -3,12 +3,13 @@
  * press): the segments, edges and points near it found in loops of their own, so that it costs little more
  * than what it shows, and the rectangle a live region's leaving out changes, redrawn there. In the chunk of
  * the stamping at screen resolution (snappedDots.ts), and installed with it (useSnappedDots): until it is, a
- * press redraws the whole layer.
+ * press redraws the whole layer. With them come the markers' hidden test and disc tables (drawMarkers).
  */
 import type { Point } from '../spline';
 import type { View } from '../view';
 import { setScreenTransform, setWorldTransform } from './context';
 import { drawGrid } from './drawGrid';
+import { SNAP_STEPS, type Discs } from './drawMarkers';
 import { drawPath, LIVE_POINT_REACH, pathLayers, type LiveRegion, type PathPicture } from './drawPath';
 import type { HiddenBox } from '../path';
 import { OCCLUDER_CELL, OCCLUDER_SHIFT, occluded, type Occluder } from './occluder';
@@ -323,6 +324,48 @@ function hiddenUnder(s: PatchScene, opaque: Occluder, stampReach: number): Hidde
   };
 }
 
+let discCache: Discs | null = null;
+
+/**
+ * The disc tables drawMarkers draws markers with beyond its budget (Discs): the same coverage its exact loop
+ * computes for a disc of radius R device px, with the centre moved by at most 1/(2·SNAP_STEPS) px, so that a
+ * marker costs a table look-up per pixel instead of a square root. Kept for the last radius asked for.
+ */
+function discsFor(R: number): Discs {
+  if (discCache?.radius === R) return discCache;
+  const half = Math.ceil(R + 1);
+  const side = 2 * half + 1;
+  const alpha: Uint8Array[] = [];
+  /** Per variant and row, the first and one past the last column with coverage (the rest adds nothing). */
+  const spans: Uint8Array[] = [];
+  for (let g = 0; g < SNAP_STEPS; g++) {
+    for (let f = 0; f < SNAP_STEPS; f++) {
+      const table = new Uint8Array(side * side);
+      for (let py = 0; py < side; py++) {
+        const dy = py - half + 0.5 - g / SNAP_STEPS;
+        for (let px = 0; px < side; px++) {
+          const dx = px - half + 0.5 - f / SNAP_STEPS;
+          const c = R + 0.5 - Math.sqrt(dx * dx + dy * dy);
+          table[py * side + px] = c <= 0 ? 0 : c >= 1 ? 255 : (c * 255 + 0.5) | 0;
+        }
+      }
+      alpha.push(table);
+      const span = new Uint8Array(2 * side);
+      for (let py = 0; py < side; py++) {
+        let a = 0;
+        let b = side;
+        while (a < side && table[py * side + a] === 0) a++;
+        while (b > a && table[py * side + b - 1] === 0) b--;
+        span[2 * py] = a;
+        span[2 * py + 1] = b;
+      }
+      spans.push(span);
+    }
+  }
+  discCache = { radius: R, half, alpha, spans };
+  return discCache;
+}
+
 /** The helpers above, as one record (drawPath's useSnappedDots installs it). */
 export const NEAR_RECT = {
   segmentsNear,
@@ -334,5 +377,6 @@ export const NEAR_RECT = {
   polygonLengths,
   patchRect,
   hiddenUnder,
+  discsFor,
 };
 export type NearRect = typeof NEAR_RECT;
