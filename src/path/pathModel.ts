@@ -236,7 +236,7 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
   function rewriteInView(): void {
     const s = doc!.settings;
     const closed = isClosed(doc!.points.length, s);
-    const { stride } = deferred;
+    // The runs current now were written at the stride before this call.
     markerRunsView = parts!.viewportMarkers(
       deferred,
       spline,
@@ -247,7 +247,7 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
       markerRunsView,
       0,
       -1,
-      stride,
+      deferred.stride,
     );
   }
 

@@ -112,8 +112,8 @@ export const SPREAD_POINTS = 50_000;
  * A redraw of a document of more than SPREAD_POINTS points, by a layer made with `spread`, is also spread over
  * updates when the last one took longer than `ms` in all: at the fitted view, the heaviest document's full
  * redraw takes 80–150 ms, more than the playback clock's 100 ms clamp (`npm run bench:import` with
- * `100000 256 64`). `patch`: whether a press or a drag's end is drawn by `patch` when it can be. (Mutable for the browser
- * tests, through the test build's hook.)
+ * `100000 256 64`). `patch`: whether a press or a drag's end is drawn by `patch` when it can be. (Mutable for
+ * the browser tests, through the test build's hook.)
  */
 export const staging = { ms: 50, patch: true };
 
@@ -247,8 +247,8 @@ function sizeTo(canvas: OffscreenCanvas, w: number, h: number): void {
  * whole at once (a drag then redraws the whole layer on every move). A press on such a document (a live
  * region begins, nothing else changed) redraws only the rectangle that leaving the region out changes, in its
  * own task (patch), when the layer shows the whole picture it kept the base and curve of; the end of a drag
- * there draws the region back in the same way, with every marker, in one task. Memory: the
- * second canvas and that copy, 4 bytes per device pixel each.
+ * there draws the region back in the same way, with every marker, in one task. Memory: the second canvas and
+ * that copy, 4 bytes per device pixel each.
  */
 export function createStaticLayer({ spread = false }: { readonly spread?: boolean } = {}): StaticLayer {
   // The layer shown (`shown`, which blit copies) and the one drawn into, swapped when a redraw is done: a
@@ -385,8 +385,9 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
   function patchable(scene: StaticScene, wasSplit: boolean): boolean {
     const pic = scene.picture;
     const release = scene.live === null;
-    /** The live region the parts were drawn without, and the points they were drawn for as far as they show. */
+    /** The live region the parts were drawn without (at a release), and the points to compare their keys with. */
     const drawnFor = release ? last.live : null;
+    // At a release, those they were drawn for: only the region's point has moved since (the same version).
     const points = (key: PartKey) => (release ? key.points : pic.points);
     return (
       staging.patch &&
@@ -413,7 +414,8 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
    * A press leaves the region out there and shows the split layer (base and curve). A release draws it back in
    * where its points are now, into a copy of the split layer shown, and puts the whole layer together from that,
    * every marker and the points. Its cost is that rectangle (and at a release the markers), not the document:
-   * on the heaviest document the schema accepts, a whole redraw takes two or three frames of 70–110 ms.
+   * on the heaviest document the schema accepts, the whole layer takes 120–190 ms in one task, or two or three
+   * frames of 70–110 ms spread.
    */
   function patch(s: StaticScene): void {
     const release = s.live === null;
