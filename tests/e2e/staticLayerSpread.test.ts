@@ -77,6 +77,18 @@ const wholeLayer = (page: Page) =>
     window.__pathlab!.frameOptions.patchPress = false;
   });
 
+/** The same view redrawn whole in one frame (a settings commit that changes nothing, spreading turned off). */
+async function redrawWhole(page: Page): Promise<void> {
+  await page.evaluate(() => {
+    const h = window.__pathlab!;
+    h.frameOptions.spreadAfterMs = Infinity;
+    h.state.view = { ...h.state.view };
+    h.store.commit({ ...h.store.doc, settings: { ...h.store.doc.settings } }, { change: { kind: 'settings' } });
+  });
+  await nextFrames(page);
+  expect(await page.evaluate(() => window.__pathlab!.staticPending())).toBe(false);
+}
+
 const seenFrames = (page: Page) =>
   page.evaluate(() => (window as unknown as { __seen: [number, boolean, number][] }).__seen);
 
@@ -103,15 +115,7 @@ describe('a slow redraw of a large document is spread over frames', () => {
       for (const [hash] of spread) expect(hash).toBe(dragged);
       expect(seen.at(-1)![2]).toBeGreaterThan(rebuilt);
       const inSteps = PNG.sync.read(await page.getByLabel('Path editor').screenshot());
-      // The same view redrawn whole in one frame.
-      await page.evaluate(() => {
-        const h = window.__pathlab!;
-        h.frameOptions.spreadAfterMs = Infinity;
-        h.state.view = { ...h.state.view };
-        h.store.commit({ ...h.store.doc, settings: { ...h.store.doc.settings } }, { change: { kind: 'settings' } });
-      });
-      await nextFrames(page);
-      expect(await page.evaluate(() => window.__pathlab!.staticPending())).toBe(false);
+      await redrawWhole(page);
       const whole = PNG.sync.read(await page.getByLabel('Path editor').screenshot());
       const { width, height } = whole;
       expect(pixelmatch(inSteps.data, whole.data, null, width, height, { threshold: 0 })).toBe(0);
@@ -290,15 +294,7 @@ describe("a drag's end on a large document redraws the region and the markers on
         });
         await nextFrames(page);
         const patched = await canvasPixels(page);
-        // The same view redrawn whole in one frame.
-        await page.evaluate(() => {
-          const h = window.__pathlab!;
-          h.frameOptions.spreadAfterMs = Infinity;
-          h.state.view = { ...h.state.view };
-          h.store.commit({ ...h.store.doc, settings: { ...h.store.doc.settings } }, { change: { kind: 'settings' } });
-        });
-        await nextFrames(page);
-        expect(await page.evaluate(() => window.__pathlab!.staticPending())).toBe(false);
+        await redrawWhole(page);
         const whole = await canvasPixels(page);
         const { width, height } = patched;
         // The same picture. At threshold 0 some 200 pixels of markers differ by a quarter-pixel snap (drawMarkers'
