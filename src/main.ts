@@ -417,6 +417,7 @@ function start(restored: Restored, pathMath: PathMath | null, modelParts: ModelP
     hint: 'Click to add points',
     live: null,
     underlay: null,
+    settledRuns: null,
   };
 
   let frameRequested = false;
@@ -431,6 +432,7 @@ function start(restored: Restored, pathMath: PathMath | null, modelParts: ModelP
     scene.dpr = dpr;
     scene.live = live;
     scene.underlay = later?.compare.underlay ?? null;
+    scene.settledRuns = model.settledRuns;
     if (prepareLarge) {
       prepareLarge = false;
       staticLayer.prepare(size.width, size.height, dpr);

@@ -72,6 +72,12 @@ export interface PathModel {
    * viewport's `near` allows it: see setViewport); 1 otherwise.
    */
   readonly markerStride: number;
+  /**
+   * Once deferred markers were brought up to date, the runs they had been current in, until the path, the
+   * viewport or the hidden test changes (null then, and while deferred): every marker outside them lies off the
+   * viewport or where the hidden test hides it, so that a picture of the markers may leave the others out.
+   */
+  readonly settledRuns: Int32Array | null;
   readonly arc: ArcLength;
   readonly version: number;
   readonly timings: PathTimings;
@@ -212,6 +218,7 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
     fresh: new Int32Array(0),
   };
   let markerRunsView: Int32Array | null = null;
+  let settledRuns: Int32Array | null = null;
   /** Whether the markers are deferred by a press alone (deferFor): all of them still hold their positions. */
   let pressedOnly = false;
   /** The one run [0, count) of every marker, for deferFor (rewritten per call). */
@@ -321,6 +328,7 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
     markers = nextMarkers;
     markersAlongPath = s.arcLength;
     markerRunsView = null;
+    settledRuns = null;
     deferred.flagsValid = false;
     spline = sp;
     arc = table;
@@ -337,6 +345,7 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
     markers = markerBuffer.subarray(0, 0);
     markersAlongPath = s.arcLength;
     markerRunsView = null;
+    settledRuns = null;
     deferred.flagsValid = false;
     spline = EMPTY_SPLINE;
     arc = noSegmentsArc(s.arcMethod);
@@ -431,6 +440,9 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
     get markerRuns() {
       return markerRunsView;
     },
+    get settledRuns() {
+      return markerRunsView ? null : settledRuns;
+    },
     get markerStride() {
       return markerRunsView ? deferred.stride : 1;
     },
@@ -458,6 +470,7 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
     },
     update(next, change = { kind: 'all' }, deferMarkers = false) {
       if (next === doc) return;
+      settledRuns = null;
       const prev = doc;
       // Whether anything derived was recomputed: a change of display settings alone leaves the version, so
       // that what follows the geometry (the motion and its plots, the math view) is not redone for it.
@@ -502,6 +515,7 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
       deferred.near = near;
       deferred.viewport = rect;
       deferred.flagsValid = false;
+      settledRuns = null;
       if (markerRunsView === null || doc === null || parts === null) return false;
       rewriteInView();
       return true;
@@ -510,6 +524,7 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
       if (next === deferred.hidden) return false;
       deferred.hidden = next;
       deferred.flagsValid = false;
+      settledRuns = null;
       if (markerRunsView === null || doc === null || parts === null) return false;
       rewriteInView();
       return true;
@@ -544,12 +559,11 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
     },
     completeMarkers() {
       if (markerRunsView === null || doc === null) return false;
-      if (pressedOnly) {
-        markerRunsView = null;
-        pressedOnly = false;
-        return true;
-      }
-      allMarkers(doc.settings, doc.points.length, spline, arc);
+      const runs = markerRunsView;
+      if (!pressedOnly) allMarkers(doc.settings, doc.points.length, spline, arc);
+      markerRunsView = runs;
+      pressedOnly = false;
+      settle();
       return true;
     },
     updateSteps(next, change = { kind: 'all' }) {
@@ -586,6 +600,7 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
         markers = out;
         markersAlongPath = next.settings.arcLength;
         markerRunsView = null;
+        settledRuns = null;
         lastUpdate = 'none';
         doc = next;
         version++;
@@ -618,8 +633,14 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
     markerBuffer = next;
     markers = next;
     markersAlongPath = s.arcLength;
-    markerRunsView = null;
+    settle();
     return true;
+  }
+
+  /** Every marker is current now: the runs they were deferred in are kept as settledRuns. */
+  function settle(): void {
+    settledRuns = markerRunsView && markerRunsView.slice();
+    markerRunsView = null;
   }
 
   /** Whether a full recompute of `next` is run in steps (HEAVY_SEGMENTS and friends). */

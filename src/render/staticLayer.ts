@@ -36,6 +36,11 @@ export interface StaticScene {
    * curves on the same points. A change to what it draws must come with a new `version`.
    */
   readonly underlay?: ((ctx: Ctx2D, scale: number) => void) | null;
+  /**
+   * Of the markers along the path, the runs outside which none can show (PathModel.settledRuns; null: none
+   * known), for the end of a drag to draw only those.
+   */
+  readonly settledRuns?: Int32Array | null;
 }
 
 export interface StaticLayer {
@@ -440,7 +445,8 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
     copyWhole(ctx, linesCanvas!);
     if (release) {
       setWorldTransform(ctx, s.view, s.dpr);
-      drawPath(ctx, pic, s.view.scale, s.dpr, undefined, pathLayers({ ...MARKERS, hiddenBy: pointsOpaque }));
+      const markers = s.settledRuns ? { ...pic, markerRuns: s.settledRuns } : pic;
+      drawPath(ctx, markers, s.view.scale, s.dpr, undefined, pathLayers({ ...MARKERS, hiddenBy: pointsOpaque }));
       copyPoints(ctx);
     }
     swap();

@@ -567,3 +567,43 @@ describe('markerStride', () => {
     );
   });
 });
+
+describe('the runs deferred markers settled in (settledRuns)', () => {
+  const rect: WorldRect = { left: 100, top: 100, right: 260, bottom: 220 };
+
+  it('are the runs of the last move once the markers are complete, until the path, viewport or hidden test changes', () => {
+    for (const change of ['path', 'viewport', 'hidden'] as const) {
+      const model = createPathModel(math, MODEL_PARTS);
+      const doc = serpentine(1500);
+      model.update(doc);
+      model.setViewport(rect);
+      expect(model.settledRuns).toBeNull();
+      const moved = drag(model, doc, 700, 2, 3, 5);
+      const runs = model.markerRuns!.slice();
+      expect(model.settledRuns, 'none while deferred').toBeNull();
+      expect(model.completeMarkers()).toBe(true);
+      expect(model.settledRuns).toEqual(runs);
+      // Outside them every marker of the full recompute lies outside the viewport.
+      const full = fullMarkers(moved);
+      const inRuns = new Uint8Array(full.length / 2);
+      for (let p = 0; p < runs.length; p += 2) inRuns.fill(1, runs[p], runs[p + 1]);
+      for (let k = 0; k < inRuns.length; k++) {
+        if (inRuns[k] === 0) expect(inRect(full[2 * k]!, full[2 * k + 1]!, rect), `marker ${k}`).toBe(false);
+      }
+      if (change === 'path') model.update(movePoint(moved, 10, { x: 1, y: 2 }).doc);
+      else if (change === 'viewport') model.setViewport({ ...rect, left: rect.left - 1 });
+      else model.setHidden(() => false);
+      expect(model.settledRuns, change).toBeNull();
+    }
+  });
+
+  it('a press alone settles in the runs the press counted as current', () => {
+    const model = createPathModel(math, MODEL_PARTS);
+    model.update(serpentine(1500));
+    model.setViewport(rect);
+    model.deferFor(700);
+    const runs = model.markerRuns!.slice();
+    expect(model.completeMarkers()).toBe(true);
+    expect(model.settledRuns).toEqual(runs);
+  });
+});
