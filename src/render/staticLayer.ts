@@ -600,9 +600,12 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
         setWorldTransform(ctx, s.view, s.dpr);
         drawPath(ctx, pic, s.view.scale, s.dpr, part, hiddenBy ? pathLayers({ ...CURVE, hiddenBy }) : CURVE);
         if (linesCanvas !== null && s.live === null && !splits && cachePoints && pic.points.length > SPREAD_POINTS) {
-          // Kept for a press (patch).
+          // Kept for a press (patch), with the polygon's lengths it starts the dashes from, made now rather than
+          // in the press's task.
           copyWhole(linesCtx!, drawing);
           setKey(linesKey, s);
+          const n = pic.points.length;
+          if (pic.showPolygon) installedNearRect()?.polygonLengths(pic.points, pic.closed ? n : n - 1);
         }
         if (pause(2)) return true;
       }
