@@ -174,7 +174,7 @@ export function drawMarkers(
   for (let p = 0; p + 1 < runs.length; p += 2) {
     const to = Math.min(count, runs[p + 1]!);
     for (let k = Math.max(0, runs[p]!); k < to; k++) {
-      if (k % stride !== 0) {
+      if (stride > 1 && k % stride !== 0) {
         k += stride - (k % stride);
         if (k >= to) break;
       }
