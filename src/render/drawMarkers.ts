@@ -16,8 +16,6 @@ interface Raster {
   /** The buffer's empty pixel (marker colour, alpha 0) as one word. */
   empty: number;
   colour: string;
-  /** The part of canvas and buffer the last call wrote, device px: x0, y0, x1, y1 (exclusive); empty when x1 ≤ x0. */
-  dirty: [number, number, number, number];
 }
 
 let raster: Raster | null = null;
@@ -80,7 +78,7 @@ function rasterFor(width: number, height: number, colour: string): Raster {
   const words = new Uint32Array(image.data.buffer);
   const empty = words[0]!;
   words.fill(empty);
-  raster = { canvas, ctx, image, words, empty, colour, dirty: [0, 0, 0, 0] };
+  raster = { canvas, ctx, image, words, empty, colour };
   return raster;
 }
 
@@ -130,8 +128,6 @@ export function drawMarkers(
   const r = rasterFor(W, H, colour);
   const { words, empty } = r;
   const data = r.image.data;
-  const [px0, py0, px1, py1] = r.dirty;
-  for (let y = py0; y < py1; y++) words.fill(empty, y * W + px0, y * W + px1);
   // The transform's numbers read once: each read of a DOMMatrix attribute is a call into the browser.
   const t = ctx.getTransform();
   const ta = t.a,
@@ -263,7 +259,9 @@ export function drawMarkers(
       }
     }
   }
-  r.dirty = x1 > x0 ? [x0, y0, x1, y1] : [0, 0, 0, 0];
   if (x1 <= x0) return;
   blitScratch(ctx, r, x0, y0, x1, y1);
+  // Cleared now, in the task that wrote it, not at the next call: after a full redraw of a large path that is
+  // most of the canvas, which the first frame of a drag would otherwise pay for.
+  for (let y = y0; y < y1; y++) words.fill(empty, y * W + x0, y * W + x1);
 }

@@ -85,7 +85,7 @@ export function settle(occluder: Occluder): void {
   erode(occluder.inner, occluder.inner2, occluder.stride);
 }
 
-/** The scratch raster the dots are composited into, the target's size, and the part last written. */
+/** The scratch raster the dots are composited into, the target's size: transparent between calls. */
 let scratch: {
   canvas: OffscreenCanvas;
   ctx: OffscreenCanvasRenderingContext2D;
@@ -98,9 +98,8 @@ let scratch: {
   cells: Uint8Array;
   cellStride: number;
 } | null = null;
-let dirty: [number, number, number, number] = [0, 0, 0, 0];
 
-/** The scratch raster for a target of W × H device px, made (and the part last written reset) when the size changes. */
+/** The scratch raster for a target of W × H device px, made when the size changes. */
 function scratchFor(W: number, H: number): NonNullable<typeof scratch> {
   if (scratch?.canvas.width !== W || scratch.canvas.height !== H) {
     const canvas = new OffscreenCanvas(W, H);
@@ -119,7 +118,6 @@ function scratchFor(W: number, H: number): NonNullable<typeof scratch> {
       cells: new Uint8Array(cellStride * Math.ceil(H / OCCLUDER_CELL)),
       cellStride,
     };
-    dirty = [0, 0, 0, 0];
   }
   return scratch;
 }
@@ -173,11 +171,6 @@ export function drawSnappedDots(
   const out = r.words;
   const { opaque, stride, cells, cellStride } = r;
   cells.fill(0);
-  const [dx0, dy0, dx1, dy1] = dirty;
-  for (let y = dy0; y < dy1; y++) {
-    out.fill(0, y * W + dx0, y * W + dx1);
-    opaque.fill(0, y * stride + (dx0 >> 5), y * stride + ((dx1 + 31) >> 5));
-  }
   let x0 = W,
     y0 = H,
     x1 = 0,
@@ -259,8 +252,13 @@ export function drawSnappedDots(
     for (let k = 0; k < cells.length; k++) opaqueInto.cells[k] = cells[k] === full ? 1 : 0;
     settle(opaqueInto);
   }
-  dirty = x1 > x0 ? [x0, y0, x1, y1] : [0, 0, 0, 0];
   if (x1 <= x0) return;
   if (ontoClear) ctx.putImageData(r.image, 0, 0, x0, y0, x1 - x0, y1 - y0);
   else blitScratch(ctx, r, x0, y0, x1, y1);
+  // Cleared now, in the task that wrote it, not at the next call: after the points of a large path that is most
+  // of the canvas, which a press's small redraw would otherwise pay for.
+  for (let y = y0; y < y1; y++) {
+    out.fill(0, y * W + x0, y * W + x1);
+    opaque.fill(0, y * stride + (x0 >> 5), y * stride + ((x1 + 31) >> 5));
+  }
 }

@@ -45,8 +45,7 @@ export function createStrokeRaster(): StrokeRaster {
   let words: Uint32Array | null = null;
   let colour = '';
   let empty = 0;
-  /** The part written by the last stroke (cleared at the next begin), and by this one: x0, y0, x1, y1 (exclusive). */
-  let last: [number, number, number, number] = [0, 0, 0, 0];
+  /** The part written by this stroke: x0, y0, x1, y1 (exclusive); cleared again once composited. */
   let dx0 = 0,
     dy0 = 0,
     dx1 = 0,
@@ -77,7 +76,6 @@ export function createStrokeRaster(): StrokeRaster {
     empty = words[0]!;
     words.fill(empty);
     colour = nextColour;
-    last = [0, 0, 0, 0];
   }
 
   function capsule(x0: number, y0: number, x1: number, y1: number): void {
@@ -126,8 +124,6 @@ export function createStrokeRaster(): StrokeRaster {
       allocate(w, h, nextColour);
       W = w;
       H = h;
-      const [x0, y0, x1, y1] = last;
-      for (let y = y0; y < y1; y++) words!.fill(empty, y * W + x0, y * W + x1);
       const t = ctx.getTransform();
       a = t.a;
       e = t.e;
@@ -156,9 +152,11 @@ export function createStrokeRaster(): StrokeRaster {
       rctx!.putImageData(image!, 0, 0, 0, 0, 1, 1);
     },
     end() {
-      last = dx1 > dx0 ? [dx0, dy0, dx1, dy1] : [0, 0, 0, 0];
       if (target && canvas && rctx && image) blitScratch(target, { canvas, ctx: rctx, image }, dx0, dy0, dx1, dy1);
       target = null;
+      // Cleared now, in the task that wrote it, not at the next begin: after a full redraw of a large path that
+      // is most of the canvas, which a press's small redraw would otherwise pay for.
+      for (let y = dy0; y < dy1; y++) words!.fill(empty, y * W + dx0, y * W + dx1);
     },
   };
 }
