@@ -47,6 +47,11 @@ export interface Later {
     readonly stepAnimation: typeof stepAnimation;
     readonly isAnimating: typeof isAnimating;
     readonly drawSprite: typeof drawSprite;
+    /**
+     * After a frame: has the path model work out in idle time what a press on a large path needs
+     * (PathModel.prepareDeferral), so that the press's own task stays short.
+     */
+    readonly prepareDeferral: () => void;
   };
   readonly animation: AnimationState;
   readonly plots: Plots;
@@ -158,6 +163,17 @@ export function startLater(deps: LaterDeps): Later {
       panel.showMessage(text, level);
     },
   });
-  const parts = { setHidden, setPlaying, restartAnimation, stepAnimation, isAnimating, drawSprite };
+  /** Whether an idle callback for prepareDeferral is asked for. */
+  let asked = false;
+  const prepareDeferral = (): void => {
+    if (asked || typeof requestIdleCallback !== 'function') return;
+    asked = true;
+    requestIdleCallback((deadline) => {
+      asked = false;
+      // A millisecond kept for what else the idle period holds.
+      if (!model.prepareDeferral(() => deadline.timeRemaining() > 1)) prepareDeferral();
+    });
+  };
+  const parts = { setHidden, setPlaying, restartAnimation, stepAnimation, isAnimating, drawSprite, prepareDeferral };
   return { parts, animation, plots, animationView, math, compare, persistence };
 }

@@ -442,7 +442,7 @@ function start(restored: Restored, pathMath: PathMath | null, modelParts: ModelP
     if (staticLayer.pending) requestRender();
     // Markers deferred by a drag need not be current where the points layer hides them. A layer that drew them
     // itself (not split) chose them with what the points hid before: it draws them again next frame.
-    if (model.setHidden(staticLayer.hiddenMarkers)) {
+    if (model.setHidden(staticLayer.hiddenMarkers, staticLayer.hiddenChanged)) {
       picture = pathPicture(store.doc, model);
       if (!staticLayer.split) {
         backgroundVersion++;
@@ -519,6 +519,7 @@ function start(restored: Restored, pathMath: PathMath | null, modelParts: ModelP
       startLaterNow = begin;
       whenIdleAfterLoad(begin);
     });
+    later?.parts.prepareDeferral();
     if (later?.parts.isAnimating(later.animation)) requestRender();
   }
 
@@ -685,6 +686,7 @@ function start(restored: Restored, pathMath: PathMath | null, modelParts: ModelP
           compareAnimation: built.compare.animation,
           staticRebuilds: () => staticLayer.rebuilds,
           staticPending: () => staticLayer.pending,
+          staticHidden: () => staticLayer.hiddenMarkers,
           requestRender,
         });
       }

@@ -1,7 +1,7 @@
 import type { Store } from './document';
 import type { EditorState } from './editor';
 import type { AnimationState } from './motion';
-import type { PathModel } from './path';
+import type { HiddenBox, PathModel } from './path';
 import { CURVE_TOLERANCE_PX, curveTolerance } from './render/curveTolerance';
 import { drawMarkers } from './render/drawMarkers';
 import { screenBudget } from './render/screenBudget';
@@ -24,6 +24,8 @@ export interface PathlabHook extends FrameLog {
   staticRebuilds(): number;
   /** Whether the static layer's redraw is spread over frames and not done yet (staticLayer.ts's `pending`). */
   staticPending(): boolean;
+  /** The static layer's hidden test for the markers (StaticLayer.hiddenMarkers), as the path model was given it. */
+  staticHidden(): HiddenBox | null;
   /** Asks the loop for a frame (a test that changed the animation state by hand, say). */
   requestRender(): void;
   /** drawMarkers itself, for tests that draw markers onto a canvas of their own. */

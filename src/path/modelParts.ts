@@ -17,7 +17,7 @@ import { writeMarkers } from './markers';
 import { allMarkersSteps, markersChangeSteps, writeMarkersSteps } from './markerSteps';
 import type { PathMath } from './pathModel';
 import { resample } from './resample';
-import { markVisibleSegments, viewportMarkers } from './visibleMarkers';
+import { markVisibleSegments, prepareFlags, viewportMarkers } from './visibleMarkers';
 
 /**
  * The functions of MODEL_PARTS, as the path model calls them: a PathMath whose createSpline has every curve
@@ -38,6 +38,7 @@ export interface ModelParts extends PathMath {
   readonly markersChangeSteps: typeof markersChangeSteps;
   readonly markVisibleSegments: typeof markVisibleSegments;
   readonly viewportMarkers: typeof viewportMarkers;
+  readonly prepareFlags: typeof prepareFlags;
 }
 
 export const MODEL_PARTS: ModelParts = {
@@ -55,4 +56,5 @@ export const MODEL_PARTS: ModelParts = {
   markersChangeSteps,
   markVisibleSegments,
   viewportMarkers,
+  prepareFlags,
 };

@@ -111,10 +111,19 @@ export interface PathModel {
   setViewport(rect: WorldRect | null, near?: number): boolean;
   /**
    * What a marker need not be current in while the markers are deferred, besides what is out of the
-   * viewport: the boxes `hidden` calls hidden (null: none). A new test must be a new function. Returns true
-   * when that rewrote markers (`markerRuns` changed).
+   * viewport: the boxes `hidden` calls hidden (null: none). A new test must be a new function. `changed`: a
+   * world rectangle outside which the new test says what the one before said, which also holds every box
+   * that what the next press's point (deferFor) and the points drawn live with it uncover reaches (the static
+   * layer's press: StaticLayer.hiddenChanged); what was worked out for the test before is then kept outside
+   * it. Returns true when that rewrote markers (`markerRuns` changed).
    */
-  setHidden(hidden: HiddenBox | null): boolean;
+  setHidden(hidden: HiddenBox | null, changed?: WorldRect | null): boolean;
+  /**
+   * Works out, while `more()` says there is time, what a press (deferFor) on a path with more than
+   * DEFER_MARKERS markers along it needs of the viewport and the hidden test, so that the press itself costs
+   * what changes near its point: true once done (or nothing to do), false when there is more.
+   */
+  prepareDeferral(more: () => boolean): boolean;
   /**
    * A press on point `index` of a path with more than DEFER_MARKERS markers along it, before it moves: the
    * markers stay as they are, and from now on `markerRuns` counts as current only those a move of that point
@@ -520,10 +529,12 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
       rewriteInView();
       return true;
     },
-    setHidden(next) {
+    setHidden(next, changed = null) {
       if (next === deferred.hidden) return false;
       deferred.hidden = next;
-      deferred.flagsValid = false;
+      // The flags hold outside `changed` (while not deferred, and for one change at a time).
+      if (changed === null || markerRunsView !== null || deferred.stale) deferred.flagsValid = false;
+      deferred.stale = changed;
       settledRuns = null;
       if (markerRunsView === null || doc === null || parts === null) return false;
       rewriteInView();
@@ -533,7 +544,10 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
       const d = doc;
       if (d === null || parts === null || markerRunsView !== null || !d.settings.arcLength) return false;
       if (markers.length / 2 <= DEFER_MARKERS || index < 0 || index >= d.points.length) return false;
-      if (deferred.moving !== index) deferred.flagsValid = false;
+      // Flags worked out with no point moving hold for this one outside what the press uncovered (setHidden's
+      // `changed`, refreshed there), or anywhere when nothing hides markers.
+      const kept = deferred.moving === -1 && (deferred.stale || deferred.hidden === null);
+      if (deferred.moving !== index && !kept) deferred.flagsValid = false;
       deferred.moving = index;
       everyMarker[1] = markers.length / 2;
       const closed = isClosed(d.points.length, d.settings);
@@ -550,6 +564,11 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
       );
       pressedOnly = true;
       return true;
+    },
+    prepareDeferral(more) {
+      const d = doc;
+      if (d === null || parts === null || markerRunsView !== null || !d.settings.arcLength) return true;
+      return markers.length / 2 <= DEFER_MARKERS || parts.prepareFlags(deferred, spline, version, more);
     },
     completeMarkersSteps() {
       const d = doc;

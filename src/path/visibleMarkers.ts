@@ -51,6 +51,32 @@ export function markVisibleSegments(
 }
 
 /**
+ * Refreshes `flags` as markVisibleSegments sets them for the segments of `spline` that may meet the world
+ * rectangle `near`, the others left as they are: a segment is passed over when a box that holds its exact one
+ * (|x(u) − w| ≤ |p| + |q| + |r| on [0, 1]) misses `near`, a few operations each, so that a small rectangle
+ * costs little more than the segments near it.
+ */
+export function markSegmentsNear(
+  spline: Spline,
+  rect: WorldRect,
+  near: WorldRect,
+  flags: Uint8Array,
+  hidden: HiddenBox | null,
+  moving: number,
+): void {
+  const c = spline.coefficients;
+  for (let i = 0; i < spline.segmentCount; i++) {
+    const o = 8 * i;
+    const rx = Math.abs(c[o]!) + Math.abs(c[o + 1]!) + Math.abs(c[o + 2]!);
+    const ry = Math.abs(c[o + 4]!) + Math.abs(c[o + 5]!) + Math.abs(c[o + 6]!);
+    const wx = c[o + 3]!,
+      wy = c[o + 7]!;
+    if (wx + rx < near.left || wx - rx > near.right || wy + ry < near.top || wy - ry > near.bottom) continue;
+    markVisibleSegments(spline, rect, flags, i, i, hidden, moving);
+  }
+}
+
+/**
  * The markers at equal arc-length spacing (marker k at k·step, k = 0 … total − 1) that can lie on the
  * segments flagged in `flags`: for each run of flagged segments [a, b), the markers k with
  * k·step ∈ [distance at a's start, distance at b's start], one more on either side against rounding.
@@ -136,8 +162,10 @@ export function uncoveredRuns(
  * What the path model keeps while the markers along the path are deferred (PathModel.markerRuns): the
  * viewport (null: all of the world), how far apart along the path markers must be to be told apart there
  * (`near`, world px; 0: any), what hides markers and the point moving (HiddenBox), each segment's meeting the
- * viewport (`flags`, valid when `flagsValid`), the buffers of the runs and the stride of the markers current
- * in them (markerStride).
+ * viewport (`flags`, valid when `flagsValid` but for the segments that may meet `stale`, refreshed before they
+ * are next read), the buffers of the runs and the stride of the markers current in them (markerStride), and
+ * how far prepareFlags got: the flags of segments 0 … `prepared.next` − 1 hold for its viewport, hidden test
+ * and path version.
  */
 export interface DeferredMarkers {
   viewport: WorldRect | null;
@@ -147,9 +175,47 @@ export interface DeferredMarkers {
   moving: number;
   flags: Uint8Array;
   flagsValid: boolean;
+  stale?: WorldRect | null;
   runs: Int32Array;
   kept: Int32Array;
   fresh: Int32Array;
+  prepared?: { viewport: WorldRect | null; hidden: HiddenBox | null; version: number; next: number };
+}
+
+/** Segments whose flags prepareFlags works out between two looks at its `more`. */
+const PREPARE_SEGMENTS = 4096;
+
+/**
+ * Works out `d.flags` for every segment of `spline` (path version `version`) with no point moving, ahead of a
+ * press (PathModel.deferFor), a block of segments at a time while `more()` says there is time: true once they
+ * are valid (or need not be: no viewport), false when there is more to do. A call after the viewport, the
+ * hidden test or the path changed starts again.
+ */
+export function prepareFlags(d: DeferredMarkers, spline: Spline, version: number, more: () => boolean): boolean {
+  if (d.viewport === null || (d.flagsValid && d.moving === -1)) return true;
+  const count = spline.segmentCount;
+  const p = (d.prepared ??= { viewport: null, hidden: null, version: -1, next: 0 });
+  if (d.flagsValid || p.viewport !== d.viewport || p.hidden !== d.hidden || p.version !== version) {
+    p.viewport = d.viewport;
+    p.hidden = d.hidden;
+    p.version = version;
+    p.next = 0;
+    d.flagsValid = false;
+  }
+  if (d.flags.length !== count) {
+    d.flags = new Uint8Array(count);
+    p.next = 0;
+  }
+  while (p.next < count) {
+    const to = Math.min(count, p.next + PREPARE_SEGMENTS);
+    markVisibleSegments(spline, d.viewport, d.flags, p.next, to - 1, d.hidden, -1);
+    p.next = to;
+    if (to < count && !more()) return false;
+  }
+  d.flagsValid = true;
+  d.moving = -1;
+  d.stale = null;
+  return true;
 }
 
 /**
@@ -193,9 +259,11 @@ export function viewportMarkers(
   } else if (!d.flagsValid) {
     markVisibleSegments(spline, d.viewport, d.flags, 0, count - 1, d.hidden, d.moving);
     d.flagsValid = true;
-  } else if (last >= first) {
-    markVisibleSegments(spline, d.viewport, d.flags, first, last, d.hidden, d.moving);
+  } else {
+    if (d.stale) markSegmentsNear(spline, d.viewport, d.stale, d.flags, d.hidden, d.moving);
+    if (last >= first) markVisibleSegments(spline, d.viewport, d.flags, first, last, d.hidden, d.moving);
   }
+  d.stale = null;
   if (d.runs.length < count + 3) d.runs = new Int32Array(count + 3);
   const total = markers.length / 2;
   const step = table.length / (density * count);

@@ -11,7 +11,7 @@ import { setScreenTransform, setWorldTransform } from './context';
 import { drawGrid } from './drawGrid';
 import { SNAP_STEPS, type Discs } from './drawMarkers';
 import { drawPath, LIVE_POINT_REACH, pathLayers, type LiveRegion, type PathPicture } from './drawPath';
-import type { HiddenBox } from '../path';
+import type { HiddenBox, WorldRect } from '../path';
 import { OCCLUDER_CELL, OCCLUDER_SHIFT, occluded, type Occluder } from './occluder';
 import { THEME } from './theme';
 
@@ -222,6 +222,9 @@ interface PatchScene {
   readonly live: LiveRegion | null;
 }
 
+/** How far a marker reaches from its centre, device px at `dpr`: its disc and a pixel of anti-aliasing (hiddenUnder). */
+const markerReach = (dpr: number): number => (THEME.markerRadius + 1.5) * dpr;
+
 /**
  * Redraws, for scene `s`, the rectangle its live region's leaving out changes (liveRect; points stamped
  * `stampReach` device px) of the static layer's canvases, each as the whole is drawn there, clipped to it: the
@@ -229,7 +232,10 @@ interface PatchScene {
  * base (background, grid, polygon) and the kept base and curve (`lines`) under them. With `held` (the part of
  * the points canvas that holds points: x0, y0, x1, y1, widened to the rectangle), the region is drawn back in
  * rather than left out (its drag over, where its points are now); `occluder` is then left as it is, which
- * leaves out less than it could (the points only add opacity there).
+ * leaves out less than it could (the points only add opacity there). Returns, when the region was left out, the
+ * world rectangle outside which the hidden test of the points canvas so drawn (hiddenUnder) says what the one
+ * before said, for any box and with the region's point moving: what a marker's box reaches of the blocks the
+ * rectangle uncovered, or of those the live points' stamps reach (PathModel.setHidden's `changed`); null otherwise.
  */
 function patchRect(
   s: PatchScene,
@@ -240,11 +246,11 @@ function patchRect(
   baseCtx: OffscreenCanvasRenderingContext2D,
   lines: OffscreenCanvasRenderingContext2D,
   held: number[] | null,
-): void {
+): WorldRect | null {
   const pic = s.picture;
   const rect = liveRect(pic, s.live!, s.view, s.dpr, base.width, base.height, stampReach);
   const [x0, y0, x1, y1] = rect;
-  if (x1 <= x0 || y1 <= y0) return;
+  if (x1 <= x0 || y1 <= y0) return null;
   const restore = held !== null;
   if (restore) {
     // The moved points may lie beyond the part of the points canvas that held points.
@@ -288,6 +294,19 @@ function patchRect(
   // the heaviest document the first frame after a press then took 22–26 ms, not 29–48 ms.
   points.getImageData(0, 0, 1, 1);
   lines.getImageData(0, 0, 1, 1);
+  if (restore) return null;
+  // The blocks uncovered lie within a block of the rectangle, and so do the live points' stamps with theirs
+  // (they are inside it); a box counts what its markers reach; a pixel more against rounding.
+  const grow = OCCLUDER_CELL + markerReach(s.dpr) + 1;
+  const k = s.dpr * s.view.scale,
+    ox = s.dpr * s.view.offsetX,
+    oy = s.dpr * s.view.offsetY;
+  return {
+    left: (x0 - grow - ox) / k,
+    top: (y0 - grow - oy) / k,
+    right: (x1 + grow - ox) / k,
+    bottom: (y1 + grow - oy) / k,
+  };
 }
 
 /**
@@ -300,17 +319,17 @@ function hiddenUnder(s: PatchScene, opaque: Occluder, stampReach: number): Hidde
   const k = s.dpr * s.view.scale,
     ox = s.dpr * s.view.offsetX,
     oy = s.dpr * s.view.offsetY;
-  const markerReach = (THEME.markerRadius + 1.5) * s.dpr;
+  const reach = markerReach(s.dpr);
   // A moving point's stamp, and those of the points drawn live with it, reach this far into the blocks
   // around them: what they made opaque there is not counted.
   const liveReach = stampReach + OCCLUDER_CELL;
   const { points, closed } = s.picture;
   const n = points.length;
   return (left, top, right, bottom, moving) => {
-    const x0 = k * left + ox - markerReach,
-      y0 = k * top + oy - markerReach,
-      x1 = k * right + ox + markerReach,
-      y1 = k * bottom + oy + markerReach;
+    const x0 = k * left + ox - reach,
+      y0 = k * top + oy - reach,
+      x1 = k * right + ox + reach,
+      y1 = k * bottom + oy + reach;
     for (let d = -LIVE_POINT_REACH; moving >= 0 && d <= LIVE_POINT_REACH; d++) {
       const p = points[closed ? (moving + d + n) % n : moving + d];
       if (!p) continue;

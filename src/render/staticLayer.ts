@@ -1,7 +1,7 @@
 import type { View } from '../view';
 import { setScreenTransform, setWorldTransform, type Ctx2D } from './context';
 import { drawGrid } from './drawGrid';
-import type { HiddenBox } from '../path';
+import type { HiddenBox, WorldRect } from '../path';
 import { createOccluder, type Occluder } from './occluder';
 import {
   DOT_BUDGET,
@@ -74,6 +74,11 @@ export interface StaticLayer {
    * drawn live with it (LIVE_POINT_REACH) cover there. A new function whenever the points are redrawn.
    */
   readonly hiddenMarkers: HiddenBox | null;
+  /**
+   * When `hiddenMarkers` is a press's (patch), the world rectangle outside which it says what the test before
+   * it said (PathModel.setHidden's `changed`); null otherwise.
+   */
+  readonly hiddenChanged: WorldRect | null;
   /** How many times the layer was redrawn (for tests and benchmarks). */
   readonly rebuilds: number;
   /**
@@ -279,6 +284,7 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
   /** How many times the points canvas was drawn: pointsOpaque changes each time. */
   let pointsDrawn = 0;
   let hiddenMarkers: HiddenBox | null = null;
+  let hiddenChanged: WorldRect | null = null;
   /** Whether the last update drew the points on pointsCanvas. */
   let pointsCached = false;
   /**
@@ -371,6 +377,7 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
     pointsRect[3] = Math.min(h, Math.ceil(t.d * y1 + t.f + reach));
     setKey(pointsKey, scene);
     hiddenMarkers = hiddenUnder(scene);
+    hiddenChanged = null;
   }
 
   /**
@@ -427,7 +434,7 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
     const pic = s.picture;
     if (release) copyWhole(linesCtx!, shown);
     else pointsDrawn++;
-    installedNearRect()!.patchRect(
+    hiddenChanged = installedNearRect()!.patchRect(
       release ? { ...s, live: last.live } : s,
       stampReach(s.dpr),
       pointsCtx,
@@ -496,6 +503,9 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
     },
     get hiddenMarkers() {
       return pointsCached ? hiddenMarkers : null;
+    },
+    get hiddenChanged() {
+      return pointsCached ? hiddenChanged : null;
     },
     update(scene) {
       if (!pending && shows(scene)) {

@@ -471,3 +471,42 @@ describe('a size changed during a spread redraw', () => {
     });
   }, 120_000);
 });
+
+describe('the markers a press on a large document counts as current, worked out ahead in idle time', () => {
+  for (const [name, scale] of [
+    ['at the scale of one', 1],
+    ['zoomed out, the points covering most markers', 0.25],
+  ] as const) {
+    it(`are those a look at every segment counts (${name})`, async () => {
+      await withApp(openEditor(), async ({ page, errors }) => {
+        await loadLarge(page);
+        await page.evaluate((scale) => {
+          const h = window.__pathlab!;
+          const p = h.store.doc.points[30_000]!;
+          h.state.view = { scale, offsetX: 400 - scale * p.x, offsetY: 300 - scale * p.y };
+          h.requestRender();
+        }, scale);
+        await layerSettled(page);
+        // What the idle callbacks have not done yet, done now: the press then refreshes only what it uncovers.
+        expect(await page.evaluate(() => window.__pathlab!.model.prepareDeferral(() => true))).toBe(true);
+        const box = (await page.getByLabel('Path editor').boundingBox())!;
+        await page.mouse.move(box.x + 400, box.y + 300);
+        await page.mouse.down();
+        await nextFrames(page);
+        const { kept, full } = await page.evaluate(() => {
+          const h = window.__pathlab!;
+          const kept = Array.from(h.model.markerRuns ?? []);
+          // The same test again, after none: every segment looked at anew.
+          const hidden = h.staticHidden();
+          h.model.setHidden(null);
+          h.model.setHidden(hidden);
+          return { kept, full: Array.from(h.model.markerRuns ?? []) };
+        });
+        expect(kept.length).toBeGreaterThan(0);
+        expect(kept).toEqual(full);
+        await page.mouse.up();
+        expect(errors).toEqual([]);
+      });
+    }, 120_000);
+  }
+});

@@ -607,3 +607,113 @@ describe('the runs deferred markers settled in (settledRuns)', () => {
     expect(model.settledRuns).toEqual(runs);
   });
 });
+
+describe('what a press needs, worked out ahead (prepareDeferral)', () => {
+  const view: WorldRect = { left: -50, top: -50, right: 600, bottom: 600 };
+  const cover: WorldRect = { left: 100, top: 100, right: 300, bottom: 400 };
+  // Point 700 of the serpentine lies at (228, 255); its neighbours 697 … 703 within x 192 … 264, y 255 … 259.
+  /** What a press on point 700 uncovers, and the rectangle that holds it and what its points' stamps reach. */
+  const uncovered: WorldRect = { left: 150, top: 200, right: 310, bottom: 300 };
+  const changed: WorldRect = { left: 140, top: 190, right: 320, bottom: 310 };
+  /**
+   * A points layer's test, counting its calls: a box wholly inside `cover` is hidden, but not one that meets
+   * `open`, nor one within 16 px of the moving point or its three neighbours on either side.
+   */
+  const layer = (doc: PathDocument, open: WorldRect | null) => {
+    const counted = { calls: 0 };
+    const meets = (a: WorldRect, l: number, t: number, r: number, b: number) =>
+      r >= a.left && l <= a.right && b >= a.top && t <= a.bottom;
+    const test: HiddenBox = (l, t, r, b, moving) => {
+      counted.calls++;
+      for (let d = -3; moving >= 0 && d <= 3; d++) {
+        const p = doc.points[moving + d];
+        if (p && meets({ left: p.x - 16, top: p.y - 16, right: p.x + 16, bottom: p.y + 16 }, l, t, r, b)) return false;
+      }
+      if (open !== null && meets(open, l, t, r, b)) return false;
+      return l >= cover.left && r <= cover.right && t >= cover.top && b <= cover.bottom;
+    };
+    return { test, counted };
+  };
+  /** A model of `doc` in `view` whose points layer is `hidden`. */
+  const modelOf = (doc: PathDocument, hidden: HiddenBox): PathModel => {
+    const model = createPathModel(math, MODEL_PARTS);
+    model.update(doc);
+    model.setViewport(view);
+    model.setHidden(hidden);
+    return model;
+  };
+
+  it('a press then refreshes only what it uncovered, and counts the markers a full look counts', () => {
+    const doc = serpentine(1500);
+    const before = layer(doc, null);
+    const model = modelOf(doc, before.test);
+    expect(model.prepareDeferral(() => true)).toBe(true);
+    const after = layer(doc, uncovered);
+    model.setHidden(after.test, changed);
+    expect(model.deferFor(700)).toBe(true);
+    // Each segment's box tested once by a full look; the press tests those near the rectangle alone.
+    expect(after.counted.calls).toBeGreaterThan(0);
+    expect(after.counted.calls).toBeLessThan(300);
+    const fresh = layer(doc, uncovered);
+    const reference = modelOf(doc, fresh.test);
+    expect(reference.deferFor(700)).toBe(true);
+    expect(fresh.counted.calls).toBeGreaterThan(1000);
+    expect(model.markerRuns).toEqual(reference.markerRuns);
+    // What the press uncovered counts: without it, other markers would be current.
+    const stale = modelOf(doc, layer(doc, null).test);
+    stale.deferFor(700);
+    expect(stale.markerRuns).not.toEqual(reference.markerRuns);
+    expectViewportCurrent(model, doc, view, (x, y) => !inRect(x, y, cover) || inRect(x, y, uncovered));
+  });
+
+  it('works in blocks while there is time, and starts again when the viewport changes meanwhile', () => {
+    const doc = serpentine(5000);
+    const model = modelOf(doc, layer(doc, null).test);
+    expect(model.prepareDeferral(() => false)).toBe(false);
+    expect(model.prepareDeferral(() => false)).toBe(true);
+    // Done: nothing left to do.
+    expect(model.prepareDeferral(() => false)).toBe(true);
+    const shifted = { left: 0, top: 0, right: 500, bottom: 500 };
+    model.setViewport(shifted);
+    expect(model.prepareDeferral(() => false)).toBe(false);
+    // The viewport back: what the first block found for the shifted one does not count.
+    model.setViewport(view);
+    while (!model.prepareDeferral(() => false));
+    const after = layer(doc, uncovered);
+    model.setHidden(after.test, changed);
+    model.deferFor(700);
+    expect(after.counted.calls).toBeLessThan(300);
+    const reference = modelOf(doc, layer(doc, uncovered).test);
+    reference.deferFor(700);
+    expect(model.markerRuns).toEqual(reference.markerRuns);
+  });
+
+  it('a hidden test changed without a rectangle, or a second change before a press, makes the press look at everything', () => {
+    const doc = serpentine(1500);
+    for (const second of [false, true]) {
+      const model = modelOf(doc, layer(doc, null).test);
+      model.prepareDeferral(() => true);
+      const after = layer(doc, uncovered);
+      if (second) {
+        model.setHidden(layer(doc, null).test, changed);
+        model.setHidden(after.test, changed);
+      } else model.setHidden(after.test);
+      model.deferFor(700);
+      expect(after.counted.calls).toBeGreaterThan(1000);
+      const reference = modelOf(doc, layer(doc, uncovered).test);
+      reference.deferFor(700);
+      expect(model.markerRuns).toEqual(reference.markerRuns);
+    }
+  });
+
+  it('has nothing to do on a path of few markers, or while the markers are deferred', () => {
+    const small = modelOf(serpentine(200), () => false);
+    expect(small.prepareDeferral(() => true)).toBe(true);
+    const doc = serpentine(1500);
+    const model = modelOf(doc, layer(doc, null).test);
+    model.deferFor(700);
+    const runs = model.markerRuns!.slice();
+    expect(model.prepareDeferral(() => true)).toBe(true);
+    expect(model.markerRuns).toEqual(runs);
+  });
+});
