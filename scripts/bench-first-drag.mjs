@@ -4,7 +4,8 @@
 // grain 256 and density 64), in the test build (scripts/pair-pages.mjs) in headless Chromium. The last point is
 // pressed, moved 100, 60 px in 20 moves and released; from just before the press to 4 s after the release it prints the gaps between
 // frame timestamps over 60 ms (gap@time since the press, ms) and what the playback clock's 100 ms clamp dropped
-// (the sum of each gap's part over 100 ms). Each run opens a fresh browser, so that every drag is a first one.
+// (the sum of each gap's part over 100 ms), how long the press's handling took (its pointerdown listeners) and the
+// tasks over 50 ms. Each run opens a fresh browser, so that every drag is a first one.
 // `npm run bench:heaviest`'s "drag while playing" step drags after zooms and "Fit", in a page already warm.
 import { openPairPages } from './pair-pages.mjs';
 import { LARGE_SPACING, serpentine } from './serpentine.mjs';
@@ -42,6 +43,10 @@ for (let run = 1; run <= RUNS; run++) {
     await page.evaluate(() => {
       window.__gaps = [];
       window.__tasks = [];
+      // The press's handling: from the first listener (window, capture) to the last (window, bubbling).
+      window.__press = [];
+      addEventListener('pointerdown', () => window.__press.push(performance.now()), { capture: true, once: true });
+      addEventListener('pointerdown', () => window.__press.push(performance.now()), { once: true });
       new PerformanceObserver((list) => {
         for (const e of list.getEntries()) window.__tasks.push([e.duration, e.startTime]);
       }).observe({ type: 'longtask' });
@@ -63,15 +68,16 @@ for (let run = 1; run <= RUNS; run++) {
     }
     await page.mouse.up();
     await page.waitForTimeout(4000);
-    const { gaps, tasks } = await page.evaluate(() => {
+    const { gaps, tasks, press } = await page.evaluate(() => {
       window.__done = true;
-      return { gaps: window.__gaps, tasks: window.__tasks };
+      return { gaps: window.__gaps, tasks: window.__tasks, press: window.__press };
     });
     const long = gaps.filter(([g]) => g > 60).map(([g, t]) => `${g.toFixed(0)}@${(t - down).toFixed(0)}`);
     const longest = Math.max(...gaps.map(([g]) => g));
     const lost = gaps.reduce((a, [g]) => a + Math.max(0, g - 100), 0);
     console.log(
       `run ${run}: longest gap ${longest.toFixed(1)} ms, lost to the 100 ms clamp ${lost.toFixed(1)} ms; ` +
+        `press handled in ${(press[1] - press[0]).toFixed(1)} ms; ` +
         `gaps over 60 ms: ${long.join(' ') || 'none'}; tasks over 50 ms: ` +
         tasks.map(([d, t]) => `${d.toFixed(0)}@${(t - down).toFixed(0)}`).join(' '),
     );
