@@ -1,5 +1,6 @@
 // `node scripts/bench-first-drag.mjs [points [grain [density [runs]]]]` (`npm run bench:first-drag`): a page's
-// very first drag while the car plays, right after a large document is imported and before any other input on
+// first import of a large document while the car plays on a short path (the gaps between frames from the import
+// to 2 s after it landed), then its very first drag while the car plays, before any other input on
 // the canvas (default: the heaviest document the schema accepts, 100,000 points of the benchmarks' serpentine at
 // grain 256 and density 64), in the test build (scripts/pair-pages.mjs) in headless Chromium. The last point is
 // pressed, moved 100, 60 px in 20 moves and released; from just before the press to 4 s after the release it prints the gaps between
@@ -18,19 +19,64 @@ const doc = {
   settings: { grain: GRAIN, density: DENSITY },
 };
 const file = { name: 'large.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(doc)) };
-console.log(`${N} points, grain ${GRAIN}, density ${DENSITY}: the first drag while the car plays`);
+console.log(
+  `${N} points, grain ${GRAIN}, density ${DENSITY}: a page's first import and first drag while the car plays`,
+);
 
 for (let run = 1; run <= RUNS; run++) {
   const { pages, close } = await openPairPages(['.']);
   try {
     const page = pages[0];
-    await page.getByLabel('Import', { exact: true }).setInputFiles(file);
+    // The import lands while the car plays on a short path. The file is built in the page beforehand, so that the
+    // task that builds it is not among the gaps.
+    await page.evaluate(() => {
+      const h = window.__pathlab;
+      const points = Array.from({ length: 20 }, (_, i) => ({ x: 100 + 30 * i, y: 200 + (i % 2) * 60 }));
+      h.store.commit({ points, settings: h.store.doc.settings });
+    });
+    await page.getByRole('button', { name: 'Play', exact: true }).click();
+    await page.evaluate((json) => {
+      window.__file = new File([json], 'large.json', { type: 'application/json' });
+    }, file.buffer.toString());
+    await page.waitForTimeout(500);
+    await page.evaluate(() => {
+      window.__landing = [];
+      let prev;
+      const tick = (now) => {
+        if (prev !== undefined) window.__landing.push(now - prev);
+        prev = now;
+        if (!window.__landed) requestAnimationFrame(tick);
+      };
+      requestAnimationFrame(tick);
+    });
+    await (
+      await page.getByLabel('Import', { exact: true }).elementHandle()
+    ).evaluate((el) => {
+      const files = new DataTransfer();
+      files.items.add(window.__file);
+      el.files = files.files;
+      el.dispatchEvent(new Event('change', { bubbles: true }));
+    });
     await page.waitForFunction(
       (n) => window.__pathlab.store.doc.points.length === n && !window.__pathlab.store.pending,
       N,
       { timeout: 300_000 },
     );
     await page.waitForTimeout(2000);
+    const landing = await page.evaluate(() => {
+      window.__landed = true;
+      return window.__landing;
+    });
+    console.log(
+      `run ${run}, the import landing while the car plays: longest gap ${Math.max(...landing).toFixed(1)} ms, ` +
+        `lost to the 100 ms clamp ${landing.reduce((a, g) => a + Math.max(0, g - 100), 0).toFixed(1)} ms; ` +
+        `gaps over 60 ms: ${
+          landing
+            .filter((g) => g > 60)
+            .map((g) => g.toFixed(0))
+            .join(' ') || 'none'
+        }`,
+    );
     const box = await page.getByLabel('Path editor').boundingBox();
     const play = page.getByRole('button', { name: 'Play', exact: true });
     if ((await play.count()) > 0) await play.click();

@@ -4,8 +4,8 @@
 // (scripts/pair-pages.mjs) in headless Chromium: imported through "Import", zoomed in and out with the wheel,
 // framed with "Fit", zoomed while the car plays (the gaps between frames: what the playback clock's 100 ms
 // clamp drops), framed again, its last point dragged and released while the car plays and undone, the same drag
-// with the car paused and undone, the import undone and redone,
-// "Tension" stepped, the page reloaded (the autosave restores it), and a "Share link" of it opened in a fresh
+// with the car paused and undone, the import undone and redone, "Tension" stepped, imported again over a
+// short path while the car plays on it (the gaps while it lands), the page reloaded (the autosave restores it), and a "Share link" of it opened in a fresh
 // page. For each step it prints the main thread's long tasks (the Long Tasks API: tasks over 50 ms) as
 // duration@start ms, start from the step's beginning. The task in which Playwright builds the imported file
 // inside the page, before the input's change event, is left out.
@@ -170,6 +170,31 @@ await phase(
     await page.waitForFunction(() => window.__pathlab.store.doc.settings.tension !== 0.5, undefined, {
       timeout: 60_000,
     });
+  },
+  3000,
+);
+// A short path playing when the heaviest document is imported: the gaps while it lands. The file is built in
+// the page beforehand, so that the task that builds it is not among the gaps.
+await page.evaluate(() => {
+  const h = window.__pathlab;
+  const points = Array.from({ length: 20 }, (_, i) => ({ x: 100 + 30 * i, y: 200 + (i % 2) * 60 }));
+  h.store.commit({ points, settings: h.store.doc.settings });
+});
+await page.waitForFunction(() => window.__pathlab.store.doc.points.length === 20 && !window.__pathlab.store.pending);
+const input = await page.getByLabel('Import', { exact: true }).elementHandle();
+await page.evaluate((json) => {
+  window.__file = new File([json], 'heaviest.json', { type: 'application/json' });
+}, JSON.stringify(doc));
+await whilePlaying(
+  'import while playing',
+  async () => {
+    await input.evaluate((el) => {
+      const files = new DataTransfer();
+      files.items.add(window.__file);
+      el.files = files.files;
+      el.dispatchEvent(new Event('change', { bubbles: true }));
+    });
+    await landed();
   },
   3000,
 );
