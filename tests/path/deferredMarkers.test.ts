@@ -643,6 +643,13 @@ describe('what a press needs, worked out ahead (prepareDeferral)', () => {
     return model;
   };
 
+  /** The runs of a press on point 700 of `model` are those a model that looks at every segment counts. */
+  const expectFullLook = (model: PathModel, doc: PathDocument): void => {
+    const reference = modelOf(doc, layer(doc, uncovered).test);
+    reference.deferFor(700);
+    expect(model.markerRuns).toEqual(reference.markerRuns);
+  };
+
   it('a press then refreshes only what it uncovered, and counts the markers a full look counts', () => {
     const doc = serpentine(1500);
     const before = layer(doc, null);
@@ -683,9 +690,7 @@ describe('what a press needs, worked out ahead (prepareDeferral)', () => {
     model.setHidden(after.test, changed);
     model.deferFor(700);
     expect(after.counted.calls).toBeLessThan(300);
-    const reference = modelOf(doc, layer(doc, uncovered).test);
-    reference.deferFor(700);
-    expect(model.markerRuns).toEqual(reference.markerRuns);
+    expectFullLook(model, doc);
   });
 
   it('a hidden test changed without a rectangle, or a second change before a press, makes the press look at everything', () => {
@@ -700,9 +705,7 @@ describe('what a press needs, worked out ahead (prepareDeferral)', () => {
       } else model.setHidden(after.test);
       model.deferFor(700);
       expect(after.counted.calls).toBeGreaterThan(1000);
-      const reference = modelOf(doc, layer(doc, uncovered).test);
-      reference.deferFor(700);
-      expect(model.markerRuns).toEqual(reference.markerRuns);
+      expectFullLook(model, doc);
     }
   });
 
