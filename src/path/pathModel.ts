@@ -530,10 +530,12 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
       return true;
     },
     setHidden(next, changed = null) {
-      if (next === deferred.hidden) return false;
+      const before = deferred.hidden;
+      if (next === before) return false;
       deferred.hidden = next;
-      // The flags hold outside `changed` (while not deferred, and for one change at a time).
-      if (changed === null || markerRunsView !== null || deferred.stale) deferred.flagsValid = false;
+      // The flags hold outside `changed`: while not deferred, for one change at a time, from a test (not none) that
+      // they were worked out with.
+      if (!changed || !before || markerRunsView !== null || deferred.stale) deferred.flagsValid = false;
       deferred.stale = changed;
       settledRuns = null;
       if (markerRunsView === null || doc === null || parts === null) return false;
