@@ -2,25 +2,14 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { setSettings } from '../../src/document/edits';
 import { movePoint } from '../../src/document/pointEdits';
-import { EMPTY_DOCUMENT, type PathDocument, type Settings } from '../../src/document/types';
+import { EMPTY_DOCUMENT, type PathDocument } from '../../src/document/types';
 import { createPathModel, type PathModel } from '../../src/path/pathModel';
 import { markerRuns, markerStride, segmentMeets, type HiddenBox, type WorldRect } from '../../src/path/visibleMarkers';
 import { createSpline, parameterize } from '../../src/spline';
 import { expectClose } from '../helpers/close';
 import { MODEL_PARTS } from '../../src/path/modelParts';
 import { FULL_MATH as math } from '../helpers/fullMath';
-
-/** A serpentine of `n` points, 40 to a row, 12 px apart (n = 1,500 at density 4: 5,996 markers, beyond the deferral budget). */
-function serpentine(n: number, settings: Partial<Settings> = {}): PathDocument {
-  const points = [];
-  for (let i = 0; i < n; i++) {
-    const row = Math.floor(i / 40);
-    const k = i % 40;
-    const col = row % 2 === 0 ? k : 39 - k;
-    points.push({ x: col * 12, y: row * 15 + (k % 2) * 4 });
-  }
-  return { points, settings: { ...EMPTY_DOCUMENT.settings, ...settings } };
-}
+import { serpentine } from '../helpers/serpentineDocument';
 
 /** The markers a fresh model computes for `doc` in one full recompute. */
 function fullMarkers(doc: PathDocument): Float64Array {

@@ -1,24 +1,12 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { movePoint } from '../../src/document/pointEdits';
-import { EMPTY_DOCUMENT, type PathDocument } from '../../src/document/types';
 import type { Point } from '../../src/spline';
 import { createPathModel } from '../../src/path/pathModel';
 import { MODEL_PARTS } from '../../src/path/modelParts';
 import { markerRuns, markVisibleSegments, type HiddenBox, type WorldRect } from '../../src/path/visibleMarkers';
 import { FULL_MATH as math } from '../helpers/fullMath';
-
-/** A serpentine of `n` points, 40 to a row, 12 px apart. */
-function serpentine(n: number): PathDocument {
-  const points = [];
-  for (let i = 0; i < n; i++) {
-    const row = Math.floor(i / 40);
-    const k = i % 40;
-    const col = row % 2 === 0 ? k : 39 - k;
-    points.push({ x: col * 12, y: row * 15 + (k % 2) * 4 });
-  }
-  return { points, settings: { ...EMPTY_DOCUMENT.settings } };
-}
+import { serpentine } from '../helpers/serpentineDocument';
 
 const meets = (a: WorldRect, l: number, t: number, r: number, b: number): boolean =>
   r >= a.left && l <= a.right && b >= a.top && t <= a.bottom;
