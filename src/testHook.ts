@@ -56,6 +56,8 @@ export interface FrameLog {
    * spreadAfterMs: how long a large document's redraw may take before the next is spread over frames
    * (staticLayer.ts's `staging`). patchPress: whether a press on a large document, and the end of its drag,
    * redraw only what its point's region changes (`staging.patch`), rather than the whole layer.
+   * spreadCurveSamples: beyond how many samples a spread redraw strokes the curve over two frames
+   * (`staging.curveSamples`).
    */
   readonly frameOptions: {
     flush: boolean;
@@ -63,6 +65,7 @@ export interface FrameLog {
     exactDrawing: boolean;
     spreadAfterMs: number;
     patchPress: boolean;
+    spreadCurveSamples: number;
   };
 }
 
@@ -94,6 +97,12 @@ const log: FrameLog = {
     },
     set patchPress(on: boolean) {
       staging.patch = on;
+    },
+    get spreadCurveSamples() {
+      return staging.curveSamples;
+    },
+    set spreadCurveSamples(n: number) {
+      staging.curveSamples = n;
     },
   },
 };

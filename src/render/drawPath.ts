@@ -86,6 +86,14 @@ export interface PathLayers {
    * there are more than DOT_BUDGET on it). Null: the whole canvas.
    */
   readonly within?: readonly [number, number, number, number] | null;
+  /**
+   * Of a curve stroked in software (the static layer of a long path), only segments from … to − 1: the first
+   * part begins the stroke, each later one goes on with the stroke and the run the part before left open on
+   * the same context, and the part that reaches the last segment composites it, so that the parts give the
+   * pixels of one call. A later part whose stroke was not left open for it (a curve drawn meanwhile) draws
+   * from the first segment. Omitted: every segment.
+   */
+  readonly curveRange?: readonly [number, number];
 }
 
 /**
@@ -103,6 +111,7 @@ export function pathLayers(choice: PathLayers): PathLayers {
     hiddenBy: choice.hiddenBy ?? null,
     opaqueInto: choice.opaqueInto,
     within: choice.within ?? null,
+    curveRange: choice.curveRange,
   };
 }
 
@@ -294,10 +303,12 @@ export function drawPath(
     // strokes one huge self-overlapping path far more slowly than many short ones, and round caps hide the seams.
     const raster = budget && part.kind !== 'only' && samples.length / 2 > RASTER_SAMPLES;
     const sink = raster ? curveRaster : ctx;
-    if (raster) curveRaster.begin(ctx, THEME.curve, THEME.curveWidth * dpr);
+    const [from, to] = (raster && layers.curveRange) || [0, segments];
+    const resume = from > 0 && openCurve === ctx;
+    if (raster && !resume) curveRaster.begin(ctx, THEME.curve, THEME.curveWidth * dpr);
     const perRun = raster ? Infinity : Math.max(1, Math.floor(CHUNK / grain));
     let run = 0;
-    let drawing = false;
+    let drawing = resume && openRun;
     const endRun = (): void => {
       simplifier.end();
       if (!raster) ctx.stroke();
@@ -312,7 +323,7 @@ export function drawPath(
           : within !== null && coefficients !== null
             ? nearRect.segmentsNear(coefficients, segments, left, right, top, bottom)
             : null;
-    for (let c = 0, last = -2, count = list ? list.length : segments; c < count; c++) {
+    for (let c = resume ? from : 0, last = -2, count = list ? list.length : Math.min(to, segments); c < count; c++) {
       const i = list ? list[c]! : c;
       if (list && i !== last + 1 && drawing) {
         endRun();
@@ -339,8 +350,12 @@ export function drawPath(
       simplifier.run(samples, 2 * i * grain + 2, 2 * (i + 1) * grain);
       run++;
     }
-    if (drawing) endRun();
-    if (raster) curveRaster.end();
+    openCurve = to < segments ? ctx : null;
+    openRun = drawing;
+    if (!openCurve) {
+      if (drawing) endRun();
+      if (raster) curveRaster.end();
+    }
   }
   if (layers.markers && pic.showMarkers && markers.length > 0 && density > 0) {
     if (!pic.markersAlongPath) {
@@ -487,6 +502,9 @@ const CHUNK = 128;
 /** A curve of more samples than this is stroked in software (strokeRaster.ts) in the static layer. */
 const RASTER_SAMPLES = 2000;
 const curveRaster = createStrokeRaster();
+/** The context whose curve a part (curveRange) left open for the next, and whether with a run open. */
+let openCurve: Ctx2D | null = null;
+let openRun = false;
 /**
  * Control points on the canvas beyond this many are stamped at screen resolution (drawSnappedDots: within an
  * eighth of a device px of their place) rather than resampled one by one.

@@ -122,10 +122,12 @@ export const SPREAD_POINTS = 50_000;
  * A redraw of a document of more than SPREAD_POINTS points, by a layer made with `spread`, is also spread over
  * updates when the last one took longer than `ms` in all: at the fitted view, the heaviest document's full
  * redraw takes 80–150 ms, more than the playback clock's 100 ms clamp (`npm run bench:import` with
- * `100000 256 64`). `patch`: whether a press or a drag's end is drawn by `patch` when it can be. (Mutable for
- * the browser tests, through the test build's hook.)
+ * `100000 256 64`). `patch`: whether a press or a drag's end is drawn by `patch` when it can be. `curveSamples`:
+ * a spread redraw of a curve of more samples than this strokes it over two updates, half the segments in each
+ * (drawPath's curveRange: the same pixels): the heaviest document's 25.6 million took 85–100 ms in one, at its
+ * first import in a page. (Mutable for the browser tests, through the test build's hook.)
  */
-export const staging = { ms: 50, patch: true };
+export const staging = { ms: 50, patch: true, curveSamples: 4_000_000 };
 
 /** What one cached part of the layer was drawn for; `drawn` false: nothing yet. */
 interface PartKey {
@@ -251,7 +253,9 @@ function sizeTo(canvas: OffscreenCanvas, w: number, h: number): void {
  * With `spread` (the app's frames; not a single picture, such as a video's background), a redraw of a large
  * document (SPREAD_POINTS) the layer has not drawn yet, or whose last redraw took longer than `staging.ms`, is
  * spread over up to three updates: the points, then base and curve, then the markers, into a second canvas
- * that replaces the shown one when it is done. Each frame's work then stays under the playback clock's
+ * that replaces the shown one when it is done. A document of more than 2 × `staging.curveSamples` samples has
+ * two more: one that waits a frame when it is new (it lands in a long task of its own), and its curve drawn
+ * over two. Each frame's work then stays under the playback clock's
  * 100 ms clamp. A redraw begun is finished for the scene it began with, so a view that changes every frame
  * is still drawn, a few frames late; not one with a live region or under compare curves, which is drawn
  * whole at once (a drag then redraws the whole layer on every move). A press on such a document (a live
@@ -320,6 +324,21 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
   let shownPoints: StaticScene['picture']['points'] | null = null;
   let wanted: StaticScene | null = null;
   let leftOut: LiveRegion | null = null;
+
+  /** The segment a redraw's curve in two updates is cut at (0: drawn in one). */
+  let halfway = 0;
+
+  /** Strokes segments `range` of `pic`'s curve onto the layer drawn into, for scene `s` (drawPath's curveRange). */
+  function curve(
+    s: StaticScene,
+    pic: StaticScene['picture'],
+    part: PathPart,
+    hiddenBy: Occluder | null,
+    range: readonly [number, number],
+  ): void {
+    setWorldTransform(ctx, s.view, s.dpr);
+    drawPath(ctx, pic, s.view.scale, s.dpr, part, pathLayers({ ...CURVE, hiddenBy, curveRange: range }));
+  }
 
   /** Shows the layer drawn into, and draws into the one shown until now. */
   function swap(): void {
@@ -517,12 +536,12 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
       const wasSplit = split;
       const asked = scene.picture;
       const sameSize = last.width === scene.width && last.height === scene.height && last.dpr === scene.dpr;
-      // Spread over updates: the points (when they have a canvas of their own), then base and curve, then the
-      // markers. A redraw begun is finished for the scene it began with, whatever is asked for meanwhile,
-      // unless a live region begins or ends or an underlay is asked for (then drawn whole at once). A live
-      // region that begins before its point moves (a press) is patched in when it can be (patchable), else
-      // spread too: the shown layer is then the picture still, and the frame draws no live region over it
-      // until the layer without it is done, at once when the point moves first.
+      // Spread over updates: the points (when they have a canvas of their own), then base and curve (the curve
+      // in two halves when long), then the markers. A redraw begun is finished for the scene it began with,
+      // whatever is asked for meanwhile, unless a live region begins or ends or an underlay is asked for (then
+      // drawn whole at once). A live region that begins before its point moves (a press) is patched in when it
+      // can be (patchable), else spread too: the shown layer is then the picture still, and the frame draws no
+      // live region over it until the layer without it is done, at once when the point moves first.
       if (pending && (scene.live !== target.live || scene.underlay)) pending = false;
       if (!pending && patchable(scene, wasSplit)) {
         patch(scene);
@@ -561,6 +580,8 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
           cost = performance.now() - began;
           return true;
         }
+        // A document of that many samples lands in a long task of its own: its redraw starts a frame later.
+        if (pending && asked.points !== shownPoints && asked.samples.length > 2 * staging.curveSamples) return false;
       }
       const s = pending ? target : scene;
       // The point of a live region moved: the layer without it is needed now.
@@ -607,8 +628,13 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
           baseUnderPoints = pointsDrawn;
         }
         copyWhole(ctx, baseCanvas);
-        setWorldTransform(ctx, s.view, s.dpr);
-        drawPath(ctx, pic, s.view.scale, s.dpr, part, hiddenBy ? pathLayers({ ...CURVE, hiddenBy }) : CURVE);
+        // The curve of a path of more than staging.curveSamples samples in two updates, a half in each.
+        halfway = pending && !hurry && pic.samples.length > 2 * staging.curveSamples ? pic.points.length >> 1 : 0;
+        curve(s, pic, part, hiddenBy, [0, halfway || Infinity]);
+        if (halfway && pause(2)) return true;
+      }
+      if (stage < 3) {
+        if (halfway) curve(s, pic, part, hiddenBy, [halfway, Infinity]);
         if (linesCanvas !== null && s.live === null && !splits && cachePoints && pic.points.length > SPREAD_POINTS) {
           // Kept for a press (patch), with the polygon's lengths it starts the dashes from, made now rather than
           // in the press's task.
@@ -617,7 +643,7 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
           const n = pic.points.length;
           if (pic.showPolygon) installedNearRect()?.polygonLengths(pic.points, pic.closed ? n : n - 1);
         }
-        if (pause(2)) return true;
+        if (pause(3)) return true;
       }
       setWorldTransform(ctx, s.view, s.dpr);
       if (!splits) {

@@ -78,6 +78,11 @@ export function createStrokeRaster(): StrokeRaster {
     colour = nextColour;
   }
 
+  /** Clears the part this stroke wrote. */
+  function clear(): void {
+    for (let y = dy0; y < dy1; y++) words!.fill(empty, y * W + dx0, y * W + dx1);
+  }
+
   function capsule(x0: number, y0: number, x1: number, y1: number): void {
     const data = image!.data;
     const reach = half + 0.5;
@@ -118,6 +123,8 @@ export function createStrokeRaster(): StrokeRaster {
 
   return {
     begin(ctx, nextColour, width) {
+      // A stroke begun and never ended (drawPath's curveRange, its last part not drawn) is cleared first.
+      if (target) clear();
       target = ctx;
       const w = ctx.canvas.width;
       const h = ctx.canvas.height;
@@ -156,7 +163,7 @@ export function createStrokeRaster(): StrokeRaster {
       target = null;
       // Cleared now, in the task that wrote it, not at the next begin: after a full redraw of a large path that
       // is most of the canvas, which a press's small redraw would otherwise pay for.
-      for (let y = dy0; y < dy1; y++) words!.fill(empty, y * W + dx0, y * W + dx1);
+      clear();
     },
   };
 }

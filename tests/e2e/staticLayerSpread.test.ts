@@ -510,3 +510,66 @@ describe('the markers a press on a large document counts as current, worked out 
     }, 120_000);
   }
 });
+
+describe('a document of many samples, drawn for the first time', () => {
+  it('waits a frame after it lands and strokes its curve over two frames, into the picture one frame draws', async () => {
+    await withApp(openEditor(), async ({ page, errors }) => {
+      /** Commits 60,100 points anew and returns, frame by frame until its layer is drawn, [pending, rebuilds]. */
+      const landing = (curveSamples: number) =>
+        page.evaluate(
+          ({ points, curveSamples }) =>
+            new Promise<[boolean, number][]>((resolve) => {
+              const h = window.__pathlab!;
+              h.frameOptions.spreadCurveSamples = curveSamples;
+              // Point 30,050, where the curve is cut in two (half its 60,100 points), amid a row in the middle of
+              // the canvas; no markers over the curve.
+              const mid = points[30_050]!;
+              h.state.view = { scale: 3, offsetX: 400 - 3 * mid.x, offsetY: 300 - 3 * mid.y };
+              const seen: [boolean, number][] = [];
+              const stop = h.store.subscribe(() => {
+                if (h.store.doc.points.length !== points.length || h.store.pending) return;
+                stop();
+                const rebuilds = h.staticRebuilds();
+                const tick = () => {
+                  seen.push([h.staticPending(), h.staticRebuilds() - rebuilds]);
+                  if (h.staticRebuilds() === rebuilds) requestAnimationFrame(tick);
+                  else resolve(seen);
+                };
+                requestAnimationFrame(tick);
+              });
+              h.store.commit({ points, settings: { ...h.store.doc.settings, grain: 8, showMarkers: false } });
+            }),
+          { points: longSerpentine(60_100), curveSamples },
+        );
+      // 480,793 samples: under the default, points, then base and curve, then the markers (none).
+      expect(await landing(4_000_000)).toEqual([
+        [true, 0],
+        [true, 0],
+        [false, 1],
+      ]);
+      await page.evaluate(() => {
+        window.__pathlab!.store.commit({ points: [], settings: window.__pathlab!.store.doc.settings });
+      });
+      await nextFrames(page);
+      // Over 2 × 100,000: a frame with the last picture, the points, the curve's two halves, the markers.
+      expect(await landing(100_000)).toEqual([
+        [true, 0],
+        [true, 0],
+        [true, 0],
+        [true, 0],
+        [false, 1],
+      ]);
+      await layerSettled(page);
+      const spread = await canvasPixels(page);
+      await redrawWhole(page);
+      const whole = await canvasPixels(page);
+      const { width, height } = whole;
+      expect(pixelmatch(spread.data, whole.data, null, width, height, { threshold: 0 })).toBe(0);
+      // Not a blank canvas.
+      expect(
+        pixelmatch(whole.data, new Uint8Array(whole.data.length), null, width, height, { threshold: 0 }),
+      ).toBeGreaterThan(10_000);
+      expect(errors).toEqual([]);
+    });
+  }, 120_000);
+});
