@@ -25,13 +25,34 @@ export interface FileActionContext {
   readonly loadShare: () => Promise<typeof import('../document/share') | null>;
 }
 
-/** Opens JSON text as the document (an undoable commit); false, with a message, when it is invalid. */
-export function importText(text: string, source: string, c: FileActionContext): boolean {
-  c.claim();
+/** A frame's time, ms: a parse that took longer is followed by a frame before its document is committed. */
+const FRAME_MS = 16;
+
+/** Resolves after the next frame, or after 100 ms in a page that draws none (a background tab). */
+const nextFrame = (): Promise<void> =>
+  new Promise((resolve) => {
+    requestAnimationFrame(() => {
+      resolve();
+    });
+    setTimeout(resolve, 100);
+  });
+
+/**
+ * Opens JSON text as the document (an undoable commit); false, with a message, when it is invalid. A parse
+ * long enough to be a task of its own (a large document, tens of ms) is followed by a frame first, so that
+ * the commit's first slice of work (PathStore) is not drawn into the same gap between frames.
+ */
+export async function importText(text: string, source: string, c: FileActionContext): Promise<boolean> {
+  const current = c.claim();
+  const began = performance.now();
   const result = parseDocument(text);
   if (!result.ok) {
     c.say(`${source} was not opened: ${result.error} Your path is unchanged.`, 'error');
     return false;
+  }
+  if (performance.now() - began > FRAME_MS) {
+    await nextFrame();
+    if (!current()) return false;
   }
   const note = c.filed();
   if (!c.load(result.doc, true)) return false;
@@ -70,7 +91,7 @@ export async function importFile(file: File, current: () => boolean, c: FileActi
     say(`${source} was not opened: it is not UTF-8 text (${size} bytes). Your path is unchanged.`, 'error');
     return;
   }
-  importText(text, source, c);
+  await importText(text, source, c);
 }
 
 /** Makes a share link of `doc`, shows it in the Share URL box and copies it to the clipboard where allowed. */
