@@ -1,5 +1,6 @@
 import { sampleEqualDistances, type ArcLength, type Spline } from '../spline';
 import { segmentBox } from './segmentBox';
+import { segmentMayMeet } from './segmentBound';
 
 /** A rectangle of the world, px: what the canvas shows, widened by the largest thing drawn there. */
 export interface WorldRect {
@@ -52,9 +53,8 @@ export function markVisibleSegments(
 
 /**
  * Refreshes `flags` as markVisibleSegments sets them for the segments of `spline` that may meet the world
- * rectangle `near`, the others left as they are: a segment is passed over when a box that holds its exact one
- * (|x(u) − w| ≤ |p| + |q| + |r| on [0, 1]) misses `near`, a few operations each, so that a small rectangle
- * costs little more than the segments near it.
+ * rectangle `near` (segmentMayMeet), the others left as they are, so that a small rectangle costs little more
+ * than the segments near it.
  */
 export function markSegmentsNear(
   spline: Spline,
@@ -66,13 +66,9 @@ export function markSegmentsNear(
 ): void {
   const c = spline.coefficients;
   for (let i = 0; i < spline.segmentCount; i++) {
-    const o = 8 * i;
-    const rx = Math.abs(c[o]!) + Math.abs(c[o + 1]!) + Math.abs(c[o + 2]!);
-    const ry = Math.abs(c[o + 4]!) + Math.abs(c[o + 5]!) + Math.abs(c[o + 6]!);
-    const wx = c[o + 3]!,
-      wy = c[o + 7]!;
-    if (wx + rx < near.left || wx - rx > near.right || wy + ry < near.top || wy - ry > near.bottom) continue;
-    markVisibleSegments(spline, rect, flags, i, i, hidden, moving);
+    if (segmentMayMeet(c, i, near.left, near.right, near.top, near.bottom)) {
+      markVisibleSegments(spline, rect, flags, i, i, hidden, moving);
+    }
   }
 }
 

@@ -12,6 +12,7 @@ import { drawGrid } from './drawGrid';
 import { SNAP_STEPS, type Discs } from './drawMarkers';
 import { drawPath, LIVE_POINT_REACH, pathLayers, type LiveRegion, type PathPicture } from './drawPath';
 import type { HiddenBox, WorldRect } from '../path';
+import { segmentMayMeet } from '../path/segmentBound';
 import { OCCLUDER_CELL, OCCLUDER_SHIFT, occluded, type Occluder } from './occluder';
 import { THEME } from './theme';
 
@@ -28,9 +29,8 @@ function nearFor(count: number): Int32Array {
 
 /**
  * The segments of a curve with power-basis `c` (`count` of them) that may meet left … right × top … bottom
- * (world px). A segment is left out when a box that holds its exact one
- * (|x(u) − w| ≤ |p| + |q| + |r| on [0, 1]) misses the rectangle: a few operations each, in a loop of its own,
- * so that a small rectangle costs little more than the segments near it.
+ * (world px, segmentMayMeet): a few operations each, in a loop of its own, so that a small rectangle costs
+ * little more than the segments near it.
  */
 function segmentsNear(
   c: Float64Array,
@@ -42,15 +42,7 @@ function segmentsNear(
 ): Int32Array {
   const out = nearFor(count);
   let m = 0;
-  for (let i = 0; i < count; i++) {
-    const o = 8 * i;
-    const rx = Math.abs(c[o]!) + Math.abs(c[o + 1]!) + Math.abs(c[o + 2]!);
-    const ry = Math.abs(c[o + 4]!) + Math.abs(c[o + 5]!) + Math.abs(c[o + 6]!);
-    const wx = c[o + 3]!,
-      wy = c[o + 7]!;
-    if (wx + rx < left || wx - rx > right || wy + ry < top || wy - ry > bottom) continue;
-    out[m++] = i;
-  }
+  for (let i = 0; i < count; i++) if (segmentMayMeet(c, i, left, right, top, bottom)) out[m++] = i;
   return out.subarray(0, m);
 }
 
