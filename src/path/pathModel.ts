@@ -544,8 +544,7 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
     },
     deferFor(index) {
       const d = doc;
-      if (d === null || parts === null || markerRunsView !== null || !d.settings.arcLength) return false;
-      if (markers.length / 2 <= DEFER_MARKERS || index < 0 || index >= d.points.length) return false;
+      if (d === null || !deferrable(d) || index < 0 || index >= d.points.length) return false;
       // Flags worked out with no point moving hold for this one outside what the press uncovered (setHidden's
       // `changed`, refreshed there), or anywhere when nothing hides markers.
       const kept = deferred.moving === -1 && (deferred.stale || deferred.hidden === null);
@@ -553,7 +552,7 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
       deferred.moving = index;
       everyMarker[1] = markers.length / 2;
       const closed = isClosed(d.points.length, d.settings);
-      markerRunsView = parts.viewportMarkers(
+      markerRunsView = parts!.viewportMarkers(
         deferred,
         spline,
         arc,
@@ -568,9 +567,7 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
       return true;
     },
     prepareDeferral(more) {
-      const d = doc;
-      if (d === null || parts === null || markerRunsView !== null || !d.settings.arcLength) return true;
-      return markers.length / 2 <= DEFER_MARKERS || parts.prepareFlags(deferred, spline, version, more);
+      return doc === null || !deferrable(doc) || parts!.prepareFlags(deferred, spline, version, more);
     },
     completeMarkersSteps() {
       const d = doc;
@@ -656,6 +653,11 @@ export function createPathModel(math: PathMath | null, parts: ModelParts | null 
     markersAlongPath = s.arcLength;
     settle();
     return true;
+  }
+
+  /** Whether a press on a point of `d` defers its markers (deferFor): they are many, along the path, all current. */
+  function deferrable(d: PathDocument): boolean {
+    return parts !== null && markerRunsView === null && d.settings.arcLength && markers.length / 2 > DEFER_MARKERS;
   }
 
   /** Every marker is current now: the runs they were deferred in are kept as settledRuns. */

@@ -129,6 +129,9 @@ export const SPREAD_POINTS = 50_000;
  */
 export const staging = { ms: 50, patch: true, curveSamples: 4_000_000 };
 
+/** Whether a spread redraw of `pic` strokes its curve over two updates (more than `staging.curveSamples` samples). */
+const longCurve = (pic: StaticScene['picture']): boolean => pic.samples.length > 2 * staging.curveSamples;
+
 /** What one cached part of the layer was drawn for; `drawn` false: nothing yet. */
 interface PartKey {
   drawn: boolean;
@@ -328,16 +331,10 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
   /** The segment a redraw's curve in two updates is cut at (0: drawn in one). */
   let halfway = 0;
 
-  /** Strokes segments `range` of `pic`'s curve onto the layer drawn into, for scene `s` (drawPath's curveRange). */
-  function curve(
-    s: StaticScene,
-    pic: StaticScene['picture'],
-    part: PathPart,
-    hiddenBy: Occluder | null,
-    range: readonly [number, number],
-  ): void {
+  /** Strokes segments `range` of scene `s`'s curve onto the layer drawn into (drawPath's curveRange). */
+  function curve(s: StaticScene, part: PathPart, hiddenBy: Occluder | null, range: readonly [number, number]): void {
     setWorldTransform(ctx, s.view, s.dpr);
-    drawPath(ctx, pic, s.view.scale, s.dpr, part, pathLayers({ ...CURVE, hiddenBy, curveRange: range }));
+    drawPath(ctx, s.picture, s.view.scale, s.dpr, part, pathLayers({ ...CURVE, hiddenBy, curveRange: range }));
   }
 
   /** Shows the layer drawn into, and draws into the one shown until now. */
@@ -581,7 +578,7 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
           return true;
         }
         // A document of that many samples lands in a long task of its own: its redraw starts a frame later.
-        if (pending && asked.points !== shownPoints && asked.samples.length > 2 * staging.curveSamples) return false;
+        if (pending && asked.points !== shownPoints && longCurve(asked)) return false;
       }
       const s = pending ? target : scene;
       // The point of a live region moved: the layer without it is needed now.
@@ -629,12 +626,12 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
         }
         copyWhole(ctx, baseCanvas);
         // The curve of a path of more than staging.curveSamples samples in two updates, a half in each.
-        halfway = pending && !hurry && pic.samples.length > 2 * staging.curveSamples ? pic.points.length >> 1 : 0;
-        curve(s, pic, part, hiddenBy, [0, halfway || Infinity]);
+        halfway = pending && !hurry && longCurve(pic) ? pic.points.length >> 1 : 0;
+        curve(s, part, hiddenBy, [0, halfway || Infinity]);
         if (halfway && pause(2)) return true;
       }
       if (stage < 3) {
-        if (halfway) curve(s, pic, part, hiddenBy, [halfway, Infinity]);
+        if (halfway) curve(s, part, hiddenBy, [halfway, Infinity]);
         if (linesCanvas !== null && s.live === null && !splits && cachePoints && pic.points.length > SPREAD_POINTS) {
           // Kept for a press (patch), with the polygon's lengths it starts the dashes from, made now rather than
           // in the press's task.
