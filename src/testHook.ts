@@ -4,6 +4,10 @@ import type { AnimationState } from './motion';
 import type { HiddenBox, PathModel } from './path';
 import { CURVE_TOLERANCE_PX, curveTolerance } from './render/curveTolerance';
 import { drawMarkers } from './render/drawMarkers';
+import { dotStamp } from './render/dotStamp';
+import type { drawSnappedDots } from './render/snappedDots';
+import { THEME } from './render/theme';
+import type { Point } from './spline';
 import { screenBudget } from './render/screenBudget';
 import { staging } from './render/staticLayer';
 
@@ -30,6 +34,22 @@ export interface PathlabHook extends FrameLog {
   requestRender(): void;
   /** drawMarkers itself, for tests that draw markers onto a canvas of their own. */
   readonly drawMarkers: typeof drawMarkers;
+  /**
+   * drawSnappedDots with the app's control-point stamp at `dpr` (its chunk loaded first), every point kept, for
+   * tests that stamp points onto a canvas of their own.
+   */
+  readonly stampPoints: (
+    ctx: OffscreenCanvasRenderingContext2D,
+    points: readonly Point[],
+    dpr: number,
+    range?: Parameters<typeof drawSnappedDots>[7],
+  ) => Promise<void>;
+}
+
+async function stampPoints(...[ctx, points, dpr, range]: Parameters<PathlabHook['stampPoints']>): Promise<void> {
+  const { drawSnappedDots } = await import('./render/snappedDots');
+  const dot = dotStamp(THEME.pointRadius, THEME.point, THEME.pointStroke, 1.5, dpr);
+  drawSnappedDots(ctx, points, () => true, dot, dpr, false, undefined, range);
 }
 
 declare global {
@@ -120,6 +140,6 @@ export function endFrame(ctx: CanvasRenderingContext2D, start: number): void {
 }
 
 /** Publishes the hook, with the frame log, on `window`. */
-export function installTestHook(hook: Omit<PathlabHook, keyof FrameLog | 'drawMarkers'>): void {
-  window.__pathlab = { ...hook, ...log, drawMarkers };
+export function installTestHook(hook: Omit<PathlabHook, keyof FrameLog | 'drawMarkers' | 'stampPoints'>): void {
+  window.__pathlab = { ...hook, ...log, drawMarkers, stampPoints };
 }

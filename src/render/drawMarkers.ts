@@ -96,6 +96,21 @@ export function prepareMarkers(width: number, height: number, colour: string): v
 const EVERY = new Int32Array(2);
 
 /**
+ * The context a part of the markers (drawMarkers' `range`) left its drawing open for, and what the next part
+ * goes on from: the box written so far (x0, y0, x1, y1, device px, exclusive ends) and the last disc's centre,
+ * in device px and in 1/SNAP_STEPS px.
+ */
+let openFor: Ctx2D | null = null;
+type Carried = [x0: number, y0: number, x1: number, y1: number, lx: number, ly: number, lqx: number, lqy: number];
+let carried: Carried = [0, 0, 0, 0, 0, 0, 0, 0];
+
+/** Empties box x0..x1 × y0..y1 (device px, exclusive ends) of `r` again. */
+function clearBox(r: Raster, [x0, y0, x1, y1]: Carried): void {
+  const W = r.canvas.width;
+  for (let y = y0; y < y1; y++) r.words.fill(r.empty, y * W + x0, y * W + x1);
+}
+
+/**
  * Draws round markers of `radius` CSS px in `colour` ('#rrggbb') at the world points `markers` (x/y
  * interleaved), the ones `keep` accepts (all when omitted): a test of the marker index k, or runs ([from, to)
  * index pairs, ascending and disjoint, as PathModel.markerRuns) whose markers alone are visited, so that
@@ -109,7 +124,8 @@ const EVERY = new Int32Array(2);
  * between consecutive markers; 0: none known) puts within a block of it; with `spacing`, the markers after
  * one off the canvas that cannot have reached it yet are passed over unread. With runs and a `stride` > 1,
  * only the markers in them whose index is a multiple of it are read (the others are not current: see
- * PathModel.markerStride).
+ * PathModel.markerStride). With `range`, only markers from … to − 1 (drawPath's range: parts that give the pixels
+ * of one call; to: Infinity for the last part).
  */
 export function drawMarkers(
   ctx: Ctx2D,
@@ -121,12 +137,15 @@ export function drawMarkers(
   hiddenBy?: Occluder | null,
   spacing = 0,
   stride = 1,
+  [first, last]: readonly [number, number] = [0, Infinity],
 ): void {
   const W = ctx.canvas.width;
   const H = ctx.canvas.height;
   const hidden = hiddenBy?.width === W && hiddenBy.height === H ? hiddenBy : null;
+  const resume = first > 0 && openFor === ctx;
+  // A drawing left open and not gone on with (something drawn meanwhile) is emptied first.
+  if (openFor && !resume) clearBox(raster!, carried);
   const r = rasterFor(W, H, colour);
-  const { words, empty } = r;
   const data = r.image.data;
   // The transform's numbers read once: each read of a DOMMatrix attribute is a call into the browser.
   const t = ctx.getTransform();
@@ -141,16 +160,9 @@ export function drawMarkers(
   const inner = discs !== null && hidden !== null && R + 1.5 < CELL ? hidden.inner : null;
   const inner2 = inner !== null ? hidden!.inner2 : null;
   const near = budget ? NEAR : 0;
-  let x0 = W,
-    y0 = H,
-    x1 = 0,
-    y1 = 0;
-  /** The last disc rasterised, device px: a marker within NEAR of it adds (almost) nothing and is skipped. */
-  let lx = -Infinity,
-    ly = -Infinity;
-  /** Where the last disc rasterised was centred, in 1/SNAP_STEPS px. */
-  let lqx = NaN,
-    lqy = NaN;
+  // The box written, the last disc rasterised (device px: a marker within NEAR of it adds (almost) nothing and
+  // is skipped) and where it was centred (1/SNAP_STEPS px): as a part before left them, or none yet.
+  let [x0, y0, x1, y1, lx, ly, lqx, lqy]: Carried = resume ? carried : [W, H, 0, 0, -Infinity, -Infinity, NaN, NaN];
   const count = markers.length / 2;
   const test = typeof keep === 'function' ? keep : null;
   let runs = keep instanceof Int32Array ? keep : null;
@@ -168,8 +180,8 @@ export function drawMarkers(
     runs = EVERY;
   }
   for (let p = 0; p + 1 < runs.length; p += 2) {
-    const to = Math.min(count, runs[p + 1]!);
-    for (let k = Math.max(0, runs[p]!); k < to; k++) {
+    const to = Math.min(count, last, runs[p + 1]!);
+    for (let k = Math.max(resume ? first : 0, runs[p]!); k < to; k++) {
       if (stride > 1 && k % stride !== 0) {
         k += stride - (k % stride);
         if (k >= to) break;
@@ -259,9 +271,11 @@ export function drawMarkers(
       }
     }
   }
-  if (x1 <= x0) return;
+  carried = [x0, y0, x1, y1, lx, ly, lqx, lqy];
+  openFor = last < count ? ctx : null;
+  if (openFor) return;
   blitScratch(ctx, r, x0, y0, x1, y1);
   // Cleared now, in the task that wrote it, not at the next call: after a full redraw of a large path that is
   // most of the canvas, which the first frame of a drag would otherwise pay for.
-  for (let y = y0; y < y1; y++) words.fill(empty, y * W + x0, y * W + x1);
+  clearBox(r, carried);
 }

@@ -10,7 +10,6 @@ import { segmentBox } from '../path/segmentBox';
 import { OCCLUDER_SHIFT, occluded, type Occluder } from './occluder';
 import { curveTolerance } from './curveTolerance';
 import { createPolylineSimplifier } from './polylineSimplifier';
-import { createStrokeRaster } from './strokeRaster';
 import { THEME } from './theme';
 
 /** What the static picture of a path shows: plain data, world px. */
@@ -87,13 +86,15 @@ export interface PathLayers {
    */
   readonly within?: readonly [number, number, number, number] | null;
   /**
-   * Of a curve stroked in software (the static layer of a long path), only segments from … to − 1: the first
-   * part begins the stroke, each later one goes on with the stroke and the run the part before left open on
-   * the same context, and the part that reaches the last segment composites it, so that the parts give the
-   * pixels of one call. A later part whose stroke was not left open for it (a curve drawn meanwhile) draws
-   * from the first segment. Omitted: every segment.
+   * Of what is drawn in software (the static layer of a long path), only a part: segments from … to − 1 of a
+   * curve stroked in software, markers from … to − 1 along the path, or control points stamped at screen
+   * resolution from to − 1 down to from (drawSnappedDots' order). The first part begins the drawing, each
+   * later one goes on with what the part before left open on the same context, and the last part composites
+   * it, so that the parts give the pixels of one call. A later part whose drawing was not left open for it
+   * (something drawn meanwhile) draws from the first. Points stamped one by one are drawn whole by the part
+   * from 0. Omitted: everything.
    */
-  readonly curveRange?: readonly [number, number];
+  readonly range?: readonly [number, number];
 }
 
 /**
@@ -111,7 +112,7 @@ export function pathLayers(choice: PathLayers): PathLayers {
     hiddenBy: choice.hiddenBy ?? null,
     opaqueInto: choice.opaqueInto,
     within: choice.within ?? null,
-    curveRange: choice.curveRange,
+    range: choice.range,
   };
 }
 
@@ -299,13 +300,16 @@ export function drawPath(
     // covers the same pixels as every sample would, up to a few anti-aliasing levels (tests/e2e/curvePicture).
     const tolerance = curveTolerance.devicePx / (scale * dpr);
     // Beyond RASTER_SAMPLES samples (the static layer of a long path) the curve is stroked in software, in one
-    // composite (strokeRaster.ts); else by the context, in runs of about CHUNK samples: a software rasteriser
-    // strokes one huge self-overlapping path far more slowly than many short ones, and round caps hide the seams.
-    const raster = budget && part.kind !== 'only' && samples.length / 2 > RASTER_SAMPLES;
-    const sink = raster ? curveRaster : ctx;
-    const [from, to] = (raster && layers.curveRange) || [0, segments];
+    // composite (strokeRaster.ts, installed with the helpers for large documents: useSnappedDots); else by the
+    // context, in runs of about CHUNK samples: a software rasteriser strokes one huge self-overlapping path far
+    // more slowly than many short ones, and round caps hide the seams.
+    const curveRaster =
+      budget && part.kind !== 'only' && samples.length / 2 > RASTER_SAMPLES ? (nearRect?.curveRaster ?? null) : null;
+    const raster = curveRaster !== null;
+    const sink = curveRaster ?? ctx;
+    const [from, to] = (raster && layers.range) || [0, segments];
     const resume = from > 0 && openCurve === ctx;
-    if (raster && !resume) curveRaster.begin(ctx, THEME.curve, THEME.curveWidth * dpr);
+    if (curveRaster && !resume) curveRaster.begin(ctx, THEME.curve, THEME.curveWidth * dpr);
     const perRun = raster ? Infinity : Math.max(1, Math.floor(CHUNK / grain));
     let run = 0;
     let drawing = resume && openRun;
@@ -354,14 +358,14 @@ export function drawPath(
     openRun = drawing;
     if (!openCurve) {
       if (drawing) endRun();
-      if (raster) curveRaster.end();
+      curveRaster?.end();
     }
   }
   if (layers.markers && pic.showMarkers && markers.length > 0 && density > 0) {
     if (!pic.markersAlongPath) {
       const runs =
         live === null ? undefined : liveMarkerRuns(live.first, live.last, segments, density, part.kind === 'only');
-      drawMarkers(ctx, markers, THEME.markerRadius, THEME.marker, dpr, runs, hidden);
+      drawMarkers(ctx, markers, THEME.markerRadius, THEME.marker, dpr, runs, hidden, 0, 1, layers.range);
     } else if (want(live !== null)) {
       const runs = pic.markerRuns ?? undefined;
       drawMarkers(
@@ -374,6 +378,7 @@ export function drawPath(
         hidden,
         pic.markerSpacing,
         pic.markerStride,
+        layers.range,
       );
     }
   }
@@ -403,11 +408,11 @@ export function drawPath(
         snappedDots(ctx, subset, (k) => want(pointLive(index[k]!)), dot, dpr, onto, layers.opaqueInto);
         return;
       }
-      snappedDots(ctx, points, (i) => want(pointLive(i)), dot, dpr, onto, layers.opaqueInto);
+      snappedDots(ctx, points, (i) => want(pointLive(i)), dot, dpr, onto, layers.opaqueInto, layers.range);
       return;
     }
   }
-  if (layers.points && n > 0) {
+  if (layers.points && n > 0 && !layers.range?.[0]) {
     const dot = dotStamp(THEME.pointRadius, THEME.point, THEME.pointStroke, 1.5, dpr);
     const size = dot.size * px;
     const near = NEAR_POINT * px;
@@ -501,8 +506,7 @@ function samplesBox(samples: Float64Array, first: number, end: number, out: Floa
 const CHUNK = 128;
 /** A curve of more samples than this is stroked in software (strokeRaster.ts) in the static layer. */
 const RASTER_SAMPLES = 2000;
-const curveRaster = createStrokeRaster();
-/** The context whose curve a part (curveRange) left open for the next, and whether with a run open. */
+/** The context whose curve a part (range) left open for the next, and whether with a run open. */
 let openCurve: Ctx2D | null = null;
 let openRun = false;
 /**
@@ -523,7 +527,7 @@ let nearRect: NearRect | null = null;
  * Installs the stamping at screen resolution for paths of more than DOT_BUDGET points on the canvas, and what
  * redraws of a small rectangle of a large path need (nearRect.ts): until then, `within` still draws only what
  * shows there, but after looking at everything. With the latter come the disc tables drawMarkers draws many
- * markers with (until then one by one).
+ * markers with (until then one by one) and the software stroke of a long curve (until then the context's).
  */
 export function useSnappedDots(
   draw: typeof drawSnappedDots,
@@ -542,13 +546,13 @@ export function installedNearRect(): NearRect | null {
 }
 
 /**
- * Makes, for a target of width × height device px, the software rasters a large path draws with (markers,
- * curve, the points once their stamping is installed) ahead of their first use: called while a large document
+ * Makes, for a target of width × height device px, the software rasters a large path draws with (markers;
+ * curve and points once the helpers for large documents are installed) ahead of their first use: called while a large document
  * loads, so that its first frame does not pay for them.
  */
 export function prepareLargeDrawing(width: number, height: number): void {
   prepareMarkers(width, height, THEME.marker);
-  curveRaster.prepare(width, height, THEME.curve);
+  nearRect?.curveRaster.prepare(width, height, THEME.curve);
   prepareDots?.(width, height);
 }
 /** CSS px: a control point this close to the one drawn just before it is not stamped again. */

@@ -3,13 +3,15 @@
  * press): the segments, edges and points near it found in loops of their own, so that it costs little more
  * than what it shows, and the rectangle a live region's leaving out changes, redrawn there. In the chunk of
  * the stamping at screen resolution (snappedDots.ts), and installed with it (useSnappedDots): until it is, a
- * press redraws the whole layer. With them come the markers' hidden test and disc tables (drawMarkers).
+ * press redraws the whole layer. With them come the markers' hidden test and disc tables (drawMarkers), and
+ * the software stroke of a long curve (strokeRaster.ts).
  */
 import type { Point } from '../spline';
 import type { View } from '../view';
 import { setScreenTransform, setWorldTransform } from './context';
 import { drawGrid } from './drawGrid';
 import { SNAP_STEPS, type Discs } from './drawMarkers';
+import { createStrokeRaster } from './strokeRaster';
 import { drawPath, LIVE_POINT_REACH, pathLayers, type LiveRegion, type PathPicture } from './drawPath';
 import type { HiddenBox, WorldRect } from '../path';
 import { segmentMayMeet } from '../path/segmentBound';
@@ -389,5 +391,7 @@ export const NEAR_RECT = {
   patchRect,
   hiddenUnder,
   discsFor,
+  /** The software stroke a long curve is drawn with (drawPath's RASTER_SAMPLES). */
+  curveRaster: createStrokeRaster(),
 };
 export type NearRect = typeof NEAR_RECT;

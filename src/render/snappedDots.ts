@@ -123,6 +123,24 @@ function scratchFor(W: number, H: number): NonNullable<typeof scratch> {
 }
 
 /**
+ * The context a part of the dots (drawSnappedDots' `range`) left its drawing open for, and what the next part
+ * goes on from: the box written so far (x0, y0, x1, y1, device px, exclusive ends) and the last dot's place
+ * (1/STEPS px). The scratch's pixels, opaque bits and block counts stay as that part left them.
+ */
+let openFor: Ctx2D | null = null;
+type Carried = [x0: number, y0: number, x1: number, y1: number, lastX: number, lastY: number];
+let carried: Carried = [0, 0, 0, 0, 0, 0];
+
+/** Empties box x0..x1 × y0..y1 (device px, exclusive ends) of the scratch raster `r` again. */
+function clearBox(r: NonNullable<typeof scratch>, [x0, y0, x1, y1]: Carried): void {
+  const W = r.canvas.width;
+  for (let y = y0; y < y1; y++) {
+    r.words.fill(0, y * W + x0, y * W + x1);
+    r.opaque.fill(0, y * r.stride + (x0 >> 5), y * r.stride + ((x1 + 31) >> 5));
+  }
+}
+
+/**
  * Makes the scratch raster for a target of width × height device px ahead of its first use, and has the
  * browser give its canvas pixels (a one-pixel put): a large document's first frame then does not pay for them.
  */
@@ -145,7 +163,8 @@ export function prepareSnappedDots(width: number, height: number): void {
  * left as it was. With `ontoClear` (the context transparent wherever a dot can land), the raster is put on it
  * instead (putImageData: the same pixels as drawing it over transparent ones, without the composite).
  * `opaqueInto`, when given (for a canvas of the context's size), is set to where the dots left the pixels
- * opaque, for what is drawn under them to leave out (occluder.ts).
+ * opaque, for what is drawn under them to leave out (occluder.ts). With `range`, only the points from to − 1 down
+ * to from (drawPath's range: parts that give the pixels of one call, the last part from 0).
  */
 export function drawSnappedDots(
   ctx: Ctx2D,
@@ -155,6 +174,7 @@ export function drawSnappedDots(
   dpr: number,
   ontoClear = false,
   opaqueInto?: Occluder,
+  [first, last]: readonly [number, number] = [0, Infinity],
 ): void {
   const { stamps, words, spans, half } = variantsFor(dot, dpr);
   const side = 2 * half + 1;
@@ -166,18 +186,17 @@ export function drawSnappedDots(
     tf = t.f;
   const W = ctx.canvas.width;
   const H = ctx.canvas.height;
+  const resume = last < points.length && openFor === ctx;
+  // A drawing left open and not gone on with (something drawn meanwhile) is emptied first.
+  if (openFor && !resume) clearBox(scratch!, carried);
   const r = scratchFor(W, H);
   const data = r.image.data;
   const out = r.words;
   const { opaque, stride, cells, cellStride } = r;
-  cells.fill(0);
-  let x0 = W,
-    y0 = H,
-    x1 = 0,
-    y1 = 0;
-  let lastX = NaN,
-    lastY = NaN;
-  for (let i = points.length - 1; i >= 0; i--) {
+  if (!resume) cells.fill(0);
+  // The box written and the last dot's place: as a part before left them, or none yet.
+  let [x0, y0, x1, y1, lastX, lastY]: Carried = resume ? carried : [W, H, 0, 0, NaN, NaN];
+  for (let i = (resume ? last : points.length) - 1; i >= first; i--) {
     const p = points[i]!;
     const qx = Math.round((ta * p.x + te) * STEPS);
     const qy = Math.round((td * p.y + tf) * STEPS);
@@ -247,6 +266,9 @@ export function drawSnappedDots(
       }
     }
   }
+  carried = [x0, y0, x1, y1, lastX, lastY];
+  openFor = first > 0 ? ctx : null;
+  if (openFor) return;
   if (opaqueInto?.width === W && opaqueInto.height === H) {
     const full = OCCLUDER_CELL * OCCLUDER_CELL;
     for (let k = 0; k < cells.length; k++) opaqueInto.cells[k] = cells[k] === full ? 1 : 0;
@@ -257,8 +279,5 @@ export function drawSnappedDots(
   else blitScratch(ctx, r, x0, y0, x1, y1);
   // Cleared now, in the task that wrote it, not at the next call: after the points of a large path that is most
   // of the canvas, which a press's small redraw would otherwise pay for.
-  for (let y = y0; y < y1; y++) {
-    out.fill(0, y * W + x0, y * W + x1);
-    opaque.fill(0, y * stride + (x0 >> 5), y * stride + ((x1 + 31) >> 5));
-  }
+  clearBox(r, carried);
 }

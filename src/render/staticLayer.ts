@@ -11,6 +11,7 @@ import {
   pathLayers,
   prepareLargeDrawing,
   type LiveRegion,
+  type PathLayers,
   type PathPart,
   type PathPicture,
 } from './drawPath';
@@ -124,13 +125,17 @@ export const SPREAD_POINTS = 50_000;
  * redraw takes 80–150 ms, more than the playback clock's 100 ms clamp (`npm run bench:import` with
  * `100000 256 64`). `patch`: whether a press or a drag's end is drawn by `patch` when it can be. `curveSamples`:
  * a spread redraw of a curve of more samples than this strokes it over two updates, half the segments in each
- * (drawPath's curveRange: the same pixels): the heaviest document's 25.6 million took 85–100 ms in one, at its
+ * (drawPath's range: the same pixels): the heaviest document's 25.6 million took 85–100 ms in one, at its
  * first import in a page. (Mutable for the browser tests, through the test build's hook.)
  */
 export const staging = { ms: 50, patch: true, curveSamples: 4_000_000 };
 
-/** Whether a spread redraw of `pic` strokes its curve over two updates (more than `staging.curveSamples` samples). */
-const longCurve = (pic: StaticScene['picture']): boolean => pic.samples.length > 2 * staging.curveSamples;
+/**
+ * Whether a spread redraw of `pic` strokes its curve and draws its markers over two updates each (more than
+ * `staging.curveSamples` samples; both then in software).
+ */
+const longCurve = (pic: StaticScene['picture']): boolean =>
+  screenBudget.on && installedNearRect() !== null && pic.samples.length > 2 * staging.curveSamples;
 
 /** What one cached part of the layer was drawn for; `drawn` false: nothing yet. */
 interface PartKey {
@@ -255,11 +260,11 @@ function sizeTo(canvas: OffscreenCanvas, w: number, h: number): void {
  *
  * With `spread` (the app's frames; not a single picture, such as a video's background), a redraw of a large
  * document (SPREAD_POINTS) the layer has not drawn yet, or whose last redraw took longer than `staging.ms`, is
- * spread over up to three updates: the points, then base and curve, then the markers, into a second canvas
- * that replaces the shown one when it is done. A document of more than 2 × `staging.curveSamples` samples has
- * two more: one that waits a frame when it is new (it lands in a long task of its own), and its curve drawn
- * over two. Each frame's work then stays under the playback clock's
- * 100 ms clamp. A redraw begun is finished for the scene it began with, so a view that changes every frame
+ * spread over up to four updates: the points in two halves, then base and curve, then the markers, into a
+ * second canvas that replaces the shown one when it is done. A document of more than 2 × `staging.curveSamples`
+ * samples has three more: one that waits a frame when it is new (it lands in a long task of its own), and its
+ * curve and its markers drawn over two each. Each frame's work then stays under the playback clock's 100 ms
+ * clamp. A redraw begun is finished for the scene it began with, so a view that changes every frame
  * is still drawn, a few frames late; not one with a live region or under compare curves, which is drawn
  * whole at once (a drag then redraws the whole layer on every move). A press on such a document (a live
  * region begins, nothing else changed) redraws only the rectangle that leaving the region out changes, in its
@@ -317,7 +322,7 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
   let pending = false;
   /** Whether the redraw last finished was for a scene that has changed since (a spread redraw's). */
   let behind = false;
-  /** The scene a redraw spread over updates draws (copied when it starts), and how far it got: 0, 1 or 2. */
+  /** The scene a redraw spread over updates draws (copied when it starts), and the stage it got to (0 … 5). */
   const target = {} as { -readonly [K in keyof StaticScene]: StaticScene[K] };
   let stage = 0;
   /** How long the redraw under way has taken so far, and the last one in all, ms. */
@@ -328,13 +333,20 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
   let wanted: StaticScene | null = null;
   let leftOut: LiveRegion | null = null;
 
-  /** The segment a redraw's curve in two updates is cut at (0: drawn in one). */
+  /** The segment a redraw's curve in two updates is cut at, and the point its points are (0: drawn in one). */
   let halfway = 0;
+  let dotsHalf = 0;
 
-  /** Strokes segments `range` of scene `s`'s curve onto the layer drawn into (drawPath's curveRange). */
-  function curve(s: StaticScene, part: PathPart, hiddenBy: Occluder | null, range: readonly [number, number]): void {
+  /** Draws part `range` of scene `s`'s `layers` (CURVE or MARKERS) onto the layer drawn into (drawPath's range). */
+  function draw(
+    s: StaticScene,
+    part: PathPart,
+    layers: PathLayers,
+    hiddenBy: Occluder | null,
+    range: readonly [number, number],
+  ): void {
     setWorldTransform(ctx, s.view, s.dpr);
-    drawPath(ctx, s.picture, s.view.scale, s.dpr, part, pathLayers({ ...CURVE, hiddenBy, curveRange: range }));
+    drawPath(ctx, s.picture, s.view.scale, s.dpr, part, pathLayers({ ...layers, hiddenBy, range }));
   }
 
   /** Shows the layer drawn into, and draws into the one shown until now. */
@@ -365,15 +377,24 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
    * Draws the control points onto pointsCanvas, and notes the part they cover: only that part is ever
    * copied from it, so only the part the last points covered needs clearing (a resize clears it all).
    */
-  function drawPoints(scene: StaticScene, part: PathPart, w: number, h: number): void {
-    sizePoints(w, h);
-    pointsDrawn++;
-    pointsCtx.setTransform(1, 0, 0, 1, 0, 0);
-    const [cx0, cy0, cx1, cy1] = pointsRect as [number, number, number, number];
-    if (cx1 > cx0 && cy1 > cy0) pointsCtx.clearRect(cx0, cy0, cx1 - cx0, cy1 - cy0);
+  function drawPoints(
+    scene: StaticScene,
+    part: PathPart,
+    w: number,
+    h: number,
+    range: readonly [number, number],
+  ): void {
+    if (range[1] === Infinity) {
+      sizePoints(w, h);
+      pointsDrawn++;
+      pointsCtx.setTransform(1, 0, 0, 1, 0, 0);
+      const [cx0, cy0, cx1, cy1] = pointsRect as [number, number, number, number];
+      if (cx1 > cx0 && cy1 > cy0) pointsCtx.clearRect(cx0, cy0, cx1 - cx0, cy1 - cy0);
+    }
     setWorldTransform(pointsCtx, scene.view, scene.dpr);
-    const layers = pathLayers({ ...POINTS_ALONE, opaqueInto: pointsOpaque });
+    const layers = pathLayers({ ...POINTS_ALONE, opaqueInto: pointsOpaque, range });
     drawPath(pointsCtx, scene.picture, scene.view.scale, scene.dpr, part, layers);
+    if (range[0] > 0) return;
     // The points' bounding box on the canvas, widened by a stamp's size and a pixel for its resampling.
     let x0 = Infinity,
       y0 = Infinity,
@@ -533,8 +554,8 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
       const wasSplit = split;
       const asked = scene.picture;
       const sameSize = last.width === scene.width && last.height === scene.height && last.dpr === scene.dpr;
-      // Spread over updates: the points (when they have a canvas of their own), then base and curve (the curve
-      // in two halves when long), then the markers. A redraw begun is finished for the scene it began with,
+      // Spread over updates: the points in two halves (when they have a canvas of their own), then base and
+      // curve, then the markers (curve and markers in two halves each when long). A redraw begun is finished for the scene it began with,
       // whatever is asked for meanwhile, unless a live region begins or ends or an underlay is asked for (then
       // drawn whole at once). A live region that begins before its point moves (a press) is patched in when it
       // can be (patchable), else spread too: the shown layer is then the picture still, and the frame draws no
@@ -599,12 +620,22 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
         return pending && !hurry;
       };
       // The points first, when they have a canvas of their own: what is drawn under them then leaves out
-      // what they will cover opaque (composited over it below, or by the frame when split).
-      if (stage === 0 && cachePoints && !sameKey(pointsKey, s, false)) {
-        drawPoints(s, part, w, h);
-        if (pause(1)) return true;
+      // what they will cover opaque (composited over it below, or by the frame when split). Spread with no
+      // live region (a press stamps them in its own task), in two updates: the second half of them first (they
+      // are stamped last to first).
+      if (stage === 0) {
+        dotsHalf = 0;
+        if (cachePoints && !sameKey(pointsKey, s, false)) {
+          dotsHalf = pending && !hurry && !s.live ? pic.points.length >> 1 : 0;
+          drawPoints(s, part, w, h, [dotsHalf, Infinity]);
+          if (pause(dotsHalf ? 1 : 2)) return true;
+        }
       }
-      if (stage < 2) {
+      if (stage === 1) {
+        drawPoints(s, part, w, h, [0, dotsHalf]);
+        if (pause(2)) return true;
+      }
+      if (stage < 3) {
         if (
           !sameKey(baseKey, s, s.underlay != null) ||
           baseHiddenBy !== hiddenBy ||
@@ -627,11 +658,11 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
         copyWhole(ctx, baseCanvas);
         // The curve of a path of more than staging.curveSamples samples in two updates, a half in each.
         halfway = pending && !hurry && longCurve(pic) ? pic.points.length >> 1 : 0;
-        curve(s, part, hiddenBy, [0, halfway || Infinity]);
-        if (halfway && pause(2)) return true;
+        draw(s, part, CURVE, hiddenBy, [0, halfway || Infinity]);
+        if (halfway && pause(3)) return true;
       }
-      if (stage < 3) {
-        if (halfway) curve(s, part, hiddenBy, [halfway, Infinity]);
+      if (stage < 4) {
+        if (halfway) draw(s, part, CURVE, hiddenBy, [halfway, Infinity]);
         if (linesCanvas !== null && s.live === null && !splits && cachePoints && pic.points.length > SPREAD_POINTS) {
           // Kept for a press (patch), with the polygon's lengths it starts the dashes from, made now rather than
           // in the press's task.
@@ -640,12 +671,15 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
           const n = pic.points.length;
           if (pic.showPolygon) installedNearRect()?.polygonLengths(pic.points, pic.closed ? n : n - 1);
         }
-        if (pause(3)) return true;
+        if (pause(4)) return true;
       }
-      setWorldTransform(ctx, s.view, s.dpr);
-      if (!splits) {
-        drawPath(ctx, pic, s.view.scale, s.dpr, part, hiddenBy ? pathLayers({ ...MARKERS, hiddenBy }) : MARKERS);
+      // The markers, of so long a curve in two updates too: a half of them in each.
+      const markersHalf = !splits && halfway && pic.showMarkers ? pic.markers.length >> 2 : 0;
+      if (stage === 4 && markersHalf) {
+        draw(s, part, MARKERS, hiddenBy, [0, markersHalf]);
+        if (pause(5)) return true;
       }
+      if (!splits) draw(s, part, MARKERS, hiddenBy, [markersHalf, Infinity]);
       if (cachePoints) {
         if (!splits) copyPoints(ctx);
       } else {

@@ -123,7 +123,7 @@ export function createStrokeRaster(): StrokeRaster {
 
   return {
     begin(ctx, nextColour, width) {
-      // A stroke begun and never ended (drawPath's curveRange, its last part not drawn) is cleared first.
+      // A stroke begun and never ended (drawPath's range, its last part not drawn) is cleared first.
       if (target) clear();
       target = ctx;
       const w = ctx.canvas.width;

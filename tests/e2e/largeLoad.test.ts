@@ -137,7 +137,7 @@ describe('a large document loads in steps', () => {
     });
   }, 240_000);
 
-  it('a large document is drawn over three frames (points, then curve, then markers) into the picture one frame draws; so is a slow redraw, showing the last picture panned meanwhile', async () => {
+  it('a large document is drawn over four frames (the points in two halves, then curve, then markers) into the picture one frame draws; so is a slow redraw, showing the last picture panned meanwhile', async () => {
     await withApp(openEditor(), async ({ page, errors }) => {
       const canvas = page.getByLabel('Path editor');
       /**
@@ -210,13 +210,13 @@ describe('a large document loads in steps', () => {
       };
       // 60,000 points: more than the layer draws in one frame when it has not drawn them yet.
       const { seen: spread } = await framesAfter(serpentine(60_000));
-      // Its first frame stamps the points only, the second draws the curve, the third the markers; no more.
+      // Its first two frames stamp the points only, half of them each, the third draws the curve, the fourth
+      // the markers; no more.
       expect(rebuildsAt(spread, 1).length).toBeGreaterThan(0);
-      expect(new Set(rebuildsAt(spread, 1))).toEqual(new Set([0]));
-      expect(new Set(rebuildsAt(spread, 2))).toEqual(new Set([0]));
-      expect(new Set(rebuildsAt(spread, 3))).toEqual(new Set([1]));
-      expect(Math.max(...spread.map(([f]) => f))).toBe(3);
-      const inThree = await screenshot();
+      for (const frame of [1, 2, 3]) expect(new Set(rebuildsAt(spread, frame))).toEqual(new Set([0]));
+      expect(new Set(rebuildsAt(spread, 4))).toEqual(new Set([1]));
+      expect(Math.max(...spread.map(([f]) => f))).toBe(4);
+      const inFour = await screenshot();
       // A full redraw of the same points, new view included, is one frame's work when the last was quick
       // enough, and draws the same pixels.
       await page.evaluate(() => (window.__pathlab!.frameOptions.spreadAfterMs = Infinity));
@@ -227,18 +227,18 @@ describe('a large document loads in steps', () => {
       let dark = 0;
       for (let i = 0; i < inOne.data.length; i += 4) if (inOne.data[i]! < 200) dark++;
       expect(dark).toBeGreaterThan(0.02 * width * height);
-      expect(pixelmatch(inThree.data, inOne.data, null, width, height, { threshold: 0 })).toBe(0);
-      // When the last redraw took longer than spreadAfterMs, a pan is drawn over three frames too; meanwhile
+      expect(pixelmatch(inFour.data, inOne.data, null, width, height, { threshold: 0 })).toBe(0);
+      // When the last redraw took longer than spreadAfterMs, a pan is drawn over four frames too; meanwhile
       // the frame shows the last picture moved with the view. Panned back, it is the same picture again.
       await page.evaluate(() => (window.__pathlab!.frameOptions.spreadAfterMs = 0));
       const panned = await framesAfter(null, 30);
       expect(new Set(rebuildsAt(panned.seen, 1))).toEqual(new Set([0]));
-      expect(new Set(rebuildsAt(panned.seen, 3))).toEqual(new Set([1]));
+      expect(new Set(rebuildsAt(panned.seen, 4))).toEqual(new Set([1]));
       expect(panned.moved).toBe(0);
       const back = await framesAfter(null, -30);
-      expect(Math.max(...back.seen.map(([f]) => f))).toBe(3);
-      const inThreeAgain = await screenshot();
-      expect(pixelmatch(inThreeAgain.data, inOne.data, null, width, height, { threshold: 0 })).toBe(0);
+      expect(Math.max(...back.seen.map(([f]) => f))).toBe(4);
+      const inFourAgain = await screenshot();
+      expect(pixelmatch(inFourAgain.data, inOne.data, null, width, height, { threshold: 0 })).toBe(0);
       // Panned during such a redraw, and back: once that redraw is done, the layer is drawn again for the view
       // asked for last.
       await page.evaluate(

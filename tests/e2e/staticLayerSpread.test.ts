@@ -512,17 +512,20 @@ describe('the markers a press on a large document counts as current, worked out 
 });
 
 describe('a document of many samples, drawn for the first time', () => {
-  it('waits a frame after it lands and strokes its curve over two frames, into the picture one frame draws', async () => {
+  it('waits a frame after it lands and draws its points, curve and markers over two frames each, into the picture one frame draws', async () => {
     await withApp(openEditor(), async ({ page, errors }) => {
-      /** Commits 60,100 points anew and returns, frame by frame until its layer is drawn, [pending, rebuilds]. */
-      const landing = (curveSamples: number) =>
+      /**
+       * Commits 60,100 points anew (with markers at density 4 along the path, or none) and returns, frame by
+       * frame until its layer is drawn, [pending, rebuilds].
+       */
+      const landing = (curveSamples: number, markers = false) =>
         page.evaluate(
-          ({ points, curveSamples }) =>
+          ({ points, curveSamples, markers }) =>
             new Promise<[boolean, number][]>((resolve) => {
               const h = window.__pathlab!;
               h.frameOptions.spreadCurveSamples = curveSamples;
-              // Point 30,050, where the curve is cut in two (half its 60,100 points), amid a row in the middle of
-              // the canvas; no markers over the curve.
+              // Point 30,050, where the curve and the points are cut in two (half its 60,100 points), amid a row
+              // in the middle of the canvas.
               const mid = points[30_050]!;
               h.state.view = { scale: 3, offsetX: 400 - 3 * mid.x, offsetY: 300 - 3 * mid.y };
               const seen: [boolean, number][] = [];
@@ -537,38 +540,60 @@ describe('a document of many samples, drawn for the first time', () => {
                 };
                 requestAnimationFrame(tick);
               });
-              h.store.commit({ points, settings: { ...h.store.doc.settings, grain: 8, showMarkers: false } });
+              const settings = h.store.doc.settings;
+              const marked = { showMarkers: markers, density: 4, arcLength: true };
+              h.store.commit({ points, settings: { ...settings, grain: 8, ...marked } });
             }),
-          { points: longSerpentine(60_100), curveSamples },
+          { points: longSerpentine(60_100), curveSamples, markers },
         );
-      // 480,793 samples: under the default, points, then base and curve, then the markers (none).
+      const clear = async () => {
+        await page.evaluate(() => {
+          window.__pathlab!.store.commit({ points: [], settings: window.__pathlab!.store.doc.settings });
+        });
+        await nextFrames(page);
+      };
+      /** The picture the spread redraw ended with is the one a redraw in one frame draws, and not blank. */
+      const expectOneFrame = async () => {
+        await layerSettled(page);
+        const spread = await canvasPixels(page);
+        await redrawWhole(page);
+        const whole = await canvasPixels(page);
+        const { width, height } = whole;
+        expect(pixelmatch(spread.data, whole.data, null, width, height, { threshold: 0 })).toBe(0);
+        expect(
+          pixelmatch(whole.data, new Uint8Array(whole.data.length), null, width, height, { threshold: 0 }),
+        ).toBeGreaterThan(10_000);
+      };
+      // 480,793 samples: under the default, the points' two halves, then base and curve, then the markers (none).
       expect(await landing(4_000_000)).toEqual([
+        [true, 0],
         [true, 0],
         [true, 0],
         [false, 1],
       ]);
-      await page.evaluate(() => {
-        window.__pathlab!.store.commit({ points: [], settings: window.__pathlab!.store.doc.settings });
-      });
-      await nextFrames(page);
-      // Over 2 × 100,000: a frame with the last picture, the points, the curve's two halves, the markers.
+      await clear();
+      // Over 2 × 100,000: a frame with the last picture, the points' two halves, the curve's, the markers (none).
       expect(await landing(100_000)).toEqual([
         [true, 0],
         [true, 0],
         [true, 0],
         [true, 0],
+        [true, 0],
         [false, 1],
       ]);
-      await layerSettled(page);
-      const spread = await canvasPixels(page);
-      await redrawWhole(page);
-      const whole = await canvasPixels(page);
-      const { width, height } = whole;
-      expect(pixelmatch(spread.data, whole.data, null, width, height, { threshold: 0 })).toBe(0);
-      // Not a blank canvas.
-      expect(
-        pixelmatch(whole.data, new Uint8Array(whole.data.length), null, width, height, { threshold: 0 }),
-      ).toBeGreaterThan(10_000);
+      await expectOneFrame();
+      await clear();
+      // With 240,397 markers over the curve, the markers' two halves too.
+      expect(await landing(100_000, true)).toEqual([
+        [true, 0],
+        [true, 0],
+        [true, 0],
+        [true, 0],
+        [true, 0],
+        [true, 0],
+        [false, 1],
+      ]);
+      await expectOneFrame();
       expect(errors).toEqual([]);
     });
   }, 120_000);
