@@ -76,8 +76,9 @@ export interface FrameLog {
    * spreadAfterMs: how long a large document's redraw may take before the next is spread over frames
    * (staticLayer.ts's `staging`). patchPress: whether a press on a large document, and the end of its drag,
    * redraw only what its point's region changes (`staging.patch`), rather than the whole layer.
-   * spreadCurveSamples: beyond how many samples a spread redraw strokes the curve over two frames
-   * (`staging.curveSamples`).
+   * spreadCurveSamples: beyond twice how many samples a spread redraw draws the curve and the markers in slices
+   * (`staging.curveSamples`); spreadSlice: those slices' size and how long an update draws them for
+   * (`staging.slice`, changed in place).
    */
   readonly frameOptions: {
     flush: boolean;
@@ -86,6 +87,7 @@ export interface FrameLog {
     spreadAfterMs: number;
     patchPress: boolean;
     spreadCurveSamples: number;
+    readonly spreadSlice: { ms: number; segments: number; markers: number };
   };
 }
 
@@ -124,6 +126,7 @@ const log: FrameLog = {
     set spreadCurveSamples(n: number) {
       staging.curveSamples = n;
     },
+    spreadSlice: staging.slice,
   },
 };
 

@@ -111,7 +111,7 @@ export const LIVE_POINTS = pathLayers({ lines: false, markers: false, points: tr
 
 /**
  * A layer made with `spread` draws a document of more than this many points that it has not drawn yet (a
- * load, an undo back to it) over two updates: its points first, the rest in the next. The points' stamping
+ * load, an undo back to it) over several updates: its points first (in two), the rest after. The points' stamping
  * and the curve and markers under them each cost about as much on such a document: in one frame, the
  * heaviest document the schema accepts (100,000 points at grain 256 and density 64) took 187 ms, 78 ms of it
  * stamping the points (`node scripts/bench-import.mjs 100000 256 64`). Smaller documents, whose whole redraw
@@ -124,14 +124,21 @@ export const SPREAD_POINTS = 50_000;
  * updates when the last one took longer than `ms` in all: at the fitted view, the heaviest document's full
  * redraw takes 80–150 ms, more than the playback clock's 100 ms clamp (`npm run bench:import` with
  * `100000 256 64`). `patch`: whether a press or a drag's end is drawn by `patch` when it can be. `curveSamples`:
- * a spread redraw of a curve of more samples than this strokes it over two updates, half the segments in each
- * (drawPath's range: the same pixels): the heaviest document's 25.6 million took 85–100 ms in one, at its
- * first import in a page. (Mutable for the browser tests, through the test build's hook.)
+ * a spread redraw of a curve of more than twice this many samples strokes it and draws its markers in slices of
+ * `slice.segments` segments and `slice.markers` markers, as many in each update as it has taken `slice.ms` to
+ * reach (drawPath's range: the same pixels): at the heaviest document's first import in a page, its 25.6
+ * million samples took 85–100 ms in one update, and its 6.4 million markers 88–95 ms, in two halves 60–87 and
+ * 26–73 ms. (Mutable for the browser tests, through the test build's hook.)
  */
-export const staging = { ms: 50, patch: true, curveSamples: 4_000_000 };
+export const staging = {
+  ms: 50,
+  patch: true,
+  curveSamples: 4_000_000,
+  slice: { ms: 40, segments: 8192, markers: 1 << 19 },
+};
 
 /**
- * Whether a spread redraw of `pic` strokes its curve and draws its markers over two updates each (more than
+ * Whether a spread redraw of `pic` strokes its curve and draws its markers in slices (more than twice
  * `staging.curveSamples` samples; both then in software).
  */
 const longCurve = (pic: StaticScene['picture']): boolean =>
@@ -262,9 +269,9 @@ function sizeTo(canvas: OffscreenCanvas, w: number, h: number): void {
  * document (SPREAD_POINTS) the layer has not drawn yet, or whose last redraw took longer than `staging.ms`, is
  * spread over up to four updates: the points in two halves, then base and curve, then the markers, into a
  * second canvas that replaces the shown one when it is done. A document of more than 2 × `staging.curveSamples`
- * samples has three more: one that waits a frame when it is new (it lands in a long task of its own), and its
- * curve and its markers drawn over two each. Each frame's work then stays under the playback clock's 100 ms
- * clamp. A redraw begun is finished for the scene it began with, so a view that changes every frame
+ * samples has more: one that waits a frame when it is new (it lands in a long task of its own), and its curve
+ * and its markers drawn in slices over as many as they take. Each frame's work then stays under the playback
+ * clock's 100 ms clamp. A redraw begun is finished for the scene it began with, so a view that changes every frame
  * is still drawn, a few frames late; not one with a live region or under compare curves, which is drawn
  * whole at once (a drag then redraws the whole layer on every move). A press on such a document (a live
  * region begins, nothing else changed) redraws only the rectangle that leaving the region out changes, in its
@@ -322,7 +329,7 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
   let pending = false;
   /** Whether the redraw last finished was for a scene that has changed since (a spread redraw's). */
   let behind = false;
-  /** The scene a redraw spread over updates draws (copied when it starts), and the stage it got to (0 … 5). */
+  /** The scene a redraw spread over updates draws (copied when it starts), and the stage it got to (0 … 4). */
   const target = {} as { -readonly [K in keyof StaticScene]: StaticScene[K] };
   let stage = 0;
   /** How long the redraw under way has taken so far, and the last one in all, ms. */
@@ -333,9 +340,10 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
   let wanted: StaticScene | null = null;
   let leftOut: LiveRegion | null = null;
 
-  /** The segment a redraw's curve in two updates is cut at, and the point its points are (0: drawn in one). */
-  let halfway = 0;
+  /** The point a redraw's points in two updates are cut at (0: drawn in one). */
   let dotsHalf = 0;
+  /** Where the curve's or the markers' next slice begins (0: none drawn yet). */
+  let sliceFrom = 0;
 
   /** Draws part `range` of scene `s`'s `layers` (CURVE or MARKERS) onto the layer drawn into (drawPath's range). */
   function draw(
@@ -347,6 +355,31 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
   ): void {
     setWorldTransform(ctx, s.view, s.dpr);
     drawPath(ctx, s.picture, s.view.scale, s.dpr, part, pathLayers({ ...layers, hiddenBy, range }));
+  }
+
+  /**
+   * Draws `layers` (CURVE or MARKERS) of scene `s` from sliceFrom on, `step` segments or markers at a time, until
+   * all `count` are drawn (true) or, with `step` finite, an update that began at `began` has taken
+   * `staging.slice.ms` (false: the rest in the next).
+   */
+  function sliced(
+    s: StaticScene,
+    part: PathPart,
+    layers: PathLayers,
+    hiddenBy: Occluder | null,
+    count: number,
+    step: number,
+    began: number,
+  ): boolean {
+    for (;;) {
+      const to = sliceFrom + step;
+      draw(s, part, layers, hiddenBy, [sliceFrom, to < count ? to : Infinity]);
+      sliceFrom = to;
+      if (to >= count) break;
+      if (performance.now() - began > staging.slice.ms) return false;
+    }
+    sliceFrom = 0;
+    return true;
   }
 
   /** Shows the layer drawn into, and draws into the one shown until now. */
@@ -555,7 +588,7 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
       const asked = scene.picture;
       const sameSize = last.width === scene.width && last.height === scene.height && last.dpr === scene.dpr;
       // Spread over updates: the points in two halves (when they have a canvas of their own), then base and
-      // curve, then the markers (curve and markers in two halves each when long). A redraw begun is finished for the scene it began with,
+      // curve, then the markers (curve and markers in slices when long). A redraw begun is finished for the scene it began with,
       // whatever is asked for meanwhile, unless a live region begins or ends or an underlay is asked for (then
       // drawn whole at once). A live region that begins before its point moves (a press) is patched in when it
       // can be (patchable), else spread too: the shown layer is then the picture still, and the frame draws no
@@ -567,6 +600,7 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
       }
       if (!pending) {
         stage = 0;
+        sliceFrom = 0;
         cost = 0;
         pending =
           spread &&
@@ -656,13 +690,14 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
           baseUnderPoints = pointsDrawn;
         }
         copyWhole(ctx, baseCanvas);
-        // The curve of a path of more than staging.curveSamples samples in two updates, a half in each.
-        halfway = pending && !hurry && longCurve(pic) ? pic.points.length >> 1 : 0;
-        draw(s, part, CURVE, hiddenBy, [0, halfway || Infinity]);
-        if (halfway && pause(3)) return true;
+        stage = 3;
       }
-      if (stage < 4) {
-        if (halfway) draw(s, part, CURVE, hiddenBy, [halfway, Infinity]);
+      // The curve of a path of more than 2 × staging.curveSamples samples in slices, as many in each update as
+      // fit in staging.slice.ms (a segment's index is less than the path's number of points).
+      const long = pending && !hurry && longCurve(pic);
+      if (stage === 3) {
+        const segments = long ? staging.slice.segments : Infinity;
+        if (!sliced(s, part, CURVE, hiddenBy, pic.points.length, segments, began)) return pause(3);
         if (linesCanvas !== null && s.live === null && !splits && cachePoints && pic.points.length > SPREAD_POINTS) {
           // Kept for a press (patch), with the polygon's lengths it starts the dashes from, made now rather than
           // in the press's task.
@@ -673,13 +708,9 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
         }
         if (pause(4)) return true;
       }
-      // The markers, of so long a curve in two updates too: a half of them in each.
-      const markersHalf = !splits && halfway && pic.showMarkers ? pic.markers.length >> 2 : 0;
-      if (stage === 4 && markersHalf) {
-        draw(s, part, MARKERS, hiddenBy, [0, markersHalf]);
-        if (pause(5)) return true;
-      }
-      if (!splits) draw(s, part, MARKERS, hiddenBy, [markersHalf, Infinity]);
+      // The markers, of so long a curve in slices too.
+      const markers = long && pic.showMarkers ? staging.slice.markers : Infinity;
+      if (!splits && !sliced(s, part, MARKERS, hiddenBy, pic.markers.length >> 1, markers, began)) return pause(4);
       if (cachePoints) {
         if (!splits) copyPoints(ctx);
       } else {

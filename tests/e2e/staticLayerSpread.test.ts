@@ -512,7 +512,7 @@ describe('the markers a press on a large document counts as current, worked out 
 });
 
 describe('a document of many samples, drawn for the first time', () => {
-  it('waits a frame after it lands and draws its points, curve and markers over two frames each, into the picture one frame draws', async () => {
+  it('waits a frame after it lands, draws its points over two frames and its curve and markers in slices, into the picture one frame draws', async () => {
     await withApp(openEditor(), async ({ page, errors }) => {
       /**
        * Commits 60,100 points anew (with markers at density 4 along the path, or none) and returns, frame by
@@ -524,6 +524,8 @@ describe('a document of many samples, drawn for the first time', () => {
             new Promise<[boolean, number][]>((resolve) => {
               const h = window.__pathlab!;
               h.frameOptions.spreadCurveSamples = curveSamples;
+              // Each slice in a frame of its own: the curve in two, the markers in three.
+              Object.assign(h.frameOptions.spreadSlice, { ms: 0, segments: 30_050, markers: 100_000 });
               // Point 30,050, where the curve and the points are cut in two (half its 60,100 points), amid a row
               // in the middle of the canvas.
               const mid = points[30_050]!;
@@ -572,7 +574,8 @@ describe('a document of many samples, drawn for the first time', () => {
         [false, 1],
       ]);
       await clear();
-      // Over 2 × 100,000: a frame with the last picture, the points' two halves, the curve's, the markers (none).
+      // Over 2 × 100,000: a frame with the last picture, the points' two halves, the curve's two slices, the
+      // markers (none).
       expect(await landing(100_000)).toEqual([
         [true, 0],
         [true, 0],
@@ -583,8 +586,9 @@ describe('a document of many samples, drawn for the first time', () => {
       ]);
       await expectOneFrame();
       await clear();
-      // With 240,397 markers over the curve, the markers' two halves too.
+      // With 240,397 markers over the curve, the markers' three slices too.
       expect(await landing(100_000, true)).toEqual([
+        [true, 0],
         [true, 0],
         [true, 0],
         [true, 0],
