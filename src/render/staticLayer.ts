@@ -134,7 +134,7 @@ export const staging = {
   ms: 50,
   patch: true,
   curveSamples: 4_000_000,
-  slice: { ms: 40, segments: 8192, markers: 1 << 19 },
+  slice: { ms: 40, segments: 4096, markers: 1 << 18 },
 };
 
 /**
