@@ -87,7 +87,7 @@ export interface PathLayers {
   readonly within?: readonly [number, number, number, number] | null;
   /**
    * Of what is drawn in software (the static layer of a long path), only a part: segments from … to − 1 of a
-   * curve stroked in software, markers from … to − 1 along the path, or control points stamped at screen
+   * curve stroked in software, markers from … to − 1, or control points stamped at screen
    * resolution from to − 1 down to from (drawSnappedDots' order). The first part begins the drawing, each
    * later one goes on with what the part before left open on the same context, and the last part composites
    * it, so that the parts give the pixels of one call. A later part whose drawing was not left open for it
@@ -547,8 +547,8 @@ export function installedNearRect(): NearRect | null {
 
 /**
  * Makes, for a target of width × height device px, the software rasters a large path draws with (markers;
- * curve and points once the helpers for large documents are installed) ahead of their first use: called while a large document
- * loads, so that its first frame does not pay for them.
+ * curve and points once the helpers for large documents are installed) ahead of their first use: called while
+ * a large document loads, so that its first frame does not pay for them.
  */
 export function prepareLargeDrawing(width: number, height: number): void {
   prepareMarkers(width, height, THEME.marker);

@@ -127,8 +127,8 @@ export const SPREAD_POINTS = 50_000;
  * a spread redraw of a curve of more than twice this many samples strokes it and draws its markers in slices of
  * `slice.segments` segments and `slice.markers` markers, as many in each update as it has taken `slice.ms` to
  * reach (drawPath's range: the same pixels): at the heaviest document's first import in a page, its 25.6
- * million samples took 85–100 ms in one update, and its 6.4 million markers 88–95 ms, in two halves 60–87 and
- * 26–73 ms. (Mutable for the browser tests, through the test build's hook.)
+ * million samples took 85–100 ms in one update and its 6.4 million markers 88–95 ms, where in slices each update
+ * took 36–56 ms. (Mutable for the browser tests, through the test build's hook.)
  */
 export const staging = {
   ms: 50,
@@ -588,9 +588,9 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
       const asked = scene.picture;
       const sameSize = last.width === scene.width && last.height === scene.height && last.dpr === scene.dpr;
       // Spread over updates: the points in two halves (when they have a canvas of their own), then base and
-      // curve, then the markers (curve and markers in slices when long). A redraw begun is finished for the scene it began with,
-      // whatever is asked for meanwhile, unless a live region begins or ends or an underlay is asked for (then
-      // drawn whole at once). A live region that begins before its point moves (a press) is patched in when it
+      // curve, then the markers (curve and markers in slices when long). A redraw begun is finished for the
+      // scene it began with, whatever is asked for meanwhile, unless a live region begins or ends or an underlay
+      // is asked for (then drawn whole at once). A live region that begins before its point moves (a press) is patched in when it
       // can be (patchable), else spread too: the shown layer is then the picture still, and the frame draws no
       // live region over it until the layer without it is done, at once when the point moves first.
       if (pending && (scene.live !== target.live || scene.underlay)) pending = false;
