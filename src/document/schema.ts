@@ -57,22 +57,29 @@ export { COORDINATE_LIMIT, READ_VERSIONS, validateDocument, type ParseResult } f
  * naming what is wrong and where (e.g. "points[17].x is not a finite number").
  */
 export function parseDocument(input: unknown): ParseResult {
+  if (typeof input !== 'string') return readValue(input);
+  const json = readJson(input);
+  return json.ok ? readValue(json.value) : json;
+}
+
+/**
+ * The first half of parseDocument for JSON text: its size, then JSON.parse. Apart, so that a large file's parse
+ * and its validation (readValue) can be tasks of their own. Never throws.
+ */
+export function readJson(input: string): { ok: true; value: unknown } | { ok: false; error: string } {
+  const bytes = utf8Length(input);
+  if (bytes > MAX_DOCUMENT_BYTES) return { ok: false, error: `The document is ${overSizeLimit(bytes)}.` };
+  if (input.trim() === '') return { ok: false, error: 'The document is empty: expected Pathlab JSON.' };
   try {
-    if (typeof input !== 'string') return validateDocument(input);
-    const bytes = utf8Length(input);
-    if (bytes > MAX_DOCUMENT_BYTES) {
-      return {
-        ok: false,
-        error: `The document is ${overSizeLimit(bytes)}.`,
-      };
-    }
-    if (input.trim() === '') return { ok: false, error: 'The document is empty: expected Pathlab JSON.' };
-    let value: unknown;
-    try {
-      value = JSON.parse(input);
-    } catch (e) {
-      return { ok: false, error: `Not JSON: ${e instanceof Error ? e.message : String(e)}.` };
-    }
+    return { ok: true, value: JSON.parse(input) };
+  } catch (e) {
+    return { ok: false, error: `Not JSON: ${e instanceof Error ? e.message : String(e)}.` };
+  }
+}
+
+/** The second half of parseDocument: an already-parsed JSON value validated. Never throws. */
+export function readValue(value: unknown): ParseResult {
+  try {
     return validateDocument(value);
   } catch (e) {
     // Defensive: validateDocument reads only own data properties, but a hostile object input

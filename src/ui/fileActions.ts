@@ -3,7 +3,7 @@
 // src/ui/persistence.ts, which builds the controls and keeps the rules every arrival follows (claim, file
 // the current work in Recent, load).
 import { MAX_DOCUMENT_BYTES, overSizeLimit, type PathDocument, type Store } from '../document';
-import { parseDocument } from '../document/schema';
+import { readJson, readValue } from '../document/schema';
 import type { MessageLevel } from './panelTypes';
 
 /** Links longer than this may be cut by chat apps and some browsers, characters. */
@@ -38,22 +38,28 @@ const nextFrame = (): Promise<void> =>
   });
 
 /**
- * Opens JSON text as the document (an undoable commit); false, with a message, when it is invalid. A parse
- * long enough to be a task of its own (a large document, tens of ms) is followed by a frame first, so that
- * the commit's first slice of work (PathStore) is not drawn into the same gap between frames.
+ * Opens JSON text as the document (an undoable commit); false, with a message, when it is invalid. The JSON's
+ * parse and its validation (parseDocument's halves), when longer than a frame (a large document, tens of ms
+ * each), are each followed by a frame, so that they and the commit's first slice of work (PathStore) are
+ * drawn into gaps between frames of their own.
  */
 export async function importText(text: string, source: string, c: FileActionContext): Promise<boolean> {
   const current = c.claim();
-  const began = performance.now();
-  const result = parseDocument(text);
+  /** Waits for a frame after work begun at `began` that took longer than one; false when claimed meanwhile. */
+  const breathe = async (began: number): Promise<boolean> => {
+    if (performance.now() - began > FRAME_MS) await nextFrame();
+    return current();
+  };
+  let began = performance.now();
+  const json = readJson(text);
+  if (json.ok && !(await breathe(began))) return false;
+  began = performance.now();
+  const result = json.ok ? readValue(json.value) : json;
   if (!result.ok) {
     c.say(`${source} was not opened: ${result.error} Your path is unchanged.`, 'error');
     return false;
   }
-  if (performance.now() - began > FRAME_MS) {
-    await nextFrame();
-    if (!current()) return false;
-  }
+  if (!(await breathe(began))) return false;
   const note = c.filed();
   if (!c.load(result.doc, true)) return false;
   const n = result.doc.points.length;

@@ -5,6 +5,8 @@ import {
   MAX_DOCUMENT_BYTES,
   VERSION,
   parseDocument,
+  readJson,
+  readValue,
   serialize,
   toSerialized,
   utf8Length,
@@ -260,6 +262,34 @@ describe('parseDocument accepts documents', () => {
     const doc = docOf(valid({ points: [[-0, -0]], settings: { tension: -0 } }));
     expect(Object.is(doc.points[0]!.x, 0)).toBe(true);
     expect(Object.is(doc.settings.tension, 0)).toBe(true);
+  });
+});
+
+describe('readJson and readValue, the halves of parseDocument an import runs as tasks of their own', () => {
+  it('give what parseDocument gives, for documents and for each kind of bad text', () => {
+    const doc: PathDocument = { points: [{ x: 1, y: 2 }], settings: DEFAULT_SETTINGS };
+    const texts = [serialize(doc), '', '   ', '{', '"{}"', '[]', '{"format":"pathlab","version":9}', 'x'.repeat(10)];
+    for (const text of texts) {
+      const json = readJson(text);
+      expect(json.ok ? readValue(json.value) : json, text.slice(0, 40)).toEqual(parseDocument(text));
+    }
+    expect(readJson('{').ok).toBe(false);
+    expect(readValue(JSON.parse(serialize(doc)))).toEqual({ ok: true, doc });
+  });
+
+  it('readValue turns a throw from a hostile value into a message', () => {
+    const hostile = new Proxy(
+      {},
+      {
+        ownKeys: () => {
+          throw new Error('no keys');
+        },
+        getOwnPropertyDescriptor: () => {
+          throw new Error('no keys');
+        },
+      },
+    );
+    expect(readValue(hostile)).toEqual({ ok: false, error: 'The document could not be read: no keys.' });
   });
 });
 
