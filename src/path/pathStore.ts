@@ -3,6 +3,13 @@ import type { PathModel } from './pathModel';
 
 /** Longest stretch of a stepped recompute run in one task, ms: well under the 200 ms a task may take. */
 const SLICE_MS = 30;
+/**
+ * A frame's time, ms. A slice that overran its SLICE_MS by more (one step longer than the rest, as a large
+ * document's first) has the next wait that long, so that the page draws a frame between the two rather than
+ * letting both fall in one gap between frames.
+ */
+const FRAME_MS = 16;
+const pauseAfter = (end: number): number => (performance.now() - end > FRAME_MS ? FRAME_MS : 0);
 
 /** What the path store tells the app besides errors. */
 export interface PathStoreEvents {
@@ -74,7 +81,7 @@ export function createPathStore(
     try {
       while (!(r = current.steps.next()).done) {
         if (performance.now() >= end) {
-          setTimeout(runMarkers, 0, current);
+          setTimeout(runMarkers, pauseAfter(end), current);
           return;
         }
       }
@@ -119,7 +126,7 @@ export function createPathStore(
     try {
       while (!current.steps.next().done) {
         if (performance.now() >= end) {
-          setTimeout(run, 0, current);
+          setTimeout(run, pauseAfter(end), current);
           return;
         }
       }

@@ -28,11 +28,14 @@ export interface FileActionContext {
 /** A frame's time, ms: a parse that took longer is followed by a frame before its document is committed. */
 const FRAME_MS = 16;
 
-/** Resolves after the next frame, or after 100 ms in a page that draws none (a background tab). */
+/**
+ * Resolves in a task after the next frame (not in its animation-frame callbacks, whose work would delay that
+ * frame's paint), or after 100 ms in a page that draws none (a background tab).
+ */
 const nextFrame = (): Promise<void> =>
   new Promise((resolve) => {
     requestAnimationFrame(() => {
-      resolve();
+      setTimeout(resolve, 0);
     });
     setTimeout(resolve, 100);
   });
