@@ -13,6 +13,7 @@ import {
   LIVE_POINTS,
   LIVE_UNDER,
   DOT_BUDGET,
+  RASTER_SAMPLES,
   drawPath,
   drawKeyboardCursor,
   drawSelection,
@@ -50,7 +51,9 @@ let mathEarly: Promise<PathMath | null> | null = null;
 // after the first frame), so that its first frame shows the curve. One of more than DOT_BUDGET points gets
 // its control points' stamping and the model's parts too (otherwise in the chunk loaded after the first
 // frame), so that it is opened in steps and its first frame costs what later ones do; so does one of a curve
-// kind or arc-length method the first stage leaves out (src/path/firstStage.ts).
+// kind or arc-length method the first stage leaves out (src/path/firstStage.ts). One whose curve may have more
+// than RASTER_SAMPLES samples gets the stamping's chunk, which holds the curve's software stroke, before its
+// first frame too.
 void restoreAutosave(localStorageOf, () => {
   mathEarly = import('./path/pathMath').then(
     (m) => m.FIRST_STAGE_MATH,
@@ -61,6 +64,7 @@ void restoreAutosave(localStorageOf, () => {
   let modelParts: ModelParts | null = null;
   const doc = restored.kind === 'restored' ? restored.doc : null;
   const large = doc !== null && doc.points.length > DOT_BUDGET;
+  const stroked = doc !== null && doc.points.length * doc.settings.grain > RASTER_SAMPLES;
   const firstStage = doc !== null && inFirstStage(doc.settings);
   // Failing, a path is opened with its points only (of any kind or method), and its curve follows with the
   // model's parts (startLater, or loadModelParts when that chunk fails); a large path is then opened in one
@@ -71,7 +75,7 @@ void restoreAutosave(localStorageOf, () => {
       mathEarly?.then((m) => {
         pathMath = m;
       }),
-    large &&
+    (large || stroked) &&
       import('./render/snappedDots').then(
         (m) => {
           useSnappedDots(m.drawSnappedDots, m.prepareSnappedDots, m.NEAR_RECT);

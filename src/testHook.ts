@@ -76,7 +76,7 @@ export interface FrameLog {
    * spreadAfterMs: how long a large document's redraw may take before the next is spread over frames
    * (staticLayer.ts's `staging`). patchPress: whether a press on a large document, and the end of its drag,
    * redraw only what its point's region changes (`staging.patch`), rather than the whole layer.
-   * spreadCurveSamples: beyond twice how many samples a spread redraw draws the curve and the markers in slices
+   * spreadCurveSamples: beyond how many samples a spread redraw draws the curve and the markers in slices
    * (`staging.curveSamples`); spreadSlice: those slices' size and how long an update draws them for
    * (`staging.slice`, changed in place).
    */

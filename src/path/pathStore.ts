@@ -5,8 +5,8 @@ import type { PathModel } from './pathModel';
 const SLICE_MS = 30;
 /**
  * A frame's time, ms. A slice that overran its SLICE_MS by more (one step longer than the rest, as a large
- * document's first) has the next wait that long, so that the page draws a frame between the two rather than
- * letting both fall in one gap between frames.
+ * document's first) has the next wait that long, which leaves the page room to draw a frame between the two
+ * rather than both falling in one gap between frames.
  */
 const FRAME_MS = 16;
 const pauseAfter = (end: number): number => (performance.now() - end > FRAME_MS ? FRAME_MS : 0);

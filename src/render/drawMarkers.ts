@@ -142,7 +142,8 @@ export function drawMarkers(
   const W = ctx.canvas.width;
   const H = ctx.canvas.height;
   const hidden = hiddenBy?.width === W && hiddenBy.height === H ? hiddenBy : null;
-  const resume = first > 0 && openFor === ctx;
+  // Gone on with only on the context and raster it was left open on (prepareMarkers may have made a new one).
+  const resume = first > 0 && openFor === ctx && raster!.canvas.width === W && raster!.canvas.height === H;
   // A drawing left open and not gone on with (something drawn meanwhile) is emptied first.
   if (openFor && !resume) clearBox(raster!, carried);
   const r = rasterFor(W, H, colour);

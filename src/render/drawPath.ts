@@ -505,7 +505,7 @@ function samplesBox(samples: Float64Array, first: number, end: number, out: Floa
 /** Samples per stroked run of the curve. */
 const CHUNK = 128;
 /** A curve of more samples than this is stroked in software (strokeRaster.ts) in the static layer. */
-const RASTER_SAMPLES = 2000;
+export const RASTER_SAMPLES = 2000;
 /** The context whose curve a part (range) left open for the next, and whether with a run open. */
 let openCurve: Ctx2D | null = null;
 let openRun = false;

@@ -2,6 +2,7 @@
 export { setWorldTransform } from './context';
 export {
   DOT_BUDGET,
+  RASTER_SAMPLES,
   drawPath,
   drawSelection,
   pathLayers,

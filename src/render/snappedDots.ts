@@ -186,7 +186,8 @@ export function drawSnappedDots(
     tf = t.f;
   const W = ctx.canvas.width;
   const H = ctx.canvas.height;
-  const resume = last < points.length && openFor === ctx;
+  // Gone on with only on the context and scratch it was left open on (prepareSnappedDots may have made another).
+  const resume = last < points.length && openFor === ctx && scratch!.canvas.width === W && scratch!.canvas.height === H;
   // A drawing left open and not gone on with (something drawn meanwhile) is emptied first.
   if (openFor && !resume) clearBox(scratch!, carried);
   const r = scratchFor(W, H);

@@ -10,6 +10,7 @@ import {
   installedNearRect,
   pathLayers,
   prepareLargeDrawing,
+  RASTER_SAMPLES,
   type LiveRegion,
   type PathLayers,
   type PathPart,
@@ -124,9 +125,9 @@ export const SPREAD_POINTS = 50_000;
  * updates when the last one took longer than `ms` in all: at the fitted view, the heaviest document's full
  * redraw takes 80–150 ms, more than the playback clock's 100 ms clamp (`npm run bench:import` with
  * `100000 256 64`). `patch`: whether a press or a drag's end is drawn by `patch` when it can be. `curveSamples`:
- * a spread redraw of a curve of more than twice this many samples strokes it and draws its markers in slices of
- * `slice.segments` segments and `slice.markers` markers, as many in each update as it has taken `slice.ms` to
- * reach (drawPath's range: the same pixels): at the heaviest document's first import in a page, its 25.6
+ * a spread redraw of a curve of more samples than this strokes it and draws its markers in slices of
+ * `slice.segments` segments and `slice.markers` markers, in each update until it has taken `slice.ms` (at
+ * least one slice; drawPath's range: the same pixels): at the heaviest document's first import in a page, its 25.6
  * million samples took 85–100 ms in one update and its 6.4 million markers 88–95 ms, where in slices each update
  * took 36–56 ms. (Mutable for the browser tests, through the test build's hook.)
  */
@@ -138,11 +139,13 @@ export const staging = {
 };
 
 /**
- * Whether a spread redraw of `pic` strokes its curve and draws its markers in slices (more than twice
- * `staging.curveSamples` samples; both then in software).
+ * Whether a spread redraw of `pic` strokes its curve and draws its markers in slices (more than
+ * `staging.curveSamples` samples, x and y interleaved; both then in software).
  */
 const longCurve = (pic: StaticScene['picture']): boolean =>
-  screenBudget.on && installedNearRect() !== null && pic.samples.length > 2 * staging.curveSamples;
+  screenBudget.on &&
+  installedNearRect() !== null &&
+  pic.samples.length > 2 * Math.max(staging.curveSamples, RASTER_SAMPLES);
 
 /** What one cached part of the layer was drawn for; `drawn` false: nothing yet. */
 interface PartKey {
@@ -268,7 +271,7 @@ function sizeTo(canvas: OffscreenCanvas, w: number, h: number): void {
  * With `spread` (the app's frames; not a single picture, such as a video's background), a redraw of a large
  * document (SPREAD_POINTS) the layer has not drawn yet, or whose last redraw took longer than `staging.ms`, is
  * spread over up to four updates: the points in two halves, then base and curve, then the markers, into a
- * second canvas that replaces the shown one when it is done. A document of more than 2 × `staging.curveSamples`
+ * second canvas that replaces the shown one when it is done. A document of more than `staging.curveSamples`
  * samples has more: one that waits a frame when it is new (it lands in a long task of its own), and its curve
  * and its markers drawn in slices over as many as they take. Each frame's work then stays under the playback
  * clock's 100 ms clamp. A redraw begun is finished for the scene it began with, so a view that changes every frame
@@ -418,6 +421,8 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
     range: readonly [number, number],
   ): void {
     if (range[1] === Infinity) {
+      // Not what the canvas holds until the last part is drawn.
+      pointsKey.drawn = false;
       sizePoints(w, h);
       pointsDrawn++;
       pointsCtx.setTransform(1, 0, 0, 1, 0, 0);
@@ -590,9 +595,10 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
       // Spread over updates: the points in two halves (when they have a canvas of their own), then base and
       // curve, then the markers (curve and markers in slices when long). A redraw begun is finished for the
       // scene it began with, whatever is asked for meanwhile, unless a live region begins or ends or an underlay
-      // is asked for (then drawn whole at once). A live region that begins before its point moves (a press) is patched in when it
-      // can be (patchable), else spread too: the shown layer is then the picture still, and the frame draws no
-      // live region over it until the layer without it is done, at once when the point moves first.
+      // is asked for (then drawn whole at once). A live region that begins before its point moves (a press) is
+      // patched in when it can be (patchable), else spread too: the shown layer is then the picture still, and
+      // the frame draws no live region over it until the layer without it is done, at once when the point moves
+      // first.
       if (pending && (scene.live !== target.live || scene.underlay)) pending = false;
       if (!pending && patchable(scene, wasSplit)) {
         patch(scene);
@@ -692,12 +698,14 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
         copyWhole(ctx, baseCanvas);
         stage = 3;
       }
-      // The curve of a path of more than 2 × staging.curveSamples samples in slices, as many in each update as
-      // fit in staging.slice.ms (a segment's index is less than the path's number of points).
+      // The curve of a path of more than staging.curveSamples samples in slices, in each update until it has
+      // taken staging.slice.ms.
       const long = pending && !hurry && longCurve(pic);
       if (stage === 3) {
-        const segments = long ? staging.slice.segments : Infinity;
-        if (!sliced(s, part, CURVE, hiddenBy, pic.points.length, segments, began)) return pause(3);
+        const segments = pic.samples.length >= 4 ? (pic.samples.length / 2 - 1) / pic.grain : 0;
+        if (!sliced(s, part, CURVE, hiddenBy, segments, long ? staging.slice.segments : Infinity, began)) {
+          return pause(3);
+        }
         if (linesCanvas !== null && s.live === null && !splits && cachePoints && pic.points.length > SPREAD_POINTS) {
           // Kept for a press (patch), with the polygon's lengths it starts the dashes from, made now rather than
           // in the press's task.

@@ -155,6 +155,8 @@ export function createStrokeRaster(): StrokeRaster {
       py = ny;
     },
     prepare(width, height, nextColour) {
+      // Not under a stroke left open (drawPath's range): its next part goes on in this buffer.
+      if (target) return;
       allocate(width, height, nextColour);
       rctx!.putImageData(image!, 0, 0, 0, 0, 1, 1);
     },

@@ -1,5 +1,5 @@
-// What Import and Share link do: read a chosen or dropped file (size, UTF-8, then parseDocument) and open
-// it, or make a share link and put it on the clipboard and in the Share URL box. Loaded on first use by
+// What Import and Share link do: read a chosen or dropped file (size, UTF-8, then parseDocument's halves,
+// readJson and readValue) and open it, or make a share link and put it on the clipboard and in the Share URL box. Loaded on first use by
 // src/ui/persistence.ts, which builds the controls and keeps the rules every arrival follows (claim, file
 // the current work in Recent, load).
 import { MAX_DOCUMENT_BYTES, overSizeLimit, type PathDocument, type Store } from '../document';

@@ -266,18 +266,27 @@ describe('parseDocument accepts documents', () => {
 });
 
 describe('readJson and readValue, the halves of parseDocument an import runs as tasks of their own', () => {
-  it('give what parseDocument gives, for documents and for each kind of bad text', () => {
+  it('readJson checks the size and the JSON only; readValue validates what it parsed', () => {
     const doc: PathDocument = { points: [{ x: 1, y: 2 }], settings: DEFAULT_SETTINGS };
-    const texts = [serialize(doc), '', '   ', '{', '"{}"', '[]', '{"format":"pathlab","version":9}', 'x'.repeat(10)];
-    for (const text of texts) {
-      const json = readJson(text);
-      expect(json.ok ? readValue(json.value) : json, text.slice(0, 40)).toEqual(parseDocument(text));
-    }
-    expect(readJson('{').ok).toBe(false);
-    expect(readValue(JSON.parse(serialize(doc)))).toEqual({ ok: true, doc });
+    expect(readJson('')).toEqual({ ok: false, error: 'The document is empty: expected Pathlab JSON.' });
+    expect(readJson('   ')).toEqual({ ok: false, error: 'The document is empty: expected Pathlab JSON.' });
+    const broken = readJson('{');
+    expect(broken.ok).toBe(false);
+    if (!broken.ok) expect(broken.error).toMatch(/^Not JSON: /);
+    const tooBig = readJson(' '.repeat(MAX_DOCUMENT_BYTES + 1));
+    expect(tooBig.ok).toBe(false);
+    if (!tooBig.ok) expect(tooBig.error).toMatch(/^The document is .*over/);
+    // A JSON string is a value like any other: readValue refuses it rather than reading it as text again.
+    expect(readJson('"{}"')).toEqual({ ok: true, value: '{}' });
+    expect(readValue('{}').ok).toBe(false);
+    expect(readJson('[]')).toEqual({ ok: true, value: [] });
+    expect(readValue([]).ok).toBe(false);
+    const json = readJson(serialize(doc));
+    expect(json).toEqual({ ok: true, value: JSON.parse(serialize(doc)) as unknown });
+    if (json.ok) expect(readValue(json.value)).toEqual({ ok: true, doc });
   });
 
-  it('readValue turns a throw from a hostile value into a message', () => {
+  it('a hostile value gives a message, not a throw', () => {
     const hostile = new Proxy(
       {},
       {

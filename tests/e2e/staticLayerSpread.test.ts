@@ -515,17 +515,17 @@ describe('a document of many samples, drawn for the first time', () => {
   it('waits a frame after it lands, draws its points over two frames and its curve and markers in slices, into the picture one frame draws', async () => {
     await withApp(openEditor(), async ({ page, errors }) => {
       /**
-       * Commits 60,100 points anew (with markers at density 4 along the path, or none) and returns, frame by
-       * frame until its layer is drawn, [pending, rebuilds].
+       * Commits 60,100 points anew (with markers at density 4 along the path, or none; of a curve kind, or the
+       * one in hand) and returns, frame by frame until its layer is drawn, [pending, rebuilds].
        */
-      const landing = (curveSamples: number, markers = false) =>
+      const landing = (curveSamples: number, { markers = false, kind = '', segments = 30_050 } = {}) =>
         page.evaluate(
-          ({ points, curveSamples, markers }) =>
+          ({ points, curveSamples, markers, kind, segments }) =>
             new Promise<[boolean, number][]>((resolve) => {
               const h = window.__pathlab!;
               h.frameOptions.spreadCurveSamples = curveSamples;
-              // Each slice in a frame of its own: the curve in two, the markers in three.
-              Object.assign(h.frameOptions.spreadSlice, { ms: 0, segments: 30_050, markers: 100_000 });
+              // Each slice in a frame of its own: the curve in two (of 60,099 segments), the markers in three.
+              Object.assign(h.frameOptions.spreadSlice, { ms: -1, segments, markers: 100_000 });
               // Point 30,050, where the curve and the points are cut in two (half its 60,100 points), amid a row
               // in the middle of the canvas.
               const mid = points[30_050]!;
@@ -544,9 +544,10 @@ describe('a document of many samples, drawn for the first time', () => {
               });
               const settings = h.store.doc.settings;
               const marked = { showMarkers: markers, density: 4, arcLength: true };
-              h.store.commit({ points, settings: { ...settings, grain: 8, ...marked } });
+              const kinds = kind ? { kind: kind as typeof settings.kind } : {};
+              h.store.commit({ points, settings: { ...settings, grain: 8, ...marked, ...kinds } });
             }),
-          { points: longSerpentine(60_100), curveSamples, markers },
+          { points: longSerpentine(60_100), curveSamples, markers, kind, segments },
         );
       const clear = async () => {
         await page.evaluate(() => {
@@ -566,37 +567,23 @@ describe('a document of many samples, drawn for the first time', () => {
           pixelmatch(whole.data, new Uint8Array(whole.data.length), null, width, height, { threshold: 0 }),
         ).toBeGreaterThan(10_000);
       };
+      /** `under` frames of a redraw under way, then the one that ends it. */
+      const frames = (under: number) => [...Array.from({ length: under }, () => [true, 0]), [false, 1]];
       // 480,793 samples: under the default, the points' two halves, then base and curve, then the markers (none).
-      expect(await landing(4_000_000)).toEqual([
-        [true, 0],
-        [true, 0],
-        [true, 0],
-        [false, 1],
-      ]);
+      expect(await landing(4_000_000)).toEqual(frames(3));
       await clear();
-      // Over 2 × 100,000: a frame with the last picture, the points' two halves, the curve's two slices, the
+      // Over 100,000 samples: a frame with the last picture, the points' two halves, the curve's two slices, the
       // markers (none).
-      expect(await landing(100_000)).toEqual([
-        [true, 0],
-        [true, 0],
-        [true, 0],
-        [true, 0],
-        [true, 0],
-        [false, 1],
-      ]);
+      expect(await landing(100_000)).toEqual(frames(5));
       await expectOneFrame();
       await clear();
       // With 240,397 markers over the curve, the markers' three slices too.
-      expect(await landing(100_000, true)).toEqual([
-        [true, 0],
-        [true, 0],
-        [true, 0],
-        [true, 0],
-        [true, 0],
-        [true, 0],
-        [true, 0],
-        [false, 1],
-      ]);
+      expect(await landing(100_000, { markers: true })).toEqual(frames(7));
+      await expectOneFrame();
+      await clear();
+      // Bézier: 20,033 segments of 60,100 points, in slices of 10,000 (the last reaching the end of the curve,
+      // not of the points).
+      expect(await landing(100_000, { kind: 'bezier', segments: 10_000 })).toEqual(frames(6));
       await expectOneFrame();
       expect(errors).toEqual([]);
     });
