@@ -272,8 +272,9 @@ function sizeTo(canvas: OffscreenCanvas, w: number, h: number): void {
  * document (SPREAD_POINTS) the layer has not drawn yet, or whose last redraw took longer than `staging.ms`, is
  * spread over up to four updates: the points in two halves, then base and curve, then the markers, into a
  * second canvas that replaces the shown one when it is done. A document of more than `staging.curveSamples`
- * samples has more: one that waits a frame when it is new (it lands in a long task of its own), and its curve
- * and its markers drawn in slices over as many as they take. Each frame's work then stays under the playback
+ * samples is spread whenever it is redrawn (a redo back to it may find its points cached and its last redraw
+ * cheap, a small document's), over more: one that waits a frame when it is new (it lands in a long task of its
+ * own), and its curve and its markers drawn in slices over as many as they take. Each frame's work then stays under the playback
  * clock's 100 ms clamp. A redraw begun is finished for the scene it began with, so a view that changes every frame
  * is still drawn, a few frames late; not one with a live region or under compare curves, which is drawn
  * whole at once (a drag then redraws the whole layer on every move). A press on such a document (a live
@@ -612,7 +613,7 @@ export function createStaticLayer({ spread = false }: { readonly spread?: boolea
           spread &&
           !scene.underlay &&
           asked.points.length > SPREAD_POINTS &&
-          (asked.points !== pointsKey.points || lastCost > staging.ms) &&
+          (asked.points !== pointsKey.points || lastCost > staging.ms || longCurve(asked)) &&
           (scene.live === null
             ? // A split layer (a live region just ended) needs what the frame drew over it, below.
               !wasSplit || sameSize

@@ -559,6 +559,8 @@ describe('a document of many samples, drawn for the first time', () => {
       const expectOneFrame = async () => {
         await layerSettled(page);
         const spread = await canvasPixels(page);
+        // (A document of more samples than spreadCurveSamples is spread whenever it is redrawn.)
+        await page.evaluate(() => (window.__pathlab!.frameOptions.spreadCurveSamples = Infinity));
         await redrawWhole(page);
         const whole = await canvasPixels(page);
         const { width, height } = whole;
