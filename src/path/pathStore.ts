@@ -4,11 +4,11 @@ import type { PathModel } from './pathModel';
 /** Longest stretch of a stepped recompute run in one task, ms: well under the 200 ms a task may take. */
 const SLICE_MS = 30;
 /**
- * A frame's time, ms. A slice that overran its SLICE_MS by more (one step longer than the rest, as a large
+ * A frame's time, ms (at 60 Hz, rounded down). A slice that overran its SLICE_MS by more (one step longer than the rest, as a large
  * document's first) has the next wait that long, which leaves the page room to draw a frame between the two
  * rather than both falling in one gap between frames.
  */
-const FRAME_MS = 16;
+export const FRAME_MS = 16;
 const pauseAfter = (end: number): number => (performance.now() - end > FRAME_MS ? FRAME_MS : 0);
 
 /** What the path store tells the app besides errors. */

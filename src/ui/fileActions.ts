@@ -1,9 +1,10 @@
 // What Import and Share link do: read a chosen or dropped file (size, UTF-8, then parseDocument's halves,
-// readJson and readValue) and open it, or make a share link and put it on the clipboard and in the Share URL box. Loaded on first use by
-// src/ui/persistence.ts, which builds the controls and keeps the rules every arrival follows (claim, file
-// the current work in Recent, load).
+// readJson and readValue) and open it, or make a share link and put it on the clipboard and in the Share URL
+// box. Loaded on first use by src/ui/persistence.ts, which builds the controls and keeps the rules every
+// arrival follows (claim, file the current work in Recent, load).
 import { MAX_DOCUMENT_BYTES, overSizeLimit, type PathDocument, type Store } from '../document';
 import { readJson, readValue } from '../document/schema';
+import { FRAME_MS } from '../path/pathStore';
 import type { MessageLevel } from './panelTypes';
 
 /** Links longer than this may be cut by chat apps and some browsers, characters. */
@@ -24,9 +25,6 @@ export interface FileActionContext {
   /** The share-link codec, loaded on first use (null, with a message, when it could not be). */
   readonly loadShare: () => Promise<typeof import('../document/share') | null>;
 }
-
-/** A frame's time, ms: a parse that took longer is followed by a frame before its document is committed. */
-const FRAME_MS = 16;
 
 /**
  * Resolves in a task after the next frame (not in its animation-frame callbacks, whose work would delay that
